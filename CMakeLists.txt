@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(reuleaux VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(REULEAUX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(REULEAUX_BUILD_TESTS "Build the Catch2 tests" ON)
+option(REULEAUX_BUILD_ANALYSIS "Build the benchmarks and evaluation harness in analysis/" ON)
+
+# Warnings apply to our targets only (third-party headers are included as SYSTEM).
+add_library(reuleaux_warnings INTERFACE)
+target_compile_options(reuleaux_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(REULEAUX_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+# ---- core: the Lie group algebra and the symmetry engine; Eigen only ----------------------------
+add_library(reuleaux_core STATIC
+  src/core/moment_matrix.cpp
+  src/core/spectrum.cpp
+  src/core/classify.cpp
+  src/core/mesh.cpp
+  src/core/analysis.cpp
+  src/shapes/shapes.cpp
+)
+target_include_directories(reuleaux_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(reuleaux_core PUBLIC Eigen3::Eigen PRIVATE reuleaux_warnings)
+
+#add_subdirectory(src/adapters)
+#add_subdirectory(src/cli)
+
+if(REULEAUX_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(REULEAUX_BUILD_ANALYSIS)
+  #add_subdirectory(analysis)
+endif()

@@ -1,0 +1,37 @@
+// Stage 2 for meshes: clean-up and normals. Pure Eigen; the loaders hand meshes to these.
+#pragma once
+
+#include <reuleaux/surface.hpp>
+
+#include <cstddef>
+
+namespace reuleaux {
+
+/// Merges vertices whose positions agree to `relative_tolerance` × the bounding-box diagonal
+/// (STL stores every corner separately; crease-aware normals need the shared vertices). Faces are
+/// re-indexed; corner normals, if any, are dropped (they are per corner and stay valid, but
+/// welding is meant to precede normal computation). Returns the number of vertices merged away.
+std::size_t weld_vertices(TriangleMesh& mesh, double relative_tolerance = 1e-9);
+
+/// Drops faces with a repeated vertex, an index out of range, a non-finite corner or zero area.
+/// Returns how many were dropped.
+std::size_t remove_degenerate_faces(TriangleMesh& mesh);
+
+/// Crease-aware smooth normals: the corners around a vertex share one normal within each wedge of
+/// faces joined across edges whose dihedral angle (between face normals) is below
+/// `crease_angle_deg`; sharp edges split the fan. The shared normal is the angle-weighted mean of
+/// the wedge's face normals (Thürmer & Wüthrich 1998), so tessellated cylinders, cones and spheres
+/// get the normals of the surface they approximate, while box edges stay sharp.
+/// Precondition: vertices welded (see weld_vertices).
+void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg = 40.0);
+
+/// Sets corner normals to the face normals (exact for polyhedral parts).
+void compute_face_normals(TriangleMesh& mesh);
+
+/// True when every edge is shared by exactly two faces (a closed surface).
+bool is_closed(const TriangleMesh& mesh);
+
+/// Total area of the mesh's faces.
+double surface_area(const TriangleMesh& mesh);
+
+}  // namespace reuleaux

@@ -1,0 +1,37 @@
+// The two shapes of input the symmetry engine accepts: weighted surface samples and triangle
+// meshes. Plain Eigen storage, columns are elements.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cstddef>
+
+namespace reuleaux {
+
+/// Oriented surface samples: point pᵢ, unit normal nᵢ, area weight aᵢ (the share of surface
+/// area the sample stands for). Normal orientation is irrelevant to the analysis.
+/// `normal_variance` (optional, empty or one per sample) is the variance, in rad², of each normal's
+/// angular error per tangent direction, when the normal was estimated from noisy data; the engine
+/// subtracts its area-weighted mean from the spectrum (maths.md §3).
+struct SurfaceSamples {
+  Eigen::Matrix3Xd points;
+  Eigen::Matrix3Xd normals;
+  Eigen::VectorXd areas;
+  Eigen::VectorXd normal_variance;
+
+  std::size_t size() const { return std::size_t(points.cols()); }
+};
+
+/// A triangle mesh. `corner_normals`, when present, has 3 columns per face (corners in face order)
+/// and makes the surface smooth: the normal inside a face is the normalised barycentric
+/// interpolation of its corner normals (Phong). Empty means flat faces.
+struct TriangleMesh {
+  Eigen::Matrix3Xd vertices;
+  Eigen::Matrix3Xi faces;
+  Eigen::Matrix3Xd corner_normals;
+
+  std::size_t num_faces() const { return std::size_t(faces.cols()); }
+  bool smooth() const { return corner_normals.cols() == 3 * faces.cols() && faces.cols() > 0; }
+};
+
+}  // namespace reuleaux

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages Reuleaux needs, only those that are missing,
+# without questions. Runs `apt-get update` at most once, and only when something is missing.
+# Uses sudo when not root.
+set -euo pipefail
+
+packages=(
+  g++ cmake make ninja-build git pkg-config python3
+  libeigen3-dev libcgal-dev libassimp-dev libpcl-dev coinor-libipopt-dev catch2
+  nlohmann-json3-dev libcli11-dev
+  liborocos-kdl-dev liburdfdom-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  # dpkg-query prints "install ok installed" only for a fully installed package.
+  if [[ "$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)" != "install ok installed" ]]; then
+    missing+=("$p")
+  fi
+done
+
+if ((${#missing[@]} == 0)); then
+  exit 0
+fi
+
+sudo_cmd=()
+if [[ "$(id -u)" != 0 ]]; then
+  sudo_cmd=(sudo)
+fi
+
+echo "reuleaux setup: installing ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

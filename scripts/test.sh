@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds, and runs every test. The README's second command.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+bash scripts/build.sh --target reuleaux_tests
+ctest --test-dir build --output-on-failure --timeout 900 -j "$(nproc)"

@@ -1,0 +1,163 @@
+#include <reuleaux/mesh.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <unordered_map>
+#include <vector>
+
+namespace reuleaux {
+namespace {
+
+std::uint64_t edge_key(int a, int b) {
+  if (a > b) std::swap(a, b);
+  return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
+}
+
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(int a, int b) { parent[find(a)] = find(b); }
+};
+
+Eigen::Vector3d face_cross(const TriangleMesh& m, Eigen::Index f) {
+  const Eigen::Vector3d a = m.vertices.col(m.faces(0, f)), b = m.vertices.col(m.faces(1, f)),
+                        c = m.vertices.col(m.faces(2, f));
+  return (b - a).cross(c - a);
+}
+
+}  // namespace
+
+std::size_t weld_vertices(TriangleMesh& mesh, double relative_tolerance) {
+  const Eigen::Index n = mesh.vertices.cols();
+  if (n == 0) return 0;
+  const Eigen::Vector3d lo = mesh.vertices.rowwise().minCoeff(), hi = mesh.vertices.rowwise().maxCoeff();
+  const double diag = (hi - lo).norm();
+  const double cell = std::max(diag * relative_tolerance, std::numeric_limits<double>::min());
+  // Quantise to a grid of the tolerance and merge equal cells: exact duplicates (the STL case)
+  // always merge; near-duplicates merge unless a cell boundary separates them.
+  std::unordered_map<std::uint64_t, std::vector<int>> cells;
+  cells.reserve(std::size_t(n));
+  std::vector<int> remap(static_cast<std::size_t>(n));
+  Eigen::Matrix3Xd kept(3, n);
+  int count = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Eigen::Vector3d q = ((mesh.vertices.col(i) - lo) / cell).array().round();
+    const auto h = std::uint64_t(std::int64_t(q.x()) * 73856093) ^ std::uint64_t(std::int64_t(q.y()) * 19349663) ^
+                   std::uint64_t(std::int64_t(q.z()) * 83492791);
+    auto& bucket = cells[h];
+    int found = -1;
+    for (int j : bucket)
+      if ((kept.col(j) - mesh.vertices.col(i)).cwiseAbs().maxCoeff() <= cell) {
+        found = j;
+        break;
+      }
+    if (found < 0) {
+      kept.col(count) = mesh.vertices.col(i);
+      bucket.push_back(count);
+      found = count++;
+    }
+    remap[std::size_t(i)] = found;
+  }
+  for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f)
+    for (int c = 0; c < 3; ++c) mesh.faces(c, f) = remap[std::size_t(mesh.faces(c, f))];
+  mesh.vertices = kept.leftCols(count);
+  mesh.corner_normals.resize(3, 0);
+  return std::size_t(n - count);
+}
+
+std::size_t remove_degenerate_faces(TriangleMesh& mesh) {
+  const Eigen::Index nv = mesh.vertices.cols();
+  Eigen::Index kept = 0;
+  const bool has_normals = mesh.smooth();
+  for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f) {
+    const auto a = mesh.faces(0, f), b = mesh.faces(1, f), c = mesh.faces(2, f);
+    bool ok = a != b && b != c && a != c && a >= 0 && b >= 0 && c >= 0 && a < nv && b < nv && c < nv;
+    if (ok) {
+      const double area2 = face_cross(mesh, f).norm();
+      ok = std::isfinite(area2) && area2 > 0;
+    }
+    if (!ok) continue;
+    mesh.faces.col(kept) = mesh.faces.col(f);
+    if (has_normals) mesh.corner_normals.middleCols<3>(3 * kept) = mesh.corner_normals.middleCols<3>(3 * f);
+    ++kept;
+  }
+  const auto dropped = std::size_t(mesh.faces.cols() - kept);
+  mesh.faces.conservativeResize(3, kept);
+  if (has_normals) mesh.corner_normals.conservativeResize(3, 3 * kept);
+  return dropped;
+}
+
+void compute_face_normals(TriangleMesh& mesh) {
+  mesh.corner_normals.resize(3, 3 * mesh.faces.cols());
+  for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f) {
+    const Eigen::Vector3d n = face_cross(mesh, f).normalized();
+    mesh.corner_normals.middleCols<3>(3 * f).colwise() = n;
+  }
+}
+
+void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg) {
+  const Eigen::Index nf = mesh.faces.cols();
+  const double cos_crease = std::cos(crease_angle_deg * M_PI / 180);
+  std::vector<Eigen::Vector3d> fn(static_cast<std::size_t>(nf));
+  for (Eigen::Index f = 0; f < nf; ++f) fn[std::size_t(f)] = face_cross(mesh, f).normalized();
+
+  // Corners are (face, slot) = 3f + slot. Two faces joined across a smooth edge share the corners
+  // at the edge's two ends; wedges are the resulting classes. Non-manifold edges (3+ faces) are
+  // treated as sharp.
+  std::unordered_map<std::uint64_t, std::vector<std::pair<int, int>>> edges;  // key → (face, slot of first end)
+  edges.reserve(std::size_t(3 * nf));
+  for (Eigen::Index f = 0; f < nf; ++f)
+    for (int s = 0; s < 3; ++s) edges[edge_key(mesh.faces(s, f), mesh.faces((s + 1) % 3, f))].push_back({int(f), s});
+  UnionFind uf(std::size_t(3 * nf));
+  auto corner_of = [&](int f, int vertex) {
+    for (int s = 0; s < 3; ++s)
+      if (mesh.faces(s, f) == vertex) return 3 * f + s;
+    return -1;
+  };
+  for (const auto& [key, list] : edges) {
+    if (list.size() != 2) continue;
+    const int f = list[0].first, g = list[1].first;
+    if (fn[std::size_t(f)].dot(fn[std::size_t(g)]) < cos_crease) continue;
+    const int a = mesh.faces(list[0].second, f), b = mesh.faces((list[0].second + 1) % 3, f);
+    uf.unite(corner_of(f, a), corner_of(g, a));
+    uf.unite(corner_of(f, b), corner_of(g, b));
+  }
+  // Angle-weighted sum of face normals per wedge.
+  std::vector<Eigen::Vector3d> sum(std::size_t(3 * nf), Eigen::Vector3d::Zero());
+  for (Eigen::Index f = 0; f < nf; ++f)
+    for (int s = 0; s < 3; ++s) {
+      const Eigen::Vector3d p = mesh.vertices.col(mesh.faces(s, f));
+      const Eigen::Vector3d e1 = (mesh.vertices.col(mesh.faces((s + 1) % 3, f)) - p).normalized();
+      const Eigen::Vector3d e2 = (mesh.vertices.col(mesh.faces((s + 2) % 3, f)) - p).normalized();
+      const double angle = std::atan2(e1.cross(e2).norm(), e1.dot(e2));
+      sum[std::size_t(uf.find(int(3 * f + s)))] += angle * fn[std::size_t(f)];
+    }
+  mesh.corner_normals.resize(3, 3 * nf);
+  for (Eigen::Index c = 0; c < 3 * nf; ++c) {
+    const Eigen::Vector3d& n = sum[std::size_t(uf.find(int(c)))];
+    const double len = n.norm();
+    mesh.corner_normals.col(c) = len > 0 ? Eigen::Vector3d(n / len) : fn[std::size_t(c / 3)];
+  }
+}
+
+bool is_closed(const TriangleMesh& mesh) {
+  std::unordered_map<std::uint64_t, int> count;
+  for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f)
+    for (int s = 0; s < 3; ++s) ++count[edge_key(mesh.faces(s, f), mesh.faces((s + 1) % 3, f))];
+  if (count.empty()) return false;
+  return std::all_of(count.begin(), count.end(), [](const auto& kv) { return kv.second == 2; });
+}
+
+double surface_area(const TriangleMesh& mesh) {
+  double a = 0;
+  for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f) a += 0.5 * face_cross(mesh, f).norm();
+  return a;
+}
+
+}  // namespace reuleaux

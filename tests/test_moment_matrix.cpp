@@ -1,0 +1,155 @@
+// The moment matrix against closed-form integrals and an independent direct evaluation of
+// λ(s) = ∫(n·v)² / ∫|v|² over raw samples.
+#include <catch2/catch.hpp>
+
+#include <reuleaux/mesh.hpp>
+#include <reuleaux/moment_matrix.hpp>
+#include <reuleaux/shapes.hpp>
+#include <reuleaux/symmetry.hpp>
+
+#include "support.hpp"
+
+using namespace reuleaux;
+using namespace reuleaux::test;
+
+namespace {
+
+/// Splits every face into four (edge midpoints), flat faces only.
+TriangleMesh subdivide(const TriangleMesh& m) {
+  TriangleMesh out;
+  out.vertices.resize(3, m.vertices.cols() + 3 * m.faces.cols());
+  out.vertices.leftCols(m.vertices.cols()) = m.vertices;
+  out.faces.resize(3, 4 * m.faces.cols());
+  Eigen::Index nv = m.vertices.cols();
+  for (Eigen::Index f = 0; f < m.faces.cols(); ++f) {
+    const int a = m.faces(0, f), b = m.faces(1, f), c = m.faces(2, f);
+    const int ab = int(nv), bc = int(nv + 1), ca = int(nv + 2);
+    out.vertices.col(ab) = 0.5 * (m.vertices.col(a) + m.vertices.col(b));
+    out.vertices.col(bc) = 0.5 * (m.vertices.col(b) + m.vertices.col(c));
+    out.vertices.col(ca) = 0.5 * (m.vertices.col(c) + m.vertices.col(a));
+    nv += 3;
+    out.faces.col(4 * f) << a, ab, ca;
+    out.faces.col(4 * f + 1) << ab, b, bc;
+    out.faces.col(4 * f + 2) << ca, bc, c;
+    out.faces.col(4 * f + 3) << ab, bc, ca;
+  }
+  return out;
+}
+
+/// λ(s) computed directly from samples in input coordinates, with no normalisation at all.
+double direct_lambda(const SurfaceSamples& s, const Twist<double>& t) {
+  double num = 0, den = 0;
+  for (Eigen::Index i = 0; i < s.points.cols(); ++i) {
+    const Vec3 v = t.velocity(s.points.col(i));
+    num += s.areas(i) * std::pow(s.normals.col(i).dot(v), 2);
+    den += s.areas(i) * v.squaredNorm();
+  }
+  return num / den;
+}
+
+}  // namespace
+
+TEST_CASE("moment matrix of a square plane patch matches the closed form", "[moment]") {
+  TriangleMesh m = shapes::make("plane", {8, 3}).mesh;
+  m.corner_normals.resize(3, 0);  // flat faces: exact integration
+  const MomentMatrix M = moment_matrix(m);
+  // Uniform on [−1,1]²: E y₁² = E y₂² = 1/3, RMS radius L = sqrt(2/3); normalised, w = (y₂, −y₁, 0, 0, 0, 1)/…
+  Mat6 expected = Mat6::Zero();
+  expected(0, 0) = expected(1, 1) = 0.5;
+  expected(5, 5) = 1;
+  CHECK(max_abs(M.C - expected) < 1e-13);
+  CHECK(M.frame.scale == Approx(std::sqrt(2.0 / 3)).epsilon(1e-13));
+  CHECK(M.frame.area == Approx(4).epsilon(1e-13));
+  CHECK(max_abs(M.D.topLeftCorner<3, 3>() - Eigen::DiagonalMatrix<double, 3>(0.5, 0.5, 1).toDenseMatrix()) < 1e-13);
+}
+
+TEST_CASE("flat-face integration is exact: subdividing the mesh does not change C or D", "[moment]") {
+  Rng rng(21);
+  for (const std::string name : {"box", "cone", "torus", "helicoid"}) {
+    shapes::Shape s = shapes::place(shapes::make(name, {12, 4}), random_motion(rng), rng.uniform(0.1, 10));
+    s.mesh.corner_normals.resize(3, 0);
+    const MomentMatrix a = moment_matrix(s.mesh), b = moment_matrix(subdivide(subdivide(s.mesh)));
+    CHECK(max_abs(a.C - b.C) < 1e-11);
+    CHECK(max_abs(a.D - b.D) < 1e-11);
+    CHECK(a.frame.scale == Approx(b.frame.scale).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("smooth-normal quadrature converges to the analytic sphere", "[moment]") {
+  const MomentMatrix M = moment_matrix(shapes::make("sphere", {256, 8}).mesh);
+  Mat6 expected = Mat6::Zero();
+  expected.bottomRightCorner<3, 3>() = Eigen::Matrix3d::Identity() / 3;
+  CHECK(max_abs(M.C - expected) < 1e-4);
+  CHECK(M.frame.scale == Approx(1).epsilon(1e-3));
+  CHECK(M.frame.area == Approx(4 * M_PI).epsilon(1e-3));
+}
+
+TEST_CASE("the Rayleigh quotient of C and D is the direct ratio of integrals", "[moment]") {
+  Rng rng(22);
+  std::mt19937_64 gen(22);
+  for (const std::string name : {"ellipsoid", "capped_cylinder", "twisted_extrusion"}) {
+    const shapes::Shape s = shapes::place(shapes::make(name, {48, 12}), random_motion(rng), rng.uniform(0.01, 100));
+    const SurfaceSamples samples = shapes::sample(s, 20000, 0, gen);
+    const MomentMatrix M = moment_matrix(samples);
+    for (int i = 0; i < 50; ++i) {
+      const Twist<double> t(rng.unit() * rng.uniform(0, 2), rng.unit() * s.truth.size * rng.uniform(0, 2));
+      const Twist<double> tn = M.frame.to_normalised(t);
+      CHECK(M.rayleigh(tn.coeffs) == Approx(direct_lambda(samples, t)).epsilon(1e-9));
+      // The frame maps twists back exactly.
+      CHECK(max_abs(M.frame.to_input(tn).coeffs - t.coeffs) < 1e-9 * (1 + t.coeffs.norm()));
+    }
+  }
+}
+
+TEST_CASE("the spectrum is independent of position, orientation, scale and normal signs", "[moment]") {
+  Rng rng(23);
+  const shapes::Shape base = shapes::make("ellipsoid", {48, 12});
+  const Vector6<double> ref = spectrum(moment_matrix(base.mesh)).lambda;
+  for (int i = 0; i < 30; ++i) {
+    const double scale = std::pow(10.0, rng.uniform(-3, 3));
+    const SE3<double> g = SE3<double>::translation(rng.in_ball(1e3 * scale)) * random_motion(rng);
+    shapes::Shape t = shapes::place(base, g, scale);
+    // Flip the orientation of every third face: C sees w wᵀ, blind to the sign of n.
+    for (Eigen::Index f = 0; f < t.mesh.faces.cols(); f += 3) t.mesh.corner_normals.middleCols<3>(3 * f) *= -1;
+    const Vector6<double> lam = spectrum(moment_matrix(t.mesh)).lambda;
+    CHECK(max_abs(lam - ref) < 1e-10);
+  }
+}
+
+TEST_CASE("sample and mesh moment matrices agree as the sampling densifies", "[moment]") {
+  Rng rng(24);
+  std::mt19937_64 gen(24);
+  const shapes::Shape s = shapes::place(shapes::make("cone", {64, 16}), random_motion(rng), 3.0);
+  const MomentMatrix mesh = moment_matrix(s.mesh);
+  const MomentMatrix pts = moment_matrix(shapes::sample(s, 400000, 0, gen));
+  CHECK(max_abs(mesh.C - pts.C) < 1e-2);
+  CHECK(pts.frame.scale == Approx(mesh.frame.scale).epsilon(1e-2));
+}
+
+TEST_CASE("degenerate inputs are reported, not classified", "[moment][symmetry]") {
+  SurfaceSamples none;
+  CHECK(classify(moment_matrix(none)).symmetry.pair == LowerPair::insufficient);
+
+  SurfaceSamples line;
+  line.points.resize(3, 100);
+  line.normals.resize(3, 100);
+  for (int i = 0; i < 100; ++i) line.points.col(i) = Vec3(i, 2 * i, 3 * i), line.normals.col(i) = Vec3(0, 0, 1);
+  line.areas = Eigen::VectorXd::Ones(100);
+  const Classification c = classify(moment_matrix(line));
+  CHECK(c.symmetry.pair == LowerPair::insufficient);
+  CHECK(c.symmetry.reason.find("line") != std::string::npos);
+
+  SurfaceSamples few = line;
+  few.points.conservativeResize(3, 4);
+  few.normals.conservativeResize(3, 4);
+  few.areas.conservativeResize(4);
+  few.points.col(3) = Vec3(5, 0, 1);
+  CHECK(classify(moment_matrix(few)).symmetry.reason.find("too few") != std::string::npos);
+
+  SurfaceSamples nan = line;
+  nan.points.col(0).setConstant(std::numeric_limits<double>::quiet_NaN());
+  nan.points.col(1) = Vec3(1, 0, 0);
+  nan.points.col(2) = Vec3(0, 1, 0);
+  // Non-finite samples are skipped, not propagated.
+  CHECK(moment_matrix(nan).C.allFinite());
+}
