@@ -36,8 +36,8 @@ add_library(reuleaux_core STATIC
 target_include_directories(reuleaux_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(reuleaux_core PUBLIC Eigen3::Eigen PRIVATE reuleaux_warnings)
 
-#add_subdirectory(src/adapters)
-#add_subdirectory(src/cli)
+add_subdirectory(src/adapters)
+add_subdirectory(src/cli)
 
 if(REULEAUX_BUILD_TESTS)
   enable_testing()

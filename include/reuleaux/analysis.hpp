@@ -29,10 +29,11 @@ struct CheckOptions {
   /// patch mostly slides onto itself, large enough to expose a wrong axis.
   std::vector<double> displacements = {0.02, 0.05, 0.1};
   /// Pass when the 90th percentile of the distances is below this fraction of the RMS radius
-  /// (plus three times the sample noise, when known).
+  /// (plus four times the position noise of the samples, when known: the 90th percentile of the
+  /// distance between two noisy copies of a surface is 2.3 σ).
   double threshold = 0.005;
   std::size_t max_points = 4000;  ///< samples moved (a deterministic, area-weighted subset)
-  double position_noise = 0;      ///< input units, added as 3σ to the threshold
+  double position_noise = 0;      ///< input units; the larger of this and the samples' own estimate is used
 };
 
 struct AnalysisOptions {

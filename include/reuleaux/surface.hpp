@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <cstddef>
 
@@ -18,6 +19,8 @@ struct SurfaceSamples {
   Eigen::Matrix3Xd normals;
   Eigen::VectorXd areas;
   Eigen::VectorXd normal_variance;
+  /// RMS distance of the points from the surface they sample (input units), when estimated.
+  double position_noise = 0;
 
   std::size_t size() const { return std::size_t(points.cols()); }
 };

@@ -69,7 +69,8 @@ Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, con
   out.checked = true;
   const double L = moments.frame.scale;
   const Eigen::Matrix3Xd pts = subset(samples, opt.check.max_points);
-  const double threshold = opt.check.threshold + 3 * opt.check.position_noise / L;
+  const double noise = std::max(opt.check.position_noise, samples.position_noise);
+  const double threshold = opt.check.threshold + 4 * noise / L;
   for (const Twist<double>& s : sym.twists) {
     MotionCheck mc;
     mc.twist = s;

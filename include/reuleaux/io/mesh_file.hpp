@@ -1,0 +1,28 @@
+// Meshes through assimp (the only file that includes assimp is src/adapters/assimp_mesh.cpp).
+#pragma once
+
+#include <reuleaux/io/errors.hpp>
+#include <reuleaux/surface.hpp>
+
+#include <optional>
+#include <string>
+
+namespace reuleaux::io {
+
+struct MeshFile {
+  TriangleMesh mesh;             ///< all meshes of the scene, node transforms applied, positions only
+  std::string format;            ///< lower-case extension, e.g. "stl"
+  std::size_t meshes = 0;        ///< meshes merged
+  std::size_t non_triangles = 0; ///< point and line primitives skipped
+  std::optional<double> unit_in_metres;  ///< when the file states its unit
+};
+
+/// Reads every format assimp imports (STL ascii/binary, OBJ, PLY, OFF, glTF/GLB, 3MF, COLLADA, …).
+/// Throws LoadError with the reason: missing or unreadable file, over the limits, unknown
+/// format, truncated data, or no triangles in the scene.
+MeshFile read_mesh(const std::string& path, const LoadLimits& limits = {});
+
+/// Lower-case extensions assimp can import, without dots.
+bool assimp_can_read(const std::string& extension);
+
+}  // namespace reuleaux::io

@@ -1,0 +1,58 @@
+// Loading a part from any supported file into what the engine analyses, and running the engine
+// with the right distance for the finite-motion check: the glue of the pipeline
+// load → sample with normals → moment matrix → spectrum → classify → check.
+#pragma once
+
+#include <reuleaux/analysis.hpp>
+#include <reuleaux/io/errors.hpp>
+#include <reuleaux/io/point_cloud.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace reuleaux::io {
+
+enum class NormalMode { automatic, face, smooth, given, estimate };
+/// "auto", "face", "smooth", "given", "estimate"; parse returns nullopt for anything else.
+std::optional<NormalMode> parse_normal_mode(const std::string& s);
+
+struct PartOptions {
+  /// auto: crease-aware smooth normals for meshes; the file's normals for clouds that have them,
+  /// estimated ones otherwise.
+  NormalMode normals = NormalMode::automatic;
+  double crease_angle_deg = 40;  ///< smooth mesh normals are not averaged across sharper edges
+  NormalOptions estimation;
+  LoadLimits limits;
+};
+
+struct Part {
+  std::string path;
+  std::string kind;    ///< "mesh" or "points"
+  std::string format;  ///< lower-case extension
+  TriangleMesh mesh;       ///< meshes: welded, cleaned, with normals for the chosen mode
+  SurfaceSamples samples;  ///< clouds: the weighted samples; meshes: empty
+  std::size_t vertices = 0, faces = 0, points = 0;
+  std::size_t degenerate_faces = 0;  ///< dropped at load
+  std::size_t dropped_points = 0;    ///< non-finite points or unusable normals
+  std::string normals;               ///< "face", "smooth", "given", "estimated"
+  std::optional<double> unit_in_metres;
+  bool closed = false;  ///< meshes: every edge has two faces
+  double load_ms = 0, normals_ms = 0;
+};
+
+/// Extensions (lower case, no dot) of mesh and point-cloud files `load_part` accepts.
+const std::vector<std::string>& mesh_extensions();
+const std::vector<std::string>& cloud_extensions();
+bool is_supported(const std::string& path);
+
+/// Reads and prepares a part. Throws LoadError (one line, naming the file) for anything unusable:
+/// missing or unreadable file, unknown extension, over the limits, a header that declares more
+/// data than the file holds, truncated data, no triangles or points, all points identical.
+Part load_part(const std::string& path, const PartOptions& options = {});
+
+/// The engine on a loaded part; the finite-motion check measures distances with CGAL's AABB tree
+/// (meshes) or the k-d tree of the samples (clouds). `analysis_ms` receives the time taken.
+Analysis analyze_part(const Part& part, const AnalysisOptions& options = {}, double* analysis_ms = nullptr);
+
+}  // namespace reuleaux::io

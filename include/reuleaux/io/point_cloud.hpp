@@ -1,0 +1,52 @@
+// Point clouds: reading (PCD and PLY through PCL; XYZ/PWN text by our own reader), normal
+// estimation (PCL's NormalEstimationOMP), area weights and the k-d tree distance for the
+// finite-motion check. Only src/adapters/pcl_cloud.cpp includes PCL.
+#pragma once
+
+#include <reuleaux/analysis.hpp>
+#include <reuleaux/io/errors.hpp>
+#include <reuleaux/surface.hpp>
+
+#include <string>
+
+namespace reuleaux::io {
+
+struct PointCloudFile {
+  Eigen::Matrix3Xd points;
+  Eigen::Matrix3Xd normals;  ///< empty when the file has none
+  std::string format;
+  std::size_t dropped = 0;   ///< points with non-finite coordinates skipped
+};
+
+/// PCD (ascii, binary, binary_compressed) and PLY (ascii or binary, with or without normals)
+/// through PCL. Throws LoadError.
+PointCloudFile read_pcl_cloud(const std::string& path, const LoadLimits& limits = {});
+
+/// Plain text, one point per line: `x y z` or `x y z nx ny nz` (CGAL's .pwn, .xyz, .txt);
+/// blank lines and lines starting with '#' are skipped. Throws LoadError on a malformed line.
+PointCloudFile read_text_cloud(const std::string& path, const LoadLimits& limits = {});
+
+struct NormalOptions {
+  /// Neighbours per PCA fit; 0 chooses from the cloud itself: a first pass with 24 neighbours
+  /// measures the spacing and the noise, then k ∝ noise / spacing so that the normals' angular
+  /// error is about 0.015 rad (capped so the neighbourhood stays under 20 % of the part's RMS radius).
+  int neighbours = 0;
+  int threads = 0;  ///< 0: all cores
+};
+
+/// Normals by PCA over k nearest neighbours, each sample's area weight from its local spacing
+/// (π r₈² / 8, so uneven scan density does not bias the analysis), and its normal variance
+/// 2c(1 − c) / (k (1 − 3c)²) from the fit's surface variation c = λ₀ / (λ₀ + λ₁ + λ₂)
+/// (eigenvector perturbation). Samples whose fit is far rougher than the cloud's median (stray points,
+/// creases) are down-weighted. Points whose normal cannot be estimated are dropped.
+SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& points, const NormalOptions& options = {});
+
+/// Samples from points with given normals (normalised here): area weights from local spacing, and
+/// normals that disagree with their neighbours' (wrong or flipped-crease normals) down-weighted.
+SurfaceSamples with_given_normals(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals);
+
+/// Distance from queries to the sampled surface: to the tangent plane of the nearest sample,
+/// plus how far the query lies beyond that sample's share of the surface (k-d tree).
+SurfaceDistance sample_distance(const SurfaceSamples& samples);
+
+}  // namespace reuleaux::io

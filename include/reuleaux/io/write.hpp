@@ -1,0 +1,20 @@
+// Writers for the formats Reuleaux reads, used by the sample-part generator and the tests.
+#pragma once
+
+#include <reuleaux/surface.hpp>
+
+#include <string>
+
+namespace reuleaux::io {
+
+void write_stl_binary(const std::string& path, const TriangleMesh& mesh);
+void write_stl_ascii(const std::string& path, const TriangleMesh& mesh);
+void write_obj(const std::string& path, const TriangleMesh& mesh);
+void write_off(const std::string& path, const TriangleMesh& mesh);
+void write_ply_mesh(const std::string& path, const TriangleMesh& mesh, bool binary);
+/// Point clouds; normals are written when `with_normals`.
+void write_ply_cloud(const std::string& path, const SurfaceSamples& s, bool with_normals, bool binary);
+void write_xyz(const std::string& path, const SurfaceSamples& s, bool with_normals);
+void write_pcd_ascii(const std::string& path, const SurfaceSamples& s, bool with_normals);
+
+}  // namespace reuleaux::io

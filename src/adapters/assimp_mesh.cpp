@@ -1,0 +1,94 @@
+// The assimp adapter. assimp's JoinIdenticalVertices compares every attribute, so the STL's
+// per-face normals would keep corners apart; normals are removed on import and positions welded
+// by reuleaux::weld_vertices instead (see ../shared/docs/peers.md).
+#include <reuleaux/io/mesh_file.hpp>
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <functional>
+#include <new>
+
+namespace reuleaux::io {
+
+bool assimp_can_read(const std::string& ext) {
+  Assimp::Importer imp;
+  return !ext.empty() && imp.IsExtensionSupported("." + ext);
+}
+
+MeshFile read_mesh(const std::string& path, const LoadLimits& limits) {
+  MeshFile out;
+  std::string ext = std::filesystem::path(path).extension().string();
+  if (!ext.empty()) ext = ext.substr(1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  out.format = ext;
+
+  Assimp::Importer imp;
+  imp.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
+                                                     aiComponent_COLORS | aiComponent_TEXCOORDS |
+                                                     aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
+                                                     aiComponent_TEXTURES | aiComponent_LIGHTS |
+                                                     aiComponent_CAMERAS | aiComponent_MATERIALS);
+  const aiScene* scene = nullptr;
+  try {
+    scene = imp.ReadFile(path, aiProcess_Triangulate | aiProcess_RemoveComponent | aiProcess_SortByPType);
+  } catch (const std::bad_alloc&) {
+    throw LoadError(path, "out of memory while reading (the file declares more data than it holds?)");
+  }
+  if (!scene) {
+    std::string why = imp.GetErrorString();
+    if (why.empty()) why = "assimp could not read it";
+    while (!why.empty() && (why.back() == '\n' || why.back() == '\r')) why.pop_back();
+    throw LoadError(path, "not a readable mesh (" + why + ")");
+  }
+  if (scene->mMetaData) {
+    double f = 0;
+    if (scene->mMetaData->Get("UnitScaleFactor", f) && f > 0) out.unit_in_metres = f / 100.0;  // FBX: cm
+  }
+
+  // Count first, so that the limits hold before anything large is allocated.
+  std::uint64_t nv = 0, nf = 0;
+  for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
+    nv += scene->mMeshes[i]->mNumVertices;
+    nf += scene->mMeshes[i]->mNumFaces;
+  }
+  if (nv > limits.max_elements || nf > limits.max_elements)
+    throw LoadError(path, "more than " + std::to_string(limits.max_elements) + " elements (see --max-elements)");
+
+  std::vector<Eigen::Vector3d> verts;
+  std::vector<Eigen::Vector3i> faces;
+  std::function<void(const aiNode*, const aiMatrix4x4&)> walk = [&](const aiNode* node, const aiMatrix4x4& parent) {
+    const aiMatrix4x4 T = parent * node->mTransformation;
+    for (unsigned k = 0; k < node->mNumMeshes; ++k) {
+      const aiMesh* m = scene->mMeshes[node->mMeshes[k]];
+      const int base = int(verts.size());
+      for (unsigned v = 0; v < m->mNumVertices; ++v) {
+        const aiVector3D p = T * m->mVertices[v];
+        verts.emplace_back(p.x, p.y, p.z);
+      }
+      for (unsigned f = 0; f < m->mNumFaces; ++f) {
+        const aiFace& face = m->mFaces[f];
+        if (face.mNumIndices != 3) {
+          ++out.non_triangles;
+          continue;
+        }
+        faces.emplace_back(base + int(face.mIndices[0]), base + int(face.mIndices[1]), base + int(face.mIndices[2]));
+      }
+      ++out.meshes;
+    }
+    for (unsigned c = 0; c < node->mNumChildren; ++c) walk(node->mChildren[c], T);
+  };
+  if (scene->mRootNode) walk(scene->mRootNode, aiMatrix4x4());
+  if (faces.empty()) throw LoadError(path, "the file holds no triangles (empty scene, or points and lines only)");
+
+  out.mesh.vertices.resize(3, Eigen::Index(verts.size()));
+  for (std::size_t i = 0; i < verts.size(); ++i) out.mesh.vertices.col(Eigen::Index(i)) = verts[i];
+  out.mesh.faces.resize(3, Eigen::Index(faces.size()));
+  for (std::size_t i = 0; i < faces.size(); ++i) out.mesh.faces.col(Eigen::Index(i)) = faces[i];
+  return out;
+}
+
+}  // namespace reuleaux::io

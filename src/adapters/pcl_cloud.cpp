@@ -1,0 +1,310 @@
+// The PCL adapter: PCD/PLY reading, NormalEstimationOMP, k-d tree queries.
+#include <reuleaux/io/point_cloud.hpp>
+
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/conversions.h>
+#include <pcl/console/print.h>
+#include <pcl/features/normal_3d_omp.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/io/ply_io.h>
+#include <pcl/kdtree/kdtree_flann.h>
+#include <pcl/point_types.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <thread>
+
+namespace reuleaux::io {
+namespace {
+
+using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+
+Cloud::Ptr to_pcl(const Eigen::Matrix3Xd& pts) {
+  Cloud::Ptr c(new Cloud);
+  c->resize(std::size_t(pts.cols()));
+  for (Eigen::Index i = 0; i < pts.cols(); ++i)
+    (*c)[std::size_t(i)] = pcl::PointXYZ(float(pts(0, i)), float(pts(1, i)), float(pts(2, i)));
+  return c;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+/// Variance (rad², per tangent direction) of a PCA normal fitted to k points whose surface
+/// variation is c = λ₀ / (λ₀ + λ₁ + λ₂): first-order perturbation of the eigenvector,
+/// λ₀ λₜ / (k (λₜ − λ₀)²) with λₜ = (λ₁ + λ₂)/2, i.e. 2c(1 − c) / (k (1 − 3c)²). It reduces to
+/// the least-squares slope variance λ₀ / (k λₜ) for thin neighbourhoods, and grows as the
+/// neighbourhood turns isotropic (c → 1/3, no surface left), where the slope formula
+/// underestimates the error by 2× and more (measured on noisy planes and spheres).
+double normal_variance(double c, int k) {
+  c = std::min(c, 0.3);
+  return 2 * c * (1 - c) / (k * (1 - 3 * c) * (1 - 3 * c));
+}
+
+/// Tukey's biweight of r relative to the cut-off: 1 at 0, 0 beyond.
+double biweight(double r) { return r >= 1 ? 0.0 : (1 - r * r) * (1 - r * r); }
+
+/// Area per point from the distance to the 8th neighbour, and that distance.
+void spacing_areas(const pcl::KdTreeFLANN<pcl::PointXYZ>& tree, const Cloud& cloud, Eigen::VectorXd& areas,
+                   Eigen::VectorXd& spacing) {
+  const int k = std::min<int>(9, int(cloud.size()));
+  areas.resize(Eigen::Index(cloud.size()));
+  spacing.resize(Eigen::Index(cloud.size()));
+  std::vector<int> idx(static_cast<std::size_t>(k));
+  std::vector<float> d2(static_cast<std::size_t>(k));
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const int found = tree.nearestKSearch(cloud[i], k, idx, d2);
+    const double r2 = found > 1 ? double(d2[std::size_t(found - 1)]) : 0.0;
+    areas(Eigen::Index(i)) = M_PI * r2 / std::max(1, found - 1);
+    spacing(Eigen::Index(i)) = std::sqrt(r2 / std::max(1, found - 1));
+  }
+  // Duplicate points (r = 0) would get no weight: give them the median.
+  std::vector<double> a(areas.data(), areas.data() + areas.size());
+  const double med = median(a);
+  for (Eigen::Index i = 0; i < areas.size(); ++i)
+    if (!(areas(i) > 0)) areas(i) = med > 0 ? med : 1.0;
+}
+
+void check_cloud_limits(const std::string& path, const LoadLimits& limits) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) throw LoadError(path, "cannot read the file (" + ec.message() + ")");
+  if (size > limits.max_file_bytes) throw LoadError(path, "file larger than the limit (see --max-bytes)");
+}
+
+}  // namespace
+
+PointCloudFile read_pcl_cloud(const std::string& path, const LoadLimits& limits) {
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  check_cloud_limits(path, limits);
+  PointCloudFile out;
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  out.format = ext.empty() ? "" : ext.substr(1);
+  pcl::PCLPointCloud2 blob;
+  int rc = -1;
+  try {
+    if (ext == ".pcd") {
+      pcl::PCDReader reader;
+      rc = reader.read(path, blob);
+    } else {
+      pcl::PLYReader reader;
+      rc = reader.read(path, blob);
+    }
+  } catch (const std::bad_alloc&) {
+    throw LoadError(path, "out of memory while reading (the header declares more data than the file holds?)");
+  } catch (const std::exception& e) {
+    throw LoadError(path, std::string("not a readable point cloud (") + e.what() + ")");
+  }
+  if (rc < 0) throw LoadError(path, "not a readable " + out.format + " point cloud (malformed header or truncated data)");
+  const std::uint64_t n = std::uint64_t(blob.width) * blob.height;
+  if (n > limits.max_elements) throw LoadError(path, "more points than the limit (see --max-elements)");
+  if (blob.data.size() < n * blob.point_step) throw LoadError(path, "truncated: fewer bytes than the header declares");
+  bool has_xyz = false, has_normals = false;
+  for (const auto& f : blob.fields) {
+    if (f.name == "x") has_xyz = true;
+    if (f.name == "normal_x") has_normals = true;
+  }
+  if (!has_xyz) throw LoadError(path, "the cloud has no x, y, z fields");
+  Cloud xyz;
+  pcl::fromPCLPointCloud2(blob, xyz);
+  pcl::PointCloud<pcl::Normal> nrm;
+  if (has_normals) pcl::fromPCLPointCloud2(blob, nrm);
+  out.points.resize(3, Eigen::Index(xyz.size()));
+  if (has_normals) out.normals.resize(3, Eigen::Index(xyz.size()));
+  Eigen::Index k = 0;
+  for (std::size_t i = 0; i < xyz.size(); ++i) {
+    const auto& p = xyz[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+      ++out.dropped;
+      continue;
+    }
+    out.points.col(k) = Eigen::Vector3d(p.x, p.y, p.z);
+    if (has_normals) out.normals.col(k) = Eigen::Vector3d(nrm[i].normal_x, nrm[i].normal_y, nrm[i].normal_z);
+    ++k;
+  }
+  out.points.conservativeResize(3, k);
+  if (has_normals) out.normals.conservativeResize(3, k);
+  return out;
+}
+
+SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& points, const NormalOptions& opt) {
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  SurfaceSamples out;
+  if (points.cols() < 3) return out;
+  const Cloud::Ptr cloud = to_pcl(points);
+  auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
+  tree->setInputCloud(cloud);
+  const unsigned threads = opt.threads > 0 ? unsigned(opt.threads) : std::max(1u, std::thread::hardware_concurrency());
+  pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> ne(threads);
+  ne.setInputCloud(cloud);
+  ne.setSearchMethod(tree);
+  pcl::PointCloud<pcl::Normal> normals;
+
+  pcl::KdTreeFLANN<pcl::PointXYZ> flann;
+  flann.setInputCloud(cloud);
+  Eigen::VectorXd areas, spacing;
+  spacing_areas(flann, *cloud, areas, spacing);
+
+  const int n = int(points.cols());
+  int k = opt.neighbours > 0 ? opt.neighbours : 24;
+  k = std::min(k, n - 1);
+  ne.setKSearch(k);
+  ne.compute(normals);
+  if (opt.neighbours <= 0) {
+    // σ_p² ≈ c r²/2 (a disk of radius r has tangent variance r²/4 per axis, r² = k a/π), then
+    // k = sqrt(4πρ) σ_p / σ_n for the target σ_n, ρ = 1 / (area per point); see the header.
+    std::vector<double> sig2;
+    sig2.reserve(normals.size());
+    for (std::size_t i = 0; i < normals.size(); ++i)
+      if (std::isfinite(normals[i].curvature)) sig2.push_back(normals[i].curvature * k * areas(Eigen::Index(i)) / (2 * M_PI));
+    const double sigma_p = std::sqrt(std::max(0.0, median(sig2)));
+    const double area_per_point = median(std::vector<double>(areas.data(), areas.data() + areas.size()));
+    const double target = 0.015;
+    const double rms = std::sqrt((points.colwise() - points.rowwise().mean()).colwise().squaredNorm().mean());
+    const double k_cap = M_PI * std::pow(0.2 * rms, 2) / area_per_point;
+    int k2 = int(std::ceil(std::sqrt(4 * M_PI / area_per_point) * sigma_p / target));
+    k2 = std::clamp(k2, 16, std::clamp(int(k_cap), 16, 500));
+    k2 = std::min(k2, n - 1);
+    if (k2 > k + k / 3) {
+      k = k2;
+      ne.setKSearch(k);
+      ne.compute(normals);
+    }
+  }
+
+  std::vector<double> curv, sig2;
+  for (std::size_t i = 0; i < normals.size(); ++i)
+    if (std::isfinite(normals[i].curvature)) {
+      curv.push_back(normals[i].curvature);
+      // λ₀ = c (λ₀ + λ₁ + λ₂), the total being about r²/2 = k a / 2π for a disk of k samples.
+      sig2.push_back(normals[i].curvature * k * areas(Eigen::Index(i)) / (2 * M_PI));
+    }
+  out.position_noise = std::sqrt(std::max(0.0, median(sig2)));
+  const double med_c = median(curv);
+  const double cut = 8 * med_c + 1e-6;
+  out.points.resize(3, n);
+  out.normals.resize(3, n);
+  out.areas.resize(n);
+  out.normal_variance.resize(n);
+  Eigen::Index m = 0;
+  for (int i = 0; i < n; ++i) {
+    const auto& nn = normals[std::size_t(i)];
+    const Eigen::Vector3d v(nn.normal_x, nn.normal_y, nn.normal_z);
+    if (!v.allFinite() || v.norm() < 0.5 || !std::isfinite(nn.curvature)) continue;
+    const double c = std::min<double>(nn.curvature, 0.3);
+    out.points.col(m) = points.col(i);
+    out.normals.col(m) = v.normalized();
+    out.areas(m) = areas(i) * biweight(c / cut);
+    out.normal_variance(m) = normal_variance(c, k);
+    ++m;
+  }
+  out.points.conservativeResize(3, m);
+  out.normals.conservativeResize(3, m);
+  out.areas.conservativeResize(m);
+  out.normal_variance.conservativeResize(m);
+  return out;
+}
+
+SurfaceSamples with_given_normals(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals) {
+  SurfaceSamples out;
+  const Eigen::Index n = points.cols();
+  if (n == 0) return out;
+  const Cloud::Ptr cloud = to_pcl(points);
+  pcl::KdTreeFLANN<pcl::PointXYZ> flann;
+  flann.setInputCloud(cloud);
+  Eigen::VectorXd areas, spacing;
+  spacing_areas(flann, *cloud, areas, spacing);
+  // Angle of each normal to its neighbours' (orientation ignored), median over 10 neighbours.
+  const int k = int(std::min<Eigen::Index>(11, n));
+  std::vector<int> idx(static_cast<std::size_t>(k));
+  std::vector<float> d2(static_cast<std::size_t>(k));
+  std::vector<double> angle(static_cast<std::size_t>(n), 0.0), offset(static_cast<std::size_t>(n), 0.0);
+  Eigen::Matrix3Xd unit(3, n);
+  std::vector<bool> valid(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double len = normals.col(i).norm();
+    valid[std::size_t(i)] = std::isfinite(len) && len > 1e-12;
+    unit.col(i) = valid[std::size_t(i)] ? Eigen::Vector3d(normals.col(i) / len) : Eigen::Vector3d::Zero();
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (!valid[std::size_t(i)]) continue;
+    const int found = flann.nearestKSearch((*cloud)[std::size_t(i)], k, idx, d2);
+    std::vector<double> a, off;
+    for (int j = 1; j < found; ++j) {
+      const Eigen::Index nb = idx[std::size_t(j)];
+      off.push_back(std::abs(unit.col(i).dot(points.col(nb) - points.col(i))));
+      if (valid[std::size_t(nb)]) a.push_back(std::acos(std::min(1.0, std::abs(unit.col(i).dot(unit.col(nb))))));
+    }
+    angle[std::size_t(i)] = median(a);
+    offset[std::size_t(i)] = median(off);
+  }
+  std::vector<double> valid_angles;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (valid[std::size_t(i)]) valid_angles.push_back(angle[std::size_t(i)]);
+  const double med_angle = median(valid_angles);
+  const double cut = 6 * med_angle + 0.3;  // rad: creases of real parts stay in
+  // Noise of the given normals: with independent errors of σ per tangent direction, the angle
+  // between two neighbours' normals is Rayleigh with scale σ√2, median 1.665 σ. (Curvature adds
+  // spacing / radius, so this errs on the high side for coarse clouds of curved parts.)
+  const double sigma_n = med_angle / 1.665;
+  // Noise of the positions: the offset of a neighbour from a point's tangent plane has the
+  // spread of a difference of two noisy positions, median 0.954 σ.
+  std::vector<double> valid_offsets;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (valid[std::size_t(i)]) valid_offsets.push_back(offset[std::size_t(i)]);
+  out.position_noise = median(valid_offsets) / 0.954;
+  out.points.resize(3, n);
+  out.normals.resize(3, n);
+  out.areas.resize(n);
+  out.normal_variance = Eigen::VectorXd::Constant(n, sigma_n * sigma_n);
+  Eigen::Index m = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (!valid[std::size_t(i)]) continue;
+    out.points.col(m) = points.col(i);
+    out.normals.col(m) = unit.col(i);
+    out.areas(m) = areas(i) * biweight(angle[std::size_t(i)] / cut);
+    ++m;
+  }
+  out.points.conservativeResize(3, m);
+  out.normals.conservativeResize(3, m);
+  out.areas.conservativeResize(m);
+  out.normal_variance.conservativeResize(m);
+  return out;
+}
+
+SurfaceDistance sample_distance(const SurfaceSamples& samples) {
+  auto cloud = to_pcl(samples.points);
+  auto tree = std::make_shared<pcl::KdTreeFLANN<pcl::PointXYZ>>();
+  tree->setInputCloud(cloud);
+  auto pts = std::make_shared<Eigen::Matrix3Xd>(samples.points);
+  auto nrm = std::make_shared<Eigen::Matrix3Xd>(samples.normals);
+  // Radius of each sample's share of the surface: sqrt(a / π).
+  auto reach = std::make_shared<Eigen::VectorXd>((samples.areas / M_PI).cwiseSqrt());
+  return [tree, pts, nrm, reach](const Eigen::Matrix3Xd& q) {
+    Eigen::VectorXd d(q.cols());
+    std::vector<int> idx(1);
+    std::vector<float> d2(1);
+    for (Eigen::Index i = 0; i < q.cols(); ++i) {
+      const pcl::PointXYZ p(float(q(0, i)), float(q(1, i)), float(q(2, i)));
+      if (tree->nearestKSearch(p, 1, idx, d2) < 1) {
+        d(i) = std::numeric_limits<double>::infinity();
+        continue;
+      }
+      const Eigen::Index j = idx[0];
+      const Eigen::Vector3d r = q.col(i) - pts->col(j);
+      const double normal = nrm->col(j).dot(r);
+      const double tangent = (r - normal * nrm->col(j)).norm();
+      const double beyond = std::max(0.0, tangent - 2 * (*reach)(j));
+      d(i) = std::sqrt(normal * normal + beyond * beyond);
+    }
+    return d;
+  };
+}
+
+}  // namespace reuleaux::io

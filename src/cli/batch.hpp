@@ -1,0 +1,27 @@
+#pragma once
+
+#include "report.hpp"
+
+#include <string>
+#include <vector>
+
+namespace reuleaux::cli {
+
+struct BatchOptions {
+  std::vector<std::string> paths;
+  std::string out;     ///< JSON lines, appended per file as it finishes
+  std::string csv;     ///< summary CSV, written at the end
+  std::string labels;  ///< ground truth to compare with (meshes/labels.json format)
+  int jobs = 0;
+  bool resume = false;
+  bool quiet = false;
+};
+
+/// Exit status: 0 all succeeded, 1 some failed (or disagreed with the labels).
+int run_batch(const BatchOptions& batch, const io::PartOptions& part, const AnalysisOptions& analysis);
+
+/// Compares a result object (schema reuleaux/analysis-1) with one label; empty when they agree,
+/// else what differs.
+std::string compare_with_label(const nlohmann::json& result, const nlohmann::json& label);
+
+}  // namespace reuleaux::cli

@@ -1,0 +1,215 @@
+#include "report.hpp"
+
+#include <reuleaux/screw.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+namespace reuleaux::cli {
+namespace {
+
+using nlohmann::json;
+
+json vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+json vec6(const Twist<double>& s) {
+  json a = json::array();
+  for (int i = 0; i < 6; ++i) a.push_back(s.coeffs(i));
+  return a;
+}
+
+std::string fmt(const char* f, double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, x);
+  return buf;
+}
+std::string fv(const Eigen::Vector3d& v) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "(%.6g, %.6g, %.6g)", v.x() == 0 ? 0.0 : v.x(), v.y() == 0 ? 0.0 : v.y(), v.z() == 0 ? 0.0 : v.z());
+  return buf;
+}
+
+const char* pair_in_words(LowerPair p) {
+  switch (p) {
+    case LowerPair::none: return "no continuous symmetry";
+    case LowerPair::revolute: return "surface of revolution (revolute pair)";
+    case LowerPair::prismatic: return "extrusion (prismatic pair)";
+    case LowerPair::helical: return "helical surface (helical pair)";
+    case LowerPair::cylindrical: return "circular cylinder (cylindrical pair)";
+    case LowerPair::spherical: return "sphere (spherical pair)";
+    case LowerPair::planar: return "plane (planar pair)";
+    case LowerPair::insufficient: return "cannot decide (insufficient data)";
+  }
+  return "?";
+}
+
+std::string unit_name(const io::Part& p) {
+  if (!p.unit_in_metres) return "file units";
+  const double u = *p.unit_in_metres;
+  if (std::abs(u - 1e-3) < 1e-12) return "mm";
+  if (std::abs(u - 1e-2) < 1e-12) return "cm";
+  if (std::abs(u - 1) < 1e-12) return "m";
+  if (std::abs(u - 0.0254) < 1e-12) return "in";
+  return fmt("units of %g m", u);
+}
+
+}  // namespace
+
+Result run_file(const std::string& file, const io::PartOptions& popt, const AnalysisOptions& aopt) {
+  Result r;
+  r.file = file;
+  r.tolerance = aopt.classify.tolerance;
+  try {
+    r.part = io::load_part(file, popt);
+    r.timing.load = r.part->load_ms;
+    r.timing.normals = r.part->normals_ms;
+    r.analysis = io::analyze_part(*r.part, aopt, &r.timing.analysis);
+  } catch (const io::LoadError& e) {
+    r.error = e.what();
+  } catch (const std::bad_alloc&) {
+    r.error = file + ": out of memory";
+  } catch (const std::exception& e) {
+    r.error = file + ": " + e.what();
+  }
+  return r;
+}
+
+json to_json(const Result& r) {
+  json j;
+  j["schema"] = "reuleaux/analysis-1";
+  j["file"] = r.file;
+  j["ok"] = r.ok();
+  j["error"] = r.ok() ? json(nullptr) : json(r.error);
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(r.file, ec);
+  if (!ec) {
+    j["file_size"] = size;
+    const auto mtime = std::filesystem::last_write_time(r.file, ec);
+    if (!ec) j["file_mtime"] = std::int64_t(mtime.time_since_epoch().count());
+  }
+  j["timing_ms"] = {{"load", r.timing.load}, {"normals", r.timing.normals}, {"analysis", r.timing.analysis}};
+  if (!r.part || !r.analysis) return j;
+  const io::Part& p = *r.part;
+  const Analysis& a = *r.analysis;
+  const Symmetry& s = a.symmetry();
+  j["input"] = {{"kind", p.kind},         {"format", p.format},       {"vertices", p.vertices},
+                {"faces", p.faces},       {"points", p.points},       {"normals", p.normals},
+                {"degenerate_faces", p.degenerate_faces}, {"dropped_points", p.dropped_points},
+                {"closed", p.kind == "mesh" ? json(p.closed) : json(nullptr)},
+                {"unit", p.unit_in_metres ? json(unit_name(p)) : json(nullptr)}};
+  j["frame"] = {{"centroid", vec(a.moments.frame.centroid)}, {"scale", a.moments.frame.scale}, {"area", a.moments.frame.area}};
+  j["tolerance"] = r.tolerance;
+  json spec = json::array(), corr = json::array();
+  for (int i = 0; i < 6; ++i) {
+    spec.push_back(a.classification.spectrum.rms_angle()(i));
+    corr.push_back(a.classification.corrected_rms_angle(i));
+  }
+  j["spectrum"] = spec;
+  j["spectrum_corrected"] = corr;
+  j["noise_rms_angle"] = a.classification.noise_rms_angle;
+  json sym = {{"class", to_string(s.pair)}, {"dof", s.dof()}, {"margin", s.margin}, {"residual", s.residual}};
+  if (!s.reason.empty()) sym["reason"] = s.reason;
+  switch (s.pair) {
+    case LowerPair::revolute:
+    case LowerPair::helical:
+    case LowerPair::cylindrical:
+      sym["axis"] = {{"point", vec(s.axis_point)}, {"direction", vec(s.axis_direction)}};
+      if (s.pair == LowerPair::helical) sym["pitch"] = s.pitch;
+      if (s.pair == LowerPair::cylindrical) sym["radius"] = s.radius;
+      break;
+    case LowerPair::prismatic: sym["direction"] = vec(s.direction); break;
+    case LowerPair::spherical: sym["center"] = vec(s.center), sym["radius"] = s.radius; break;
+    case LowerPair::planar: sym["normal"] = vec(s.normal), sym["point"] = vec(s.point); break;
+    default: break;
+  }
+  json tw = json::array();
+  for (const auto& t : s.twists) tw.push_back(vec6(t));
+  sym["twists"] = tw;
+  j["symmetry"] = sym;
+  j["grippable"] = s.pair == LowerPair::insufficient ? json(nullptr) : json(a.grippable());
+  json inv = json::array();
+  for (std::size_t i = 0; i < s.twists.size(); ++i)
+    inv.push_back({{"kind", motion_kind(s.twists[i])}, {"twist", vec6(s.twists[i])}, {"rms_angle", s.twist_rms_angle[i]},
+                   {"description", describe(s.twists[i])}});
+  j["invisible_motions"] = inv;
+  json weak = json::array();
+  for (std::size_t i = std::size_t(s.dof()); i < a.classification.weak_motions.size(); ++i) {
+    const WeakMotion& w = a.classification.weak_motions[i];
+    weak.push_back({{"kind", motion_kind(w.twist)}, {"twist", vec6(w.twist)}, {"rms_angle", w.rms_angle},
+                    {"rms_angle_corrected", w.corrected}, {"description", describe(w.twist)}});
+  }
+  j["weak_motions"] = weak;
+  json checks = json::array();
+  for (const auto& c : a.checks) checks.push_back({{"twist", vec6(c.twist)}, {"steps", c.steps}, {"distance", c.distance}, {"passed", c.passed}});
+  j["check"] = {{"ran", a.checked}, {"motions", checks}, {"demoted_from", a.demoted_from.empty() ? json(nullptr) : json(a.demoted_from)}};
+  return j;
+}
+
+std::string to_text(const Result& r) {
+  std::ostringstream o;
+  o << r.file << "\n";
+  if (!r.ok()) {
+    o << "  error: " << r.error << "\n";
+    return o.str();
+  }
+  const io::Part& p = *r.part;
+  const Analysis& a = *r.analysis;
+  const Symmetry& s = a.symmetry();
+  const std::string u = unit_name(p);
+  o << "  input:     " << p.kind << " (" << p.format << "), ";
+  if (p.kind == "mesh") o << p.faces << " faces, " << p.vertices << " vertices" << (p.closed ? ", closed" : ", open");
+  else o << p.points << " points";
+  o << ", normals " << p.normals;
+  if (p.degenerate_faces) o << ", " << p.degenerate_faces << " degenerate faces dropped";
+  if (p.dropped_points) o << ", " << p.dropped_points << " points dropped";
+  o << "\n  frame:     centroid " << fv(a.moments.frame.centroid) << ", RMS radius " << fmt("%.6g", a.moments.frame.scale) << " " << u << "\n";
+  o << "  symmetry:  " << pair_in_words(s.pair);
+  if (!s.reason.empty()) o << " — " << s.reason;
+  o << "\n";
+  switch (s.pair) {
+    case LowerPair::revolute:
+    case LowerPair::helical:
+    case LowerPair::cylindrical:
+      o << "  axis:      through " << fv(s.axis_point) << " along " << fv(s.axis_direction) << "\n";
+      if (s.pair == LowerPair::helical) o << "  pitch:     " << fmt("%.6g", s.pitch) << " " << u << " per turn, " << (s.pitch > 0 ? "right" : "left") << "-handed\n";
+      if (s.pair == LowerPair::cylindrical) o << "  radius:    " << fmt("%.6g", s.radius) << " " << u << "\n";
+      break;
+    case LowerPair::prismatic: o << "  direction: " << fv(s.direction) << "\n"; break;
+    case LowerPair::spherical: o << "  centre:    " << fv(s.center) << ", radius " << fmt("%.6g", s.radius) << " " << u << "\n"; break;
+    case LowerPair::planar: o << "  plane:     normal " << fv(s.normal) << " through " << fv(s.point) << "\n"; break;
+    default: break;
+  }
+  if (s.pair == LowerPair::insufficient) {
+    o << "  grippable: unknown\n";
+  } else if (a.grippable()) {
+    o << "  grippable: yes — no motion slides the surface along itself, so frictionless fingers can hold it (first order)\n";
+  } else {
+    o << "  grippable: no — frictionless fingers cannot stop the motion" << (s.dof() > 1 ? "s" : "") << " below, and a camera cannot see "
+      << (s.dof() > 1 ? "them" : "it") << "\n";
+  }
+  for (std::size_t i = 0; i < s.twists.size(); ++i)
+    o << "  invisible: " << describe(s.twists[i]) << "  [" << fmt("%.2g", s.twist_rms_angle[i]) << " rad]\n";
+  o << "  spectrum:  sqrt(λ) =";
+  for (int i = 0; i < 6; ++i) o << " " << fmt("%.3g", a.classification.spectrum.rms_angle()(i));
+  o << " rad (tolerance " << fmt("%.3g", r.tolerance) << ", margin " << fmt("%.3g", s.margin);
+  if (a.classification.noise_rms_angle > 0) o << ", normal noise " << fmt("%.3g", a.classification.noise_rms_angle) << " rad subtracted";
+  o << ")\n";
+  const auto& weak = a.classification.weak_motions;
+  if (std::size_t(s.dof()) < weak.size()) {
+    const WeakMotion& w = weak[std::size_t(s.dof())];
+    o << "  weakest constrained: " << describe(w.twist) << "  [" << fmt("%.3g", w.corrected) << " rad]\n";
+  }
+  if (a.checked) {
+    o << "  check:     ";
+    for (const auto& c : a.checks) o << (c.passed ? "pass" : "FAIL") << " (" << fmt("%.2g", c.distance) << " of the RMS radius) ";
+    if (!a.demoted_from.empty()) o << "— demoted from " << a.demoted_from;
+    o << "\n";
+  }
+  o << "  time:      load " << fmt("%.1f", r.timing.load) << " ms, normals " << fmt("%.1f", r.timing.normals)
+    << " ms, analysis " << fmt("%.1f", r.timing.analysis) << " ms\n";
+  return o.str();
+}
+
+}  // namespace reuleaux::cli
