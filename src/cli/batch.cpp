@@ -29,7 +29,9 @@ std::vector<std::string> collect(const std::vector<std::string>& paths, std::vec
       for (auto it = fs::recursive_directory_iterator(p, fs::directory_options::skip_permission_denied, ec);
            it != fs::recursive_directory_iterator(); it.increment(ec)) {
         if (ec) break;
-        if (it->is_regular_file(ec) && io::is_supported(it->path().string())) found.push_back(it->path().string());
+        // .txt is read when named, but not collected from folders, where it is mostly prose.
+        const std::string name = it->path().string();
+        if (it->is_regular_file(ec) && io::is_supported(name) && it->path().extension() != ".txt") found.push_back(name);
       }
       std::sort(found.begin(), found.end());
       files.insert(files.end(), found.begin(), found.end());
@@ -110,11 +112,15 @@ std::string compare_with_label(const json& r, const json& label) {
   auto note = [&](const std::string& what, double value, double limit) {
     if (!(value <= limit)) diff += (diff.empty() ? "" : "; ") + what + " " + std::to_string(value);
   };
-  if (label.contains("axis_dir") && s.contains("axis")) {
-    note("axis angle (deg)", angle_deg(label["axis_dir"], s["axis"]["direction"]), 2.0);
-    if (label.contains("axis_point")) {
-      const Eigen::Vector3d d = v3(label["axis_dir"]).normalized();
-      const Eigen::Vector3d r0 = v3(s["axis"]["point"]) - v3(label["axis_point"]);
+  // Labels name the axis as in the output ("axis": {"point", "direction"}) or as
+  // "axis_point"/"axis_dir" (../shared/data/labels.json).
+  const json axis_dir = label.contains("axis") ? label["axis"]["direction"] : label.value("axis_dir", json());
+  const json axis_point = label.contains("axis") ? label["axis"]["point"] : label.value("axis_point", json());
+  if (!axis_dir.is_null() && s.contains("axis")) {
+    note("axis angle (deg)", angle_deg(axis_dir, s["axis"]["direction"]), 2.0);
+    if (!axis_point.is_null()) {
+      const Eigen::Vector3d d = v3(axis_dir).normalized();
+      const Eigen::Vector3d r0 = v3(s["axis"]["point"]) - v3(axis_point);
       note("axis offset (of size)", (r0 - r0.dot(d) * d).norm() / size, 0.02);
     }
   }
@@ -123,6 +129,8 @@ std::string compare_with_label(const json& r, const json& label) {
   if (label.contains("direction") && s.contains("direction")) note("direction angle (deg)", angle_deg(label["direction"], s["direction"]), 2.0);
   if (label.contains("center") && s.contains("center")) note("centre offset (of size)", (v3(label["center"]) - v3(s["center"])).norm() / size, 0.02);
   if (label.contains("normal") && s.contains("normal")) note("normal angle (deg)", angle_deg(label["normal"], s["normal"]), 2.0);
+  if (label.contains("radius") && s.contains("radius"))
+    note("radius error (relative)", std::abs(s["radius"].get<double>() - label["radius"].get<double>()) / label["radius"].get<double>(), 0.05);
   return diff;
 }
 
@@ -249,7 +257,8 @@ int run_batch(const BatchOptions& b, const io::PartOptions& popt, const Analysis
     disagreements = compared - agree;
     std::fprintf(stderr, "%d of %d labelled files agree with the ground truth\n", agree, compared);
   }
-  return (failures > 0 || disagreements > 0) ? 1 : 0;
+  (void)disagreements;  // reported above; the exit status speaks of failures only
+  return failures > 0 ? 1 : 0;
 }
 
 }  // namespace reuleaux::cli

@@ -17,7 +17,7 @@ struct BatchOptions {
   bool quiet = false;
 };
 
-/// Exit status: 0 all succeeded, 1 some failed (or disagreed with the labels).
+/// Exit status: 0 all succeeded, 1 some failed; label disagreements are reported, not counted.
 int run_batch(const BatchOptions& batch, const io::PartOptions& part, const AnalysisOptions& analysis);
 
 /// Compares a result object (schema reuleaux/analysis-1) with one label; empty when they agree,

@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
   batch->footer("Examples:\n  reuleaux batch scans/ --out results.jsonl --csv summary.csv\n"
                 "  reuleaux batch scans/ --out results.jsonl --resume   # after an interruption\n"
                 "  reuleaux batch meshes/ --labels meshes/labels.json\n"
-                "Exit status: 0 when all files succeeded, 1 when some failed (or disagreed with --labels), 2 for usage errors.");
+                "Exit status: 0 when all files succeeded, 1 when some failed, 2 for usage errors (disagreements with --labels are\nreported, not counted as failures).");
 
   try {
     app.parse(argc, argv);

@@ -191,6 +191,18 @@ double rms_distance_to_line(const MomentMatrix& m, const Vec3& u, const Vec3& d)
   return std::sqrt(std::max(0.0, e));
 }
 
+/// Rounding noise below 1e-12 of the scale shown as exact zeros, so that reports read
+/// (0, 0, 1) rather than (3.5e-17, −2.8e-16, 1).
+void snap(Vec3& x, double scale) {
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(x(i)) < 1e-12 * scale) x(i) = 0;
+}
+void snap(Twist<double>& t, double scale) {
+  Vec3 w = t.omega(), v = t.v();
+  snap(w, 1), snap(v, scale);
+  t = Twist<double>(w, v);
+}
+
 }  // namespace
 
 Eigen::VectorXd subspace_energy(const MomentMatrix& m, const Basis& B) {
@@ -293,6 +305,25 @@ Classification classify(const MomentMatrix& m, const ClassifyOptions& opt) {
       break;
     default: break;
   }
+  // One sign for directions: the largest component positive (a twist and its negative span the
+  // same subgroup; the pitch does not depend on the sign).
+  auto canonical = [](Vec3& d) {
+    Eigen::Index i;
+    d.cwiseAbs().maxCoeff(&i);
+    if (d(i) < 0) d = -d;
+  };
+  canonical(sym.axis_direction), canonical(sym.direction), canonical(sym.normal);
+  for (auto& t : sym.twists) {
+    Vec3 key = t.omega().norm() > 0 ? Vec3(t.omega()) : Vec3(t.v());
+    Eigen::Index i;
+    key.cwiseAbs().maxCoeff(&i);
+    if (key(i) < 0) t = -t;
+  }
+  const double far = fr.centroid.norm() + fr.scale;
+  for (Vec3* x : {&sym.axis_point, &sym.center, &sym.point}) snap(*x, far);
+  for (Vec3* x : {&sym.axis_direction, &sym.direction, &sym.normal}) snap(*x, 1);
+  for (auto& t : sym.twists) snap(t, far);
+  for (auto& w : out.weak_motions) snap(w.twist, far);
   return out;
 }
 

@@ -11,7 +11,7 @@ namespace {
 std::ofstream open(const std::string& path, bool binary = false) {
   std::ofstream out(path, binary ? std::ios::binary : std::ios::out);
   if (!out) throw std::runtime_error(path + ": cannot write");
-  out.precision(9);
+  out.precision(7);
   return out;
 }
 

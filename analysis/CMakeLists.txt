@@ -1,0 +1,4 @@
+find_package(nlohmann_json 3 REQUIRED)
+
+add_executable(reuleaux_make_samples make_samples.cpp)
+target_link_libraries(reuleaux_make_samples PRIVATE reuleaux_io nlohmann_json::nlohmann_json reuleaux_warnings)
