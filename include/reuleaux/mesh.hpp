@@ -31,6 +31,11 @@ void compute_face_normals(TriangleMesh& mesh);
 /// True when every edge is shared by exactly two faces (a closed surface).
 bool is_closed(const TriangleMesh& mesh);
 
+/// How far the flat faces of a smooth-normal mesh stray from the curved surface they stand for:
+/// the 90th percentile over faces of the largest edge sagitta |e| φ / 8 (an arc of chord |e|
+/// turning by the angle φ between its end normals). 0 for flat normals. Input units.
+double tessellation_deviation(const TriangleMesh& mesh);
+
 /// Total area of the mesh's faces.
 double surface_area(const TriangleMesh& mesh);
 

@@ -3,6 +3,7 @@
 // by reuleaux::weld_vertices instead (see ../shared/docs/peers.md).
 #include <reuleaux/io/mesh_file.hpp>
 
+#include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -89,6 +90,32 @@ MeshFile read_mesh(const std::string& path, const LoadLimits& limits) {
   out.mesh.faces.resize(3, Eigen::Index(faces.size()));
   for (std::size_t i = 0; i < faces.size(); ++i) out.mesh.faces.col(Eigen::Index(i)) = faces[i];
   return out;
+}
+
+void write_mesh(const std::string& path, const TriangleMesh& mesh, const std::string& format_id) {
+  aiScene scene;
+  scene.mRootNode = new aiNode();
+  scene.mMaterials = new aiMaterial*[1]{new aiMaterial()};
+  scene.mNumMaterials = 1;
+  scene.mMeshes = new aiMesh*[1]{new aiMesh()};
+  scene.mNumMeshes = 1;
+  scene.mRootNode->mMeshes = new unsigned[1]{0};
+  scene.mRootNode->mNumMeshes = 1;
+  aiMesh* m = scene.mMeshes[0];
+  m->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+  m->mNumVertices = unsigned(mesh.vertices.cols());
+  m->mVertices = new aiVector3D[m->mNumVertices];
+  for (unsigned i = 0; i < m->mNumVertices; ++i)
+    m->mVertices[i] = aiVector3D(ai_real(mesh.vertices(0, i)), ai_real(mesh.vertices(1, i)), ai_real(mesh.vertices(2, i)));
+  m->mNumFaces = unsigned(mesh.faces.cols());
+  m->mFaces = new aiFace[m->mNumFaces];
+  for (unsigned f = 0; f < m->mNumFaces; ++f) {
+    m->mFaces[f].mNumIndices = 3;
+    m->mFaces[f].mIndices = new unsigned[3]{unsigned(mesh.faces(0, f)), unsigned(mesh.faces(1, f)), unsigned(mesh.faces(2, f))};
+  }
+  Assimp::Exporter exporter;
+  if (exporter.Export(&scene, format_id, path) != AI_SUCCESS)
+    throw std::runtime_error(path + ": assimp could not export " + format_id + " (" + exporter.GetErrorString() + ")");
 }
 
 }  // namespace reuleaux::io

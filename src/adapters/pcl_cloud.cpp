@@ -165,7 +165,7 @@ SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& points, const NormalOpti
       if (std::isfinite(normals[i].curvature)) sig2.push_back(normals[i].curvature * k * areas(Eigen::Index(i)) / (2 * M_PI));
     const double sigma_p = std::sqrt(std::max(0.0, median(sig2)));
     const double area_per_point = median(std::vector<double>(areas.data(), areas.data() + areas.size()));
-    const double target = 0.015;
+    const double target = 0.03;
     const double rms = std::sqrt((points.colwise() - points.rowwise().mean()).colwise().squaredNorm().mean());
     const double k_cap = M_PI * std::pow(0.2 * rms, 2) / area_per_point;
     int k2 = int(std::ceil(std::sqrt(4 * M_PI / area_per_point) * sigma_p / target));
@@ -187,7 +187,7 @@ SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& points, const NormalOpti
     }
   out.position_noise = std::sqrt(std::max(0.0, median(sig2)));
   const double med_c = median(curv);
-  const double cut = 8 * med_c + 1e-6;
+  const double cut = 4 * med_c + 1e-6;  // biweight: half weight at 2.2× the median, none at 4×
   out.points.resize(3, n);
   out.normals.resize(3, n);
   out.areas.resize(n);
@@ -276,6 +276,31 @@ SurfaceSamples with_given_normals(const Eigen::Matrix3Xd& points, const Eigen::M
   out.areas.conservativeResize(m);
   out.normal_variance.conservativeResize(m);
   return out;
+}
+
+void write_pcd(const std::string& path, const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals,
+               const std::string& encoding) {
+  pcl::PCDWriter writer;
+  int rc = 0;
+  auto write = [&](const auto& cloud) {
+    if (encoding == "ascii") rc = writer.writeASCII(path, cloud);
+    else if (encoding == "binary") rc = writer.writeBinary(path, cloud);
+    else if (encoding == "binary_compressed") rc = writer.writeBinaryCompressed(path, cloud);
+    else throw std::invalid_argument("unknown PCD encoding '" + encoding + "'");
+  };
+  if (normals.cols() == points.cols() && points.cols() > 0) {
+    pcl::PointCloud<pcl::PointNormal> c;
+    c.resize(std::size_t(points.cols()));
+    for (Eigen::Index i = 0; i < points.cols(); ++i) {
+      auto& p = c[std::size_t(i)];
+      p.x = float(points(0, i)), p.y = float(points(1, i)), p.z = float(points(2, i));
+      p.normal_x = float(normals(0, i)), p.normal_y = float(normals(1, i)), p.normal_z = float(normals(2, i));
+    }
+    write(c);
+  } else {
+    write(*to_pcl(points));
+  }
+  if (rc != 0) throw std::runtime_error(path + ": PCL could not write the PCD");
 }
 
 SurfaceDistance sample_distance(const SurfaceSamples& samples) {

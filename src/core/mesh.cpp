@@ -154,6 +154,26 @@ bool is_closed(const TriangleMesh& mesh) {
   return std::all_of(count.begin(), count.end(), [](const auto& kv) { return kv.second == 2; });
 }
 
+double tessellation_deviation(const TriangleMesh& mesh) {
+  if (!mesh.smooth()) return 0;
+  std::vector<double> dev(static_cast<std::size_t>(mesh.faces.cols()));
+  for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f) {
+    double worst = 0;
+    for (int s = 0; s < 3; ++s) {
+      const int t = (s + 1) % 3;
+      const double len = (mesh.vertices.col(mesh.faces(t, f)) - mesh.vertices.col(mesh.faces(s, f))).norm();
+      const Eigen::Vector3d na = mesh.corner_normals.col(3 * f + s), nb = mesh.corner_normals.col(3 * f + t);
+      const double phi = std::atan2(na.cross(nb).norm(), na.dot(nb));
+      worst = std::max(worst, len * phi / 8);
+    }
+    dev[std::size_t(f)] = worst;
+  }
+  if (dev.empty()) return 0;
+  const auto k = dev.begin() + std::ptrdiff_t(0.9 * double(dev.size() - 1));
+  std::nth_element(dev.begin(), k, dev.end());
+  return *k;
+}
+
 double surface_area(const TriangleMesh& mesh) {
   double a = 0;
   for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f) a += 0.5 * face_cross(mesh, f).norm();

@@ -230,10 +230,13 @@ Analysis analyze_part(const Part& part, const AnalysisOptions& options, double* 
   const auto t0 = std::chrono::steady_clock::now();
   Analysis a;
   if (part.kind == "mesh") {
-    a = analyze(moment_matrix(part.mesh), quadrature_samples(part.mesh), mesh_distance(part.mesh), options);
+    // Moving a coarse tessellation along its smooth surface's symmetry lands it up to a sagitta
+    // away from itself: the check must allow for that, as it allows for scan noise.
+    SurfaceSamples samples = quadrature_samples(part.mesh);
+    samples.position_noise = tessellation_deviation(part.mesh);
+    a = analyze(moment_matrix(part.mesh), samples, mesh_distance(part.mesh), options);
   } else {
-    AnalysisOptions opt = options;
-    a = analyze(moment_matrix(part.samples), part.samples, sample_distance(part.samples), opt);
+    a = analyze(moment_matrix(part.samples), part.samples, sample_distance(part.samples), options);
   }
   if (analysis_ms) *analysis_ms = ms_since(t0);
   return a;

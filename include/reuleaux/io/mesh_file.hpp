@@ -22,6 +22,10 @@ struct MeshFile {
 /// format, truncated data, or no triangles in the scene.
 MeshFile read_mesh(const std::string& path, const LoadLimits& limits = {});
 
+/// Writes a mesh with assimp's exporter; `format_id` is assimp's (e.g. "gltf2", "glb2", "3mf",
+/// "collada", "stl", "obj", "ply"). Throws std::runtime_error on failure.
+void write_mesh(const std::string& path, const TriangleMesh& mesh, const std::string& format_id);
+
 /// Lower-case extensions assimp can import, without dots.
 bool assimp_can_read(const std::string& extension);
 

@@ -29,7 +29,8 @@ PointCloudFile read_text_cloud(const std::string& path, const LoadLimits& limits
 struct NormalOptions {
   /// Neighbours per PCA fit; 0 chooses from the cloud itself: a first pass with 24 neighbours
   /// measures the spacing and the noise, then k ∝ noise / spacing so that the normals' angular
-  /// error is about 0.015 rad (capped so the neighbourhood stays under 20 % of the part's RMS radius).
+  /// error is about 0.015 rad, capped so that the neighbourhood's radius stays under 10 % of the part's
+  /// RMS radius (larger ones blur small features such as thread flanks).
   int neighbours = 0;
   int threads = 0;  ///< 0: all cores
 };
@@ -44,6 +45,10 @@ SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& points, const NormalOpti
 /// Samples from points with given normals (normalised here): area weights from local spacing, and
 /// normals that disagree with their neighbours' (wrong or flipped-crease normals) down-weighted.
 SurfaceSamples with_given_normals(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals);
+
+/// Writes a PCD with PCL's writer: "ascii", "binary" or "binary_compressed"; normals when given.
+void write_pcd(const std::string& path, const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals,
+               const std::string& encoding);
 
 /// Distance from queries to the sampled surface: to the tangent plane of the nearest sample,
 /// plus how far the query lies beyond that sample's share of the surface (k-d tree).

@@ -1,0 +1,162 @@
+// The reuleaux program end to end: exit codes, JSON validity and fields, a failing file inside
+// a batch, and resuming an interrupted batch.
+#include <catch2/catch.hpp>
+
+#include <reuleaux/io/write.hpp>
+#include <reuleaux/shapes.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+#include <set>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+const std::string kProgram = std::string(REULEAUX_BINARY_DIR) + "/bin/reuleaux";
+
+struct Run {
+  int status;
+  std::string out;
+};
+
+Run run(const std::string& args) {
+  const std::string cmd = kProgram + " " + args + " 2>/dev/null";
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p != nullptr);
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int rc = pclose(p);
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, out};
+}
+
+std::vector<json> json_lines(const std::string& text) {
+  std::vector<json> out;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = text.find('\n', start);
+    out.push_back(json::parse(text.substr(start, end - start)));  // throws on a torn line
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return out;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+fs::path sample_folder(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("reuleaux_cli_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d / "sub");
+  using namespace reuleaux;
+  io::write_stl_binary((d / "torus.stl").string(), shapes::make("torus", {32, 4}).mesh);
+  io::write_obj((d / "box.obj").string(), shapes::make("box", {8, 2}).mesh);
+  io::write_off((d / "sub" / "tube.off").string(), shapes::make("tube", {32, 4}).mesh);
+  std::ofstream(d / "sub" / "broken.stl") << "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0";
+  std::ofstream(d / "notes.md") << "not a part";
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("cli: --help, --version and usage errors", "[cli]") {
+  CHECK(run("--help").status == 0);
+  CHECK(run("--help").out.find("analyze") != std::string::npos);
+  CHECK(run("analyze --help").out.find("Examples") != std::string::npos);
+  CHECK(run("batch --help").out.find("--resume") != std::string::npos);
+  CHECK(run("--version").out.find("reuleaux 0.") == 0);
+  CHECK(run("").status == 2);
+  CHECK(run("frobnicate").status == 2);
+  CHECK(run("analyze").status == 2);
+  CHECK(run("analyze x.stl --tolerance -1").status == 2);
+  CHECK(run("analyze x.stl --normals sideways").status == 2);
+}
+
+TEST_CASE("cli: analyze --json prints the schema's fields; failures still print an object", "[cli]") {
+  const fs::path d = sample_folder("analyze");
+  const Run r = run("analyze --json " + (d / "torus.stl").string() + " " + (d / "missing.stl").string());
+  CHECK(r.status == 1);
+  const auto lines = json_lines(r.out);
+  REQUIRE(lines.size() == 2);
+  const json& ok = lines[0];
+  CHECK(ok["schema"] == "reuleaux/analysis-1");
+  CHECK(ok["ok"] == true);
+  CHECK(ok["error"].is_null());
+  CHECK(ok["input"]["kind"] == "mesh");
+  CHECK(ok["input"]["format"] == "stl");
+  CHECK(ok["input"]["normals"] == "smooth");
+  CHECK(ok["frame"]["centroid"].size() == 3);
+  CHECK(ok["spectrum"].size() == 6);
+  CHECK(ok["symmetry"]["class"] == "revolute");
+  CHECK(ok["symmetry"]["dof"] == 1);
+  CHECK(std::abs(std::abs(ok["symmetry"]["axis"]["direction"][2].get<double>()) - 1) < 1e-6);
+  CHECK(ok["grippable"] == false);
+  CHECK(ok["invisible_motions"].size() == 1);
+  CHECK(ok["invisible_motions"][0]["kind"] == "rotation");
+  CHECK(ok["weak_motions"].size() == 5);
+  CHECK(ok["check"]["ran"] == true);
+  for (const char* k : {"load", "normals", "analysis"}) CHECK(ok["timing_ms"][k].is_number());
+  const json& bad = lines[1];
+  CHECK(bad["ok"] == false);
+  CHECK(bad["error"].get<std::string>().find("no such file") != std::string::npos);
+  // The readable report says the class in words and the motion in plain language.
+  const Run text = run("analyze " + (d / "torus.stl").string());
+  CHECK(text.status == 0);
+  CHECK(text.out.find("surface of revolution") != std::string::npos);
+  CHECK(text.out.find("rotation about the axis through") != std::string::npos);
+  fs::remove_all(d);
+}
+
+TEST_CASE("cli: batch records a failing file and goes on; --csv and the summary", "[cli]") {
+  const fs::path d = sample_folder("batch");
+  const fs::path out = d / "results.jsonl", csv = d / "summary.csv";
+  const Run r = run("batch " + d.string() + " --out " + out.string() + " --csv " + csv.string() + " --jobs 2");
+  CHECK(r.status == 1);  // one file failed
+  const auto lines = json_lines(slurp(out));
+  REQUIRE(lines.size() == 4);  // notes.md is not a part
+  std::map<std::string, json> by_name;
+  for (const auto& j : lines) by_name[fs::path(j["file"].get<std::string>()).filename().string()] = j;
+  CHECK(by_name["torus.stl"]["symmetry"]["class"] == "revolute");
+  CHECK(by_name["box.obj"]["symmetry"]["class"] == "none");
+  CHECK(by_name["tube.off"]["symmetry"]["class"] == "cylindrical");
+  CHECK(by_name["broken.stl"]["ok"] == false);
+  const std::string table = slurp(csv);
+  CHECK(std::count(table.begin(), table.end(), '\n') == 5);
+  // All good files: exit 0.
+  fs::remove(d / "sub" / "broken.stl");
+  CHECK(run("batch " + d.string() + " --out " + out.string() + " --quiet").status == 0);
+  fs::remove_all(d);
+}
+
+TEST_CASE("cli: resume after an interrupted batch gives every file exactly once", "[cli]") {
+  const fs::path d = sample_folder("resume");
+  const fs::path out = d / "results.jsonl";
+  REQUIRE(run("batch " + d.string() + " --out " + out.string() + " --jobs 1 --quiet").status == 1);
+  // Simulate an interruption: keep the first line whole and half of the second.
+  const std::string full = slurp(out);
+  const std::size_t first = full.find('\n') + 1;
+  const std::size_t second = full.find('\n', first);
+  std::ofstream(out, std::ios::binary | std::ios::trunc) << full.substr(0, first + (second - first) / 2);
+  const Run r = run("batch " + d.string() + " --out " + out.string() + " --resume --quiet");
+  CHECK(r.status == 1);  // the broken file is still broken
+  const auto lines = json_lines(slurp(out));
+  std::multiset<std::string> files;
+  for (const auto& j : lines) files.insert(j["file"].get<std::string>());
+  CHECK(lines.size() == 4);
+  for (const auto& f : files) CHECK(files.count(f) == 1);
+  // A second resume with nothing to do leaves the file as it is.
+  const std::string before = slurp(out);
+  run("batch " + d.string() + " --out " + out.string() + " --resume --quiet");
+  CHECK(slurp(out) == before);
+  fs::remove_all(d);
+}

@@ -1,0 +1,289 @@
+// Loading parts: every format written and read back, a corpus of broken files with the reason
+// each must give, crease-aware and estimated normals against the analytic surface.
+#include <catch2/catch.hpp>
+
+#include <reuleaux/io/mesh_file.hpp>
+#include <reuleaux/io/part.hpp>
+#include <reuleaux/io/write.hpp>
+#include <reuleaux/mesh.hpp>
+#include <reuleaux/shapes.hpp>
+
+#include "support.hpp"
+
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+using namespace reuleaux;
+using namespace reuleaux::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("reuleaux_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+void write_text(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
+
+/// Area, area-weighted centroid and bounding box: what any faithful copy of a mesh keeps.
+struct Geometry {
+  double area;
+  Vec3 centroid, lo, hi;
+};
+Geometry geometry(const TriangleMesh& m) {
+  Geometry g{0, Vec3::Zero(), m.vertices.rowwise().minCoeff(), m.vertices.rowwise().maxCoeff()};
+  for (Eigen::Index f = 0; f < m.faces.cols(); ++f) {
+    const Vec3 a = m.vertices.col(m.faces(0, f)), b = m.vertices.col(m.faces(1, f)), c = m.vertices.col(m.faces(2, f));
+    const double A = 0.5 * (b - a).cross(c - a).norm();
+    g.area += A;
+    g.centroid += A * (a + b + c) / 3;
+  }
+  g.centroid /= g.area;
+  return g;
+}
+
+std::string load_error(const fs::path& p, const io::PartOptions& opt = {}) {
+  try {
+    io::load_part(p.string(), opt);
+  } catch (const io::LoadError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("every mesh format round-trips through the loader", "[io]") {
+  const fs::path dir = temp_dir("formats");
+  const shapes::Shape s = shapes::place(shapes::make("cone", {32, 6}), exp(Twist<double>(Vec3(0.3, -0.2, 1), Vec3(1, 2, 3))), 10);
+  const Geometry ref = geometry(s.mesh);
+  struct Case { std::string file; std::function<void(const std::string&)> write; };
+  const std::vector<Case> cases = {
+      {"a.stl", [&](const std::string& p) { io::write_stl_binary(p, s.mesh); }},
+      {"b.stl", [&](const std::string& p) { io::write_stl_ascii(p, s.mesh); }},
+      {"c.obj", [&](const std::string& p) { io::write_obj(p, s.mesh); }},
+      {"d.off", [&](const std::string& p) { io::write_off(p, s.mesh); }},
+      {"e.ply", [&](const std::string& p) { io::write_ply_mesh(p, s.mesh, true); }},
+      {"f.ply", [&](const std::string& p) { io::write_ply_mesh(p, s.mesh, false); }},
+      {"g.gltf", [&](const std::string& p) { io::write_mesh(p, s.mesh, "gltf2"); }},
+      {"h.glb", [&](const std::string& p) { io::write_mesh(p, s.mesh, "glb2"); }},
+      {"j.dae", [&](const std::string& p) { io::write_mesh(p, s.mesh, "collada"); }},
+  };
+  for (const Case& c : cases) {
+    const std::string path = (dir / c.file).string();
+    c.write(path);
+    INFO(c.file);
+    const io::Part part = io::load_part(path);
+    CHECK(part.kind == "mesh");
+    CHECK(part.faces == s.mesh.num_faces());
+    const Geometry g = geometry(part.mesh);
+    CHECK(g.area == Approx(ref.area).epsilon(1e-5));
+    CHECK((g.centroid - ref.centroid).norm() < 1e-4);
+    CHECK((g.lo - ref.lo).norm() < 1e-4);
+    CHECK((g.hi - ref.hi).norm() < 1e-4);
+    // Welded: a closed cone of a single surface has as many vertices as the generator made,
+    // less the duplicate seam and pole vertices.
+    CHECK(part.closed);
+    const Analysis a = io::analyze_part(part);
+    CHECK(a.symmetry().pair == LowerPair::revolute);
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("3MF: a hand-made package (tests/data/make_3mf.py) loads with its geometry", "[io]") {
+  const io::Part part = io::load_part(std::string(REULEAUX_SOURCE_DIR) + "/tests/data/box.3mf");
+  CHECK(part.format == "3mf");
+  CHECK(part.faces == 12);
+  CHECK(part.vertices == 8);
+  CHECK(part.closed);
+  CHECK(geometry(part.mesh).area == Approx(2 * (20 * 14 + 14 * 10 + 20 * 10)).epsilon(1e-6));
+  CHECK(io::analyze_part(part).symmetry().pair == LowerPair::none);
+}
+
+TEST_CASE("every point-cloud format round-trips, with and without normals", "[io]") {
+  const fs::path dir = temp_dir("clouds");
+  std::mt19937_64 gen(41);
+  const shapes::Shape s = shapes::place(shapes::make("sphere", {64, 8}), SE3<double>::translation(Vec3(5, -3, 2)), 2);
+  const SurfaceSamples ref = shapes::sample(s, 3000, 0, gen);
+  struct Case { std::string file; bool normals; std::function<void(const std::string&)> write; };
+  const std::vector<Case> cases = {
+      {"a.xyz", false, [&](const std::string& p) { io::write_xyz(p, ref, false); }},
+      {"b.pwn", true, [&](const std::string& p) { io::write_xyz(p, ref, true); }},
+      {"c.ply", true, [&](const std::string& p) { io::write_ply_cloud(p, ref, true, true); }},
+      {"d.ply", false, [&](const std::string& p) { io::write_ply_cloud(p, ref, false, false); }},
+      {"e.pcd", true, [&](const std::string& p) { io::write_pcd(p, ref.points, ref.normals, "ascii"); }},
+      {"f.pcd", false, [&](const std::string& p) { io::write_pcd(p, ref.points, Eigen::Matrix3Xd(), "binary"); }},
+      {"g.pcd", true, [&](const std::string& p) { io::write_pcd(p, ref.points, ref.normals, "binary_compressed"); }},
+      {"h.pcd", false, [&](const std::string& p) { io::write_pcd_ascii(p, ref, false); }},
+  };
+  for (const Case& c : cases) {
+    const std::string path = (dir / c.file).string();
+    c.write(path);
+    INFO(c.file);
+    const io::Part part = io::load_part(path);
+    CHECK(part.kind == "points");
+    CHECK(part.normals == (c.normals ? "given" : "estimated"));
+    CHECK(part.points == ref.size());
+    // Points come back in order to float precision.
+    CHECK(max_abs(part.samples.points - ref.points) < 1e-5);
+    const Analysis a = io::analyze_part(part);
+    CHECK(a.symmetry().pair == LowerPair::spherical);
+    CHECK((a.symmetry().center - Vec3(5, -3, 2)).norm() < 0.01);
+    CHECK(a.symmetry().radius == Approx(2).epsilon(0.01));
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a corpus of broken files: each gives one clear line naming the file and the reason", "[io]") {
+  const fs::path dir = temp_dir("broken");
+  const shapes::Shape s = shapes::make("box", {8, 2});
+  io::write_stl_binary((dir / "good.stl").string(), s.mesh);
+  std::string good;
+  {
+    std::ifstream in(dir / "good.stl", std::ios::binary);
+    good.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  write_text(dir / "truncated.stl", good.substr(0, good.size() - 30));
+  std::string billions = good.substr(0, 84);
+  const std::uint32_t huge = 2'000'000'000u;
+  std::memcpy(&billions[80], &huge, 4);
+  write_text(dir / "billions.stl", billions + good.substr(84, 500));
+  write_text(dir / "short.stl", "abc");
+  write_text(dir / "empty.obj", "");
+  write_text(dir / "nofaces.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n");
+  write_text(dir / "huge.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
+                               "property float y\nproperty float z\nend_header\n0000");
+  write_text(dir / "huge.off", "OFF\n3000000000 1 0\n0 0 0\n");
+  write_text(dir / "huge.pcd", "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3000000000\n"
+                               "HEIGHT 1\nPOINTS 3000000000\nDATA binary\n0000");
+  write_text(dir / "garbage.xyz", "1 2 3\n4 5 six\n");
+  write_text(dir / "ragged.xyz", "1 2 3\n4 5 6 7\n");
+  write_text(dir / "nan.xyz", "nan 0 0\ninf 1 1\n");
+  write_text(dir / "identical.xyz", "1 2 3\n1 2 3\n1 2 3\n1 2 3\n1 2 3\n1 2 3\n1 2 3\n1 2 3\n1 2 3\n1 2 3\n");
+  {
+    std::ofstream z(dir / "zero_normals.pwn");
+    for (int i = 0; i < 50; ++i) z << i << ' ' << (i * 7) % 11 << ' ' << (i * 3) % 5 << " 0 0 0\n";
+  }
+  write_text(dir / "part.step", "ISO-10303-21;");
+  write_text(dir / "noext", "solid x\nendsolid x\n");
+  write_text(dir / "junk.stl", std::string(200, '\x07'));
+  fs::create_directories(dir / "folder.stl");
+
+  const std::vector<std::pair<std::string, std::string>> expected = {
+      {"missing.stl", "no such file"},
+      {"folder.stl", "is a directory"},
+      {"truncated.stl", "truncated binary STL"},
+      {"billions.stl", "2000000000"},
+      {"short.stl", "truncated binary STL"},
+      {"empty.obj", "the file is empty"},
+      {"nofaces.obj", "no triangles"},
+      {"huge.ply", "4000000000"},
+      {"huge.off", "3000000000"},
+      {"huge.pcd", "3000000000"},
+      {"garbage.xyz", "line 2: not a number"},
+      {"ragged.xyz", "line 2: expected 3 or 6 numbers"},
+      {"nan.xyz", "no finite points"},
+      {"identical.xyz", "all points are identical"},
+      {"zero_normals.pwn", "no point has a usable normal"},
+      {"part.step", "unknown extension '.step'"},
+      {"noext", "no file extension"},
+      {"junk.stl", "truncated binary STL"},
+  };
+  for (const auto& [file, reason] : expected) {
+    const std::string e = load_error(dir / file);
+    INFO(file << " → " << e);
+    CHECK(e.find((dir / file).string()) == 0);        // names the file first
+    CHECK(e.find(reason) != std::string::npos);       // and says why
+    CHECK(e.find('\n') == std::string::npos);         // on one line
+  }
+  // The configurable limits refuse a good file before reading it.
+  io::PartOptions small;
+  small.limits.max_elements = 10;
+  CHECK(load_error(dir / "good.stl", small).find("limit") != std::string::npos);
+  small = {};
+  small.limits.max_file_bytes = 100;
+  CHECK(load_error(dir / "good.stl", small).find("over the limit") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("crease-aware normals on a capped cylinder: sides radial, caps axial", "[io][normals]") {
+  const fs::path dir = temp_dir("crease");
+  shapes::Shape s = shapes::make("capped_cylinder", {24, 4});  // 24 segments: 15° between side facets
+  io::write_stl_binary((dir / "c.stl").string(), s.mesh);
+  const io::Part part = io::load_part((dir / "c.stl").string());
+  REQUIRE(part.normals == "smooth");
+  const TriangleMesh& m = part.mesh;
+  int side = 0, cap = 0;
+  for (Eigen::Index f = 0; f < m.faces.cols(); ++f)
+    for (int c = 0; c < 3; ++c) {
+      const Vec3 p = m.vertices.col(m.faces(c, f));
+      const Vec3 n = m.corner_normals.col(3 * f + c);
+      const Vec3 face = (m.vertices.col(m.faces(1, f)) - m.vertices.col(m.faces(0, f)))
+                            .cross(m.vertices.col(m.faces(2, f)) - m.vertices.col(m.faces(0, f))).normalized();
+      if (std::abs(face.z()) > 0.99) {  // a cap face: its corners keep the axial normal
+        CHECK(std::abs(n.z()) > 1 - 1e-12);
+        ++cap;
+      } else {  // a side face: its corners get the radial direction of the vertex
+        const Vec3 radial = Vec3(p.x(), p.y(), 0).normalized();
+        CHECK(std::abs(n.dot(radial)) > 1 - 1e-9);
+        ++side;
+      }
+    }
+  CHECK(side > 0);
+  CHECK(cap > 0);
+  // With face normals the coarse side is a prism and the rotation is resisted; smooth keeps it.
+  io::PartOptions face;
+  face.normals = io::NormalMode::face;
+  const Analysis flat = io::analyze_part(io::load_part((dir / "c.stl").string(), face));
+  const Analysis smooth = io::analyze_part(part);
+  CHECK(smooth.symmetry().pair == LowerPair::revolute);
+  CHECK(flat.classification.spectrum.rms_angle()(0) > 0.05);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("estimated normals on a sampled sphere point radially, with a calibrated variance", "[io][normals]") {
+  std::mt19937_64 gen(42);
+  const shapes::Shape s = shapes::make("sphere", {64, 8});
+  for (double noise : {0.0, 0.005, 0.02}) {
+    const SurfaceSamples raw = shapes::sample(s, 20000, noise, gen);
+    const SurfaceSamples est = io::estimate_normals(raw.points);
+    REQUIRE(est.size() > 19000);
+    double err2 = 0, predicted = 0;
+    for (Eigen::Index i = 0; i < est.points.cols(); ++i) {
+      const double c = std::abs(est.normals.col(i).dot(est.points.col(i).normalized()));
+      err2 += 1 - c * c;
+      predicted += est.normal_variance(i);
+    }
+    const double rms = std::sqrt(err2 / double(est.size()) / 2), pred = std::sqrt(predicted / double(est.size()));
+    INFO("noise " << noise << ": tangential error " << rms << " rad, predicted " << pred);
+    CHECK(rms < 0.05);  // the neighbourhood is sized for about 0.03 rad
+    // The per-sample variance that the engine subtracts matches the real error within 25 %.
+    if (noise > 0) CHECK(pred == Approx(rms).epsilon(0.25));
+    if (noise > 0) CHECK(est.position_noise == Approx(noise).epsilon(0.3));
+  }
+}
+
+TEST_CASE("noisy point samples with estimated normals: every shape classified", "[io][symmetry]") {
+  // σ = 0.5 % of the bounding-box diagonal, normals estimated by PCA from the noisy points.
+  Rng rng(43);
+  std::mt19937_64 gen(43);
+  for (const std::string& name : shapes::names()) {
+    const shapes::Shape s = shapes::place(shapes::make(name, {96, 24}), random_motion(rng), rng.uniform(0.5, 20));
+    const SurfaceSamples raw = shapes::sample(s, 30000, 0.005 * s.truth.size, gen);
+    const SurfaceSamples est = io::estimate_normals(raw.points);
+    const Analysis a = analyze(moment_matrix(est), est, io::sample_distance(est));
+    const shapes::Errors e = shapes::compare(s.truth, a.symmetry());
+    INFO(name << ": found " << to_string(a.symmetry().pair) << " (" << a.demoted_from << "), corrected spectrum "
+              << a.classification.corrected_rms_angle.transpose() << ", noise " << a.classification.noise_rms_angle);
+    CHECK(e.class_ok);
+    CHECK(e.axis_deg <= 1.0);
+    CHECK(e.pitch <= 0.02);
+  }
+}
