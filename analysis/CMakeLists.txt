@@ -2,3 +2,16 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_executable(reuleaux_make_samples make_samples.cpp)
 target_link_libraries(reuleaux_make_samples PRIVATE reuleaux_io nlohmann_json::nlohmann_json reuleaux_warnings)
+
+# Benchmarks: peers are optional so that a missing one never breaks the build.
+find_package(orocos_kdl QUIET)
+if(orocos_kdl_FOUND)
+  add_executable(reuleaux_bench_lie bench_lie.cpp)
+  target_include_directories(reuleaux_bench_lie SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(reuleaux_bench_lie PRIVATE reuleaux_core ${orocos_kdl_LIBRARIES})
+  find_package(DART QUIET CONFIG)
+  if(DART_FOUND)
+    target_compile_definitions(reuleaux_bench_lie PRIVATE REULEAUX_HAVE_DART)
+    target_link_libraries(reuleaux_bench_lie PRIVATE dart)
+  endif()
+endif()

@@ -42,10 +42,9 @@ template <class S> inline ExpCoefficients<S> exp_coefficients(S theta) {
     return {S(1) - t2 / S(6) + t2 * t2 / S(120), S(0.5) - t2 / S(24) + t2 * t2 / S(720),
             S(1) / S(6) - t2 / S(120) + t2 * t2 / S(5040)};
   }
-  const S s = sin(theta);
-  const S half = sin(theta / S(2));
-  // 1 − cos θ = 2 sin²(θ/2) avoids the cancellation of 1 − cos θ.
-  return {s / theta, S(2) * half * half / t2, (theta - s) / (t2 * theta)};
+  const S s = sin(theta), c = cos(theta);
+  // 1 − cos θ loses O(ε/θ²) relative accuracy, but it multiplies [ω]² = O(θ²): O(ε) absolute.
+  return {s / theta, (S(1) - c) / t2, (theta - s) / (t2 * theta)};
 }
 
 }  // namespace detail
