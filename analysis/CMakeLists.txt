@@ -15,3 +15,7 @@ if(orocos_kdl_FOUND)
     target_link_libraries(reuleaux_bench_lie PRIVATE dart)
   endif()
 endif()
+
+# PCL headers appear only in benchmark and peer files here, never in the library.
+add_executable(reuleaux_bench_engine bench_engine.cpp)
+target_link_libraries(reuleaux_bench_engine PRIVATE reuleaux_core reuleaux_pcl_deps)

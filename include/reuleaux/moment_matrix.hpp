@@ -34,7 +34,7 @@ struct MomentMatrix {
   Frame frame;
   Matrix6<double> C = Matrix6<double>::Zero();  ///< ∫ w wᵀ / A
   Matrix6<double> D = Matrix6<double>::Zero();  ///< ∫ Jᵀ J / A
-  Eigen::Vector3d first = Eigen::Vector3d::Zero();   ///< ∫ y / A (≈ 0)
+  Eigen::Vector3d first = Eigen::Vector3d::Zero();   ///< ∫ y / A (0: the frame is centred)
   Eigen::Matrix3d second = Eigen::Matrix3d::Zero();  ///< ∫ y yᵀ / A (trace 1)
   double normal_variance = 0;  ///< area-weighted mean normal variance, rad² (0 when unknown)
   std::size_t samples = 0;     ///< samples or triangles that contributed
@@ -42,9 +42,6 @@ struct MomentMatrix {
   /// λ(s) = sᵀCs / sᵀDs of a twist in normalised coordinates.
   double rayleigh(const Vector6<double>& s) const { return s.dot(C * s) / s.dot(D * s); }
 };
-
-/// Area-weighted centroid and RMS radius of a set of samples (non-finite entries are skipped).
-Frame sample_frame(const SurfaceSamples& samples);
 
 /// C and D of weighted samples: Σ aᵢ wᵢ wᵢᵀ / Σ aᵢ. Samples with a non-finite value or a normal
 /// that is not of unit length within 1e-3 make the result `insufficient` upstream; here they are

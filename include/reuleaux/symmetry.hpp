@@ -96,6 +96,6 @@ Classification classify(const MomentMatrix& m, const ClassifyOptions& options = 
 
 /// The model's energy under C of a candidate subalgebra basis (normalised coordinates, columns):
 /// the generalised eigenvalues of (BᵀCB, BᵀDB), ascending.
-Eigen::VectorXd subspace_energy(const MomentMatrix& m, const Eigen::Matrix<double, 6, Eigen::Dynamic>& basis);
+Eigen::VectorXd subspace_energy(const MomentMatrix& m, const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 3>& basis);
 
 }  // namespace reuleaux

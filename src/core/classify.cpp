@@ -24,7 +24,9 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 using Vec6 = Vector6<double>;
-using Basis = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+// At most three columns: fixed-capacity storage keeps the refinement free of heap allocation.
+using Basis = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 3>;
+using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
 
 /// Two unit vectors completing d to a right-handed orthonormal frame.
 std::pair<Vec3, Vec3> complete_frame(const Vec3& d) {
@@ -112,12 +114,12 @@ struct Fit {
 Fit refine(const MomentMatrix& m, const Model& model) {
   auto objective = [&](const Eigen::VectorXd& x) {
     const Basis B = model.basis(x);
-    const Eigen::MatrixXd G = B.transpose() * m.D * B, H = B.transpose() * m.C * B;
-    return Eigen::LDLT<Eigen::MatrixXd>(G).solve(H).trace();
+    const Small G = B.transpose() * m.D * B, H = B.transpose() * m.C * B;
+    return Eigen::LDLT<Small>(G).solve(H).trace();
   };
   Fit f;
   f.pair = model.pair;
-  f.x = detail::nelder_mead(objective, model.start, 0.02);
+  f.x = detail::nelder_mead(objective, model.start, 0.02, 4000, 1e-13);
   f.basis = model.basis(f.x);
   f.energy = subspace_energy(m, f.basis);
   return f;

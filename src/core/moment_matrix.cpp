@@ -8,62 +8,92 @@ namespace {
 
 bool finite(const Eigen::Vector3d& x) { return std::isfinite(x.x()) && std::isfinite(x.y()) && std::isfinite(x.z()); }
 
-// Sums of the moments in a frame shifted to `origin` (to keep the sums well conditioned); the
-// scaling by L comes at the end, where it is exact. Kept as plain scalars so that the compiler can
-// keep them in registers: 21 entries of w wᵀ, 6 of y yᵀ, 3 of y, the area.
+// Sums of the moments in a frame shifted to `origin` (a point of the surface, so that the sums are
+// well conditioned however far the part is from the input's origin), in one pass. The shift to
+// the centroid and the scaling by L come at the end, where they are exact linear maps.
+// Samples are buffered in blocks of kLanes and the 21 + 6 + 3 + 1 sums are accumulated lane by
+// lane, so that the compiler vectorises the inner loops.
 struct Accumulator {
-  Eigen::Vector3d origin;
-  double area = 0, variance = 0;
-  std::array<double, 21> ww{};
-  std::array<double, 6> yy{};
-  std::array<double, 3> y1{};
+  static constexpr int kLanes = 8;
+  static constexpr int kSums = 21 + 6 + 3 + 1;
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  bool has_origin = false;
+  double variance = 0;
   std::size_t count = 0;
-
-  explicit Accumulator(const Eigen::Vector3d& o) : origin(o) {}
+  alignas(64) double buf[7][kLanes] = {};  // y, n, a per lane
+  alignas(64) double acc[kSums][kLanes] = {};
+  int filled = 0;
 
   void add(const Eigen::Vector3d& p, const Eigen::Vector3d& n, double a) {
-    const double yx = p.x() - origin.x(), yy_ = p.y() - origin.y(), yz = p.z() - origin.z();
-    const double w[6] = {yy_ * n.z() - yz * n.y(), yz * n.x() - yx * n.z(), yx * n.y() - yy_ * n.x(),
-                         n.x(), n.y(), n.z()};
-    int k = 0;
-    for (int i = 0; i < 6; ++i) {
-      const double awi = a * w[i];
-      for (int j = i; j < 6; ++j) ww[k++] += awi * w[j];
-    }
-    yy[0] += a * yx * yx, yy[1] += a * yx * yy_, yy[2] += a * yx * yz;
-    yy[3] += a * yy_ * yy_, yy[4] += a * yy_ * yz, yy[5] += a * yz * yz;
-    y1[0] += a * yx, y1[1] += a * yy_, y1[2] += a * yz;
-    area += a;
+    if (!has_origin) origin = p, has_origin = true;
+    buf[0][filled] = p.x() - origin.x(), buf[1][filled] = p.y() - origin.y(), buf[2][filled] = p.z() - origin.z();
+    buf[3][filled] = n.x(), buf[4][filled] = n.y(), buf[5][filled] = n.z();
+    buf[6][filled] = a;
     ++count;
+    if (++filled == kLanes) flush();
   }
 
-  MomentMatrix finish() const {
+  void flush() {
+    for (int j = filled; j < kLanes; ++j) buf[6][j] = 0;  // padding lanes weigh nothing
+    double w[6][kLanes];
+    for (int j = 0; j < kLanes; ++j) {
+      w[0][j] = buf[1][j] * buf[5][j] - buf[2][j] * buf[4][j];
+      w[1][j] = buf[2][j] * buf[3][j] - buf[0][j] * buf[5][j];
+      w[2][j] = buf[0][j] * buf[4][j] - buf[1][j] * buf[3][j];
+      w[3][j] = buf[3][j], w[4][j] = buf[4][j], w[5][j] = buf[5][j];
+    }
+    int k = 0;
+    for (int r = 0; r < 6; ++r)
+      for (int c = r; c < 6; ++c, ++k)
+        for (int j = 0; j < kLanes; ++j) acc[k][j] += buf[6][j] * w[r][j] * w[c][j];
+    for (int r = 0; r < 3; ++r)
+      for (int c = r; c < 3; ++c, ++k)
+        for (int j = 0; j < kLanes; ++j) acc[k][j] += buf[6][j] * buf[r][j] * buf[c][j];
+    for (int r = 0; r < 3; ++r, ++k)
+      for (int j = 0; j < kLanes; ++j) acc[k][j] += buf[6][j] * buf[r][j];
+    for (int j = 0; j < kLanes; ++j) acc[k][j] += buf[6][j];
+    filled = 0;
+  }
+
+  MomentMatrix finish() {
+    if (filled) flush();
+    double sum[kSums];
+    for (int k = 0; k < kSums; ++k) {
+      sum[k] = 0;
+      for (int j = 0; j < kLanes; ++j) sum[k] += acc[k][j];
+    }
     MomentMatrix m;
     m.samples = count;
+    const double area = sum[kSums - 1];
     if (!(area > 0)) return m;
+    Matrix6<double> C;
+    int k = 0;
+    for (int r = 0; r < 6; ++r)
+      for (int c = r; c < 6; ++c) C(r, c) = C(c, r) = sum[k++];
     Eigen::Matrix3d S;
-    S << yy[0], yy[1], yy[2], yy[1], yy[3], yy[4], yy[2], yy[4], yy[5];
-    const Eigen::Vector3d first(y1[0], y1[1], y1[2]);
-    // Second moment about the centroid; the origin is the centroid up to rounding, but the
-    // correction keeps L exact for any origin.
-    const Eigen::Vector3d mean = first / area;
-    const double rms2 = S.trace() / area - mean.squaredNorm();
+    S << sum[21], sum[22], sum[23], sum[22], sum[24], sum[25], sum[23], sum[25], sum[26];
+    const Eigen::Vector3d first(sum[27], sum[28], sum[29]);
+    // Shift to the centroid c = origin + δ: moments about c are m − δ × n, i.e. w' = T w with
+    // T = [[I, −[δ]×], [0, I]]; second moments S − A δ δᵀ; first moments vanish.
+    const Eigen::Vector3d delta = first / area;
+    Matrix6<double> T = Matrix6<double>::Identity();
+    T.topRightCorner<3, 3>() = -hat(delta);
+    C = T * C * T.transpose();
+    S -= area * delta * delta.transpose();
+    const double rms2 = S.trace() / area;
     const double L = rms2 > 0 ? std::sqrt(rms2) : 0;
-    m.frame.centroid = origin;
+    m.frame.centroid = origin + delta;
     m.frame.scale = L > 0 ? L : 1;
     m.frame.area = area;
     const double inv_L = 1 / m.frame.scale;
-    int k = 0;
-    for (int i = 0; i < 6; ++i)
-      for (int j = i; j < 6; ++j) {
-        const double si = i < 3 ? inv_L : 1, sj = j < 3 ? inv_L : 1;
-        m.C(i, j) = m.C(j, i) = ww[k++] * si * sj / area;
-      }
+    Vector6<double> scale;
+    scale << inv_L, inv_L, inv_L, 1, 1, 1;
+    m.C = scale.asDiagonal() * C * scale.asDiagonal() / area;
     m.second = S * (inv_L * inv_L / area);
-    m.first = first * (inv_L / area);
+    m.first.setZero();
     m.D.topLeftCorner<3, 3>() = m.second.trace() * Eigen::Matrix3d::Identity() - m.second;
-    m.D.topRightCorner<3, 3>() = hat(m.first);
-    m.D.bottomLeftCorner<3, 3>() = -hat(m.first);
+    m.D.topRightCorner<3, 3>().setZero();
+    m.D.bottomLeftCorner<3, 3>().setZero();
     m.D.bottomRightCorner<3, 3>().setIdentity();
     m.normal_variance = variance / area;
     return m;
@@ -111,23 +141,8 @@ template <class F> void for_each_quadrature_sample(const TriangleMesh& mesh, F&&
 
 }  // namespace
 
-Frame sample_frame(const SurfaceSamples& s) {
-  Frame fr;
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  double area = 0;
-  for (Eigen::Index i = 0; i < s.points.cols(); ++i) {
-    const double a = s.areas(i);
-    if (!(a > 0) || !std::isfinite(a) || !finite(s.points.col(i))) continue;
-    sum += a * s.points.col(i);
-    area += a;
-  }
-  fr.area = area;
-  if (area > 0) fr.centroid = sum / area;
-  return fr;
-}
-
 MomentMatrix moment_matrix(const SurfaceSamples& s) {
-  Accumulator acc(sample_frame(s).centroid);
+  Accumulator acc;
   const bool has_variance = s.normal_variance.size() == s.points.cols();
   for (Eigen::Index i = 0; i < s.points.cols(); ++i) {
     const double a = s.areas(i);
@@ -139,18 +154,7 @@ MomentMatrix moment_matrix(const SurfaceSamples& s) {
 }
 
 MomentMatrix moment_matrix(const TriangleMesh& mesh) {
-  // Pass 1: the exact area-weighted centroid, Σ A (a + b + c) / 3.
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  double area = 0;
-  for (Eigen::Index i = 0; i < mesh.faces.cols(); ++i) {
-    const Eigen::Vector3d a = mesh.vertices.col(mesh.faces(0, i)), b = mesh.vertices.col(mesh.faces(1, i)),
-                          c = mesh.vertices.col(mesh.faces(2, i));
-    const double A = 0.5 * (b - a).cross(c - a).norm();
-    if (!(A > 0) || !std::isfinite(A)) continue;
-    sum += A * (a + b + c) / 3;
-    area += A;
-  }
-  Accumulator acc(area > 0 ? Eigen::Vector3d(sum / area) : Eigen::Vector3d::Zero());
+  Accumulator acc;
   for_each_quadrature_sample(mesh, [&](const Eigen::Vector3d& p, const Eigen::Vector3d& n, double a) { acc.add(p, n, a); });
   MomentMatrix m = acc.finish();
   m.samples = mesh.num_faces();
