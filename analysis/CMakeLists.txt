@@ -19,3 +19,11 @@ endif()
 # PCL headers appear only in benchmark and peer files here, never in the library.
 add_executable(reuleaux_bench_engine bench_engine.cpp)
 target_link_libraries(reuleaux_bench_engine PRIVATE reuleaux_core reuleaux_pcl_deps)
+
+find_package(assimp REQUIRED)
+add_executable(reuleaux_bench_load bench_load.cpp)
+target_link_libraries(reuleaux_bench_load PRIVATE reuleaux_io reuleaux_pcl_deps assimp::assimp)
+find_package(OpenMP)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(reuleaux_bench_load PRIVATE OpenMP::OpenMP_CXX)
+endif()

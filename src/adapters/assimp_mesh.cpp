@@ -1,6 +1,6 @@
 // The assimp adapter. assimp's JoinIdenticalVertices compares every attribute, so the STL's
-// per-face normals would keep corners apart; normals are removed on import and positions welded
-// by reuleaux::weld_vertices instead (see ../shared/docs/peers.md).
+// per-face normals would keep corners apart; only positions are taken, and they are welded by
+// reuleaux::weld_vertices instead.
 #include <reuleaux/io/mesh_file.hpp>
 
 #include <assimp/Exporter.hpp>
@@ -28,14 +28,11 @@ MeshFile read_mesh(const std::string& path, const LoadLimits& limits) {
   out.format = ext;
 
   Assimp::Importer imp;
-  imp.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
-                                                     aiComponent_COLORS | aiComponent_TEXCOORDS |
-                                                     aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
-                                                     aiComponent_TEXTURES | aiComponent_LIGHTS |
-                                                     aiComponent_CAMERAS | aiComponent_MATERIALS);
   const aiScene* scene = nullptr;
   try {
-    scene = imp.ReadFile(path, aiProcess_Triangulate | aiProcess_RemoveComponent | aiProcess_SortByPType);
+    // Only positions are read, so no component removal is needed; polygons are triangulated,
+    // points and lines skipped below. (Each further post-process step costs a pass over the scene.)
+    scene = imp.ReadFile(path, aiProcess_Triangulate);
   } catch (const std::bad_alloc&) {
     throw LoadError(path, "out of memory while reading (the file declares more data than it holds?)");
   }
@@ -61,6 +58,8 @@ MeshFile read_mesh(const std::string& path, const LoadLimits& limits) {
 
   std::vector<Eigen::Vector3d> verts;
   std::vector<Eigen::Vector3i> faces;
+  verts.reserve(nv);  // exact unless nodes instance a mesh more than once
+  faces.reserve(nf);
   std::function<void(const aiNode*, const aiMatrix4x4&)> walk = [&](const aiNode* node, const aiMatrix4x4& parent) {
     const aiMatrix4x4 T = parent * node->mTransformation;
     for (unsigned k = 0; k < node->mNumMeshes; ++k) {

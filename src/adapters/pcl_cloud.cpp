@@ -49,19 +49,25 @@ double normal_variance(double c, int k) {
 /// Tukey's biweight of r relative to the cut-off: 1 at 0, 0 beyond.
 double biweight(double r) { return r >= 1 ? 0.0 : (1 - r * r) * (1 - r * r); }
 
-/// Area per point from the distance to the 8th neighbour, and that distance.
-void spacing_areas(const pcl::KdTreeFLANN<pcl::PointXYZ>& tree, const Cloud& cloud, Eigen::VectorXd& areas,
+/// Area per point from the distance to the 8th neighbour, and that distance (threads share the
+/// read-only tree).
+void spacing_areas(const pcl::search::KdTree<pcl::PointXYZ>& tree, const Cloud& cloud, Eigen::VectorXd& areas,
                    Eigen::VectorXd& spacing) {
   const int k = std::min<int>(9, int(cloud.size()));
-  areas.resize(Eigen::Index(cloud.size()));
-  spacing.resize(Eigen::Index(cloud.size()));
-  std::vector<int> idx(static_cast<std::size_t>(k));
-  std::vector<float> d2(static_cast<std::size_t>(k));
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const int found = tree.nearestKSearch(cloud[i], k, idx, d2);
-    const double r2 = found > 1 ? double(d2[std::size_t(found - 1)]) : 0.0;
-    areas(Eigen::Index(i)) = M_PI * r2 / std::max(1, found - 1);
-    spacing(Eigen::Index(i)) = std::sqrt(r2 / std::max(1, found - 1));
+  const auto n = std::int64_t(cloud.size());
+  areas.resize(n);
+  spacing.resize(n);
+#pragma omp parallel
+  {
+    std::vector<int> idx(static_cast<std::size_t>(k));
+    std::vector<float> d2(static_cast<std::size_t>(k));
+#pragma omp for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) {
+      const int found = tree.nearestKSearch(cloud[std::size_t(i)], k, idx, d2);
+      const double r2 = found > 1 ? double(d2[std::size_t(found - 1)]) : 0.0;
+      areas(i) = M_PI * r2 / std::max(1, found - 1);
+      spacing(i) = std::sqrt(r2 / std::max(1, found - 1));
+    }
   }
   // Duplicate points (r = 0) would get no weight: give them the median.
   std::vector<double> a(areas.data(), areas.data() + areas.size());
@@ -146,10 +152,8 @@ SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& points, const NormalOpti
   ne.setSearchMethod(tree);
   pcl::PointCloud<pcl::Normal> normals;
 
-  pcl::KdTreeFLANN<pcl::PointXYZ> flann;
-  flann.setInputCloud(cloud);
   Eigen::VectorXd areas, spacing;
-  spacing_areas(flann, *cloud, areas, spacing);
+  spacing_areas(*tree, *cloud, areas, spacing);  // the same tree serves the normals
 
   const int n = int(points.cols());
   int k = opt.neighbours > 0 ? opt.neighbours : 24;
@@ -166,7 +170,8 @@ SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& points, const NormalOpti
     const double sigma_p = std::sqrt(std::max(0.0, median(sig2)));
     const double area_per_point = median(std::vector<double>(areas.data(), areas.data() + areas.size()));
     const double target = 0.03;
-    const double rms = std::sqrt((points.colwise() - points.rowwise().mean()).colwise().squaredNorm().mean());
+    const Eigen::Vector3d mean = points.rowwise().mean();  // evaluated once, not per column
+    const double rms = std::sqrt((points.colwise() - mean).colwise().squaredNorm().mean());
     const double k_cap = M_PI * std::pow(0.2 * rms, 2) / area_per_point;
     int k2 = int(std::ceil(std::sqrt(4 * M_PI / area_per_point) * sigma_p / target));
     k2 = std::clamp(k2, 16, std::clamp(int(k_cap), 16, 500));
@@ -216,7 +221,7 @@ SurfaceSamples with_given_normals(const Eigen::Matrix3Xd& points, const Eigen::M
   const Eigen::Index n = points.cols();
   if (n == 0) return out;
   const Cloud::Ptr cloud = to_pcl(points);
-  pcl::KdTreeFLANN<pcl::PointXYZ> flann;
+  pcl::search::KdTree<pcl::PointXYZ> flann;
   flann.setInputCloud(cloud);
   Eigen::VectorXd areas, spacing;
   spacing_areas(flann, *cloud, areas, spacing);

@@ -1,10 +1,11 @@
 #include <reuleaux/mesh.hpp>
 
 #include <algorithm>
+#include <array>
+#include <limits>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
-#include <unordered_map>
 #include <vector>
 
 namespace reuleaux {
@@ -13,6 +14,22 @@ namespace {
 std::uint64_t edge_key(int a, int b) {
   if (a > b) std::swap(a, b);
   return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
+}
+
+/// Every (face, slot) use of an edge, sorted by the edge's key: uses of one edge are adjacent.
+/// A sorted array rather than a hash map of lists: no allocation per edge, and it is read in order.
+struct EdgeUse {
+  std::uint64_t key;
+  int face, slot;  // the edge runs from corner `slot` to corner `slot + 1` of `face`
+  bool operator<(const EdgeUse& o) const { return key < o.key; }
+};
+std::vector<EdgeUse> sorted_edges(const TriangleMesh& m) {
+  std::vector<EdgeUse> e;
+  e.reserve(std::size_t(3 * m.faces.cols()));
+  for (Eigen::Index f = 0; f < m.faces.cols(); ++f)
+    for (int s = 0; s < 3; ++s) e.push_back({edge_key(m.faces(s, f), m.faces((s + 1) % 3, f)), int(f), s});
+  std::sort(e.begin(), e.end());
+  return e;
 }
 
 struct UnionFind {
@@ -39,31 +56,24 @@ std::size_t weld_vertices(TriangleMesh& mesh, double relative_tolerance) {
   const Eigen::Vector3d lo = mesh.vertices.rowwise().minCoeff(), hi = mesh.vertices.rowwise().maxCoeff();
   const double diag = (hi - lo).norm();
   const double cell = std::max(diag * relative_tolerance, std::numeric_limits<double>::min());
-  // Quantise to a grid of the tolerance and merge equal cells: exact duplicates (the STL case)
-  // always merge; near-duplicates merge unless a cell boundary separates them.
-  std::unordered_map<std::uint64_t, std::vector<int>> cells;
-  cells.reserve(std::size_t(n));
-  std::vector<int> remap(static_cast<std::size_t>(n));
-  Eigen::Matrix3Xd kept(3, n);
-  int count = 0;
+  // Quantise to a grid of the tolerance, sort by cell and merge equal cells: exact duplicates
+  // (the STL case) always merge; near-duplicates merge unless a cell boundary separates them.
+  // Sorting keeps it allocation-light and cache-friendly for millions of corners.
+  using Key = std::array<std::int64_t, 3>;
+  std::vector<std::pair<Key, int>> keyed(static_cast<std::size_t>(n));
   for (Eigen::Index i = 0; i < n; ++i) {
     const Eigen::Vector3d q = ((mesh.vertices.col(i) - lo) / cell).array().round();
-    const auto h = std::uint64_t(std::int64_t(q.x()) * 73856093) ^ std::uint64_t(std::int64_t(q.y()) * 19349663) ^
-                   std::uint64_t(std::int64_t(q.z()) * 83492791);
-    auto& bucket = cells[h];
-    int found = -1;
-    for (int j : bucket)
-      if ((kept.col(j) - mesh.vertices.col(i)).cwiseAbs().maxCoeff() <= cell) {
-        found = j;
-        break;
-      }
-    if (found < 0) {
-      kept.col(count) = mesh.vertices.col(i);
-      bucket.push_back(count);
-      found = count++;
-    }
-    remap[std::size_t(i)] = found;
+    keyed[std::size_t(i)] = {Key{std::int64_t(q.x()), std::int64_t(q.y()), std::int64_t(q.z())}, int(i)};
   }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<int> remap(static_cast<std::size_t>(n));
+  Eigen::Matrix3Xd kept(3, n);
+  int count = -1;
+  for (std::size_t k = 0; k < keyed.size(); ++k) {
+    if (k == 0 || keyed[k].first != keyed[k - 1].first) kept.col(++count) = mesh.vertices.col(keyed[k].second);
+    remap[std::size_t(keyed[k].second)] = count;
+  }
+  ++count;
   for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f)
     for (int c = 0; c < 3; ++c) mesh.faces(c, f) = remap[std::size_t(mesh.faces(c, f))];
   mesh.vertices = kept.leftCols(count);
@@ -110,23 +120,25 @@ void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg) {
   // Corners are (face, slot) = 3f + slot. Two faces joined across a smooth edge share the corners
   // at the edge's two ends; wedges are the resulting classes. Non-manifold edges (3+ faces) are
   // treated as sharp.
-  std::unordered_map<std::uint64_t, std::vector<std::pair<int, int>>> edges;  // key → (face, slot of first end)
-  edges.reserve(std::size_t(3 * nf));
-  for (Eigen::Index f = 0; f < nf; ++f)
-    for (int s = 0; s < 3; ++s) edges[edge_key(mesh.faces(s, f), mesh.faces((s + 1) % 3, f))].push_back({int(f), s});
-  UnionFind uf(std::size_t(3 * nf));
+  const std::vector<EdgeUse> edges = sorted_edges(mesh);
+  UnionFind uf(static_cast<std::size_t>(3 * nf));
   auto corner_of = [&](int f, int vertex) {
     for (int s = 0; s < 3; ++s)
       if (mesh.faces(s, f) == vertex) return 3 * f + s;
     return -1;
   };
-  for (const auto& [key, list] : edges) {
-    if (list.size() != 2) continue;
-    const int f = list[0].first, g = list[1].first;
-    if (fn[std::size_t(f)].dot(fn[std::size_t(g)]) < cos_crease) continue;
-    const int a = mesh.faces(list[0].second, f), b = mesh.faces((list[0].second + 1) % 3, f);
-    uf.unite(corner_of(f, a), corner_of(g, a));
-    uf.unite(corner_of(f, b), corner_of(g, b));
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j].key == edges[i].key) ++j;
+    if (j - i == 2) {  // a manifold edge; boundary and non-manifold edges stay sharp
+      const int f = edges[i].face, g = edges[i + 1].face;
+      if (fn[std::size_t(f)].dot(fn[std::size_t(g)]) >= cos_crease) {
+        const int a = mesh.faces(edges[i].slot, f), b = mesh.faces((edges[i].slot + 1) % 3, f);
+        uf.unite(corner_of(f, a), corner_of(g, a));
+        uf.unite(corner_of(f, b), corner_of(g, b));
+      }
+    }
+    i = j;
   }
   // Angle-weighted sum of face normals per wedge.
   std::vector<Eigen::Vector3d> sum(std::size_t(3 * nf), Eigen::Vector3d::Zero());
@@ -147,11 +159,12 @@ void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg) {
 }
 
 bool is_closed(const TriangleMesh& mesh) {
-  std::unordered_map<std::uint64_t, int> count;
-  for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f)
-    for (int s = 0; s < 3; ++s) ++count[edge_key(mesh.faces(s, f), mesh.faces((s + 1) % 3, f))];
-  if (count.empty()) return false;
-  return std::all_of(count.begin(), count.end(), [](const auto& kv) { return kv.second == 2; });
+  const std::vector<EdgeUse> edges = sorted_edges(mesh);
+  if (edges.empty()) return false;
+  for (std::size_t i = 0; i < edges.size(); i += 2)
+    if (i + 1 >= edges.size() || edges[i].key != edges[i + 1].key || (i + 2 < edges.size() && edges[i + 2].key == edges[i].key))
+      return false;
+  return true;
 }
 
 double tessellation_deviation(const TriangleMesh& mesh) {
