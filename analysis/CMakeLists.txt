@@ -27,3 +27,10 @@ find_package(OpenMP)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(reuleaux_bench_load PRIVATE OpenMP::OpenMP_CXX)
 endif()
+
+# The evaluation harness with its peers (PCL SAC, CGAL Efficient RANSAC).
+find_package(CGAL REQUIRED)
+add_library(reuleaux_peers STATIC peers_pcl.cpp peers_cgal.cpp)
+target_link_libraries(reuleaux_peers PUBLIC reuleaux_core PRIVATE reuleaux_pcl_deps CGAL::CGAL)
+add_executable(reuleaux_evaluate evaluate.cpp)
+target_link_libraries(reuleaux_evaluate PRIVATE reuleaux_peers reuleaux_io)

@@ -287,3 +287,29 @@ TEST_CASE("noisy point samples with estimated normals: every shape classified", 
     CHECK(e.pitch <= 0.02);
   }
 }
+
+TEST_CASE("a few percent of wrong normals and stray points do not flip the verdict", "[io][symmetry]") {
+  Rng rng(44);
+  std::mt19937_64 gen(44);
+  for (const std::string name : {"sphere", "tube", "torus", "helicoid", "extrusion", "plane", "ellipsoid"}) {
+    const shapes::Shape s = shapes::place(shapes::make(name, {96, 24}), random_motion(rng), 3.0);
+    SurfaceSamples raw = shapes::sample(s, 20000, 0, gen);
+    // 3 % of the normals replaced by random directions (given-normal clouds: a bad exporter).
+    for (Eigen::Index i = 0; i < raw.points.cols(); i += 33) raw.normals.col(i) = rng.unit();
+    const SurfaceSamples given = io::with_given_normals(raw.points, raw.normals);
+    const Analysis a = analyze(moment_matrix(given), given, io::sample_distance(given));
+    INFO(name << " with wrong normals: " << to_string(a.symmetry().pair) << ", spectrum "
+              << a.classification.corrected_rms_angle.transpose());
+    CHECK(a.symmetry().pair == s.truth.pair);
+    // 2 % stray points scattered in the bounding box, normals estimated from the points.
+    SurfaceSamples stray = shapes::sample(s, 20000, 0, gen);
+    const Vec3 lo = stray.points.rowwise().minCoeff(), hi = stray.points.rowwise().maxCoeff();
+    for (Eigen::Index i = 0; i < stray.points.cols(); i += 50)
+      for (int k = 0; k < 3; ++k) stray.points(k, i) = rng.uniform(lo(k), hi(k));
+    const SurfaceSamples est = io::estimate_normals(stray.points);
+    const Analysis b = analyze(moment_matrix(est), est, io::sample_distance(est));
+    INFO(name << " with stray points: " << to_string(b.symmetry().pair) << " (" << b.demoted_from << "), spectrum "
+              << b.classification.corrected_rms_angle.transpose());
+    CHECK(b.symmetry().pair == s.truth.pair);
+  }
+}

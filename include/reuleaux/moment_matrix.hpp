@@ -37,6 +37,7 @@ struct MomentMatrix {
   Eigen::Vector3d first = Eigen::Vector3d::Zero();   ///< ∫ y / A (0: the frame is centred)
   Eigen::Matrix3d second = Eigen::Matrix3d::Zero();  ///< ∫ y yᵀ / A (trace 1)
   double normal_variance = 0;  ///< area-weighted mean normal variance, rad² (0 when unknown)
+  double position_variance = 0;  ///< variance of the points' position noise, normalised units² (0 when unknown)
   std::size_t samples = 0;     ///< samples or triangles that contributed
 
   /// λ(s) = sᵀCs / sᵀDs of a twist in normalised coordinates.

@@ -52,11 +52,12 @@ double biweight(double r) { return r >= 1 ? 0.0 : (1 - r * r) * (1 - r * r); }
 /// Area per point from the distance to the 8th neighbour, and that distance (threads share the
 /// read-only tree).
 void spacing_areas(const pcl::search::KdTree<pcl::PointXYZ>& tree, const Cloud& cloud, Eigen::VectorXd& areas,
-                   Eigen::VectorXd& spacing) {
+                   Eigen::VectorXd& spacing, Eigen::Matrix3Xd* neighbour_mean = nullptr) {
   const int k = std::min<int>(9, int(cloud.size()));
   const auto n = std::int64_t(cloud.size());
   areas.resize(n);
   spacing.resize(n);
+  if (neighbour_mean) neighbour_mean->resize(3, n);
 #pragma omp parallel
   {
     std::vector<int> idx(static_cast<std::size_t>(k));
@@ -67,6 +68,11 @@ void spacing_areas(const pcl::search::KdTree<pcl::PointXYZ>& tree, const Cloud& 
       const double r2 = found > 1 ? double(d2[std::size_t(found - 1)]) : 0.0;
       areas(i) = M_PI * r2 / std::max(1, found - 1);
       spacing(i) = std::sqrt(r2 / std::max(1, found - 1));
+      if (neighbour_mean) {
+        Eigen::Vector3d c = Eigen::Vector3d::Zero();
+        for (int j = 1; j < found; ++j) c += cloud[std::size_t(idx[std::size_t(j)])].getVector3fMap().cast<double>();
+        neighbour_mean->col(i) = found > 1 ? Eigen::Vector3d(c / (found - 1)) : cloud[std::size_t(i)].getVector3fMap().cast<double>();
+      }
     }
   }
   // Duplicate points (r = 0) would get no weight: give them the median.
@@ -153,7 +159,8 @@ SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& points, const NormalOpti
   pcl::PointCloud<pcl::Normal> normals;
 
   Eigen::VectorXd areas, spacing;
-  spacing_areas(*tree, *cloud, areas, spacing);  // the same tree serves the normals
+  Eigen::Matrix3Xd neighbour_mean;
+  spacing_areas(*tree, *cloud, areas, spacing, &neighbour_mean);  // the same tree serves the normals
 
   const int n = int(points.cols());
   int k = opt.neighbours > 0 ? opt.neighbours : 24;
@@ -193,6 +200,9 @@ SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& points, const NormalOpti
   out.position_noise = std::sqrt(std::max(0.0, median(sig2)));
   const double med_c = median(curv);
   const double cut = 4 * med_c + 1e-6;  // biweight: half weight at 2.2× the median, none at 4×
+  // Stray points: a point far off the plane of its nearest neighbours is not on the surface,
+  // whatever normal its (mostly surface) neighbourhood gives it.
+  const double off_cut = std::max(6 * out.position_noise, 0.5 * median(std::vector<double>(spacing.data(), spacing.data() + spacing.size())));
   out.points.resize(3, n);
   out.normals.resize(3, n);
   out.areas.resize(n);
@@ -203,9 +213,10 @@ SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& points, const NormalOpti
     const Eigen::Vector3d v(nn.normal_x, nn.normal_y, nn.normal_z);
     if (!v.allFinite() || v.norm() < 0.5 || !std::isfinite(nn.curvature)) continue;
     const double c = std::min<double>(nn.curvature, 0.3);
+    const double off = std::abs(v.normalized().dot(points.col(i) - neighbour_mean.col(i)));
     out.points.col(m) = points.col(i);
     out.normals.col(m) = v.normalized();
-    out.areas(m) = areas(i) * biweight(c / cut);
+    out.areas(m) = areas(i) * biweight(c / cut) * biweight(off / (off_cut + 1e-300));
     out.normal_variance(m) = normal_variance(c, k);
     ++m;
   }

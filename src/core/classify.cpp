@@ -222,7 +222,15 @@ Classification classify(const MomentMatrix& m, const ClassifyOptions& opt) {
     sym.reason = why;
     return out;
   }
-  out.spectrum = spectrum(m);
+  // Position noise e (isotropic, variance σ_p² per axis) adds E[(e × n)(e × n)ᵀ] =
+  // σ_p² E[I − n nᵀ] to the moment block of C, whatever the surface: subtract it. E[n nᵀ] is C's
+  // force block, so the correction needs nothing else.
+  MomentMatrix corrected_m = m;
+  if (opt.correct_noise && m.position_variance > 0) {
+    corrected_m.C.topLeftCorner<3, 3>() -=
+        m.position_variance * (Eigen::Matrix3d::Identity() - m.C.bottomRightCorner<3, 3>());
+  }
+  out.spectrum = spectrum(corrected_m);
   const double sigma2 = opt.correct_noise ? m.normal_variance + opt.extra_normal_variance : opt.extra_normal_variance;
   out.noise_rms_angle = std::sqrt(std::max(0.0, sigma2));
   for (int i = 0; i < 6; ++i) out.corrected_rms_angle(i) = std::sqrt(corrected(out.spectrum.lambda(i), sigma2));
@@ -257,7 +265,7 @@ Classification classify(const MomentMatrix& m, const ClassifyOptions& opt) {
   for (int kk = k; kk >= 1 && !chosen; --kk) {
     const Basis X = out.spectrum.twists.leftCols(kk);
     for (const Model& model : candidates(kk, X)) {  // listed simplest first
-      Fit f = refine(m, model);
+      Fit f = refine(corrected_m, model);
       if (std::sqrt(corrected(f.energy.maxCoeff(), sigma2)) >= opt.tolerance) continue;
       const double gain = chosen ? chosen->energy.sum() - f.energy.sum() : 1.0;
       if (!chosen || std::sqrt(std::max(0.0, gain)) > opt.pitch_significance * opt.tolerance) chosen = f;
@@ -277,7 +285,7 @@ Classification classify(const MomentMatrix& m, const ClassifyOptions& opt) {
   for (Eigen::Index i = 0; i < f.basis.cols(); ++i) {
     const Twist<double> s(Vec6(f.basis.col(i)));
     sym.twists.push_back(unit_twist(fr.to_input(s)));
-    sym.twist_rms_angle.push_back(std::sqrt(corrected(m.rayleigh(s.coeffs), sigma2)));
+    sym.twist_rms_angle.push_back(std::sqrt(corrected(corrected_m.rayleigh(s.coeffs), sigma2)));
   }
   // Model parameters in input coordinates (p = c + L y; lengths scale by L).
   switch (f.pair) {

@@ -150,7 +150,9 @@ MomentMatrix moment_matrix(const SurfaceSamples& s) {
     acc.add(s.points.col(i), s.normals.col(i), a);
     if (has_variance && std::isfinite(s.normal_variance(i))) acc.variance += a * s.normal_variance(i);
   }
-  return acc.finish();
+  MomentMatrix m = acc.finish();
+  m.position_variance = std::pow(s.position_noise / m.frame.scale, 2);
+  return m;
 }
 
 MomentMatrix moment_matrix(const TriangleMesh& mesh) {

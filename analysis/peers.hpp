@@ -1,0 +1,30 @@
+// The peers a user would otherwise pick, behind a header in Eigen types (their heavy headers
+// stay in peers_pcl.cpp and peers_cgal.cpp): which primitive each finds in a cloud with normals.
+#pragma once
+
+#include <reuleaux/surface.hpp>
+
+#include <string>
+
+namespace reuleaux::peers {
+
+struct Primitive {
+  std::string type = "none";  ///< plane, sphere, cylinder, cone, torus, none
+  Eigen::Vector3d axis = Eigen::Vector3d::Zero();   ///< cylinder, cone, torus axis; plane normal
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< a point of the axis, the sphere's or torus's centre, the cone's apex
+  double radius = 0;
+  double inlier_share = 0;  ///< share of the points the primitive explains
+  double ms = 0;
+};
+
+/// PCL SACSegmentationFromNormals, one run per model (normal plane, normal sphere, cylinder,
+/// cone), RANSAC with 1000 iterations, distance threshold 1 % of the bounding-box diagonal
+/// (CGAL's default) and normal weight 0.1; the model with the most inliers is the answer.
+Primitive pcl_sac(const SurfaceSamples& s);
+
+/// CGAL Efficient RANSAC (Schnabel et al.) with plane, sphere, cylinder, cone and torus
+/// factories and CGAL's documented defaults (ε = 1 % of the diagonal, normal threshold 0.9,
+/// min points 1 %); the shape with the most assigned points is the answer.
+Primitive cgal_ransac(const SurfaceSamples& s);
+
+}  // namespace reuleaux::peers
