@@ -23,6 +23,13 @@ struct SurfaceSamples {
   double position_noise = 0;
 
   std::size_t size() const { return std::size_t(points.cols()); }
+  /// Keeps the first n samples of every per-sample field (filters compact in place, then cut).
+  void truncate(Eigen::Index n) {
+    points.conservativeResize(3, n);
+    normals.conservativeResize(3, n);
+    areas.conservativeResize(n);
+    if (normal_variance.size() > 0) normal_variance.conservativeResize(n);
+  }
 };
 
 /// A triangle mesh. `corner_normals`, when present, has 3 columns per face (corners in face order)

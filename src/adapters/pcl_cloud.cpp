@@ -202,7 +202,11 @@ SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& points, const NormalOpti
   const double cut = 4 * med_c + 1e-6;  // biweight: half weight at 2.2× the median, none at 4×
   // Stray points: a point far off the plane of its nearest neighbours is not on the surface,
   // whatever normal its (mostly surface) neighbourhood gives it.
-  const double off_cut = std::max(6 * out.position_noise, 0.5 * median(std::vector<double>(spacing.data(), spacing.data() + spacing.size())));
+  // Points in empty space are stray too: their 8 neighbours are much farther than the cloud's
+  // typical spacing (and their area weight π r₈²/8 would otherwise magnify them).
+  const double med_spacing = median(std::vector<double>(spacing.data(), spacing.data() + spacing.size()));
+  const double off_cut = std::max(6 * out.position_noise, 0.5 * med_spacing);
+  const double sparse_cut = 8 * med_spacing;
   out.points.resize(3, n);
   out.normals.resize(3, n);
   out.areas.resize(n);
@@ -216,14 +220,11 @@ SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& points, const NormalOpti
     const double off = std::abs(v.normalized().dot(points.col(i) - neighbour_mean.col(i)));
     out.points.col(m) = points.col(i);
     out.normals.col(m) = v.normalized();
-    out.areas(m) = areas(i) * biweight(c / cut) * biweight(off / (off_cut + 1e-300));
+    out.areas(m) = areas(i) * biweight(c / cut) * biweight(off / (off_cut + 1e-300)) * biweight(spacing(i) / (sparse_cut + 1e-300));
     out.normal_variance(m) = normal_variance(c, k);
     ++m;
   }
-  out.points.conservativeResize(3, m);
-  out.normals.conservativeResize(3, m);
-  out.areas.conservativeResize(m);
-  out.normal_variance.conservativeResize(m);
+  out.truncate(m);
   return out;
 }
 
@@ -287,10 +288,7 @@ SurfaceSamples with_given_normals(const Eigen::Matrix3Xd& points, const Eigen::M
     out.areas(m) = areas(i) * biweight(angle[std::size_t(i)] / cut);
     ++m;
   }
-  out.points.conservativeResize(3, m);
-  out.normals.conservativeResize(3, m);
-  out.areas.conservativeResize(m);
-  out.normal_variance.conservativeResize(m);
+  out.truncate(m);
   return out;
 }
 

@@ -173,9 +173,7 @@ SurfaceSamples quadrature_samples(const TriangleMesh& mesh) {
   for_each_quadrature_sample(mesh, [&](const Eigen::Vector3d& p, const Eigen::Vector3d& n, double a) {
     s.points.col(k) = p, s.normals.col(k) = n, s.areas(k) = a, ++k;
   });
-  s.points.conservativeResize(3, k);
-  s.normals.conservativeResize(3, k);
-  s.areas.conservativeResize(k);
+  s.truncate(k);
   return s;
 }
 
