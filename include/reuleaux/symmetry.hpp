@@ -43,6 +43,10 @@ struct ClassifyOptions {
   /// replaces a simpler one that also passes only when it lowers the energy significantly:
   /// sqrt(λ_simple − λ_rich) > pitch_significance × tolerance.
   double pitch_significance = 0.3;
+  /// Relative uncertainty of the estimated noise variance σ²: the decision allows for it by
+  /// widening the tolerance to sqrt(τ² + u σ²). (The estimate is good to about 25 %; at σ = 0.2 rad
+  /// a 25 % error alone leaves sqrt(0.25 · 0.04) = 0.1 rad of spurious λ.)
+  double noise_uncertainty = 0.3;
   /// Extra noise variance (rad²) to assume on top of what the samples carry.
   double extra_normal_variance = 0;
 };
@@ -83,6 +87,7 @@ struct Classification {
   Spectrum spectrum;
   Vector6<double> corrected_rms_angle = Vector6<double>::Zero();  ///< ascending, noise-corrected sqrt(λ)
   double noise_rms_angle = 0;  ///< the σ that was subtracted, rad
+  double tolerance = 0;        ///< the tolerance used: sqrt(τ² + u σ²), rad
   std::vector<WeakMotion> weak_motions;  ///< the six eigen-motions, weakest first
 };
 

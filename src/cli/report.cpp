@@ -101,6 +101,7 @@ json to_json(const Result& r) {
                 {"unit", p.unit_in_metres ? json(unit_name(p)) : json(nullptr)}};
   j["frame"] = {{"centroid", vec(a.moments.frame.centroid)}, {"scale", a.moments.frame.scale}, {"area", a.moments.frame.area}};
   j["tolerance"] = r.tolerance;
+  j["tolerance_effective"] = a.classification.tolerance;
   json spec = json::array(), corr = json::array();
   for (int i = 0; i < 6; ++i) {
     spec.push_back(a.classification.spectrum.rms_angle()(i));
@@ -193,7 +194,7 @@ std::string to_text(const Result& r) {
     o << "  invisible: " << describe(s.twists[i]) << "  [" << fmt("%.2g", s.twist_rms_angle[i]) << " rad]\n";
   o << "  spectrum:  sqrt(λ) =";
   for (int i = 0; i < 6; ++i) o << " " << fmt("%.3g", a.classification.spectrum.rms_angle()(i));
-  o << " rad (tolerance " << fmt("%.3g", r.tolerance) << ", margin " << fmt("%.3g", s.margin);
+  o << " rad (tolerance " << fmt("%.3g", a.classification.tolerance) << ", margin " << fmt("%.3g", s.margin);
   if (a.classification.noise_rms_angle > 0) o << ", normal noise " << fmt("%.3g", a.classification.noise_rms_angle) << " rad subtracted";
   o << ")\n";
   const auto& weak = a.classification.weak_motions;

@@ -247,8 +247,10 @@ Classification classify(const MomentMatrix& m, const ClassifyOptions& opt) {
     out.weak_motions.push_back(wm);
   }
 
+  const double tol = std::sqrt(opt.tolerance * opt.tolerance + opt.noise_uncertainty * sigma2);
+  out.tolerance = tol;
   int k = 0;
-  while (k < 6 && out.corrected_rms_angle(k) < opt.tolerance) ++k;
+  while (k < 6 && out.corrected_rms_angle(k) < tol) ++k;
   if (k > 3) {
     sym.pair = LowerPair::insufficient;
     sym.reason = std::to_string(k) +
@@ -266,9 +268,9 @@ Classification classify(const MomentMatrix& m, const ClassifyOptions& opt) {
     const Basis X = out.spectrum.twists.leftCols(kk);
     for (const Model& model : candidates(kk, X)) {  // listed simplest first
       Fit f = refine(corrected_m, model);
-      if (std::sqrt(corrected(f.energy.maxCoeff(), sigma2)) >= opt.tolerance) continue;
+      if (std::sqrt(corrected(f.energy.maxCoeff(), sigma2)) >= tol) continue;
       const double gain = chosen ? chosen->energy.sum() - f.energy.sum() : 1.0;
-      if (!chosen || std::sqrt(std::max(0.0, gain)) > opt.pitch_significance * opt.tolerance) chosen = f;
+      if (!chosen || std::sqrt(std::max(0.0, gain)) > opt.pitch_significance * tol) chosen = f;
     }
   }
   const int dof = chosen ? degrees_of_freedom(chosen->pair) : 0;
