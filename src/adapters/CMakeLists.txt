@@ -35,3 +35,10 @@ target_link_libraries(reuleaux_cgal PUBLIC reuleaux_core PRIVATE CGAL::CGAL reul
 # The loading glue over all adapters -------------------------------------------------------------
 add_library(reuleaux_io STATIC ../io/part.cpp ../io/text_cloud.cpp ../io/write.cpp)
 target_link_libraries(reuleaux_io PUBLIC reuleaux_core reuleaux_assimp reuleaux_pcl reuleaux_cgal PRIVATE reuleaux_warnings)
+
+# urdfdom ------------------------------------------------------------------------------------------
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+find_package(nlohmann_json 3 REQUIRED)
+add_library(reuleaux_robot STATIC urdf_chain.cpp ../io/robot.cpp)
+target_link_libraries(reuleaux_robot PUBLIC reuleaux_core PRIVATE PkgConfig::URDFDOM nlohmann_json::nlohmann_json reuleaux_warnings)
