@@ -160,3 +160,39 @@ TEST_CASE("cli: resume after an interrupted batch gives every file exactly once"
   CHECK(slurp(out) == before);
   fs::remove_all(d);
 }
+
+TEST_CASE("cli: fk and ik on the UR5 and the helical press", "[cli][kinematics]") {
+  const std::string data = std::string(REULEAUX_SOURCE_DIR) + "/tests/data/";
+  const Run fk = run("fk " + data + "ur5.urdf --q 0,0,0,0,0,0 --json");
+  REQUIRE(fk.status == 0);
+  const json j = json::parse(fk.out);
+  REQUIRE(j["pose"].size() == 4);
+  REQUIRE(j["jacobian_space"].size() == 6);
+  // UR5 at zero (standard DH): the tool at x = a2 + a3, y = −(d4 + d6), z = d1 − d5.
+  CHECK(j["pose"][0][3].get<double>() == Approx(-0.425 - 0.39225));
+  CHECK(j["pose"][1][3].get<double>() == Approx(-(0.10915 + 0.0823)));
+  CHECK(j["pose"][2][3].get<double>() == Approx(0.089159 - 0.09465));
+  // ik back to the pose of a known configuration.
+  const Run fk2 = run("fk " + data + "ur5.urdf --q 0.3,-1.2,1.1,-0.4,0.9,0.2 --json");
+  const json p = json::parse(fk2.out)["pose"];
+  std::string pose;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) pose += (pose.empty() ? "" : ",") + std::to_string(p[r][c].get<double>());
+  const Run ik = run("ik " + data + "ur5.urdf --pose " + pose + " --json");
+  CHECK(ik.status == 0);
+  const json r = json::parse(ik.out);
+  CHECK(r["success"] == true);
+  CHECK(r["residual"].get<double>() < 1e-4);  // the pose was printed with 6 decimals
+  CHECK(r["method"] == "newton");
+  CHECK(r["q"].size() == 6);
+  // Unreachable: exit 1 with success false; malformed: exit 2.
+  const Run far = run("ik " + data + "ur5.urdf --pose 3,0,0,1,0,0,0 --json --timeout 20");
+  CHECK(far.status == 1);
+  CHECK(json::parse(far.out)["success"] == false);
+  CHECK(run("ik " + data + "ur5.urdf --pose 1,2,3").status == 2);
+  CHECK(run("fk " + data + "ur5.urdf --q 1,2").status == 2);
+  // The helical spindle must turn twice (4π) to advance 0.01 at 0.005 per turn.
+  const Run hel = run("ik " + data + "helical_press.json --pose 0.49,0,0.2,1,0,0,0 --json");
+  CHECK(hel.status == 0);
+  CHECK(std::abs(json::parse(hel.out)["q"][1].get<double>()) == Approx(4 * M_PI).epsilon(1e-6));
+}

@@ -1,5 +1,6 @@
 // reuleaux: the command-line program.
 #include "batch.hpp"
+#include "kinematics_commands.hpp"
 #include "report.hpp"
 
 #include <CLI/CLI.hpp>
@@ -64,7 +65,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("reuleaux ") + REULEAUX_VERSION);
   app.require_subcommand(1);
   app.footer("Examples:\n  reuleaux analyze part.stl\n  reuleaux analyze --json scan.pcd bolt.obj\n"
-             "  reuleaux batch meshes/ --out results.jsonl --csv summary.csv --jobs 2\n\n"
+             "  reuleaux batch meshes/ --out results.jsonl --csv summary.csv --jobs 2\n"
+             "  reuleaux fk tests/data/ur5.urdf --q 0,-1.57,1.57,0,0,0\n"
+             "  reuleaux ik tests/data/ur5.urdf --pose 0.4,0.1,0.3,0,1,0,0 --json\n\n"
              "Lengths are in the file's own units; angles in radians unless named in degrees.");
 
   CommonOptions common_a, common_b;
@@ -92,6 +95,10 @@ int main(int argc, char** argv) {
                 "  reuleaux batch meshes/ --labels meshes/labels.json\n"
                 "Exit status: 0 when all files succeeded, 1 when some failed, 2 for usage errors (disagreements with --labels are\nreported, not counted as failures).");
 
+  cli::RobotOptions fk_opt, ik_opt;
+  cli::add_fk(app, fk_opt);
+  cli::add_ik(app, ik_opt);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -99,6 +106,8 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
 
+  if (app.got_subcommand("fk")) return cli::run_fk(fk_opt);
+  if (app.got_subcommand("ik")) return cli::run_ik(ik_opt);
   io::PartOptions popt;
   AnalysisOptions aopt;
   if (analyze->parsed()) {

@@ -170,8 +170,10 @@ Eigen::VectorXd random_configuration(const Chain& chain, std::mt19937& rng) {
   Eigen::VectorXd q(Eigen::Index(chain.dof()));
   for (std::size_t i = 0; i < chain.dof(); ++i) {
     const Joint& j = chain.joints[i];
-    const double lo = std::isfinite(j.lower) && !j.continuous ? j.lower : -M_PI;
-    const double hi = std::isfinite(j.upper) && !j.continuous ? j.upper : M_PI;
+    // Unlimited joints: a turn either way, but a helical joint may need many turns to advance.
+    const double span = j.type == JointType::helical ? 10 * M_PI : M_PI;
+    const double lo = std::isfinite(j.lower) && !j.continuous ? j.lower : -span;
+    const double hi = std::isfinite(j.upper) && !j.continuous ? j.upper : span;
     q(Eigen::Index(i)) = std::uniform_real_distribution<double>(lo, hi)(rng);
   }
   return q;
