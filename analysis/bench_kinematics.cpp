@@ -3,6 +3,7 @@
 // FK + Jacobian times; side by side with KDL (ChainFkSolverPos_recursive, ChainJntToJacSolver,
 // ChainIkSolverPos_NR_JL) on the same chains in the same run.
 //   build/bin/reuleaux_bench_kinematics [samples]
+#include <reuleaux/ik_ipopt.hpp>
 #include <reuleaux/io/robot.hpp>
 #include <reuleaux/kinematics.hpp>
 
@@ -75,6 +76,7 @@ int main(int argc, char** argv) {
   std::printf("| arm | operation | reuleaux (µs) | KDL (µs) | ratio KDL / reuleaux |\n|---|---|---|---|---|\n");
   std::vector<std::pair<std::string, std::string>> arms = {{"UR5", "tests/data/ur5.urdf"}, {"iiwa14", "tests/data/iiwa14.urdf"}};
   std::vector<std::tuple<std::string, Summary, Summary>> ik_rows;
+  std::vector<std::pair<std::string, Summary>> ipopt_rows;
   for (const auto& [name, file] : arms) {
     const Chain chain = io::read_robot(file);
     const KDL::Chain kc = to_kdl(chain);
@@ -159,6 +161,17 @@ int main(int argc, char** argv) {
       if (rc >= 0) ++kdl.solved;
     }
     ik_rows.emplace_back(name, ours, kdl);
+    // Ipopt on the first 200 goals (it is an NLP solver, not meant for 5 ms budgets).
+    Summary nlp;
+    for (int i = 0; i < std::min(samples, 200); ++i) {
+      const SE3<double> goal = forward_kinematics(chain, qs[std::size_t(i)]);
+      const auto a = Clock::now();
+      const IkResult r = ik_ipopt(chain, goal, mid, opt);
+      nlp.t.push_back(us(a, Clock::now()));
+      ++nlp.n;
+      if (r.success) ++nlp.solved;
+    }
+    ipopt_rows.emplace_back(name, nlp);
   }
   std::printf("\nIK, %d random reachable poses per arm, mid-limit seed, tolerance 1e-5, 5 ms budget (ours)\n\n"
               "| arm | solver | success | mean (ms) | median (ms) | p95 (ms) |\n|---|---|---|---|---|---|\n", samples);
@@ -166,5 +179,6 @@ int main(int argc, char** argv) {
     print(arm.c_str(), "reuleaux ik_newton (DLS, exact dexp⁻¹ error Jacobian, restarts)", ours);
     print(arm.c_str(), "KDL ChainIkSolverPos_NR_JL (100 iterations, no restarts)", kdl);
   }
+  for (const auto& [arm, nlp] : ipopt_rows) print(arm.c_str(), "reuleaux ik_ipopt (first 200 goals)", nlp);
   std::printf("\n(sink %g)\n", double(sink));
 }

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <reuleaux/io/robot.hpp>
+#include <reuleaux/ik_ipopt.hpp>
 #include <reuleaux/kinematics.hpp>
 
 #include "support.hpp"
@@ -192,4 +193,28 @@ TEST_CASE("robot files: clear errors", "[kinematics]") {
   CHECK(error([] { io::read_urdf(kData + "ur5.urdf", "base_link", "nolink"); }).find("no link named 'nolink'") != std::string::npos);
   CHECK(error([] { io::read_urdf(kData + "ur5.urdf", "link3", "link1"); }).find("not an ancestor") != std::string::npos);
   CHECK(error([] { io::read_robot(kData + "box.3mf"); }).find("unknown robot format") != std::string::npos);
+}
+
+TEST_CASE("IK through Ipopt with joint limits reaches random poses", "[kinematics][ik]") {
+  Rng rng(56);
+  const Chain chain = io::read_urdf(kData + "iiwa14.urdf");
+  const Eigen::VectorXd mid = Eigen::VectorXd::Zero(7);
+  IkOptions opt;
+  opt.timeout_ms = 0;
+  opt.restarts = 10;
+  int solved = 0;
+  const int trials = 40;
+  for (int t = 0; t < trials; ++t) {
+    const SE3<double> goal = forward_kinematics(chain, random_q(chain, rng));
+    const IkResult r = ik_ipopt(chain, goal, mid, opt);
+    if (!r.success) continue;
+    ++solved;
+    CHECK(r.method == "ipopt");
+    CHECK(pose_distance(forward_kinematics(chain, r.q), goal) < 1e-5);
+    for (std::size_t i = 0; i < chain.dof(); ++i) {
+      CHECK(r.q(Eigen::Index(i)) >= chain.joints[i].lower);
+      CHECK(r.q(Eigen::Index(i)) <= chain.joints[i].upper);
+    }
+  }
+  CHECK(solved >= trials * 9 / 10);
 }

@@ -9,6 +9,7 @@
 #include <reuleaux/screw.hpp>
 
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -98,6 +99,10 @@ IkResult ik_newton(const Chain& chain, const SE3<double>& goal, const Eigen::Vec
 /// The lecture's §11 proposal: follow the screw path T(t) = e^{t s} T₀, s = log(T_goal T₀⁻¹), by
 /// integrating J_s(q) q̇ = s over t ∈ [0, 1] (RK4 on damped least squares), then polish with Newton.
 IkResult ik_screw_path(const Chain& chain, const SE3<double>& goal, const Eigen::VectorXd& seed, const IkOptions& options = {});
+
+/// A uniformly random configuration within the limits; unlimited joints over a turn either way,
+/// helical ones over five turns (they may need many turns to advance).
+Eigen::VectorXd random_configuration(const Chain& chain, std::mt19937& rng);
 
 /// Clamps q into the joint limits (continuous joints wrap to (−π, π]).
 Eigen::VectorXd clamp_to_limits(const Chain& chain, Eigen::VectorXd q);

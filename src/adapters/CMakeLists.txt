@@ -42,3 +42,8 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 find_package(nlohmann_json 3 REQUIRED)
 add_library(reuleaux_robot STATIC urdf_chain.cpp ../io/robot.cpp)
 target_link_libraries(reuleaux_robot PUBLIC reuleaux_core PRIVATE PkgConfig::URDFDOM nlohmann_json::nlohmann_json reuleaux_warnings)
+
+# Ipopt --------------------------------------------------------------------------------------------
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+add_library(reuleaux_ipopt STATIC ipopt_ik.cpp)
+target_link_libraries(reuleaux_ipopt PUBLIC reuleaux_core PRIVATE PkgConfig::IPOPT reuleaux_warnings)

@@ -1,5 +1,6 @@
 #include "kinematics_commands.hpp"
 
+#include <reuleaux/ik_ipopt.hpp>
 #include <reuleaux/io/robot.hpp>
 #include <reuleaux/kinematics.hpp>
 
@@ -87,9 +88,12 @@ void add_ik(CLI::App& app, RobotOptions& o) {
   add_robot(c, o);
   c->add_option("--pose", o.pose, "Goal: 16 numbers (row-major 4×4) or x,y,z,qw,qx,qy,qz")->required();
   c->add_option("--seed", o.seed, "Start configuration (default: the middle of the limits)");
-  c->add_option("--method", o.method, "newton (damped least squares, random restarts) or ode (integrate J q' = s along the screw path)")
+  c->add_option("--method", o.method,
+                 "newton (damped least squares, random restarts), ode (integrate J q' = s along the screw path) or "
+                 "ipopt (bound-constrained NLP; --seed-weight prefers solutions near the seed)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"newton", "ode"}));
+      ->check(CLI::IsMember({"newton", "ode", "ipopt"}));
+  c->add_option("--seed-weight", o.seed_weight, "ipopt: weight of ½|q − seed|² in the objective")->capture_default_str();
   c->add_option("--tolerance", o.tolerance, "Success when |log(T_goal T(q)^-1)| is below this")->capture_default_str();
   c->add_option("--timeout", o.timeout_ms, "Time budget in milliseconds (0: none)")->capture_default_str();
   c->footer("Example:\n  reuleaux ik tests/data/ur5.urdf --pose 0.4,0.1,0.3,0,1,0,0 --json\n"
@@ -132,7 +136,10 @@ int run_ik(const RobotOptions& o) {
     IkOptions opt;
     opt.tolerance = o.tolerance;
     opt.timeout_ms = o.timeout_ms;
-    const IkResult r = o.method == "ode" ? ik_screw_path(chain, goal, seed, opt) : ik_newton(chain, goal, seed, opt);
+    opt.seed_weight = o.seed_weight;
+    const IkResult r = o.method == "ode"     ? ik_screw_path(chain, goal, seed, opt)
+                       : o.method == "ipopt" ? ik_ipopt(chain, goal, seed, opt)
+                                             : ik_newton(chain, goal, seed, opt);
     if (o.json) {
       std::cout << json{{"success", r.success}, {"q", std::vector<double>(r.q.data(), r.q.data() + r.q.size())},
                         {"residual", r.residual}, {"iterations", r.iterations}, {"method", r.method}}

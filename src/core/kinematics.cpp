@@ -166,6 +166,8 @@ bool newton_run(const Chain& chain, const SE3<double>& goal, Eigen::VectorXd& q,
   return residual < opt.tolerance;
 }
 
+}  // namespace
+
 Eigen::VectorXd random_configuration(const Chain& chain, std::mt19937& rng) {
   Eigen::VectorXd q(Eigen::Index(chain.dof()));
   for (std::size_t i = 0; i < chain.dof(); ++i) {
@@ -178,8 +180,6 @@ Eigen::VectorXd random_configuration(const Chain& chain, std::mt19937& rng) {
   }
   return q;
 }
-
-}  // namespace
 
 IkResult ik_newton(const Chain& chain, const SE3<double>& goal, const Eigen::VectorXd& seed, const IkOptions& opt) {
   const auto start = std::chrono::steady_clock::now();
