@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-bash scripts/build.sh --target reuleaux reuleaux_evaluate reuleaux_bench_lie reuleaux_bench_engine reuleaux_bench_load
+bash scripts/build.sh --target reuleaux reuleaux_evaluate reuleaux_bench_lie reuleaux_bench_engine reuleaux_bench_load reuleaux_bench_kinematics
 out=analysis/out
 mkdir -p "$out"
 build/bin/reuleaux_evaluate "$out" "$@" > /dev/null
@@ -24,5 +24,7 @@ build/bin/reuleaux_evaluate "$out" "$@" > /dev/null
   build/bin/reuleaux_bench_engine
   echo
   build/bin/reuleaux_bench_load "$out"
+  echo
+  build/bin/reuleaux_bench_kinematics 10000
 } >> "$out/report.md"
 echo "wrote $out/report.md"
