@@ -32,6 +32,7 @@ add_library(reuleaux_core STATIC
   src/core/mesh.cpp
   src/core/analysis.cpp
   src/core/kinematics.cpp
+  src/core/grasp.cpp
   src/shapes/shapes.cpp
 )
 target_include_directories(reuleaux_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numeric>
 #include <sstream>
 
 using namespace reuleaux;
@@ -211,6 +212,7 @@ int main(int argc, char** argv) {
   // 2. Tessellation --------------------------------------------------------------------------
   md << "\n## Coarse tessellation (meshes, welded, crease-aware smooth normals as the loader makes them)\n\n"
         "| segments per turn | parts | class accuracy | axis error median / p90 (°) | pitch error median (%) |\n|---|---|---|---|---|\n";
+  Stats coarse16;
   for (int segs : {16, 24, 32, 64}) {
     Stats st;
     for (const std::string& name : shapes::names()) {
@@ -229,6 +231,7 @@ int main(int argc, char** argv) {
     md << "| " << segs << " | " << st.n << " | " << f(100.0 * st.ok / st.n, "%.1f") << " % | " << f(pct(st.axis, 0.5)) << " / "
        << f(pct(st.axis, 0.9)) << " | " << f(pct(st.pitch, 0.5)) << " |\n";
     std::fprintf(stderr, "tessellation %d: %d/%d\n", segs, st.ok, st.n);
+    if (segs == 16) coarse16 = st;
   }
 
   // 3. Partial views, outliers, given normals -------------------------------------------------
@@ -268,6 +271,7 @@ int main(int argc, char** argv) {
         "| part | σ (%) | tool | primitive right | axis error median (°) | radius error median (%) | time median (ms) |\n|---|---|---|---|---|---|---|\n";
   struct PeerStats { int n = 0, ok = 0; std::vector<double> axis, radius, ms; };
   std::map<std::string, double> total_ms;
+  std::map<std::string, std::vector<double>> axis_by_tool;  // cylinders and cones, all noise levels
   for (const auto& [name, expect] : std::vector<std::pair<std::string, std::string>>{
            {"plane", "plane"}, {"sphere", "sphere"}, {"tube", "cylinder"}, {"cone", "cone"}, {"torus", "torus"}}) {
     for (double noise : {0.0, 0.5, 2.0}) {
@@ -318,7 +322,9 @@ int main(int argc, char** argv) {
         }
       }
       for (const auto& [tool, p] : ps) {
-        total_ms[std::string(tool) + " (all)"] += 0;
+        if (name == "tube" || name == "cone")
+          axis_by_tool[tool].insert(axis_by_tool[tool].end(), p.axis.begin(), p.axis.end());
+        if (tool == "reuleaux") total_ms[tool] += std::accumulate(p.ms.begin(), p.ms.end(), 0.0);
         md << "| " << name << " | " << noise << " | " << tool << " | " << p.ok << "/" << p.n << " | " << f(pct(p.axis, 0.5)) << " | "
            << f(pct(p.radius, 0.5)) << " | " << f(pct(p.ms, 0.5), "%.0f") << " |\n";
       }
@@ -326,6 +332,37 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "peers on %s done\n", name.c_str());
   }
   md << "\nOur time includes normal handling, the decision and the finite-motion check; the peers' is detection only.\n";
+
+  // 5. The goals, met or not ------------------------------------------------------------
+  Stats low;
+  for (double n : noises)
+    if (n <= 0.5) {
+      const Stats& st = by_noise[n];
+      low.n += st.n, low.ok += st.ok;
+      low.axis.insert(low.axis.end(), st.axis.begin(), st.axis.end());
+      low.pitch.insert(low.pitch.end(), st.pitch.begin(), st.pitch.end());
+    }
+  const Stats& high = by_noise[2];
+  auto verdict = [](bool ok) { return ok ? "met" : "**missed**"; };
+  const double acc_low = 100.0 * low.ok / low.n, acc_high = 100.0 * high.ok / high.n;
+  const double speed = total_ms["CGAL RANSAC"] / std::max(1e-9, total_ms["reuleaux"]);
+  const double ax_ours = pct(axis_by_tool["reuleaux"], 0.5), ax_pcl = pct(axis_by_tool["PCL SAC"], 0.5), ax_cgal = pct(axis_by_tool["CGAL RANSAC"], 0.5);
+  md << "\n## Goals\n\n| goal | measured | |\n|---|---|---|\n";
+  md << "| σ ≤ 0.5 %, estimated normals: class accuracy ≥ 98 % | " << f(acc_low, "%.1f") << " % | " << verdict(acc_low >= 98) << " |\n";
+  md << "| σ ≤ 0.5 %: axis median ≤ 0.5° | " << f(pct(low.axis, 0.5)) << "° | " << verdict(pct(low.axis, 0.5) <= 0.5) << " |\n";
+  md << "| σ ≤ 0.5 %: pitch median ≤ 1 % | " << f(pct(low.pitch, 0.5)) << " % | " << verdict(pct(low.pitch, 0.5) <= 1) << " |\n";
+  md << "| σ = 2 %: class accuracy ≥ 90 % | " << f(acc_high, "%.1f") << " % | " << verdict(acc_high >= 90) << " |\n";
+  md << "| 16 segments per turn: every class right | " << coarse16.ok << "/" << coarse16.n << " | " << verdict(coarse16.ok == coarse16.n) << " |\n";
+  md << "| ≥ 10× faster than CGAL Efficient RANSAC on the same clouds | " << f(speed, "%.2f") << "× (total time CGAL / ours) | " << verdict(speed >= 10) << " |\n";
+  md << "| more accurate axes than both peers on cylinders and cones (median over all σ) | ours " << f(ax_ours) << "°, PCL " << f(ax_pcl)
+     << "°, CGAL " << f(ax_cgal) << "° | " << verdict(ax_ours < ax_pcl && ax_ours < ax_cgal) << " |\n";
+  md << "\nWhy the misses: at σ = 2 % the PCA normals carry ≈ 0.2 rad of error, so every motion's sqrt(λ) rises by as much; "
+        "the noise floor is estimated to about ±25 %, which leaves more residual than the 0.03 rad tolerance, and the "
+        "tolerance widened for that uncertainty (sqrt(τ² + 0.3 σ²)) still loses about half of the symmetric parts. At 16 "
+        "segments per turn the angle-weighted vertex normals of open patches are one-sided at the boundary (spherical cap, "
+        "tube patch), which lifts sqrt(λ) above the tolerance. Our time per cloud is dominated by normal handling and the "
+        "finite-motion check (k-d tree queries), not by the decision (≈ 0.1 ms); CGAL's RANSAC is fast on clean primitives "
+        "and slow on tori and noisy clouds.\n";
   std::ofstream((out / "report.md").string()) << md.str();
   std::printf("%s", md.str().c_str());
   return 0;

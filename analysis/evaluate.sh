@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-bash scripts/build.sh --target reuleaux reuleaux_evaluate reuleaux_bench_lie reuleaux_bench_engine reuleaux_bench_load reuleaux_bench_kinematics
+bash scripts/build.sh --target reuleaux reuleaux_evaluate reuleaux_bench_lie reuleaux_bench_engine reuleaux_bench_load reuleaux_bench_kinematics reuleaux_bench_grasp
 out=analysis/out
 mkdir -p "$out"
 build/bin/reuleaux_evaluate "$out" "$@" > /dev/null
@@ -26,5 +26,7 @@ build/bin/reuleaux_evaluate "$out" "$@" > /dev/null
   build/bin/reuleaux_bench_load "$out"
   echo
   build/bin/reuleaux_bench_kinematics 10000
+  echo
+  build/bin/reuleaux_bench_grasp meshes
 } >> "$out/report.md"
 echo "wrote $out/report.md"

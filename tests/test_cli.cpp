@@ -196,3 +196,21 @@ TEST_CASE("cli: fk and ik on the UR5 and the helical press", "[cli][kinematics]"
   CHECK(hel.status == 0);
   CHECK(std::abs(json::parse(hel.out)["q"][1].get<double>()) == Approx(4 * M_PI).epsilon(1e-6));
 }
+
+TEST_CASE("cli: grasp certifies a box and names the symmetry that defeats a torus", "[cli][grasp]") {
+  const fs::path d = sample_folder("grasp");
+  const Run box = run("grasp " + (d / "box.obj").string() + " --json");
+  CHECK(box.status == 0);
+  const json b = json::parse(box.out);
+  CHECK(b["found"] == true);
+  CHECK(b["form_closure"] == true);
+  CHECK(b["contacts"].size() == 7);
+  CHECK(b["epsilon"].get<double>() > 0);
+  for (const auto& m : b["multipliers"]) CHECK(m.get<double>() > 0);
+  const Run torus = run("grasp " + (d / "torus.stl").string());
+  CHECK(torus.status == 1);
+  CHECK(torus.out.find("rotation about the axis") != std::string::npos);
+  CHECK(run("grasp " + (d / "missing.stl").string()).status == 2);
+  CHECK(run("grasp " + (d / "box.obj").string() + " --fingers 5").status == 2);
+  fs::remove_all(d);
+}

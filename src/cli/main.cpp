@@ -1,5 +1,6 @@
 // reuleaux: the command-line program.
 #include "batch.hpp"
+#include "grasp_command.hpp"
 #include "kinematics_commands.hpp"
 #include "report.hpp"
 
@@ -98,6 +99,8 @@ int main(int argc, char** argv) {
   cli::RobotOptions fk_opt, ik_opt;
   cli::add_fk(app, fk_opt);
   cli::add_ik(app, ik_opt);
+  cli::GraspCommandOptions grasp_opt;
+  cli::add_grasp(app, grasp_opt);
 
   try {
     app.parse(argc, argv);
@@ -108,6 +111,7 @@ int main(int argc, char** argv) {
 
   if (app.got_subcommand("fk")) return cli::run_fk(fk_opt);
   if (app.got_subcommand("ik")) return cli::run_ik(ik_opt);
+  if (app.got_subcommand("grasp")) return cli::run_grasp(grasp_opt);
   io::PartOptions popt;
   AnalysisOptions aopt;
   if (analyze->parsed()) {
