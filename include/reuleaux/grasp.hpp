@@ -38,6 +38,7 @@ struct GraspOptions {
   int random_sets = 1000;      ///< random 7-sets tried before refinement
   int refine_rounds = 40;      ///< local search rounds over neighbouring candidates
   double min_distance = 0;     ///< between fingers, input units
+  std::vector<int> excluded_faces;  ///< faces no finger may touch (exclusion zones)
   unsigned seed = 1;
 };
 

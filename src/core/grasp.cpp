@@ -77,11 +77,18 @@ Grasp synthesise_grasp(const TriangleMesh& mesh, const Symmetry& symmetry, doubl
   // winding is outward.
   double volume = 0, total = 0;
   std::vector<double> cdf(mesh.num_faces());
+  std::vector<bool> excluded(mesh.num_faces(), false);
+  for (int f : opt.excluded_faces)
+    if (f >= 0 && std::size_t(f) < excluded.size()) excluded[std::size_t(f)] = true;
   for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f) {
     const Eigen::Vector3d a = mesh.vertices.col(mesh.faces(0, f)), b = mesh.vertices.col(mesh.faces(1, f)), c = mesh.vertices.col(mesh.faces(2, f));
     volume += a.dot(b.cross(c)) / 6;
-    total += 0.5 * (b - a).cross(c - a).norm();
+    if (!excluded[std::size_t(f)]) total += 0.5 * (b - a).cross(c - a).norm();  // excluded faces get no candidates
     cdf[std::size_t(f)] = total;
+  }
+  if (!(total > 0)) {
+    g.reason = "every face is excluded";
+    return g;
   }
   const double inward = volume > 0 ? -1 : 1;
   std::mt19937_64 rng(opt.seed);
