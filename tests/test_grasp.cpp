@@ -91,19 +91,21 @@ TEST_CASE("grasp synthesis: asymmetric parts get certified grasps, symmetric one
       CHECK(ct.normal.dot(ct.point - s.mesh.vertices.rowwise().mean()) < 0.5 * s.truth.size);
     }
   }
-  // Exclusion zones: with the box's +z face forbidden, no finger touches it.
+  // Exclusion zones: with half of the box's +z face forbidden (all of it would leave nothing to
+  // push down, and the box would lift off), no finger touches that half.
   {
     const shapes::Shape box = shapes::make("box", {48, 12});
     GraspOptions opt;
     for (Eigen::Index f = 0; f < box.mesh.faces.cols(); ++f)
       if (box.mesh.vertices(2, box.mesh.faces(0, f)) > 0.499 && box.mesh.vertices(2, box.mesh.faces(1, f)) > 0.499 &&
-          box.mesh.vertices(2, box.mesh.faces(2, f)) > 0.499)
+          box.mesh.vertices(2, box.mesh.faces(2, f)) > 0.499 && box.mesh.vertices(1, box.mesh.faces(0, f)) > -1e-9 &&
+          box.mesh.vertices(1, box.mesh.faces(1, f)) > -1e-9 && box.mesh.vertices(1, box.mesh.faces(2, f)) > -1e-9)
         opt.excluded_faces.push_back(int(f));
     REQUIRE(!opt.excluded_faces.empty());
     opt.min_distance = 0.2;
     const Grasp g = synthesise_grasp(box.mesh, classify(moment_matrix(box.mesh)).symmetry, 1.0, opt);
     CHECK(g.found);
-    for (const Contact& c : g.contacts) CHECK(c.point.z() < 0.499);
+    for (const Contact& c : g.contacts) CHECK((c.point.z() < 0.499 || c.point.y() < 1e-9));
     for (std::size_t a = 0; a < g.contacts.size(); ++a)
       for (std::size_t b = a + 1; b < g.contacts.size(); ++b) CHECK((g.contacts[a].point - g.contacts[b].point).norm() >= 0.2);
   }
