@@ -33,7 +33,7 @@ KDL::Chain to_kdl(const Chain& c) {
   for (const Joint& j : c.joints) {
     // A joint frame at the point of the axis nearest the origin, z along the axis.
     const Screw<double> sc = screw_of_twist(j.screw);
-    const Eigen::Vector3d z = sc.translation ? sc.direction : sc.direction;
+    const Eigen::Vector3d z = sc.direction;  // the axis, or the direction of a translation
     const Eigen::Vector3d x = (std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).cross(z).normalized();
     Matrix3<double> R;
     R << x, z.cross(x), z;

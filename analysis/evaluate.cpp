@@ -265,7 +265,9 @@ int main(int argc, char** argv) {
 
   // 4. Peers ---------------------------------------------------------------------------------
   md << "\n## Side by side with PCL SACSegmentationFromNormals and CGAL Efficient RANSAC\n\n"
-        "Same clouds (exact normals given to all three, so that normal estimation does not differ), "
+        "Same clouds, with the same PCA normals (estimated once by reuleaux's estimate_normals) given to all three, so "
+        "that normal quality does not differ; with exact normals, normal-based fits (CGAL's cylinder axis is a cross "
+        "product of two normals) are exact whatever the position noise, which says little about real scans. "
      << points << " points. A peer is right when its best primitive is the part's (plane → planar, sphere → spherical, "
         "cylinder → cylindrical, cone → revolute cone, torus → revolute torus); axis error for cylinders, cones and tori.\n\n"
         "| part | σ (%) | tool | primitive right | axis error median (°) | radius error median (%) | time median (ms) |\n|---|---|---|---|---|---|---|\n";
@@ -292,14 +294,16 @@ int main(int argc, char** argv) {
           m.corner_normals.conservativeResize(3, 3 * k);
         }
         const shapes::Shape s = shapes::place(base, random_motion(rng), random_scale(rng));
-        const SurfaceSamples raw = shapes::sample(s, points, noise / 100 * s.truth.size, rng);
+        const SurfaceSamples noisy = shapes::sample(s, points, noise / 100 * s.truth.size, rng);
+        const auto te = Clock::now();
+        const SurfaceSamples raw = io::estimate_normals(noisy.points);
+        const double normals_ms = std::chrono::duration<double, std::milli>(Clock::now() - te).count();
         const Eigen::Vector3d axis = s.truth.pair == LowerPair::planar ? s.truth.normal : s.truth.axis_direction;
         auto angle = [&](const Eigen::Vector3d& a) { return std::atan2(a.cross(axis).norm(), std::abs(a.dot(axis))) * 180 / M_PI; };
-        const double true_radius = name == "tube" ? s.truth.size / std::sqrt(1 + 9.0 / 4) / 2 * 1 : s.truth.radius;  // see below
-        (void)true_radius;
         // Ours.
         {
-          const Outcome o = run_cloud(s, raw, false);
+          Outcome o = run_cloud(s, raw, false);  // the estimated normals, taken as given
+          o.ms += normals_ms;
           PeerStats& p = ps["reuleaux"];
           ++p.n;
           p.ms.push_back(o.ms);
@@ -331,7 +335,8 @@ int main(int argc, char** argv) {
     }
     std::fprintf(stderr, "peers on %s done\n", name.c_str());
   }
-  md << "\nOur time includes normal handling, the decision and the finite-motion check; the peers' is detection only.\n";
+  md << "\nOur time includes normal estimation, the decision and the finite-motion check; the peers' is detection only "
+        "(on normals estimated for them).\n";
 
   // 5. The goals, met or not ------------------------------------------------------------
   Stats low;
