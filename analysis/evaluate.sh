@@ -4,7 +4,7 @@
 #   bash analysis/evaluate.sh [--quick]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
+bash scripts/setup.sh --bench
 bash scripts/build.sh --target reuleaux reuleaux_evaluate reuleaux_bench_lie reuleaux_bench_engine reuleaux_bench_load reuleaux_bench_kinematics reuleaux_bench_grasp
 out=analysis/out
 mkdir -p "$out"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages Reuleaux needs, only those that are missing,
 # without questions. Runs `apt-get update` at most once, and only when something is missing.
-# Uses sudo when not root.
+# Uses sudo when not root. `--bench` adds the peers that only the benchmarks use (DART).
 set -euo pipefail
 
 packages=(
@@ -10,6 +10,9 @@ packages=(
   nlohmann-json3-dev libcli11-dev
   liborocos-kdl-dev liburdfdom-dev
 )
+if [[ "${1:-}" == "--bench" ]]; then
+  packages+=(libdart-dev libdart-external-ikfast-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -25,6 +28,10 @@ fi
 
 sudo_cmd=()
 if [[ "$(id -u)" != 0 ]]; then
+  if ! command -v sudo >/dev/null 2>&1; then
+    echo "reuleaux setup: these packages are missing and installing them needs root or sudo: ${missing[*]}" >&2
+    exit 1
+  fi
   sudo_cmd=(sudo)
 fi
 
