@@ -19,4 +19,6 @@ add_dependencies(reuleaux_tests reuleaux)  # the end-to-end tests run the progra
 target_include_directories(reuleaux_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(reuleaux_tests PRIVATE REULEAUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                   REULEAUX_BINARY_DIR="${PROJECT_BINARY_DIR}")
-catch_discover_tests(reuleaux_tests)
+# --warn NoTests: a CTest entry whose name filter matches nothing fails instead of passing silently
+# (a test name with a semicolon, for one, is split in two by CMake).
+catch_discover_tests(reuleaux_tests EXTRA_ARGS --warn NoTests)

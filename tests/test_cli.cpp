@@ -82,7 +82,7 @@ TEST_CASE("cli: --help, --version and usage errors", "[cli]") {
   CHECK(run("analyze x.stl --normals sideways").status == 2);
 }
 
-TEST_CASE("cli: analyze --json prints the schema's fields; failures still print an object", "[cli]") {
+TEST_CASE("cli: analyze --json prints the schema's fields, and failures still print an object", "[cli]") {
   const fs::path d = sample_folder("analyze");
   const Run r = run("analyze --json " + (d / "torus.stl").string() + " " + (d / "missing.stl").string());
   CHECK(r.status == 1);
@@ -117,7 +117,7 @@ TEST_CASE("cli: analyze --json prints the schema's fields; failures still print 
   fs::remove_all(d);
 }
 
-TEST_CASE("cli: batch records a failing file and goes on; --csv and the summary", "[cli]") {
+TEST_CASE("cli: batch records a failing file and goes on, with --csv and the summary", "[cli]") {
   const fs::path d = sample_folder("batch");
   const fs::path out = d / "results.jsonl", csv = d / "summary.csv";
   const Run r = run("batch " + d.string() + " --out " + out.string() + " --csv " + csv.string() + " --jobs 2");

@@ -54,7 +54,7 @@ TEST_CASE("epsilon is the inradius of the wrench simplex about the origin (indep
   CHECK(closed > 0);
 }
 
-TEST_CASE("7 contacts on a cylinder never close; the escape is the axis motion", "[grasp]") {
+TEST_CASE("7 contacts on a cylinder never close, and the escape is the axis motion", "[grasp]") {
   // On a cylinder every contact normal meets the axis: rotation about it is always allowed.
   Rng rng(62);
   for (int t = 0; t < 100; ++t) {
