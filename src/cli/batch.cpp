@@ -233,7 +233,6 @@ int run_batch(const BatchOptions& b, const io::PartOptions& popt, const Analysis
     }
   }
 
-  int disagreements = 0;
   if (!b.labels.empty()) {
     std::ifstream in(b.labels);
     json labels;
@@ -254,10 +253,9 @@ int run_batch(const BatchOptions& b, const io::PartOptions& popt, const Analysis
       if (diff.empty()) ++agree;
       else std::fprintf(stderr, "  disagrees: %s: %s\n", rel.c_str(), diff.c_str());
     }
-    disagreements = compared - agree;
     std::fprintf(stderr, "%d of %d labelled files agree with the ground truth\n", agree, compared);
   }
-  (void)disagreements;  // reported above; the exit status speaks of failures only
+  // Disagreements with the labels are reported above; the exit status speaks of failures only.
   return failures > 0 ? 1 : 0;
 }
 
