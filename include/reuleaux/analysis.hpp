@@ -66,8 +66,9 @@ Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, con
                  const AnalysisOptions& options = {});
 
 /// Plain-language description of a twist in input coordinates, e.g. "rotation about the axis
-/// through (1, 2, 3) along (0, 0, 1)".
-std::string describe(const Twist<double>& s, int precision = 4);
+/// through (1, 2, 3) along (0, 0, 1)". The axis point named is the one nearest `near` (the
+/// part's centroid in reports, so that it matches the reported axis), the origin by default.
+std::string describe(const Twist<double>& s, int precision = 4, const Eigen::Vector3d& near = Eigen::Vector3d::Zero());
 
 /// "rotation", "translation" or "screw".
 const char* motion_kind(const Twist<double>& s);

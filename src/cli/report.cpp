@@ -133,13 +133,13 @@ json to_json(const Result& r) {
   json inv = json::array();
   for (std::size_t i = 0; i < s.twists.size(); ++i)
     inv.push_back({{"kind", motion_kind(s.twists[i])}, {"twist", vec6(s.twists[i])}, {"rms_angle", s.twist_rms_angle[i]},
-                   {"description", describe(s.twists[i])}});
+                   {"description", describe(s.twists[i], 4, a.moments.frame.centroid)}});
   j["invisible_motions"] = inv;
   json weak = json::array();
   for (std::size_t i = std::size_t(s.dof()); i < a.classification.weak_motions.size(); ++i) {
     const WeakMotion& w = a.classification.weak_motions[i];
     weak.push_back({{"kind", motion_kind(w.twist)}, {"twist", vec6(w.twist)}, {"rms_angle", w.rms_angle},
-                    {"rms_angle_corrected", w.corrected}, {"description", describe(w.twist)}});
+                    {"rms_angle_corrected", w.corrected}, {"description", describe(w.twist, 4, a.moments.frame.centroid)}});
   }
   j["weak_motions"] = weak;
   json checks = json::array();
@@ -191,7 +191,7 @@ std::string to_text(const Result& r) {
       << (s.dof() > 1 ? "them" : "it") << "\n";
   }
   for (std::size_t i = 0; i < s.twists.size(); ++i)
-    o << "  invisible: " << describe(s.twists[i]) << "  [" << fmt("%.2g", s.twist_rms_angle[i]) << " rad]\n";
+    o << "  invisible: " << describe(s.twists[i], 4, a.moments.frame.centroid) << "  [" << fmt("%.2g", s.twist_rms_angle[i]) << " rad]\n";
   o << "  spectrum:  sqrt(λ) =";
   for (int i = 0; i < 6; ++i) o << " " << fmt("%.3g", a.classification.spectrum.rms_angle()(i));
   o << " rad (tolerance " << fmt("%.3g", a.classification.tolerance) << ", margin " << fmt("%.3g", s.margin);
@@ -200,7 +200,7 @@ std::string to_text(const Result& r) {
   const auto& weak = a.classification.weak_motions;
   if (std::size_t(s.dof()) < weak.size()) {
     const WeakMotion& w = weak[std::size_t(s.dof())];
-    o << "  weakest constrained: " << describe(w.twist) << "  [" << fmt("%.3g", w.corrected) << " rad]\n";
+    o << "  weakest constrained: " << describe(w.twist, 4, a.moments.frame.centroid) << "  [" << fmt("%.3g", w.corrected) << " rad]\n";
   }
   if (a.checked) {
     o << "  check:     ";

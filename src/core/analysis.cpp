@@ -48,10 +48,11 @@ const char* motion_kind(const Twist<double>& s) {
   return std::abs(h) * w <= 1e-9 * s.v().norm() + 1e-15 ? "rotation" : "screw";
 }
 
-std::string describe(const Twist<double>& s, int precision) {
+std::string describe(const Twist<double>& s, int precision, const Eigen::Vector3d& near) {
   const Screw<double> sc = screw_of_twist(s);
   if (sc.translation) return "translation along " + fmt_vec(sc.direction, precision);
-  const std::string axis = "the axis through " + fmt_vec(sc.point, precision) + " along " + fmt_vec(sc.direction, precision);
+  const Eigen::Vector3d point = sc.point + (near - sc.point).dot(sc.direction) * sc.direction;
+  const std::string axis = "the axis through " + fmt_vec(point, precision) + " along " + fmt_vec(sc.direction, precision);
   if (std::string(motion_kind(s)) == "rotation") return "rotation about " + axis;
   char buf[64];
   std::snprintf(buf, sizeof buf, ", pitch %.*g per turn (%s-handed)", precision, sc.pitch, sc.pitch > 0 ? "right" : "left");

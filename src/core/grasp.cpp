@@ -69,7 +69,7 @@ Grasp synthesise_grasp(const TriangleMesh& mesh, const Symmetry& symmetry, doubl
     return g;
   }
   if (symmetry.dof() > 0) {
-    g.reason = std::string("the part is ") + to_string(symmetry.pair) + ": " + describe(symmetry.twists[0]) +
+    g.reason = std::string("the part is ") + to_string(symmetry.pair) + ": " + describe(symmetry.twists[0], 4, symmetry.pair == LowerPair::spherical ? symmetry.center : symmetry.axis_point) +
                " slides the surface along itself, so no frictionless fingers can stop it";
     return g;
   }
