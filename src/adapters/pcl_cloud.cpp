@@ -46,6 +46,16 @@ double normal_variance(double c, int k) {
   return 2 * c * (1 - c) / (k * (1 - 3 * c) * (1 - 3 * c));
 }
 
+/// RMS position noise of a cloud from its PCA fits: λ₀ = c (λ₀ + λ₁ + λ₂), the total being about
+/// r²/2 = k a / 2π for a disk of k samples of area a each; the median over the points.
+double position_noise(const pcl::PointCloud<pcl::Normal>& normals, int k, const Eigen::VectorXd& areas) {
+  std::vector<double> sig2;
+  sig2.reserve(normals.size());
+  for (std::size_t i = 0; i < normals.size(); ++i)
+    if (std::isfinite(normals[i].curvature)) sig2.push_back(normals[i].curvature * k * areas(Eigen::Index(i)) / (2 * M_PI));
+  return std::sqrt(std::max(0.0, median(sig2)));
+}
+
 /// Tukey's biweight of r relative to the cut-off: 1 at 0, 0 beyond.
 double biweight(double r) { return r >= 1 ? 0.0 : (1 - r * r) * (1 - r * r); }
 
@@ -168,13 +178,8 @@ SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& points, const NormalOpti
   ne.setKSearch(k);
   ne.compute(normals);
   if (opt.neighbours <= 0) {
-    // σ_p² ≈ c r²/2 (a disk of radius r has tangent variance r²/4 per axis, r² = k a/π), then
     // k = sqrt(4πρ) σ_p / σ_n for the target σ_n, ρ = 1 / (area per point); see the header.
-    std::vector<double> sig2;
-    sig2.reserve(normals.size());
-    for (std::size_t i = 0; i < normals.size(); ++i)
-      if (std::isfinite(normals[i].curvature)) sig2.push_back(normals[i].curvature * k * areas(Eigen::Index(i)) / (2 * M_PI));
-    const double sigma_p = std::sqrt(std::max(0.0, median(sig2)));
+    const double sigma_p = position_noise(normals, k, areas);
     const double area_per_point = median(std::vector<double>(areas.data(), areas.data() + areas.size()));
     const double target = 0.03;
     const Eigen::Vector3d mean = points.rowwise().mean();  // evaluated once, not per column
@@ -190,14 +195,10 @@ SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& points, const NormalOpti
     }
   }
 
-  std::vector<double> curv, sig2;
-  for (std::size_t i = 0; i < normals.size(); ++i)
-    if (std::isfinite(normals[i].curvature)) {
-      curv.push_back(normals[i].curvature);
-      // λ₀ = c (λ₀ + λ₁ + λ₂), the total being about r²/2 = k a / 2π for a disk of k samples.
-      sig2.push_back(normals[i].curvature * k * areas(Eigen::Index(i)) / (2 * M_PI));
-    }
-  out.position_noise = std::sqrt(std::max(0.0, median(sig2)));
+  std::vector<double> curv;
+  for (const auto& nn : normals)
+    if (std::isfinite(nn.curvature)) curv.push_back(nn.curvature);
+  out.position_noise = position_noise(normals, k, areas);
   const double med_c = median(curv);
   const double cut = 4 * med_c + 1e-6;  // biweight: half weight at 2.2× the median, none at 4×
   // Stray points: a point far off the plane of its nearest neighbours is not on the surface,

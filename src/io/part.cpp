@@ -232,9 +232,13 @@ Analysis analyze_part(const Part& part, const AnalysisOptions& options, double* 
   if (part.kind == "mesh") {
     // Moving a coarse tessellation along its smooth surface's symmetry lands it up to a sagitta
     // away from itself: the check must allow for that, as it allows for scan noise.
+    // The moment matrix is accumulated from the same quadrature samples the check moves, so they
+    // are made once. (The sagitta is set after: it is not noise to subtract from C.)
     SurfaceSamples samples = quadrature_samples(part.mesh);
+    MomentMatrix moments = moment_matrix(samples);
+    moments.samples = part.mesh.num_faces();
     samples.position_noise = tessellation_deviation(part.mesh);
-    a = analyze(moment_matrix(part.mesh), samples, mesh_distance(part.mesh), options);
+    a = analyze(moments, samples, mesh_distance(part.mesh), options);
   } else {
     a = analyze(moment_matrix(part.samples), part.samples, sample_distance(part.samples), options);
   }
