@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include <reuleaux/grasp.hpp>
+#include <reuleaux/grasp_certificate.hpp>
+#include <reuleaux/grasp_refine.hpp>
 #include <reuleaux/io/part.hpp>
 #include <reuleaux/mesh.hpp>
 #include <reuleaux/shapes.hpp>
@@ -19,10 +21,11 @@ TEST_CASE("epsilon is the inradius of the wrench simplex about the origin (indep
     std::vector<Contact> cs;
     for (int i = 0; i < 7; ++i) cs.push_back({rng.in_ball(1), rng.unit(), -1});
     const double L = rng.uniform(0.5, 2);
-    const GraspQuality q = grasp_quality(cs, L);
+    const Vec3 origin = rng.in_ball(0.5);
+    const GraspQuality q = grasp_quality(cs, L, origin);
     REQUIRE(q.rank == 6);
     Eigen::Matrix<double, 6, 7> W;
-    for (int i = 0; i < 7; ++i) W.col(i) << cs[std::size_t(i)].point.cross(cs[std::size_t(i)].normal) / L, cs[std::size_t(i)].normal;
+    for (int i = 0; i < 7; ++i) W.col(i) << (cs[std::size_t(i)].point - origin).cross(cs[std::size_t(i)].normal) / L, cs[std::size_t(i)].normal;
     // The multipliers combine the wrenches to zero with unit sum.
     CHECK((W * q.multipliers).norm() < 1e-9);
     CHECK(std::abs(q.multipliers.sum() - 1) < 1e-9);
@@ -117,4 +120,237 @@ TEST_CASE("grasp synthesis: asymmetric parts get certified grasps, symmetric one
     CHECK_FALSE(g.found);
     CHECK(g.reason.find("rotation about the axis") != std::string::npos);
   }
+}
+
+namespace {
+
+std::vector<Contact> random_contacts(Rng& rng, int k) {
+  std::vector<Contact> cs;
+  for (int i = 0; i < k; ++i) cs.push_back({rng.in_ball(1), rng.unit(), -1});
+  return cs;
+}
+
+// A regular tetrahedron, wound outward.
+TriangleMesh tetrahedron() {
+  TriangleMesh m;
+  m.vertices.resize(3, 4);
+  m.vertices << 1, 1, -1, -1, 1, -1, 1, -1, 1, -1, -1, 1;
+  m.faces.resize(3, 4);
+  m.faces << 0, 0, 0, 1, 1, 2, 3, 3, 2, 3, 1, 2;
+  for (Eigen::Index f = 0; f < 4; ++f) {  // orient each face away from the centroid (the origin)
+    const Vec3 a = m.vertices.col(m.faces(0, f)), b = m.vertices.col(m.faces(1, f)), c = m.vertices.col(m.faces(2, f));
+    if ((b - a).cross(c - a).dot(a + b + c) < 0) std::swap(m.faces(1, f), m.faces(2, f));
+  }
+  return m;
+}
+
+// A bolt-like part: a hexagonal head (across corners 2, height 0.6) on a round shank (radius 0.5,
+// length 2), one closed surface. The shank alone is a surface of revolution; the head's flats
+// break the symmetry. Rings share the same n angles (n a multiple of 6, so they include the corners).
+TriangleMesh bolt(int n = 48) {
+  TriangleMesh m;
+  std::vector<Vec3> v;
+  auto ring = [&](double z, auto radius) {
+    const int first = int(v.size());
+    for (int j = 0; j < n; ++j) {
+      const double a = 2 * M_PI * j / n;
+      v.push_back({radius(a) * std::cos(a), radius(a) * std::sin(a), z});
+    }
+    return first;
+  };
+  const auto hex = [](double a) {  // distance to a regular hexagon's boundary with corners at k·60°
+    const double local = std::fmod(a, M_PI / 3) - M_PI / 6;
+    return std::cos(M_PI / 6) / std::cos(local);
+  };
+  const auto round = [](double) { return 0.5; };
+  const int top = ring(0.6, hex), head_bottom = ring(0.0, hex), shank_top = ring(0.0, round), shank_bottom = ring(-2.0, round);
+  const int top_centre = int(v.size());
+  v.push_back({0, 0, 0.6});
+  const int bottom_centre = int(v.size());
+  v.push_back({0, 0, -2.0});
+  std::vector<Eigen::Vector3i> f;
+  auto band = [&](int upper, int lower) {  // quads between two rings, wound outward
+    for (int j = 0; j < n; ++j) {
+      const int j1 = (j + 1) % n;
+      f.push_back({upper + j, lower + j, lower + j1});
+      f.push_back({upper + j, lower + j1, upper + j1});
+    }
+  };
+  band(top, head_bottom);
+  band(head_bottom, shank_top);  // the head's underside, an annulus facing down
+  band(shank_top, shank_bottom);
+  for (int j = 0; j < n; ++j) {
+    f.push_back({top_centre, top + j, top + (j + 1) % n});
+    f.push_back({bottom_centre, shank_bottom + (j + 1) % n, shank_bottom + j});
+  }
+  m.vertices.resize(3, Eigen::Index(v.size()));
+  for (std::size_t i = 0; i < v.size(); ++i) m.vertices.col(Eigen::Index(i)) = v[i];
+  m.faces.resize(3, Eigen::Index(f.size()));
+  for (std::size_t i = 0; i < f.size(); ++i) m.faces.col(Eigen::Index(i)) = f[i];
+  compute_crease_normals(m);
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("hull facets: enumeration, the simplex formula and CGAL's dD hull agree, and the exact LP agrees on closure", "[grasp]") {
+  Rng rng(64);
+  for (int k = 7; k <= 12; ++k) {
+    int closed = 0, open = 0;
+    for (int t = 0; t < (k <= 9 ? 60 : 20); ++t) {
+      const std::vector<Contact> cs = random_contacts(rng, k);
+      const double L = rng.uniform(0.5, 2);
+      const WrenchMatrix W = contact_wrenches(cs, L);
+      const std::vector<WrenchFacet> facets = wrench_hull_facets(W);
+      REQUIRE(!facets.empty());
+      double eps = 1e9;
+      for (const WrenchFacet& f : facets) {
+        // Every facet supports the whole set and passes through its six wrenches.
+        CHECK(((f.normal.transpose() * W).array() <= f.offset + 1e-9).all());
+        for (int s = 0; s < 6; ++s) CHECK(std::abs(f.normal.dot(W.col(f.vertices[std::size_t(s)])) - f.offset) < 1e-9);
+        eps = std::min(eps, f.offset);
+      }
+      const GraspQuality q = grasp_quality(cs, L);
+      CHECK(std::abs(eps - q.epsilon) < 1e-9);  // for k = 7 this is the simplex formula
+      const double cgal = hull_epsilon(W);
+      if (q.epsilon > 0 || cgal > 0) CHECK(std::abs(cgal - q.epsilon) < 1e-9 * std::max(1.0, std::abs(q.epsilon)));
+      const ClosureCertificate c = certify_form_closure(cs, L);
+      CHECK(c.form_closure == q.form_closure);
+      if (c.form_closure) {
+        ++closed;
+        CHECK((c.multipliers.array() >= 1 - 1e-12).all());
+        CHECK((W * c.multipliers).norm() < 1e-9 * c.multipliers.norm());
+      } else {
+        ++open;
+        // Both escapes are allowed by every contact, and the LP's separates at least one.
+        double most = 0;
+        for (const Contact& ct : cs) {
+          CHECK(ct.normal.dot(c.escape.velocity(ct.point)) >= -1e-9);
+          CHECK(ct.normal.dot(q.escape.velocity(ct.point)) >= -1e-9);
+          most = std::max(most, ct.normal.dot(c.escape.velocity(ct.point)));
+        }
+        CHECK(most > 1e-9);
+      }
+    }
+    INFO("k = " << k);
+    CHECK(closed > 0);
+    if (k <= 9) CHECK(open > 0);
+  }
+}
+
+TEST_CASE("facet offsets: the gradient matches central differences", "[grasp]") {
+  Rng rng(65);
+  for (int t = 0; t < 50; ++t) {
+    const WrenchMatrix W = contact_wrenches(random_contacts(rng, 9), 1.0);
+    const std::vector<WrenchFacet> facets = wrench_hull_facets(W);
+    const WrenchFacet& f = facets[std::size_t(t) % facets.size()];
+    Eigen::Matrix<double, 6, 6> grad;
+    const double h0 = facet_offset(W, f, &grad);
+    CHECK(std::abs(h0 - f.offset) < 1e-9);
+    const double step = 1e-6;
+    for (int s = 0; s < 6; ++s)
+      for (int r = 0; r < 6; ++r) {
+        WrenchMatrix Wp = W, Wm = W;
+        Wp(r, f.vertices[std::size_t(s)]) += step, Wm(r, f.vertices[std::size_t(s)]) -= step;
+        const double fd = (facet_offset(Wp, f) - facet_offset(Wm, f)) / (2 * step);
+        CHECK(std::abs(fd - grad(r, s)) < 1e-6 * std::max(1.0, std::abs(fd)));
+      }
+  }
+}
+
+TEST_CASE("the k >= 1 test is what rejects a cylinder: antipodal contacts balance but leave the axis free", "[grasp]") {
+  // Pairs of opposite contacts on a cylinder: each pair's wrenches are w and −w, so W k = 0 has a
+  // solution with every k = 1, yet rotation about and sliding along the axis stay free.
+  Rng rng(66);
+  std::vector<Contact> cs;
+  for (int i = 0; i < 4; ++i) {
+    const double a = rng.uniform(0, 2 * M_PI), z = rng.uniform(-1, 1);
+    const Vec3 n(std::cos(a), std::sin(a), 0);
+    cs.push_back({n + Vec3(0, 0, z), -n});
+    cs.push_back({-n + Vec3(0, 0, z), n});
+  }
+  const WrenchMatrix W = contact_wrenches(cs, 1.0);
+  CHECK((W * Eigen::VectorXd::Ones(8)).norm() < 1e-12);  // balanced with all multipliers 1
+  const ClosureCertificate c = certify_form_closure(cs, 1.0);
+  CHECK_FALSE(c.form_closure);
+  CHECK(c.rank <= 4);
+  CHECK(Eigen::Vector4d(c.escape.omega().x(), c.escape.omega().y(), c.escape.v().x(), c.escape.v().y()).norm() < 1e-9);
+  CHECK_FALSE(grasp_quality(cs, 1.0).form_closure);
+}
+
+TEST_CASE("continuous refinement raises epsilon on the cube, tetrahedron, ellipsoid and a bolt, to a local maximum", "[grasp]") {
+  Rng rng(67);
+  std::vector<std::pair<std::string, TriangleMesh>> parts = {{"cube", shapes::make("box", {48, 12}).mesh},
+                                                             {"tetrahedron", tetrahedron()},
+                                                             {"ellipsoid", shapes::place(shapes::make("ellipsoid", {48, 12}), random_motion(rng), 2.0).mesh},
+                                                             {"bolt", bolt()}};
+  for (auto& [name, mesh] : parts) {
+    weld_vertices(mesh);  // the shapes' faces come unshared; crossings need the adjacency
+    compute_crease_normals(mesh);
+    INFO(name);
+    REQUIRE(is_closed(mesh));
+    const MomentMatrix M = moment_matrix(mesh);
+    const Classification cls = classify(M);
+    INFO(name << " is " << to_string(cls.symmetry.pair));
+    REQUIRE(cls.symmetry.dof() == 0);
+    GraspOptions opt;
+    const Grasp sampled = synthesise_grasp(mesh, cls.symmetry, M.frame.scale, opt);
+    REQUIRE(sampled.found);
+    RefineReport report;
+    const Grasp g = refine_grasp(mesh, sampled, opt, 40, &report);
+    INFO("random " << sampled.best_random_epsilon << ", searched " << sampled.searched_epsilon << ", refined " << g.quality.epsilon << " in "
+                   << report.rounds << " rounds, " << report.crossings << " crossings");
+    CHECK(g.found);
+    CHECK(g.quality.epsilon >= sampled.searched_epsilon);
+    CHECK(g.quality.epsilon >= sampled.best_random_epsilon);
+    CHECK(g.quality.epsilon > 1.01 * sampled.searched_epsilon);  // the discrete search leaves room
+    // The exact certificate agrees, and the contacts are on their faces with the mesh's normals.
+    CHECK(certify_form_closure(g.contacts, g.torque_scale, g.torque_origin).form_closure);
+    const double inward = inward_sign(mesh);
+    for (const Contact& c : g.contacts) {
+      const Vec3 a = mesh.vertices.col(mesh.faces(0, c.face)), b = mesh.vertices.col(mesh.faces(1, c.face)), cc = mesh.vertices.col(mesh.faces(2, c.face));
+      const Vec3 fn = (b - a).cross(cc - a).normalized();
+      CHECK(std::abs((c.point - a).dot(fn)) < 1e-9);
+      const Eigen::Vector2d bary = (Eigen::Matrix<double, 3, 2>() << b - a, cc - a).finished().colPivHouseholderQr().solve(c.point - a);
+      CHECK((bary.array() >= -1e-9).all());
+      CHECK(bary.sum() <= 1 + 1e-9);
+      CHECK((c.normal - inward * normal_at(mesh, {c.face, bary(0), bary(1)})).norm() < 1e-9);
+    }
+    // Local maximum: moving any one contact a little within its face does not raise ε (beyond
+    // the optimiser's tolerance).
+    int tried = 0;
+    for (int t = 0; t < 300; ++t) {
+      std::vector<Contact> moved = g.contacts;
+      Contact& c = moved[std::size_t(t) % moved.size()];
+      const Vec3 a = mesh.vertices.col(mesh.faces(0, c.face)), b = mesh.vertices.col(mesh.faces(1, c.face)), cc = mesh.vertices.col(mesh.faces(2, c.face));
+      Eigen::Vector2d bary = (Eigen::Matrix<double, 3, 2>() << b - a, cc - a).finished().colPivHouseholderQr().solve(c.point - a);
+      bary += 1e-3 * Eigen::Vector2d(rng.normal(), rng.normal());
+      if (bary.minCoeff() < 0 || bary.sum() > 1) continue;
+      ++tried;
+      c = contact_at(mesh, {c.face, bary(0), bary(1)}, inward);
+      CHECK(grasp_quality(moved, g.torque_scale, g.torque_origin).epsilon <= g.quality.epsilon * (1 + 1e-4));
+    }
+    CHECK(tried > 30);
+  }
+}
+
+TEST_CASE("more fingers: 8, 10 and 12-finger grasps are certified exactly", "[grasp]") {
+  const TriangleMesh box = shapes::make("box", {48, 12}).mesh;
+  const Symmetry none = classify(moment_matrix(box)).symmetry;
+  for (int k : {8, 10, 12}) {
+    GraspOptions opt;
+    opt.fingers = k;
+    opt.random_sets = 200;
+    opt.refine_rounds = 5;
+    const Grasp g = synthesise_grasp(box, none, 1.0, opt);
+    INFO(k << " fingers: " << g.reason);
+    CHECK(g.found);
+    CHECK(g.contacts.size() == std::size_t(k));
+    const ClosureCertificate c = certify_form_closure(g.contacts, 1.0, g.torque_origin);
+    CHECK(c.form_closure);
+    CHECK(std::abs(hull_epsilon(contact_wrenches(g.contacts, 1.0, g.torque_origin)) - g.quality.epsilon) < 1e-9);
+  }
+  GraspOptions bad;
+  bad.fingers = 6;
+  CHECK_FALSE(synthesise_grasp(box, none, 1.0, bad).found);
 }

@@ -4,6 +4,8 @@
 #include <reuleaux/surface.hpp>
 
 #include <cstddef>
+#include <random>
+#include <vector>
 
 namespace reuleaux {
 
@@ -38,5 +40,35 @@ double tessellation_deviation(const TriangleMesh& mesh);
 
 /// Total area of the mesh's faces.
 double surface_area(const TriangleMesh& mesh);
+
+/// For each face and edge slot s (the edge from corner s to corner s + 1), the face across that
+/// edge, or −1 at a boundary or a non-manifold edge.
+Eigen::Matrix3Xi face_neighbours(const TriangleMesh& mesh);
+
+/// A point on a face in barycentric form: weight b1 on corner 1, b2 on corner 2, 1 − b1 − b2 on
+/// corner 0.
+struct SurfacePoint {
+  Eigen::Index face = 0;
+  double b1 = 0, b2 = 0;
+};
+
+Eigen::Vector3d point_at(const TriangleMesh& mesh, const SurfacePoint& s);
+
+/// The normal the mesh stands for at s: the Phong interpolation of the corner normals when the mesh
+/// has them, else the face normal; oriented by the face's winding either way.
+Eigen::Vector3d normal_at(const TriangleMesh& mesh, const SurfacePoint& s);
+
+/// Draws surface points uniformly by area, optionally skipping excluded faces (`excluded[f]`).
+class AreaSampler {
+ public:
+  explicit AreaSampler(const TriangleMesh& mesh, const std::vector<bool>& excluded = {});
+  double area() const { return total_; }  ///< of the faces that can be drawn
+  /// Three uniform draws per point (face, then the two barycentric coordinates, folded).
+  SurfacePoint draw(std::mt19937_64& rng) const;
+
+ private:
+  std::vector<double> cdf_;
+  double total_ = 0;
+};
 
 }  // namespace reuleaux

@@ -38,7 +38,7 @@ struct MomentMatrix {
   Eigen::Matrix3d second = Eigen::Matrix3d::Zero();  ///< ∫ y yᵀ / A (trace 1)
   double normal_variance = 0;  ///< area-weighted mean normal variance, rad² (0 when unknown)
   double position_variance = 0;  ///< variance of the points' position noise, normalised units² (0 when unknown)
-  std::size_t samples = 0;     ///< samples or triangles that contributed
+  std::size_t samples = 0;     ///< samples that contributed (for meshes, quadrature points)
 
   /// λ(s) = sᵀCs / sᵀDs of a twist in normalised coordinates.
   double rayleigh(const Vector6<double>& s) const { return s.dot(C * s) / s.dot(D * s); }

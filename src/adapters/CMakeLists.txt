@@ -29,7 +29,7 @@ endif()
 
 # CGAL ---------------------------------------------------------------------------------------------
 find_package(CGAL REQUIRED)
-add_library(reuleaux_cgal STATIC cgal_distance.cpp)
+add_library(reuleaux_cgal STATIC cgal_distance.cpp cgal_grasp.cpp)
 target_link_libraries(reuleaux_cgal PUBLIC reuleaux_core PRIVATE CGAL::CGAL reuleaux_warnings)
 
 # The loading glue over all adapters -------------------------------------------------------------
@@ -45,5 +45,5 @@ target_link_libraries(reuleaux_robot PUBLIC reuleaux_core PRIVATE PkgConfig::URD
 
 # Ipopt --------------------------------------------------------------------------------------------
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-add_library(reuleaux_ipopt STATIC ipopt_ik.cpp)
+add_library(reuleaux_ipopt STATIC ipopt_ik.cpp ipopt_grasp.cpp)
 target_link_libraries(reuleaux_ipopt PUBLIC reuleaux_core PRIVATE PkgConfig::IPOPT reuleaux_warnings)

@@ -4,64 +4,158 @@
 #include <Eigen/SVD>
 
 #include <algorithm>
+#include <limits>
 #include <random>
 
 namespace reuleaux {
 namespace {
 
-Vector6<double> contact_wrench(const Contact& c, double L) {
-  Vector6<double> w;
-  w << c.point.cross(c.normal) / L, c.normal;
-  return w;
+// Next six-subset of {0 … k−1} in lexicographic order; false after the last.
+bool next_subset(std::array<int, 6>& c, int k) {
+  for (int i = 5; i >= 0; --i)
+    if (c[std::size_t(i)] < k - 6 + i) {
+      ++c[std::size_t(i)];
+      for (int j = i + 1; j < 6; ++j) c[std::size_t(j)] = c[std::size_t(j - 1)] + 1;
+      return true;
+    }
+  return false;
 }
 
-}  // namespace
-
-GraspQuality grasp_quality(const std::vector<Contact>& contacts, double L) {
-  GraspQuality q;
-  const auto k = Eigen::Index(contacts.size());
-  Eigen::Matrix<double, 6, Eigen::Dynamic> W(6, k);
-  for (Eigen::Index i = 0; i < k; ++i) W.col(i) = contact_wrench(contacts[std::size_t(i)], L);
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(W, Eigen::ComputeFullU);
-  const Eigen::VectorXd s = svd.singularValues();
-  q.rank = int((s.array() > 1e-9 * std::max(1.0, s(0))).count());
-  if (q.rank < 6) {
-    // A twist orthogonal to every wrench: all contacts allow it (to first order, both ways).
-    q.escape = Twist<double>(Vector6<double>(svd.matrixU().col(5)));
-    q.epsilon = 0;
-    return q;
-  }
-  if (k != 7) return q;  // the simplex formula needs exactly 7
+// Quality of a 6-simplex (7 wrenches) from the inverse of [W; 1ᵀ]; see the header.
+void simplex_quality(const WrenchMatrix& W, double L, const Eigen::Vector3d& origin, GraspQuality& q) {
   Eigen::Matrix<double, 7, 7> M;
   M.topRows<6>() = W;
   M.row(6).setOnes();
   const Eigen::FullPivLU<Eigen::Matrix<double, 7, 7>> lu(M);
-  if (!lu.isInvertible()) return q;
+  if (!lu.isInvertible()) return;  // affinely flat: no interior, ε = 0
   const Eigen::Matrix<double, 7, 7> Minv = lu.inverse();
   q.multipliers = Minv.col(6);  // λ(0)
   q.form_closure = (q.multipliers.array() > 0).all();
-  double eps = std::numeric_limits<double>::infinity();
   Eigen::Index worst = 0;
+  q.epsilon = std::numeric_limits<double>::infinity();
   for (Eigen::Index j = 0; j < 7; ++j) {
     const double d = Minv(j, 6) / Minv.row(j).head<6>().norm();
-    if (d < eps) eps = d, worst = j;
+    if (d < q.epsilon) q.epsilon = d, worst = j;
   }
-  q.epsilon = eps;
-  if (!q.form_closure) {
-    // The origin lies beyond facet j (λ_j(0) = b < 0). With λ_j(x) = a·x + b, every wrench has
-    // λ_j ≥ 0, so a·wᵢ ≥ −b > 0: the twist a moves every contact off its finger.
-    Vector6<double> g = Minv.row(worst).head<6>().transpose();
-    g.head<3>() /= L;  // back from scaled torques to a twist in input units
-    q.escape = Twist<double>(Vector6<double>(g.normalized()));
+  // Without closure the origin lies beyond facet j (λ_j(0) = b < 0). With λ_j(x) = a·x + b every
+  // wrench has λ_j ≥ 0, so a·wᵢ ≥ −b > 0: the twist a moves every contact off its finger.
+  if (!q.form_closure) q.escape = unscaled_twist(Minv.row(worst).head<6>().transpose(), L, origin);
+}
+
+}  // namespace
+
+Twist<double> unscaled_twist(const Vector6<double>& scaled, double L, const Eigen::Vector3d& origin) {
+  const Eigen::Vector3d w = scaled.head<3>() / L;
+  const Eigen::Vector3d v = scaled.tail<3>() - w.cross(origin);
+  Vector6<double> s;
+  s << w, v;
+  return Twist<double>(Vector6<double>(s.normalized()));
+}
+
+WrenchMatrix contact_wrenches(const std::vector<Contact>& contacts, double L, const Eigen::Vector3d& origin) {
+  WrenchMatrix W(6, Eigen::Index(contacts.size()));
+  for (std::size_t i = 0; i < contacts.size(); ++i)
+    W.col(Eigen::Index(i)) << (contacts[i].point - origin).cross(contacts[i].normal) / L, contacts[i].normal;
+  return W;
+}
+
+int wrench_rank(const WrenchMatrix& W) {
+  if (W.cols() == 0) return 0;
+  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(W).singularValues();
+  return int((s.array() > 1e-9 * std::max(1.0, s(0))).count());
+}
+
+std::vector<WrenchFacet> wrench_hull_facets(const WrenchMatrix& W) {
+  std::vector<WrenchFacet> facets;
+  const int k = int(W.cols());
+  if (k < 7 || k > max_fingers) return facets;
+  const double tol = 1e-11 * std::max(1.0, W.cwiseAbs().maxCoeff());
+  std::array<int, 6> c = {0, 1, 2, 3, 4, 5};
+  do {
+    // The hyperplane u·x = h through the six: the kernel of [w_sᵀ  −1] (one-dimensional unless
+    // the six are affinely dependent, in which case they span no facet).
+    Eigen::Matrix<double, 6, 7> A;
+    for (int s = 0; s < 6; ++s) A.row(s) << W.col(c[std::size_t(s)]).transpose(), -1.0;
+    const Eigen::FullPivLU<Eigen::Matrix<double, 6, 7>> lu(A);
+    if (lu.rank() < 6) continue;
+    const Eigen::Matrix<double, 7, 1> z = lu.kernel().col(0);
+    const double len = z.head<6>().norm();
+    const Vector6<double> u = z.head<6>() / len;
+    const double h = z(6) / len;
+    bool above = false, below = false;
+    for (int j = 0; j < k; ++j) {
+      const double d = u.dot(W.col(j)) - h;
+      above |= d > tol, below |= d < -tol;
+    }
+    // A supporting hyperplane has every wrench on one side; orient it outward. A hull flat in R⁶
+    // (all wrenches on the plane) gets both orientations, hence ε = −|h| ≤ 0.
+    if (!above) facets.push_back({c, u, h});
+    if (!below) facets.push_back({c, -u, -h});
+  } while (next_subset(c, k));
+  return facets;
+}
+
+double facet_offset(const WrenchMatrix& W, const WrenchFacet& f, Eigen::Matrix<double, 6, 6>* gradient) {
+  Eigen::Matrix<double, 6, 6> A;
+  for (int s = 0; s < 6; ++s) A.row(s) = W.col(f.vertices[std::size_t(s)]).transpose();
+  const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu(A);
+  const Vector6<double> y = lu.solve(Vector6<double>::Ones());
+  const double r = y.norm();
+  const double sign = f.normal.dot(y) >= 0 ? 1 : -1;  // the outward normal is ±y/|y|
+  if (gradient) {
+    const Vector6<double> z = lu.transpose().solve(y);  // zᵀ = yᵀA⁻¹
+    for (int s = 0; s < 6; ++s) gradient->col(s) = sign * z(s) / (r * r * r) * y;
   }
+  return sign / r;
+}
+
+GraspQuality grasp_quality(const std::vector<Contact>& contacts, double L, const Eigen::Vector3d& origin) {
+  GraspQuality q;
+  const auto k = Eigen::Index(contacts.size());
+  if (k == 0) return q;
+  const WrenchMatrix W = contact_wrenches(contacts, L, origin);
+  q.rank = wrench_rank(W);
+  if (q.rank < 6) {
+    // A twist orthogonal to every wrench: all contacts allow it (to first order, both ways).
+    q.escape = unscaled_twist(Eigen::JacobiSVD<Eigen::MatrixXd>(W, Eigen::ComputeFullU).matrixU().col(5), L, origin);
+    return q;
+  }
+  if (k == 6) {
+    // Six independent wrenches: the twist with wᵢ·s = 1 lifts every finger off at once.
+    q.escape = unscaled_twist(W.transpose().fullPivLu().solve(Vector6<double>::Ones()), L, origin);
+    return q;
+  }
+  if (k == 7) {
+    simplex_quality(W, L, origin, q);
+    return q;
+  }
+  const std::vector<WrenchFacet> facets = wrench_hull_facets(W);
+  if (facets.empty()) return q;
+  const auto worst = std::min_element(facets.begin(), facets.end(), [](const WrenchFacet& a, const WrenchFacet& b) { return a.offset < b.offset; });
+  q.epsilon = worst->offset;
+  q.form_closure = q.epsilon > 0;
+  // Every wrench has u·w ≤ offset ≤ 0 for the worst facet: the twist −u is allowed by all.
+  if (!q.form_closure) q.escape = unscaled_twist(-worst->normal, L, origin);
   return q;
+}
+
+double inward_sign(const TriangleMesh& mesh) {
+  double volume = 0;
+  for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f)
+    volume += mesh.vertices.col(mesh.faces(0, f)).dot(mesh.vertices.col(mesh.faces(1, f)).cross(mesh.vertices.col(mesh.faces(2, f))));
+  return volume > 0 ? -1 : 1;
+}
+
+Contact contact_at(const TriangleMesh& mesh, const SurfacePoint& s, double inward) {
+  return {point_at(mesh, s), inward * normal_at(mesh, s), int(s.face)};
 }
 
 Grasp synthesise_grasp(const TriangleMesh& mesh, const Symmetry& symmetry, double L, const GraspOptions& opt) {
   Grasp g;
   g.torque_scale = L;
-  if (opt.fingers != 7) {
-    g.reason = "only 7-finger grasps are synthesised (the 6-simplex case)";
+  const int k = opt.fingers;
+  if (k < 7 || k > max_fingers) {
+    g.reason = "fingers must be between 7 (the least for frictionless form closure in 3D) and " + std::to_string(max_fingers);
     return g;
   }
   if (symmetry.pair == LowerPair::insufficient) {
@@ -73,52 +167,35 @@ Grasp synthesise_grasp(const TriangleMesh& mesh, const Symmetry& symmetry, doubl
                " slides the surface along itself, so no frictionless fingers can stop it";
     return g;
   }
-  // Candidates by area, with outward normals from the winding; the signed volume says whether the
-  // winding is outward.
-  double volume = 0, total = 0;
-  std::vector<double> cdf(mesh.num_faces());
-  std::vector<bool> excluded(mesh.num_faces(), false);
+  std::vector<bool> excluded(std::size_t(mesh.faces.cols()), false);
   for (int f : opt.excluded_faces)
-    if (f >= 0 && std::size_t(f) < excluded.size()) excluded[std::size_t(f)] = true;
-  for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f) {
-    const Eigen::Vector3d a = mesh.vertices.col(mesh.faces(0, f)), b = mesh.vertices.col(mesh.faces(1, f)), c = mesh.vertices.col(mesh.faces(2, f));
-    volume += a.dot(b.cross(c)) / 6;
-    if (!excluded[std::size_t(f)]) total += 0.5 * (b - a).cross(c - a).norm();  // excluded faces get no candidates
-    cdf[std::size_t(f)] = total;
-  }
-  if (!(total > 0)) {
+    if (f >= 0 && f < mesh.faces.cols()) excluded[std::size_t(f)] = true;
+  const AreaSampler sampler(mesh, excluded);
+  if (!(sampler.area() > 0)) {
     g.reason = "every face is excluded";
     return g;
   }
-  const double inward = volume > 0 ? -1 : 1;
+  const double inward = inward_sign(mesh);
   std::mt19937_64 rng(opt.seed);
-  std::uniform_real_distribution<double> U(0, 1);
   std::vector<Contact> cand;
-  for (int i = 0; i < opt.candidates; ++i) {
-    const auto f = Eigen::Index(std::lower_bound(cdf.begin(), cdf.end(), U(rng) * total) - cdf.begin());
-    double r1 = U(rng), r2 = U(rng);
-    if (r1 + r2 > 1) r1 = 1 - r1, r2 = 1 - r2;
-    const Eigen::Vector3d a = mesh.vertices.col(mesh.faces(0, f)), b = mesh.vertices.col(mesh.faces(1, f)), c = mesh.vertices.col(mesh.faces(2, f));
-    const Eigen::Vector3d n = inward * (b - a).cross(c - a).normalized();
-    cand.push_back({a + r1 * (b - a) + r2 * (c - a), n, int(f)});
-  }
-  // Torques about the centroid of the candidates (the quality is not frame-invariant).
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  for (const auto& c : cand) centre += c.point;
-  centre /= double(cand.size());
+  for (int i = 0; i < opt.candidates; ++i) cand.push_back(contact_at(mesh, sampler.draw(rng), inward));
+  // Torques about the candidates' centroid, the area centroid of the allowed surface (ε is not
+  // invariant under a change of torque origin).
+  for (const auto& c : cand) g.torque_origin += c.point;
+  g.torque_origin /= double(cand.size());
   auto quality = [&](const std::vector<int>& idx) {
     std::vector<Contact> cs;
-    for (int i : idx) cs.push_back({cand[std::size_t(i)].point - centre, cand[std::size_t(i)].normal, cand[std::size_t(i)].face});
+    for (int i : idx) cs.push_back(cand[std::size_t(i)]);
     for (std::size_t a = 0; a < cs.size(); ++a)
       for (std::size_t b = a + 1; b < cs.size(); ++b)
         if ((cs[a].point - cs[b].point).norm() < opt.min_distance) return -1e9;
-    return grasp_quality(cs, L).epsilon;
+    return grasp_quality(cs, L, g.torque_origin).epsilon;
   };
   std::uniform_int_distribution<int> pick(0, int(cand.size()) - 1);
-  std::vector<int> best(7);
+  std::vector<int> best(static_cast<std::size_t>(k), 0);
   double best_eps = -1e18;
   for (int t = 0; t < opt.random_sets; ++t) {
-    std::vector<int> idx(7);
+    std::vector<int> idx(static_cast<std::size_t>(k));
     for (int& i : idx) i = pick(rng);
     const double e = quality(idx);
     if (e > best_eps) best_eps = e, best = idx;
@@ -132,11 +209,11 @@ Grasp synthesise_grasp(const TriangleMesh& mesh, const Symmetry& symmetry, doubl
     for (std::size_t j = 0; j < cand.size(); ++j)
       if (j != i) d.push_back({(cand[i].point - cand[j].point).squaredNorm(), int(j)});
     std::partial_sort(d.begin(), d.begin() + near, d.end());
-    for (int k = 0; k < near; ++k) neighbours[i].push_back(d[std::size_t(k)].second);
+    for (int n = 0; n < near; ++n) neighbours[i].push_back(d[std::size_t(n)].second);
   }
   for (int round = 0; round < opt.refine_rounds; ++round) {
     bool improved = false;
-    for (int f = 0; f < 7; ++f)
+    for (int f = 0; f < k; ++f)
       for (int nb : neighbours[std::size_t(best[std::size_t(f)])]) {
         std::vector<int> trial = best;
         trial[std::size_t(f)] = nb;
@@ -146,9 +223,8 @@ Grasp synthesise_grasp(const TriangleMesh& mesh, const Symmetry& symmetry, doubl
     if (!improved) break;
   }
   for (int i : best) g.contacts.push_back(cand[std::size_t(i)]);
-  std::vector<Contact> centred = g.contacts;
-  for (auto& c : centred) c.point -= centre;
-  g.quality = grasp_quality(centred, L);
+  g.quality = grasp_quality(g.contacts, L, g.torque_origin);
+  g.searched_epsilon = g.quality.epsilon;
   g.found = g.quality.form_closure;
   if (!g.found) g.reason = "no form-closure set among the candidates (try more --candidates)";
   return g;

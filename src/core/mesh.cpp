@@ -158,6 +158,54 @@ void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg) {
   }
 }
 
+Eigen::Matrix3Xi face_neighbours(const TriangleMesh& mesh) {
+  Eigen::Matrix3Xi nb = Eigen::Matrix3Xi::Constant(3, mesh.faces.cols(), -1);
+  const std::vector<EdgeUse> edges = sorted_edges(mesh);
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j].key == edges[i].key) ++j;
+    if (j - i == 2) {
+      nb(edges[i].slot, edges[i].face) = edges[i + 1].face;
+      nb(edges[i + 1].slot, edges[i + 1].face) = edges[i].face;
+    }
+    i = j;
+  }
+  return nb;
+}
+
+Eigen::Vector3d point_at(const TriangleMesh& m, const SurfacePoint& s) {
+  const double b0 = 1 - s.b1 - s.b2;
+  return b0 * m.vertices.col(m.faces(0, s.face)) + s.b1 * m.vertices.col(m.faces(1, s.face)) + s.b2 * m.vertices.col(m.faces(2, s.face));
+}
+
+Eigen::Vector3d normal_at(const TriangleMesh& m, const SurfacePoint& s) {
+  const Eigen::Vector3d flat = face_cross(m, s.face).normalized();
+  if (!m.smooth()) return flat;
+  const double b0 = 1 - s.b1 - s.b2;
+  const Eigen::Vector3d n = b0 * m.corner_normals.col(3 * s.face) + s.b1 * m.corner_normals.col(3 * s.face + 1) + s.b2 * m.corner_normals.col(3 * s.face + 2);
+  const double len = n.norm();
+  if (!(len > 1e-12)) return flat;  // opposed corner normals: no interpolated direction
+  return n.dot(flat) >= 0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d(-n / len);
+}
+
+AreaSampler::AreaSampler(const TriangleMesh& m, const std::vector<bool>& excluded) : cdf_(std::size_t(m.faces.cols())) {
+  for (Eigen::Index f = 0; f < m.faces.cols(); ++f) {
+    if (excluded.empty() || !excluded[std::size_t(f)]) total_ += 0.5 * face_cross(m, f).norm();
+    cdf_[std::size_t(f)] = total_;
+  }
+}
+
+SurfacePoint AreaSampler::draw(std::mt19937_64& rng) const {
+  std::uniform_real_distribution<double> U(0, 1);
+  SurfacePoint s;
+  // The first face whose cumulative area exceeds the draw: excluded faces (zero width) never are.
+  s.face = Eigen::Index(std::upper_bound(cdf_.begin(), cdf_.end(), U(rng) * total_) - cdf_.begin());
+  if (s.face >= Eigen::Index(cdf_.size())) s.face = Eigen::Index(cdf_.size()) - 1;
+  s.b1 = U(rng), s.b2 = U(rng);
+  if (s.b1 + s.b2 > 1) s.b1 = 1 - s.b1, s.b2 = 1 - s.b2;  // fold the square onto the triangle
+  return s;
+}
+
 bool is_closed(const TriangleMesh& mesh) {
   const std::vector<EdgeUse> edges = sorted_edges(mesh);
   if (edges.empty()) return false;

@@ -158,9 +158,9 @@ MomentMatrix moment_matrix(const SurfaceSamples& s) {
 MomentMatrix moment_matrix(const TriangleMesh& mesh) {
   Accumulator acc;
   for_each_quadrature_sample(mesh, [&](const Eigen::Vector3d& p, const Eigen::Vector3d& n, double a) { acc.add(p, n, a); });
-  MomentMatrix m = acc.finish();
-  m.samples = mesh.num_faces();
-  return m;
+  // finish() counts the quadrature points (3 or 6 per face), which is what the six-sample rule
+  // needs: a tetrahedron's 4 faces pin all six motions.
+  return acc.finish();
 }
 
 SurfaceSamples quadrature_samples(const TriangleMesh& mesh) {

@@ -236,7 +236,6 @@ Analysis analyze_part(const Part& part, const AnalysisOptions& options, double* 
     // are made once. (The sagitta is set after: it is not noise to subtract from C.)
     SurfaceSamples samples = quadrature_samples(part.mesh);
     MomentMatrix moments = moment_matrix(samples);
-    moments.samples = part.mesh.num_faces();
     samples.position_noise = tessellation_deviation(part.mesh);
     a = analyze(moments, samples, mesh_distance(part.mesh), options);
   } else {

@@ -1,5 +1,7 @@
 #include <reuleaux/shapes.hpp>
 
+#include <reuleaux/mesh.hpp>
+
 #include <cmath>
 #include <functional>
 #include <map>
@@ -233,29 +235,16 @@ Shape place(const Shape& s, const SE3<double>& g, double scale) {
 }
 
 SurfaceSamples sample(const Shape& s, std::size_t count, double noise, std::mt19937_64& rng) {
-  const TriangleMesh& m = s.mesh;
-  std::vector<double> cdf(m.num_faces());
-  double total = 0;
-  for (Eigen::Index f = 0; f < m.faces.cols(); ++f) {
-    const Vec3 a = m.vertices.col(m.faces(0, f)), b = m.vertices.col(m.faces(1, f)), c = m.vertices.col(m.faces(2, f));
-    total += 0.5 * (b - a).cross(c - a).norm();
-    cdf[std::size_t(f)] = total;
-  }
-  std::uniform_real_distribution<double> U(0, 1);
+  const AreaSampler sampler(s.mesh);
   std::normal_distribution<double> N(0, 1);
   SurfaceSamples out;
   out.points.resize(3, Eigen::Index(count));
   out.normals.resize(3, Eigen::Index(count));
-  out.areas = Eigen::VectorXd::Constant(Eigen::Index(count), total / double(count));
+  out.areas = Eigen::VectorXd::Constant(Eigen::Index(count), sampler.area() / double(count));
   for (std::size_t i = 0; i < count; ++i) {
-    const auto f = Eigen::Index(std::lower_bound(cdf.begin(), cdf.end(), U(rng) * total) - cdf.begin());
-    double r1 = U(rng), r2 = U(rng);
-    if (r1 + r2 > 1) r1 = 1 - r1, r2 = 1 - r2;
-    const double r0 = 1 - r1 - r2;
-    const Vec3 p = r0 * m.vertices.col(m.faces(0, f)) + r1 * m.vertices.col(m.faces(1, f)) + r2 * m.vertices.col(m.faces(2, f));
-    const Vec3 n = (r0 * m.corner_normals.col(3 * f) + r1 * m.corner_normals.col(3 * f + 1) + r2 * m.corner_normals.col(3 * f + 2)).normalized();
-    out.points.col(Eigen::Index(i)) = p + noise * Vec3(N(rng), N(rng), N(rng));
-    out.normals.col(Eigen::Index(i)) = n;
+    const SurfacePoint p = sampler.draw(rng);
+    out.points.col(Eigen::Index(i)) = point_at(s.mesh, p) + noise * Vec3(N(rng), N(rng), N(rng));
+    out.normals.col(Eigen::Index(i)) = normal_at(s.mesh, p);
   }
   return out;
 }
