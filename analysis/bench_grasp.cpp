@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
     const MomentMatrix M = moment_matrix(mesh);
     const Classification c = classify(M);
     if (c.symmetry.dof() != 0 || c.symmetry.pair == LowerPair::insufficient) return;  // not grippable
-    const Grasp g = synthesise_grasp(mesh, c.symmetry, M.frame.scale);
+    const Grasp g = synthesise_grasp(mesh, c.symmetry, M.frame);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     rows.push_back({name, g.found, g.quality.epsilon, g.best_random_epsilon > 0 ? g.quality.epsilon / g.best_random_epsilon : 0, ms});
   };

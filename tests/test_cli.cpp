@@ -197,20 +197,48 @@ TEST_CASE("cli: fk and ik on the UR5 and the helical press", "[cli][kinematics]"
   CHECK(std::abs(json::parse(hel.out)["q"][1].get<double>()) == Approx(4 * M_PI).epsilon(1e-6));
 }
 
-TEST_CASE("cli: grasp certifies a box and names the symmetry that defeats a torus", "[cli][grasp]") {
+TEST_CASE("cli: grasp certifies a box, rates given contacts and names the symmetry that defeats a torus", "[cli][grasp]") {
   const fs::path d = sample_folder("grasp");
   const Run box = run("grasp " + (d / "box.obj").string() + " --json");
   CHECK(box.status == 0);
   const json b = json::parse(box.out);
   CHECK(b["found"] == true);
-  CHECK(b["form_closure"] == true);
+  CHECK(b["certificate"]["form_closure"] == true);
+  CHECK(b["certificate"]["rank"] == 6);
   CHECK(b["contacts"].size() == 7);
   CHECK(b["epsilon"].get<double>() > 0);
-  for (const auto& m : b["multipliers"]) CHECK(m.get<double>() > 0);
-  const Run torus = run("grasp " + (d / "torus.stl").string());
+  CHECK(b["epsilon"].get<double>() >= b["searched_epsilon"].get<double>());
+  CHECK(b["refined"] == true);
+  for (const auto& m : b["multipliers"]) CHECK(m.get<double>() >= 1 - 1e-12);
+  // The printed grasp, fed back as given contacts, rates the same.
+  std::ofstream(d / "grasp.json") << box.out;
+  const Run again = run("grasp " + (d / "box.obj").string() + " --contacts " + (d / "grasp.json").string() + " --json");
+  CHECK(again.status == 0);
+  CHECK(json::parse(again.out)["epsilon"].get<double>() == Approx(b["epsilon"].get<double>()).epsilon(1e-9));
+  // Seven fingers around a vertical axis (normals through it) cannot stop the spin about it.
+  {
+    std::ofstream t(d / "ring.txt");
+    t << "# x y z nx ny nz\n";
+    for (int i = 0; i < 7; ++i) {
+      const double a = 2 * M_PI * i / 7;
+      t << std::cos(a) << " " << std::sin(a) << " " << 0.1 * i << " " << -std::cos(a) << " " << -std::sin(a) << " 0\n";
+    }
+  }
+  const Run ring = run("grasp " + (d / "box.obj").string() + " --contacts " + (d / "ring.txt").string() + " --json");
+  CHECK(ring.status == 1);
+  CHECK(json::parse(ring.out)["certificate"]["form_closure"] == false);
+  CHECK(json::parse(ring.out)["certificate"]["rank"].get<int>() < 6);
+  // Exclusion zones: no finger in the forbidden quadrant x, y > 0 (up to a face's size: faces are
+  // excluded by their centroid). Every face of the box keeps an allowed part, as closure needs.
+  const Run ex = run("grasp " + (d / "box.obj").string() + " --exclude-box 0,0,-10,10,10,10 --json");
+  CHECK(ex.status == 0);
+  for (const auto& c : json::parse(ex.out)["contacts"]) CHECK((c["point"][0].get<double>() < 0.2 || c["point"][1].get<double>() < 0.2));
+  const Run torus = run("grasp " + (d / "torus.stl").string() + " --json");
   CHECK(torus.status == 1);
-  CHECK(torus.out.find("rotation about the axis") != std::string::npos);
+  CHECK(json::parse(torus.out)["reason"].get<std::string>().find("rotation about the axis") != std::string::npos);
+  CHECK(json::parse(torus.out).contains("defeating_twist"));
   CHECK(run("grasp " + (d / "missing.stl").string()).status == 2);
-  CHECK(run("grasp " + (d / "box.obj").string() + " --fingers 5").status == 2);
+  CHECK(run("grasp " + (d / "box.obj").string() + " --fingers 6").status == 2);
+  CHECK(run("grasp " + (d / "box.obj").string() + " --contacts " + (d / "missing.txt").string()).status == 2);
   fs::remove_all(d);
 }

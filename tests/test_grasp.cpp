@@ -81,7 +81,7 @@ TEST_CASE("grasp synthesis: asymmetric parts get certified grasps, symmetric one
     TriangleMesh m = s.mesh;
     const Classification c = classify(moment_matrix(m));
     GraspOptions opt;
-    const Grasp g = synthesise_grasp(m, c.symmetry, moment_matrix(m).frame.scale, opt);
+    const Grasp g = synthesise_grasp(m, c.symmetry, moment_matrix(m).frame, opt);
     INFO(name << ": " << g.reason << " ε " << g.quality.epsilon << " (random best " << g.best_random_epsilon << ")");
     CHECK(g.found);
     CHECK(g.contacts.size() == 7);
@@ -106,7 +106,7 @@ TEST_CASE("grasp synthesis: asymmetric parts get certified grasps, symmetric one
         opt.excluded_faces.push_back(int(f));
     REQUIRE(!opt.excluded_faces.empty());
     opt.min_distance = 0.2;
-    const Grasp g = synthesise_grasp(box.mesh, classify(moment_matrix(box.mesh)).symmetry, 1.0, opt);
+    const Grasp g = synthesise_grasp(box.mesh, classify(moment_matrix(box.mesh)).symmetry, Frame{}, opt);
     CHECK(g.found);
     for (const Contact& c : g.contacts) CHECK((c.point.z() < 0.499 || c.point.y() < 1e-9));
     for (std::size_t a = 0; a < g.contacts.size(); ++a)
@@ -115,7 +115,7 @@ TEST_CASE("grasp synthesis: asymmetric parts get certified grasps, symmetric one
   for (const std::string name : {"sphere", "capped_cylinder", "torus", "cone"}) {
     const shapes::Shape s = shapes::make(name, {48, 12});
     const Classification c = classify(moment_matrix(s.mesh));
-    const Grasp g = synthesise_grasp(s.mesh, c.symmetry, 1.0);
+    const Grasp g = synthesise_grasp(s.mesh, c.symmetry, Frame{});
     INFO(name << ": " << g.reason);
     CHECK_FALSE(g.found);
     CHECK(g.reason.find("rotation about the axis") != std::string::npos);
@@ -294,7 +294,7 @@ TEST_CASE("continuous refinement raises epsilon on the cube, tetrahedron, ellips
     INFO(name << " is " << to_string(cls.symmetry.pair));
     REQUIRE(cls.symmetry.dof() == 0);
     GraspOptions opt;
-    const Grasp sampled = synthesise_grasp(mesh, cls.symmetry, M.frame.scale, opt);
+    const Grasp sampled = synthesise_grasp(mesh, cls.symmetry, M.frame, opt);
     REQUIRE(sampled.found);
     RefineReport report;
     const Grasp g = refine_grasp(mesh, sampled, opt, 40, &report);
@@ -342,7 +342,7 @@ TEST_CASE("more fingers: 8, 10 and 12-finger grasps are certified exactly", "[gr
     opt.fingers = k;
     opt.random_sets = 200;
     opt.refine_rounds = 5;
-    const Grasp g = synthesise_grasp(box, none, 1.0, opt);
+    const Grasp g = synthesise_grasp(box, none, Frame{}, opt);
     INFO(k << " fingers: " << g.reason);
     CHECK(g.found);
     CHECK(g.contacts.size() == std::size_t(k));
@@ -352,5 +352,5 @@ TEST_CASE("more fingers: 8, 10 and 12-finger grasps are certified exactly", "[gr
   }
   GraspOptions bad;
   bad.fingers = 6;
-  CHECK_FALSE(synthesise_grasp(box, none, 1.0, bad).found);
+  CHECK_FALSE(synthesise_grasp(box, none, Frame{}, bad).found);
 }

@@ -14,6 +14,7 @@
 
 #include <reuleaux/analysis.hpp>
 #include <reuleaux/mesh.hpp>
+#include <reuleaux/moment_matrix.hpp>
 #include <reuleaux/surface.hpp>
 
 #include <array>
@@ -103,8 +104,10 @@ double inward_sign(const TriangleMesh& mesh);
 
 /// Synthesises a frictionless grasp on a closed mesh: the best of `random_sets` random sets of
 /// candidates, then local search that moves one finger at a time to a nearby candidate while ε
-/// grows; torques about the candidates' centroid. A part with a continuous symmetry has none (its
-/// symmetry twist defeats every grasp); `symmetry` is checked first and named in `reason`.
-Grasp synthesise_grasp(const TriangleMesh& mesh, const Symmetry& symmetry, double torque_scale, const GraspOptions& options = {});
+/// grows. Torques are taken about `torques.centroid` and divided by `torques.scale` (pass the
+/// part's moment-matrix frame: its area centroid and RMS radius). A part with a continuous
+/// symmetry has none (its symmetry twist defeats every grasp); `symmetry` is checked first and
+/// named in `reason`.
+Grasp synthesise_grasp(const TriangleMesh& mesh, const Symmetry& symmetry, const Frame& torques, const GraspOptions& options = {});
 
 }  // namespace reuleaux

@@ -1,5 +1,5 @@
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
-add_executable(reuleaux main.cpp report.cpp batch.cpp kinematics_commands.cpp grasp_command.cpp)
+add_executable(reuleaux main.cpp report.cpp batch.cpp kinematics_commands.cpp grasp_command.cpp format.cpp)
 target_link_libraries(reuleaux PRIVATE reuleaux_io reuleaux_robot reuleaux_ipopt nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads reuleaux_warnings)
 target_compile_definitions(reuleaux PRIVATE REULEAUX_VERSION="${PROJECT_VERSION}")

@@ -1,17 +1,22 @@
-// `reuleaux grasp`.
+// `reuleaux grasp`: synthesise, refine and certify a frictionless grasp, or certify given contacts.
 #pragma once
 
 #include <CLI/CLI.hpp>
 
 #include <string>
+#include <vector>
 
 namespace reuleaux::cli {
 
 struct GraspCommandOptions {
   std::string file;
-  int fingers = 7, candidates = 2000;
+  int fingers = 7, candidates = 2000, random_sets = 1000;
+  unsigned seed = 1;
   double min_distance = 0;
-  bool json = false;
+  std::vector<int> excluded_faces;
+  std::vector<std::string> exclude_boxes;
+  std::string contacts_file;  ///< certify these contacts instead of synthesising
+  bool no_refine = false, json = false;
 };
 
 void add_grasp(CLI::App& app, GraspCommandOptions& o);

@@ -1,5 +1,7 @@
 #include "kinematics_commands.hpp"
 
+#include "format.hpp"
+
 #include <reuleaux/ik_ipopt.hpp>
 #include <reuleaux/io/robot.hpp>
 #include <reuleaux/kinematics.hpp>
@@ -14,22 +16,6 @@ namespace reuleaux::cli {
 namespace {
 
 using nlohmann::json;
-
-std::vector<double> numbers(const std::string& s, const std::string& what) {
-  std::vector<double> v;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    try {
-      std::size_t used = 0;
-      v.push_back(std::stod(item, &used));
-      if (used != item.size() && item.find_first_not_of(" \t", used) != std::string::npos) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw std::invalid_argument(what + ": '" + item + "' is not a number");
-    }
-  }
-  return v;
-}
 
 Eigen::VectorXd joint_vector(const std::string& s, const Chain& c, const std::string& what) {
   const auto v = numbers(s, what);

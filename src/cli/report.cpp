@@ -1,5 +1,7 @@
 #include "report.hpp"
 
+#include "format.hpp"
+
 #include <reuleaux/screw.hpp>
 
 #include <chrono>
@@ -13,24 +15,11 @@ namespace {
 
 using nlohmann::json;
 
-json vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
-json vec6(const Twist<double>& s) {
-  json a = json::array();
-  for (int i = 0; i < 6; ++i) a.push_back(s.coeffs(i));
-  return a;
-}
-
 std::string fmt(const char* f, double x) {
   char buf[64];
   std::snprintf(buf, sizeof buf, f, x);
   return buf;
 }
-std::string fv(const Eigen::Vector3d& v) {
-  char buf[128];
-  std::snprintf(buf, sizeof buf, "(%.6g, %.6g, %.6g)", v.x() == 0 ? 0.0 : v.x(), v.y() == 0 ? 0.0 : v.y(), v.z() == 0 ? 0.0 : v.z());
-  return buf;
-}
-
 const char* pair_in_words(LowerPair p) {
   switch (p) {
     case LowerPair::none: return "no continuous symmetry";

@@ -150,9 +150,11 @@ Contact contact_at(const TriangleMesh& mesh, const SurfacePoint& s, double inwar
   return {point_at(mesh, s), inward * normal_at(mesh, s), int(s.face)};
 }
 
-Grasp synthesise_grasp(const TriangleMesh& mesh, const Symmetry& symmetry, double L, const GraspOptions& opt) {
+Grasp synthesise_grasp(const TriangleMesh& mesh, const Symmetry& symmetry, const Frame& torques, const GraspOptions& opt) {
   Grasp g;
+  const double L = torques.scale;
   g.torque_scale = L;
+  g.torque_origin = torques.centroid;
   const int k = opt.fingers;
   if (k < 7 || k > max_fingers) {
     g.reason = "fingers must be between 7 (the least for frictionless form closure in 3D) and " + std::to_string(max_fingers);
@@ -179,10 +181,6 @@ Grasp synthesise_grasp(const TriangleMesh& mesh, const Symmetry& symmetry, doubl
   std::mt19937_64 rng(opt.seed);
   std::vector<Contact> cand;
   for (int i = 0; i < opt.candidates; ++i) cand.push_back(contact_at(mesh, sampler.draw(rng), inward));
-  // Torques about the candidates' centroid, the area centroid of the allowed surface (ε is not
-  // invariant under a change of torque origin).
-  for (const auto& c : cand) g.torque_origin += c.point;
-  g.torque_origin /= double(cand.size());
   auto quality = [&](const std::vector<int>& idx) {
     std::vector<Contact> cs;
     for (int i : idx) cs.push_back(cand[std::size_t(i)]);
