@@ -27,4 +27,9 @@ Primitive pcl_sac(const SurfaceSamples& s);
 /// min points 1 %); the shape with the most assigned points is the answer.
 Primitive cgal_ransac(const SurfaceSamples& s);
 
+/// GraspIt!'s grasp quality "epsilon": the convex hull of the wrenches (columns of a 6 × k
+/// matrix, column-major) by qhull, ε = the least distance from the origin to a facet, negative
+/// when the origin is outside. Returns NaN when qhull fails (e.g. a flat hull).
+double qhull_epsilon(const double* wrenches, int count);
+
 }  // namespace reuleaux::peers

@@ -209,7 +209,8 @@ TEST_CASE("cli: grasp certifies a box, rates given contacts and names the symmet
   CHECK(b["epsilon"].get<double>() > 0);
   CHECK(b["epsilon"].get<double>() >= b["searched_epsilon"].get<double>());
   CHECK(b["refined"] == true);
-  for (const auto& m : b["multipliers"]) CHECK(m.get<double>() >= 1 - 1e-12);
+  REQUIRE(b["certificate"]["multipliers"].size() == 7);
+  for (const auto& m : b["certificate"]["multipliers"]) CHECK(m.get<double>() >= 1 - 1e-12);
   // The printed grasp, fed back as given contacts, rates the same.
   std::ofstream(d / "grasp.json") << box.out;
   const Run again = run("grasp " + (d / "box.obj").string() + " --contacts " + (d / "grasp.json").string() + " --json");

@@ -130,67 +130,6 @@ std::vector<Contact> random_contacts(Rng& rng, int k) {
   return cs;
 }
 
-// A regular tetrahedron, wound outward.
-TriangleMesh tetrahedron() {
-  TriangleMesh m;
-  m.vertices.resize(3, 4);
-  m.vertices << 1, 1, -1, -1, 1, -1, 1, -1, 1, -1, -1, 1;
-  m.faces.resize(3, 4);
-  m.faces << 0, 0, 0, 1, 1, 2, 3, 3, 2, 3, 1, 2;
-  for (Eigen::Index f = 0; f < 4; ++f) {  // orient each face away from the centroid (the origin)
-    const Vec3 a = m.vertices.col(m.faces(0, f)), b = m.vertices.col(m.faces(1, f)), c = m.vertices.col(m.faces(2, f));
-    if ((b - a).cross(c - a).dot(a + b + c) < 0) std::swap(m.faces(1, f), m.faces(2, f));
-  }
-  return m;
-}
-
-// A bolt-like part: a hexagonal head (across corners 2, height 0.6) on a round shank (radius 0.5,
-// length 2), one closed surface. The shank alone is a surface of revolution; the head's flats
-// break the symmetry. Rings share the same n angles (n a multiple of 6, so they include the corners).
-TriangleMesh bolt(int n = 48) {
-  TriangleMesh m;
-  std::vector<Vec3> v;
-  auto ring = [&](double z, auto radius) {
-    const int first = int(v.size());
-    for (int j = 0; j < n; ++j) {
-      const double a = 2 * M_PI * j / n;
-      v.push_back({radius(a) * std::cos(a), radius(a) * std::sin(a), z});
-    }
-    return first;
-  };
-  const auto hex = [](double a) {  // distance to a regular hexagon's boundary with corners at k·60°
-    const double local = std::fmod(a, M_PI / 3) - M_PI / 6;
-    return std::cos(M_PI / 6) / std::cos(local);
-  };
-  const auto round = [](double) { return 0.5; };
-  const int top = ring(0.6, hex), head_bottom = ring(0.0, hex), shank_top = ring(0.0, round), shank_bottom = ring(-2.0, round);
-  const int top_centre = int(v.size());
-  v.push_back({0, 0, 0.6});
-  const int bottom_centre = int(v.size());
-  v.push_back({0, 0, -2.0});
-  std::vector<Eigen::Vector3i> f;
-  auto band = [&](int upper, int lower) {  // quads between two rings, wound outward
-    for (int j = 0; j < n; ++j) {
-      const int j1 = (j + 1) % n;
-      f.push_back({upper + j, lower + j, lower + j1});
-      f.push_back({upper + j, lower + j1, upper + j1});
-    }
-  };
-  band(top, head_bottom);
-  band(head_bottom, shank_top);  // the head's underside, an annulus facing down
-  band(shank_top, shank_bottom);
-  for (int j = 0; j < n; ++j) {
-    f.push_back({top_centre, top + j, top + (j + 1) % n});
-    f.push_back({bottom_centre, shank_bottom + (j + 1) % n, shank_bottom + j});
-  }
-  m.vertices.resize(3, Eigen::Index(v.size()));
-  for (std::size_t i = 0; i < v.size(); ++i) m.vertices.col(Eigen::Index(i)) = v[i];
-  m.faces.resize(3, Eigen::Index(f.size()));
-  for (std::size_t i = 0; i < f.size(); ++i) m.faces.col(Eigen::Index(i)) = f[i];
-  compute_crease_normals(m);
-  return m;
-}
-
 }  // namespace
 
 TEST_CASE("hull facets: enumeration, the simplex formula and CGAL's dD hull agree, and the exact LP agrees on closure", "[grasp]") {
@@ -281,9 +220,9 @@ TEST_CASE("the k >= 1 test is what rejects a cylinder: antipodal contacts balanc
 TEST_CASE("continuous refinement raises epsilon on the cube, tetrahedron, ellipsoid and a bolt, to a local maximum", "[grasp]") {
   Rng rng(67);
   std::vector<std::pair<std::string, TriangleMesh>> parts = {{"cube", shapes::make("box", {48, 12}).mesh},
-                                                             {"tetrahedron", tetrahedron()},
+                                                             {"tetrahedron", shapes::tetrahedron().mesh},
                                                              {"ellipsoid", shapes::place(shapes::make("ellipsoid", {48, 12}), random_motion(rng), 2.0).mesh},
-                                                             {"bolt", bolt()}};
+                                                             {"bolt", shapes::hex_bolt().mesh}};
   for (auto& [name, mesh] : parts) {
     weld_vertices(mesh);  // the shapes' faces come unshared; crossings need the adjacency
     compute_crease_normals(mesh);
@@ -349,6 +288,27 @@ TEST_CASE("more fingers: 8, 10 and 12-finger grasps are certified exactly", "[gr
     const ClosureCertificate c = certify_form_closure(g.contacts, 1.0, g.torque_origin);
     CHECK(c.form_closure);
     CHECK(std::abs(hull_epsilon(contact_wrenches(g.contacts, 1.0, g.torque_origin)) - g.quality.epsilon) < 1e-9);
+  }
+  // Three or more contacts on one flat face give wrenches that are coplanar in exact arithmetic
+  // but not in floating point (slivers for CGAL's exact hull): the tetrahedron with 12 fingers.
+  {
+    const TriangleMesh tet = shapes::tetrahedron().mesh;
+    const MomentMatrix M = moment_matrix(tet);
+    GraspOptions opt;
+    opt.fingers = 12;
+    opt.random_sets = 300;
+    const Grasp g = synthesise_grasp(tet, classify(M).symmetry, M.frame, opt);
+    REQUIRE(g.found);
+    const WrenchMatrix W = contact_wrenches(g.contacts, g.torque_scale, g.torque_origin);
+    CHECK(std::abs(hull_epsilon(W) - g.quality.epsilon) < 1e-9);
+    // ε is at most the support function in any direction.
+    Rng rng(68);
+    for (int t = 0; t < 20000; ++t) {
+      Vector6<double> u;
+      for (int i = 0; i < 6; ++i) u(i) = rng.normal();
+      u.normalize();
+      if ((u.transpose() * W).maxCoeff() < g.quality.epsilon - 1e-12) FAIL("a direction with support below ε");
+    }
   }
   GraspOptions bad;
   bad.fingers = 6;

@@ -43,6 +43,14 @@ const std::vector<std::string>& names();
 /// A shape by name, in canonical position. Throws std::invalid_argument for an unknown name.
 Shape make(const std::string& name, const Resolution& res = {});
 
+/// Two grippable parts (no continuous symmetry) that are not parametric patches, for the grasp
+/// tests and benchmark: a regular tetrahedron (corners (±1, ±1, ±1) with an even number of minus
+/// signs), and a bolt-like part, a hexagonal head (across corners 2, height 0.6) on a round shank
+/// (radius 0.5, length 2) as one closed, welded surface with crease-aware normals; `segments` (a
+/// multiple of 6) per turn.
+Shape tetrahedron();
+Shape hex_bolt(int segments = 48);
+
 /// Moves a shape (mesh and truth) by g after scaling it by `scale` about the origin.
 Shape place(const Shape& s, const SE3<double>& g, double scale);
 

@@ -85,7 +85,13 @@ double hull_epsilon(const WrenchMatrix& W) {
       for (int j = 0; j < 6; ++j) A(row, j) = p[j];
       A(row++, 6) = -1;
     }
-    const Eigen::Matrix<double, 7, 1> z = Eigen::FullPivLU<Eigen::Matrix<double, 6, 7>>(A).kernel().col(0);
+    // CGAL decides exactly on the given doubles, so wrenches that are coplanar in exact arithmetic
+    // (contacts on one flat face) but not quite in floating point give sliver cells whose
+    // hyperplane is undetermined in double precision; the neighbouring cells span that part of
+    // the boundary, so slivers are skipped.
+    const Eigen::FullPivLU<Eigen::Matrix<double, 6, 7>> lu(A);
+    if (lu.rank() < 6) continue;
+    const Eigen::Matrix<double, 7, 1> z = lu.kernel().col(0);
     double h = z(6) / z.head<6>().norm();
     if (z.head<6>().dot(inside) / z.head<6>().norm() > h) h = -h;
     eps = std::min(eps, h);

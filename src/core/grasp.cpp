@@ -1,6 +1,7 @@
 #include <reuleaux/grasp.hpp>
 
 #include <Eigen/LU>
+#include <Eigen/QR>
 #include <Eigen/SVD>
 
 #include <algorithm>
@@ -61,8 +62,10 @@ WrenchMatrix contact_wrenches(const std::vector<Contact>& contacts, double L, co
 
 int wrench_rank(const WrenchMatrix& W) {
   if (W.cols() == 0) return 0;
-  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(W).singularValues();
-  return int((s.array() > 1e-9 * std::max(1.0, s(0))).count());
+  // Rank-revealing QR of Wᵀ: |R_ii| decrease, and a column counts when above 1e-9 of the first.
+  Eigen::ColPivHouseholderQR<Eigen::Matrix<double, Eigen::Dynamic, 6>> qr(W.transpose());
+  qr.setThreshold(1e-9);
+  return int(qr.rank());
 }
 
 std::vector<WrenchFacet> wrench_hull_facets(const WrenchMatrix& W) {
@@ -72,18 +75,29 @@ std::vector<WrenchFacet> wrench_hull_facets(const WrenchMatrix& W) {
   const double tol = 1e-11 * std::max(1.0, W.cwiseAbs().maxCoeff());
   std::array<int, 6> c = {0, 1, 2, 3, 4, 5};
   do {
-    // The hyperplane u·x = h through the six: the kernel of [w_sᵀ  −1] (one-dimensional unless
-    // the six are affinely dependent, in which case they span no facet).
-    Eigen::Matrix<double, 6, 7> A;
-    for (int s = 0; s < 6; ++s) A.row(s) << W.col(c[std::size_t(s)]).transpose(), -1.0;
-    const Eigen::FullPivLU<Eigen::Matrix<double, 6, 7>> lu(A);
-    if (lu.rank() < 6) continue;
-    const Eigen::Matrix<double, 7, 1> z = lu.kernel().col(0);
-    const double len = z.head<6>().norm();
-    const Vector6<double> u = z.head<6>() / len;
-    const double h = z(6) / len;
+    // The hyperplane u·x = h through the six. Usually it misses the origin and A y = 1 (rows w_sᵀ)
+    // gives it as u = y/|y|, h = 1/|y|; when A is near singular (a plane through the origin, or six
+    // affinely dependent wrenches, which span no facet) the kernel of [A  −1] decides.
+    Eigen::Matrix<double, 6, 6> A;
+    for (int s = 0; s < 6; ++s) A.row(s) = W.col(c[std::size_t(s)]).transpose();
+    Vector6<double> u;
+    double h;
+    const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu(A);
+    const Vector6<double> pivots = lu.matrixLU().diagonal().cwiseAbs();  // a cheap conditioning proxy
+    if (pivots.minCoeff() > 1e-10 * pivots.maxCoeff()) {
+      const Vector6<double> y = lu.solve(Vector6<double>::Ones());
+      h = 1 / y.norm(), u = y * h;
+    } else {
+      Eigen::Matrix<double, 6, 7> Ah;
+      Ah << A, -Vector6<double>::Ones();
+      const Eigen::FullPivLU<Eigen::Matrix<double, 6, 7>> full(Ah);
+      if (full.rank() < 6) continue;
+      const Eigen::Matrix<double, 7, 1> z = full.kernel().col(0);
+      const double len = z.head<6>().norm();
+      u = z.head<6>() / len, h = z(6) / len;
+    }
     bool above = false, below = false;
-    for (int j = 0; j < k; ++j) {
+    for (int j = 0; j < k && !(above && below); ++j) {
       const double d = u.dot(W.col(j)) - h;
       above |= d > tol, below |= d < -tol;
     }

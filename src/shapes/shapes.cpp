@@ -216,6 +216,69 @@ const std::vector<std::string>& names() {
 
 Shape make(const std::string& name, const Resolution& res) { return build(name, res); }
 
+Shape tetrahedron() {
+  Shape s;
+  s.name = "tetrahedron";
+  TriangleMesh& m = s.mesh;
+  m.vertices.resize(3, 4);
+  m.vertices << 1, 1, -1, -1, 1, -1, 1, -1, 1, -1, -1, 1;
+  m.faces.resize(3, 4);
+  m.faces << 0, 0, 0, 1, 1, 2, 3, 3, 2, 3, 1, 2;
+  for (Eigen::Index f = 0; f < 4; ++f) {  // wind each face away from the centroid (the origin)
+    const Vec3 a = m.vertices.col(m.faces(0, f)), b = m.vertices.col(m.faces(1, f)), c = m.vertices.col(m.faces(2, f));
+    if ((b - a).cross(c - a).dot(a + b + c) < 0) std::swap(m.faces(1, f), m.faces(2, f));
+  }
+  compute_face_normals(m);
+  s.truth.size = bbox_diag(m);
+  return s;
+}
+
+Shape hex_bolt(int n) {
+  if (n < 6 || n % 6) throw std::invalid_argument("hex_bolt: segments must be a positive multiple of 6");
+  // Four rings at the same n angles (which include the hexagon's corners), joined by bands, with
+  // fans closing the top and bottom.
+  std::vector<Vec3> v;
+  auto ring = [&](double z, const std::function<double(double)>& radius) {
+    const int first = int(v.size());
+    for (int j = 0; j < n; ++j) {
+      const double a = 2 * M_PI * j / n;
+      v.push_back({radius(a) * std::cos(a), radius(a) * std::sin(a), z});
+    }
+    return first;
+  };
+  const auto hexagon = [](double a) { return std::cos(M_PI / 6) / std::cos(std::fmod(a, M_PI / 3) - M_PI / 6); };
+  const auto round = [](double) { return 0.5; };
+  const int top = ring(0.6, hexagon), head_bottom = ring(0.0, hexagon), shank_top = ring(0.0, round), shank_bottom = ring(-2.0, round);
+  const int top_centre = int(v.size());
+  v.push_back({0, 0, 0.6});
+  const int bottom_centre = int(v.size());
+  v.push_back({0, 0, -2.0});
+  std::vector<Eigen::Vector3i> f;
+  auto band = [&](int upper, int lower) {  // from an upper (or outer) ring to the next, wound outward
+    for (int j = 0; j < n; ++j) {
+      const int j1 = (j + 1) % n;
+      f.push_back({upper + j, lower + j, lower + j1});
+      f.push_back({upper + j, lower + j1, upper + j1});
+    }
+  };
+  band(top, head_bottom);
+  band(head_bottom, shank_top);  // the head's underside, an annulus facing down
+  band(shank_top, shank_bottom);
+  for (int j = 0; j < n; ++j) {
+    f.push_back({top_centre, top + j, top + (j + 1) % n});
+    f.push_back({bottom_centre, shank_bottom + (j + 1) % n, shank_bottom + j});
+  }
+  Shape s;
+  s.name = "hex_bolt";
+  s.mesh.vertices.resize(3, Eigen::Index(v.size()));
+  for (std::size_t i = 0; i < v.size(); ++i) s.mesh.vertices.col(Eigen::Index(i)) = v[i];
+  s.mesh.faces.resize(3, Eigen::Index(f.size()));
+  for (std::size_t i = 0; i < f.size(); ++i) s.mesh.faces.col(Eigen::Index(i)) = f[i];
+  compute_crease_normals(s.mesh);
+  s.truth.size = bbox_diag(s.mesh);
+  return s;
+}
+
 Shape place(const Shape& s, const SE3<double>& g, double scale) {
   Shape out = s;
   out.mesh.vertices = (g.R * (scale * s.mesh.vertices)).colwise() + g.t;
