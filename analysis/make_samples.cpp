@@ -6,6 +6,8 @@
 #include <reuleaux/io/write.hpp>
 #include <reuleaux/shapes.hpp>
 
+#include "format.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -17,24 +19,10 @@ using nlohmann::json;
 
 namespace {
 
-json vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
-
 json label(const shapes::Shape& s, const std::string& kind) {
   const shapes::Truth& t = s.truth;
   json j = {{"class", to_string(t.pair)}, {"kind", kind}, {"size", t.size}, {"shape", s.name}};
-  switch (t.pair) {
-    case LowerPair::revolute:
-    case LowerPair::helical:
-    case LowerPair::cylindrical:
-      j["axis"] = {{"point", vec(t.axis_point)}, {"direction", vec(t.axis_direction)}};
-      if (t.pair == LowerPair::helical) j["pitch"] = t.pitch;
-      if (t.pair == LowerPair::cylindrical) j["radius"] = t.radius;
-      break;
-    case LowerPair::prismatic: j["direction"] = vec(t.direction); break;
-    case LowerPair::spherical: j["center"] = vec(t.center), j["radius"] = t.radius; break;
-    case LowerPair::planar: j["normal"] = vec(t.normal), j["point"] = vec(t.point); break;
-    default: break;
-  }
+  cli::put_pair_parameters(j, t.pair, t);
   return j;
 }
 

@@ -113,12 +113,23 @@ TEST_CASE("grasp synthesis: asymmetric parts get certified grasps, symmetric one
       for (std::size_t b = a + 1; b < g.contacts.size(); ++b) CHECK((g.contacts[a].point - g.contacts[b].point).norm() >= 0.2);
   }
   for (const std::string name : {"sphere", "capped_cylinder", "torus", "cone"}) {
-    const shapes::Shape s = shapes::make(name, {48, 12});
+    const shapes::Shape s = shapes::place(shapes::make(name, {48, 12}), random_motion(rng), 3.0);
     const Classification c = classify(moment_matrix(s.mesh));
     const Grasp g = synthesise_grasp(s.mesh, c.symmetry, Frame{});
     INFO(name << ": " << g.reason);
     CHECK_FALSE(g.found);
     CHECK(g.reason.find("rotation about the axis") != std::string::npos);
+    // The right twist: a rotation about the true axis (through the true centre for the sphere),
+    // hence tangent to the exact surface normals at every vertex.
+    REQUIRE(!c.symmetry.twists.empty());
+    const Twist<double>& t = c.symmetry.twists[0];
+    if (name != "sphere") CHECK(t.omega().normalized().cross(s.truth.axis_direction).norm() < 1e-3);
+    double worst = 0;
+    for (Eigen::Index k = 0; k < s.mesh.corner_normals.cols(); ++k) {
+      const Vec3 p = s.mesh.vertices.col(s.mesh.faces(k % 3, k / 3)), v = t.velocity(p);
+      if (v.norm() > 1e-6 * s.truth.size) worst = std::max(worst, std::abs(s.mesh.corner_normals.col(k).dot(v)) / v.norm());
+    }
+    CHECK(worst < 2e-3);
   }
 }
 

@@ -23,7 +23,7 @@ struct RefineReport {
 
 /// Refines `grasp` (from synthesise_grasp on the same mesh; its torque origin and scale are kept)
 /// subject to the exclusion zones and finger distance of `options`. Returns the grasp unchanged
-/// when it has no contacts.
+/// when it has no contacts or a contact's face is not a face of `mesh`.
 Grasp refine_grasp(const TriangleMesh& mesh, const Grasp& grasp, const GraspOptions& options = {}, int max_rounds = 40, RefineReport* report = nullptr);
 
 }  // namespace reuleaux

@@ -97,7 +97,8 @@ class GraspProgram : public Ipopt::TNLP {
     for (const WrenchFacet& f : facets_) g[r++] = facet_offset(W_, f) - x[2 * k_];
     for (int i = 0; i < k_; ++i) g[r++] = x[2 * i] + x[2 * i + 1];
     for (const auto& [a, b] : pairs_) g[r++] = (moving_[std::size_t(a)].contact.point - moving_[std::size_t(b)].contact.point).squaredNorm() - d2_;
-    return r == m;
+    // A facet through the origin has no finite offset: tell Ipopt to step back.
+    return r == m && Eigen::Map<const Eigen::VectorXd>(g, m).allFinite();
   }
   bool eval_jac_g(Index n, const Number* x, bool, Index m, Index, Index* row, Index* col, Number* values) override {
     if (!values) {
@@ -193,6 +194,8 @@ bool far_enough(const std::vector<Contact>& cs, double d) {
 Grasp refine_grasp(const TriangleMesh& mesh, const Grasp& start, const GraspOptions& opt, int max_rounds, RefineReport* report) {
   Grasp best = start;
   if (start.contacts.empty()) return best;
+  for (const Contact& c : start.contacts)
+    if (c.face < 0 || c.face >= mesh.faces.cols()) return best;  // not on this mesh: nothing to slide along
   const double L = start.torque_scale, inward = inward_sign(mesh);
   const Eigen::Vector3d& origin = start.torque_origin;
   const Eigen::Matrix3Xi neighbours = face_neighbours(mesh);
@@ -228,7 +231,7 @@ Grasp refine_grasp(const TriangleMesh& mesh, const Grasp& start, const GraspOpti
     std::vector<Contact> moved;
     for (const SurfacePoint& s : points) moved.push_back(contact_at(mesh, s, inward));
     const GraspQuality q = grasp_quality(moved, L, origin);
-    if (q.epsilon > best.quality.epsilon * (1 + 1e-9) && far_enough(moved, opt.min_distance)) {
+    if (q.epsilon > best.quality.epsilon + 1e-9 * std::abs(best.quality.epsilon) && far_enough(moved, opt.min_distance)) {
       best.contacts = moved, best.quality = q, stale = 0;
     } else {
       ++stale;

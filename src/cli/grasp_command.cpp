@@ -112,6 +112,8 @@ void add_grasp(CLI::App& app, GraspCommandOptions& o) {
   c->add_option("--candidates", o.candidates, "Surface points drawn by area as contact candidates")->capture_default_str()->check(CLI::PositiveNumber);
   c->add_option("--random-sets", o.random_sets, "Random finger sets tried before the local search")->capture_default_str()->check(CLI::PositiveNumber);
   c->add_option("--seed", o.seed, "Random seed")->capture_default_str();
+  c->add_option("--torque-length", o.torque_length, "Length the torques are divided by in ε, file units (default: the part's RMS radius)")
+      ->check(CLI::PositiveNumber);
   c->add_option("--min-distance", o.min_distance, "Least distance between fingers, file units")->capture_default_str()->check(CLI::NonNegativeNumber);
   c->add_option("--exclude-faces", o.excluded_faces, "Faces no finger may touch (0-based indices, comma-separated)")->delimiter(',');
   c->add_option("--exclude-box", o.exclude_boxes, "No finger on faces whose centroid is in the box x0,y0,z0,x1,y1,z1 (file units; repeatable)");
@@ -121,9 +123,10 @@ void add_grasp(CLI::App& app, GraspCommandOptions& o) {
                 "pointing into the part");
   c->add_flag("--json", o.json, "Print JSON");
   c->footer("ε is the Ferrari–Canny quality: the radius of the largest ball about the origin inside the convex hull of the contact\n"
-            "wrenches (p − c) × n / L and n, with c the part's area centroid and L its RMS radius (both reported). The certificate\n"
-            "is an exact linear program: rank 6 and multipliers k ≥ 1 that balance the wrenches. Without closure a twist that\n"
-            "every contact allows is given. A part with a continuous symmetry has no grasp: its symmetry twist is reported.\n"
+            "wrenches (p − c) × n / L and n, with c the part's area centroid and L its RMS radius or --torque-length (both\n"
+            "reported). The certificate is an exact linear program: rank 6 and multipliers k ≥ 1 that balance the wrenches.\n"
+            "Without closure a twist that every contact allows is given. A part with a continuous symmetry has no grasp: its\n"
+            "symmetry twist is reported.\n"
             "Exit status: 0 form closure, 1 none, 2 usage or input error.\n"
             "Examples:\n  reuleaux grasp meshes/generated/box.off --json\n  reuleaux grasp part.stl --fingers 9 --exclude-box -1,-1,0.9,1,1,2\n"
             "  reuleaux grasp part.stl --contacts fingers.txt");
@@ -133,7 +136,8 @@ int run_grasp(const GraspCommandOptions& o) {
   try {
     const io::Part part = io::load_part(o.file);
     const Analysis a = io::analyze_part(part);
-    const Frame& torques = a.moments.frame;
+    Frame torques = a.moments.frame;
+    if (o.torque_length > 0) torques.scale = o.torque_length;
     Grasp g;
     ClosureCertificate cert;
     RefineReport refine;
@@ -183,7 +187,8 @@ int run_grasp(const GraspCommandOptions& o) {
       std::cout << j.dump() << "\n";
     } else if (g.found) {
       std::cout << o.file << ": form closure with " << g.contacts.size() << " frictionless fingers, ε = " << g.quality.epsilon << "\n"
-                << "  torques about " << fv(g.torque_origin) << " divided by " << g.torque_scale << " (the part's area centroid and RMS radius)\n";
+                << "  torques about " << fv(g.torque_origin) << " (the part's area centroid) divided by " << g.torque_scale
+                << (o.torque_length > 0 ? " (--torque-length)" : " (its RMS radius)") << "\n";
       if (o.contacts_file.empty())
         std::cout << "  ε: best of " << o.random_sets << " random sets " << g.best_random_epsilon << ", after local search " << g.searched_epsilon
                   << (refined ? ", refined on the surface (" + std::to_string(refine.rounds) + " Ipopt rounds)" : std::string()) << "\n";

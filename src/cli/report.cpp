@@ -101,19 +101,7 @@ json to_json(const Result& r) {
   j["noise_rms_angle"] = a.classification.noise_rms_angle;
   json sym = {{"class", to_string(s.pair)}, {"dof", s.dof()}, {"margin", s.margin}, {"residual", s.residual}};
   if (!s.reason.empty()) sym["reason"] = s.reason;
-  switch (s.pair) {
-    case LowerPair::revolute:
-    case LowerPair::helical:
-    case LowerPair::cylindrical:
-      sym["axis"] = {{"point", vec(s.axis_point)}, {"direction", vec(s.axis_direction)}};
-      if (s.pair == LowerPair::helical) sym["pitch"] = s.pitch;
-      if (s.pair == LowerPair::cylindrical) sym["radius"] = s.radius;
-      break;
-    case LowerPair::prismatic: sym["direction"] = vec(s.direction); break;
-    case LowerPair::spherical: sym["center"] = vec(s.center), sym["radius"] = s.radius; break;
-    case LowerPair::planar: sym["normal"] = vec(s.normal), sym["point"] = vec(s.point); break;
-    default: break;
-  }
+  put_pair_parameters(sym, s.pair, s);
   json tw = json::array();
   for (const auto& t : s.twists) tw.push_back(vec6(t));
   sym["twists"] = tw;
