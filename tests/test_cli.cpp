@@ -2,6 +2,7 @@
 // a batch, and resuming an interrupted batch.
 #include <catch2/catch.hpp>
 
+#include <reuleaux/io/part.hpp>
 #include <reuleaux/io/write.hpp>
 #include <reuleaux/shapes.hpp>
 
@@ -229,11 +230,21 @@ TEST_CASE("cli: grasp certifies a box, rates given contacts and names the symmet
   CHECK(ring.status == 1);
   CHECK(json::parse(ring.out)["certificate"]["form_closure"] == false);
   CHECK(json::parse(ring.out)["certificate"]["rank"].get<int>() < 6);
-  // Exclusion zones: no finger in the forbidden quadrant x, y > 0 (up to a face's size: faces are
-  // excluded by their centroid). Every face of the box keeps an allowed part, as closure needs.
+  // Exclusion zones: no finger on a face whose centroid is in the quadrant x, y > 0 (faces of the
+  // mesh as loaded, which the reported face indices refer to). Every side of the box keeps an
+  // allowed part, as closure needs.
   const Run ex = run("grasp " + (d / "box.obj").string() + " --exclude-box 0,0,-10,10,10,10 --json");
   CHECK(ex.status == 0);
-  for (const auto& c : json::parse(ex.out)["contacts"]) CHECK((c["point"][0].get<double>() < 0.2 || c["point"][1].get<double>() < 0.2));
+  const json excluded = json::parse(ex.out);
+  const reuleaux::io::Part loaded = reuleaux::io::load_part((d / "box.obj").string());
+  REQUIRE(excluded["contacts"].size() == 7);
+  for (const auto& c : excluded["contacts"]) {
+    const int f = c["face"].get<int>();
+    REQUIRE((f >= 0 && f < loaded.mesh.faces.cols()));
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k) centroid += loaded.mesh.vertices.col(loaded.mesh.faces(k, f)) / 3;
+    CHECK((centroid.x() < 0 || centroid.y() < 0));
+  }
   const Run torus = run("grasp " + (d / "torus.stl").string() + " --json");
   CHECK(torus.status == 1);
   CHECK(json::parse(torus.out)["reason"].get<std::string>().find("rotation about the axis") != std::string::npos);

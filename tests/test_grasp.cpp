@@ -325,3 +325,23 @@ TEST_CASE("more fingers: 8, 10 and 12-finger grasps are certified exactly", "[gr
   bad.fingers = 6;
   CHECK_FALSE(synthesise_grasp(box, none, Frame{}, bad).found);
 }
+
+TEST_CASE("epsilon and the certificate do not depend on the frame or the unit of length", "[grasp]") {
+  // Moving contacts and torque origin together, or measuring in other units with the torque length
+  // converted too, changes no wrench pairing: ε, the closure verdict and the multipliers stay.
+  Rng rng(69);
+  for (int t = 0; t < 200; ++t) {
+    const int k = 7 + t % 3;
+    const std::vector<Contact> cs = random_contacts(rng, k);
+    const Vec3 origin = rng.in_ball(0.3);
+    const double L = rng.uniform(0.5, 2), unit = std::pow(10.0, rng.uniform(-3, 3));
+    const SE3<double> g = random_motion(rng);
+    std::vector<Contact> moved = cs;
+    for (Contact& c : moved) c.point = unit * (g * c.point), c.normal = g.R * c.normal;
+    const GraspQuality a = grasp_quality(cs, L, origin), b = grasp_quality(moved, unit * L, unit * (g * origin));
+    CHECK(a.form_closure == b.form_closure);
+    CHECK(std::abs(a.epsilon - b.epsilon) < 1e-9);
+    if (k == 7 && a.form_closure) CHECK((a.multipliers - b.multipliers).norm() < 1e-9);
+    CHECK(certify_form_closure(moved, unit * L, unit * (g * origin)).form_closure == a.form_closure);
+  }
+}
