@@ -78,6 +78,7 @@ struct GraspOptions {
   int fingers = 7;                  ///< 7 … max_fingers
   int candidates = 2000;            ///< surface points drawn by area as contact candidates
   int random_sets = 1000;           ///< random sets tried before the local search
+  int starts = 3;                   ///< the best random sets the local search starts from
   int refine_rounds = 40;           ///< local search rounds over neighbouring candidates
   double min_distance = 0;          ///< between fingers, input units
   std::vector<int> excluded_faces;  ///< faces no finger may touch (exclusion zones)
@@ -102,9 +103,9 @@ Contact contact_at(const TriangleMesh& mesh, const SurfacePoint& s, double inwar
 /// −1 when the mesh's winding points out (positive signed volume), +1 when it points in.
 double inward_sign(const TriangleMesh& mesh);
 
-/// Synthesises a frictionless grasp on a closed mesh: the best of `random_sets` random sets of
-/// candidates, then local search that moves one finger at a time to a nearby candidate while ε
-/// grows. Torques are taken about `torques.centroid` and divided by `torques.scale` (pass the
+/// Synthesises a frictionless grasp on a closed mesh: the best `starts` of `random_sets` random
+/// sets of candidates, each improved by local search that moves one finger at a time to a nearby
+/// candidate while ε grows; the best result wins. Torques are taken about `torques.centroid` and divided by `torques.scale` (pass the
 /// part's moment-matrix frame: its area centroid and RMS radius). A part with a continuous
 /// symmetry has none (its symmetry twist defeats every grasp); `symmetry` is checked first and
 /// named in `reason`.

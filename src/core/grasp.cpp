@@ -204,16 +204,22 @@ Grasp synthesise_grasp(const TriangleMesh& mesh, const Symmetry& symmetry, const
     return grasp_quality(cs, L, g.torque_origin).epsilon;
   };
   std::uniform_int_distribution<int> pick(0, int(cand.size()) - 1);
-  std::vector<int> best(static_cast<std::size_t>(k), 0);
-  double best_eps = -1e18;
+  // The best `starts` random sets (ε, indices), best first.
+  std::vector<std::pair<double, std::vector<int>>> starts;
+  const auto keep = static_cast<std::size_t>(std::max(1, opt.starts));
   for (int t = 0; t < opt.random_sets; ++t) {
     std::vector<int> idx(static_cast<std::size_t>(k));
     for (int& i : idx) i = pick(rng);
     const double e = quality(idx);
-    if (e > best_eps) best_eps = e, best = idx;
+    if (starts.size() < keep || e > starts.back().first) {
+      starts.emplace_back(e, idx);
+      std::sort(starts.begin(), starts.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+      if (starts.size() > keep) starts.pop_back();
+    }
   }
-  g.best_random_epsilon = best_eps;
-  // Local search: move one finger to one of its 12 nearest candidates when that raises ε.
+  g.best_random_epsilon = starts.front().first;
+  // Local search from each start: move one finger to one of its 12 nearest candidates when that
+  // raises ε; the best local optimum wins.
   const int near = std::min<int>(12, int(cand.size()) - 1);
   std::vector<std::vector<int>> neighbours(cand.size());
   for (std::size_t i = 0; i < cand.size(); ++i) {
@@ -223,16 +229,21 @@ Grasp synthesise_grasp(const TriangleMesh& mesh, const Symmetry& symmetry, const
     std::partial_sort(d.begin(), d.begin() + near, d.end());
     for (int n = 0; n < near; ++n) neighbours[i].push_back(d[std::size_t(n)].second);
   }
-  for (int round = 0; round < opt.refine_rounds; ++round) {
-    bool improved = false;
-    for (int f = 0; f < k; ++f)
-      for (int nb : neighbours[std::size_t(best[std::size_t(f)])]) {
-        std::vector<int> trial = best;
-        trial[std::size_t(f)] = nb;
-        const double e = quality(trial);
-        if (e > best_eps) best_eps = e, best = trial, improved = true;
-      }
-    if (!improved) break;
+  std::vector<int> best;
+  double best_eps = -std::numeric_limits<double>::infinity();
+  for (auto& [eps, set] : starts) {
+    for (int round = 0; round < opt.refine_rounds; ++round) {
+      bool improved = false;
+      for (int f = 0; f < k; ++f)
+        for (int nb : neighbours[std::size_t(set[std::size_t(f)])]) {
+          std::vector<int> trial = set;
+          trial[std::size_t(f)] = nb;
+          const double e = quality(trial);
+          if (e > eps) eps = e, set = trial, improved = true;
+        }
+      if (!improved) break;
+    }
+    if (eps > best_eps) best_eps = eps, best = set;
   }
   for (int i : best) g.contacts.push_back(cand[std::size_t(i)]);
   g.quality = grasp_quality(g.contacts, L, g.torque_origin);
