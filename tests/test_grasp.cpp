@@ -345,3 +345,28 @@ TEST_CASE("epsilon and the certificate do not depend on the frame or the unit of
     CHECK(certify_form_closure(moved, unit * L, unit * (g * origin)).form_closure == a.form_closure);
   }
 }
+
+TEST_CASE("refinement keeps exclusion zones and the finger distance", "[grasp]") {
+  // Half of the box's +z face is forbidden and fingers must stay 0.6 apart (the box is 2 × 1.4 × 1).
+  TriangleMesh box = shapes::make("box", {48, 12}).mesh;
+  weld_vertices(box);
+  compute_crease_normals(box);
+  GraspOptions opt;
+  std::vector<bool> forbidden(std::size_t(box.faces.cols()), false);
+  for (Eigen::Index f = 0; f < box.faces.cols(); ++f) {
+    const Vec3 c = (box.vertices.col(box.faces(0, f)) + box.vertices.col(box.faces(1, f)) + box.vertices.col(box.faces(2, f))) / 3;
+    if (c.z() > 0.499 && c.y() > 0) opt.excluded_faces.push_back(int(f)), forbidden[std::size_t(f)] = true;
+  }
+  opt.min_distance = 0.6;
+  const MomentMatrix M = moment_matrix(box);
+  const Grasp start = synthesise_grasp(box, classify(M).symmetry, M.frame, opt);
+  REQUIRE(start.found);
+  RefineReport report;
+  const Grasp g = refine_grasp(box, start, opt, 40, &report);
+  INFO("searched " << start.quality.epsilon << ", refined " << g.quality.epsilon << ", crossings " << report.crossings);
+  CHECK(g.found);
+  CHECK(g.quality.epsilon >= start.quality.epsilon);
+  for (const Contact& c : g.contacts) CHECK_FALSE(forbidden[std::size_t(c.face)]);
+  for (std::size_t a = 0; a < g.contacts.size(); ++a)
+    for (std::size_t b = a + 1; b < g.contacts.size(); ++b) CHECK((g.contacts[a].point - g.contacts[b].point).norm() >= 0.6 * (1 - 1e-9));
+}
