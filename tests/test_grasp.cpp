@@ -370,3 +370,17 @@ TEST_CASE("refinement keeps exclusion zones and the finger distance", "[grasp]")
   for (std::size_t a = 0; a < g.contacts.size(); ++a)
     for (std::size_t b = a + 1; b < g.contacts.size(); ++b) CHECK((g.contacts[a].point - g.contacts[b].point).norm() >= 0.6 * (1 - 1e-9));
 }
+
+TEST_CASE("fewer than 7 contacts never close, and always leave an escape every contact allows", "[grasp]") {
+  Rng rng(70);
+  for (int t = 0; t < 300; ++t) {
+    const int k = 1 + t % 6;
+    const std::vector<Contact> cs = random_contacts(rng, k);
+    const GraspQuality q = grasp_quality(cs, 1.0, rng.in_ball(0.5));
+    CHECK_FALSE(q.form_closure);
+    CHECK(q.escape.coeffs.norm() == Approx(1.0));
+    for (const Contact& c : cs) CHECK(c.normal.dot(q.escape.velocity(c.point)) >= -1e-9);
+    CHECK_FALSE(certify_form_closure(cs, 1.0).form_closure);
+  }
+  CHECK_THROWS_AS(grasp_quality(random_contacts(rng, max_fingers + 1), 1.0), std::invalid_argument);
+}

@@ -71,7 +71,9 @@ struct GraspQuality {
   Twist<double> escape;         ///< without closure: a twist that every contact allows (w·s ≥ 0)
 };
 
-/// Quality of 1 to `max_fingers` contacts, torques about `origin` divided by `torque_scale`.
+/// Quality of 1 to `max_fingers` contacts (more throw std::invalid_argument), torques about
+/// `origin` divided by `torque_scale`. Without closure, `escape` is set whenever a twist allowed
+/// by every contact exists (always, for fewer than 7).
 GraspQuality grasp_quality(const std::vector<Contact>& contacts, double torque_scale, const Eigen::Vector3d& origin = Eigen::Vector3d::Zero());
 
 struct GraspOptions {

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <limits>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 namespace reuleaux {
 namespace {
@@ -127,6 +129,7 @@ GraspQuality grasp_quality(const std::vector<Contact>& contacts, double L, const
   GraspQuality q;
   const auto k = Eigen::Index(contacts.size());
   if (k == 0) return q;
+  if (k > max_fingers) throw std::invalid_argument("grasp_quality: " + std::to_string(k) + " contacts; at most " + std::to_string(max_fingers));
   const WrenchMatrix W = contact_wrenches(contacts, L, origin);
   q.rank = wrench_rank(W);
   if (q.rank < 6) {
@@ -134,22 +137,24 @@ GraspQuality grasp_quality(const std::vector<Contact>& contacts, double L, const
     q.escape = unscaled_twist(Eigen::JacobiSVD<Eigen::MatrixXd>(W, Eigen::ComputeFullU).matrixU().col(5), L, origin);
     return q;
   }
-  if (k == 6) {
-    // Six independent wrenches: the twist with wᵢ·s = 1 lifts every finger off at once.
-    q.escape = unscaled_twist(W.transpose().fullPivLu().solve(Vector6<double>::Ones()), L, origin);
-    return q;
-  }
   if (k == 7) {
     simplex_quality(W, L, origin, q);
-    return q;
+  } else if (k > 7) {
+    const std::vector<WrenchFacet> facets = wrench_hull_facets(W);
+    if (!facets.empty()) {
+      const auto worst = std::min_element(facets.begin(), facets.end(), [](const WrenchFacet& a, const WrenchFacet& b) { return a.offset < b.offset; });
+      q.epsilon = worst->offset;
+      q.form_closure = q.epsilon > 0;
+      // Every wrench has u·w ≤ offset ≤ 0 for the worst facet: the twist −u is allowed by all.
+      if (!q.form_closure) q.escape = unscaled_twist(-worst->normal, L, origin);
+    }
   }
-  const std::vector<WrenchFacet> facets = wrench_hull_facets(W);
-  if (facets.empty()) return q;
-  const auto worst = std::min_element(facets.begin(), facets.end(), [](const WrenchFacet& a, const WrenchFacet& b) { return a.offset < b.offset; });
-  q.epsilon = worst->offset;
-  q.form_closure = q.epsilon > 0;
-  // Every wrench has u·w ≤ offset ≤ 0 for the worst facet: the twist −u is allowed by all.
-  if (!q.form_closure) q.escape = unscaled_twist(-worst->normal, L, origin);
+  if (!q.form_closure && q.escape.coeffs.isZero()) {
+    // No separating facet: six contacts, or wrenches on one hyperplane that misses the origin.
+    // Then the twist with wᵢ·s = 1 for all i exists and lifts every finger off at once.
+    const Vector6<double> s = W.transpose().colPivHouseholderQr().solve(Eigen::VectorXd::Ones(k));
+    if ((W.transpose() * s).minCoeff() > 0.5) q.escape = unscaled_twist(s, L, origin);
+  }
   return q;
 }
 
