@@ -135,6 +135,14 @@ TEST_CASE("grasp synthesis: asymmetric parts get certified grasps, symmetric one
 
 namespace {
 
+// Weights of corners 1 and 2 of the contact's face at its point (least squares on the edges).
+Eigen::Vector2d barycentric(const TriangleMesh& mesh, const Contact& c) {
+  const Vec3 a = mesh.vertices.col(mesh.faces(0, c.face));
+  Eigen::Matrix<double, 3, 2> E;
+  E << mesh.vertices.col(mesh.faces(1, c.face)) - a, mesh.vertices.col(mesh.faces(2, c.face)) - a;
+  return E.colPivHouseholderQr().solve(c.point - a);
+}
+
 std::vector<Contact> random_contacts(Rng& rng, int k) {
   std::vector<Contact> cs;
   for (int i = 0; i < k; ++i) cs.push_back({rng.in_ball(1), rng.unit(), -1});
@@ -261,7 +269,7 @@ TEST_CASE("continuous refinement raises epsilon on the cube, tetrahedron, ellips
       const Vec3 a = mesh.vertices.col(mesh.faces(0, c.face)), b = mesh.vertices.col(mesh.faces(1, c.face)), cc = mesh.vertices.col(mesh.faces(2, c.face));
       const Vec3 fn = (b - a).cross(cc - a).normalized();
       CHECK(std::abs((c.point - a).dot(fn)) < 1e-9);
-      const Eigen::Vector2d bary = (Eigen::Matrix<double, 3, 2>() << b - a, cc - a).finished().colPivHouseholderQr().solve(c.point - a);
+      const Eigen::Vector2d bary = barycentric(mesh, c);
       CHECK((bary.array() >= -1e-9).all());
       CHECK(bary.sum() <= 1 + 1e-9);
       CHECK((c.normal - inward * normal_at(mesh, {c.face, bary(0), bary(1)})).norm() < 1e-9);
@@ -272,8 +280,7 @@ TEST_CASE("continuous refinement raises epsilon on the cube, tetrahedron, ellips
     for (int t = 0; t < 300; ++t) {
       std::vector<Contact> moved = g.contacts;
       Contact& c = moved[std::size_t(t) % moved.size()];
-      const Vec3 a = mesh.vertices.col(mesh.faces(0, c.face)), b = mesh.vertices.col(mesh.faces(1, c.face)), cc = mesh.vertices.col(mesh.faces(2, c.face));
-      Eigen::Vector2d bary = (Eigen::Matrix<double, 3, 2>() << b - a, cc - a).finished().colPivHouseholderQr().solve(c.point - a);
+      Eigen::Vector2d bary = barycentric(mesh, c);
       bary += 1e-3 * Eigen::Vector2d(rng.normal(), rng.normal());
       if (bary.minCoeff() < 0 || bary.sum() > 1) continue;
       ++tried;

@@ -39,8 +39,18 @@ WrenchMatrix contact_wrenches(const std::vector<Contact>& contacts, double torqu
 /// v = ṽ − ω × origin.
 Twist<double> unscaled_twist(const Vector6<double>& scaled, double torque_scale, const Eigen::Vector3d& origin);
 
-/// Numerical rank of W: singular values above 1e-9 of the largest (and of 1).
+/// Numerical rank of W (rank-revealing QR, pivots above 1e-9 of the largest).
 int wrench_rank(const WrenchMatrix& W);
+
+/// A unit twist orthogonal to every column of W, in input coordinates: a motion every contact
+/// allows both ways. Meaningful when wrench_rank(W) < 6 (else it is the least constrained one).
+Twist<double> null_twist(const WrenchMatrix& W, double torque_scale, const Eigen::Vector3d& origin);
+
+/// The hyperplane u·x = h, |u| = 1, through the six rows of A (points of R⁶). Usually it misses
+/// the origin and A y = 1 gives it as u = y/|y|, h = 1/|y|; when A is near singular (a plane
+/// through the origin, or six affinely dependent points) the kernel of [A  −1] decides. False when
+/// the six are affinely dependent (numerically) and span no hyperplane.
+bool hyperplane_through(const Eigen::Matrix<double, 6, 6>& A, Vector6<double>& u, double& h);
 
 /// A facet of the convex hull of the columns of W: the hyperplane through six of them.
 struct WrenchFacet {
@@ -97,6 +107,12 @@ struct Grasp {
   double searched_epsilon = 0;      ///< after the discrete local search (before any refinement)
   std::string reason;               ///< when not found
 };
+
+/// `mask[f]` true for the listed faces (indices outside the mesh are ignored).
+std::vector<bool> face_mask(const TriangleMesh& mesh, const std::vector<int>& faces);
+
+/// True when every two contacts are at least `min_distance` apart.
+bool fingers_apart(const std::vector<Contact>& contacts, double min_distance);
 
 /// Contact at a surface point, pushing along the inward normal (normal_at with the mesh's winding
 /// made outward by `inward` = −1, or inward-wound meshes by +1).

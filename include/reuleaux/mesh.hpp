@@ -54,6 +54,10 @@ struct SurfacePoint {
 
 Eigen::Vector3d point_at(const TriangleMesh& mesh, const SurfacePoint& s);
 
+/// The corner normals blended by barycentric weight, not normalised (for a caller that
+/// differentiates the normal). Precondition: mesh.smooth().
+Eigen::Vector3d blended_corner_normal(const TriangleMesh& mesh, const SurfacePoint& s);
+
 /// The normal the mesh stands for at s: the Phong interpolation of the corner normals when the mesh
 /// has them, else the face normal; oriented by the face's winding either way.
 Eigen::Vector3d normal_at(const TriangleMesh& mesh, const SurfacePoint& s);

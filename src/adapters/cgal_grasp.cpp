@@ -6,9 +6,6 @@
 #include <CGAL/QP_models.h>
 #include <CGAL/Triangulation.h>
 
-#include <Eigen/LU>
-#include <Eigen/SVD>
-
 #include <limits>
 
 namespace reuleaux {
@@ -25,7 +22,7 @@ ClosureCertificate certify_form_closure(const std::vector<Contact>& contacts, do
   const int k = int(W.cols());
   c.rank = wrench_rank(W);
   if (c.rank < 6) {
-    if (k > 0) c.escape = unscaled_twist(Eigen::JacobiSVD<Eigen::MatrixXd>(W, Eigen::ComputeFullU).matrixU().col(5), L, origin);
+    if (k > 0) c.escape = null_twist(W, L, origin);
     return c;
   }
   {
@@ -76,24 +73,23 @@ double hull_epsilon(const WrenchMatrix& W) {
   double eps = std::numeric_limits<double>::infinity();
   for (const auto& cell : cells) {
     // The facet's hyperplane u·x = h through its six finite vertices, oriented away from `inside`.
-    Eigen::Matrix<double, 6, 7> A;
+    Eigen::Matrix<double, 6, 6> A;
     int row = 0;
     for (int v = 0; v <= 6; ++v) {
       const auto vertex = cell->vertex(v);
       if (t.is_infinite(vertex)) continue;
       const auto& p = vertex->point();
       for (int j = 0; j < 6; ++j) A(row, j) = p[j];
-      A(row++, 6) = -1;
+      ++row;
     }
     // CGAL decides exactly on the given doubles, so wrenches that are coplanar in exact arithmetic
     // (contacts on one flat face) but not quite in floating point give sliver cells whose
     // hyperplane is undetermined in double precision; the neighbouring cells span that part of
     // the boundary, so slivers are skipped.
-    const Eigen::FullPivLU<Eigen::Matrix<double, 6, 7>> lu(A);
-    if (lu.rank() < 6) continue;
-    const Eigen::Matrix<double, 7, 1> z = lu.kernel().col(0);
-    double h = z(6) / z.head<6>().norm();
-    if (z.head<6>().dot(inside) / z.head<6>().norm() > h) h = -h;
+    Vector6<double> u;
+    double h;
+    if (!hyperplane_through(A, u, h)) continue;
+    if (u.dot(inside) > h) h = -h;
     eps = std::min(eps, h);
   }
   return eps;

@@ -31,8 +31,7 @@ MovingContact moving_contact(const TriangleMesh& mesh, const SurfacePoint& s, do
   mc.dpoint << mesh.vertices.col(mesh.faces(1, f)) - v0, mesh.vertices.col(mesh.faces(2, f)) - v0;
   Eigen::Matrix<double, 3, 2> dn = Eigen::Matrix<double, 3, 2>::Zero();
   if (mesh.smooth()) {
-    const double b0 = 1 - s.b1 - s.b2;
-    const Eigen::Vector3d m = b0 * mesh.corner_normals.col(3 * f) + s.b1 * mesh.corner_normals.col(3 * f + 1) + s.b2 * mesh.corner_normals.col(3 * f + 2);
+    const Eigen::Vector3d m = blended_corner_normal(mesh, s);
     const double len = m.norm();
     if (len > 1e-12) {
       const Eigen::Vector3d& n = mc.contact.normal;  // = σ m / |m|
@@ -182,13 +181,6 @@ bool continues_smoothly(const TriangleMesh& mesh, Eigen::Index f, Eigen::Index g
   return true;
 }
 
-bool far_enough(const std::vector<Contact>& cs, double d) {
-  for (std::size_t a = 0; a < cs.size(); ++a)
-    for (std::size_t b = a + 1; b < cs.size(); ++b)
-      if ((cs[a].point - cs[b].point).norm() < d * (1 - 1e-9)) return false;
-  return true;
-}
-
 }  // namespace
 
 Grasp refine_grasp(const TriangleMesh& mesh, const Grasp& start, const GraspOptions& opt, int max_rounds, RefineReport* report) {
@@ -199,9 +191,12 @@ Grasp refine_grasp(const TriangleMesh& mesh, const Grasp& start, const GraspOpti
   const double L = start.torque_scale, inward = inward_sign(mesh);
   const Eigen::Vector3d& origin = start.torque_origin;
   const Eigen::Matrix3Xi neighbours = face_neighbours(mesh);
-  std::vector<bool> excluded(std::size_t(mesh.faces.cols()), false);
-  for (int f : opt.excluded_faces)
-    if (f >= 0 && f < mesh.faces.cols()) excluded[std::size_t(f)] = true;
+  const std::vector<bool> excluded = face_mask(mesh, opt.excluded_faces);
+  auto contacts_at = [&](const std::vector<SurfacePoint>& at) {
+    std::vector<Contact> cs;
+    for (const SurfacePoint& s : at) cs.push_back(contact_at(mesh, s, inward));
+    return cs;
+  };
 
   std::vector<SurfacePoint> points;
   for (const Contact& c : start.contacts) points.push_back(locate(mesh, c.face, c.point));
@@ -217,9 +212,7 @@ Grasp refine_grasp(const TriangleMesh& mesh, const Grasp& start, const GraspOpti
   RefineReport rep;
   int stale = 0;
   for (int round = 0; round < max_rounds && stale < 3; ++round) {
-    std::vector<Contact> current;
-    for (const SurfacePoint& s : points) current.push_back(contact_at(mesh, s, inward));
-    const WrenchMatrix W = contact_wrenches(current, L, origin);
+    const WrenchMatrix W = contact_wrenches(contacts_at(points), L, origin);
     const std::vector<WrenchFacet> facets = wrench_hull_facets(W);
     if (facets.empty()) break;
     double t0 = std::numeric_limits<double>::infinity();
@@ -228,10 +221,10 @@ Grasp refine_grasp(const TriangleMesh& mesh, const Grasp& start, const GraspOpti
     app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
     ++rep.rounds;
     points = nlp->solution();
-    std::vector<Contact> moved;
-    for (const SurfacePoint& s : points) moved.push_back(contact_at(mesh, s, inward));
+    const std::vector<Contact> moved = contacts_at(points);
     const GraspQuality q = grasp_quality(moved, L, origin);
-    if (q.epsilon > best.quality.epsilon + 1e-9 * std::abs(best.quality.epsilon) && far_enough(moved, opt.min_distance)) {
+    // Ipopt meets the distance constraints to its tolerance, hence the relative 1e-9.
+    if (q.epsilon > best.quality.epsilon + 1e-9 * std::abs(best.quality.epsilon) && fingers_apart(moved, opt.min_distance * (1 - 1e-9))) {
       best.contacts = moved, best.quality = q, stale = 0;
     } else {
       ++stale;

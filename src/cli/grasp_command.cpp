@@ -146,9 +146,6 @@ int run_grasp(const GraspCommandOptions& o) {
       g.contacts = read_contacts(o.contacts_file);
       g.torque_scale = torques.scale, g.torque_origin = torques.centroid;
       g.quality = grasp_quality(g.contacts, g.torque_scale, g.torque_origin);
-      g.found = g.quality.form_closure;
-      cert = certify_form_closure(g.contacts, g.torque_scale, g.torque_origin);
-      if (!cert.form_closure) g.reason = cert.rank < 6 ? "the contact wrenches have rank " + std::to_string(cert.rank) + " < 6" : "the contacts do not balance with positive forces";
     } else {
       if (part.kind != "mesh" || !part.closed) throw std::runtime_error(o.file + ": grasp synthesis needs a closed mesh (to know inside from outside); use --contacts to rate given contacts");
       GraspOptions opt;
@@ -160,9 +157,17 @@ int run_grasp(const GraspCommandOptions& o) {
       for (int f : faces_in_boxes(part.mesh, o.exclude_boxes)) opt.excluded_faces.push_back(f);
       g = synthesise_grasp(part.mesh, a.symmetry(), torques, opt);
       if (g.found && !o.no_refine) g = refine_grasp(part.mesh, g, opt, 40, &refine), refined = true;
-      if (!g.contacts.empty()) cert = certify_form_closure(g.contacts, g.torque_scale, g.torque_origin);
+    }
+    if (!g.contacts.empty()) {
       // The exact LP has the last word on closure (ε > 0 is computed in floating point).
-      if (g.found && !cert.form_closure) g.found = false, g.reason = "the best set fails the exact certificate (ε is within rounding of 0)";
+      cert = certify_form_closure(g.contacts, g.torque_scale, g.torque_origin);
+      if (cert.form_closure)
+        g.reason.clear();
+      else if (g.quality.form_closure)
+        g.reason = "the contacts fail the exact certificate (ε is within rounding of 0)";
+      else if (g.reason.empty())
+        g.reason = cert.rank < 6 ? "the contact wrenches have rank " + std::to_string(cert.rank) + " < 6" : "the contacts do not balance with positive forces";
+      g.found = cert.form_closure;
     }
     const Symmetry& sym = a.symmetry();
     if (o.json) {

@@ -24,6 +24,13 @@ bool next_subset(std::array<int, 6>& c, int k) {
   return false;
 }
 
+// The six wrenches of a facet as the rows of a matrix.
+Eigen::Matrix<double, 6, 6> facet_rows(const WrenchMatrix& W, const std::array<int, 6>& vertices) {
+  Eigen::Matrix<double, 6, 6> A;
+  for (int s = 0; s < 6; ++s) A.row(s) = W.col(vertices[std::size_t(s)]).transpose();
+  return A;
+}
+
 // Quality of a 6-simplex (7 wrenches) from the inverse of [W; 1ᵀ]; see the header.
 void simplex_quality(const WrenchMatrix& W, double L, const Eigen::Vector3d& origin, GraspQuality& q) {
   Eigen::Matrix<double, 7, 7> M;
@@ -70,6 +77,28 @@ int wrench_rank(const WrenchMatrix& W) {
   return int(qr.rank());
 }
 
+Twist<double> null_twist(const WrenchMatrix& W, double L, const Eigen::Vector3d& origin) {
+  return unscaled_twist(Eigen::JacobiSVD<Eigen::MatrixXd>(W, Eigen::ComputeFullU).matrixU().col(5), L, origin);
+}
+
+bool hyperplane_through(const Eigen::Matrix<double, 6, 6>& A, Vector6<double>& u, double& h) {
+  const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu(A);
+  const Vector6<double> pivots = lu.matrixLU().diagonal().cwiseAbs();  // a cheap conditioning proxy
+  if (pivots.minCoeff() > 1e-10 * pivots.maxCoeff()) {
+    const Vector6<double> y = lu.solve(Vector6<double>::Ones());
+    h = 1 / y.norm(), u = y * h;
+    return true;
+  }
+  Eigen::Matrix<double, 6, 7> Ah;
+  Ah << A, -Vector6<double>::Ones();
+  const Eigen::FullPivLU<Eigen::Matrix<double, 6, 7>> full(Ah);
+  if (full.rank() < 6) return false;
+  const Eigen::Matrix<double, 7, 1> z = full.kernel().col(0);
+  const double len = z.head<6>().norm();
+  u = z.head<6>() / len, h = z(6) / len;
+  return true;
+}
+
 std::vector<WrenchFacet> wrench_hull_facets(const WrenchMatrix& W) {
   std::vector<WrenchFacet> facets;
   const int k = int(W.cols());
@@ -77,27 +106,9 @@ std::vector<WrenchFacet> wrench_hull_facets(const WrenchMatrix& W) {
   const double tol = 1e-11 * std::max(1.0, W.cwiseAbs().maxCoeff());
   std::array<int, 6> c = {0, 1, 2, 3, 4, 5};
   do {
-    // The hyperplane u·x = h through the six. Usually it misses the origin and A y = 1 (rows w_sᵀ)
-    // gives it as u = y/|y|, h = 1/|y|; when A is near singular (a plane through the origin, or six
-    // affinely dependent wrenches, which span no facet) the kernel of [A  −1] decides.
-    Eigen::Matrix<double, 6, 6> A;
-    for (int s = 0; s < 6; ++s) A.row(s) = W.col(c[std::size_t(s)]).transpose();
     Vector6<double> u;
     double h;
-    const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu(A);
-    const Vector6<double> pivots = lu.matrixLU().diagonal().cwiseAbs();  // a cheap conditioning proxy
-    if (pivots.minCoeff() > 1e-10 * pivots.maxCoeff()) {
-      const Vector6<double> y = lu.solve(Vector6<double>::Ones());
-      h = 1 / y.norm(), u = y * h;
-    } else {
-      Eigen::Matrix<double, 6, 7> Ah;
-      Ah << A, -Vector6<double>::Ones();
-      const Eigen::FullPivLU<Eigen::Matrix<double, 6, 7>> full(Ah);
-      if (full.rank() < 6) continue;
-      const Eigen::Matrix<double, 7, 1> z = full.kernel().col(0);
-      const double len = z.head<6>().norm();
-      u = z.head<6>() / len, h = z(6) / len;
-    }
+    if (!hyperplane_through(facet_rows(W, c), u, h)) continue;  // affinely dependent: no facet
     bool above = false, below = false;
     for (int j = 0; j < k && !(above && below); ++j) {
       const double d = u.dot(W.col(j)) - h;
@@ -112,9 +123,7 @@ std::vector<WrenchFacet> wrench_hull_facets(const WrenchMatrix& W) {
 }
 
 double facet_offset(const WrenchMatrix& W, const WrenchFacet& f, Eigen::Matrix<double, 6, 6>* gradient) {
-  Eigen::Matrix<double, 6, 6> A;
-  for (int s = 0; s < 6; ++s) A.row(s) = W.col(f.vertices[std::size_t(s)]).transpose();
-  const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu(A);
+  const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu(facet_rows(W, f.vertices));
   const Vector6<double> y = lu.solve(Vector6<double>::Ones());
   const double r = y.norm();
   const double sign = f.normal.dot(y) >= 0 ? 1 : -1;  // the outward normal is ±y/|y|
@@ -134,7 +143,7 @@ GraspQuality grasp_quality(const std::vector<Contact>& contacts, double L, const
   q.rank = wrench_rank(W);
   if (q.rank < 6) {
     // A twist orthogonal to every wrench: all contacts allow it (to first order, both ways).
-    q.escape = unscaled_twist(Eigen::JacobiSVD<Eigen::MatrixXd>(W, Eigen::ComputeFullU).matrixU().col(5), L, origin);
+    q.escape = null_twist(W, L, origin);
     return q;
   }
   if (k == 7) {
@@ -165,6 +174,20 @@ double inward_sign(const TriangleMesh& mesh) {
   return volume > 0 ? -1 : 1;
 }
 
+std::vector<bool> face_mask(const TriangleMesh& mesh, const std::vector<int>& faces) {
+  std::vector<bool> mask(std::size_t(mesh.faces.cols()), false);
+  for (int f : faces)
+    if (f >= 0 && f < mesh.faces.cols()) mask[std::size_t(f)] = true;
+  return mask;
+}
+
+bool fingers_apart(const std::vector<Contact>& cs, double d) {
+  for (std::size_t a = 0; a < cs.size(); ++a)
+    for (std::size_t b = a + 1; b < cs.size(); ++b)
+      if ((cs[a].point - cs[b].point).norm() < d) return false;
+  return true;
+}
+
 Contact contact_at(const TriangleMesh& mesh, const SurfacePoint& s, double inward) {
   return {point_at(mesh, s), inward * normal_at(mesh, s), int(s.face)};
 }
@@ -188,10 +211,7 @@ Grasp synthesise_grasp(const TriangleMesh& mesh, const Symmetry& symmetry, const
                " slides the surface along itself, so no frictionless fingers can stop it";
     return g;
   }
-  std::vector<bool> excluded(std::size_t(mesh.faces.cols()), false);
-  for (int f : opt.excluded_faces)
-    if (f >= 0 && f < mesh.faces.cols()) excluded[std::size_t(f)] = true;
-  const AreaSampler sampler(mesh, excluded);
+  const AreaSampler sampler(mesh, face_mask(mesh, opt.excluded_faces));
   if (!(sampler.area() > 0)) {
     g.reason = "every face is excluded";
     return g;
@@ -203,10 +223,7 @@ Grasp synthesise_grasp(const TriangleMesh& mesh, const Symmetry& symmetry, const
   auto quality = [&](const std::vector<int>& idx) {
     std::vector<Contact> cs;
     for (int i : idx) cs.push_back(cand[std::size_t(i)]);
-    for (std::size_t a = 0; a < cs.size(); ++a)
-      for (std::size_t b = a + 1; b < cs.size(); ++b)
-        if ((cs[a].point - cs[b].point).norm() < opt.min_distance) return -1e9;
-    return grasp_quality(cs, L, g.torque_origin).epsilon;
+    return fingers_apart(cs, opt.min_distance) ? grasp_quality(cs, L, g.torque_origin).epsilon : -1e9;
   };
   std::uniform_int_distribution<int> pick(0, int(cand.size()) - 1);
   // The best `starts` random sets (ε, indices), best first.

@@ -178,11 +178,15 @@ Eigen::Vector3d point_at(const TriangleMesh& m, const SurfacePoint& s) {
   return b0 * m.vertices.col(m.faces(0, s.face)) + s.b1 * m.vertices.col(m.faces(1, s.face)) + s.b2 * m.vertices.col(m.faces(2, s.face));
 }
 
+Eigen::Vector3d blended_corner_normal(const TriangleMesh& m, const SurfacePoint& s) {
+  const double b0 = 1 - s.b1 - s.b2;
+  return b0 * m.corner_normals.col(3 * s.face) + s.b1 * m.corner_normals.col(3 * s.face + 1) + s.b2 * m.corner_normals.col(3 * s.face + 2);
+}
+
 Eigen::Vector3d normal_at(const TriangleMesh& m, const SurfacePoint& s) {
   const Eigen::Vector3d flat = face_cross(m, s.face).normalized();
   if (!m.smooth()) return flat;
-  const double b0 = 1 - s.b1 - s.b2;
-  const Eigen::Vector3d n = b0 * m.corner_normals.col(3 * s.face) + s.b1 * m.corner_normals.col(3 * s.face + 1) + s.b2 * m.corner_normals.col(3 * s.face + 2);
+  const Eigen::Vector3d n = blended_corner_normal(m, s);
   const double len = n.norm();
   if (!(len > 1e-12)) return flat;  // opposed corner normals: no interpolated direction
   return n.dot(flat) >= 0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d(-n / len);
