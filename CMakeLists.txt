@@ -38,6 +38,18 @@ add_library(reuleaux_core STATIC
 target_include_directories(reuleaux_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(reuleaux_core PUBLIC Eigen3::Eigen PRIVATE reuleaux_warnings)
 
+# ---- formats: strict readers of STL, PLY, OFF, OBJ, PCD and text points; Eigen only ---------
+add_library(reuleaux_formats STATIC
+  src/io/formats/stl.cpp
+  src/io/formats/ply.cpp
+  src/io/formats/off.cpp
+  src/io/formats/obj.cpp
+  src/io/formats/pcd.cpp
+  src/io/formats/text.cpp
+)
+target_include_directories(reuleaux_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(reuleaux_formats PUBLIC Eigen3::Eigen PRIVATE reuleaux_warnings)
+
 add_subdirectory(src/adapters)
 add_subdirectory(src/cli)
 

@@ -7,6 +7,7 @@ add_executable(reuleaux_tests
   test_moment_matrix.cpp
   test_symmetry.cpp
   test_io.cpp
+  test_formats.cpp
   test_cli.cpp
   test_kinematics.cpp
   test_grasp.cpp

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <unistd.h>
 #include <set>
+#include <sys/time.h>
 #include <sys/wait.h>
 
 namespace fs = std::filesystem;
@@ -253,4 +254,124 @@ TEST_CASE("cli: grasp certifies a box, rates given contacts and names the symmet
   CHECK(run("grasp " + (d / "box.obj").string() + " --fingers 6").status == 2);
   CHECK(run("grasp " + (d / "box.obj").string() + " --contacts " + (d / "missing.txt").string()).status == 2);
   fs::remove_all(d);
+}
+
+TEST_CASE("cli: batch isolates crashes, aborts, hangs and runaway memory, and --resume finishes", "[cli][isolation]") {
+  const fs::path d = sample_folder("isolation");
+  for (const char* name : {"crash-me.obj", "abort-me.obj", "hang-me.obj", "alloc-me.obj"}) fs::copy_file(d / "box.obj", d / name);
+  const fs::path out = d / "results.jsonl";
+  // The workers' test hook (src/cli/workers.hpp): these names fault on purpose.
+  setenv("REULEAUX_FAULT_INJECTION", "segv:crash-me,abort:abort-me,hang:hang-me,alloc:alloc-me", 1);
+  const std::string args = "batch " + d.string() + " --out " + out.string() + " --timeout 5 --max-memory 400 --jobs 2 --quiet";
+  const Run r = run(args);
+  CHECK(r.status == 1);
+  const auto lines = json_lines(slurp(out));
+  REQUIRE(lines.size() == 8);  // the four good files (one broken) and the four faulty ones
+  std::map<std::string, json> by_name;
+  for (const auto& j : lines) by_name[fs::path(j["file"].get<std::string>()).filename().string()] = j;
+  auto error = [&](const char* name) { return by_name[name].value("error", std::string()); };
+  CHECK(error("crash-me.obj").find("crashed: signal 11 (SIGSEGV)") != std::string::npos);
+  CHECK(error("abort-me.obj").find("crashed: signal 6 (SIGABRT)") != std::string::npos);
+  CHECK(error("hang-me.obj").find("timed out after 5 s") != std::string::npos);
+  CHECK(error("alloc-me.obj").find("over the memory limit") != std::string::npos);
+  CHECK(by_name["box.obj"]["ok"] == true);  // its twin in a crashing worker changed nothing
+  CHECK(by_name["torus.stl"]["symmetry"]["class"] == "revolute");
+  for (const char* name : {"crash-me.obj", "abort-me.obj", "hang-me.obj", "alloc-me.obj"}) {
+    CHECK(by_name[name].contains("file_size"));  // so that --resume recognises the file
+    CHECK(by_name[name]["ok"] == false);
+  }
+  // Resume: nothing is retried, nothing added, and it finishes.
+  const std::string before = slurp(out);
+  CHECK(run(args + " --resume").status == 1);
+  CHECK(slurp(out) == before);
+  // --retry-failed takes the failed ones again: with the hook gone they succeed (the broken file
+  // stays broken), and the summary counts each file once.
+  unsetenv("REULEAUX_FAULT_INJECTION");
+  CHECK(run(args + " --resume --retry-failed").status == 1);
+  const auto after = json_lines(slurp(out));
+  CHECK(after.size() == 8 + 5);
+  std::map<std::string, json> last;
+  for (const auto& j : after) last[fs::path(j["file"].get<std::string>()).filename().string()] = j;
+  for (const char* name : {"crash-me.obj", "abort-me.obj", "hang-me.obj", "alloc-me.obj"}) CHECK(last[name]["ok"] == true);
+  fs::remove_all(d);
+}
+
+TEST_CASE("cli: non-UTF-8 file names and content give valid JSON, and the name survives in file_bytes", "[cli]") {
+  const fs::path d = sample_folder("utf8");
+  const std::string latin1 = (d / "caf\xe9.obj").string(), bad = (d / "bad\xff.xyz").string();
+  fs::copy_file(d / "box.obj", latin1);
+  std::ofstream(bad, std::ios::binary) << "1 2 3\n4 5 caf\xe9\n";
+  const Run r = run("analyze --json " + latin1 + " " + bad);
+  CHECK(r.status == 1);
+  const auto lines = json_lines(r.out);  // throws if any line is not valid JSON
+  REQUIRE(lines.size() == 2);
+  CHECK(lines[0]["ok"] == true);
+  CHECK(lines[0]["file_bytes"] == (d.string() + "/caf%E9.obj"));
+  CHECK(lines[1]["ok"] == false);
+  CHECK(lines[1]["error"].get<std::string>().find("line 2: not a number") != std::string::npos);
+  // batch resumes by the exact bytes of the name.
+  const fs::path out = d / "r.jsonl";
+  run("batch " + d.string() + " --out " + out.string() + " --quiet");
+  const std::string before = slurp(out);
+  run("batch " + d.string() + " --out " + out.string() + " --quiet --resume");
+  CHECK(slurp(out) == before);
+  fs::remove_all(d);
+}
+
+TEST_CASE("cli: file_mtime is the file's modification time in Unix seconds", "[cli]") {
+  const fs::path d = sample_folder("mtime");
+  const std::string f = (d / "box.obj").string();
+  const timeval times[2] = {{1700000000, 0}, {1700000123, 0}};  // access, modification
+  REQUIRE(utimes(f.c_str(), times) == 0);
+  const json j = json::parse(run("analyze --json " + f).out);
+  CHECK(j["file_mtime"] == 1700000123);
+  CHECK(j["file_size"] == fs::file_size(f));
+  fs::remove_all(d);
+}
+
+TEST_CASE("cli: a box wound half inward still gets a certified grasp, and an open one says where its gap is", "[cli][grasp]") {
+  const fs::path d = sample_folder("inward");
+  reuleaux::TriangleMesh box = reuleaux::shapes::make("box").mesh;
+  for (Eigen::Index f = 0; f < box.faces.cols(); f += 2) std::swap(box.faces(1, f), box.faces(2, f));
+  reuleaux::io::write_stl_binary((d / "inward.stl").string(), box);
+  const Run g = run("grasp " + (d / "inward.stl").string() + " --json --no-refine");
+  CHECK(g.status == 0);
+  CHECK(json::parse(g.out)["certificate"]["form_closure"] == true);
+  CHECK(json::parse(run("analyze --json " + (d / "inward.stl").string()).out)["input"]["repaired"]["faces_flipped"] == (box.faces.cols() + 1) / 2);
+  box.faces.conservativeResize(3, box.faces.cols() - 1);  // a missing triangle
+  reuleaux::io::write_stl_binary((d / "open.stl").string(), box);
+  const Run open = run("grasp " + (d / "open.stl").string());
+  CHECK(open.status == 2);
+  const reuleaux::io::Part part = reuleaux::io::load_part((d / "open.stl").string());
+  CHECK(part.boundary_edges == 3);
+  CHECK(part.largest_gap.find("open edge from (") != std::string::npos);
+  fs::remove_all(d);
+}
+
+TEST_CASE("cli: the crash corpus gets one clean line per file, in analyze and in batch", "[cli][corpus]") {
+  const fs::path corpus = fs::path(REULEAUX_SOURCE_DIR) / "tests" / "data" / "crashers";
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(corpus)) {
+    if (e.path().extension() == ".md") continue;
+    ++files;
+    INFO(e.path());
+    const Run r = run("analyze --json " + e.path().string());
+    CHECK((r.status == 0 || r.status == 1));
+    const auto lines = json_lines(r.out);
+    REQUIRE(lines.size() == 1);
+    if (r.status == 1) {
+      const std::string error = lines[0]["error"].get<std::string>();
+      CHECK(error.rfind(e.path().string() + ": ", 0) == 0);
+      CHECK(error.find('\n') == std::string::npos);
+    }
+  }
+  CHECK(files >= 8);
+  const fs::path out = fs::temp_directory_path() / ("reuleaux_corpus_" + std::to_string(::getpid()) + ".jsonl");
+  const Run b = run("batch " + corpus.string() + " --out " + out.string() + " --quiet");
+  CHECK((b.status == 0 || b.status == 1));
+  CHECK(json_lines(slurp(out)).size() == files);
+  const std::string before = slurp(out);
+  run("batch " + corpus.string() + " --out " + out.string() + " --quiet --resume");
+  CHECK(slurp(out) == before);
+  fs::remove(out);
 }

@@ -75,6 +75,12 @@ TEST_CASE("every mesh format round-trips through the loader", "[io]") {
       {"g.gltf", [&](const std::string& p) { io::write_mesh(p, s.mesh, "gltf2"); }},
       {"h.glb", [&](const std::string& p) { io::write_mesh(p, s.mesh, "glb2"); }},
       {"j.dae", [&](const std::string& p) { io::write_mesh(p, s.mesh, "collada"); }},
+      // assimp's own writers, independent of ours, for the formats our strict readers take.
+      {"k.stl", [&](const std::string& p) { io::write_mesh(p, s.mesh, "stl"); }},
+      {"l.stl", [&](const std::string& p) { io::write_mesh(p, s.mesh, "stlb"); }},
+      {"m.ply", [&](const std::string& p) { io::write_mesh(p, s.mesh, "ply"); }},
+      {"n.ply", [&](const std::string& p) { io::write_mesh(p, s.mesh, "plyb"); }},
+      {"o.obj", [&](const std::string& p) { io::write_mesh(p, s.mesh, "obj"); }},
   };
   for (const Case& c : cases) {
     const std::string path = (dir / c.file).string();

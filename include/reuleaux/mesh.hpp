@@ -15,9 +15,36 @@ namespace reuleaux {
 /// welding is meant to precede normal computation). Returns the number of vertices merged away.
 std::size_t weld_vertices(TriangleMesh& mesh, double relative_tolerance = 1e-9);
 
-/// Drops faces with a repeated vertex, an index out of range, a non-finite corner or zero area.
-/// Returns how many were dropped.
-std::size_t remove_degenerate_faces(TriangleMesh& mesh);
+/// True when every coordinate of p is finite and within ±bound (the loaders' test for usable points).
+inline bool bounded_point(const Eigen::Vector3d& p, double bound) {
+  return p.allFinite() && (p.array().abs() <= bound).all();  // not maxCoeff: it may skip a NaN
+}
+
+/// Drops faces with a repeated vertex, an index out of range, zero area, or a corner that is
+/// non-finite or beyond ±max_coordinate (so that no later sum or grid overflows). Returns how many
+/// were dropped.
+std::size_t remove_degenerate_faces(TriangleMesh& mesh, double max_coordinate = 1e15);
+
+/// Drops vertices that no face uses and re-indexes the faces. Returns how many were dropped.
+std::size_t remove_unused_vertices(TriangleMesh& mesh);
+
+/// Winds every face consistently with its neighbours and, on closed components, outward: the
+/// normal (b − a) × (c − a) points out of the solid. Careless exporters wind faces at random, and
+/// grasps, contacts and visibility need inside from outside (the symmetry itself does not: w and −w
+/// give the same moment matrix). Faces are made consistent across manifold edges, component by
+/// component (breadth first); a closed component then gets positive signed volume, or negative when it
+/// lies inside an odd number of other closed components (the wall of a cavity). Open components
+/// keep the winding most of their faces had. Call before normals are computed (corner normals are
+/// dropped). Returns how many faces were flipped.
+std::size_t orient_faces(TriangleMesh& mesh);
+
+/// Closes cracks at T-junctions: an edge with one face whose interior passes within
+/// `relative_tolerance` × the bounding-box diagonal of a boundary vertex is split there, as
+/// generated unions of closed pieces need. Returns how many splits were made.
+std::size_t split_t_junctions(TriangleMesh& mesh, double relative_tolerance = 1e-7);
+
+/// The boundary edges (used by one face only), as pairs of vertex indices; empty for a closed mesh.
+std::vector<std::pair<int, int>> boundary_edges(const TriangleMesh& mesh);
 
 /// Crease-aware smooth normals: the corners around a vertex share one normal within each wedge of
 /// faces joined across edges whose dihedral angle (between face normals) is below

@@ -33,8 +33,8 @@ add_library(reuleaux_cgal STATIC cgal_distance.cpp cgal_grasp.cpp)
 target_link_libraries(reuleaux_cgal PUBLIC reuleaux_core PRIVATE CGAL::CGAL reuleaux_warnings)
 
 # The loading glue over all adapters -------------------------------------------------------------
-add_library(reuleaux_io STATIC ../io/part.cpp ../io/text_cloud.cpp ../io/write.cpp)
-target_link_libraries(reuleaux_io PUBLIC reuleaux_core reuleaux_assimp reuleaux_pcl reuleaux_cgal PRIVATE reuleaux_warnings)
+add_library(reuleaux_io STATIC ../io/part.cpp ../io/sandbox.cpp ../io/write.cpp)
+target_link_libraries(reuleaux_io PUBLIC reuleaux_core reuleaux_formats reuleaux_assimp reuleaux_pcl reuleaux_cgal PRIVATE reuleaux_warnings)
 
 # urdfdom ------------------------------------------------------------------------------------------
 find_package(PkgConfig REQUIRED)

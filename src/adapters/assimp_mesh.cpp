@@ -15,11 +15,6 @@
 
 namespace reuleaux::io {
 
-bool assimp_can_read(const std::string& ext) {
-  Assimp::Importer imp;
-  return !ext.empty() && imp.IsExtensionSupported("." + ext);
-}
-
 MeshFile read_mesh(const std::string& path, const LoadLimits& limits) {
   MeshFile out;
   std::string ext = std::filesystem::path(path).extension().string();

@@ -6,6 +6,7 @@
 #include <CGAL/Simple_cartesian.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -39,8 +40,11 @@ SurfaceDistance mesh_distance(const TriangleMesh& mesh) {
   index->tree.accelerate_distance_queries();
   return [index](const Eigen::Matrix3Xd& q) {
     Eigen::VectorXd d(q.cols());
+    // A non-finite query (moved by a wild twist) is nowhere near the surface; CGAL's traversal
+    // must not see it.
     for (Eigen::Index i = 0; i < q.cols(); ++i)
-      d(i) = std::sqrt(index->tree.squared_distance(K::Point_3(q(0, i), q(1, i), q(2, i))));
+      d(i) = q.col(i).allFinite() ? std::sqrt(index->tree.squared_distance(K::Point_3(q(0, i), q(1, i), q(2, i))))
+                                  : std::numeric_limits<double>::infinity();
     return d;
   };
 }

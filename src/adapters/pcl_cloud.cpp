@@ -1,4 +1,4 @@
-// The PCL adapter: PCD/PLY reading, NormalEstimationOMP, k-d tree queries.
+// The PCL adapter: NormalEstimationOMP, k-d tree queries, the PCD writer.
 #include <reuleaux/io/point_cloud.hpp>
 
 #include <pcl/PCLPointCloud2.h>
@@ -6,7 +6,6 @@
 #include <pcl/console/print.h>
 #include <pcl/features/normal_3d_omp.h>
 #include <pcl/io/pcd_io.h>
-#include <pcl/io/ply_io.h>
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_types.h>
 
@@ -92,68 +91,7 @@ void spacing_areas(const pcl::search::KdTree<pcl::PointXYZ>& tree, const Cloud& 
     if (!(areas(i) > 0)) areas(i) = med > 0 ? med : 1.0;
 }
 
-void check_cloud_limits(const std::string& path, const LoadLimits& limits) {
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec) throw LoadError(path, "cannot read the file (" + ec.message() + ")");
-  if (size > limits.max_file_bytes) throw LoadError(path, "file larger than the limit (see --max-bytes)");
-}
-
 }  // namespace
-
-PointCloudFile read_pcl_cloud(const std::string& path, const LoadLimits& limits) {
-  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-  check_cloud_limits(path, limits);
-  PointCloudFile out;
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  out.format = ext.empty() ? "" : ext.substr(1);
-  pcl::PCLPointCloud2 blob;
-  int rc = -1;
-  try {
-    if (ext == ".pcd") {
-      pcl::PCDReader reader;
-      rc = reader.read(path, blob);
-    } else {
-      pcl::PLYReader reader;
-      rc = reader.read(path, blob);
-    }
-  } catch (const std::bad_alloc&) {
-    throw LoadError(path, "out of memory while reading (the header declares more data than the file holds?)");
-  } catch (const std::exception& e) {
-    throw LoadError(path, std::string("not a readable point cloud (") + e.what() + ")");
-  }
-  if (rc < 0) throw LoadError(path, "not a readable " + out.format + " point cloud (malformed header or truncated data)");
-  const std::uint64_t n = std::uint64_t(blob.width) * blob.height;
-  if (n > limits.max_elements) throw LoadError(path, "more points than the limit (see --max-elements)");
-  if (blob.data.size() < n * blob.point_step) throw LoadError(path, "truncated: fewer bytes than the header declares");
-  bool has_xyz = false, has_normals = false;
-  for (const auto& f : blob.fields) {
-    if (f.name == "x") has_xyz = true;
-    if (f.name == "normal_x") has_normals = true;
-  }
-  if (!has_xyz) throw LoadError(path, "the cloud has no x, y, z fields");
-  Cloud xyz;
-  pcl::fromPCLPointCloud2(blob, xyz);
-  pcl::PointCloud<pcl::Normal> nrm;
-  if (has_normals) pcl::fromPCLPointCloud2(blob, nrm);
-  out.points.resize(3, Eigen::Index(xyz.size()));
-  if (has_normals) out.normals.resize(3, Eigen::Index(xyz.size()));
-  Eigen::Index k = 0;
-  for (std::size_t i = 0; i < xyz.size(); ++i) {
-    const auto& p = xyz[i];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-      ++out.dropped;
-      continue;
-    }
-    out.points.col(k) = Eigen::Vector3d(p.x, p.y, p.z);
-    if (has_normals) out.normals.col(k) = Eigen::Vector3d(nrm[i].normal_x, nrm[i].normal_y, nrm[i].normal_z);
-    ++k;
-  }
-  out.points.conservativeResize(3, k);
-  if (has_normals) out.normals.conservativeResize(3, k);
-  return out;
-}
 
 SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& points, const NormalOptions& opt) {
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
@@ -332,7 +270,9 @@ SurfaceDistance sample_distance(const SurfaceSamples& samples) {
     std::vector<float> d2(1);
     for (Eigen::Index i = 0; i < q.cols(); ++i) {
       const pcl::PointXYZ p(float(q(0, i)), float(q(1, i)), float(q(2, i)));
-      if (tree->nearestKSearch(p, 1, idx, d2) < 1) {
+      // A query moved out of single precision (by a wild twist) is nowhere near the surface, and
+      // FLANN asserts on non-finite queries.
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || tree->nearestKSearch(p, 1, idx, d2) < 1) {
         d(i) = std::numeric_limits<double>::infinity();
         continue;
       }

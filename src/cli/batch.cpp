@@ -1,7 +1,9 @@
 #include "batch.hpp"
 
+#include "format.hpp"
+#include "workers.hpp"
+
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,7 +11,6 @@
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <mutex>
 #include <set>
 #include <thread>
 #include <unistd.h>
@@ -50,16 +51,18 @@ std::string file_key(const std::string& path, std::uintmax_t size, std::int64_t 
   return path + "\n" + std::to_string(size) + "\n" + std::to_string(mtime);
 }
 std::string file_key(const std::string& path) {
-  std::error_code ec;
-  const auto size = fs::file_size(path, ec);
-  if (ec) return path;
-  const auto mtime = fs::last_write_time(path, ec);
-  return file_key(path, size, ec ? 0 : std::int64_t(mtime.time_since_epoch().count()));
+  const FileIdentity id = file_identity(path);
+  return id.ok ? file_key(path, id.size, id.mtime) : path;
+}
+
+/// The file a result line names: `file_bytes` holds the exact bytes when the name is not UTF-8.
+std::string file_of(const json& j) {
+  return j.contains("file_bytes") ? percent_decoded(j["file_bytes"].get<std::string>()) : j["file"].get<std::string>();
 }
 
 /// Reads the JSON lines of an earlier run, dropping a torn last line (an interrupted write) so
 /// that appending keeps the file valid. Returns the keys of the files done.
-std::set<std::string> read_done(const std::string& out, std::map<std::string, json>& previous) {
+std::set<std::string> read_done(const std::string& out, bool retry_failed, std::map<std::string, json>& previous) {
   std::set<std::string> done;
   std::ifstream in(out, std::ios::binary);
   if (!in) return done;
@@ -76,9 +79,10 @@ std::set<std::string> read_done(const std::string& out, std::map<std::string, js
     try {
       const json j = json::parse(line);
       if (!j.contains("file") || !j.contains("file_size") || !j.contains("file_mtime")) continue;
-      const std::string key = file_key(j["file"].get<std::string>(), j["file_size"].get<std::uintmax_t>(), j["file_mtime"].get<std::int64_t>());
-      done.insert(key);
-      previous[j["file"].get<std::string>()] = j;
+      const std::string file = file_of(j);
+      previous[file] = j;  // a later line for the same file supersedes an earlier one
+      if (retry_failed && !j.value("ok", false)) continue;
+      done.insert(file_key(file, j["file_size"].get<std::uintmax_t>(), j["file_mtime"].get<std::int64_t>()));
     } catch (const std::exception&) {
       // A line that is not JSON is left as it is and not counted.
     }
@@ -141,7 +145,7 @@ int run_batch(const BatchOptions& b, const io::PartOptions& popt, const Analysis
 
   std::map<std::string, json> previous;
   std::set<std::string> done;
-  if (b.resume && !b.out.empty()) done = read_done(b.out, previous);
+  if (b.resume && !b.out.empty()) done = read_done(b.out, b.retry_failed, previous);
   std::vector<std::string> todo;
   std::size_t skipped = 0;
   for (const auto& f : files) {
@@ -159,40 +163,33 @@ int run_batch(const BatchOptions& b, const io::PartOptions& popt, const Analysis
   }
   const bool tty = isatty(STDERR_FILENO);
   const int jobs = b.jobs > 0 ? b.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
-  std::mutex mu;
-  std::atomic<std::size_t> next{0};
   std::size_t finished = 0;
   std::map<std::string, json> results = previous;
-
-  auto worker = [&] {
-    for (std::size_t i = next++; i < todo.size(); i = next++) {
-      const Result r = run_file(todo[i], popt, aopt);
-      const json j = to_json(r);
-      const std::string line = j.dump() + "\n";
-      std::lock_guard<std::mutex> lock(mu);
-      if (out.is_open()) {
-        out << line;  // one write per line, flushed: an interruption leaves whole lines only
-        out.flush();
-      } else {
-        std::cout << line << std::flush;
-      }
-      results[todo[i]] = j;
-      ++finished;
-      if (b.quiet) continue;
-      const std::string cls = r.ok() ? j["symmetry"]["class"].get<std::string>() : "FAILED";
-      if (tty) {
-        const int width = 30, filled = int(width * finished / std::max<std::size_t>(1, todo.size()));
-        std::fprintf(stderr, "\r[%s%s] %zu/%zu %-40.40s", std::string(std::size_t(filled), '#').c_str(),
-                     std::string(std::size_t(width - filled), '.').c_str(), finished, todo.size(), fs::path(todo[i]).filename().c_str());
-        std::fflush(stderr);
-      } else {
-        std::fprintf(stderr, "%zu/%zu %s: %s\n", finished, todo.size(), todo[i].c_str(), r.ok() ? cls.c_str() : r.error.c_str());
-      }
+  // Results are taken as the workers finish them; a line is written whole, and flushed, so that an
+  // interruption leaves whole lines only.
+  run_isolated(todo, jobs, b.limits, popt, aopt, [&](std::size_t i, const json& j) {
+    const std::string line = json_line(j) + "\n";
+    if (out.is_open()) {
+      out << line;
+      out.flush();
+    } else {
+      std::cout << line << std::flush;
     }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < std::min<int>(jobs, int(std::max<std::size_t>(1, todo.size()))); ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+    results[todo[i]] = j;
+    ++finished;
+    if (b.quiet) return;
+    const bool ok = j.value("ok", false);
+    if (tty) {
+      const int width = 30, filled = int(width * finished / std::max<std::size_t>(1, todo.size()));
+      std::fprintf(stderr, "\r[%s%s] %zu/%zu %-40.40s", std::string(std::size_t(filled), '#').c_str(),
+                   std::string(std::size_t(width - filled), '.').c_str(), finished, todo.size(), fs::path(todo[i]).filename().c_str());
+      std::fflush(stderr);
+    } else {
+      // An error names its file already.
+      if (ok) std::fprintf(stderr, "%zu/%zu %s: %s\n", finished, todo.size(), todo[i].c_str(), j["symmetry"]["class"].get<std::string>().c_str());
+      else std::fprintf(stderr, "%zu/%zu %s\n", finished, todo.size(), j.value("error", std::string("?")).c_str());
+    }
+  });
   if (tty && !b.quiet) std::fprintf(stderr, "\n");
 
   // Summary over everything in the output, this run and the resumed one.

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "report.hpp"
+#include "workers.hpp"
 
 #include <string>
 #include <vector>
@@ -14,6 +15,8 @@ struct BatchOptions {
   std::string labels;  ///< ground truth to compare with (meshes/labels.json format)
   int jobs = 0;
   bool resume = false;
+  bool retry_failed = false;  ///< with resume: analyse again the files whose earlier line failed
+  WorkerLimits limits;
   bool quiet = false;
 };
 

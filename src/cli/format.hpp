@@ -7,7 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace reuleaux::cli {
@@ -34,6 +36,24 @@ void put_pair_parameters(nlohmann::json& j, LowerPair pair, const Parameters& s)
     default: break;
   }
 }
+
+/// One line of JSON that never throws on bytes: strings that are not valid UTF-8 (file names from
+/// other systems, quoted file content) have their bad bytes replaced by U+FFFD.
+std::string json_line(const nlohmann::json& j);
+
+bool valid_utf8(std::string_view s);
+/// The bytes of s with '%', controls and every byte ≥ 0x80 as %XX, so that a non-UTF-8 file name
+/// survives JSON exactly (the `file_bytes` field); `percent_decoded` inverts it.
+std::string percent_encoded(std::string_view s);
+std::string percent_decoded(std::string_view s);
+
+/// Size and modification time (Unix seconds, UTC) of a file, for results and --resume.
+struct FileIdentity {
+  std::uintmax_t size = 0;
+  std::int64_t mtime = 0;
+  bool ok = false;  ///< false when the file cannot be stat'ed
+};
+FileIdentity file_identity(const std::string& path);
 
 /// "1, 2.5,3" → {1, 2.5, 3}; throws std::invalid_argument naming `what` on a bad item.
 std::vector<double> numbers(const std::string& s, const std::string& what);

@@ -147,7 +147,14 @@ int run_grasp(const GraspCommandOptions& o) {
       g.torque_scale = torques.scale, g.torque_origin = torques.centroid;
       g.quality = grasp_quality(g.contacts, g.torque_scale, g.torque_origin);
     } else {
-      if (part.kind != "mesh" || !part.closed) throw std::runtime_error(o.file + ": grasp synthesis needs a closed mesh (to know inside from outside); use --contacts to rate given contacts");
+      if (part.kind != "mesh") throw std::runtime_error(o.file + ": grasp synthesis needs a closed mesh (to know inside from outside), not a point cloud; use --contacts to rate given contacts");
+      if (!part.closed)
+        throw std::runtime_error(
+            o.file + ": grasp synthesis needs a closed mesh (to know inside from outside), and this one is not: " +
+            (part.boundary_edges > 0 ? std::to_string(part.boundary_edges) +
+                                           " edges have one face after welding and closing T-junctions, the largest gap at " + part.largest_gap
+                                     : std::string("some edges have three or more faces (non-manifold)")) +
+            "; use --contacts to rate given contacts");
       GraspOptions opt;
       opt.fingers = o.fingers, opt.candidates = o.candidates, opt.random_sets = o.random_sets, opt.seed = o.seed;
       opt.min_distance = o.min_distance;
@@ -189,7 +196,7 @@ int run_grasp(const GraspCommandOptions& o) {
         j["refined"] = refined;
         if (refined) j["refine"] = {{"rounds", refine.rounds}, {"face_crossings", refine.crossings}};
       }
-      std::cout << j.dump() << "\n";
+      std::cout << json_line(j) << "\n";
     } else if (g.found) {
       std::cout << o.file << ": form closure with " << g.contacts.size() << " frictionless fingers, ε = " << g.quality.epsilon << "\n"
                 << "  torques about " << fv(g.torque_origin) << " (the part's area centroid) divided by " << g.torque_scale

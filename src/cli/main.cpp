@@ -1,5 +1,6 @@
 // reuleaux: the command-line program.
 #include "batch.hpp"
+#include "format.hpp"
 #include "grasp_command.hpp"
 #include "kinematics_commands.hpp"
 #include "report.hpp"
@@ -7,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <unistd.h>
 
 using namespace reuleaux;
 
@@ -87,11 +89,24 @@ int main(int argc, char** argv) {
   batch->add_option("--out", bopt.out, "Append one JSON line per file here as each finishes (default: standard output)");
   batch->add_option("--csv", bopt.csv, "Write a one-line-per-file CSV summary here at the end");
   batch->add_option("--jobs", bopt.jobs, "Files analysed at once (default: one per core)")->check(CLI::NonNegativeNumber);
-  batch->add_flag("--resume", bopt.resume, "Skip files already in --out with the same path, size and modification time");
+  batch->add_flag("--resume", bopt.resume,
+                  "Skip files already in --out with the same path, size and modification time, failed ones included");
+  batch->add_flag("--retry-failed", bopt.retry_failed, "With --resume: analyse again the files whose earlier result failed "
+                                                       "(crashed, timed out, unreadable); their new line supersedes the old");
+  batch->add_option("--timeout", bopt.limits.timeout_s, "Seconds one file may take before its worker is stopped and the file reported "
+                                                        "as timed out; 0: no limit")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  bopt.limits.max_memory_mib = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+  batch->add_option("--max-memory", bopt.limits.max_memory_mib, "MiB of address space one worker may use (RLIMIT_AS) before the file is "
+                                                                "reported as over the memory limit; default: the machine's memory; 0: no limit")
+      ->check(CLI::NonNegativeNumber);
   batch->add_option("--labels", bopt.labels, "Ground truth (labels.json) to compare the results with");
   batch->add_flag("--quiet", bopt.quiet, "No progress on standard error");
   add_common(batch, common_b);
-  batch->footer("Examples:\n  reuleaux batch scans/ --out results.jsonl --csv summary.csv\n"
+  batch->footer("Each file is analysed in a worker process of its own: a file that crashes, hangs or runs out of memory is\n"
+                "reported as failed (\"crashed: signal 11 (SIGSEGV)\", \"timed out after 900 s\") and the batch goes on.\n"
+                "Examples:\n  reuleaux batch scans/ --out results.jsonl --csv summary.csv\n"
                 "  reuleaux batch scans/ --out results.jsonl --resume   # after an interruption\n"
                 "  reuleaux batch meshes/ --labels meshes/labels.json\n"
                 "Exit status: 0 when all files succeeded, 1 when some failed, 2 for usage errors (disagreements with --labels are\nreported, not counted as failures).");
@@ -119,7 +134,7 @@ int main(int argc, char** argv) {
     int status = 0;
     for (const auto& f : files) {
       const cli::Result r = cli::run_file(f, popt, aopt);
-      if (json_out) std::cout << cli::to_json(r).dump() << "\n";
+      if (json_out) std::cout << cli::json_line(cli::to_json(r)) << "\n";
       else std::cout << cli::to_text(r) << (files.size() > 1 ? "\n" : "");
       if (!r.ok()) {
         if (!json_out) std::cerr << "reuleaux: " << r.error << "\n";

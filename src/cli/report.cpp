@@ -58,7 +58,7 @@ Result run_file(const std::string& file, const io::PartOptions& popt, const Anal
   } catch (const io::LoadError& e) {
     r.error = e.what();
   } catch (const std::bad_alloc&) {
-    r.error = file + ": out of memory";
+    r.error = file + ": out of memory";  // batch workers name their --max-memory instead
   } catch (const std::exception& e) {
     r.error = file + ": " + e.what();
   }
@@ -71,12 +71,10 @@ json to_json(const Result& r) {
   j["file"] = r.file;
   j["ok"] = r.ok();
   j["error"] = r.ok() ? json(nullptr) : json(r.error);
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(r.file, ec);
-  if (!ec) {
-    j["file_size"] = size;
-    const auto mtime = std::filesystem::last_write_time(r.file, ec);
-    if (!ec) j["file_mtime"] = std::int64_t(mtime.time_since_epoch().count());
+  if (!valid_utf8(r.file)) j["file_bytes"] = percent_encoded(r.file);
+  if (const FileIdentity id = file_identity(r.file); id.ok) {
+    j["file_size"] = id.size;
+    j["file_mtime"] = id.mtime;  // Unix seconds, UTC
   }
   j["timing_ms"] = {{"load", r.timing.load}, {"normals", r.timing.normals}, {"analysis", r.timing.analysis}};
   if (!r.part || !r.analysis) return j;
@@ -86,6 +84,8 @@ json to_json(const Result& r) {
   j["input"] = {{"kind", p.kind},         {"format", p.format},       {"vertices", p.vertices},
                 {"faces", p.faces},       {"points", p.points},       {"normals", p.normals},
                 {"degenerate_faces", p.degenerate_faces}, {"dropped_points", p.dropped_points},
+                {"repaired", {{"faces_flipped", p.faces_flipped}, {"t_junctions_split", p.t_junctions_split}}},
+                {"boundary_edges", p.kind == "mesh" ? json(p.boundary_edges) : json(nullptr)},
                 {"closed", p.kind == "mesh" ? json(p.closed) : json(nullptr)},
                 {"unit", p.unit_in_metres ? json(unit_name(p)) : json(nullptr)}};
   j["frame"] = {{"centroid", vec(a.moments.frame.centroid)}, {"scale", a.moments.frame.scale}, {"area", a.moments.frame.area}};
@@ -142,6 +142,8 @@ std::string to_text(const Result& r) {
   o << ", normals " << p.normals;
   if (p.degenerate_faces) o << ", " << p.degenerate_faces << " degenerate faces dropped";
   if (p.dropped_points) o << ", " << p.dropped_points << " points dropped";
+  if (p.faces_flipped) o << ", " << p.faces_flipped << " faces re-wound outward";
+  if (p.t_junctions_split) o << ", " << p.t_junctions_split << " T-junctions closed";
   o << "\n  frame:     centroid " << fv(a.moments.frame.centroid) << ", RMS radius " << fmt("%.6g", a.moments.frame.scale) << " " << u << "\n";
   o << "  symmetry:  " << pair_in_words(s.pair);
   if (!s.reason.empty()) o << " — " << s.reason;

@@ -5,6 +5,7 @@
 #include <limits>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <numeric>
 #include <vector>
 
@@ -81,13 +82,15 @@ std::size_t weld_vertices(TriangleMesh& mesh, double relative_tolerance) {
   return std::size_t(n - count);
 }
 
-std::size_t remove_degenerate_faces(TriangleMesh& mesh) {
+std::size_t remove_degenerate_faces(TriangleMesh& mesh, double max_coordinate) {
   const Eigen::Index nv = mesh.vertices.cols();
   Eigen::Index kept = 0;
   const bool has_normals = mesh.smooth();
+  auto bounded = [&](int v) { return bounded_point(mesh.vertices.col(v), max_coordinate); };
   for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f) {
     const auto a = mesh.faces(0, f), b = mesh.faces(1, f), c = mesh.faces(2, f);
     bool ok = a != b && b != c && a != c && a >= 0 && b >= 0 && c >= 0 && a < nv && b < nv && c < nv;
+    ok = ok && bounded(a) && bounded(b) && bounded(c);
     if (ok) {
       const double area2 = face_cross(mesh, f).norm();
       ok = std::isfinite(area2) && area2 > 0;
@@ -101,6 +104,220 @@ std::size_t remove_degenerate_faces(TriangleMesh& mesh) {
   mesh.faces.conservativeResize(3, kept);
   if (has_normals) mesh.corner_normals.conservativeResize(3, 3 * kept);
   return dropped;
+}
+
+std::size_t remove_unused_vertices(TriangleMesh& mesh) {
+  std::vector<int> remap(std::size_t(mesh.vertices.cols()), -1);
+  for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f)
+    for (int c = 0; c < 3; ++c) remap[std::size_t(mesh.faces(c, f))] = 0;
+  int n = 0;
+  for (Eigen::Index v = 0; v < mesh.vertices.cols(); ++v)
+    if (remap[std::size_t(v)] == 0) {
+      mesh.vertices.col(n) = mesh.vertices.col(v);
+      remap[std::size_t(v)] = n++;
+    }
+  const auto dropped = std::size_t(mesh.vertices.cols() - n);
+  mesh.vertices.conservativeResize(3, n);
+  for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f)
+    for (int c = 0; c < 3; ++c) mesh.faces(c, f) = remap[std::size_t(mesh.faces(c, f))];
+  return dropped;
+}
+
+std::size_t orient_faces(TriangleMesh& mesh) {
+  const Eigen::Index nf = mesh.faces.cols();
+  mesh.corner_normals.resize(3, 0);
+  if (nf == 0) return 0;
+  // Across a manifold edge, consistent faces run the edge in opposite directions; `same[u]` says
+  // the two uses of edge u run it the same way, so exactly one of the two faces must flip.
+  const std::vector<EdgeUse> edges = sorted_edges(mesh);
+  struct Link {
+    int other;
+    bool same;
+  };
+  std::vector<std::vector<Link>> links(static_cast<std::size_t>(nf));
+  std::vector<bool> boundary_of(static_cast<std::size_t>(nf), false);
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j].key == edges[i].key) ++j;
+    if (j - i == 2) {
+      const EdgeUse &e = edges[i], &g = edges[i + 1];
+      const bool same = mesh.faces(e.slot, e.face) == mesh.faces(g.slot, g.face);
+      links[std::size_t(e.face)].push_back({g.face, same});
+      links[std::size_t(g.face)].push_back({e.face, same});
+    } else {
+      for (std::size_t k = i; k < j; ++k) boundary_of[std::size_t(edges[k].face)] = true;
+    }
+    i = j;
+  }
+  // Breadth first over each component: flip[f] relative to the component's first face.
+  std::vector<int> component(static_cast<std::size_t>(nf), -1);
+  std::vector<char> flip(static_cast<std::size_t>(nf), 0);
+  std::vector<std::vector<int>> members;
+  std::vector<bool> closed;
+  for (int seed = 0; seed < int(nf); ++seed) {
+    if (component[std::size_t(seed)] >= 0) continue;
+    const int c = int(members.size());
+    members.emplace_back(std::vector<int>{seed});
+    closed.push_back(true);
+    component[std::size_t(seed)] = c;
+    for (std::size_t q = 0; q < members[std::size_t(c)].size(); ++q) {
+      const int f = members[std::size_t(c)][q];
+      if (boundary_of[std::size_t(f)]) closed[std::size_t(c)] = false;
+      for (const Link& l : links[std::size_t(f)]) {
+        if (component[std::size_t(l.other)] >= 0) continue;  // a conflict here means non-orientable: left as is
+        component[std::size_t(l.other)] = c;
+        flip[std::size_t(l.other)] = char(flip[std::size_t(f)] ^ (l.same ? 1 : 0));
+        members[std::size_t(c)].push_back(l.other);
+      }
+    }
+  }
+  auto cross = [&](int f) { return face_cross(mesh, f); };
+  // Signed volume (divergence theorem: V = Σ a · (b × c) / 6) of each component as made consistent,
+  // about the component's first vertex so that distant parts lose no precision.
+  std::vector<double> volume(members.size(), 0.0);
+  std::vector<Eigen::AlignedBox3d> box(members.size());
+  for (std::size_t c = 0; c < members.size(); ++c) {
+    const Eigen::Vector3d o = mesh.vertices.col(mesh.faces(0, members[c][0]));
+    for (int f : members[c]) {
+      const double v = (mesh.vertices.col(mesh.faces(0, f)) - o).dot(cross(f)) / 6;
+      volume[c] += flip[std::size_t(f)] ? -v : v;
+      for (int k = 0; k < 3; ++k) box[c].extend(Eigen::Vector3d(mesh.vertices.col(mesh.faces(k, f))));
+    }
+  }
+  // Nesting: how many other closed components contain a vertex of this one (ray parity along a
+  // direction unlikely to graze an edge). Boxes cull the pairs that cannot nest.
+  auto contains = [&](std::size_t d, const Eigen::Vector3d& p) {
+    const Eigen::Vector3d dir = Eigen::Vector3d(0.5773, 0.5774, 0.5775).normalized();
+    int hits = 0;
+    for (int f : members[d]) {
+      // Möller–Trumbore ray–triangle intersection.
+      const Eigen::Vector3d a = mesh.vertices.col(mesh.faces(0, f)), e1 = mesh.vertices.col(mesh.faces(1, f)) - a,
+                            e2 = mesh.vertices.col(mesh.faces(2, f)) - a;
+      const Eigen::Vector3d h = dir.cross(e2);
+      const double det = e1.dot(h);
+      if (std::abs(det) < 1e-300) continue;
+      const Eigen::Vector3d s = p - a;
+      const double u = s.dot(h) / det;
+      if (u < 0 || u > 1) continue;
+      const Eigen::Vector3d q = s.cross(e1);
+      const double v = dir.dot(q) / det;
+      if (v < 0 || u + v > 1) continue;
+      if (e2.dot(q) / det > 0) ++hits;
+    }
+    return hits % 2 == 1;
+  };
+  std::size_t flipped = 0;
+  for (std::size_t c = 0; c < members.size(); ++c) {
+    bool reverse = false;
+    if (closed[c]) {
+      int depth = 0;
+      const Eigen::Vector3d p = mesh.vertices.col(mesh.faces(0, members[c][0]));
+      for (std::size_t d = 0; d < members.size(); ++d)
+        if (d != c && closed[d] && box[d].contains(box[c]) && contains(d, p)) ++depth;
+      reverse = (volume[c] < 0) == (depth % 2 == 0);
+    } else {
+      std::size_t kept = 0;
+      for (int f : members[c]) kept += flip[std::size_t(f)] ? 0 : 1;
+      reverse = 2 * kept < members[c].size();
+    }
+    for (int f : members[c])
+      if (bool(flip[std::size_t(f)]) != reverse) {
+        std::swap(mesh.faces(1, f), mesh.faces(2, f));
+        ++flipped;
+      }
+  }
+  return flipped;
+}
+
+std::vector<std::pair<int, int>> boundary_edges(const TriangleMesh& mesh) {
+  std::vector<std::pair<int, int>> out;
+  const std::vector<EdgeUse> edges = sorted_edges(mesh);
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j].key == edges[i].key) ++j;
+    if (j - i == 1) out.emplace_back(mesh.faces(edges[i].slot, edges[i].face), mesh.faces((edges[i].slot + 1) % 3, edges[i].face));
+    i = j;
+  }
+  return out;
+}
+
+std::size_t split_t_junctions(TriangleMesh& mesh, double relative_tolerance) {
+  if (mesh.faces.cols() == 0) return 0;
+  const Eigen::Vector3d lo = mesh.vertices.rowwise().minCoeff(), hi = mesh.vertices.rowwise().maxCoeff();
+  const double tol = relative_tolerance * (hi - lo).norm();
+  std::size_t splits = 0;
+  // Each pass splits every boundary edge at the boundary vertex nearest its start that lies on it;
+  // a split edge's halves are looked at again in the next pass (an edge may carry several).
+  for (int pass = 0; pass < 64; ++pass) {
+    const auto boundary = boundary_edges(mesh);
+    if (boundary.empty()) break;
+    std::vector<int> verts;
+    for (const auto& [a, b] : boundary) verts.push_back(a), verts.push_back(b);
+    std::sort(verts.begin(), verts.end());
+    verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+    // A grid of cells of at least the tolerance over the boundary vertices.
+    std::vector<std::pair<std::uint64_t, int>> grid;
+    const double cell = std::max(tol, (hi - lo).norm() / 256);
+    auto key = [&](const Eigen::Vector3d& p) {
+      const Eigen::Vector3d q = ((p - lo) / cell).array().floor();
+      auto u = [](double x) { return std::uint64_t(std::int64_t(x)); };
+      return (u(q.x()) * 73856093u) ^ (u(q.y()) * 19349663u) ^ (u(q.z()) * 83492791u);
+    };
+    for (int v : verts) grid.emplace_back(key(mesh.vertices.col(v)), v);
+    std::sort(grid.begin(), grid.end());
+    std::map<std::pair<int, int>, int> split_at;  // boundary edge (a, b) → vertex to split at
+    for (const auto& [a, b] : boundary) {
+      const Eigen::Vector3d pa = mesh.vertices.col(a), pb = mesh.vertices.col(b), d = pb - pa;
+      const double len2 = d.squaredNorm();
+      if (!(len2 > 0)) continue;
+      double best = 2;
+      int best_v = -1;
+      // Visit the cells along the edge (sampled at half-cell steps, with their neighbours).
+      const int steps = int(std::ceil(std::sqrt(len2) / cell * 2)) + 1;
+      std::vector<std::uint64_t> keys;
+      for (int s = 0; s <= steps; ++s) {
+        const Eigen::Vector3d p = pa + d * (double(s) / steps);
+        for (int dx = -1; dx <= 1; ++dx)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dz = -1; dz <= 1; ++dz) keys.push_back(key(p + cell * Eigen::Vector3d(dx, dy, dz)));
+      }
+      std::sort(keys.begin(), keys.end());
+      keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+      for (std::uint64_t k : keys) {
+        auto it = std::lower_bound(grid.begin(), grid.end(), std::make_pair(k, INT32_MIN));
+        for (; it != grid.end() && it->first == k; ++it) {
+          const int v = it->second;
+          if (v == a || v == b) continue;
+          const Eigen::Vector3d pv = mesh.vertices.col(v);
+          const double t = (pv - pa).dot(d) / len2;
+          if (t <= 1e-9 || t >= 1 - 1e-9) continue;
+          if ((pa + t * d - pv).norm() > tol) continue;
+          if (t < best) best = t, best_v = v;
+        }
+      }
+      if (best_v >= 0) split_at[{a, b}] = best_v;
+    }
+    if (split_at.empty()) break;
+    // Split the face that owns each marked edge: (a, b, c) → (a, v, c) and (v, b, c).
+    std::vector<Eigen::Vector3i> extra;
+    for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f)
+      for (int s = 0; s < 3; ++s) {
+        const int a = mesh.faces(s, f), b = mesh.faces((s + 1) % 3, f), c = mesh.faces((s + 2) % 3, f);
+        const auto it = split_at.find({a, b});
+        if (it == split_at.end()) continue;
+        const int v = it->second;
+        split_at.erase(it);
+        mesh.faces.col(f) = Eigen::Vector3i(a, v, c);
+        extra.emplace_back(v, b, c);
+        ++splits;
+        break;  // one split per face per pass
+      }
+    const Eigen::Index n0 = mesh.faces.cols();
+    mesh.faces.conservativeResize(3, n0 + Eigen::Index(extra.size()));
+    for (std::size_t i = 0; i < extra.size(); ++i) mesh.faces.col(n0 + Eigen::Index(i)) = extra[i];
+  }
+  mesh.corner_normals.resize(3, 0);
+  return splits;
 }
 
 void compute_face_normals(TriangleMesh& mesh) {

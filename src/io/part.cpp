@@ -1,10 +1,13 @@
+#include <reuleaux/io/formats.hpp>
 #include <reuleaux/io/mesh_distance.hpp>
 #include <reuleaux/io/mesh_file.hpp>
+#include <reuleaux/io/sandbox.hpp>
 #include <reuleaux/io/part.hpp>
 #include <reuleaux/mesh.hpp>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -26,108 +29,47 @@ std::string extension_of(const std::string& path) {
   return ext;
 }
 
-/// The lines of a text header up to (and including) `terminator`, at most 64 KiB.
-std::vector<std::string> header_lines(const std::string& path, const std::string& terminator) {
+/// The whole file in memory: every format parser reads from bytes, and checks what a header
+/// declares against what is there.
+std::string read_bytes(const std::string& path, std::uintmax_t size) {
   std::ifstream in(path, std::ios::binary);
-  std::vector<std::string> lines;
-  std::string line;
-  std::size_t total = 0;
-  while (total < 65536 && std::getline(in, line)) {
-    total += line.size() + 1;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    lines.push_back(line);
-    if (line.rfind(terminator, 0) == 0) break;
-  }
-  return lines;
+  std::string bytes(size, '\0');
+  if (!in.read(bytes.data(), std::streamsize(size))) throw LoadError(path, "cannot read the file (it changed or vanished while being read?)");
+  return bytes;
 }
 
-/// Element counts that headers declare, checked against the file size before any reader sees
-/// them (a reader trusting "element vertex 4000000000" would try to allocate it).
-void check_declared_sizes(const std::string& path, const std::string& ext, std::uintmax_t size,
-                          const LoadLimits& limits, bool& ply_has_faces) {
-  auto too_many = [&](std::uint64_t n, std::uint64_t min_bytes_each, const std::string& what) {
-    if (n > limits.max_elements)
-      throw LoadError(path, "the header declares " + std::to_string(n) + " " + what + ", over the limit of " +
-                                std::to_string(limits.max_elements) + " (see --max-elements)");
-    if (n > 0 && n * min_bytes_each > size)
-      throw LoadError(path, "truncated or corrupt: the header declares " + std::to_string(n) + " " + what +
-                                " but the file has only " + std::to_string(size) + " bytes");
-  };
-  if (ext == "stl") {
-    std::ifstream in(path, std::ios::binary);
-    char head[84] = {};
-    in.read(head, 84);
-    const bool ascii = std::strncmp(head, "solid", 5) == 0;
-    std::uint32_t n = 0;
-    std::memcpy(&n, head + 80, 4);
-    // An ASCII STL starts with "solid"; some binary ones do too, and then the size tells.
-    const bool binary = !ascii || (in.gcount() == 84 && size == 84 + 50ull * n);
-    if (binary) {
-      if (in.gcount() < 84) throw LoadError(path, "truncated binary STL: shorter than its 84-byte header");
-      if (std::uint64_t(n) > limits.max_elements) too_many(n, 50, "triangles");
-      if (size < 84 + 50ull * n)
-        throw LoadError(path, "truncated binary STL: the header declares " + std::to_string(n) + " triangles (" +
-                                  std::to_string(84 + 50ull * n) + " bytes) but the file has " + std::to_string(size));
-    }
-  } else if (ext == "ply") {
-    const auto lines = header_lines(path, "end_header");
-    if (lines.empty() || lines[0] != "ply") throw LoadError(path, "not a PLY file (no 'ply' magic line)");
-    bool binary = false;
-    for (const auto& l : lines) {
-      std::istringstream ss(l);
-      std::string a, b;
-      std::uint64_t n = 0;
-      ss >> a >> b;
-      if (a == "format") binary = b != "ascii";
-      if (a == "element" && (ss >> n)) {
-        too_many(n, binary ? 1 : 2, b + " elements");
-        if (b == "face" && n > 0) ply_has_faces = true;
-      }
-    }
-  } else if (ext == "off") {
-    const auto lines = header_lines(path, "\x01");  // no terminator: the first lines suffice
-    std::size_t i = 0;
-    while (i < lines.size() && (lines[i].empty() || lines[i][0] == '#')) ++i;
-    if (i < lines.size() && lines[i].find("OFF") != std::string::npos) {
-      std::istringstream ss(lines[i].size() > 3 ? lines[i].substr(lines[i].find("OFF") + 3) : "");
-      std::uint64_t nv = 0, nf = 0;
-      if (!(ss >> nv >> nf)) {
-        ++i;
-        while (i < lines.size() && (lines[i].empty() || lines[i][0] == '#')) ++i;
-        if (i < lines.size()) std::istringstream(lines[i]) >> nv >> nf;
-      }
-      too_many(nv, 6, "vertices");
-      too_many(nf, 8, "faces");
-    }
-  } else if (ext == "pcd") {
-    bool binary = false;
-    std::uint64_t n = 0;
-    for (const auto& l : header_lines(path, "DATA")) {
-      std::istringstream ss(l);
-      std::string key;
-      ss >> key;
-      if (key == "POINTS") ss >> n;
-      if (key == "DATA") {
-        std::string kind;
-        ss >> kind;
-        binary = kind == "binary";
-      }
-    }
-    too_many(n, binary ? 12 : 2, "points");
-  }
+std::string where(const Eigen::Vector3d& p) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.6g, %.6g, %.6g)", p.x(), p.y(), p.z());
+  return buf;
 }
 
-void prepare_mesh(Part& part, MeshFile&& file, const PartOptions& opt) {
-  part.format = file.format;
-  part.unit_in_metres = file.unit_in_metres;
-  part.mesh = std::move(file.mesh);
+void prepare_mesh(Part& part, TriangleMesh&& mesh, const PartOptions& opt) {
+  part.mesh = std::move(mesh);
   const auto t0 = std::chrono::steady_clock::now();
+  // Faces with unusable corners go first, and the vertices only they used, so that the bounding
+  // box that welding quantises over is the part's.
+  part.degenerate_faces = remove_degenerate_faces(part.mesh, opt.limits.max_coordinate);
+  part.dropped_vertices = remove_unused_vertices(part.mesh);
+  if (part.mesh.faces.cols() == 0) throw LoadError(part.path, "every face is degenerate (zero area, non-finite or absurd coordinates)");
   weld_vertices(part.mesh);
-  part.degenerate_faces = remove_degenerate_faces(part.mesh);
-  if (part.mesh.faces.cols() == 0) throw LoadError(part.path, "every face is degenerate (zero area or non-finite)");
+  part.degenerate_faces += remove_degenerate_faces(part.mesh, opt.limits.max_coordinate);
+  if (part.mesh.faces.cols() == 0) throw LoadError(part.path, "every face is degenerate (zero area, non-finite or absurd coordinates)");
+  if (!boundary_edges(part.mesh).empty()) part.t_junctions_split = split_t_junctions(part.mesh);
+  part.faces_flipped = orient_faces(part.mesh);
   part.vertices = std::size_t(part.mesh.vertices.cols());
   part.faces = std::size_t(part.mesh.faces.cols());
-  part.closed = is_closed(part.mesh);
+  const auto open = boundary_edges(part.mesh);
+  part.closed = open.empty() && is_closed(part.mesh);
+  part.boundary_edges = open.size();
+  if (!open.empty()) {
+    // The longest open edge says where the largest gap is.
+    const auto& [a, b] = *std::max_element(open.begin(), open.end(), [&](const auto& x, const auto& y) {
+      return (part.mesh.vertices.col(x.first) - part.mesh.vertices.col(x.second)).squaredNorm() <
+             (part.mesh.vertices.col(y.first) - part.mesh.vertices.col(y.second)).squaredNorm();
+    });
+    part.largest_gap = "the open edge from " + where(part.mesh.vertices.col(a)) + " to " + where(part.mesh.vertices.col(b));
+  }
   switch (opt.normals) {
     case NormalMode::face: compute_face_normals(part.mesh), part.normals = "face"; break;
     case NormalMode::given:
@@ -138,10 +80,23 @@ void prepare_mesh(Part& part, MeshFile&& file, const PartOptions& opt) {
   part.normals_ms = ms_since(t0);
 }
 
-void prepare_cloud(Part& part, PointCloudFile&& file, const PartOptions& opt) {
-  part.format = file.format;
-  part.dropped_points = file.dropped;
-  if (file.points.cols() == 0) throw LoadError(part.path, "no finite points");
+void prepare_cloud(Part& part, RawGeometry&& raw, const PartOptions& opt) {
+  // Non-finite and absurd points are dropped and counted before PCL's k-d tree sees them.
+  PointCloudFile file;
+  const bool with_normals = raw.normals.cols() == raw.vertices.cols();
+  file.points.resize(3, raw.vertices.cols());
+  if (with_normals) file.normals.resize(3, raw.vertices.cols());
+  Eigen::Index k = 0;
+  for (Eigen::Index i = 0; i < raw.vertices.cols(); ++i) {
+    if (!bounded_point(raw.vertices.col(i), opt.limits.max_coordinate)) continue;
+    file.points.col(k) = raw.vertices.col(i);
+    if (with_normals) file.normals.col(k) = raw.normals.col(i);
+    ++k;
+  }
+  file.points.conservativeResize(3, k);
+  if (with_normals) file.normals.conservativeResize(3, k);
+  part.dropped_points = std::size_t(raw.vertices.cols() - k);
+  if (file.points.cols() == 0) throw LoadError(part.path, "no finite points (every coordinate is non-finite or beyond ±1e15)");
   const Eigen::Vector3d lo = file.points.rowwise().minCoeff(), hi = file.points.rowwise().maxCoeff();
   if (!((hi - lo).norm() > 0)) throw LoadError(part.path, "all points are identical");
   const auto t0 = std::chrono::steady_clock::now();
@@ -209,19 +164,41 @@ Part load_part(const std::string& path, const PartOptions& opt) {
   if (!is_supported(path))
     throw LoadError(path, ext.empty() ? "no file extension, so no known format" : "unknown extension '." + ext + "'");
 
-  bool ply_has_faces = false;
-  check_declared_sizes(path, ext, size, opt.limits, ply_has_faces);
-  const bool cloud = ext == "pcd" || ext == "xyz" || ext == "pwn" || ext == "txt" || (ext == "ply" && !ply_has_faces);
-  if (cloud) {
+  part.format = ext;
+  RawGeometry raw;
+  if (ext == "stl" || ext == "ply" || ext == "off" || ext == "obj" || ext == "pcd" || ext == "xyz" || ext == "pwn" || ext == "txt") {
+    const std::string bytes = read_bytes(path, size);
+    try {
+      if (ext == "stl") raw = read_stl(bytes, opt.limits);
+      else if (ext == "ply") raw = read_ply(bytes, opt.limits);
+      else if (ext == "off") raw = read_off(bytes, opt.limits);
+      else if (ext == "obj") raw = read_obj(bytes, opt.limits);
+      else if (ext == "pcd") raw = read_pcd(bytes, opt.limits);
+      else raw = read_text_points(bytes, opt.limits);
+    } catch (const FormatError& e) {
+      throw LoadError(path, e.what());
+    }
+  } else {
+    // Scene formats (glTF, 3MF, COLLADA, …) through assimp, in a child process: it aborts or
+    // hangs on some damaged files.
+    // Healthy scene files read at well over 1 MB/s; the limit leaves ample room for that.
+    MeshFile f = read_mesh_isolated(path, opt.limits, 10 + 2e-6 * double(size));
+    part.unit_in_metres = f.unit_in_metres;
+    raw.vertices = std::move(f.mesh.vertices);
+    raw.faces = std::move(f.mesh.faces);
+  }
+  part.load_ms = ms_since(t0);
+  const bool cloud_format = ext == "pcd" || ext == "xyz" || ext == "pwn" || ext == "txt";
+  if (cloud_format || (ext == "ply" && raw.faces.cols() == 0)) {
     part.kind = "points";
-    PointCloudFile f = (ext == "pcd" || ext == "ply") ? read_pcl_cloud(path, opt.limits) : read_text_cloud(path, opt.limits);
-    part.load_ms = ms_since(t0);
-    prepare_cloud(part, std::move(f), opt);
+    prepare_cloud(part, std::move(raw), opt);
   } else {
     part.kind = "mesh";
-    MeshFile f = read_mesh(path, opt.limits);
-    part.load_ms = ms_since(t0);
-    prepare_mesh(part, std::move(f), opt);
+    if (raw.faces.cols() == 0) throw LoadError(path, "the file holds no triangles (empty, or points and lines only)");
+    TriangleMesh mesh;
+    mesh.vertices = std::move(raw.vertices);
+    mesh.faces = std::move(raw.faces);
+    prepare_mesh(part, std::move(mesh), opt);
   }
   return part;
 }

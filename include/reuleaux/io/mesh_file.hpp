@@ -17,7 +17,8 @@ struct MeshFile {
   std::optional<double> unit_in_metres;  ///< when the file states its unit
 };
 
-/// Reads every format assimp imports (STL ascii/binary, OBJ, PLY, OFF, glTF/GLB, 3MF, COLLADA, …).
+/// Reads the scene formats assimp imports (glTF/GLB, 3MF, COLLADA, FBX, 3DS, AMF, …; the simple
+/// formats have their own readers in formats.hpp).
 /// Throws LoadError with the reason: missing or unreadable file, over the limits, unknown
 /// format, truncated data, or no triangles in the scene.
 MeshFile read_mesh(const std::string& path, const LoadLimits& limits = {});
@@ -25,8 +26,5 @@ MeshFile read_mesh(const std::string& path, const LoadLimits& limits = {});
 /// Writes a mesh with assimp's exporter; `format_id` is assimp's (e.g. "gltf2", "glb2", "3mf",
 /// "collada", "stl", "obj", "ply"). Throws std::runtime_error on failure.
 void write_mesh(const std::string& path, const TriangleMesh& mesh, const std::string& format_id);
-
-/// Lower-case extensions assimp can import, without dots.
-bool assimp_can_read(const std::string& extension);
 
 }  // namespace reuleaux::io

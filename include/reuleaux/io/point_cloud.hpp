@@ -1,6 +1,6 @@
-// Point clouds: reading (PCD and PLY through PCL; XYZ/PWN text by our own reader), normal
-// estimation (PCL's NormalEstimationOMP), area weights and the k-d tree distance for the
-// finite-motion check. Only src/adapters/pcl_cloud.cpp includes PCL.
+// Point clouds: normal estimation (PCL's NormalEstimationOMP), area weights and the k-d tree
+// distance for the finite-motion check; the files are read by io/formats.hpp. Only
+// src/adapters/pcl_cloud.cpp includes PCL. Preconditions: finite points (the loader drops others).
 #pragma once
 
 #include <reuleaux/analysis.hpp>
@@ -11,20 +11,11 @@
 
 namespace reuleaux::io {
 
+/// Points as read, with their normals when the file has them.
 struct PointCloudFile {
   Eigen::Matrix3Xd points;
   Eigen::Matrix3Xd normals;  ///< empty when the file has none
-  std::string format;
-  std::size_t dropped = 0;   ///< points with non-finite coordinates skipped
 };
-
-/// PCD (ascii, binary, binary_compressed) and PLY (ascii or binary, with or without normals)
-/// through PCL. Throws LoadError.
-PointCloudFile read_pcl_cloud(const std::string& path, const LoadLimits& limits = {});
-
-/// Plain text, one point per line: `x y z` or `x y z nx ny nz` (CGAL's .pwn, .xyz, .txt);
-/// blank lines and lines starting with '#' are skipped. Throws LoadError on a malformed line.
-PointCloudFile read_text_cloud(const std::string& path, const LoadLimits& limits = {});
 
 struct NormalOptions {
   /// Neighbours per PCA fit; 0 chooses from the cloud itself: a first pass with 24 neighbours

@@ -1,0 +1,29 @@
+// Batch isolation: each file is analysed in a worker process of its own, so that a crash, an
+// abort inside a third-party library, a hang or runaway memory costs that file only.
+#pragma once
+
+#include "report.hpp"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace reuleaux::cli {
+
+struct WorkerLimits {
+  double timeout_s = 900;      ///< per file, wall clock; 0: none
+  double max_memory_mib = 0;   ///< per worker address space (RLIMIT_AS); 0: none
+};
+
+/// Analyses files[i] for every i in worker processes, at most `jobs` at once, and hands each
+/// result (schema reuleaux/analysis-1) to `done` in the parent as it arrives, in completion order.
+/// A worker that dies by a signal, outlives the timeout or exceeds the memory limit yields an
+/// `ok: false` result naming the cause. The parent stays single-threaded, so forking is safe.
+///
+/// For tests of the isolation itself, REULEAUX_FAULT_INJECTION="segv:NAME,abort:NAME,hang:NAME,
+/// alloc:NAME" makes a worker whose file path contains NAME raise SIGSEGV, abort, sleep forever or
+/// allocate without end; it is read only here, in the workers.
+void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerLimits& limits, const io::PartOptions& part_options,
+                  const AnalysisOptions& options, const std::function<void(std::size_t, const nlohmann::json&)>& done);
+
+}  // namespace reuleaux::cli
