@@ -12,10 +12,19 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(REULEAUX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(REULEAUX_BUILD_TESTS "Build the Catch2 tests" ON)
 option(REULEAUX_BUILD_ANALYSIS "Build the benchmarks and evaluation harness in analysis/" ON)
+option(REULEAUX_FUZZ "Build only the core, the format readers and their libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
 
 # Warnings apply to our targets only (third-party headers are included as SYSTEM).
 add_library(reuleaux_warnings INTERFACE)
 target_compile_options(reuleaux_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(REULEAUX_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "REULEAUX_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Everything instrumented for coverage and checked by ASan and UBSan; the targets add the driver.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(REULEAUX_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -49,6 +58,11 @@ add_library(reuleaux_formats STATIC
 )
 target_include_directories(reuleaux_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(reuleaux_formats PUBLIC Eigen3::Eigen PRIVATE reuleaux_warnings)
+
+if(REULEAUX_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 add_subdirectory(src/adapters)
 add_subdirectory(src/cli)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages Reuleaux needs, only those that are missing,
 # without questions. Runs `apt-get update` at most once, and only when something is missing.
-# Uses sudo when not root. `--bench` adds the peers that only the benchmarks use (DART).
+# Uses sudo when not root. `--bench` adds the peers that only the benchmarks use (DART); `--fuzz`
+# adds clang and its libFuzzer runtime for scripts/fuzz.sh.
 set -euo pipefail
 
 packages=(
@@ -10,9 +11,10 @@ packages=(
   nlohmann-json3-dev libcli11-dev
   liborocos-kdl-dev liburdfdom-dev
 )
-if [[ "${1:-}" == "--bench" ]]; then
-  packages+=(libdart-dev libdart-external-ikfast-dev)
-fi
+case "${1:-}" in
+  --bench) packages+=(libdart-dev libdart-external-ikfast-dev) ;;
+  --fuzz) packages+=(clang libclang-rt-14-dev) ;;  # libFuzzer and the sanitizers' runtimes
+esac
 
 missing=()
 for p in "${packages[@]}"; do

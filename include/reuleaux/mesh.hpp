@@ -43,6 +43,20 @@ std::size_t orient_faces(TriangleMesh& mesh);
 /// generated unions of closed pieces need. Returns how many splits were made.
 std::size_t split_t_junctions(TriangleMesh& mesh, double relative_tolerance = 1e-7);
 
+/// What repair_mesh did.
+struct MeshRepairs {
+  std::size_t degenerate_faces = 0;   ///< dropped: zero area, or a non-finite or absurd corner
+  std::size_t unused_vertices = 0;    ///< dropped with them
+  std::size_t t_junctions_split = 0;
+  std::size_t faces_flipped = 0;
+};
+
+/// The clean-up every loaded mesh gets, in this order: faces with unusable corners dropped (and the
+/// vertices only they used, so that welding quantises over the part's own bounding box), vertices
+/// welded, faces collapsed by welding dropped, T-junction cracks closed, faces oriented outward.
+/// Leaves no corner normals. The mesh may end with no faces.
+MeshRepairs repair_mesh(TriangleMesh& mesh, double max_coordinate = 1e15);
+
 /// The boundary edges (used by one face only), as pairs of vertex indices; empty for a closed mesh.
 std::vector<std::pair<int, int>> boundary_edges(const TriangleMesh& mesh);
 

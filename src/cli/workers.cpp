@@ -20,13 +20,16 @@ namespace {
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
+/// A worker process: it reads file indices, one a line, from `to` and answers each with one JSON
+/// line on `from`. Kept for many files, so that its start-up (OpenMP's threads, PCL's statics, the
+/// allocator's arenas) is paid once; replaced when it dies.
 struct Worker {
-  std::size_t index = 0;
   pid_t pid = -1;
-  int fd = -1;  ///< read end of the pipe the worker writes its result line to
-  std::string output;
+  int to = -1, from = -1;
+  bool busy = false;
+  std::size_t index = 0;  ///< the file it works on, when busy
+  std::string output;     ///< what it has sent of the current answer
   Clock::time_point started;
-  bool timed_out = false;
 };
 
 /// The test hook: the fault named for a file whose path contains the given text.
@@ -51,33 +54,53 @@ void inject_fault(const std::string& file) {
   }
 }
 
-/// The worker's whole life: analyse, write one JSON line, exit without running the parent's
-/// destructors or flushing its buffers (they belong to the parent).
-[[noreturn]] void work(const std::string& file, int fd, const WorkerLimits& limits, const io::PartOptions& popt, const AnalysisOptions& aopt) {
+bool write_all(int fd, const std::string& s) {
+  for (std::size_t off = 0; off < s.size();) {
+    const ssize_t n = write(fd, s.data() + off, s.size() - off);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    off += std::size_t(n);
+  }
+  return true;
+}
+
+/// The worker's whole life: take an index, analyse that file, answer one JSON line; at the end of
+/// its input exit without running the parent's destructors or flushing its buffers (they belong
+/// to the parent).
+[[noreturn]] void work(const std::vector<std::string>& files, int in, int out, const WorkerLimits& limits,
+                       const io::PartOptions& popt, const AnalysisOptions& aopt) {
   if (limits.max_memory_mib > 0) {
     const auto bytes = rlim_t(limits.max_memory_mib * 1024 * 1024);
     const rlimit lim{bytes, bytes};
     setrlimit(RLIMIT_AS, &lim);
   }
-  std::string line;
-  try {
-    inject_fault(file);
-    Result r = run_file(file, popt, aopt);
-    if (limits.max_memory_mib > 0 && r.error == file + ": out of memory")
-      r.error = file + ": over the memory limit (--max-memory " + std::to_string(long(limits.max_memory_mib)) + " MiB)";
-    line = json_line(to_json(r)) + "\n";
-  } catch (const std::bad_alloc&) {
-    _exit(3);  // not even the result could be made: the parent reports the memory limit
-  } catch (...) {
-    _exit(4);
+  std::string pending;
+  for (;;) {
+    std::size_t nl;
+    while ((nl = pending.find('\n')) == std::string::npos) {
+      char buf[256];
+      const ssize_t n = read(in, buf, sizeof buf);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) _exit(0);
+      pending.append(buf, std::size_t(n));
+    }
+    const std::size_t index = std::stoul(pending.substr(0, nl));
+    pending.erase(0, nl + 1);
+    const std::string& file = files[index];
+    std::string line;
+    try {
+      inject_fault(file);
+      Result r = run_file(file, popt, aopt);
+      if (limits.max_memory_mib > 0 && r.error == file + ": out of memory")
+        r.error = file + ": over the memory limit (--max-memory " + std::to_string(long(limits.max_memory_mib)) + " MiB)";
+      line = json_line(to_json(r)) + "\n";  // one line: JSON escapes every newline inside strings
+    } catch (const std::bad_alloc&) {
+      _exit(3);  // not even the result could be made: the parent reports the memory limit
+    } catch (...) {
+      _exit(4);
+    }
+    if (!write_all(out, line)) _exit(5);
   }
-  for (std::size_t off = 0; off < line.size();) {
-    const ssize_t n = write(fd, line.data() + off, line.size() - off);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) _exit(5);
-    off += std::size_t(n);
-  }
-  _exit(0);
 }
 
 std::string signal_name(int sig) {
@@ -95,94 +118,121 @@ std::string signal_name(int sig) {
 
 /// The result of a worker that ended: its own line when it wrote one and exited cleanly, else an
 /// `ok: false` result that names how it ended.
-json outcome(const std::string& file, const Worker& w, int status, const WorkerLimits& limits) {
-  if (!w.timed_out && WIFEXITED(status) && WEXITSTATUS(status) == 0) {
-    try {
-      return json::parse(w.output);
-    } catch (const std::exception&) {
-      // fall through: a torn line is reported as a failure of the worker
-    }
-  }
-  std::string why;
-  char buf[64];
-  if (w.timed_out) {
-    std::snprintf(buf, sizeof buf, "%g", limits.timeout_s);
-    why = std::string("timed out after ") + buf + " s (see --timeout)";
-  } else if (WIFSIGNALED(status)) {
-    const int sig = WTERMSIG(status);
-    why = "crashed: signal " + std::to_string(sig) + " (" + signal_name(sig) + ")";
-    if (sig == SIGKILL) why += ", killed from outside (the kernel's out-of-memory killer?)";
-  } else if (WIFEXITED(status) && WEXITSTATUS(status) == 3) {
-    why = "over the memory limit (--max-memory " + std::to_string(long(limits.max_memory_mib)) + " MiB)";
-  } else {
-    why = "the worker ended without a result (exit " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")";
-  }
+json failure(const std::string& file, const std::string& why) {
   Result r;
   r.file = file;
   r.error = file + ": " + why;
   return to_json(r);
 }
 
+/// Why a worker ended before it answered.
+std::string death(int status, bool timed_out, const WorkerLimits& limits) {
+  char buf[64];
+  if (timed_out) {
+    std::snprintf(buf, sizeof buf, "%g", limits.timeout_s);
+    return std::string("timed out after ") + buf + " s (see --timeout)";
+  }
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    std::string why = "crashed: signal " + std::to_string(sig) + " (" + signal_name(sig) + ")";
+    if (sig == SIGKILL) why += ", killed from outside (the kernel's out-of-memory killer?)";
+    return why;
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 3)
+    return "over the memory limit (--max-memory " + std::to_string(long(limits.max_memory_mib)) + " MiB)";
+  return "the worker ended without a result (exit " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")";
+}
+
 }  // namespace
 
 void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerLimits& limits, const io::PartOptions& popt,
                   const AnalysisOptions& aopt, const std::function<void(std::size_t, const json&)>& done) {
-  std::signal(SIGPIPE, SIG_IGN);
-  std::vector<Worker> running;
-  std::size_t next = 0;
+  std::signal(SIGPIPE, SIG_IGN);  // a worker that died must not take the parent with it
+  const std::size_t n_workers = std::min<std::size_t>(std::size_t(std::max(1, jobs)), files.size());
+  std::vector<Worker> workers(n_workers);
+  std::size_t next = 0, answered = 0;
   const auto timeout = std::chrono::duration<double>(limits.timeout_s);
-  auto finish = [&](std::size_t k, int status) {
-    done(running[k].index, outcome(files[running[k].index], running[k], status, limits));
-    running.erase(running.begin() + std::ptrdiff_t(k));
-  };
-  while (next < files.size() || !running.empty()) {
-    while (next < files.size() && int(running.size()) < std::max(1, jobs)) {
-      int fds[2];
-      if (pipe(fds) != 0) throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
-      std::fflush(nullptr);  // nothing buffered in the parent may be written twice
-      const pid_t pid = fork();
-      if (pid < 0) throw std::runtime_error(std::string("cannot start a worker: ") + std::strerror(errno));
-      if (pid == 0) {
-        close(fds[0]);
-        for (const Worker& w : running) close(w.fd);
-        work(files[next], fds[1], limits, popt, aopt);
-      }
-      close(fds[1]);
-      running.push_back({next++, pid, fds[0], {}, Clock::now(), false});
+
+  auto start = [&](Worker& w) {
+    int to[2], from[2];
+    if (pipe(to) != 0 || pipe(from) != 0) throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
+    std::fflush(nullptr);  // nothing buffered in the parent may be written twice
+    const pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error(std::string("cannot start a worker: ") + std::strerror(errno));
+    if (pid == 0) {
+      close(to[1]), close(from[0]);
+      for (const Worker& o : workers)
+        if (o.pid > 0) close(o.to), close(o.from);
+      work(files, to[0], from[1], limits, popt, aopt);
     }
-    // Wait for output, an end of file, or the nearest deadline.
+    close(to[0]), close(from[1]);
+    w = Worker{pid, to[1], from[0], false, 0, {}, {}};
+  };
+  auto stop = [&](Worker& w) {  // closes its pipes and reaps it; returns its wait status
+    close(w.to), close(w.from);
+    w.to = w.from = -1;  // poll skips negative descriptors; a reused number must not be polled
+    int status = 0;
+    while (waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    w.pid = -1;
+    return status;
+  };
+  auto assign = [&](Worker& w) {
+    if (next >= files.size()) return;
+    w.busy = true, w.index = next++, w.output.clear(), w.started = Clock::now();
+    if (!write_all(w.to, std::to_string(w.index) + "\n")) w.output.clear();  // it died: seen as an end of file below
+  };
+  for (Worker& w : workers) start(w), assign(w);
+
+  while (answered < files.size()) {
     std::vector<pollfd> p;
-    for (const Worker& w : running) p.push_back({w.fd, POLLIN, 0});
+    for (const Worker& w : workers) p.push_back({w.from, POLLIN, 0});
     int wait_ms = 1000;
     if (limits.timeout_s > 0)
-      for (const Worker& w : running) {
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(w.started + timeout - Clock::now()).count();
-        wait_ms = int(std::clamp<long long>(left + 1, 0, wait_ms));
-      }
+      for (const Worker& w : workers)
+        if (w.busy) {
+          const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(w.started + timeout - Clock::now()).count();
+          wait_ms = int(std::clamp<long long>(left + 1, 0, wait_ms));
+        }
     if (poll(p.data(), nfds_t(p.size()), wait_ms) < 0 && errno != EINTR)
       throw std::runtime_error(std::string("poll failed: ") + std::strerror(errno));
-    for (std::size_t k = running.size(); k-- > 0;) {
-      Worker& w = running[k];
-      bool ended = false;
+    for (std::size_t k = 0; k < workers.size(); ++k) {
+      Worker& w = workers[k];
+      if (w.pid < 0) continue;
+      bool dead = false, timed_out = false;
       if (p[k].revents & (POLLIN | POLLHUP | POLLERR)) {
         char buf[65536];
-        const ssize_t n = read(w.fd, buf, sizeof buf);
+        const ssize_t n = read(w.from, buf, sizeof buf);
         if (n > 0) w.output.append(buf, std::size_t(n));
-        else if (n == 0 || errno != EINTR) ended = true;
+        else if (n == 0 || errno != EINTR) dead = true;
       }
-      if (!ended && limits.timeout_s > 0 && Clock::now() - w.started > timeout) {
-        w.timed_out = true;
+      if (w.busy && !w.output.empty() && w.output.back() == '\n') {
+        json j;
+        try {
+          j = json::parse(w.output);
+        } catch (const std::exception&) {
+          j = failure(files[w.index], "the worker sent a malformed result");
+        }
+        done(w.index, j);
+        ++answered;
+        w.busy = false;
+        assign(w);
+      }
+      if (!dead && w.busy && limits.timeout_s > 0 && Clock::now() - w.started > timeout) {
         kill(w.pid, SIGKILL);
-        ended = true;
+        dead = timed_out = true;
       }
-      if (!ended) continue;
-      close(w.fd);
-      int status = 0;
-      while (waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
+      if (!dead) continue;
+      const int status = stop(w);
+      if (w.busy) {
+        done(w.index, failure(files[w.index], death(status, timed_out, limits)));
+        ++answered;
       }
-      finish(k, status);
+      if (next < files.size()) start(w), assign(w);  // a dead worker is replaced
     }
   }
+  for (Worker& w : workers)
+    if (w.pid > 0) stop(w);  // end of input: each worker exits
 }
 
 }  // namespace reuleaux::cli

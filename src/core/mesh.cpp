@@ -255,9 +255,13 @@ std::size_t split_t_junctions(TriangleMesh& mesh, double relative_tolerance) {
     for (const auto& [a, b] : boundary) verts.push_back(a), verts.push_back(b);
     std::sort(verts.begin(), verts.end());
     verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
-    // A grid of cells of at least the tolerance over the boundary vertices.
+    // A grid over the boundary vertices with cells of the median boundary edge's length (and no
+    // smaller than the tolerance): a typical edge then crosses a few cells only.
+    std::vector<double> lengths;
+    for (const auto& [a, b] : boundary) lengths.push_back((mesh.vertices.col(a) - mesh.vertices.col(b)).norm());
+    std::nth_element(lengths.begin(), lengths.begin() + std::ptrdiff_t(lengths.size() / 2), lengths.end());
+    const double cell = std::max({tol, lengths[lengths.size() / 2], 1e-300});
     std::vector<std::pair<std::uint64_t, int>> grid;
-    const double cell = std::max(tol, (hi - lo).norm() / 256);
     auto key = [&](const Eigen::Vector3d& p) {
       const Eigen::Vector3d q = ((p - lo) / cell).array().floor();
       auto u = [](double x) { return std::uint64_t(std::int64_t(x)); };
@@ -266,34 +270,38 @@ std::size_t split_t_junctions(TriangleMesh& mesh, double relative_tolerance) {
     for (int v : verts) grid.emplace_back(key(mesh.vertices.col(v)), v);
     std::sort(grid.begin(), grid.end());
     std::map<std::pair<int, int>, int> split_at;  // boundary edge (a, b) → vertex to split at
-    for (const auto& [a, b] : boundary) {
+    for (const auto& edge : boundary) {
+      const int a = edge.first, b = edge.second;
       const Eigen::Vector3d pa = mesh.vertices.col(a), pb = mesh.vertices.col(b), d = pb - pa;
       const double len2 = d.squaredNorm();
       if (!(len2 > 0)) continue;
       double best = 2;
       int best_v = -1;
-      // Visit the cells along the edge (sampled at half-cell steps, with their neighbours).
-      const int steps = int(std::ceil(std::sqrt(len2) / cell * 2)) + 1;
-      std::vector<std::uint64_t> keys;
-      for (int s = 0; s <= steps; ++s) {
-        const Eigen::Vector3d p = pa + d * (double(s) / steps);
-        for (int dx = -1; dx <= 1; ++dx)
-          for (int dy = -1; dy <= 1; ++dy)
-            for (int dz = -1; dz <= 1; ++dz) keys.push_back(key(p + cell * Eigen::Vector3d(dx, dy, dz)));
-      }
-      std::sort(keys.begin(), keys.end());
-      keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-      for (std::uint64_t k : keys) {
-        auto it = std::lower_bound(grid.begin(), grid.end(), std::make_pair(k, INT32_MIN));
-        for (; it != grid.end() && it->first == k; ++it) {
-          const int v = it->second;
-          if (v == a || v == b) continue;
-          const Eigen::Vector3d pv = mesh.vertices.col(v);
-          const double t = (pv - pa).dot(d) / len2;
-          if (t <= 1e-9 || t >= 1 - 1e-9) continue;
-          if ((pa + t * d - pv).norm() > tol) continue;
-          if (t < best) best = t, best_v = v;
+      auto consider = [&](int v) {
+        if (v == a || v == b) return;
+        const Eigen::Vector3d pv = mesh.vertices.col(v);
+        const double t = (pv - pa).dot(d) / len2;
+        if (t <= 1e-9 || t >= 1 - 1e-9 || (pa + t * d - pv).norm() > tol) return;
+        if (t < best) best = t, best_v = v;
+      };
+      // Visit the cells along the edge (sampled at half-cell steps, with their neighbours), or,
+      // for an edge that would visit more cells than there are boundary vertices, every vertex.
+      const double steps = std::ceil(std::sqrt(len2) / cell * 2);
+      if (27 * steps > double(grid.size())) {
+        for (int v : verts) consider(v);
+      } else {
+        std::vector<std::uint64_t> keys;
+        for (int s = 0; s <= int(steps); ++s) {
+          const Eigen::Vector3d p = pa + d * (double(s) / steps);
+          for (int dx = -1; dx <= 1; ++dx)
+            for (int dy = -1; dy <= 1; ++dy)
+              for (int dz = -1; dz <= 1; ++dz) keys.push_back(key(p + cell * Eigen::Vector3d(dx, dy, dz)));
         }
+        std::sort(keys.begin(), keys.end());
+        keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+        for (std::uint64_t k : keys)
+          for (auto it = std::lower_bound(grid.begin(), grid.end(), std::make_pair(k, INT32_MIN)); it != grid.end() && it->first == k; ++it)
+            consider(it->second);
       }
       if (best_v >= 0) split_at[{a, b}] = best_v;
     }
@@ -318,6 +326,18 @@ std::size_t split_t_junctions(TriangleMesh& mesh, double relative_tolerance) {
   }
   mesh.corner_normals.resize(3, 0);
   return splits;
+}
+
+MeshRepairs repair_mesh(TriangleMesh& mesh, double max_coordinate) {
+  MeshRepairs r;
+  r.degenerate_faces = remove_degenerate_faces(mesh, max_coordinate);
+  r.unused_vertices = remove_unused_vertices(mesh);
+  if (mesh.faces.cols() == 0) return r;
+  weld_vertices(mesh);
+  r.degenerate_faces += remove_degenerate_faces(mesh, max_coordinate);
+  if (!boundary_edges(mesh).empty()) r.t_junctions_split = split_t_junctions(mesh);
+  r.faces_flipped = orient_faces(mesh);
+  return r;
 }
 
 void compute_face_normals(TriangleMesh& mesh) {

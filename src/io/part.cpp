@@ -47,16 +47,12 @@ std::string where(const Eigen::Vector3d& p) {
 void prepare_mesh(Part& part, TriangleMesh&& mesh, const PartOptions& opt) {
   part.mesh = std::move(mesh);
   const auto t0 = std::chrono::steady_clock::now();
-  // Faces with unusable corners go first, and the vertices only they used, so that the bounding
-  // box that welding quantises over is the part's.
-  part.degenerate_faces = remove_degenerate_faces(part.mesh, opt.limits.max_coordinate);
-  part.dropped_vertices = remove_unused_vertices(part.mesh);
+  const MeshRepairs repairs = repair_mesh(part.mesh, opt.limits.max_coordinate);
+  part.degenerate_faces = repairs.degenerate_faces;
+  part.dropped_vertices = repairs.unused_vertices;
+  part.t_junctions_split = repairs.t_junctions_split;
+  part.faces_flipped = repairs.faces_flipped;
   if (part.mesh.faces.cols() == 0) throw LoadError(part.path, "every face is degenerate (zero area, non-finite or absurd coordinates)");
-  weld_vertices(part.mesh);
-  part.degenerate_faces += remove_degenerate_faces(part.mesh, opt.limits.max_coordinate);
-  if (part.mesh.faces.cols() == 0) throw LoadError(part.path, "every face is degenerate (zero area, non-finite or absurd coordinates)");
-  if (!boundary_edges(part.mesh).empty()) part.t_junctions_split = split_t_junctions(part.mesh);
-  part.faces_flipped = orient_faces(part.mesh);
   part.vertices = std::size_t(part.mesh.vertices.cols());
   part.faces = std::size_t(part.mesh.faces.cols());
   const auto open = boundary_edges(part.mesh);
