@@ -33,39 +33,12 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
-# ---- core: the Lie group algebra and the symmetry engine; Eigen only ----------------------------
-add_library(reuleaux_core STATIC
-  src/core/moment_matrix.cpp
-  src/core/spectrum.cpp
-  src/core/classify.cpp
-  src/core/mesh.cpp
-  src/core/analysis.cpp
-  src/core/kinematics.cpp
-  src/core/grasp.cpp
-  src/shapes/shapes.cpp
-)
-target_include_directories(reuleaux_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(reuleaux_core PUBLIC Eigen3::Eigen PRIVATE reuleaux_warnings)
-
-# ---- formats: strict readers of STL, PLY, OFF, OBJ, PCD and text points; Eigen only ---------
-add_library(reuleaux_formats STATIC
-  src/io/formats/stl.cpp
-  src/io/formats/ply.cpp
-  src/io/formats/off.cpp
-  src/io/formats/obj.cpp
-  src/io/formats/pcd.cpp
-  src/io/formats/text.cpp
-)
-target_include_directories(reuleaux_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(reuleaux_formats PUBLIC Eigen3::Eigen PRIVATE reuleaux_warnings)
-
+# One room per stage of the pipeline, each with its own CMakeLists (docs/architecture.md).
+add_subdirectory(src)
 if(REULEAUX_FUZZ)
   add_subdirectory(tests/fuzz)
   return()
 endif()
-
-add_subdirectory(src/adapters)
-add_subdirectory(src/cli)
 
 if(REULEAUX_BUILD_TESTS)
   enable_testing()

@@ -1,7 +1,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 add_executable(reuleaux_make_samples make_samples.cpp)
-target_link_libraries(reuleaux_make_samples PRIVATE reuleaux_io reuleaux_format nlohmann_json::nlohmann_json reuleaux_warnings)
+target_link_libraries(reuleaux_make_samples PRIVATE reuleaux_io reuleaux_shapes reuleaux_format nlohmann_json::nlohmann_json reuleaux_warnings)
 
 # Benchmarks: peers are optional so that a missing one never breaks the build.
 find_package(orocos_kdl QUIET)
@@ -18,11 +18,11 @@ endif()
 
 # PCL headers appear only in benchmark and peer files here, never in the library.
 add_executable(reuleaux_bench_engine bench_engine.cpp)
-target_link_libraries(reuleaux_bench_engine PRIVATE reuleaux_core reuleaux_pcl_deps)
+target_link_libraries(reuleaux_bench_engine PRIVATE reuleaux_core reuleaux_shapes reuleaux_pcl_deps)
 
 find_package(assimp REQUIRED)
 add_executable(reuleaux_bench_load bench_load.cpp)
-target_link_libraries(reuleaux_bench_load PRIVATE reuleaux_io reuleaux_pcl_deps assimp::assimp)
+target_link_libraries(reuleaux_bench_load PRIVATE reuleaux_io reuleaux_shapes reuleaux_pcl_deps assimp::assimp)
 find_package(OpenMP)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(reuleaux_bench_load PRIVATE OpenMP::OpenMP_CXX)
@@ -33,14 +33,14 @@ find_package(CGAL REQUIRED)
 add_library(reuleaux_peers STATIC peers_pcl.cpp peers_cgal.cpp)
 target_link_libraries(reuleaux_peers PUBLIC reuleaux_core PRIVATE reuleaux_pcl_deps CGAL::CGAL)
 add_executable(reuleaux_evaluate evaluate.cpp)
-target_link_libraries(reuleaux_evaluate PRIVATE reuleaux_peers reuleaux_io)
+target_link_libraries(reuleaux_evaluate PRIVATE reuleaux_peers reuleaux_io reuleaux_shapes)
 if(orocos_kdl_FOUND)
   add_executable(reuleaux_bench_kinematics bench_kinematics.cpp)
   target_include_directories(reuleaux_bench_kinematics SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-  target_link_libraries(reuleaux_bench_kinematics PRIVATE reuleaux_robot reuleaux_ipopt ${orocos_kdl_LIBRARIES})
+  target_link_libraries(reuleaux_bench_kinematics PRIVATE reuleaux_robot reuleaux_kinematics_ipopt ${orocos_kdl_LIBRARIES})
 endif()
 add_executable(reuleaux_bench_grasp bench_grasp.cpp)
-target_link_libraries(reuleaux_bench_grasp PRIVATE reuleaux_io reuleaux_ipopt)
+target_link_libraries(reuleaux_bench_grasp PRIVATE reuleaux_io reuleaux_shapes reuleaux_grasp_cgal reuleaux_grasp_ipopt)
 # qhull (GraspIt!'s hull for ε) comes with libpcl-dev; the comparison is skipped without it.
 find_library(QHULL_R_LIBRARY NAMES qhull_r)
 find_path(QHULL_R_INCLUDE_DIR libqhull_r/qhull_ra.h)

@@ -3,9 +3,9 @@
 // Beside it, the same C built the obvious way (Eigen outer products) in the same run, and
 // PCL's CovarianceSampling condition number (the closest peer: same matrix, no decision).
 //   build/bin/reuleaux_bench_engine
-#include <reuleaux/moment_matrix.hpp>
-#include <reuleaux/shapes.hpp>
-#include <reuleaux/symmetry.hpp>
+#include <reuleaux/symmetry/moment_matrix.hpp>
+#include <reuleaux/shapes/shapes.hpp>
+#include <reuleaux/symmetry/classify.hpp>
 
 #include <pcl/filters/covariance_sampling.h>
 #include <pcl/point_types.h>

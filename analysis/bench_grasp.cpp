@@ -4,11 +4,11 @@
 // local search and after the Ipopt refinement, and the time; then the same with 9 and 12 fingers on
 // a few parts, with ε cross-checked against CGAL's dD hull.
 //   build/bin/reuleaux_bench_grasp [meshes_dir]
-#include <reuleaux/grasp.hpp>
-#include <reuleaux/grasp_certificate.hpp>
-#include <reuleaux/grasp_refine.hpp>
+#include <reuleaux/grasp/grasp.hpp>
+#include <reuleaux/grasp/certificate.hpp>
+#include <reuleaux/grasp/refine.hpp>
 #include <reuleaux/io/part.hpp>
-#include <reuleaux/shapes.hpp>
+#include <reuleaux/shapes/shapes.hpp>
 
 #ifdef REULEAUX_HAVE_QHULL
 #include "peers.hpp"

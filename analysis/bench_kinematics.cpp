@@ -3,9 +3,9 @@
 // FK + Jacobian times; side by side with KDL (ChainFkSolverPos_recursive, ChainJntToJacSolver,
 // ChainIkSolverPos_NR_JL) on the same chains in the same run.
 //   build/bin/reuleaux_bench_kinematics [samples]
-#include <reuleaux/ik_ipopt.hpp>
+#include <reuleaux/kinematics/ik_ipopt.hpp>
 #include <reuleaux/io/robot.hpp>
-#include <reuleaux/kinematics.hpp>
+#include <reuleaux/kinematics/chain.hpp>
 
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>

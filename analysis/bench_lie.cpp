@@ -1,8 +1,8 @@
 // Benchmark of the SE(3) core: ns per operation over 10⁶ random elements, side by side with
 // KDL (and DART when built with it), in one run, with the accuracy of each near θ = 0 and π.
 //   build/bin/reuleaux_bench_lie [count]
-#include <reuleaux/dexp.hpp>
-#include <reuleaux/screw.hpp>
+#include <reuleaux/lie/dexp.hpp>
+#include <reuleaux/lie/screw.hpp>
 
 #include <kdl/frames.hpp>
 #ifdef REULEAUX_HAVE_DART

@@ -7,7 +7,7 @@
 #include <reuleaux/io/part.hpp>
 #include <reuleaux/io/point_cloud.hpp>
 #include <reuleaux/io/write.hpp>
-#include <reuleaux/shapes.hpp>
+#include <reuleaux/shapes/shapes.hpp>
 
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>

@@ -4,10 +4,10 @@
 //   build/bin/reuleaux_evaluate OUT_DIR [--quick]
 #include "peers.hpp"
 
-#include <reuleaux/analysis.hpp>
+#include <reuleaux/symmetry/decision.hpp>
 #include <reuleaux/io/point_cloud.hpp>
-#include <reuleaux/mesh.hpp>
-#include <reuleaux/shapes.hpp>
+#include <reuleaux/geometry/mesh.hpp>
+#include <reuleaux/shapes/shapes.hpp>
 
 #include <algorithm>
 #include <chrono>

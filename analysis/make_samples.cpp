@@ -4,7 +4,7 @@
 // a small machined part (tens of mm), as meshes in several formats and as point clouds, some
 // noisy and without normals.
 #include <reuleaux/io/write.hpp>
-#include <reuleaux/shapes.hpp>
+#include <reuleaux/shapes/shapes.hpp>
 
 #include "format.hpp"
 

@@ -2,7 +2,7 @@
 // stay in peers_pcl.cpp and peers_cgal.cpp): which primitive each finds in a cloud with normals.
 #pragma once
 
-#include <reuleaux/surface.hpp>
+#include <reuleaux/geometry/surface.hpp>
 
 #include <string>
 

@@ -15,7 +15,7 @@ add_executable(reuleaux_tests
 find_package(nlohmann_json 3 REQUIRED)
 find_package(orocos_kdl REQUIRED)  # the independent implementation the kinematics are checked against
 target_include_directories(reuleaux_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(reuleaux_tests PRIVATE reuleaux_io reuleaux_robot reuleaux_ipopt ${orocos_kdl_LIBRARIES} nlohmann_json::nlohmann_json Catch2::Catch2 reuleaux_warnings)
+target_link_libraries(reuleaux_tests PRIVATE reuleaux_io reuleaux_shapes reuleaux_robot reuleaux_kinematics_ipopt reuleaux_grasp_cgal reuleaux_grasp_ipopt ${orocos_kdl_LIBRARIES} nlohmann_json::nlohmann_json Catch2::Catch2 reuleaux_warnings)
 add_dependencies(reuleaux_tests reuleaux)  # the end-to-end tests run the program
 target_include_directories(reuleaux_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(reuleaux_tests PRIVATE REULEAUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

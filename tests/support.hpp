@@ -2,7 +2,7 @@
 // closed forms are hardest (0, 1e-12, 1e-8, 1e-4, π − 1e-4, π − 1e-9, π).
 #pragma once
 
-#include <reuleaux/se3.hpp>
+#include <reuleaux/lie/se3.hpp>
 
 #include <cmath>
 #include <random>

@@ -4,7 +4,7 @@
 
 #include <reuleaux/io/part.hpp>
 #include <reuleaux/io/write.hpp>
-#include <reuleaux/shapes.hpp>
+#include <reuleaux/shapes/shapes.hpp>
 
 #include <nlohmann/json.hpp>
 

@@ -9,8 +9,8 @@
 #include <reuleaux/io/part.hpp>
 #include <reuleaux/io/point_cloud.hpp>
 #include <reuleaux/io/write.hpp>
-#include <reuleaux/mesh.hpp>
-#include <reuleaux/shapes.hpp>
+#include <reuleaux/geometry/mesh.hpp>
+#include <reuleaux/shapes/shapes.hpp>
 
 #include "support.hpp"
 

@@ -2,12 +2,12 @@
 // synthesis on parts with and without symmetry.
 #include <catch2/catch.hpp>
 
-#include <reuleaux/grasp.hpp>
-#include <reuleaux/grasp_certificate.hpp>
-#include <reuleaux/grasp_refine.hpp>
+#include <reuleaux/grasp/grasp.hpp>
+#include <reuleaux/grasp/certificate.hpp>
+#include <reuleaux/grasp/refine.hpp>
 #include <reuleaux/io/part.hpp>
-#include <reuleaux/mesh.hpp>
-#include <reuleaux/shapes.hpp>
+#include <reuleaux/geometry/mesh.hpp>
+#include <reuleaux/shapes/shapes.hpp>
 
 #include "support.hpp"
 

@@ -3,8 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include <reuleaux/io/robot.hpp>
-#include <reuleaux/ik_ipopt.hpp>
-#include <reuleaux/kinematics.hpp>
+#include <reuleaux/kinematics/ik_ipopt.hpp>
+#include <reuleaux/kinematics/chain.hpp>
 
 #include "support.hpp"
 

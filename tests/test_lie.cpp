@@ -2,8 +2,8 @@
 // truncated matrix power series, central finite differences, group axioms and hand-derived cases.
 #include <catch2/catch.hpp>
 
-#include <reuleaux/dexp.hpp>
-#include <reuleaux/screw.hpp>
+#include <reuleaux/lie/dexp.hpp>
+#include <reuleaux/lie/screw.hpp>
 
 #include "support.hpp"
 

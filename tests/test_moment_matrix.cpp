@@ -2,10 +2,10 @@
 // λ(s) = ∫(n·v)² / ∫|v|² over raw samples.
 #include <catch2/catch.hpp>
 
-#include <reuleaux/mesh.hpp>
-#include <reuleaux/moment_matrix.hpp>
-#include <reuleaux/shapes.hpp>
-#include <reuleaux/symmetry.hpp>
+#include <reuleaux/geometry/mesh.hpp>
+#include <reuleaux/symmetry/moment_matrix.hpp>
+#include <reuleaux/shapes/shapes.hpp>
+#include <reuleaux/symmetry/classify.hpp>
 
 #include "support.hpp"
 

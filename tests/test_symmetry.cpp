@@ -2,8 +2,8 @@
 // form, placed by random rigid motions and scales from 1e-3 to 1e3.
 #include <catch2/catch.hpp>
 
-#include <reuleaux/analysis.hpp>
-#include <reuleaux/shapes.hpp>
+#include <reuleaux/symmetry/decision.hpp>
+#include <reuleaux/shapes/shapes.hpp>
 
 #include "support.hpp"
 

@@ -2,8 +2,8 @@
 // comma-separated number lists from the command line.
 #pragma once
 
-#include <reuleaux/se3.hpp>
-#include <reuleaux/symmetry.hpp>
+#include <reuleaux/lie/se3.hpp>
+#include <reuleaux/symmetry/classify.hpp>
 
 #include <nlohmann/json.hpp>
 

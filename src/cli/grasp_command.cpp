@@ -2,9 +2,9 @@
 
 #include "format.hpp"
 
-#include <reuleaux/grasp.hpp>
-#include <reuleaux/grasp_certificate.hpp>
-#include <reuleaux/grasp_refine.hpp>
+#include <reuleaux/grasp/grasp.hpp>
+#include <reuleaux/grasp/certificate.hpp>
+#include <reuleaux/grasp/refine.hpp>
 #include <reuleaux/io/part.hpp>
 
 #include <nlohmann/json.hpp>

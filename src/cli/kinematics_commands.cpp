@@ -2,9 +2,9 @@
 
 #include "format.hpp"
 
-#include <reuleaux/ik_ipopt.hpp>
+#include <reuleaux/kinematics/ik_ipopt.hpp>
 #include <reuleaux/io/robot.hpp>
-#include <reuleaux/kinematics.hpp>
+#include <reuleaux/kinematics/chain.hpp>
 
 #include <nlohmann/json.hpp>
 

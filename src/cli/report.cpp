@@ -2,7 +2,7 @@
 
 #include "format.hpp"
 
-#include <reuleaux/screw.hpp>
+#include <reuleaux/lie/screw.hpp>
 
 #include <chrono>
 #include <cmath>

@@ -3,7 +3,7 @@
 #include <reuleaux/io/mesh_file.hpp>
 #include <reuleaux/io/sandbox.hpp>
 #include <reuleaux/io/part.hpp>
-#include <reuleaux/mesh.hpp>
+#include <reuleaux/geometry/mesh.hpp>
 
 #include <algorithm>
 #include <chrono>

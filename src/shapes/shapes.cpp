@@ -1,6 +1,6 @@
-#include <reuleaux/shapes.hpp>
+#include <reuleaux/shapes/shapes.hpp>
 
-#include <reuleaux/mesh.hpp>
+#include <reuleaux/geometry/mesh.hpp>
 
 #include <cmath>
 #include <functional>

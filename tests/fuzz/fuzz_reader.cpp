@@ -2,7 +2,7 @@
 // the clean-up every loaded mesh gets and the crease-aware normals. A FormatError is the expected
 // answer to bad bytes; anything else escaping, a sanitizer report or a hang is a finding.
 #include <reuleaux/io/formats.hpp>
-#include <reuleaux/mesh.hpp>
+#include <reuleaux/geometry/mesh.hpp>
 
 #include <cstddef>
 #include <cstdint>

@@ -2,8 +2,8 @@
 // includes CGAL).
 #pragma once
 
-#include <reuleaux/analysis.hpp>
-#include <reuleaux/surface.hpp>
+#include <reuleaux/symmetry/decision.hpp>
+#include <reuleaux/geometry/surface.hpp>
 
 namespace reuleaux::io {
 

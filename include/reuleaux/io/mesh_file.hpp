@@ -2,7 +2,7 @@
 #pragma once
 
 #include <reuleaux/io/errors.hpp>
-#include <reuleaux/surface.hpp>
+#include <reuleaux/geometry/surface.hpp>
 
 #include <optional>
 #include <string>

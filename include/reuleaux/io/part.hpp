@@ -3,7 +3,7 @@
 // load → sample with normals → moment matrix → spectrum → classify → check.
 #pragma once
 
-#include <reuleaux/analysis.hpp>
+#include <reuleaux/symmetry/decision.hpp>
 #include <reuleaux/io/errors.hpp>
 #include <reuleaux/io/point_cloud.hpp>
 

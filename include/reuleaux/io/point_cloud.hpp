@@ -3,9 +3,9 @@
 // src/adapters/pcl_cloud.cpp includes PCL. Preconditions: finite points (the loader drops others).
 #pragma once
 
-#include <reuleaux/analysis.hpp>
+#include <reuleaux/symmetry/decision.hpp>
 #include <reuleaux/io/errors.hpp>
-#include <reuleaux/surface.hpp>
+#include <reuleaux/geometry/surface.hpp>
 
 #include <string>
 

@@ -3,7 +3,7 @@
 #pragma once
 
 #include <reuleaux/io/errors.hpp>
-#include <reuleaux/kinematics.hpp>
+#include <reuleaux/kinematics/chain.hpp>
 
 #include <string>
 

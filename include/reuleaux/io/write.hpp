@@ -1,7 +1,7 @@
 // Writers for the formats Reuleaux reads, used by the sample-part generator and the tests.
 #pragma once
 
-#include <reuleaux/surface.hpp>
+#include <reuleaux/geometry/surface.hpp>
 
 #include <string>
 

@@ -1,0 +1,110 @@
+// Serial chains as products of exponentials (Brockett; the lecture's §6, §9, §11): every 1-dof
+// joint is a screw in the home pose, every lower pair a product of such screws.
+//   K(q) = e^{q₁S₁} ⋯ e^{qₙSₙ},  T(q) = K(q) M  (space form),
+//   T(q) = M e^{q₁B₁} ⋯ e^{qₙBₙ},  Bᵢ = Ad(M⁻¹) Sᵢ  (body form).
+// Spatial Jacobian column i: Ad(e^{q₁S₁} ⋯ e^{qᵢ₋₁Sᵢ₋₁}) Sᵢ; body Jacobian Ad(T⁻¹) J_s.
+#pragma once
+
+#include <reuleaux/lie/dexp.hpp>
+#include <reuleaux/lie/screw.hpp>
+
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace reuleaux {
+
+enum class JointType { revolute, prismatic, helical };
+
+/// A 1-dof joint: its screw in the home pose, space frame. Revolute: (ω, u × ω); prismatic:
+/// (0, t); helical: (ω, u × ω + (p / 2π) ω). q is an angle (rad) or a distance (length units).
+struct Joint {
+  std::string name;
+  JointType type = JointType::revolute;
+  Twist<double> screw;
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
+  bool continuous = false;  ///< a revolute joint without limits (wraps)
+
+  static Joint revolute(const std::string& name, const Eigen::Vector3d& axis, const Eigen::Vector3d& point);
+  static Joint prismatic(const std::string& name, const Eigen::Vector3d& direction);
+  static Joint helical(const std::string& name, const Eigen::Vector3d& axis, const Eigen::Vector3d& point, double pitch);
+  bool limited() const { return !continuous && (std::isfinite(lower) || std::isfinite(upper)); }
+};
+
+/// A serial chain: joint screws in the home pose and the home pose M of the tool.
+struct Chain {
+  std::vector<Joint> joints;
+  SE3<double> home;
+  std::size_t dof() const { return joints.size(); }
+
+  // The three multi-dof lower pairs as products of 1-dof screws.
+  /// Rotation about and translation along one axis (cylindrical pair): 2 joints.
+  void add_cylindrical(const std::string& name, const Eigen::Vector3d& axis, const Eigen::Vector3d& point);
+  /// Three rotations about perpendicular axes through a centre (spherical pair): 3 joints.
+  void add_spherical(const std::string& name, const Eigen::Vector3d& center);
+  /// Two translations in a plane and the rotation about its normal (planar pair): 3 joints.
+  void add_planar(const std::string& name, const Eigen::Vector3d& normal, const Eigen::Vector3d& point);
+};
+
+/// T(q) = e^{q₁S₁} ⋯ e^{qₙSₙ} M. Precondition: q.size() == dof.
+SE3<double> forward_kinematics(const Chain& chain, const Eigen::VectorXd& q);
+/// The same pose by the body form M e^{q₁B₁} ⋯ e^{qₙBₙ}.
+SE3<double> forward_kinematics_body(const Chain& chain, const Eigen::VectorXd& q);
+/// e^{q₁S₁} ⋯ e^{qᵢSᵢ} for i = 1..n: how each link has moved from its home pose (space frame).
+std::vector<SE3<double>> link_motions(const Chain& chain, const Eigen::VectorXd& q);
+
+/// Spatial Jacobian (6 × n, columns = current joint screws in the space frame, ω first):
+/// the space twist of the tool is J_s q̇.
+Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian_space(const Chain& chain, const Eigen::VectorXd& q);
+/// Body Jacobian Ad(T⁻¹) J_s: the tool's twist in its own frame.
+Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian_body(const Chain& chain, const Eigen::VectorXd& q);
+/// Pose and spatial Jacobian in one sweep (shares the partial products).
+SE3<double> forward_kinematics(const Chain& chain, const Eigen::VectorXd& q, Eigen::Matrix<double, 6, Eigen::Dynamic>& jacobian);
+
+/// Yoshikawa's manipulability sqrt(det(J Jᵀ)) (over the rows J has rank in) and the smallest
+/// singular value (0 at a singularity) of the spatial Jacobian.
+struct Dexterity {
+  double manipulability = 0, min_singular_value = 0, condition = 0;
+};
+Dexterity dexterity(const Chain& chain, const Eigen::VectorXd& q);
+
+struct IkOptions {
+  double tolerance = 1e-5;       ///< on |log(T_goal T⁻¹)| (rad and length units mixed, as TRAC-IK)
+  int max_iterations = 100;      ///< per start
+  int restarts = 50;             ///< random starts within the limits after the seed fails
+  double timeout_ms = 5;         ///< wall-clock budget over all starts; ≤ 0 for none
+  double damping = 1e-4;         ///< Levenberg–Marquardt damping of the least-squares step
+  unsigned seed = 1;             ///< random restarts
+  double seed_weight = 0;        ///< ipopt: weight of ½|q − seed|² in the objective
+};
+
+struct IkResult {
+  bool success = false;
+  Eigen::VectorXd q;
+  double residual = 0;  ///< |log(T_goal T(q)⁻¹)|
+  int iterations = 0;
+  std::string method;
+};
+
+/// The twist error e = log(T_goal T(q)⁻¹) (space frame) and its exact derivative
+/// de/dq = −dexp(−e)⁻¹ J_s(q), from log(e^E e^{−δ}) = E − dexp(−E)⁻¹ δ + O(δ²).
+Twist<double> pose_error(const SE3<double>& goal, const SE3<double>& current);
+
+/// Damped least-squares Newton on the twist error with its exact derivative, clamped to the joint
+/// limits, from the seed, then from random configurations within the limits.
+IkResult ik_newton(const Chain& chain, const SE3<double>& goal, const Eigen::VectorXd& seed, const IkOptions& options = {});
+
+/// The lecture's §11 proposal: follow the screw path T(t) = e^{t s} T₀, s = log(T_goal T₀⁻¹), by
+/// integrating J_s(q) q̇ = s over t ∈ [0, 1] (RK4 on damped least squares), then polish with Newton.
+IkResult ik_screw_path(const Chain& chain, const SE3<double>& goal, const Eigen::VectorXd& seed, const IkOptions& options = {});
+
+/// A uniformly random configuration within the limits; unlimited joints over a turn either way,
+/// helical ones over five turns (they may need many turns to advance).
+Eigen::VectorXd random_configuration(const Chain& chain, std::mt19937& rng);
+
+/// Clamps q into the joint limits (continuous joints wrap to (−π, π]).
+Eigen::VectorXd clamp_to_limits(const Chain& chain, Eigen::VectorXd q);
+
+}  // namespace reuleaux

@@ -1,0 +1,70 @@
+// Analytic test surfaces with known symmetry: the ground truth behind the tests, the bundled
+// sample parts and the evaluation harness. Every shape is tessellated from its parametrisation,
+// with the exact surface normal at each corner, and placed by a rigid motion and a scale.
+#pragma once
+
+#include <reuleaux/lie/se3.hpp>
+#include <reuleaux/geometry/surface.hpp>
+#include <reuleaux/symmetry/classify.hpp>
+
+#include <random>
+#include <string>
+#include <vector>
+
+namespace reuleaux::shapes {
+
+/// What a shape is, in the coordinates of its mesh.
+struct Truth {
+  LowerPair pair = LowerPair::none;
+  Eigen::Vector3d axis_point = Eigen::Vector3d::Zero(), axis_direction = Eigen::Vector3d::UnitZ();
+  double pitch = 0;  ///< helical: per full turn, signed
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();  ///< prismatic
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  double radius = 0;
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(), point = Eigen::Vector3d::Zero();
+  double size = 0;  ///< bounding-box diagonal
+};
+
+struct Shape {
+  std::string name;
+  TriangleMesh mesh;  ///< with exact corner normals
+  Truth truth;
+};
+
+/// Tessellation density: segments per full turn of any periodic parameter, and per unit length.
+struct Resolution {
+  int segments_per_turn = 96;
+  int segments_per_unit = 24;
+};
+
+/// The names of all shapes, in a fixed order.
+const std::vector<std::string>& names();
+
+/// A shape by name, in canonical position. Throws std::invalid_argument for an unknown name.
+Shape make(const std::string& name, const Resolution& res = {});
+
+/// Two grippable parts (no continuous symmetry) that are not parametric patches, for the grasp
+/// tests and benchmark: a regular tetrahedron (corners (±1, ±1, ±1) with an even number of minus
+/// signs), and a bolt-like part, a hexagonal head (across corners 2, height 0.6) on a round shank
+/// (radius 0.5, length 2) as one closed, welded surface with crease-aware normals; `segments` (a
+/// multiple of 6) per turn.
+Shape tetrahedron();
+Shape hex_bolt(int segments = 48);
+
+/// Moves a shape (mesh and truth) by g after scaling it by `scale` about the origin.
+Shape place(const Shape& s, const SE3<double>& g, double scale);
+
+/// `count` points drawn uniformly by area with their exact (interpolated) normals and equal
+/// area weights; `position_noise` (input units, per coordinate, Gaussian) is added to the points.
+SurfaceSamples sample(const Shape& s, std::size_t count, double position_noise, std::mt19937_64& rng);
+
+/// The truth of a shape with respect to a classified Symmetry: angle between axes (deg, for
+/// revolute/helical/cylindrical/prismatic/planar), offset of the axis or centre relative to the
+/// size, and relative pitch error. Unused fields are 0.
+struct Errors {
+  bool class_ok = false;
+  double axis_deg = 0, offset = 0, pitch = 0, radius = 0;
+};
+Errors compare(const Truth& truth, const Symmetry& found);
+
+}  // namespace reuleaux::shapes

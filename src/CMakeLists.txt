@@ -1,0 +1,24 @@
+# The rooms, in the order they depend on each other. Libraries that wrap a heavy dependency
+# (assimp, PCL, CGAL, Ipopt, urdfdom) are named after it and hold only that glue.
+set(REULEAUX_INCLUDE ${PROJECT_SOURCE_DIR}/include)
+
+# lie: header-only, Eigen only.
+add_library(reuleaux_lie INTERFACE)
+target_include_directories(reuleaux_lie INTERFACE ${REULEAUX_INCLUDE})
+target_link_libraries(reuleaux_lie INTERFACE Eigen3::Eigen)
+
+add_subdirectory(geometry)
+add_subdirectory(io/formats)
+if(REULEAUX_FUZZ)
+  return()  # the fuzz targets need only the readers and the mesh repairs
+endif()
+add_subdirectory(symmetry)
+add_subdirectory(kinematics)
+add_subdirectory(grasp)
+add_subdirectory(shapes)
+add_subdirectory(io)
+add_subdirectory(cli)
+
+# The engine without any heavy dependency: what `Reuleaux::core` will export.
+add_library(reuleaux_core INTERFACE)
+target_link_libraries(reuleaux_core INTERFACE reuleaux_lie reuleaux_geometry reuleaux_symmetry reuleaux_kinematics reuleaux_grasp)

@@ -1,0 +1,228 @@
+#include <reuleaux/kinematics/chain.hpp>
+
+#include <Eigen/Cholesky>
+#include <Eigen/SVD>
+
+#include <chrono>
+#include <cmath>
+#include <random>
+
+namespace reuleaux {
+namespace {
+
+using Jac = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+
+double wrap(double a) {
+  a = std::remainder(a, 2 * M_PI);
+  return a <= -M_PI ? a + 2 * M_PI : a;
+}
+
+/// Solves min |A dq − e|² + λ|dq|²: (AᵀA + λI) dq = Aᵀe.
+Eigen::VectorXd damped_solve(const Jac& A, const Vector6<double>& e, double lambda) {
+  Eigen::MatrixXd H = A.transpose() * A;
+  H.diagonal().array() += lambda;
+  return H.ldlt().solve(A.transpose() * e);
+}
+
+}  // namespace
+
+Joint Joint::revolute(const std::string& name, const Eigen::Vector3d& axis, const Eigen::Vector3d& point) {
+  Joint j;
+  j.name = name, j.type = JointType::revolute, j.screw = Twist<double>::rotation(axis, point);
+  return j;
+}
+Joint Joint::prismatic(const std::string& name, const Eigen::Vector3d& direction) {
+  Joint j;
+  j.name = name, j.type = JointType::prismatic, j.screw = Twist<double>::translation(direction);
+  return j;
+}
+Joint Joint::helical(const std::string& name, const Eigen::Vector3d& axis, const Eigen::Vector3d& point, double pitch) {
+  Joint j;
+  j.name = name, j.type = JointType::helical, j.screw = Twist<double>::screw(axis, point, pitch);
+  return j;
+}
+
+void Chain::add_cylindrical(const std::string& name, const Eigen::Vector3d& axis, const Eigen::Vector3d& point) {
+  joints.push_back(Joint::revolute(name + "_rotation", axis, point));
+  joints.push_back(Joint::prismatic(name + "_translation", axis));
+}
+void Chain::add_spherical(const std::string& name, const Eigen::Vector3d& center) {
+  // Z-Y-X axes through the centre: a product of three rotations covers SO(3) (singular only where
+  // the middle angle is ±π/2, as every three-angle chart).
+  joints.push_back(Joint::revolute(name + "_z", Eigen::Vector3d::UnitZ(), center));
+  joints.push_back(Joint::revolute(name + "_y", Eigen::Vector3d::UnitY(), center));
+  joints.push_back(Joint::revolute(name + "_x", Eigen::Vector3d::UnitX(), center));
+}
+void Chain::add_planar(const std::string& name, const Eigen::Vector3d& normal, const Eigen::Vector3d& point) {
+  const Eigen::Vector3d n = normal.normalized();
+  const Eigen::Vector3d a = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d t1 = n.cross(a).normalized(), t2 = n.cross(t1);
+  joints.push_back(Joint::prismatic(name + "_u", t1));
+  joints.push_back(Joint::prismatic(name + "_v", t2));
+  joints.push_back(Joint::revolute(name + "_rotation", n, point));
+}
+
+std::vector<SE3<double>> link_motions(const Chain& chain, const Eigen::VectorXd& q) {
+  std::vector<SE3<double>> out;
+  out.reserve(chain.dof());
+  SE3<double> K;
+  for (std::size_t i = 0; i < chain.dof(); ++i) {
+    K = K * exp(chain.joints[i].screw * q(Eigen::Index(i)));
+    out.push_back(K);
+  }
+  return out;
+}
+
+SE3<double> forward_kinematics(const Chain& chain, const Eigen::VectorXd& q) {
+  SE3<double> K;
+  for (std::size_t i = 0; i < chain.dof(); ++i) K = K * exp(chain.joints[i].screw * q(Eigen::Index(i)));
+  return K * chain.home;
+}
+
+SE3<double> forward_kinematics_body(const Chain& chain, const Eigen::VectorXd& q) {
+  const SE3<double> Minv = chain.home.inverse();
+  SE3<double> T = chain.home;
+  for (std::size_t i = 0; i < chain.dof(); ++i) T = T * exp(transform(Minv, chain.joints[i].screw) * q(Eigen::Index(i)));
+  return T;
+}
+
+SE3<double> forward_kinematics(const Chain& chain, const Eigen::VectorXd& q, Jac& J) {
+  J.resize(6, Eigen::Index(chain.dof()));
+  SE3<double> K;
+  for (std::size_t i = 0; i < chain.dof(); ++i) {
+    J.col(Eigen::Index(i)) = transform(K, chain.joints[i].screw).coeffs;  // Ad(e^{q₁S₁}⋯e^{qᵢ₋₁Sᵢ₋₁}) Sᵢ
+    K = K * exp(chain.joints[i].screw * q(Eigen::Index(i)));
+  }
+  return K * chain.home;
+}
+
+Jac jacobian_space(const Chain& chain, const Eigen::VectorXd& q) {
+  Jac J;
+  forward_kinematics(chain, q, J);
+  return J;
+}
+
+Jac jacobian_body(const Chain& chain, const Eigen::VectorXd& q) {
+  Jac J;
+  const SE3<double> T = forward_kinematics(chain, q, J);
+  return Ad(T.inverse()) * J;
+}
+
+Dexterity dexterity(const Chain& chain, const Eigen::VectorXd& q) {
+  const Jac J = jacobian_space(chain, q);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+  const Eigen::VectorXd s = svd.singularValues();
+  Dexterity d;
+  d.manipulability = s.prod();  // sqrt(det(J Jᵀ)) over the min(6, n) singular values
+  d.min_singular_value = s.size() ? s(s.size() - 1) : 0;
+  d.condition = d.min_singular_value > 0 ? s(0) / d.min_singular_value : std::numeric_limits<double>::infinity();
+  return d;
+}
+
+Eigen::VectorXd clamp_to_limits(const Chain& chain, Eigen::VectorXd q) {
+  for (std::size_t i = 0; i < chain.dof(); ++i) {
+    const Joint& j = chain.joints[i];
+    double& x = q(Eigen::Index(i));
+    if (j.continuous) x = wrap(x);
+    else x = std::clamp(x, j.lower, j.upper);
+  }
+  return q;
+}
+
+Twist<double> pose_error(const SE3<double>& goal, const SE3<double>& current) { return log(goal * current.inverse()); }
+
+namespace {
+
+/// One Newton run from q; returns true on convergence. `deadline` bounds the time.
+bool newton_run(const Chain& chain, const SE3<double>& goal, Eigen::VectorXd& q, const IkOptions& opt, int& iterations,
+                double& residual, std::chrono::steady_clock::time_point deadline, bool timed) {
+  Jac J;
+  SE3<double> T = forward_kinematics(chain, q, J);
+  Twist<double> e = pose_error(goal, T);
+  residual = e.coeffs.norm();
+  double lambda = opt.damping;
+  for (int it = 0; it < opt.max_iterations; ++it) {
+    if (residual < opt.tolerance) return true;
+    if (timed && std::chrono::steady_clock::now() > deadline) return false;
+    ++iterations;
+    // de/dq = −dexp(−e)⁻¹ J: the exact derivative of the logarithmic error.
+    const Jac A = dexp_right_inverse(e) * J;
+    bool improved = false;
+    for (int tries = 0; tries < 6 && !improved; ++tries) {
+      const Eigen::VectorXd qn = clamp_to_limits(chain, q + damped_solve(A, e.coeffs, lambda));
+      Jac Jn;
+      const SE3<double> Tn = forward_kinematics(chain, qn, Jn);
+      const Twist<double> en = pose_error(goal, Tn);
+      const double rn = en.coeffs.norm();
+      if (rn < residual) {
+        q = qn, J = Jn, e = en, residual = rn, improved = true;
+        lambda = std::max(lambda * 0.3, 1e-12);
+      } else {
+        lambda *= 10;
+      }
+    }
+    if (!improved) return residual < opt.tolerance;
+  }
+  return residual < opt.tolerance;
+}
+
+}  // namespace
+
+Eigen::VectorXd random_configuration(const Chain& chain, std::mt19937& rng) {
+  Eigen::VectorXd q(Eigen::Index(chain.dof()));
+  for (std::size_t i = 0; i < chain.dof(); ++i) {
+    const Joint& j = chain.joints[i];
+    // Unlimited joints: a turn either way, but a helical joint may need many turns to advance.
+    const double span = j.type == JointType::helical ? 10 * M_PI : M_PI;
+    const double lo = std::isfinite(j.lower) && !j.continuous ? j.lower : -span;
+    const double hi = std::isfinite(j.upper) && !j.continuous ? j.upper : span;
+    q(Eigen::Index(i)) = std::uniform_real_distribution<double>(lo, hi)(rng);
+  }
+  return q;
+}
+
+IkResult ik_newton(const Chain& chain, const SE3<double>& goal, const Eigen::VectorXd& seed, const IkOptions& opt) {
+  const auto start = std::chrono::steady_clock::now();
+  const bool timed = opt.timeout_ms > 0;
+  const auto deadline = start + std::chrono::microseconds(std::int64_t(opt.timeout_ms * 1000));
+  IkResult r;
+  r.method = "newton";
+  std::mt19937 rng(opt.seed);
+  Eigen::VectorXd best = clamp_to_limits(chain, seed);
+  double best_res = std::numeric_limits<double>::infinity();
+  for (int attempt = 0; attempt <= opt.restarts; ++attempt) {
+    Eigen::VectorXd q = attempt == 0 ? clamp_to_limits(chain, seed) : random_configuration(chain, rng);
+    double res = 0;
+    const bool ok = newton_run(chain, goal, q, opt, r.iterations, res, deadline, timed);
+    if (res < best_res) best_res = res, best = q;
+    if (ok) break;
+    if (timed && std::chrono::steady_clock::now() > deadline) break;
+  }
+  r.q = best;
+  r.residual = best_res;
+  r.success = best_res < opt.tolerance;
+  return r;
+}
+
+IkResult ik_screw_path(const Chain& chain, const SE3<double>& goal, const Eigen::VectorXd& seed, const IkOptions& opt) {
+  Eigen::VectorXd q = clamp_to_limits(chain, seed);
+  const Twist<double> s = pose_error(goal, forward_kinematics(chain, q));
+  // Along T(t) = e^{t s} T₀ the tool's space twist is the constant s: J_s(q) q̇ = s.
+  const int steps = 20;
+  const double h = 1.0 / steps;
+  auto qdot = [&](const Eigen::VectorXd& x) { return damped_solve(jacobian_space(chain, x), s.coeffs, opt.damping); };
+  int iterations = 0;
+  for (int k = 0; k < steps; ++k, ++iterations) {
+    const Eigen::VectorXd k1 = qdot(q), k2 = qdot(q + h / 2 * k1), k3 = qdot(q + h / 2 * k2), k4 = qdot(q + h * k3);
+    q = clamp_to_limits(chain, q + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4));
+  }
+  IkOptions polish = opt;
+  polish.restarts = 0;
+  IkResult r = ik_newton(chain, goal, q, polish);
+  if (!r.success) r = ik_newton(chain, goal, seed, opt);  // the path left the limits: restart as Newton
+  r.iterations += iterations;
+  r.method = "screw-path";
+  return r;
+}
+
+}  // namespace reuleaux
