@@ -1,7 +1,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 add_executable(reuleaux_make_samples make_samples.cpp)
-target_link_libraries(reuleaux_make_samples PRIVATE reuleaux_io reuleaux_shapes reuleaux_format nlohmann_json::nlohmann_json reuleaux_warnings)
+target_link_libraries(reuleaux_make_samples PRIVATE reuleaux_report reuleaux_shapes nlohmann_json::nlohmann_json reuleaux_warnings)
 
 # Benchmarks: peers are optional so that a missing one never breaks the build.
 find_package(orocos_kdl QUIET)

@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
     const Eigen::VectorXd mid = 0.5 * (lo + hi);
     Summary ours, kdl;
     IkOptions opt;
-    opt.tolerance = 1e-5;
+    opt.max_residual = 1e-5;
     opt.timeout_ms = 5;
     KDL::ChainIkSolverVel_pinv vel(kc);
     KDL::JntArray kmin(n), kmax(n), kseed(n), kout(n);

@@ -6,7 +6,7 @@
 #include <reuleaux/io/write.hpp>
 #include <reuleaux/shapes/shapes.hpp>
 
-#include "format.hpp"
+#include <reuleaux/report/format.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -22,7 +22,7 @@ namespace {
 json label(const shapes::Shape& s, const std::string& kind) {
   const shapes::Truth& t = s.truth;
   json j = {{"class", to_string(t.pair)}, {"kind", kind}, {"size", t.size}, {"shape", s.name}};
-  cli::put_pair_parameters(j, t.pair, t);
+  report::put_pair_parameters(j, t.pair, t);
   return j;
 }
 

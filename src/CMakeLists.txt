@@ -17,6 +17,7 @@ add_subdirectory(kinematics)
 add_subdirectory(grasp)
 add_subdirectory(shapes)
 add_subdirectory(io)
+add_subdirectory(report)
 add_subdirectory(cli)
 
 # The engine without any heavy dependency: what `Reuleaux::core` will export.

@@ -252,6 +252,12 @@ TEST_CASE("cli: grasp certifies a box, rates given contacts and names the symmet
   CHECK(json::parse(torus.out).contains("defeating_twist"));
   CHECK(run("grasp " + (d / "missing.stl").string()).status == 2);
   CHECK(run("grasp " + (d / "box.obj").string() + " --fingers 6").status == 2);
+  // grasp takes the pipeline's options as analyze does: a tolerance just above the box's weakest
+  // sqrt(λ) (about 0.44), unchecked, makes that motion a symmetry, which no grasp resists.
+  const Run loose = run("grasp " + (d / "box.obj").string() + " --json --no-refine --tolerance 0.45 --no-check");
+  CHECK(loose.status == 1);
+  CHECK(json::parse(loose.out).contains("defeating_twist"));
+  CHECK(run("grasp " + (d / "box.obj").string() + " --normals given").status == 2);  // a mesh has no given normals
   CHECK(run("grasp " + (d / "box.obj").string() + " --contacts " + (d / "missing.txt").string()).status == 2);
   fs::remove_all(d);
 }

@@ -87,7 +87,7 @@ TEST_CASE("every mesh format round-trips through the loader", "[io]") {
     c.write(path);
     INFO(c.file);
     const io::Part part = io::load_part(path);
-    CHECK(part.kind == "mesh");
+    CHECK(part.kind == io::PartKind::mesh);
     CHECK(part.faces == s.mesh.num_faces());
     const Geometry g = geometry(part.mesh);
     CHECK(g.area == Approx(ref.area).epsilon(1e-5));
@@ -134,8 +134,8 @@ TEST_CASE("every point-cloud format round-trips, with and without normals", "[io
     c.write(path);
     INFO(c.file);
     const io::Part part = io::load_part(path);
-    CHECK(part.kind == "points");
-    CHECK(part.normals == (c.normals ? "given" : "estimated"));
+    CHECK(part.kind == io::PartKind::points);
+    CHECK(part.normals == (c.normals ? io::NormalSource::given : io::NormalSource::estimated));
     CHECK(part.points == ref.size());
     // Points come back in order to float precision.
     CHECK(max_abs(part.samples.points - ref.points) < 1e-5);
@@ -224,7 +224,7 @@ TEST_CASE("crease-aware normals on a capped cylinder: sides radial, caps axial",
   shapes::Shape s = shapes::make("capped_cylinder", {24, 4});  // 24 segments: 15° between side facets
   io::write_stl_binary((dir / "c.stl").string(), s.mesh);
   const io::Part part = io::load_part((dir / "c.stl").string());
-  REQUIRE(part.normals == "smooth");
+  REQUIRE(part.normals == io::NormalSource::smooth);
   const TriangleMesh& m = part.mesh;
   int side = 0, cap = 0;
   for (Eigen::Index f = 0; f < m.faces.cols(); ++f)

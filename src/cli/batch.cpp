@@ -1,7 +1,10 @@
 #include "batch.hpp"
 
-#include "format.hpp"
 #include "workers.hpp"
+
+#include <reuleaux/shapes/shapes.hpp>
+
+#include <reuleaux/report/format.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -17,6 +20,8 @@
 
 namespace reuleaux::cli {
 namespace {
+
+using namespace reuleaux::report;
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -97,48 +102,64 @@ std::string csv_escape(const std::string& s) {
   return o + "\"";
 }
 
-double angle_deg(const json& a, const json& b) {
-  const Eigen::Vector3d x(a[0].get<double>(), a[1].get<double>(), a[2].get<double>());
-  const Eigen::Vector3d y(b[0].get<double>(), b[1].get<double>(), b[2].get<double>());
-  return std::atan2(x.cross(y).norm(), std::abs(x.dot(y))) * 180 / M_PI;
+Eigen::Vector3d v3(const json& a) {
+  return a.is_array() && a.size() == 3 ? Eigen::Vector3d(a[0].get<double>(), a[1].get<double>(), a[2].get<double>())
+                                       : Eigen::Vector3d::Constant(std::nan(""));
 }
-Eigen::Vector3d v3(const json& a) { return {a[0].get<double>(), a[1].get<double>(), a[2].get<double>()}; }
+double number(const json& j, const char* key) { return j.contains(key) && j[key].is_number() ? j[key].get<double>() : std::nan(""); }
+LowerPair pair_named(const std::string& name) {
+  for (LowerPair p : {LowerPair::none, LowerPair::revolute, LowerPair::prismatic, LowerPair::helical, LowerPair::cylindrical,
+                      LowerPair::spherical, LowerPair::planar, LowerPair::insufficient})
+    if (name == to_string(p)) return p;
+  return LowerPair::insufficient;
+}
+
+/// A label (meshes/labels.json, or ../shared/data/labels.json with "axis_point"/"axis_dir") as a
+/// Truth; what it does not give is NaN, so it is not compared.
+shapes::Truth truth_of(const json& label, double default_size) {
+  shapes::Truth t;
+  t.pair = pair_named(label.value("class", std::string()));
+  t.axis_direction = label.contains("axis") ? v3(label["axis"]["direction"]) : v3(label.value("axis_dir", json()));
+  t.axis_point = label.contains("axis") ? v3(label["axis"]["point"]) : v3(label.value("axis_point", json()));
+  t.pitch = number(label, "pitch"), t.radius = number(label, "radius");
+  t.direction = v3(label.value("direction", json())), t.center = v3(label.value("center", json()));
+  t.normal = v3(label.value("normal", json())), t.point = v3(label.value("point", json()));
+  t.size = label.contains("size") ? label["size"].get<double>() : default_size;
+  return t;
+}
+
+/// The symmetry of a result object, as far as the comparison reads it.
+Symmetry symmetry_of(const json& s) {
+  Symmetry y;
+  y.pair = pair_named(s.value("class", std::string()));
+  if (s.contains("axis")) y.axis_point = v3(s["axis"]["point"]), y.axis_direction = v3(s["axis"]["direction"]);
+  y.pitch = s.value("pitch", 0.0), y.radius = s.value("radius", 0.0);
+  if (s.contains("direction")) y.direction = v3(s["direction"]);
+  if (s.contains("center")) y.center = v3(s["center"]);
+  if (s.contains("normal")) y.normal = v3(s["normal"]), y.point = v3(s["point"]);
+  return y;
+}
 
 }  // namespace
 
 std::string compare_with_label(const json& r, const json& label) {
   if (!r.value("ok", false)) return "failed: " + r.value("error", std::string("?"));
   const json& s = r["symmetry"];
-  const std::string want = label.value("class", std::string()), got = s.value("class", std::string());
-  if (want != got) return "class " + got + ", expected " + want;
-  const double size = label.value("size", 2 * r["frame"].value("scale", 1.0));
+  const shapes::Truth truth = truth_of(label, 2 * r["frame"].value("scale", 1.0));
+  const shapes::Errors e = shapes::compare(truth, symmetry_of(s));
+  if (!e.class_ok) return "class " + s.value("class", std::string()) + ", expected " + label.value("class", std::string());
   std::string diff;
   auto note = [&](const std::string& what, double value, double limit) {
     if (!(value <= limit)) diff += (diff.empty() ? "" : "; ") + what + " " + std::to_string(value);
   };
-  // Labels name the axis as in the output ("axis": {"point", "direction"}) or as
-  // "axis_point"/"axis_dir" (../shared/data/labels.json).
-  const json axis_dir = label.contains("axis") ? label["axis"]["direction"] : label.value("axis_dir", json());
-  const json axis_point = label.contains("axis") ? label["axis"]["point"] : label.value("axis_point", json());
-  if (!axis_dir.is_null() && s.contains("axis")) {
-    note("axis angle (deg)", angle_deg(axis_dir, s["axis"]["direction"]), 2.0);
-    if (!axis_point.is_null()) {
-      const Eigen::Vector3d d = v3(axis_dir).normalized();
-      const Eigen::Vector3d r0 = v3(s["axis"]["point"]) - v3(axis_point);
-      note("axis offset (of size)", (r0 - r0.dot(d) * d).norm() / size, 0.02);
-    }
-  }
-  if (label.contains("pitch") && s.contains("pitch"))
-    note("pitch error (relative)", std::abs(s["pitch"].get<double>() - label["pitch"].get<double>()) / std::abs(label["pitch"].get<double>()), 0.05);
-  if (label.contains("direction") && s.contains("direction")) note("direction angle (deg)", angle_deg(label["direction"], s["direction"]), 2.0);
-  if (label.contains("center") && s.contains("center")) note("centre offset (of size)", (v3(label["center"]) - v3(s["center"])).norm() / size, 0.02);
-  if (label.contains("normal") && s.contains("normal")) note("normal angle (deg)", angle_deg(label["normal"], s["normal"]), 2.0);
-  if (label.contains("radius") && s.contains("radius"))
-    note("radius error (relative)", std::abs(s["radius"].get<double>() - label["radius"].get<double>()) / label["radius"].get<double>(), 0.05);
+  note("axis angle (deg)", e.axis_deg, 2.0);
+  note("offset (of size)", e.offset, 0.02);
+  note("pitch error (relative)", e.pitch, 0.05);
+  note("radius error (relative)", e.radius, 0.05);
   return diff;
 }
 
-int run_batch(const BatchOptions& b, const io::PartOptions& popt, const AnalysisOptions& aopt) {
+int run_batch(const BatchOptions& b, const io::PipelineOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<std::string> missing;
   std::vector<std::string> files = collect(b.paths, missing);
@@ -167,7 +188,7 @@ int run_batch(const BatchOptions& b, const io::PartOptions& popt, const Analysis
   std::map<std::string, json> results = previous;
   // Results are taken as the workers finish them; a line is written whole, and flushed, so that an
   // interruption leaves whole lines only.
-  run_isolated(todo, jobs, b.limits, popt, aopt, [&](std::size_t i, const json& j) {
+  run_isolated(todo, jobs, b.limits, options, [&](std::size_t i, const json& j) {
     const std::string line = json_line(j) + "\n";
     if (out.is_open()) {
       out << line;

@@ -1,6 +1,9 @@
 #pragma once
 
-#include "report.hpp"
+#include <reuleaux/io/pipeline.hpp>
+
+#include <nlohmann/json.hpp>
+
 #include "workers.hpp"
 
 #include <string>
@@ -21,7 +24,7 @@ struct BatchOptions {
 };
 
 /// Exit status: 0 all succeeded, 1 some failed; label disagreements are reported, not counted.
-int run_batch(const BatchOptions& batch, const io::PartOptions& part, const AnalysisOptions& analysis);
+int run_batch(const BatchOptions& batch, const io::PipelineOptions& options);
 
 /// Compares a result object (schema reuleaux/analysis-1) with one label; empty when they agree,
 /// else what differs.

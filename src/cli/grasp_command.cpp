@@ -1,6 +1,8 @@
 #include "grasp_command.hpp"
 
-#include "format.hpp"
+#include "args.hpp"
+
+#include <reuleaux/report/format.hpp>
 
 #include <reuleaux/grasp/grasp.hpp>
 #include <reuleaux/grasp/certificate.hpp>
@@ -15,6 +17,8 @@
 
 namespace reuleaux::cli {
 namespace {
+
+using namespace reuleaux::report;
 
 using nlohmann::json;
 
@@ -86,12 +90,6 @@ std::vector<int> faces_in_boxes(const TriangleMesh& mesh, const std::vector<std:
   return faces;
 }
 
-struct Verdict {
-  std::vector<Contact> contacts;
-  GraspQuality quality;
-  ClosureCertificate certificate;
-};
-
 json certificate_json(const ClosureCertificate& c) {
   json j = {{"form_closure", c.form_closure}, {"rank", c.rank}, {"method", "exact LP: rank 6 and k >= 1 with W k = 0 (CGAL, Gmpzf)"}};
   if (c.form_closure)
@@ -122,6 +120,7 @@ void add_grasp(CLI::App& app, GraspCommandOptions& o) {
                 "Rate these contacts instead of synthesising: JSON (as this command prints) or text lines 'x y z nx ny nz', normals "
                 "pointing into the part");
   c->add_flag("--json", o.json, "Print JSON");
+  add_pipeline_options(c, o.pipeline);
   c->footer("ε is the Ferrari–Canny quality: the radius of the largest ball about the origin inside the convex hull of the contact\n"
             "wrenches (p − c) × n / L and n, with c the part's area centroid and L its RMS radius or --torque-length (both\n"
             "reported). The certificate is an exact linear program: rank 6 and multipliers k ≥ 1 that balance the wrenches.\n"
@@ -134,8 +133,11 @@ void add_grasp(CLI::App& app, GraspCommandOptions& o) {
 
 int run_grasp(const GraspCommandOptions& o) {
   try {
-    const io::Part part = io::load_part(o.file);
-    const Analysis a = io::analyze_part(part);
+    // The same pipeline as `analyze`, with the same options (--tolerance, --normals, …).
+    io::Result r = io::run_pipeline(o.file, o.pipeline);
+    if (!r.ok()) throw std::runtime_error(r.error);
+    const io::Part& part = *r.part;
+    const Analysis& a = *r.analysis;
     Frame torques = a.moments.frame;
     if (o.torque_length > 0) torques.scale = o.torque_length;
     Grasp g;
@@ -147,7 +149,7 @@ int run_grasp(const GraspCommandOptions& o) {
       g.torque_scale = torques.scale, g.torque_origin = torques.centroid;
       g.quality = grasp_quality(g.contacts, g.torque_scale, g.torque_origin);
     } else {
-      if (part.kind != "mesh") throw std::runtime_error(o.file + ": grasp synthesis needs a closed mesh (to know inside from outside), not a point cloud; use --contacts to rate given contacts");
+      if (part.kind != io::PartKind::mesh) throw std::runtime_error(o.file + ": grasp synthesis needs a closed mesh (to know inside from outside), not a point cloud; use --contacts to rate given contacts");
       if (!part.closed)
         throw std::runtime_error(
             o.file + ": grasp synthesis needs a closed mesh (to know inside from outside), and this one is not: " +
@@ -199,18 +201,18 @@ int run_grasp(const GraspCommandOptions& o) {
       std::cout << json_line(j) << "\n";
     } else if (g.found) {
       std::cout << o.file << ": form closure with " << g.contacts.size() << " frictionless fingers, ε = " << g.quality.epsilon << "\n"
-                << "  torques about " << fv(g.torque_origin) << " (the part's area centroid) divided by " << g.torque_scale
+                << "  torques about " << format_vector(g.torque_origin) << " (the part's area centroid) divided by " << g.torque_scale
                 << (o.torque_length > 0 ? " (--torque-length)" : " (its RMS radius)") << "\n";
       if (o.contacts_file.empty())
         std::cout << "  ε: best of " << o.random_sets << " random sets " << g.best_random_epsilon << ", after local search " << g.searched_epsilon
                   << (refined ? ", refined on the surface (" + std::to_string(refine.rounds) + " Ipopt rounds)" : std::string()) << "\n";
-      for (const Contact& c : g.contacts) std::cout << "  finger at " << fv(c.point) << " pushing along " << fv(c.normal) << (c.face >= 0 ? ", face " + std::to_string(c.face) : std::string()) << "\n";
+      for (const Contact& c : g.contacts) std::cout << "  finger at " << format_vector(c.point) << " pushing along " << format_vector(c.normal) << (c.face >= 0 ? ", face " + std::to_string(c.face) : std::string()) << "\n";
       std::cout << "  certificate (exact LP): the wrenches balance with multipliers " << cert.multipliers.transpose() << " (all ≥ 1), rank 6\n";
     } else {
       std::cout << o.file << ": no grasp — " << g.reason << "\n";
       if (!g.contacts.empty() && o.contacts_file.size()) {
         const Twist<double>& e = cert.escape;
-        std::cout << "  every contact lets the part move with the twist ω = " << fv(e.omega()) << ", v = " << fv(e.v()) << "\n";
+        std::cout << "  every contact lets the part move with the twist ω = " << format_vector(e.omega()) << ", v = " << format_vector(e.v()) << "\n";
       }
     }
     return g.found ? 0 : 1;

@@ -1,6 +1,8 @@
 // `reuleaux grasp`: synthesise, refine and certify a frictionless grasp, or certify given contacts.
 #pragma once
 
+#include <reuleaux/io/pipeline.hpp>
+
 #include <CLI/CLI.hpp>
 
 #include <string>
@@ -18,6 +20,7 @@ struct GraspCommandOptions {
   std::vector<std::string> exclude_boxes;
   std::string contacts_file;  ///< certify these contacts instead of synthesising
   bool no_refine = false, json = false;
+  io::PipelineOptions pipeline;  ///< loading and the symmetry analysis, as for `analyze`
 };
 
 void add_grasp(CLI::App& app, GraspCommandOptions& o);

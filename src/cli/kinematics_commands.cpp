@@ -1,6 +1,6 @@
 #include "kinematics_commands.hpp"
 
-#include "format.hpp"
+#include "args.hpp"
 
 #include <reuleaux/kinematics/ik_ipopt.hpp>
 #include <reuleaux/io/robot.hpp>
@@ -80,7 +80,7 @@ void add_ik(CLI::App& app, RobotOptions& o) {
       ->capture_default_str()
       ->check(CLI::IsMember({"newton", "ode", "ipopt"}));
   c->add_option("--seed-weight", o.seed_weight, "ipopt: weight of ½|q − seed|² in the objective")->capture_default_str();
-  c->add_option("--tolerance", o.tolerance, "Success when |log(T_goal T(q)^-1)| is below this")->capture_default_str();
+  c->add_option("--max-residual", o.max_residual, "Success when the twist error |log(T_goal T(q)^-1)| is below this (radians and robot length units, mixed as TRAC-IK does)")->capture_default_str();
   c->add_option("--timeout", o.timeout_ms, "Time budget in milliseconds (0: none)")->capture_default_str();
   c->footer("Example:\n  reuleaux ik tests/data/ur5.urdf --pose 0.4,0.1,0.3,0,1,0,0 --json\n"
             "Exit status: 0 when a solution was found, 1 when not, 2 for usage errors.");
@@ -120,7 +120,7 @@ int run_ik(const RobotOptions& o) {
     }
     if (!o.seed.empty()) seed = joint_vector(o.seed, chain, "--seed");
     IkOptions opt;
-    opt.tolerance = o.tolerance;
+    opt.max_residual = o.max_residual;
     opt.timeout_ms = o.timeout_ms;
     opt.seed_weight = o.seed_weight;
     const IkResult r = o.method == "ode"     ? ik_screw_path(chain, goal, seed, opt)

@@ -10,7 +10,7 @@ namespace reuleaux::cli {
 struct RobotOptions {
   std::string robot, base, tip, q, pose, seed, method = "newton";
   bool json = false;
-  double tolerance = 1e-5, timeout_ms = 50, seed_weight = 0;
+  double max_residual = 1e-5, timeout_ms = 50, seed_weight = 0;
 };
 
 void add_fk(CLI::App& app, RobotOptions& o);

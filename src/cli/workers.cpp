@@ -1,6 +1,7 @@
 #include "workers.hpp"
 
-#include "format.hpp"
+#include <reuleaux/report/format.hpp>
+#include <reuleaux/report/report.hpp>
 
 #include <cerrno>
 #include <chrono>
@@ -68,7 +69,7 @@ bool write_all(int fd, const std::string& s) {
 /// its input exit without running the parent's destructors or flushing its buffers (they belong
 /// to the parent).
 [[noreturn]] void work(const std::vector<std::string>& files, int in, int out, const WorkerLimits& limits,
-                       const io::PartOptions& popt, const AnalysisOptions& aopt) {
+                       const io::PipelineOptions& options) {
   if (limits.max_memory_mib > 0) {
     const auto bytes = rlim_t(limits.max_memory_mib * 1024 * 1024);
     const rlimit lim{bytes, bytes};
@@ -90,10 +91,10 @@ bool write_all(int fd, const std::string& s) {
     std::string line;
     try {
       inject_fault(file);
-      Result r = run_file(file, popt, aopt);
+      io::Result r = io::run_pipeline(file, options);
       if (limits.max_memory_mib > 0 && r.error == file + ": out of memory")
         r.error = file + ": over the memory limit (--max-memory " + std::to_string(long(limits.max_memory_mib)) + " MiB)";
-      line = json_line(to_json(r)) + "\n";  // one line: JSON escapes every newline inside strings
+      line = report::json_line(report::to_json(r, options)) + "\n";  // one line: JSON escapes every newline inside strings
     } catch (const std::bad_alloc&) {
       _exit(3);  // not even the result could be made: the parent reports the memory limit
     } catch (...) {
@@ -118,11 +119,11 @@ std::string signal_name(int sig) {
 
 /// The result of a worker that ended: its own line when it wrote one and exited cleanly, else an
 /// `ok: false` result that names how it ended.
-json failure(const std::string& file, const std::string& why) {
-  Result r;
+json failure(const std::string& file, const std::string& why, const io::PipelineOptions& options) {
+  io::Result r;
   r.file = file;
   r.error = file + ": " + why;
-  return to_json(r);
+  return report::to_json(r, options);
 }
 
 /// Why a worker ended before it answered.
@@ -145,8 +146,8 @@ std::string death(int status, bool timed_out, const WorkerLimits& limits) {
 
 }  // namespace
 
-void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerLimits& limits, const io::PartOptions& popt,
-                  const AnalysisOptions& aopt, const std::function<void(std::size_t, const json&)>& done) {
+void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerLimits& limits, const io::PipelineOptions& options,
+                  const std::function<void(std::size_t, const json&)>& done) {
   std::signal(SIGPIPE, SIG_IGN);  // a worker that died must not take the parent with it
   const std::size_t n_workers = std::min<std::size_t>(std::size_t(std::max(1, jobs)), files.size());
   std::vector<Worker> workers(n_workers);
@@ -163,7 +164,7 @@ void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerL
       close(to[1]), close(from[0]);
       for (const Worker& o : workers)
         if (o.pid > 0) close(o.to), close(o.from);
-      work(files, to[0], from[1], limits, popt, aopt);
+      work(files, to[0], from[1], limits, options);
     }
     close(to[0]), close(from[1]);
     w = Worker{pid, to[1], from[0], false, 0, {}, {}};
@@ -211,7 +212,7 @@ void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerL
         try {
           j = json::parse(w.output);
         } catch (const std::exception&) {
-          j = failure(files[w.index], "the worker sent a malformed result");
+          j = failure(files[w.index], "the worker sent a malformed result", options);
         }
         done(w.index, j);
         ++answered;
@@ -225,7 +226,7 @@ void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerL
       if (!dead) continue;
       const int status = stop(w);
       if (w.busy) {
-        done(w.index, failure(files[w.index], death(status, timed_out, limits)));
+        done(w.index, failure(files[w.index], death(status, timed_out, limits), options));
         ++answered;
       }
       if (next < files.size()) start(w), assign(w);  // a dead worker is replaced

@@ -2,7 +2,9 @@
 // abort inside a third-party library, a hang or runaway memory costs that file only.
 #pragma once
 
-#include "report.hpp"
+#include <reuleaux/io/pipeline.hpp>
+
+#include <nlohmann/json.hpp>
 
 #include <functional>
 #include <string>
@@ -23,7 +25,7 @@ struct WorkerLimits {
 /// For tests of the isolation itself, REULEAUX_FAULT_INJECTION="segv:NAME,abort:NAME,hang:NAME,
 /// alloc:NAME" makes a worker whose file path contains NAME raise SIGSEGV, abort, sleep forever or
 /// allocate without end; it is read only here, in the workers.
-void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerLimits& limits, const io::PartOptions& part_options,
-                  const AnalysisOptions& options, const std::function<void(std::size_t, const nlohmann::json&)>& done);
+void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerLimits& limits, const io::PipelineOptions& options,
+                  const std::function<void(std::size_t, const nlohmann::json&)>& done);
 
 }  // namespace reuleaux::cli

@@ -67,11 +67,11 @@ void prepare_mesh(Part& part, TriangleMesh&& mesh, const PartOptions& opt) {
     part.largest_gap = "the open edge from " + where(part.mesh.vertices.col(a)) + " to " + where(part.mesh.vertices.col(b));
   }
   switch (opt.normals) {
-    case NormalMode::face: compute_face_normals(part.mesh), part.normals = "face"; break;
+    case NormalMode::face: compute_face_normals(part.mesh), part.normals = NormalSource::face; break;
     case NormalMode::given:
     case NormalMode::estimate:
       throw LoadError(part.path, "--normals given/estimate apply to point clouds; use face or smooth for meshes");
-    default: compute_crease_normals(part.mesh, opt.crease_angle_deg), part.normals = "smooth"; break;
+    default: compute_crease_normals(part.mesh, opt.crease_angle_deg), part.normals = NormalSource::smooth; break;
   }
   part.normals_ms = ms_since(t0);
 }
@@ -104,10 +104,10 @@ void prepare_cloud(Part& part, RawGeometry&& raw, const PartOptions& opt) {
   if (mode == NormalMode::given) {
     if (!has) throw LoadError(part.path, "--normals given, but the file has no normals");
     part.samples = with_given_normals(file.points, file.normals);
-    part.normals = "given";
+    part.normals = NormalSource::given;
   } else {
     part.samples = estimate_normals(file.points, opt.estimation);
-    part.normals = "estimated";
+    part.normals = NormalSource::estimated;
   }
   part.dropped_points += std::size_t(file.points.cols()) - part.samples.size();
   if (part.samples.size() == 0) throw LoadError(part.path, "no point has a usable normal (zero-length or non-finite)");
@@ -117,13 +117,15 @@ void prepare_cloud(Part& part, RawGeometry&& raw, const PartOptions& opt) {
 
 }  // namespace
 
-std::optional<NormalMode> parse_normal_mode(const std::string& s) {
-  if (s == "auto") return NormalMode::automatic;
-  if (s == "face") return NormalMode::face;
-  if (s == "smooth") return NormalMode::smooth;
-  if (s == "given") return NormalMode::given;
-  if (s == "estimate" || s == "estimated") return NormalMode::estimate;
-  return std::nullopt;
+const char* to_string(PartKind k) { return k == PartKind::mesh ? "mesh" : "points"; }
+const char* to_string(NormalSource n) {
+  switch (n) {
+    case NormalSource::face: return "face";
+    case NormalSource::smooth: return "smooth";
+    case NormalSource::given: return "given";
+    case NormalSource::estimated: return "estimated";
+  }
+  return "?";
 }
 
 const std::vector<std::string>& mesh_extensions() {
@@ -186,10 +188,10 @@ Part load_part(const std::string& path, const PartOptions& opt) {
   part.load_ms = ms_since(t0);
   const bool cloud_format = ext == "pcd" || ext == "xyz" || ext == "pwn" || ext == "txt";
   if (cloud_format || (ext == "ply" && raw.faces.cols() == 0)) {
-    part.kind = "points";
+    part.kind = PartKind::points;
     prepare_cloud(part, std::move(raw), opt);
   } else {
-    part.kind = "mesh";
+    part.kind = PartKind::mesh;
     if (raw.faces.cols() == 0) throw LoadError(path, "the file holds no triangles (empty, or points and lines only)");
     TriangleMesh mesh;
     mesh.vertices = std::move(raw.vertices);
@@ -202,7 +204,7 @@ Part load_part(const std::string& path, const PartOptions& opt) {
 Analysis analyze_part(const Part& part, const AnalysisOptions& options, double* analysis_ms) {
   const auto t0 = std::chrono::steady_clock::now();
   Analysis a;
-  if (part.kind == "mesh") {
+  if (part.kind == PartKind::mesh) {
     // Moving a coarse tessellation along its smooth surface's symmetry lands it up to a sagitta
     // away from itself: the check must allow for that, as it allows for scan noise.
     // The moment matrix is accumulated from the same quadrature samples the check moves, so they

@@ -62,17 +62,6 @@ void Chain::add_planar(const std::string& name, const Eigen::Vector3d& normal, c
   joints.push_back(Joint::revolute(name + "_rotation", n, point));
 }
 
-std::vector<SE3<double>> link_motions(const Chain& chain, const Eigen::VectorXd& q) {
-  std::vector<SE3<double>> out;
-  out.reserve(chain.dof());
-  SE3<double> K;
-  for (std::size_t i = 0; i < chain.dof(); ++i) {
-    K = K * exp(chain.joints[i].screw * q(Eigen::Index(i)));
-    out.push_back(K);
-  }
-  return out;
-}
-
 SE3<double> forward_kinematics(const Chain& chain, const Eigen::VectorXd& q) {
   SE3<double> K;
   for (std::size_t i = 0; i < chain.dof(); ++i) K = K * exp(chain.joints[i].screw * q(Eigen::Index(i)));
@@ -142,7 +131,7 @@ bool newton_run(const Chain& chain, const SE3<double>& goal, Eigen::VectorXd& q,
   residual = e.coeffs.norm();
   double lambda = opt.damping;
   for (int it = 0; it < opt.max_iterations; ++it) {
-    if (residual < opt.tolerance) return true;
+    if (residual < opt.max_residual) return true;
     if (timed && std::chrono::steady_clock::now() > deadline) return false;
     ++iterations;
     // de/dq = −dexp(−e)⁻¹ J: the exact derivative of the logarithmic error.
@@ -161,9 +150,9 @@ bool newton_run(const Chain& chain, const SE3<double>& goal, Eigen::VectorXd& q,
         lambda *= 10;
       }
     }
-    if (!improved) return residual < opt.tolerance;
+    if (!improved) return residual < opt.max_residual;
   }
-  return residual < opt.tolerance;
+  return residual < opt.max_residual;
 }
 
 }  // namespace
@@ -200,7 +189,7 @@ IkResult ik_newton(const Chain& chain, const SE3<double>& goal, const Eigen::Vec
   }
   r.q = best;
   r.residual = best_res;
-  r.success = best_res < opt.tolerance;
+  r.success = best_res < opt.max_residual;
   return r;
 }
 

@@ -92,10 +92,10 @@ IkResult ik_ipopt(const Chain& chain, const SE3<double>& goal, const Eigen::Vect
     const Eigen::VectorXd q = clamp_to_limits(chain, nlp->solution());
     const double res = pose_error(goal, forward_kinematics(chain, q)).coeffs.norm();
     if (res < r.residual) r.residual = res, r.q = q;
-    if (r.residual < opt.tolerance) break;
+    if (r.residual < opt.max_residual) break;
     if (opt.timeout_ms > 0 && std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() > opt.timeout_ms) break;
   }
-  r.success = r.residual < opt.tolerance;
+  r.success = r.residual < opt.max_residual;
   return r;
 }
 

@@ -316,33 +316,35 @@ Errors compare(const Truth& t, const Symmetry& s) {
   Errors e;
   e.class_ok = t.pair == s.pair;
   if (!e.class_ok) return e;
-  auto angle = [](const Vec3& a, const Vec3& b) {
-    return std::atan2(a.cross(b).norm(), std::abs(a.dot(b))) * 180 / M_PI;
+  // A field the truth does not know (NaN, as in a label that names only the axis) is not compared.
+  auto known = [](const Vec3& v) { return v.allFinite(); };
+  auto angle = [&](const Vec3& a, const Vec3& b) {
+    return known(a) ? std::atan2(a.cross(b).norm(), std::abs(a.dot(b))) * 180 / M_PI : 0.0;
   };
   auto line_offset = [&](const Vec3& p0, const Vec3& d, const Vec3& q) {
+    if (!known(p0) || !known(d)) return 0.0;
     const Vec3 r = q - p0;
     return (r - r.dot(d) * d).norm();
   };
+  auto relative = [](double found, double truth) { return std::isfinite(truth) ? std::abs(found - truth) / std::abs(truth) : 0.0; };
   switch (t.pair) {
     case LowerPair::revolute:
     case LowerPair::helical:
     case LowerPair::cylindrical:
       e.axis_deg = angle(t.axis_direction, s.axis_direction);
       e.offset = line_offset(t.axis_point, t.axis_direction.normalized(), s.axis_point) / t.size;
-      if (t.pair == LowerPair::helical) {
-        // The sign of the pitch does not depend on the direction of the axis.
-        e.pitch = std::abs(s.pitch - t.pitch) / std::abs(t.pitch);
-      }
-      if (t.pair == LowerPair::cylindrical) e.radius = std::abs(s.radius - t.radius) / t.radius;
+      // The sign of the pitch does not depend on the direction of the axis.
+      if (t.pair == LowerPair::helical) e.pitch = relative(s.pitch, t.pitch);
+      if (t.pair == LowerPair::cylindrical) e.radius = relative(s.radius, t.radius);
       break;
     case LowerPair::prismatic: e.axis_deg = angle(t.direction, s.direction); break;
     case LowerPair::spherical:
-      e.offset = (t.center - s.center).norm() / t.size;
-      e.radius = std::abs(s.radius - t.radius) / t.radius;
+      e.offset = known(t.center) ? (t.center - s.center).norm() / t.size : 0.0;
+      e.radius = relative(s.radius, t.radius);
       break;
     case LowerPair::planar:
       e.axis_deg = angle(t.normal, s.normal);
-      e.offset = std::abs((s.point - t.point).dot(t.normal.normalized())) / t.size;
+      e.offset = known(t.point) && known(t.normal) ? std::abs((s.point - t.point).dot(t.normal.normalized())) / t.size : 0.0;
       break;
     default: break;
   }

@@ -32,14 +32,15 @@ double quantile(Eigen::VectorXd v, double q) {
   return v(k);
 }
 
-std::string fmt_vec(const Eigen::Vector3d& x, int precision) {
+
+}  // namespace
+
+std::string format_vector(const Eigen::Vector3d& x, int precision) {
   char buf[160];
   std::snprintf(buf, sizeof buf, "(%.*g, %.*g, %.*g)", precision, x.x() == 0 ? 0.0 : x.x(), precision,
                 x.y() == 0 ? 0.0 : x.y(), precision, x.z() == 0 ? 0.0 : x.z());
   return buf;
 }
-
-}  // namespace
 
 const char* motion_kind(const Twist<double>& s) {
   const double w = s.omega().norm();
@@ -50,9 +51,9 @@ const char* motion_kind(const Twist<double>& s) {
 
 std::string describe(const Twist<double>& s, int precision, const Eigen::Vector3d& near) {
   const Screw<double> sc = screw_of_twist(s);
-  if (sc.translation) return "translation along " + fmt_vec(sc.direction, precision);
+  if (sc.translation) return "translation along " + format_vector(sc.direction, precision);
   const Eigen::Vector3d point = sc.point + (near - sc.point).dot(sc.direction) * sc.direction;
-  const std::string axis = "the axis through " + fmt_vec(point, precision) + " along " + fmt_vec(sc.direction, precision);
+  const std::string axis = "the axis through " + format_vector(point, precision) + " along " + format_vector(sc.direction, precision);
   if (std::string(motion_kind(s)) == "rotation") return "rotation about " + axis;
   char buf[64];
   std::snprintf(buf, sizeof buf, ", pitch %.*g per turn (%s-handed)", precision, sc.pitch, sc.pitch > 0 ? "right" : "left");

@@ -14,8 +14,6 @@
 namespace reuleaux::io {
 
 enum class NormalMode { automatic, face, smooth, given, estimate };
-/// "auto", "face", "smooth", "given", "estimate"; parse returns nullopt for anything else.
-std::optional<NormalMode> parse_normal_mode(const std::string& s);
 
 struct PartOptions {
   /// auto: crease-aware smooth normals for meshes; the file's normals for clouds that have them,
@@ -26,9 +24,16 @@ struct PartOptions {
   LoadLimits limits;
 };
 
+enum class PartKind { mesh, points };
+/// Where the normals the engine uses came from.
+enum class NormalSource { face, smooth, given, estimated };
+/// "mesh", "points"; "face", "smooth", "given", "estimated": the JSON schema's words.
+const char* to_string(PartKind k);
+const char* to_string(NormalSource n);
+
 struct Part {
   std::string path;
-  std::string kind;    ///< "mesh" or "points"
+  PartKind kind = PartKind::mesh;
   std::string format;  ///< lower-case extension
   TriangleMesh mesh;       ///< meshes: welded, cleaned, with normals for the chosen mode
   SurfaceSamples samples;  ///< clouds: the weighted samples; meshes: empty
@@ -40,7 +45,7 @@ struct Part {
   std::size_t t_junctions_split = 0; ///< cracks at T-junctions closed
   std::size_t boundary_edges = 0;    ///< edges with one face (0 for a closed mesh)
   std::string largest_gap;           ///< where the longest open edge is, when there is one
-  std::string normals;               ///< "face", "smooth", "given", "estimated"
+  NormalSource normals = NormalSource::smooth;
   std::optional<double> unit_in_metres;
   bool closed = false;  ///< meshes: every edge has two faces
   double load_ms = 0, normals_ms = 0;

@@ -52,8 +52,6 @@ struct Chain {
 SE3<double> forward_kinematics(const Chain& chain, const Eigen::VectorXd& q);
 /// The same pose by the body form M e^{q₁B₁} ⋯ e^{qₙBₙ}.
 SE3<double> forward_kinematics_body(const Chain& chain, const Eigen::VectorXd& q);
-/// e^{q₁S₁} ⋯ e^{qᵢSᵢ} for i = 1..n: how each link has moved from its home pose (space frame).
-std::vector<SE3<double>> link_motions(const Chain& chain, const Eigen::VectorXd& q);
 
 /// Spatial Jacobian (6 × n, columns = current joint screws in the space frame, ω first):
 /// the space twist of the tool is J_s q̇.
@@ -71,7 +69,7 @@ struct Dexterity {
 Dexterity dexterity(const Chain& chain, const Eigen::VectorXd& q);
 
 struct IkOptions {
-  double tolerance = 1e-5;       ///< on |log(T_goal T⁻¹)| (rad and length units mixed, as TRAC-IK)
+  double max_residual = 1e-5;    ///< success when |log(T_goal T⁻¹)| is below this (rad and length units mixed, as TRAC-IK)
   int max_iterations = 100;      ///< per start
   int restarts = 50;             ///< random starts within the limits after the seed fails
   double timeout_ms = 5;         ///< wall-clock budget over all starts; ≤ 0 for none

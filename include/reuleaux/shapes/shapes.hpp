@@ -59,8 +59,10 @@ Shape place(const Shape& s, const SE3<double>& g, double scale);
 SurfaceSamples sample(const Shape& s, std::size_t count, double position_noise, std::mt19937_64& rng);
 
 /// The truth of a shape with respect to a classified Symmetry: angle between axes (deg, for
-/// revolute/helical/cylindrical/prismatic/planar), offset of the axis or centre relative to the
-/// size, and relative pitch error. Unused fields are 0.
+/// revolute/helical/cylindrical/prismatic/planar), offset of the axis, centre or plane relative to
+/// the size, relative pitch and radius errors. Unused fields are 0, and so are those the truth
+/// does not know (NaN in it). The one comparison with ground truth: tests, the evaluation and
+/// `batch --labels` all use it.
 struct Errors {
   bool class_ok = false;
   double axis_deg = 0, offset = 0, pitch = 0, radius = 0;

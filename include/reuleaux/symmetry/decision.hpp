@@ -70,6 +70,10 @@ Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, con
 /// part's centroid in reports, so that it matches the reported axis), the origin by default.
 std::string describe(const Twist<double>& s, int precision = 4, const Eigen::Vector3d& near = Eigen::Vector3d::Zero());
 
+/// "(x, y, z)" with `precision` significant digits (and no "-0"): the one vector format of every
+/// message and report.
+std::string format_vector(const Eigen::Vector3d& v, int precision = 6);
+
 /// "rotation", "translation" or "screw".
 const char* motion_kind(const Twist<double>& s);
 

@@ -1,6 +1,6 @@
-#include "report.hpp"
+#include <reuleaux/report/report.hpp>
 
-#include "format.hpp"
+#include <reuleaux/report/format.hpp>
 
 #include <reuleaux/lie/screw.hpp>
 
@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <sstream>
 
-namespace reuleaux::cli {
+namespace reuleaux::report {
 namespace {
 
 using nlohmann::json;
@@ -46,26 +46,7 @@ std::string unit_name(const io::Part& p) {
 
 }  // namespace
 
-Result run_file(const std::string& file, const io::PartOptions& popt, const AnalysisOptions& aopt) {
-  Result r;
-  r.file = file;
-  r.tolerance = aopt.classify.tolerance;
-  try {
-    r.part = io::load_part(file, popt);
-    r.timing.load = r.part->load_ms;
-    r.timing.normals = r.part->normals_ms;
-    r.analysis = io::analyze_part(*r.part, aopt, &r.timing.analysis);
-  } catch (const io::LoadError& e) {
-    r.error = e.what();
-  } catch (const std::bad_alloc&) {
-    r.error = file + ": out of memory";  // batch workers name their --max-memory instead
-  } catch (const std::exception& e) {
-    r.error = file + ": " + e.what();
-  }
-  return r;
-}
-
-json to_json(const Result& r) {
+json to_json(const io::Result& r, const io::PipelineOptions& options) {
   json j;
   j["schema"] = "reuleaux/analysis-1";
   j["file"] = r.file;
@@ -81,15 +62,15 @@ json to_json(const Result& r) {
   const io::Part& p = *r.part;
   const Analysis& a = *r.analysis;
   const Symmetry& s = a.symmetry();
-  j["input"] = {{"kind", p.kind},         {"format", p.format},       {"vertices", p.vertices},
-                {"faces", p.faces},       {"points", p.points},       {"normals", p.normals},
+  j["input"] = {{"kind", io::to_string(p.kind)},         {"format", p.format},       {"vertices", p.vertices},
+                {"faces", p.faces},       {"points", p.points},       {"normals", io::to_string(p.normals)},
                 {"degenerate_faces", p.degenerate_faces}, {"dropped_points", p.dropped_points},
                 {"repaired", {{"faces_flipped", p.faces_flipped}, {"t_junctions_split", p.t_junctions_split}}},
-                {"boundary_edges", p.kind == "mesh" ? json(p.boundary_edges) : json(nullptr)},
-                {"closed", p.kind == "mesh" ? json(p.closed) : json(nullptr)},
+                {"boundary_edges", p.kind == io::PartKind::mesh ? json(p.boundary_edges) : json(nullptr)},
+                {"closed", p.kind == io::PartKind::mesh ? json(p.closed) : json(nullptr)},
                 {"unit", p.unit_in_metres ? json(unit_name(p)) : json(nullptr)}};
   j["frame"] = {{"centroid", vec(a.moments.frame.centroid)}, {"scale", a.moments.frame.scale}, {"area", a.moments.frame.area}};
-  j["tolerance"] = r.tolerance;
+  j["tolerance"] = options.analysis.classify.tolerance;
   j["tolerance_effective"] = a.classification.tolerance;
   json spec = json::array(), corr = json::array();
   for (int i = 0; i < 6; ++i) {
@@ -125,7 +106,7 @@ json to_json(const Result& r) {
   return j;
 }
 
-std::string to_text(const Result& r) {
+std::string to_text(const io::Result& r) {
   std::ostringstream o;
   o << r.file << "\n";
   if (!r.ok()) {
@@ -136,15 +117,15 @@ std::string to_text(const Result& r) {
   const Analysis& a = *r.analysis;
   const Symmetry& s = a.symmetry();
   const std::string u = unit_name(p);
-  o << "  input:     " << p.kind << " (" << p.format << "), ";
-  if (p.kind == "mesh") o << p.faces << " faces, " << p.vertices << " vertices" << (p.closed ? ", closed" : ", open");
+  o << "  input:     " << io::to_string(p.kind) << " (" << p.format << "), ";
+  if (p.kind == io::PartKind::mesh) o << p.faces << " faces, " << p.vertices << " vertices" << (p.closed ? ", closed" : ", open");
   else o << p.points << " points";
-  o << ", normals " << p.normals;
+  o << ", normals " << io::to_string(p.normals);
   if (p.degenerate_faces) o << ", " << p.degenerate_faces << " degenerate faces dropped";
   if (p.dropped_points) o << ", " << p.dropped_points << " points dropped";
   if (p.faces_flipped) o << ", " << p.faces_flipped << " faces re-wound outward";
   if (p.t_junctions_split) o << ", " << p.t_junctions_split << " T-junctions closed";
-  o << "\n  frame:     centroid " << fv(a.moments.frame.centroid) << ", RMS radius " << fmt("%.6g", a.moments.frame.scale) << " " << u << "\n";
+  o << "\n  frame:     centroid " << format_vector(a.moments.frame.centroid) << ", RMS radius " << fmt("%.6g", a.moments.frame.scale) << " " << u << "\n";
   o << "  symmetry:  " << pair_in_words(s.pair);
   if (!s.reason.empty()) o << " — " << s.reason;
   o << "\n";
@@ -152,13 +133,13 @@ std::string to_text(const Result& r) {
     case LowerPair::revolute:
     case LowerPair::helical:
     case LowerPair::cylindrical:
-      o << "  axis:      through " << fv(s.axis_point) << " along " << fv(s.axis_direction) << "\n";
+      o << "  axis:      through " << format_vector(s.axis_point) << " along " << format_vector(s.axis_direction) << "\n";
       if (s.pair == LowerPair::helical) o << "  pitch:     " << fmt("%.6g", s.pitch) << " " << u << " per turn, " << (s.pitch > 0 ? "right" : "left") << "-handed\n";
       if (s.pair == LowerPair::cylindrical) o << "  radius:    " << fmt("%.6g", s.radius) << " " << u << "\n";
       break;
-    case LowerPair::prismatic: o << "  direction: " << fv(s.direction) << "\n"; break;
-    case LowerPair::spherical: o << "  centre:    " << fv(s.center) << ", radius " << fmt("%.6g", s.radius) << " " << u << "\n"; break;
-    case LowerPair::planar: o << "  plane:     normal " << fv(s.normal) << " through " << fv(s.point) << "\n"; break;
+    case LowerPair::prismatic: o << "  direction: " << format_vector(s.direction) << "\n"; break;
+    case LowerPair::spherical: o << "  centre:    " << format_vector(s.center) << ", radius " << fmt("%.6g", s.radius) << " " << u << "\n"; break;
+    case LowerPair::planar: o << "  plane:     normal " << format_vector(s.normal) << " through " << format_vector(s.point) << "\n"; break;
     default: break;
   }
   if (s.pair == LowerPair::insufficient) {
@@ -192,4 +173,4 @@ std::string to_text(const Result& r) {
   return o.str();
 }
 
-}  // namespace reuleaux::cli
+}  // namespace reuleaux::report

@@ -1,5 +1,5 @@
-// Small pieces shared by the commands: JSON of vectors and twists, readable vectors, and
-// comma-separated number lists from the command line.
+// Small pieces of every report: JSON of vectors and twists, readable vectors, lower-pair
+// parameters under the schema's names, JSON that never throws on bytes, and file identities.
 #pragma once
 
 #include <reuleaux/lie/se3.hpp>
@@ -12,11 +12,10 @@
 #include <string_view>
 #include <vector>
 
-namespace reuleaux::cli {
+namespace reuleaux::report {
 
 nlohmann::json vec(const Eigen::Vector3d& v);
 nlohmann::json vec6(const Twist<double>& s);  ///< (ω, v)
-std::string fv(const Eigen::Vector3d& v);     ///< "(x, y, z)", 6 significant digits
 
 /// The parameters of a lower pair under the names of schema reuleaux/analysis-1, which
 /// meshes/labels.json shares: for a Symmetry found and for a shapes::Truth, which name them alike.
@@ -55,7 +54,4 @@ struct FileIdentity {
 };
 FileIdentity file_identity(const std::string& path);
 
-/// "1, 2.5,3" → {1, 2.5, 3}; throws std::invalid_argument naming `what` on a bad item.
-std::vector<double> numbers(const std::string& s, const std::string& what);
-
-}  // namespace reuleaux::cli
+}  // namespace reuleaux::report

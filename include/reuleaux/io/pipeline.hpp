@@ -1,0 +1,37 @@
+// The pipeline for one file, load → samples with normals → moment matrix → decision → check, with
+// the one set of options that `analyze`, `batch`, `grasp` and the Python module all take.
+#pragma once
+
+#include <reuleaux/io/part.hpp>
+
+#include <optional>
+#include <string>
+
+namespace reuleaux::io {
+
+/// Every option of the pipeline, each in one place: the command line binds its flags to these
+/// fields (--normals, --crease-angle, --neighbours, --max-elements, --max-bytes to `load`;
+/// --tolerance and --no-check to `analysis`).
+struct PipelineOptions {
+  PartOptions load;
+  AnalysisOptions analysis;
+};
+
+struct Timing {
+  double load = 0, normals = 0, analysis = 0;  ///< milliseconds
+};
+
+/// One file's result: the part and its analysis, or the error that stopped it.
+struct Result {
+  std::string file;  ///< as given
+  std::optional<Part> part;
+  std::optional<Analysis> analysis;
+  std::string error;  ///< "<file>: <reason>", one line; empty when ok
+  Timing timing;
+  bool ok() const { return error.empty(); }
+};
+
+/// Loads and analyses one file. Never throws: every failure lands in Result::error.
+Result run_pipeline(const std::string& file, const PipelineOptions& options);
+
+}  // namespace reuleaux::io

@@ -1,0 +1,53 @@
+#include "args.hpp"
+
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace reuleaux::cli {
+
+std::vector<double> numbers(const std::string& s, const std::string& what) {
+  std::vector<double> v;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      std::size_t used = 0;
+      v.push_back(std::stod(item, &used));
+      if (used != item.size() && item.find_first_not_of(" \t", used) != std::string::npos) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw std::invalid_argument(what + ": '" + item + "' is not a number");
+    }
+  }
+  return v;
+}
+
+void add_pipeline_options(CLI::App* app, io::PipelineOptions& o) {
+  app->add_option("--tolerance", o.analysis.classify.tolerance,
+                  "A motion whose noise-corrected RMS angle sqrt(λ) between velocity and tangent plane is below this "
+                  "is a symmetry, in radians")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-9, 1.0));
+  const std::map<std::string, io::NormalMode> modes = {{"auto", io::NormalMode::automatic}, {"face", io::NormalMode::face},
+                                                       {"smooth", io::NormalMode::smooth},  {"given", io::NormalMode::given},
+                                                       {"estimate", io::NormalMode::estimate}};
+  app->add_option("--normals", o.load.normals,
+                  "auto | face | smooth (meshes) | given | estimate (point clouds). auto: crease-aware smooth "
+                  "normals for meshes, the file's normals for clouds that have them, else estimated")
+      ->transform(CLI::CheckedTransformer(modes))
+      ->default_str("auto");
+  app->add_option("--crease-angle", o.load.crease_angle_deg,
+                  "Smooth mesh normals are not averaged across edges whose faces meet at more than this, in degrees")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 180.0));
+  app->add_option("--neighbours", o.load.estimation.neighbours,
+                  "Neighbours per normal estimate for point clouds; 0 chooses from the cloud's density and noise")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app->add_flag_callback("--no-check", [&o] { o.analysis.check.enabled = false; }, "Skip the finite-motion check of claimed symmetries");
+  app->add_option("--max-elements", o.load.limits.max_elements, "Refuse files that declare more vertices, faces or points than this")
+      ->capture_default_str();
+  app->add_option("--max-bytes", o.load.limits.max_file_bytes, "Refuse files larger than this many bytes")->capture_default_str();
+}
+
+}  // namespace reuleaux::cli
