@@ -8,6 +8,7 @@ add_executable(reuleaux_tests
   test_symmetry.cpp
   test_io.cpp
   test_formats.cpp
+  test_cloud_statistics.cpp
   test_cli.cpp
   test_kinematics.cpp
   test_grasp.cpp
