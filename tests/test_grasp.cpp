@@ -391,3 +391,42 @@ TEST_CASE("fewer than 7 contacts never close, and always leave an escape every c
   }
   CHECK_THROWS_AS(grasp_quality(random_contacts(rng, max_fingers + 1), 1.0), std::invalid_argument);
 }
+
+TEST_CASE("the refinement's walk: wrench derivatives match central differences, contacts cross smooth edges only", "[grasp]") {
+  const shapes::Shape s = shapes::make("sphere", {16, 2});
+  TriangleMesh m = s.mesh;  // exact corner normals: a smooth surface
+  Rng rng(9);
+  const double inward = inward_sign(m);
+  for (int t = 0; t < 50; ++t) {
+    const SurfacePoint p{Eigen::Index(rng.uniform(0, double(m.faces.cols() - 1))), rng.uniform(0.1, 0.4), rng.uniform(0.1, 0.4)};
+    const MovingContact mc = moving_contact(m, p, inward, 1.7, Vec3(0.1, 0.2, -0.3));
+    for (int j = 0; j < 2; ++j) {
+      const double h = 1e-6;
+      SurfacePoint a = p, b = p;
+      (j == 0 ? a.b1 : a.b2) += h, (j == 0 ? b.b1 : b.b2) -= h;
+      const Vector6<double> fd = (moving_contact(m, a, inward, 1.7, Vec3(0.1, 0.2, -0.3)).wrench -
+                                  moving_contact(m, b, inward, 1.7, Vec3(0.1, 0.2, -0.3)).wrench) / (2 * h);
+      CHECK((fd - mc.dwrench.col(j)).norm() < 1e-6 * std::max(1.0, fd.norm()));
+    }
+    // locate inverts point_at.
+    const SurfacePoint back = locate(m, p.face, point_at(m, p));
+    CHECK(std::abs(back.b1 - p.b1) + std::abs(back.b2 - p.b2) < 1e-9);
+  }
+  // A flat square of two triangles: a contact on the diagonal crosses, one on the border does not,
+  // and an excluded neighbour stops it.
+  TriangleMesh sq;
+  sq.vertices.resize(3, 4);
+  sq.vertices << 0, 1, 1, 0, 0, 0, 1, 1, 0, 0, 0, 0;
+  sq.faces.resize(3, 2);
+  sq.faces << 0, 0, 1, 2, 2, 3;
+  const Eigen::Matrix3Xi nb = face_neighbours(sq);
+  SurfacePoint on_diagonal{0, 0, 0.5};  // b1 = 0: on the edge from corner 2 to corner 0 of face 0, the diagonal
+  const Eigen::Vector3d where = point_at(sq, on_diagonal);
+  CHECK(cross_smooth_edge(sq, nb, {}, on_diagonal));
+  CHECK(on_diagonal.face == 1);
+  CHECK((point_at(sq, on_diagonal) - where).norm() < 1e-5);
+  SurfacePoint border{0, 0.5, 0};  // b2 = 0: the edge from corner 0 to corner 1, the square's boundary
+  CHECK_FALSE(cross_smooth_edge(sq, nb, {}, border));
+  SurfacePoint blocked{0, 0, 0.5};
+  CHECK_FALSE(cross_smooth_edge(sq, nb, {false, true}, blocked));
+}

@@ -1,5 +1,5 @@
 # Grasps: quality and synthesis (Eigen only), the exact certificate (CGAL), refinement (Ipopt).
-add_library(reuleaux_grasp STATIC grasp.cpp)
+add_library(reuleaux_grasp STATIC grasp.cpp refine.cpp)
 target_link_libraries(reuleaux_grasp PUBLIC reuleaux_symmetry PRIVATE reuleaux_warnings)
 
 find_package(CGAL REQUIRED)

@@ -1,4 +1,5 @@
-// Continuous refinement of a grasp with Ipopt (only src/adapters/ipopt_grasp.cpp includes it).
+// Continuous refinement of a grasp: the solve with Ipopt (src/grasp/refine_ipopt.cpp, the only file
+// that includes it) and the walk over the surface it relies on (src/grasp/refine.cpp, Eigen only).
 //
 // Each contact i moves over its face in barycentric coordinates bᵢ = (b1, b2), carrying the
 // surface normal the mesh stands for there (normal_at: Phong on smooth meshes, so ε is smooth in
@@ -20,6 +21,30 @@ struct RefineReport {
   int rounds = 0;     ///< Ipopt solves
   int crossings = 0;  ///< contacts moved to a neighbouring face
 };
+
+/// A contact at a surface point with the derivatives of its wrench w = ((p − o) × n / L, n) along
+/// the barycentric coordinates (b1, b2): p is affine in b; on smooth meshes n = σ m/|m| with m the
+/// interpolated corner normals, so ∂n = σ (I − n nᵀ) ∂m / |m|. Mirrors contact_at.
+struct MovingContact {
+  Contact contact;
+  Vector6<double> wrench;
+  Eigen::Matrix<double, 6, 2> dwrench;  ///< ∂w/∂(b1, b2)
+  Eigen::Matrix<double, 3, 2> dpoint;   ///< ∂p/∂(b1, b2)
+};
+MovingContact moving_contact(const TriangleMesh& mesh, const SurfacePoint& s, double inward, double torque_scale,
+                             const Eigen::Vector3d& torque_origin);
+
+/// Barycentric coordinates of p (a point on face f) in the (b1, b2) convention of SurfacePoint.
+SurfacePoint locate(const TriangleMesh& mesh, Eigen::Index f, const Eigen::Vector3d& p);
+
+/// True when the surface continues smoothly from face f to face g across their shared edge
+/// `slot` (corner slot to slot + 1 of f): both give the same normal at the edge's two ends.
+bool continues_smoothly(const TriangleMesh& mesh, Eigen::Index f, Eigen::Index g, int slot);
+
+/// One step of a contact's walk: a point on an edge of its face (to 1e-7) across which the surface
+/// continues smoothly onto a face that is not excluded moves to that face, just inside it. Returns
+/// whether it moved. `neighbours` is face_neighbours(mesh).
+bool cross_smooth_edge(const TriangleMesh& mesh, const Eigen::Matrix3Xi& neighbours, const std::vector<bool>& excluded, SurfacePoint& s);
 
 /// Refines `grasp` (from synthesise_grasp on the same mesh; its torque origin and scale are kept)
 /// subject to the exclusion zones and finger distance of `options`. Returns the grasp unchanged
