@@ -9,6 +9,7 @@ add_executable(reuleaux_tests
   test_io.cpp
   test_formats.cpp
   test_cloud_statistics.cpp
+  test_allocation.cpp
   test_cli.cpp
   test_kinematics.cpp
   test_grasp.cpp

@@ -17,6 +17,15 @@ double wrap(double a) {
   return a <= -M_PI ? a + 2 * M_PI : a;
 }
 
+/// Clamps q into the joint limits in place (continuous joints wrap to (−π, π]).
+void clamp_in_place(const Chain& chain, Eigen::VectorXd& q) {
+  for (std::size_t i = 0; i < chain.dof(); ++i) {
+    const Joint& j = chain.joints[i];
+    double& x = q(Eigen::Index(i));
+    x = j.continuous ? wrap(x) : std::clamp(x, j.lower, j.upper);
+  }
+}
+
 /// Solves min |A dq − e|² + λ|dq|²: (AᵀA + λI) dq = Aᵀe.
 Eigen::VectorXd damped_solve(const Jac& A, const Vector6<double>& e, double lambda) {
   Eigen::MatrixXd H = A.transpose() * A;
@@ -85,6 +94,19 @@ SE3<double> forward_kinematics(const Chain& chain, const Eigen::VectorXd& q, Jac
   return K * chain.home;
 }
 
+ChainData::ChainData(const Chain& chain)
+    : jacobian(6, Eigen::Index(chain.dof())),
+      error_jacobian(6, Eigen::Index(chain.dof())),
+      normal_matrix(Eigen::Index(chain.dof()), Eigen::Index(chain.dof())),
+      solver(Eigen::Index(chain.dof())),
+      step(Eigen::Index(chain.dof())),
+      trial(Eigen::Index(chain.dof())),
+      trial_jacobian(6, Eigen::Index(chain.dof())) {}
+
+SE3<double> forward_kinematics(const Chain& chain, const Eigen::VectorXd& q, ChainData& data) {
+  return forward_kinematics(chain, q, data.jacobian);
+}
+
 Jac jacobian_space(const Chain& chain, const Eigen::VectorXd& q) {
   Jac J;
   forward_kinematics(chain, q, J);
@@ -109,12 +131,7 @@ Dexterity dexterity(const Chain& chain, const Eigen::VectorXd& q) {
 }
 
 Eigen::VectorXd clamp_to_limits(const Chain& chain, Eigen::VectorXd q) {
-  for (std::size_t i = 0; i < chain.dof(); ++i) {
-    const Joint& j = chain.joints[i];
-    double& x = q(Eigen::Index(i));
-    if (j.continuous) x = wrap(x);
-    else x = std::clamp(x, j.lower, j.upper);
-  }
+  clamp_in_place(chain, q);
   return q;
 }
 
@@ -122,11 +139,11 @@ Twist<double> pose_error(const SE3<double>& goal, const SE3<double>& current) { 
 
 namespace {
 
-/// One Newton run from q; returns true on convergence. `deadline` bounds the time.
+/// One Newton run from q; returns true on convergence. `deadline` bounds the time. Every buffer is
+/// in `d`, so that an iteration allocates nothing.
 bool newton_run(const Chain& chain, const SE3<double>& goal, Eigen::VectorXd& q, const IkOptions& opt, int& iterations,
-                double& residual, std::chrono::steady_clock::time_point deadline, bool timed) {
-  Jac J;
-  SE3<double> T = forward_kinematics(chain, q, J);
+                double& residual, std::chrono::steady_clock::time_point deadline, bool timed, ChainData& d) {
+  SE3<double> T = forward_kinematics(chain, q, d.jacobian);
   Twist<double> e = pose_error(goal, T);
   residual = e.coeffs.norm();
   double lambda = opt.damping;
@@ -135,16 +152,22 @@ bool newton_run(const Chain& chain, const SE3<double>& goal, Eigen::VectorXd& q,
     if (timed && std::chrono::steady_clock::now() > deadline) return false;
     ++iterations;
     // de/dq = −dexp(−e)⁻¹ J: the exact derivative of the logarithmic error.
-    const Jac A = dexp_right_inverse(e) * J;
+    d.error_jacobian.noalias() = dexp_right_inverse(e) * d.jacobian;
     bool improved = false;
     for (int tries = 0; tries < 6 && !improved; ++tries) {
-      const Eigen::VectorXd qn = clamp_to_limits(chain, q + damped_solve(A, e.coeffs, lambda));
-      Jac Jn;
-      const SE3<double> Tn = forward_kinematics(chain, qn, Jn);
+      // The damped least-squares step: (AᵀA + λI) dq = Aᵀe.
+      d.normal_matrix.noalias() = d.error_jacobian.transpose() * d.error_jacobian;
+      d.normal_matrix.diagonal().array() += lambda;
+      d.solver.compute(d.normal_matrix);
+      d.step.noalias() = d.error_jacobian.transpose() * e.coeffs;
+      d.solver.solveInPlace(d.step);
+      d.trial = q + d.step;
+      clamp_in_place(chain, d.trial);
+      const SE3<double> Tn = forward_kinematics(chain, d.trial, d.trial_jacobian);
       const Twist<double> en = pose_error(goal, Tn);
       const double rn = en.coeffs.norm();
       if (rn < residual) {
-        q = qn, J = Jn, e = en, residual = rn, improved = true;
+        q.swap(d.trial), d.jacobian.swap(d.trial_jacobian), e = en, residual = rn, improved = true;
         lambda = std::max(lambda * 0.3, 1e-12);
       } else {
         lambda *= 10;
@@ -179,10 +202,11 @@ IkResult ik_newton(const Chain& chain, const SE3<double>& goal, const Eigen::Vec
   std::mt19937 rng(opt.seed);
   Eigen::VectorXd best = clamp_to_limits(chain, seed);
   double best_res = std::numeric_limits<double>::infinity();
+  ChainData data(chain);
   for (int attempt = 0; attempt <= opt.restarts; ++attempt) {
     Eigen::VectorXd q = attempt == 0 ? clamp_to_limits(chain, seed) : random_configuration(chain, rng);
     double res = 0;
-    const bool ok = newton_run(chain, goal, q, opt, r.iterations, res, deadline, timed);
+    const bool ok = newton_run(chain, goal, q, opt, r.iterations, res, deadline, timed, data);
     if (res < best_res) best_res = res, best = q;
     if (ok) break;
     if (timed && std::chrono::steady_clock::now() > deadline) break;

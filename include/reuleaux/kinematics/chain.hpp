@@ -8,6 +8,8 @@
 #include <reuleaux/lie/dexp.hpp>
 #include <reuleaux/lie/screw.hpp>
 
+#include <Eigen/Cholesky>
+
 #include <limits>
 #include <random>
 #include <string>
@@ -48,6 +50,19 @@ struct Chain {
   void add_planar(const std::string& name, const Eigen::Vector3d& normal, const Eigen::Vector3d& point);
 };
 
+/// Scratch space for one chain, as Pinocchio splits Model from Data: the Chain is the constant
+/// model, ChainData every buffer that forward kinematics, the Jacobian and an IK iteration write,
+/// sized once here, so that the calls taking it allocate nothing.
+struct ChainData {
+  explicit ChainData(const Chain& chain);
+  Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian;        ///< spatial, as the last forward_kinematics left it
+  Eigen::Matrix<double, 6, Eigen::Dynamic> error_jacobian;  ///< de/dq of the twist error
+  Eigen::MatrixXd normal_matrix;                            ///< AᵀA + λI of a damped step
+  Eigen::LDLT<Eigen::MatrixXd> solver;
+  Eigen::VectorXd step, trial;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> trial_jacobian;
+};
+
 /// T(q) = e^{q₁S₁} ⋯ e^{qₙSₙ} M. Precondition: q.size() == dof.
 SE3<double> forward_kinematics(const Chain& chain, const Eigen::VectorXd& q);
 /// The same pose by the body form M e^{q₁B₁} ⋯ e^{qₙBₙ}.
@@ -58,8 +73,11 @@ SE3<double> forward_kinematics_body(const Chain& chain, const Eigen::VectorXd& q
 Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian_space(const Chain& chain, const Eigen::VectorXd& q);
 /// Body Jacobian Ad(T⁻¹) J_s: the tool's twist in its own frame.
 Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian_body(const Chain& chain, const Eigen::VectorXd& q);
-/// Pose and spatial Jacobian in one sweep (shares the partial products).
+/// Pose and spatial Jacobian in one sweep (shares the partial products); allocates nothing when
+/// `jacobian` already has n columns.
 SE3<double> forward_kinematics(const Chain& chain, const Eigen::VectorXd& q, Eigen::Matrix<double, 6, Eigen::Dynamic>& jacobian);
+/// The same into data.jacobian, without allocating.
+SE3<double> forward_kinematics(const Chain& chain, const Eigen::VectorXd& q, ChainData& data);
 
 /// Yoshikawa's manipulability sqrt(det(J Jᵀ)) (over the rows J has rank in) and the smallest
 /// singular value (0 at a singularity) of the spatial Jacobian.
