@@ -163,7 +163,7 @@ TEST_CASE("ad satisfies its degree-5 minimal polynomial", "[lie]") {
   }
 }
 
-TEST_CASE("the lecture's idempotents and nilpotents of ad(s)", "[lie]") {
+TEST_CASE("the idempotents and nilpotents of ad(s) in Selig's lecture", "[lie]") {
   using C = std::complex<double>;
   using CM = Eigen::Matrix<C, 6, 6>;
   Rng rng(10);
@@ -248,7 +248,7 @@ TEST_CASE("dexp is the derivative of exp: (d/dt e^X) e^-X = dexp(x) x' by centra
   CHECK(worst_right < 1e-7);
 }
 
-TEST_CASE("dexp inverse is the closed form of maths.md near 2 pi and blows up there", "[lie]") {
+TEST_CASE("dexp inverse is the closed form of docs/maths.md near 2 pi and blows up there", "[lie]") {
   Rng rng(14);
   for (double angle : {3.5, 5.0, 6.0, 6.2}) {
     const Twist<double> s = random_twist(rng, angle, 1.0);

@@ -1,4 +1,4 @@
-// From the spectrum of C to a lower pair with its parameters (maths.md §3).
+// From the spectrum of C to a lower pair with its parameters (docs/maths.md §3).
 //
 // 1. Count the motions whose noise-corrected sqrt(λ) is under the tolerance: k.
 // 2. Name the k-dimensional near-null subspace by its structure: for k = 3 a sphere (its ω-block has

@@ -13,7 +13,7 @@ namespace reuleaux {
 /// area the sample stands for). Normal orientation is irrelevant to the analysis.
 /// `normal_variance` (optional, empty or one per sample) is the variance, in rad², of each normal's
 /// angular error per tangent direction, when the normal was estimated from noisy data; the engine
-/// subtracts its area-weighted mean from the spectrum (maths.md §3).
+/// subtracts its area-weighted mean from the spectrum (docs/maths.md §3).
 struct SurfaceSamples {
   Eigen::Matrix3Xd points;
   Eigen::Matrix3Xd normals;

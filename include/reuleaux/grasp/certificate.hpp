@@ -6,7 +6,7 @@
 
 namespace reuleaux {
 
-/// First-order form closure decided as the linear program of maths.md §4: rank W = 6 and some
+/// First-order form closure decided as the linear program of docs/maths.md §4: rank W = 6 and some
 /// k ≥ 1 (componentwise) with W k = 0. The LP is solved by CGAL's simplex solver in exact
 /// arithmetic on the given doubles, so the verdict has no tolerance. (Strictness matters: with
 /// k ≥ 0 instead, contacts on a cylinder pass.)

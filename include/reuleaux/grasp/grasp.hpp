@@ -1,4 +1,4 @@
-// Frictionless grasps (maths.md §4). A point contact pushes along the inward surface normal, so it
+// Frictionless grasps (docs/maths.md §4). A point contact pushes along the inward surface normal, so it
 // exerts the wrench of that normal line, w = (p × n / L, n): torques are taken about a stated
 // origin and divided by a stated length L, which makes ε dimensionless. First-order form closure:
 // the contact wrenches positively span R⁶ (at least 7 contacts); equivalently, rank 6 and the

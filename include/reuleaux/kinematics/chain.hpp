@@ -1,4 +1,4 @@
-// Serial chains as products of exponentials (Brockett; the lecture's §6, §9, §11): every 1-dof
+// Serial chains as products of exponentials (Brockett; Selig's lecture, §6, §9, §11): every 1-dof
 // joint is a screw in the home pose, every lower pair a product of such screws.
 //   K(q) = e^{q₁S₁} ⋯ e^{qₙSₙ},  T(q) = K(q) M  (space form),
 //   T(q) = M e^{q₁B₁} ⋯ e^{qₙBₙ},  Bᵢ = Ad(M⁻¹) Sᵢ  (body form).

@@ -1,8 +1,8 @@
 // Analytic functions of ad(s): the adjoint exponential e^{ad(s)} = Ad(e^S), the derivative of the
 // exponential dexp(s) = Σ ad(s)^k / (k+1)!, and its inverse.
 //
-// ad(s) satisfies its minimal polynomial m(x) = x (x² + θ²)², θ = |ω| (the lecture's §8–10;
-// maths.md §5: ad⁵ + 2θ² ad³ + θ⁴ ad = 0), so every analytic f gives
+// ad(s) satisfies its minimal polynomial m(x) = x (x² + θ²)², θ = |ω| (Selig's lecture, §8–10;
+// docs/maths.md §5: ad⁵ + 2θ² ad³ + θ⁴ ad = 0), so every analytic f gives
 //   f(ad) = f(0) I + c₁ ad + c₂ ad² + c₃ ad³ + c₄ ad⁴,
 // the cₖ(θ) being the Hermite interpolant of f at 0 (once) and ±iθ (twice). Closed forms are used
 // for θ ≥ 1/2; below that they cancel catastrophically, and cₖ is instead summed from f's Taylor
@@ -111,7 +111,7 @@ template <class S> inline Matrix6<S> dexp(const Twist<S>& s) {
           (S(2) - S(2) * ct - t * st) / (S(2) * t2 * t2), (S(2) * t - S(3) * st + t * ct) / (S(2) * t2 * t2 * t)});
 }
 
-/// dexp(s)⁻¹ = x/(e^x − 1) at x = ad(s), in closed form (maths.md §5, with the lecture's lost "+"
+/// dexp(s)⁻¹ = x/(e^x − 1) at x = ad(s), in closed form (docs/maths.md §5, with the lecture's lost "+"
 /// restored): I − ½ ad + (2/θ² + (θ + 3 sin θ)/(4θ(cos θ − 1))) ad²
 ///                     + (1/θ⁴ + (θ + sin θ)/(4θ³(cos θ − 1))) ad⁴.
 /// Defined for θ < 2π; it grows without bound as θ → 2π, where exp stops being a local

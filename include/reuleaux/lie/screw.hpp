@@ -25,7 +25,7 @@ template <class S> struct Screw {
   S advance() const { return translation ? distance : pitch * angle / S(2 * M_PI); }
 };
 
-/// Axis, pitch and nearest-to-origin point of a twist with ω ≠ 0 (maths.md §1): direction ω/|ω|,
+/// Axis, pitch and nearest-to-origin point of a twist with ω ≠ 0 (docs/maths.md §1): direction ω/|ω|,
 /// h = ω·v/|ω|², pitch = 2πh, u = ω × v / |ω|².
 template <class S> inline Screw<S> screw_of_twist(const Twist<S>& s, S translation_tolerance = S(0)) {
   Screw<S> out;

@@ -118,7 +118,7 @@ template <class S> inline Twist<S> vee(const Matrix4<S>& m) {
 }
 
 /// exp: se(3) → SE(3). With θ = |ω|: R = I + a[ω] + b[ω]², t = (I + b[ω] + c[ω]²) v, where
-/// a = sin θ/θ, b = (1 − cos θ)/θ², c = (θ − sin θ)/θ³ (the lecture's §9 4×4 closed form,
+/// a = sin θ/θ, b = (1 − cos θ)/θ², c = (θ − sin θ)/θ³ (Selig's lecture, §9 4×4 closed form,
 /// e^S = I + S + b S² + c S³, read off block by block).
 template <class S> inline SE3<S> exp(const Twist<S>& s) {
   const Vector3<S> w = s.omega();

@@ -1,7 +1,7 @@
 // Stage 5 of the pipeline: the lower pair the spectrum of the moment matrix names.
 //
 // The symmetries of a surface form a Lie subalgebra of se(3); for a real surface it is one of
-// the six lower pairs of Reuleaux or nothing (maths.md §3):
+// the six lower pairs of Reuleaux or nothing (docs/maths.md §3):
 //   revolute (surface of revolution), prismatic (extrusion), helical (helicoid, thread),
 //   cylindrical (circular cylinder), spherical (sphere), planar (plane).
 #pragma once
@@ -25,7 +25,7 @@ struct ClassifyOptions {
   /// A motion whose noise-corrected sqrt(λ) is below this is a symmetry. 0.03 rad keeps a rod 80
   /// radii long (its flat ends give sqrt(λ) = 1/9) from sliding.
   double tolerance = 0.03;
-  /// Subtract the surface's normal noise floor σ² from λ before deciding (maths.md §3):
+  /// Subtract the surface's normal noise floor σ² from λ before deciding (docs/maths.md §3):
   /// λ_true ≈ (λ_obs − σ²) / (1 − σ²).
   bool correct_noise = true;
   /// A model with more parameters (a screw rather than a rotation, a sphere rather than a plane)

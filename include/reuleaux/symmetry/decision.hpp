@@ -51,7 +51,7 @@ struct Analysis {
 
   const Symmetry& symmetry() const { return classification.symmetry; }
   /// First-order grippability by frictionless fingers: no symmetry. (For a closed surface this
-  /// is exact, maths.md §4; for an open patch it is the necessary condition.)
+  /// is exact, docs/maths.md §4; for an open patch it is the necessary condition.)
   bool grippable() const {
     const LowerPair p = symmetry().pair;
     return p != LowerPair::insufficient && degrees_of_freedom(p) == 0;

@@ -1,7 +1,7 @@
 // Stage 3 of the pipeline: the moment matrix of the surface's normal-line wrenches,
 //   C = (1/A) ∫_S w wᵀ dA,  w = (y × n, n),  y = (p − c) / L,
 // and the metric D = (1/A) ∫_S J(y)ᵀ J(y) dA, J(y) = [−[y]×, I], so that for a twist s,
-//   sᵀ C s / sᵀ D s = ∫ (n·v)² / ∫ |v|² = λ(s) ∈ [0, 1]     (Andrews & Séquin 2013; maths.md §2).
+//   sᵀ C s / sᵀ D s = ∫ (n·v)² / ∫ |v|² = λ(s) ∈ [0, 1]     (Andrews & Séquin 2013; docs/maths.md §2).
 // c is the area-weighted centroid and L the RMS radius about it, which makes λ independent of the
 // frame and of the scale of the input.
 #pragma once
