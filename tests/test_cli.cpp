@@ -6,6 +6,8 @@
 #include <reuleaux/io/write.hpp>
 #include <reuleaux/shapes/shapes.hpp>
 
+#include "support.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -18,6 +20,7 @@
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using reuleaux::test::slurp;
 
 namespace {
 
@@ -51,14 +54,8 @@ std::vector<json> json_lines(const std::string& text) {
   return out;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
 fs::path sample_folder(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("reuleaux_cli_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
+  const fs::path d = reuleaux::test::temp_dir("cli_" + name);
   fs::create_directories(d / "sub");
   using namespace reuleaux;
   io::write_stl_binary((d / "torus.stl").string(), shapes::make("torus", {32, 4}).mesh);

@@ -33,18 +33,6 @@ void put(std::string& s, T x, bool big = false) {
   s.append(b, sizeof(T));
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("reuleaux_formats_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
 /// Signed volume by the divergence theorem, Σ a · (b × c) / 6: positive when faces wind outward.
 double signed_volume(const TriangleMesh& m) {
   double v = 0;
