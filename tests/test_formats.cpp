@@ -184,6 +184,10 @@ TEST_CASE("PCD: every encoding PCL writes reads back exactly, fields in any orde
   CHECK(g.vertices.col(1) == Eigen::Vector3d(1, -1, 1.5));
   CHECK(g.normals.cols() == 0);
   CHECK_THROWS_WITH(io::read_pcd(h.substr(0, h.size() - 1)), Catch::Contains("truncated"));
+  // A field of COUNT 0 has no column: refused, not read past the row (a libFuzzer finding,
+  // tests/data/crashers/fuzz-pcd-*.pcd).
+  CHECK_THROWS_WITH(io::read_pcd("FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 0\nWIDTH 2\nDATA ascii\n0 1\n0 1\n"),
+                    Catch::Contains("COUNT must be 1 to 4096"));
   fs::remove_all(dir);
 }
 

@@ -106,7 +106,8 @@ RawGeometry read_pcd(std::string_view b, const LoadLimits& limits) {
     const bool ok_size = f.size == 1 || f.size == 2 || f.size == 4 || f.size == 8;
     if (!ok_size || (f.type != 'F' && f.type != 'I' && f.type != 'U') || (f.type == 'F' && f.size < 4))
       throw FormatError("field '" + printable(f.name) + "': unsupported TYPE/SIZE");
-    if (f.count > 4096) throw FormatError("field '" + printable(f.name) + "': COUNT over 4096");
+    // COUNT 0 would leave a field without a column to read (the fuzzer's first finding).
+    if (f.count == 0 || f.count > 4096) throw FormatError("field '" + printable(f.name) + "': COUNT must be 1 to 4096");
     record += f.size * f.count;
   }
   if (width < 0) throw FormatError("the PCD header has no WIDTH");
