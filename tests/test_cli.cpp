@@ -263,9 +263,16 @@ TEST_CASE("cli: batch isolates crashes, aborts, hangs and runaway memory, and --
   const fs::path d = sample_folder("isolation");
   for (const char* name : {"crash-me.obj", "abort-me.obj", "hang-me.obj", "alloc-me.obj"}) fs::copy_file(d / "box.obj", d / name);
   const fs::path out = d / "results.jsonl";
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer's shadow memory rules out an address-space limit: the memory case is skipped.
+  const bool memory_limit = false;
+#else
+  const bool memory_limit = true;
+#endif
   // The workers' test hook (src/cli/workers.hpp): these names fault on purpose.
-  setenv("REULEAUX_FAULT_INJECTION", "segv:crash-me,abort:abort-me,hang:hang-me,alloc:alloc-me", 1);
-  const std::string args = "batch " + d.string() + " --out " + out.string() + " --timeout 5 --max-memory 400 --jobs 2 --quiet";
+  setenv("REULEAUX_FAULT_INJECTION", memory_limit ? "segv:crash-me,abort:abort-me,hang:hang-me,alloc:alloc-me" : "segv:crash-me,abort:abort-me,hang:hang-me", 1);
+  const std::string args = "batch " + d.string() + " --out " + out.string() + " --timeout 5 --jobs 2 --quiet" +
+                           (memory_limit ? " --max-memory 400" : " --max-memory 0");
   const Run r = run(args);
   CHECK(r.status == 1);
   const auto lines = json_lines(slurp(out));
@@ -276,10 +283,11 @@ TEST_CASE("cli: batch isolates crashes, aborts, hangs and runaway memory, and --
   CHECK(error("crash-me.obj").find("crashed: signal 11 (SIGSEGV)") != std::string::npos);
   CHECK(error("abort-me.obj").find("crashed: signal 6 (SIGABRT)") != std::string::npos);
   CHECK(error("hang-me.obj").find("timed out after 5 s") != std::string::npos);
-  CHECK(error("alloc-me.obj").find("over the memory limit") != std::string::npos);
+  if (memory_limit) CHECK(error("alloc-me.obj").find("over the memory limit") != std::string::npos);
   CHECK(by_name["box.obj"]["ok"] == true);  // its twin in a crashing worker changed nothing
   CHECK(by_name["torus.stl"]["symmetry"]["class"] == "revolute");
   for (const char* name : {"crash-me.obj", "abort-me.obj", "hang-me.obj", "alloc-me.obj"}) {
+    if (!memory_limit && std::string(name) == "alloc-me.obj") continue;
     CHECK(by_name[name].contains("file_size"));  // so that --resume recognises the file
     CHECK(by_name[name]["ok"] == false);
   }
@@ -292,7 +300,7 @@ TEST_CASE("cli: batch isolates crashes, aborts, hangs and runaway memory, and --
   unsetenv("REULEAUX_FAULT_INJECTION");
   CHECK(run(args + " --resume --retry-failed").status == 1);
   const auto after = json_lines(slurp(out));
-  CHECK(after.size() == 8 + 5);
+  CHECK(after.size() == 8 + (memory_limit ? 5 : 4));
   std::map<std::string, json> last;
   for (const auto& j : after) last[fs::path(j["file"].get<std::string>()).filename().string()] = j;
   for (const char* name : {"crash-me.obj", "abort-me.obj", "hang-me.obj", "alloc-me.obj"}) CHECK(last[name]["ok"] == true);

@@ -51,7 +51,12 @@ int main(int argc, char** argv) {
                                                         "as timed out; 0: no limit")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer reserves terabytes of address space for its shadow: RLIMIT_AS cannot apply.
+  bopt.limits.max_memory_mib = 0;
+#else
   bopt.limits.max_memory_mib = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+#endif
   batch->add_option("--max-memory", bopt.limits.max_memory_mib, "MiB of address space one worker may use (RLIMIT_AS) before the file is "
                                                                 "reported as over the memory limit; default: the machine's memory; 0: no limit")
       ->check(CLI::NonNegativeNumber);
