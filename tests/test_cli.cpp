@@ -264,7 +264,8 @@ TEST_CASE("cli: batch isolates crashes, aborts, hangs and runaway memory, and --
   for (const char* name : {"crash-me.obj", "abort-me.obj", "hang-me.obj", "alloc-me.obj"}) fs::copy_file(d / "box.obj", d / name);
   const fs::path out = d / "results.jsonl";
 #if defined(__SANITIZE_ADDRESS__)
-  // AddressSanitizer's shadow memory rules out an address-space limit: the memory case is skipped.
+  // AddressSanitizer's shadow memory rules out an address-space limit, so the memory case is
+  // skipped, and its own handler turns the SIGSEGV into an exit.
   const bool memory_limit = false;
 #else
   const bool memory_limit = true;
@@ -280,7 +281,11 @@ TEST_CASE("cli: batch isolates crashes, aborts, hangs and runaway memory, and --
   std::map<std::string, json> by_name;
   for (const auto& j : lines) by_name[fs::path(j["file"].get<std::string>()).filename().string()] = j;
   auto error = [&](const char* name) { return by_name[name].value("error", std::string()); };
-  CHECK(error("crash-me.obj").find("crashed: signal 11 (SIGSEGV)") != std::string::npos);
+  if (memory_limit) {
+    CHECK(error("crash-me.obj").find("crashed: signal 11 (SIGSEGV)") != std::string::npos);
+  } else {  // AddressSanitizer catches the SIGSEGV itself, reports it and exits
+    CHECK(error("crash-me.obj").find("the worker ended without a result") != std::string::npos);
+  }
   CHECK(error("abort-me.obj").find("crashed: signal 6 (SIGABRT)") != std::string::npos);
   CHECK(error("hang-me.obj").find("timed out after 5 s") != std::string::npos);
   if (memory_limit) CHECK(error("alloc-me.obj").find("over the memory limit") != std::string::npos);
