@@ -130,11 +130,12 @@ std::size_t orient_faces(TriangleMesh& mesh) {
   // Across a manifold edge, consistent faces run the edge in opposite directions; `same[u]` says
   // the two uses of edge u run it the same way, so exactly one of the two faces must flip.
   const std::vector<EdgeUse> edges = sorted_edges(mesh);
+  // A face has at most three manifold edges: its links fit in a fixed slot per edge (−1: none).
   struct Link {
-    int other;
-    bool same;
+    int other = -1;
+    bool same = false;
   };
-  std::vector<std::vector<Link>> links(static_cast<std::size_t>(nf));
+  std::vector<std::array<Link, 3>> links(static_cast<std::size_t>(nf));
   std::vector<bool> boundary_of(static_cast<std::size_t>(nf), false);
   for (std::size_t i = 0; i < edges.size();) {
     std::size_t j = i;
@@ -142,8 +143,8 @@ std::size_t orient_faces(TriangleMesh& mesh) {
     if (j - i == 2) {
       const EdgeUse &e = edges[i], &g = edges[i + 1];
       const bool same = mesh.faces(e.slot, e.face) == mesh.faces(g.slot, g.face);
-      links[std::size_t(e.face)].push_back({g.face, same});
-      links[std::size_t(g.face)].push_back({e.face, same});
+      links[std::size_t(e.face)][std::size_t(e.slot)] = {g.face, same};
+      links[std::size_t(g.face)][std::size_t(g.slot)] = {e.face, same};
     } else {
       for (std::size_t k = i; k < j; ++k) boundary_of[std::size_t(edges[k].face)] = true;
     }
@@ -164,7 +165,7 @@ std::size_t orient_faces(TriangleMesh& mesh) {
       const int f = members[std::size_t(c)][q];
       if (boundary_of[std::size_t(f)]) closed[std::size_t(c)] = false;
       for (const Link& l : links[std::size_t(f)]) {
-        if (component[std::size_t(l.other)] >= 0) continue;  // a conflict here means non-orientable: left as is
+        if (l.other < 0 || component[std::size_t(l.other)] >= 0) continue;  // a conflict here means non-orientable: left as is
         component[std::size_t(l.other)] = c;
         flip[std::size_t(l.other)] = char(flip[std::size_t(f)] ^ (l.same ? 1 : 0));
         members[std::size_t(c)].push_back(l.other);
@@ -335,7 +336,7 @@ MeshRepairs repair_mesh(TriangleMesh& mesh, double max_coordinate) {
   if (mesh.faces.cols() == 0) return r;
   weld_vertices(mesh);
   r.degenerate_faces += remove_degenerate_faces(mesh, max_coordinate);
-  if (!boundary_edges(mesh).empty()) r.t_junctions_split = split_t_junctions(mesh);
+  r.t_junctions_split = split_t_junctions(mesh);  // returns at once on a closed mesh
   r.faces_flipped = orient_faces(mesh);
   return r;
 }

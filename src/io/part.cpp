@@ -56,7 +56,7 @@ void prepare_mesh(Part& part, TriangleMesh&& mesh, const PartOptions& opt) {
   part.vertices = std::size_t(part.mesh.vertices.cols());
   part.faces = std::size_t(part.mesh.faces.cols());
   const auto open = boundary_edges(part.mesh);
-  part.closed = open.empty() && is_closed(part.mesh);
+  part.closed = open.empty() && is_closed(part.mesh);  // is_closed also rules out non-manifold edges
   part.boundary_edges = open.size();
   if (!open.empty()) {
     // The longest open edge says where the largest gap is.
