@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -38,12 +37,6 @@ std::string read_bytes(const std::string& path, std::uintmax_t size) {
   return bytes;
 }
 
-std::string where(const Eigen::Vector3d& p) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "(%.6g, %.6g, %.6g)", p.x(), p.y(), p.z());
-  return buf;
-}
-
 void prepare_mesh(Part& part, TriangleMesh&& mesh, const PartOptions& opt) {
   part.mesh = std::move(mesh);
   const auto t0 = std::chrono::steady_clock::now();
@@ -64,7 +57,7 @@ void prepare_mesh(Part& part, TriangleMesh&& mesh, const PartOptions& opt) {
       return (part.mesh.vertices.col(x.first) - part.mesh.vertices.col(x.second)).squaredNorm() <
              (part.mesh.vertices.col(y.first) - part.mesh.vertices.col(y.second)).squaredNorm();
     });
-    part.largest_gap = "the open edge from " + where(part.mesh.vertices.col(a)) + " to " + where(part.mesh.vertices.col(b));
+    part.largest_gap = "the open edge from " + format_vector(part.mesh.vertices.col(a)) + " to " + format_vector(part.mesh.vertices.col(b));
   }
   switch (opt.normals) {
     case NormalMode::face: compute_face_normals(part.mesh), part.normals = NormalSource::face; break;
