@@ -1,5 +1,6 @@
 #include "workers.hpp"
 
+#include <reuleaux/io/sandbox.hpp>
 #include <reuleaux/report/format.hpp>
 #include <reuleaux/report/report.hpp>
 
@@ -104,19 +105,6 @@ bool write_all(int fd, const std::string& s) {
   }
 }
 
-std::string signal_name(int sig) {
-  switch (sig) {
-    case SIGSEGV: return "SIGSEGV";
-    case SIGABRT: return "SIGABRT";
-    case SIGBUS: return "SIGBUS";
-    case SIGFPE: return "SIGFPE";
-    case SIGILL: return "SIGILL";
-    case SIGKILL: return "SIGKILL";
-    case SIGTERM: return "SIGTERM";
-    default: return sigabbrev_np(sig) ? std::string("SIG") + sigabbrev_np(sig) : "unknown";
-  }
-}
-
 /// The result of a worker that ended: its own line when it wrote one and exited cleanly, else an
 /// `ok: false` result that names how it ended.
 json failure(const std::string& file, const std::string& why, const io::PipelineOptions& options) {
@@ -135,7 +123,7 @@ std::string death(int status, bool timed_out, const WorkerLimits& limits) {
   }
   if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
-    std::string why = "crashed: signal " + std::to_string(sig) + " (" + signal_name(sig) + ")";
+    std::string why = "crashed: signal " + std::to_string(sig) + " (" + io::signal_name(sig) + ")";
     if (sig == SIGKILL) why += ", killed from outside (the kernel's out-of-memory killer?)";
     return why;
   }
@@ -181,7 +169,7 @@ void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerL
   auto assign = [&](Worker& w) {
     if (next >= files.size()) return;
     w.busy = true, w.index = next++, w.output.clear(), w.started = Clock::now();
-    if (!write_all(w.to, std::to_string(w.index) + "\n")) w.output.clear();  // it died: seen as an end of file below
+    write_all(w.to, std::to_string(w.index) + "\n");  // if it died, its end of file says so below
   };
   for (Worker& w : workers) start(w), assign(w);
 

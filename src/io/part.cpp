@@ -48,8 +48,8 @@ void prepare_mesh(Part& part, TriangleMesh&& mesh, const PartOptions& opt) {
   if (part.mesh.faces.cols() == 0) throw LoadError(part.path, "every face is degenerate (zero area, non-finite or absurd coordinates)");
   part.vertices = std::size_t(part.mesh.vertices.cols());
   part.faces = std::size_t(part.mesh.faces.cols());
-  const auto open = boundary_edges(part.mesh);
-  part.closed = open.empty() && is_closed(part.mesh);  // is_closed also rules out non-manifold edges
+  part.closed = is_closed(part.mesh);  // every edge with exactly two faces
+  const auto open = part.closed ? std::vector<std::pair<int, int>>{} : boundary_edges(part.mesh);
   part.boundary_edges = open.size();
   if (!open.empty()) {
     // The longest open edge says where the largest gap is.

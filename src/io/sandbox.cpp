@@ -66,6 +66,11 @@ std::string reader_name(const std::string& path) {
 
 }  // namespace
 
+std::string signal_name(int sig) {
+  const char* abbrev = sigabbrev_np(sig);
+  return abbrev ? std::string("SIG") + abbrev : "unknown";
+}
+
 MeshFile read_mesh_isolated(const std::string& path, const LoadLimits& limits, double timeout_s) {
   int fds[2];
   if (pipe(fds) != 0) throw LoadError(path, std::string("cannot create a pipe: ") + std::strerror(errno));
@@ -118,8 +123,7 @@ MeshFile read_mesh_isolated(const std::string& path, const LoadLimits& limits, d
   }
   if (WIFSIGNALED(status))
     throw LoadError(path, reader_name(path) + " crashed on this file: signal " + std::to_string(WTERMSIG(status)) + " (" +
-                              (sigabbrev_np(WTERMSIG(status)) ? std::string("SIG") + sigabbrev_np(WTERMSIG(status)) : "?") +
-                              "); the file is damaged or uses a feature the reader mishandles");
+                              signal_name(WTERMSIG(status)) + "); the file is damaged or uses a feature the reader mishandles");
   if (msg.empty() || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw LoadError(path, reader_name(path) + " ended without a result");
   if (msg[0] == 'E') throw LoadError(path, msg.substr(1));

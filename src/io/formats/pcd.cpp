@@ -10,7 +10,9 @@ namespace {
 struct Field {
   std::string name;
   char type = 'F';
-  std::size_t size = 4, count = 1, offset = 0;  ///< offset of the field within a binary record
+  std::size_t size = 4, count = 1;
+  std::size_t offset = 0;  ///< of the field's first byte in a binary record
+  std::size_t column = 0;  ///< of the field's first value in an ascii line
 };
 
 /// Decompresses LZF (Marc Lehmann's liblzf format): a control byte below 32 starts a run of
@@ -99,10 +101,11 @@ RawGeometry read_pcd(std::string_view b, const LoadLimits& limits) {
     throw FormatError("the PCD header's SIZE and TYPE do not list one entry per field");
   if (counts.empty()) counts.assign(fields.size(), 1);
   if (counts.size() != fields.size()) throw FormatError("the PCD header's COUNT does not list one entry per field");
-  std::size_t record = 0;
+  std::size_t record = 0, columns = 0;
   for (std::size_t i = 0; i < fields.size(); ++i) {
     Field& f = fields[i];
-    f.type = types[i], f.size = sizes[i], f.count = counts[i], f.offset = record;
+    f.type = types[i], f.size = sizes[i], f.count = counts[i], f.offset = record, f.column = columns;
+    columns += f.count;
     const bool ok_size = f.size == 1 || f.size == 2 || f.size == 4 || f.size == 8;
     if (!ok_size || (f.type != 'F' && f.type != 'I' && f.type != 'U') || (f.type == 'F' && f.size < 4))
       throw FormatError("field '" + printable(f.name) + "': unsupported TYPE/SIZE");
@@ -149,19 +152,9 @@ RawGeometry read_pcd(std::string_view b, const LoadLimits& limits) {
         --i;
         continue;
       }
-      std::size_t columns = 0;
-      for (const auto& f : fields) columns += f.count;
       if (row.size() != columns) throw FormatError(t.where() + ": " + std::to_string(row.size()) + " values where the fields make " + std::to_string(columns));
-      auto column = [&](const Field* f) {
-        std::size_t c = 0;
-        for (const auto& g2 : fields) {
-          if (&g2 == f) break;
-          c += g2.count;
-        }
-        return row[c];
-      };
-      g.vertices.col(Eigen::Index(i)) << column(x), column(y), column(z);
-      if (has_normals) g.normals.col(Eigen::Index(i)) << column(nx), column(ny), column(nz);
+      g.vertices.col(Eigen::Index(i)) << row[x->column], row[y->column], row[z->column];
+      if (has_normals) g.normals.col(Eigen::Index(i)) << row[nx->column], row[ny->column], row[nz->column];
       t.rest_of_line();
     }
   } else if (data == "binary") {
