@@ -5,6 +5,7 @@
 #include <reuleaux/geometry/surface.hpp>
 
 #include <string>
+#include <vector>
 
 namespace reuleaux::peers {
 
@@ -26,6 +27,16 @@ Primitive pcl_sac(const SurfaceSamples& s);
 /// factories and CGAL's documented defaults (ε = 1 % of the diagonal, normal threshold 0.9,
 /// min points 1 %); the shape with the most assigned points is the answer.
 Primitive cgal_ransac(const SurfaceSamples& s);
+
+/// CGAL Efficient RANSAC as a segmentation: every shape it detects, with `labels` the shape of
+/// each sample (−1 unassigned). Same factories and defaults as cgal_ransac.
+std::vector<Primitive> cgal_ransac_segments(const SurfaceSamples& s, std::vector<int>& labels);
+
+/// CGAL region growing (Shape_detection::Region_growing on a point set, k = 12 neighbours,
+/// distance 1 % of the diagonal, angle 25°, CGAL's documented defaults), one type per run as
+/// CGAL offers it: planes first, then cylinders and then spheres on the points left. Parameters
+/// are not exposed by CGAL 5.5's region types, so only `type` is set.
+std::vector<Primitive> cgal_region_growing_segments(const SurfaceSamples& s, std::vector<int>& labels);
 
 /// GraspIt!'s grasp quality "epsilon": the convex hull of the wrenches (columns of a 6 × k
 /// matrix, column-major) by qhull, ε = the least distance from the origin to a facet, negative

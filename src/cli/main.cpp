@@ -34,7 +34,12 @@ int main(int argc, char** argv) {
   analyze->add_option("FILE", files, "Mesh (stl obj ply off gltf glb 3mf dae …) or point cloud (pcd ply xyz pwn txt)")->required();
   analyze->add_flag("--json", json_out, "One JSON object per file and line (schema reuleaux/analysis-1)");
   cli::add_pipeline_options(analyze, analyze_options);
-  analyze->footer("Examples:\n  reuleaux analyze bolt.stl\n  reuleaux analyze --json --tolerance 0.05 scan.xyz\n"
+  std::string patch_labels;
+  analyze->add_option("--patch-labels", patch_labels,
+                      "With --patches (implied): write the patch id of every face (one per line, in the order of the mesh's faces "
+                      "as analysed) or point (x y z id per line) here; with several files, OUT is a folder and gets <name>.labels.txt "
+                      "per file");
+  analyze->footer("Examples:\n  reuleaux analyze bolt.stl\n  reuleaux analyze --patches --patch-labels bolt.labels.txt bolt.stl\n  reuleaux analyze --json --tolerance 0.05 scan.xyz\n"
                   "Exit status: 0 when every file was analysed, 1 when some could not be, 2 for usage errors.");
 
   auto* batch = app.add_subcommand("batch", "Analyse every supported file under folders, in parallel, as JSON lines");
@@ -88,8 +93,16 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("grasp")) return cli::run_grasp(grasp_opt);
   if (analyze->parsed()) {
     int status = 0;
+    if (!patch_labels.empty()) analyze_options.patches = true;
     for (const auto& f : files) {
       const io::Result r = io::run_pipeline(f, analyze_options);
+      if (!patch_labels.empty() && r.ok()) {
+        const std::string out = files.size() == 1 ? patch_labels : report::labels_path(patch_labels, f);
+        if (const std::string err = report::write_patch_labels(out, r); !err.empty()) {
+          std::cerr << "reuleaux: " << err << "\n";
+          status = 1;
+        }
+      }
       if (json_out) std::cout << report::json_line(report::to_json(r, analyze_options)) << "\n";
       else std::cout << report::to_text(r) << (files.size() > 1 ? "\n" : "");
       if (!r.ok()) {

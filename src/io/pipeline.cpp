@@ -12,6 +12,11 @@ Result run_pipeline(const std::string& file, const PipelineOptions& options) {
     r.timing.load = r.part->load_ms;
     r.timing.normals = r.part->normals_ms;
     r.analysis = analyze_part(*r.part, options.analysis, &r.timing.analysis);
+    if (options.patches) {
+      PatchOptions po = options.patch;
+      po.classify = options.analysis.classify;
+      r.segmentation = segment_part(*r.part, po, options.load.crease_angle_deg, &r.timing.patches);
+    }
   } catch (const LoadError& e) {
     r.error = e.what();
   } catch (const std::bad_alloc&) {

@@ -138,6 +138,28 @@ SurfaceSamples with_given_normals(const Eigen::Matrix3Xd& points, const Eigen::M
   return weigh_given_normals(points, unit, valid, angle, offset, areas);
 }
 
+Eigen::MatrixXi nearest_neighbours(const Eigen::Matrix3Xd& points, int k) {
+  const auto n = std::int64_t(points.cols());
+  Eigen::MatrixXi out = Eigen::MatrixXi::Constant(k, Eigen::Index(n), -1);
+  if (n < 2 || k < 1) return out;
+  const Cloud::Ptr cloud = to_pcl(points);
+  pcl::search::KdTree<pcl::PointXYZ> tree;
+  tree.setInputCloud(cloud);
+#pragma omp parallel
+  {
+    std::vector<int> idx(static_cast<std::size_t>(k + 1));
+    std::vector<float> d2(static_cast<std::size_t>(k + 1));
+#pragma omp for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) {
+      const int found = tree.nearestKSearch((*cloud)[std::size_t(i)], k + 1, idx, d2);
+      int c = 0;
+      for (int j = 0; j < found && c < k; ++j)
+        if (idx[std::size_t(j)] != int(i)) out(c++, Eigen::Index(i)) = idx[std::size_t(j)];
+    }
+  }
+  return out;
+}
+
 void write_pcd(const std::string& path, const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals,
                const std::string& encoding) {
   pcl::PCDWriter writer;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 namespace reuleaux::report {
@@ -42,6 +43,46 @@ std::string unit_name(const io::Part& p) {
   if (std::abs(u - 1) < 1e-12) return "m";
   if (std::abs(u - 0.0254) < 1e-12) return "in";
   return fmt("units of %g m", u);
+}
+
+json patch_json(const Patch& p) {
+  json j = {{"id", p.id}, {"class", to_string(p.symmetry.pair)}, {"surface", to_string(p.surface)}, {"area", p.area},
+            {"area_fraction", p.area_fraction}, {"count", p.count}, {"rms_angle", p.rms_angle}};
+  put_pair_parameters(j, p.symmetry.pair, p.symmetry);
+  if (p.symmetry.pair == LowerPair::revolute) j["axis"] = {{"point", vec(p.symmetry.axis_point)}, {"direction", vec(p.symmetry.axis_direction)}};
+  if (p.surface == SurfaceType::cone) j["half_angle"] = p.half_angle;
+  if (p.surface == SurfaceType::torus) j["minor_radius"] = p.minor_radius, j["major_radius"] = p.major_radius;
+  j["centroid"] = vec(p.centroid);
+  j["neighbors"] = p.neighbors;
+  return j;
+}
+
+json feature_json(const Feature& f) {
+  json j = {{"relation", f.relation}, {"class", to_string(f.symmetry.pair)}, {"patches", f.patches}};
+  put_pair_parameters(j, f.symmetry.pair, f.symmetry);
+  j["rotational_order"] = f.rotational_order;
+  if (f.rotational_order > 1)
+    j["rotation_axis"] = {{"point", vec(f.order_axis_point)}, {"direction", vec(f.order_axis_direction)}};
+  return j;
+}
+
+/// "cylinder r 1.5 about (0, 0, 1) through (0, 0, 0)", the parameters of a patch in a few words.
+std::string patch_in_words(const Patch& p, const std::string& u) {
+  const Symmetry& s = p.symmetry;
+  std::string out = to_string(p.surface);
+  const std::string axis = " about the axis through " + format_vector(s.axis_point, 4) + " along " + format_vector(s.axis_direction, 4);
+  switch (p.surface) {
+    case SurfaceType::plane: return out + ", normal " + format_vector(s.normal, 4) + " through " + format_vector(s.point, 4);
+    case SurfaceType::sphere: return out + " of radius " + fmt("%.4g", s.radius) + " " + u + " centred at " + format_vector(s.center, 4);
+    case SurfaceType::cylinder: return out + " of radius " + fmt("%.4g", s.radius) + " " + u + axis;
+    case SurfaceType::cone: return out + " of half-angle " + fmt("%.3g", p.half_angle * 180 / M_PI) + "°" + axis;
+    case SurfaceType::torus: return out + " of tube radius " + fmt("%.4g", p.minor_radius) + " " + u + axis;
+    case SurfaceType::revolution: return "surface of revolution" + axis;
+    case SurfaceType::extrusion: return out + " along " + format_vector(s.direction, 4);
+    case SurfaceType::helical: return out + " surface of pitch " + fmt("%.5g", s.pitch) + " " + u + " per turn" + axis;
+    case SurfaceType::free: return "free-form (no continuous symmetry)";
+  }
+  return out;
 }
 
 }  // namespace
@@ -103,6 +144,14 @@ json to_json(const io::Result& r, const io::PipelineOptions& options) {
   json checks = json::array();
   for (const auto& c : a.checks) checks.push_back({{"twist", vec6(c.twist)}, {"steps", c.steps}, {"distance", c.distance}, {"passed", c.passed}});
   j["check"] = {{"ran", a.checked}, {"motions", checks}, {"demoted_from", a.demoted_from.empty() ? json(nullptr) : json(a.demoted_from)}};
+  if (r.segmentation) {
+    json patches = json::array(), features = json::array();
+    for (const Patch& q : r.segmentation->patches) patches.push_back(patch_json(q));
+    for (const Feature& f : r.segmentation->features) features.push_back(feature_json(f));
+    j["patches"] = patches;
+    j["features"] = features;
+    j["timing_ms"]["patches"] = r.timing.patches;
+  }
   return j;
 }
 
@@ -168,9 +217,57 @@ std::string to_text(const io::Result& r) {
     if (!a.demoted_from.empty()) o << "— demoted from " << a.demoted_from;
     o << "\n";
   }
+  if (r.segmentation) {
+    const Segmentation& g = *r.segmentation;
+    o << "  patches:   " << g.patches.size() << ", " << g.features.size() << " features\n";
+    for (const Feature& f : g.features) {
+      o << "  feature:   " << f.relation << " (" << f.patches.size() << " patches: ";
+      for (std::size_t i = 0; i < f.patches.size(); ++i) o << (i ? ", " : "") << f.patches[i];
+      o << ") — " << pair_in_words(f.symmetry.pair);
+      if (f.symmetry.pair == LowerPair::helical) o << ", pitch " << fmt("%.5g", f.symmetry.pitch) << " " << u;
+      if (f.rotational_order > 1) o << "; repeats " << f.rotational_order << " times about the axis through " << format_vector(f.order_axis_point, 4) << " along " << format_vector(f.order_axis_direction, 4);
+      o << "\n";
+    }
+    const std::size_t shown = std::min<std::size_t>(g.patches.size(), 12);
+    for (std::size_t i = 0; i < shown; ++i) {
+      const Patch& q = g.patches[i];
+      o << "  patch " << q.id << ":" << std::string(q.id < 10 ? 4 : 3, ' ') << fmt("%.1f", 100 * q.area_fraction) << " % of the area, "
+        << patch_in_words(q, u) << "  [" << fmt("%.2g", q.rms_angle) << " rad]\n";
+    }
+    if (shown < g.patches.size()) o << "  …          " << g.patches.size() - shown << " smaller patches in the JSON (--json)\n";
+  }
   o << "  time:      load " << fmt("%.1f", r.timing.load) << " ms, normals " << fmt("%.1f", r.timing.normals)
-    << " ms, analysis " << fmt("%.1f", r.timing.analysis) << " ms\n";
+    << " ms, analysis " << fmt("%.1f", r.timing.analysis) << " ms";
+  if (r.segmentation) o << ", patches " << fmt("%.1f", r.timing.patches) << " ms";
+  o << "\n";
   return o.str();
+}
+
+std::string write_patch_labels(const std::string& path, const io::Result& r) {
+  if (!r.segmentation || !r.part) return path + ": no segmentation to write (run with --patches)";
+  std::ofstream out(path);
+  if (!out) return path + ": cannot write the patch labels";
+  const auto& labels = r.segmentation->labels;
+  out << "# reuleaux patch labels for " << r.file << ": " << r.segmentation->patches.size() << " patches (ids as in the JSON's patches[])\n";
+  if (r.part->kind == io::PartKind::mesh) {
+    out << "# one patch id per face, in the order of the faces as analysed (" << labels.size() << ")\n";
+    for (int l : labels) out << l << "\n";
+  } else {
+    out << "# x y z patch_id per point as analysed (" << labels.size() << "); -1: no patch\n";
+    const Eigen::Matrix3Xd& p = r.part->samples.points;
+    char buf[128];
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g %d\n", p(0, Eigen::Index(i)), p(1, Eigen::Index(i)), p(2, Eigen::Index(i)), labels[i]);
+      out << buf;
+    }
+  }
+  out.close();
+  return out ? "" : path + ": writing the patch labels failed";
+}
+
+std::string labels_path(const std::string& folder, const std::string& file) {
+  std::filesystem::create_directories(folder);
+  return (std::filesystem::path(folder) / (std::filesystem::path(file).filename().string() + ".labels.txt")).string();
 }
 
 }  // namespace reuleaux::report

@@ -1,5 +1,7 @@
 #include <reuleaux/shapes/shapes.hpp>
 
+#include "tessellate.hpp"
+
 #include <reuleaux/geometry/mesh.hpp>
 
 #include <cmath>
@@ -8,16 +10,10 @@
 #include <stdexcept>
 
 namespace reuleaux::shapes {
-namespace {
+namespace detail {
 
-using Vec3 = Eigen::Vector3d;
-using Param = std::function<Vec3(double, double)>;
-
-/// A grid-tessellated parametric patch over [u0,u1]×[v0,v1]. `periodic_v` shares the seam
-/// vertices. Normals are the exact cross product of the partial derivatives (central differences
-/// of the parametrisation, error ~1e-10 of the size), oriented by `flip`.
 void add_patch(TriangleMesh& m, const Param& f, double u0, double u1, int nu, double v0, double v1, int nv,
-               bool periodic_v, bool flip = false) {
+               bool periodic_v, bool flip) {
   const int cols = periodic_v ? nv : nv + 1;
   const Eigen::Index base = m.vertices.cols();
   Eigen::Matrix3Xd verts(3, (nu + 1) * cols), normals(3, (nu + 1) * cols);
@@ -76,6 +72,12 @@ Vec3 profile(double t) {
   const double r = 1 + 0.25 * std::cos(3 * t) + 0.1 * std::sin(2 * t);
   return {r * std::cos(t), r * std::sin(t), 0};
 }
+
+}  // namespace detail
+
+namespace {
+
+using namespace detail;
 
 Truth revolute_z(double size) {
   Truth t;

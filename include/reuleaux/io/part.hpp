@@ -4,6 +4,7 @@
 #pragma once
 
 #include <reuleaux/symmetry/decision.hpp>
+#include <reuleaux/symmetry/patches.hpp>
 #include <reuleaux/io/errors.hpp>
 #include <reuleaux/io/point_cloud.hpp>
 
@@ -64,5 +65,15 @@ Part load_part(const std::string& path, const PartOptions& options = {});
 /// The engine on a loaded part; the finite-motion check measures distances with CGAL's AABB tree
 /// (meshes) or the k-d tree of the samples (clouds). `analysis_ms` receives the time taken.
 Analysis analyze_part(const Part& part, const AnalysisOptions& options = {}, double* analysis_ms = nullptr);
+
+/// The part as a graph for segmentation: mesh faces joined across edges whose dihedral angle is
+/// under `crease_angle_deg` (the same angle that splits the smooth normals), cloud points joined to
+/// their 8 nearest neighbours (both ways) whose normals agree within it. Elements are the mesh's
+/// faces in order, or the part's samples in order.
+SurfaceGraph surface_graph(const Part& part, double crease_angle_deg);
+
+/// Segments a loaded part into patches and features (symmetry/patches.hpp); `segment_ms`
+/// receives the time taken.
+Segmentation segment_part(const Part& part, const PatchOptions& options, double crease_angle_deg, double* segment_ms = nullptr);
 
 }  // namespace reuleaux::io

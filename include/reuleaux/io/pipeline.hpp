@@ -15,10 +15,14 @@ namespace reuleaux::io {
 struct PipelineOptions {
   PartOptions load;
   AnalysisOptions analysis;
+  /// Segment into patches and features as well (--patches); the classification options of the
+  /// patches are those of `analysis` (one --tolerance for both), their crease angle `load`'s.
+  bool patches = false;
+  PatchOptions patch;
 };
 
 struct Timing {
-  double load = 0, normals = 0, analysis = 0;  ///< milliseconds
+  double load = 0, normals = 0, analysis = 0, patches = 0;  ///< milliseconds
 };
 
 /// One file's result: the part and its analysis, or the error that stopped it.
@@ -26,6 +30,7 @@ struct Result {
   std::string file;  ///< as given
   std::optional<Part> part;
   std::optional<Analysis> analysis;
+  std::optional<Segmentation> segmentation;  ///< with PipelineOptions::patches
   std::string error;  ///< "<file>: <reason>", one line; empty when ok
   Timing timing;
   bool ok() const { return error.empty(); }

@@ -37,6 +37,10 @@ SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& points, const NormalOpti
 /// normals that disagree with their neighbours' (wrong or flipped-crease normals) down-weighted.
 SurfaceSamples with_given_normals(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals);
 
+/// The k nearest neighbours of every point (itself excluded), one column per point; −1 where the
+/// cloud has fewer than k + 1 points.
+Eigen::MatrixXi nearest_neighbours(const Eigen::Matrix3Xd& points, int k);
+
 /// Writes a PCD with PCL's writer: "ascii", "binary" or "binary_compressed"; normals when given.
 void write_pcd(const std::string& path, const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals,
                const std::string& encoding);

@@ -14,4 +14,11 @@ namespace reuleaux::report {
 nlohmann::json to_json(const io::Result& r, const io::PipelineOptions& options);
 std::string to_text(const io::Result& r);
 
+/// Writes the patch id of every element of a segmented result: one id per line for a mesh (its
+/// faces in the order analysed), "x y z id" per line for a cloud (its points as analysed), after
+/// '#' comment lines that say which. Returns an error line, empty on success.
+std::string write_patch_labels(const std::string& path, const io::Result& r);
+/// `folder`/<file name>.labels.txt.
+std::string labels_path(const std::string& folder, const std::string& file);
+
 }  // namespace reuleaux::report

@@ -6,6 +6,7 @@
 #include <reuleaux/lie/se3.hpp>
 #include <reuleaux/geometry/surface.hpp>
 #include <reuleaux/symmetry/classify.hpp>
+#include <reuleaux/symmetry/patches.hpp>
 
 #include <random>
 #include <string>
@@ -68,5 +69,32 @@ struct Errors {
   double axis_deg = 0, offset = 0, pitch = 0, radius = 0;
 };
 Errors compare(const Truth& truth, const Symmetry& found);
+
+/// One analytic piece of a composite part.
+struct PatchTruth {
+  std::string name;  ///< e.g. "shank", "upper flank"
+  SurfaceType surface = SurfaceType::free;
+  Truth truth;       ///< its own lower pair and parameters; size = the part's diagonal
+  double half_angle = 0, minor_radius = 0;  ///< cone, torus
+};
+
+/// A part made of analytic pieces with the truth of each: the ground truth of the segmentation.
+/// Pieces that meet along a ring share its vertices (the mesh welds into one surface there); the
+/// mesh has the exact normal of its piece at every corner.
+struct Composite {
+  std::string name;
+  TriangleMesh mesh;
+  std::vector<int> face_piece;  ///< index into `pieces` of every face
+  std::vector<PatchTruth> pieces;
+  double size = 0;              ///< bounding-box diagonal
+};
+
+/// stepped_shaft (with a chamfer), hex_bolt (a V-thread of pitch 0.2 below a hex head), nut (an
+/// internal thread in a hex prism), flanged_bushing, box_with_pins (pins on two faces), pulley (a
+/// torus groove), capped_extrusion, cone_on_cylinder.
+const std::vector<std::string>& composite_names();
+Composite make_composite(const std::string& name, const Resolution& res = {});
+/// Moves a composite (mesh and every piece's truth) by g after scaling it about the origin.
+Composite place(const Composite& c, const SE3<double>& g, double scale);
 
 }  // namespace reuleaux::shapes

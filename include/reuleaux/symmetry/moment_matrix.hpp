@@ -9,6 +9,8 @@
 #include <reuleaux/lie/se3.hpp>
 #include <reuleaux/geometry/surface.hpp>
 
+#include <vector>
+
 namespace reuleaux {
 
 /// The normalising similarity: input point p ↔ normalised y = (p − centroid) / scale.
@@ -44,6 +46,61 @@ struct MomentMatrix {
   double rayleigh(const Vector6<double>& s) const { return s.dot(C * s) / s.dot(D * s); }
 };
 
+/// The raw, additive sums behind a moment matrix, about a fixed `origin` (input coordinates):
+/// Σ a w wᵀ with w = ((p − origin) × n, n), Σ a y yᵀ and Σ a y with y = p − origin, Σ a, Σ a σ².
+/// Sums of disjoint pieces of a surface add, so a region's moment matrix is the sum of its parts'
+/// (the segmentation grows and merges regions this way, without revisiting samples).
+struct MomentSums {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  Matrix6<double> C = Matrix6<double>::Zero();
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d first = Eigen::Vector3d::Zero();
+  double area = 0;
+  double variance = 0;  ///< Σ a σ², rad²
+  std::size_t samples = 0;
+
+  /// The same sums about another origin: moments about o' are m + (o − o') × n.
+  MomentSums about(const Eigen::Vector3d& new_origin) const;
+  /// Adds sums of another piece of surface (shifted to this origin first when it differs).
+  MomentSums& operator+=(const MomentSums& other);
+};
+
+/// Accumulates MomentSums sample by sample, in lanes the compiler vectorises. The origin should
+/// be a point near the surface, so that the sums stay well conditioned however far the part lies
+/// from the input's origin.
+class MomentAccumulator {
+ public:
+  explicit MomentAccumulator(const Eigen::Vector3d& origin) : origin_(origin) {}
+  /// Precondition: finite p and n, a > 0 (moment_matrix(samples) filters; callers with their own
+  /// samples must too).
+  void add(const Eigen::Vector3d& p, const Eigen::Vector3d& n, double a, double normal_variance = 0) {
+    const int j = filled_;
+    buf_[0][j] = p.x() - origin_.x(), buf_[1][j] = p.y() - origin_.y(), buf_[2][j] = p.z() - origin_.z();
+    buf_[3][j] = n.x(), buf_[4][j] = n.y(), buf_[5][j] = n.z();
+    buf_[6][j] = a;
+    variance_ += a * normal_variance;
+    ++count_;
+    if (++filled_ == kLanes) flush();
+  }
+  /// The sums so far (the accumulator can go on adding).
+  MomentSums sums() const;
+
+ private:
+  static constexpr int kLanes = 8;
+  static constexpr int kSums = 21 + 6 + 3 + 1;
+  void flush();
+  Eigen::Vector3d origin_;
+  double variance_ = 0;
+  std::size_t count_ = 0;
+  alignas(64) double buf_[7][kLanes] = {};  // y, n, a per lane
+  alignas(64) double acc_[kSums][kLanes] = {};
+  int filled_ = 0;
+};
+
+/// The normalised moment matrix of raw sums: shifted to their centroid and scaled by their RMS
+/// radius. `position_noise` (input units) sets position_variance.
+MomentMatrix moment_matrix(const MomentSums& sums, double position_noise = 0);
+
 /// C and D of weighted samples: Σ aᵢ wᵢ wᵢᵀ / Σ aᵢ. Samples with a non-finite value or a normal
 /// that is not of unit length within 1e-3 make the result `insufficient` upstream; here they are
 /// skipped and counted by the caller.
@@ -57,6 +114,7 @@ MomentMatrix moment_matrix(const TriangleMesh& mesh);
 
 /// The quadrature samples used by moment_matrix(mesh): the same surface as a SurfaceSamples,
 /// for the finite-motion check and for any sample-based processing of a mesh.
-SurfaceSamples quadrature_samples(const TriangleMesh& mesh);
+/// `face_of_sample`, when given, receives the face each sample belongs to.
+SurfaceSamples quadrature_samples(const TriangleMesh& mesh, std::vector<Eigen::Index>* face_of_sample = nullptr);
 
 }  // namespace reuleaux

@@ -1,0 +1,73 @@
+// The part as a graph of elements for the segmentation (symmetry/patches.hpp).
+#include <reuleaux/io/part.hpp>
+#include <reuleaux/geometry/mesh.hpp>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+
+namespace reuleaux::io {
+namespace {
+
+/// CSR adjacency from a list of neighbour candidates per element, kept where `joined` says.
+template <class Candidates, class Joined>
+void build_adjacency(SurfaceGraph& g, Eigen::Index n, Candidates candidates, Joined joined) {
+  std::vector<std::vector<Eigen::Index>> adj(static_cast<std::size_t>(n));
+  for (Eigen::Index e = 0; e < n; ++e)
+    for (Eigen::Index f : candidates(e))
+      if (f >= 0 && f != e && joined(e, f)) adj[std::size_t(e)].push_back(f), adj[std::size_t(f)].push_back(e);
+  g.adjacency_offsets.assign(1, 0);
+  for (auto& a : adj) {
+    std::sort(a.begin(), a.end());
+    a.erase(std::unique(a.begin(), a.end()), a.end());
+    g.adjacency.insert(g.adjacency.end(), a.begin(), a.end());
+    g.adjacency_offsets.push_back(Eigen::Index(g.adjacency.size()));
+  }
+}
+
+}  // namespace
+
+SurfaceGraph surface_graph(const Part& part, double crease_angle_deg) {
+  SurfaceGraph g;
+  const double cos_crease = std::cos(crease_angle_deg * M_PI / 180);
+  if (part.kind == PartKind::mesh) {
+    const TriangleMesh& m = part.mesh;
+    const Eigen::Index n = m.faces.cols();
+    std::vector<Eigen::Index> face_of;
+    g.samples = quadrature_samples(m, &face_of);
+    g.samples.position_noise = tessellation_deviation(m);
+    g.first_sample.assign(std::size_t(n) + 1, 0);
+    for (Eigen::Index f : face_of) ++g.first_sample[std::size_t(f) + 1];
+    for (std::size_t i = 1; i < g.first_sample.size(); ++i) g.first_sample[i] += g.first_sample[i - 1];
+    Eigen::Matrix3Xd normal(3, n);
+    for (Eigen::Index f = 0; f < n; ++f) {
+      const Eigen::Vector3d a = m.vertices.col(m.faces(0, f)), b = m.vertices.col(m.faces(1, f)), c = m.vertices.col(m.faces(2, f));
+      normal.col(f) = (b - a).cross(c - a).normalized();
+    }
+    const Eigen::Matrix3Xi across = face_neighbours(m);
+    // Only the pair (e, f) with e < f is offered; build_adjacency adds both directions.
+    build_adjacency(
+        g, n, [&](Eigen::Index e) { return std::array<Eigen::Index, 3>{across(0, e) > e ? across(0, e) : -1, across(1, e) > e ? across(1, e) : -1, across(2, e) > e ? across(2, e) : -1}; },
+        [&](Eigen::Index e, Eigen::Index f) { return normal.col(e).dot(normal.col(f)) >= cos_crease; });
+    return g;
+  }
+  g.samples = part.samples;
+  const Eigen::Index n = g.samples.points.cols();
+  g.first_sample.resize(std::size_t(n) + 1);
+  for (Eigen::Index i = 0; i <= n; ++i) g.first_sample[std::size_t(i)] = i;
+  const Eigen::MatrixXi knn = nearest_neighbours(g.samples.points, 8);
+  build_adjacency(
+      g, n, [&](Eigen::Index e) { std::array<Eigen::Index, 8> out; for (int j = 0; j < 8; ++j) out[std::size_t(j)] = knn(j, e); return out; },
+      [&](Eigen::Index e, Eigen::Index f) { return std::abs(g.samples.normals.col(e).dot(g.samples.normals.col(f))) >= cos_crease; });
+  return g;
+}
+
+Segmentation segment_part(const Part& part, const PatchOptions& options, double crease_angle_deg, double* segment_ms) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Segmentation s = segment(surface_graph(part, crease_angle_deg), options);
+  if (segment_ms) *segment_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return s;
+}
+
+}  // namespace reuleaux::io

@@ -1,0 +1,235 @@
+// Composite parts with ground-truth pieces, for the segmentation's tests and evaluation.
+#include <reuleaux/shapes/shapes.hpp>
+
+#include "tessellate.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace reuleaux::shapes {
+namespace {
+
+using namespace detail;
+
+double bbox_diagonal(const TriangleMesh& m) { return (m.vertices.rowwise().maxCoeff() - m.vertices.rowwise().minCoeff()).norm(); }
+
+struct Builder {
+  Composite c;
+  const Resolution& res;
+  int around() const { return std::max(6, res.segments_per_turn / 6 * 6); }  // a multiple of 6: hexagon corners on the grid
+
+  void add(const Param& f, double u0, double u1, int nu, double v0, double v1, int nv, bool periodic, PatchTruth t, bool flip = false) {
+    add_patch(c.mesh, f, u0, u1, nu, v0, v1, nv, periodic, flip);
+    c.face_piece.resize(std::size_t(c.mesh.faces.cols()), int(c.pieces.size()));
+    c.pieces.push_back(std::move(t));
+  }
+
+  /// A straight piece of a profile (r, z), revolved about z: a plane (annulus or disk), a
+  /// cylinder or a cone.
+  void revolve_line(const std::string& name, double r0, double z0, double r1, double z1) {
+    PatchTruth t;
+    t.name = name;
+    if (std::abs(r1 - r0) < 1e-12) {
+      t.surface = SurfaceType::cylinder, t.truth.pair = LowerPair::cylindrical, t.truth.radius = r0;
+    } else if (std::abs(z1 - z0) < 1e-12) {
+      t.surface = SurfaceType::plane, t.truth.pair = LowerPair::planar, t.truth.point = Vec3(0, 0, z0);
+    } else {
+      t.surface = SurfaceType::cone, t.truth.pair = LowerPair::revolute, t.half_angle = std::atan(std::abs((r1 - r0) / (z1 - z0)));
+    }
+    const double len = std::hypot(r1 - r0, z1 - z0);
+    add([=](double s, double ph) { return cyl(r0 + s * (r1 - r0), ph, z0 + s * (z1 - z0)); }, 0, 1,
+        std::max(2, int(std::ceil(len * res.segments_per_unit))), 0, 2 * M_PI, around(), true, t);
+  }
+
+  /// An arc of the profile (centre (rc, zc), radius ρ, angles a0 → a1 from the +r direction),
+  /// revolved about z: a piece of a torus.
+  void revolve_arc(const std::string& name, double rc, double zc, double rho, double a0, double a1) {
+    PatchTruth t;
+    t.name = name;
+    t.surface = SurfaceType::torus, t.truth.pair = LowerPair::revolute, t.minor_radius = rho;
+    add([=](double a, double ph) { return cyl(rc + rho * std::cos(a), ph, zc + rho * std::sin(a)); }, a0, a1,
+        std::max(4, int(std::ceil(std::abs(a1 - a0) / (2 * M_PI) * res.segments_per_turn))), 0, 2 * M_PI, around(), true, t);
+  }
+
+  /// The distance from the z axis to a regular hexagon of circumradius R (corners at multiples of
+  /// 60°) along the ray at angle φ.
+  static double hexagon(double R, double phi) {
+    const double sector = std::fmod(std::fmod(phi, M_PI / 3) + M_PI / 3, M_PI / 3);
+    return R * std::cos(M_PI / 6) / std::cos(sector - M_PI / 6);
+  }
+
+  /// The six side planes of a hexagonal prism z0 … z1, tessellated on the revolved pieces' angles
+  /// so that they weld to the annuli above and below.
+  void hex_sides(double R, double z0, double z1) {
+    const int per_side = around() / 6;
+    for (int k = 0; k < 6; ++k) {
+      const double p0 = k * M_PI / 3, p1 = (k + 1) * M_PI / 3;
+      PatchTruth t;
+      t.name = "hex side " + std::to_string(k + 1);
+      t.surface = SurfaceType::plane, t.truth.pair = LowerPair::planar;
+      const double mid = (p0 + p1) / 2;
+      t.truth.normal = Vec3(std::cos(mid), std::sin(mid), 0);
+      t.truth.point = R * std::cos(M_PI / 6) * t.truth.normal;
+      add([=](double z, double ph) { return cyl(hexagon(R, ph), ph, z); }, z0, z1,
+          std::max(2, int(std::ceil((z1 - z0) * res.segments_per_unit))), p0, p1, per_side, false, t);
+    }
+  }
+
+  /// The flat ring z = const between the hexagon of circumradius R and the circle of radius r
+  /// (a disk of the hexagon when r = 0).
+  void hex_annulus(const std::string& name, double R, double r, double z) {
+    PatchTruth t;
+    t.name = name;
+    t.surface = SurfaceType::plane, t.truth.pair = LowerPair::planar, t.truth.point = Vec3(0, 0, z);
+    add([=](double s, double ph) { return cyl(r + s * (hexagon(R, ph) - r), ph, z); }, 0, 1,
+        std::max(2, int(std::ceil((R - r) * res.segments_per_unit))), 0, 2 * M_PI, around(), true, t);
+  }
+
+  /// A 60° V-thread between radii r_root and r_root + depth, pitch P (right-handed), `turns`
+  /// turns from z = z0: the band (r(t) cos φ, r(t) sin φ, z0 + t + P φ / 2π), t ∈ [0, P], whose
+  /// edges meet themselves one turn on. Each flank is one helical piece. The same band is an
+  /// external thread or, wound inward (`internal`), a nut's.
+  void thread(double r_root, double P, int turns, double z0, bool internal) {
+    const double depth = 0.5 * P / std::tan(M_PI / 6);  // flanks at 30° to the radial plane
+    const int along = turns * around();
+    const int across = std::max(3, res.segments_per_unit / 8);
+    for (int side = 0; side < 2; ++side) {
+      PatchTruth t;
+      t.name = side == 0 ? "lower flank" : "upper flank";
+      t.surface = SurfaceType::helical, t.truth.pair = LowerPair::helical, t.truth.pitch = P;
+      add([=](double s, double ph) {
+            // s ∈ [0, 1] across the flank: root to crest (lower), crest to root (upper).
+            const double r = r_root + (side == 0 ? s : 1 - s) * depth;
+            return cyl(r, ph, z0 + (side + s) * P / 2 + P * ph / (2 * M_PI));
+          },
+          0, 1, across, 0, 2 * M_PI * turns, along, false, t, internal);
+    }
+  }
+};
+
+Composite build(const std::string& name, const Resolution& res) {
+  Builder b{{}, res};
+  b.c.name = name;
+  if (name == "stepped_shaft") {
+    b.revolve_line("bottom face", 0, 0, 1.5, 0);
+    b.revolve_line("large diameter", 1.5, 0, 1.5, 1.8);
+    b.revolve_line("chamfer", 1.5, 1.8, 1.3, 2.0);
+    b.revolve_line("shoulder", 1.3, 2.0, 0.8, 2.0);
+    b.revolve_line("small diameter", 0.8, 2.0, 0.8, 4.0);
+    b.revolve_line("end face", 0.8, 4.0, 0, 4.0);
+  } else if (name == "hex_bolt") {
+    const double R = 1.0, shank = 0.5, P = 0.2;
+    b.hex_annulus("head top", R, 0, 0.7);
+    b.hex_sides(R, 0, 0.7);
+    b.hex_annulus("head underside", R, shank, 0);
+    b.revolve_line("shank", shank, 0, shank, -0.8);
+    // The thread's crest at the shank's radius, 6 turns below it.
+    b.thread(shank - 0.5 * P / std::tan(M_PI / 6), P, 6, -0.8 - 7 * P - 0.05, false);
+  } else if (name == "nut") {
+    const double R = 1.2, P = 0.24, H = 1.0, r_minor = 0.55;
+    b.hex_sides(R, 0, H);
+    b.hex_annulus("top face", R, r_minor, H);
+    b.hex_annulus("bottom face", R, r_minor, 0);
+    b.thread(r_minor, P, 3, 0.02, true);
+  } else if (name == "flanged_bushing") {
+    b.revolve_line("flange underside", 0.5, 0, 1.2, 0);
+    b.revolve_line("flange rim", 1.2, 0, 1.2, 0.3);
+    b.revolve_line("flange top", 1.2, 0.3, 0.8, 0.3);
+    b.revolve_line("body", 0.8, 0.3, 0.8, 2.0);
+    b.revolve_line("end face", 0.8, 2.0, 0.5, 2.0);
+    b.revolve_line("bore", 0.5, 2.0, 0.5, 0);
+  } else if (name == "box_with_pins") {
+    const Vec3 h(1, 0.7, 0.5);
+    for (int axis = 0; axis < 3; ++axis)
+      for (int sign : {-1, 1}) {
+        const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+        PatchTruth t;
+        t.name = std::string(sign > 0 ? "+" : "-") + "xyz"[axis] + " face";
+        t.surface = SurfaceType::plane, t.truth.pair = LowerPair::planar;
+        t.truth.normal = Vec3::Unit(axis), t.truth.point = sign * h(axis) * Vec3::Unit(axis);
+        b.add([=](double x, double y) {
+              Vec3 p;
+              p(axis) = sign * h(axis), p(a1) = x, p(a2) = y;
+              return p;
+            }, -h(a1), h(a1), std::max(2, int(std::ceil(2 * h(a1) * res.segments_per_unit))), -h(a2), h(a2),
+            std::max(2, int(std::ceil(2 * h(a2) * res.segments_per_unit))), false, t, sign < 0);
+      }
+    // Pins of radius 0.2 and length 0.4: one on the top face, one on the +x face.
+    auto pin = [&](const std::string& name_, const Vec3& base, const Vec3& axis, const Vec3& e1) {
+      const Vec3 e2 = axis.cross(e1);
+      PatchTruth side;
+      side.name = name_;
+      side.surface = SurfaceType::cylinder, side.truth.pair = LowerPair::cylindrical, side.truth.radius = 0.2;
+      side.truth.axis_point = base, side.truth.axis_direction = axis;
+      b.add([=](double s, double ph) { return Vec3(base + s * axis + 0.2 * (std::cos(ph) * e1 + std::sin(ph) * e2)); }, 0, 0.4,
+            std::max(2, int(std::ceil(0.4 * res.segments_per_unit))), 0, 2 * M_PI, b.around(), true, side);
+      PatchTruth end;
+      end.name = name_ + " end";
+      end.surface = SurfaceType::plane, end.truth.pair = LowerPair::planar, end.truth.normal = axis, end.truth.point = base + 0.4 * axis;
+      b.add([=](double r, double ph) { return Vec3(base + 0.4 * axis + r * (std::cos(ph) * e1 + std::sin(ph) * e2)); }, 0, 0.2, 3, 0,
+            2 * M_PI, b.around(), true, end);
+    };
+    pin("top pin", Vec3(0.4, 0, 0.5), Vec3::UnitZ(), Vec3::UnitX());
+    pin("side pin", Vec3(1, 0.2, 0), Vec3::UnitX(), Vec3::UnitY());
+  } else if (name == "pulley") {
+    // The groove: the part of the circle about (2.05, 0.7), radius 0.3, inside the rim r = 2, from
+    // its lower crossing at angle 2π − α up through angle π to its upper one at α.
+    const double rho = 0.3, rc = 2.05, zc = 0.7;
+    const double alpha = std::acos((2.0 - rc) / rho);
+    const double z_lo = zc - rho * std::sin(alpha), z_hi = zc + rho * std::sin(alpha);
+    b.revolve_line("bottom face", 0, 0, 2, 0);
+    b.revolve_line("lower rim", 2, 0, 2, z_lo);
+    b.revolve_arc("groove", rc, zc, rho, 2 * M_PI - alpha, alpha);
+    b.revolve_line("upper rim", 2, z_hi, 2, 1.4);
+    b.revolve_line("top face", 2, 1.4, 0, 1.4);
+  } else if (name == "capped_extrusion") {
+    PatchTruth side;
+    side.name = "side";
+    side.surface = SurfaceType::extrusion, side.truth.pair = LowerPair::prismatic, side.truth.direction = Vec3::UnitZ();
+    const int n = int(std::ceil(1.5 * res.segments_per_turn));
+    b.add([](double z, double a) { Vec3 p = profile(a); p.z() = z; return p; }, -1.5, 1.5, int(std::ceil(3 * res.segments_per_unit)),
+          0, 2 * M_PI, n, true, side);
+    for (double z : {-1.5, 1.5}) {
+      PatchTruth cap;
+      cap.name = z < 0 ? "bottom cap" : "top cap";
+      cap.surface = SurfaceType::plane, cap.truth.pair = LowerPair::planar, cap.truth.point = Vec3(0, 0, z);
+      b.add([z](double rho, double a) { Vec3 p = rho * profile(a); p.z() = z; return p; }, 0, 1, res.segments_per_unit, 0, 2 * M_PI,
+            n, true, cap, z < 0);
+    }
+  } else if (name == "cone_on_cylinder") {
+    b.revolve_line("base", 0, 0, 1, 0);
+    b.revolve_line("cylinder", 1, 0, 1, 2);
+    b.revolve_line("cone", 1, 2, 0, 3.5);
+  } else {
+    throw std::invalid_argument("unknown composite '" + name + "'");
+  }
+  b.c.size = bbox_diagonal(b.c.mesh);
+  for (PatchTruth& p : b.c.pieces) p.truth.size = b.c.size;
+  return b.c;
+}
+
+}  // namespace
+
+const std::vector<std::string>& composite_names() {
+  static const std::vector<std::string> all = {"stepped_shaft", "hex_bolt", "nut", "flanged_bushing", "box_with_pins", "pulley",
+                                               "capped_extrusion", "cone_on_cylinder"};
+  return all;
+}
+
+Composite make_composite(const std::string& name, const Resolution& res) { return build(name, res); }
+
+Composite place(const Composite& c, const SE3<double>& g, double scale) {
+  Composite out = c;
+  Shape whole;
+  whole.mesh = c.mesh;
+  out.mesh = place(whole, g, scale).mesh;
+  for (PatchTruth& p : out.pieces) {
+    Shape s;
+    s.truth = p.truth;
+    p.truth = place(s, g, scale).truth;
+  }
+  out.size = c.size * scale;
+  return out;
+}
+
+}  // namespace reuleaux::shapes
