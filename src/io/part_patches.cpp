@@ -45,11 +45,36 @@ SurfaceGraph surface_graph(const Part& part, double crease_angle_deg) {
       const Eigen::Vector3d a = m.vertices.col(m.faces(0, f)), b = m.vertices.col(m.faces(1, f)), c = m.vertices.col(m.faces(2, f));
       normal.col(f) = (b - a).cross(c - a).normalized();
     }
+    // Faces are joined across their edges, and also to nearby faces that share no edge: real
+    // exports leave gaps, T-junctions and little steps (a thread made of one solid per segment
+    // has a step face between consecutive flank facets). A face and its k = 6 nearest by centroid
+    // are joined when their centroids are within 1.5 × the sum of their circumradii; either way
+    // only when their outward normals agree within the crease angle (opposite walls of a thin
+    // plate face away from each other, and stay apart).
+    Eigen::Matrix3Xd centroid(3, n);
+    Eigen::VectorXd reach(n);
+    for (Eigen::Index f = 0; f < n; ++f) {
+      centroid.col(f) = (m.vertices.col(m.faces(0, f)) + m.vertices.col(m.faces(1, f)) + m.vertices.col(m.faces(2, f))) / 3;
+      reach(f) = 0;
+      for (int c = 0; c < 3; ++c) reach(f) = std::max(reach(f), (m.vertices.col(m.faces(c, f)) - centroid.col(f)).norm());
+    }
     const Eigen::Matrix3Xi across = face_neighbours(m);
-    // Only the pair (e, f) with e < f is offered; build_adjacency adds both directions.
+    constexpr int kNear = 6;
+    const Eigen::MatrixXi near = nearest_neighbours(centroid, kNear);
+    auto edge_adjacent = [&](Eigen::Index e, Eigen::Index f) { return across(0, e) == f || across(1, e) == f || across(2, e) == f; };
+    // Only pairs with e < f are offered; build_adjacency adds both directions.
     build_adjacency(
-        g, n, [&](Eigen::Index e) { return std::array<Eigen::Index, 3>{across(0, e) > e ? across(0, e) : -1, across(1, e) > e ? across(1, e) : -1, across(2, e) > e ? across(2, e) : -1}; },
-        [&](Eigen::Index e, Eigen::Index f) { return normal.col(e).dot(normal.col(f)) >= cos_crease; });
+        g, n,
+        [&](Eigen::Index e) {
+          std::array<Eigen::Index, 3 + kNear> out;
+          for (int s = 0; s < 3; ++s) out[std::size_t(s)] = across(s, e) > e ? across(s, e) : -1;
+          for (int j = 0; j < kNear; ++j) out[std::size_t(3 + j)] = near(j, e) > e ? near(j, e) : -1;
+          return out;
+        },
+        [&](Eigen::Index e, Eigen::Index f) {
+          if (normal.col(e).dot(normal.col(f)) < cos_crease) return false;
+          return edge_adjacent(e, f) || (centroid.col(e) - centroid.col(f)).norm() <= 1.5 * (reach(e) + reach(f));
+        });
     return g;
   }
   g.samples = part.samples;

@@ -234,6 +234,28 @@ void snap(Twist<double>& t, double scale) {
 
 }  // namespace
 
+MomentMatrix position_corrected(const MomentMatrix& m, const ClassifyOptions& opt) {
+  // Position noise e (isotropic, variance σ_p² per axis) adds E[(e × n)(e × n)ᵀ] =
+  // σ_p² E[I − n nᵀ] to the moment block of C, whatever the surface: subtract it. E[n nᵀ] is C's
+  // force block, so the correction needs nothing else.
+  MomentMatrix out = m;
+  if (opt.correct_noise && m.position_variance > 0)
+    out.C.topLeftCorner<3, 3>() -= m.position_variance * (Eigen::Matrix3d::Identity() - m.C.bottomRightCorner<3, 3>());
+  return out;
+}
+
+double normal_noise_variance(const MomentMatrix& m, const ClassifyOptions& opt) {
+  return opt.correct_noise ? m.normal_variance + opt.extra_normal_variance : opt.extra_normal_variance;
+}
+
+double effective_tolerance(const MomentMatrix& m, const ClassifyOptions& opt) {
+  return std::sqrt(opt.tolerance * opt.tolerance + opt.noise_uncertainty * normal_noise_variance(m, opt));
+}
+
+double corrected_rms_angle(double lambda, const MomentMatrix& m, const ClassifyOptions& opt) {
+  return std::sqrt(corrected(lambda, normal_noise_variance(m, opt)));
+}
+
 Eigen::VectorXd subspace_energy(const MomentMatrix& m, const Basis& B) {
   if (B.cols() == 0) return Eigen::VectorXd();
   const Eigen::MatrixXd G = B.transpose() * m.D * B, H = B.transpose() * m.C * B;
@@ -249,16 +271,9 @@ Classification classify(const MomentMatrix& m, const ClassifyOptions& opt) {
     sym.reason = why;
     return out;
   }
-  // Position noise e (isotropic, variance σ_p² per axis) adds E[(e × n)(e × n)ᵀ] =
-  // σ_p² E[I − n nᵀ] to the moment block of C, whatever the surface: subtract it. E[n nᵀ] is C's
-  // force block, so the correction needs nothing else.
-  MomentMatrix corrected_m = m;
-  if (opt.correct_noise && m.position_variance > 0) {
-    corrected_m.C.topLeftCorner<3, 3>() -=
-        m.position_variance * (Eigen::Matrix3d::Identity() - m.C.bottomRightCorner<3, 3>());
-  }
+  const MomentMatrix corrected_m = position_corrected(m, opt);
   out.spectrum = spectrum(corrected_m);
-  const double sigma2 = opt.correct_noise ? m.normal_variance + opt.extra_normal_variance : opt.extra_normal_variance;
+  const double sigma2 = normal_noise_variance(m, opt);
   out.noise_rms_angle = std::sqrt(std::max(0.0, sigma2));
   for (int i = 0; i < 6; ++i) out.corrected_rms_angle(i) = std::sqrt(corrected(out.spectrum.lambda(i), sigma2));
 
@@ -274,7 +289,7 @@ Classification classify(const MomentMatrix& m, const ClassifyOptions& opt) {
     out.weak_motions.push_back(wm);
   }
 
-  const double tol = std::sqrt(opt.tolerance * opt.tolerance + opt.noise_uncertainty * sigma2);
+  const double tol = effective_tolerance(m, opt);
   out.tolerance = tol;
   int k = 0;
   while (k < 6 && out.corrected_rms_angle(k) < tol) ++k;

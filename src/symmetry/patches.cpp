@@ -16,9 +16,13 @@
 #include <Eigen/SVD>
 
 #include <algorithm>
+#include <array>
+#include <complex>
 #include <cmath>
 #include <numeric>
 #include <queue>
+#include <cstdio>
+#include <cstdlib>
 
 namespace reuleaux {
 
@@ -96,7 +100,10 @@ double element_noise(const SurfaceGraph& g, Index e) {
   return 2 * std::sqrt(v);
 }
 
+int debug_calls[4] = {0, 0, 0, 0};
+int debug_phase = 0;
 Classification classify_sums(const MomentSums& s, const SurfaceGraph& g, const ClassifyOptions& o) {
+  ++debug_calls[debug_phase];
   return classify(moment_matrix(s, g.samples.position_noise), o);
 }
 
@@ -130,7 +137,7 @@ struct Region {
 
 class Segmenter {
  public:
-  Segmenter(const SurfaceGraph& g, const PatchOptions& o) : g_(g), o_(o), label_(g.size(), -1), tried_(g.size(), false) {
+  Segmenter(const SurfaceGraph& g, const PatchOptions& o) : g_(g), o_(o), label_(g.size(), -1), tried_(g.size(), false), tiny_(g.size(), false) {
     const Index n = Index(g.size());
     area_.resize(std::size_t(n));
     for (Index e = 0; e < n; ++e) area_[std::size_t(e)] = element_area(g, e), total_area_ += area_[std::size_t(e)];
@@ -142,12 +149,18 @@ class Segmenter {
   }
 
   Segmentation run() {
+    debug_phase = 0;
     grow_all();
     leftovers_as_free_patches();
+    debug_phase = 1;
     merge_compatible();
+    debug_phase = 2;
     fold_small();
     absorb_unlabelled();
-    return finish();
+    debug_phase = 3;
+    auto r = finish();
+    if (std::getenv("RX_DEBUG")) std::fprintf(stderr, "classify calls: grow %d merge %d fold %d finish %d\n", debug_calls[0], debug_calls[1], debug_calls[2], debug_calls[3]);
+    return r;
   }
 
  private:
@@ -203,7 +216,10 @@ class Segmenter {
       r.elements.push_back(e), add_element(r.acc, g_, e), r.area += area_[std::size_t(e)];
     }
     Classification fit = classify_sums(r.acc.sums(), g_, o_.classify);
-    if (!symmetric(fit) || fit.symmetry.dof() < min_dof) return best;  // no seed to grow from here
+    if (std::getenv("RX_DEBUG")) std::fprintf(stderr, "seed %ld pass %d: %s (%zu elements, residual %.3g, rms %.3g %.3g %.3g %.3g)\n", long(seed), min_dof, to_string(fit.symmetry.pair), r.elements.size(), fit.symmetry.residual, fit.corrected_rms_angle(0), fit.corrected_rms_angle(1), fit.corrected_rms_angle(2), fit.corrected_rms_angle(3));
+    // No seed to grow from here; its neighbourhood would answer alike, so it is not tried again
+    // in this pass.
+    if (!symmetric(fit) || fit.symmetry.dof() < min_dof) return undo(r.elements);
     for (Index e : r.elements) label_[std::size_t(e)] = id;
     best = {r.elements, r.acc.sums(), fit, false};
     int stable = 0;
@@ -228,6 +244,7 @@ class Segmenter {
     };
     restart_frontier();
     double classified_area = r.area;
+    bool refit_pending = false;
     for (int rounds = 0; rounds < 10000; ++rounds) {
       bool grew = false;
       while (!frontier.empty()) {
@@ -245,9 +262,15 @@ class Segmenter {
         if (r.area > 1.3 * classified_area) break;
       }
       if (!grew) break;
-      // Reclassify the grown region.
+      // Reclassify the grown region; while its motions still fit and no other motion has come
+      // under the tolerance, the refit can wait until growth ends.
       classified_area = r.area;
       const MomentSums sums = r.acc.sums();
+      if (rounds + 1 < 10000 && still_fits(sums, best.fit)) {
+        best.elements = r.elements, best.sums = sums, refit_pending = true;
+        continue;
+      }
+      refit_pending = false;
       Classification next = classify_sums(sums, g_, o_.classify);
       const bool same = symmetric(next) && same_motions(next.symmetry, best.fit.symmetry, scale_);
       if (!symmetric(next)) {
@@ -269,6 +292,10 @@ class Segmenter {
       }
     }
     ++stamp_;
+    if (refit_pending) {
+      Classification fit = classify_sums(best.sums, g_, o_.classify);
+      if (symmetric(fit)) best.fit = fit;
+    }
     // A region that stopped where its surface goes on smoothly (the elements it turned away barely
     // fail: their median deviation is under twice the limit) is a piece of a surface with fewer
     // motions, e.g. an extrusion that looks like a cylinder locally; in the first pass it is undone
@@ -285,6 +312,20 @@ class Segmenter {
     return best;
   }
 
+  /// Whether the motions of `fit` still pass on the region of `sums`, and no further motion
+  /// does: one 6 × 6 eigenproblem instead of the decision's refits.
+  bool still_fits(const MomentSums& sums, const Classification& fit) const {
+    const MomentMatrix m = position_corrected(moment_matrix(sums, g_.samples.position_noise), o_.classify);
+    const int dof = fit.symmetry.dof();
+    if (dof == 0 || std::size_t(dof) != fit.symmetry.twists.size()) return false;
+    Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 3> B(6, dof);
+    for (int i = 0; i < dof; ++i) B.col(i) = m.frame.to_normalised(fit.symmetry.twists[std::size_t(i)]).coeffs;
+    const double tol = effective_tolerance(m, o_.classify);
+    if (corrected_rms_angle(subspace_energy(m, B).maxCoeff(), m, o_.classify) >= 0.7 * tol) return false;
+    const Spectrum sp = spectrum(m);
+    return dof >= 6 || corrected_rms_angle(sp.lambda(dof), m, o_.classify) >= tol;
+  }
+
   /// Gives a region's elements back, marked as tried for this pass.
   Grown undo(const std::vector<Index>& elements) {
     for (Index e : elements) label_[std::size_t(e)] = -1, tried_[std::size_t(e)] = true;
@@ -297,6 +338,28 @@ class Segmenter {
   /// cylinder's faces slip along the cone's rotation); grown first, the cylinder stops at the cone.
   void grow_all() {
     mark_.assign(g_.size(), 0);
+    // Components of the graph too small to hold a patch are not seeded (a faceted thread's step
+    // faces, slivers between creases): they are left for the neighbours to absorb.
+    {
+      std::vector<int> component(g_.size(), -1);
+      std::vector<double> component_area;
+      for (Index s = 0; s < Index(g_.size()); ++s) {
+        if (component[std::size_t(s)] >= 0) continue;
+        const int c = int(component_area.size());
+        component_area.push_back(0);
+        std::vector<Index> stack{s};
+        component[std::size_t(s)] = c;
+        while (!stack.empty()) {
+          const Index e = stack.back();
+          stack.pop_back();
+          component_area.back() += area_[std::size_t(e)];
+          for (Index f : neighbours(g_, e))
+            if (component[std::size_t(f)] < 0) component[std::size_t(f)] = c, stack.push_back(f);
+        }
+      }
+      for (Index e = 0; e < Index(g_.size()); ++e)
+        if (component_area[std::size_t(component[std::size_t(e)])] < o_.min_area_fraction * total_area_) tiny_[std::size_t(e)] = true;
+    }
     const std::vector<Index> order = seed_order();
     for (int min_dof : {2, 1}) {
       std::fill(tried_.begin(), tried_.end(), false);
@@ -306,7 +369,7 @@ class Segmenter {
 
   void grow_from(Index seed, int min_dof) {
     {
-      if (label_[std::size_t(seed)] != -1 || tried_[std::size_t(seed)]) return;
+      if (label_[std::size_t(seed)] != -1 || tried_[std::size_t(seed)] || tiny_[std::size_t(seed)]) return;
       const int id = int(grown_.size());
       Grown r = grow(seed, id, min_dof);
       if (r.elements.empty()) {
@@ -468,6 +531,7 @@ class Segmenter {
   const PatchOptions& o_;
   std::vector<int> label_;
   std::vector<bool> tried_;
+  std::vector<bool> tiny_;  ///< in a component of the graph below the minimum patch area
   std::vector<double> area_;
   double total_area_ = 0;
   Vec3 origin_ = Vec3::Zero();
@@ -545,6 +609,87 @@ void flatten_vast_sphere(Patch& p, double patch_radius) {
   s.twists = {Twist<double>::rotation(n, p.centroid), Twist<double>::translation(t1), Twist<double>::translation(t2)};
   s.twist_rms_angle.assign(3, s.residual);
   s.reason = "a sphere of radius " + std::to_string(p.symmetry.radius) + " fitted as well: taken as a plane";
+}
+
+/// The pitch of a helical arrangement from positions alone: for a helical surface of pitch P about
+/// (u, d), z − P φ / 2π depends on the distance r from the axis only, so within a band of r the
+/// angle θ = 2π z / P − φ is constant, while for a surface of revolution it runs all the way
+/// round (it needs a full turn of the surface, which is checked). The score is the area-weighted
+/// mean resultant length of θ over 16 bands of r; P is searched over ±[L/500, 2 L] on a
+/// log grid and refined by golden section. Returns 0 when no P reaches a resultant length of 0.9.
+/// This finds the thread of a faceted model whose facets are conical and whose advance is in the
+/// steps between them (normals alone then allow only the rotation).
+double positional_pitch(const SurfaceSamples& s, const std::vector<Index>& samples, const Vec3& u, const Vec3& axis) {
+  const Vec3 d = axis.normalized();
+  const Vec3 a = std::abs(d.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  const Vec3 e1 = d.cross(a).normalized(), e2 = d.cross(e1);
+  // At most 1500 samples, evenly strided.
+  const std::size_t stride = std::max<std::size_t>(1, samples.size() / 1500);
+  std::vector<double> z, phi, w;
+  std::vector<int> band;
+  double rmin = 1e300, rmax = 0;
+  std::vector<double> r;
+  for (std::size_t i = 0; i < samples.size(); i += stride) {
+    const Vec3 q = s.points.col(samples[i]) - u;
+    const double x = q.dot(e1), y = q.dot(e2);
+    z.push_back(q.dot(d)), phi.push_back(std::atan2(y, x)), w.push_back(s.areas(samples[i])), r.push_back(std::hypot(x, y));
+    rmin = std::min(rmin, r.back()), rmax = std::max(rmax, r.back());
+  }
+  if (z.size() < 50) return 0;
+  // A full turn: every twelfth of the circle holds samples.
+  std::array<bool, 12> sector{};
+  for (double f : phi) sector[std::size_t(std::min(11.0, std::floor((f + M_PI) / (2 * M_PI) * 12)))] = true;
+  if (!std::all_of(sector.begin(), sector.end(), [](bool b) { return b; })) return 0;
+  constexpr int kBands = 16;
+  for (double x : r) band.push_back(std::min(kBands - 1, int((x - rmin) / std::max(rmax - rmin, 1e-300) * kBands)));
+  const double zmin = *std::min_element(z.begin(), z.end()), zmax = *std::max_element(z.begin(), z.end());
+  const double L = std::max(zmax - zmin, rmax);
+  if (!(L > 0)) return 0;
+  // e^{iθ} = e^{2πi (z − z_min) / P} · w e^{−iφ}; the second factor once per sample.
+  std::vector<std::complex<double>> turn(z.size());
+  std::array<double, kBands> weight{};
+  for (std::size_t i = 0; i < z.size(); ++i) turn[i] = w[i] * std::polar(1.0, -phi[i]), weight[std::size_t(band[i])] += w[i];
+  auto score = [&](double P) {
+    std::array<std::complex<double>, kBands> sum{};
+    for (std::size_t i = 0; i < z.size(); ++i) sum[std::size_t(band[i])] += std::polar(1.0, 2 * M_PI * (z[i] - zmin) / P) * turn[i];
+    double R = 0, W = 0;
+    for (int b = 0; b < kBands; ++b) R += std::abs(sum[std::size_t(b)]), W += weight[std::size_t(b)];
+    return W > 0 ? R / W : 0.0;
+  };
+  double best = 0, bestP = 0;
+  constexpr int kGrid = 700;  // steps of 1 %: the peak is ~P / (2π z-extent) wide
+  for (int sign : {1, -1})
+    for (int k = 0; k < kGrid; ++k) {
+      const double P = sign * L / 500 * std::pow(1000.0, double(k) / (kGrid - 1));
+      const double sc = score(P);
+      if (sc > best) best = sc, bestP = P;
+    }
+  if (best < 0.5) return 0;
+  // Golden section on the grid cell around the best.
+  const double ratio = std::pow(1000.0, 1.0 / (kGrid - 1));
+  double lo = bestP / ratio, hi = bestP * ratio;
+  if (lo > hi) std::swap(lo, hi);
+  const double g = (std::sqrt(5.0) - 1) / 2;
+  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = score(x1), f2 = score(x2);
+  for (int it = 0; it < 60; ++it) {
+    if (f1 > f2) hi = x2, x2 = x1, f2 = f1, x1 = hi - g * (hi - lo), f1 = score(x1);
+    else lo = x1, x1 = x2, f1 = f2, x2 = lo + g * (hi - lo), f2 = score(x2);
+  }
+  const double P = (lo + hi) / 2;
+  return score(P) >= 0.9 ? P : 0.0;
+}
+
+/// A surface of revolution by its normals whose positions are helical (positional_pitch): a
+/// faceted thread flank. Reported as helical with that pitch, and why.
+void helical_from_positions(Patch& p, const SurfaceSamples& s, const std::vector<Index>& samples) {
+  const double P = positional_pitch(s, samples, p.symmetry.axis_point, p.symmetry.axis_direction);
+  if (P == 0) return;
+  Symmetry& sym = p.symmetry;
+  sym.pair = LowerPair::helical;
+  sym.pitch = P * (sym.axis_direction.dot(p.symmetry.axis_direction) >= 0 ? 1 : -1);
+  sym.twists = {Twist<double>::screw(sym.axis_direction, sym.axis_point, sym.pitch)};
+  sym.twist_rms_angle = {sym.residual};
+  sym.reason = "pitch from the positions: the faces allow the rotation alone (a faceted thread whose advance is in the steps between facets)";
 }
 
 SurfaceType surface_of(LowerPair pair) {
@@ -763,6 +908,7 @@ Segmentation Segmenter::finish() {
     p.sums = r.sums;
     if (r.sums.area > 0) p.centroid = r.sums.origin + r.sums.first / r.sums.area;
     if (p.symmetry.pair == LowerPair::spherical) flatten_vast_sphere(p, moment_matrix(r.sums).frame.scale);
+    if (p.symmetry.pair == LowerPair::revolute) helical_from_positions(p, g_.samples, samples_of[k]);
     p.surface = surface_of(p.symmetry.pair);
     if (p.symmetry.pair == LowerPair::revolute)
       classify_profile(p, g_.samples, samples_of[k], 2 * g_.samples.position_noise);

@@ -67,7 +67,8 @@ Part load_part(const std::string& path, const PartOptions& options = {});
 Analysis analyze_part(const Part& part, const AnalysisOptions& options = {}, double* analysis_ms = nullptr);
 
 /// The part as a graph for segmentation: mesh faces joined across edges whose dihedral angle is
-/// under `crease_angle_deg` (the same angle that splits the smooth normals), cloud points joined to
+/// under `crease_angle_deg` (the same angle that splits the smooth normals) and to nearby faces across
+/// gaps and steps whose normals agree within it, cloud points joined to
 /// their 8 nearest neighbours (both ways) whose normals agree within it. Elements are the mesh's
 /// faces in order, or the part's samples in order.
 SurfaceGraph surface_graph(const Part& part, double crease_angle_deg);

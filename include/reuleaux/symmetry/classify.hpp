@@ -84,6 +84,15 @@ struct Classification {
 /// the model parameters refined by minimising the model's energy under C.
 Classification classify(const MomentMatrix& m, const ClassifyOptions& options = {});
 
+/// The noise corrections of the decision (docs/maths.md §3), for callers that test a model
+/// without the whole decision: C with the position-noise term σ_p² E[I − n nᵀ] taken from its
+/// moment block; the normal noise variance σ² subtracted from every λ; the widened tolerance
+/// sqrt(τ² + u σ²); and a λ as its corrected sqrt(max(0, (λ − σ²) / (1 − σ²))).
+MomentMatrix position_corrected(const MomentMatrix& m, const ClassifyOptions& options);
+double normal_noise_variance(const MomentMatrix& m, const ClassifyOptions& options);
+double effective_tolerance(const MomentMatrix& m, const ClassifyOptions& options);
+double corrected_rms_angle(double lambda, const MomentMatrix& m, const ClassifyOptions& options);
+
 /// The model's energy under C of a candidate subalgebra basis (normalised coordinates, columns):
 /// the generalised eigenvalues of (BᵀCB, BᵀDB), ascending.
 Eigen::VectorXd subspace_energy(const MomentMatrix& m, const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 3>& basis);
