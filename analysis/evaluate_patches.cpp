@@ -11,6 +11,7 @@
 #include "peers.hpp"
 
 #include <reuleaux/geometry/mesh.hpp>
+#include <reuleaux/io/formats.hpp>
 #include <reuleaux/io/part.hpp>
 #include <reuleaux/io/write.hpp>
 #include <reuleaux/shapes/shapes.hpp>
@@ -69,14 +70,14 @@ Score score(const shapes::Composite& c, const std::vector<int>& truth, const std
   std::vector<bool> matched(F, false);
   double considered = 0, hit = 0;
   for (std::size_t p = 0; p < P; ++p) {
-    if (piece_area[p] < 0.03 * total) continue;
-    ++s.pieces;
-    considered += piece_area[p];
     std::size_t best = F;
     for (std::size_t f = 0; f < F; ++f)
       if (best == F || overlap[p][f] > overlap[p][best]) best = f;
+    if (best < F) matched[best] = true;  // a patch holding most of any piece is not spurious
+    if (piece_area[p] < 0.03 * total) continue;
+    ++s.pieces;
+    considered += piece_area[p];
     if (best == F) continue;
-    matched[best] = true;
     const LowerPair want = c.pieces[p].truth.pair;
     if (found_class[best] != want) {
       s.confusions.emplace_back(to_string(want), to_string(found_class[best]));
@@ -166,6 +167,65 @@ struct Tally {
   }
 };
 
+/// One real Kinect scene of mOSD: the patches of the table (labels 1–9) and of each object
+/// (labels 10 k … 10 k + 9), and for the objects' largest patches the angle of their axis or
+/// normal to the table's normal.
+nlohmann::json evaluate_scene(const fs::path& file, const PatchOptions& po) {
+  std::ifstream in(file, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  io::LoadLimits limits;
+  const io::RawGeometry raw = io::read_pcd(bytes, limits);
+  std::vector<Eigen::Index> keep;
+  for (Eigen::Index i = 0; i < raw.vertices.cols(); ++i)
+    if (raw.vertices.col(i).allFinite() && raw.labels.size() == raw.vertices.cols() && raw.labels(i) > 0) keep.push_back(i);
+  Eigen::Matrix3Xd points(3, Eigen::Index(keep.size()));
+  std::vector<int> object(keep.size());
+  for (std::size_t k = 0; k < keep.size(); ++k) {
+    points.col(Eigen::Index(k)) = raw.vertices.col(keep[k]);
+    const int l = int(raw.labels(keep[k]));
+    object[k] = l < 10 ? 0 : l / 10 - 1;  // 0: the table, 1…: the objects
+  }
+  io::Part cloud;
+  cloud.kind = io::PartKind::points;
+  const auto t0 = std::chrono::steady_clock::now();
+  cloud.samples = io::estimate_normals(points);
+  const double normals_ms = ms_since(t0);
+  nlohmann::json j = {{"file", file.filename().string()}, {"points", keep.size()}};
+  if (cloud.samples.size() != keep.size()) {
+    j["error"] = "normal estimation dropped points";
+    return j;
+  }
+  double seg_ms = 0;
+  const Segmentation s = io::segment_part(cloud, po, 40, &seg_ms);
+  j["normals_ms"] = normals_ms, j["segment_ms"] = seg_ms, j["patches"] = s.patches.size();
+  const int objects = *std::max_element(object.begin(), object.end()) + 1;
+  // Per object: the share of its points in each patch.
+  std::vector<std::map<int, double>> share(static_cast<std::size_t>(objects));
+  std::vector<double> count(static_cast<std::size_t>(objects), 0.0);
+  for (std::size_t k = 0; k < keep.size(); ++k) ++count[std::size_t(object[k])], share[std::size_t(object[k])][s.labels[k]] += 1;
+  Eigen::Vector3d table_normal = Eigen::Vector3d::Zero();
+  nlohmann::json objs = nlohmann::json::array();
+  for (int o = 0; o < objects; ++o) {
+    nlohmann::json parts = nlohmann::json::array();
+    std::vector<std::pair<double, int>> order;
+    for (const auto& [patch, n] : share[std::size_t(o)]) order.push_back({n / count[std::size_t(o)], patch});
+    std::sort(order.rbegin(), order.rend());
+    for (const auto& [frac, patch] : order) {
+      if (frac < 0.15 || patch < 0) continue;
+      const Patch& p = s.patches[std::size_t(patch)];
+      nlohmann::json e = {{"patch", patch}, {"share", frac}, {"class", to_string(p.symmetry.pair)}, {"surface", to_string(p.surface)}};
+      const Eigen::Vector3d dir = p.symmetry.pair == LowerPair::planar ? p.symmetry.normal : p.symmetry.axis_direction;
+      if (o == 0 && parts.empty() && p.symmetry.pair == LowerPair::planar) table_normal = p.symmetry.normal.normalized();
+      if (o > 0 && table_normal.norm() > 0 && dir.norm() > 0)
+        e["angle_to_table_normal_deg"] = std::acos(std::min(1.0, std::abs(dir.normalized().dot(table_normal)))) * 180 / M_PI;
+      parts.push_back(e);
+    }
+    objs.push_back({{"object", o == 0 ? "table" : "object " + std::to_string(o)}, {"points", count[std::size_t(o)]}, {"patches", parts}});
+  }
+  j["objects"] = objs;
+  return j;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -174,7 +234,8 @@ int main(int argc, char** argv) {
   double noise = 0.002;
   std::size_t points = 40000;
   bool with_peers = true;
-  std::string json_out, only, dump;
+  double tolerance = ClassifyOptions{}.tolerance;
+  std::string json_out, only, dump, mosd;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&] { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
@@ -186,10 +247,27 @@ int main(int argc, char** argv) {
     else if (a == "--json") json_out = next();
     else if (a == "--only") only = next();
     else if (a == "--dump") dump = next();
+    else if (a == "--mosd") mosd = next();
+    else if (a == "--tolerance") tolerance = std::stod(next());
     else {
       std::cerr << "usage: reuleaux_evaluate_patches [--trials N] [--seed S] [--noise F] [--points N] [--no-peers] [--only NAME] [--json OUT]\n";
       return 2;
     }
+  }
+  if (!mosd.empty()) {
+    nlohmann::json scenes = nlohmann::json::array();
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(mosd))
+      if (e.path().extension() == ".pcd") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      PatchOptions po_scene;
+      po_scene.classify.tolerance = tolerance;
+      scenes.push_back(evaluate_scene(f, po_scene));
+      std::printf("%s\n", scenes.back().dump(1).c_str());
+    }
+    if (!json_out.empty()) std::ofstream(json_out) << scenes.dump(1) << "\n";
+    return 0;
   }
   std::mt19937_64 rng(seed);
   const fs::path dir = fs::temp_directory_path() / ("reuleaux_patches_" + std::to_string(::getpid()));

@@ -391,3 +391,55 @@ TEST_CASE("cli: the crash corpus gets one clean line per file, in analyze and in
   CHECK(slurp(out) == before);
   fs::remove(out);
 }
+
+TEST_CASE("analyze --patches: JSON patches and features, --patch-labels one id per face", "[cli][patches]") {
+  const fs::path dir = reuleaux::test::temp_dir("cli_patches");
+  const reuleaux::shapes::Composite c = reuleaux::shapes::make_composite("stepped_shaft");
+  const std::string file = (dir / "shaft.obj").string(), labels = (dir / "shaft.labels.txt").string();
+  reuleaux::io::write_obj(file, c.mesh);
+  const Run r = run("analyze --json --patch-labels " + labels + " " + file);
+  REQUIRE(r.status == 0);
+  const json j = json::parse(r.out);
+  REQUIRE(j.contains("patches"));
+  REQUIRE(j["patches"].size() == c.pieces.size());  // six pieces, six patches
+  std::set<std::string> surfaces;
+  double fractions = 0;
+  for (const json& p : j["patches"]) {
+    for (const char* key : {"id", "class", "surface", "area", "area_fraction", "count", "rms_angle", "neighbors", "centroid"}) CHECK(p.contains(key));
+    surfaces.insert(p["surface"].get<std::string>());
+    fractions += p["area_fraction"].get<double>();
+    if (p["surface"] == "cone") CHECK(std::abs(p["half_angle"].get<double>() - std::atan(1.0)) < 0.01);  // the chamfer: 0.2 in, 0.2 up
+    if (p["class"] == "cylindrical") CHECK(p.contains("radius"));
+  }
+  CHECK(surfaces == std::set<std::string>{"plane", "cylinder", "cone"});
+  CHECK(std::abs(fractions - 1) < 1e-6);
+  REQUIRE(j["features"].is_array());
+  bool coaxial = false;
+  for (const json& f : j["features"]) {
+    if (f["relation"] != "coaxial") continue;
+    coaxial = true;
+    CHECK(f["class"] == "revolute");  // two cylinders and a cone share the rotation only
+  }
+  CHECK(coaxial);
+  // One id per face after two comment lines.
+  std::ifstream in(labels);
+  std::string line;
+  std::size_t faces = 0, comments = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("#", 0) == 0) {
+      ++comments;
+      continue;
+    }
+    const int id = std::stoi(line);
+    CHECK(id >= 0);
+    CHECK(id < int(j["patches"].size()));
+    ++faces;
+  }
+  CHECK(comments == 2);
+  CHECK(faces == std::size_t(c.mesh.faces.cols()));
+  // batch --patches carries the same arrays.
+  const Run b = run("batch --quiet --patches " + file);
+  REQUIRE(b.status == 0);
+  CHECK(json_lines(b.out).at(0)["patches"].size() == j["patches"].size());
+  fs::remove_all(dir);
+}

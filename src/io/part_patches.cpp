@@ -10,25 +10,33 @@
 namespace reuleaux::io {
 namespace {
 
-/// CSR adjacency from a list of neighbour candidates per element, kept where `joined` says.
-template <class Candidates, class Joined>
-void build_adjacency(SurfaceGraph& g, Eigen::Index n, Candidates candidates, Joined joined) {
-  std::vector<std::vector<Eigen::Index>> adj(static_cast<std::size_t>(n));
+/// CSR adjacency from a list of neighbour candidates per element: `adjacency` where `joined`
+/// says, `touching` where `touches` says (a superset).
+template <class Candidates, class Touches, class Joined>
+void build_adjacency(SurfaceGraph& g, Eigen::Index n, Candidates candidates, Touches touches, Joined joined) {
+  std::vector<std::vector<Eigen::Index>> adj(static_cast<std::size_t>(n)), touch(static_cast<std::size_t>(n));
   for (Eigen::Index e = 0; e < n; ++e)
-    for (Eigen::Index f : candidates(e))
-      if (f >= 0 && f != e && joined(e, f)) adj[std::size_t(e)].push_back(f), adj[std::size_t(f)].push_back(e);
-  g.adjacency_offsets.assign(1, 0);
-  for (auto& a : adj) {
-    std::sort(a.begin(), a.end());
-    a.erase(std::unique(a.begin(), a.end()), a.end());
-    g.adjacency.insert(g.adjacency.end(), a.begin(), a.end());
-    g.adjacency_offsets.push_back(Eigen::Index(g.adjacency.size()));
-  }
+    for (Eigen::Index f : candidates(e)) {
+      if (f < 0 || f == e || !touches(e, f)) continue;
+      touch[std::size_t(e)].push_back(f), touch[std::size_t(f)].push_back(e);
+      if (joined(e, f)) adj[std::size_t(e)].push_back(f), adj[std::size_t(f)].push_back(e);
+    }
+  auto pack = [](std::vector<std::vector<Eigen::Index>>& lists, std::vector<Eigen::Index>& offsets, std::vector<Eigen::Index>& flat) {
+    offsets.assign(1, 0);
+    for (auto& a : lists) {
+      std::sort(a.begin(), a.end());
+      a.erase(std::unique(a.begin(), a.end()), a.end());
+      flat.insert(flat.end(), a.begin(), a.end());
+      offsets.push_back(Eigen::Index(flat.size()));
+    }
+  };
+  pack(adj, g.adjacency_offsets, g.adjacency);
+  pack(touch, g.touching_offsets, g.touching);
 }
 
 }  // namespace
 
-SurfaceGraph surface_graph(const Part& part, double crease_angle_deg) {
+SurfaceGraph surface_graph(const Part& part, double crease_angle_deg, double neighbour_angle_deg) {
   SurfaceGraph g;
   const double cos_crease = std::cos(crease_angle_deg * M_PI / 180);
   if (part.kind == PartKind::mesh) {
@@ -72,25 +80,31 @@ SurfaceGraph surface_graph(const Part& part, double crease_angle_deg) {
           return out;
         },
         [&](Eigen::Index e, Eigen::Index f) {
-          if (normal.col(e).dot(normal.col(f)) < cos_crease) return false;
           return edge_adjacent(e, f) || (centroid.col(e) - centroid.col(f)).norm() <= 1.5 * (reach(e) + reach(f));
-        });
+        },
+        [&](Eigen::Index e, Eigen::Index f) { return normal.col(e).dot(normal.col(f)) >= cos_crease; });
     return g;
   }
   g.samples = part.samples;
   const Eigen::Index n = g.samples.points.cols();
   g.first_sample.resize(std::size_t(n) + 1);
   for (Eigen::Index i = 0; i <= n; ++i) g.first_sample[std::size_t(i)] = i;
+  // A cloud's estimated normals turn gradually across a crease (each is fitted over a
+  // neighbourhood that straddles it), so neighbours are cut at a much smaller angle than mesh
+  // faces: a crease of 60° blurred over 5 spacings still turns 12° from point to point, while a
+  // smooth surface turns by spacing / radius.
+  const double cos_neighbour = std::cos(std::min(crease_angle_deg, neighbour_angle_deg) * M_PI / 180);
   const Eigen::MatrixXi knn = nearest_neighbours(g.samples.points, 8);
   build_adjacency(
       g, n, [&](Eigen::Index e) { std::array<Eigen::Index, 8> out; for (int j = 0; j < 8; ++j) out[std::size_t(j)] = knn(j, e); return out; },
-      [&](Eigen::Index e, Eigen::Index f) { return std::abs(g.samples.normals.col(e).dot(g.samples.normals.col(f))) >= cos_crease; });
+      [](Eigen::Index, Eigen::Index) { return true; },
+      [&](Eigen::Index e, Eigen::Index f) { return std::abs(g.samples.normals.col(e).dot(g.samples.normals.col(f))) >= cos_neighbour; });
   return g;
 }
 
 Segmentation segment_part(const Part& part, const PatchOptions& options, double crease_angle_deg, double* segment_ms) {
   const auto t0 = std::chrono::steady_clock::now();
-  Segmentation s = segment(surface_graph(part, crease_angle_deg), options);
+  Segmentation s = segment(surface_graph(part, crease_angle_deg, options.cloud_neighbour_angle_deg), options);
   if (segment_ms) *segment_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return s;
 }

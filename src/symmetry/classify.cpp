@@ -315,6 +315,14 @@ Classification classify(const MomentMatrix& m, const ClassifyOptions& opt) {
       if (!chosen || std::sqrt(std::max(0.0, gain)) > opt.pitch_significance * tol) chosen = f;
     }
   }
+  if (opt.cylinder_over_narrow_sphere && chosen && chosen->pair == LowerPair::spherical) {
+    // Across dimensions the models compare by their worst motion.
+    for (const Model& model : candidates(2, out.spectrum.twists.leftCols(2))) {
+      Fit f = refine(corrected_m, model);
+      const double gain = chosen->energy.maxCoeff() - f.energy.maxCoeff();
+      if (std::sqrt(corrected(f.energy.maxCoeff(), sigma2)) < tol && std::sqrt(std::max(0.0, gain)) > opt.pitch_significance * tol) chosen = f;
+    }
+  }
   const int dof = chosen ? degrees_of_freedom(chosen->pair) : 0;
   sym.margin = out.corrected_rms_angle(dof) - (dof > 0 ? out.corrected_rms_angle(dof - 1) : 0.0);
   if (!chosen) {

@@ -1,7 +1,7 @@
 // Segmentation by local slippage (docs/maths.md §6).
 //
 // 1. Seeds in order of smoothness (the largest normal turn to a neighbour, smallest first).
-// 2. A seed's region starts as its nearest `seed_elements` elements and is classified by the
+// 2. A seed's region starts as its nearest `seed_samples` samples and is classified by the
 //    whole-part engine. It then grows best-fitting element first: an element joins when every
 //    sample's normal line is nearly annihilated by the region's motions, |n·(ω×p + v)| / |ω×p + v|
 //    ≤ growth × tolerance. Every 30 % of growth the region is reclassified; a small region of a
@@ -21,8 +21,6 @@
 #include <cmath>
 #include <numeric>
 #include <queue>
-#include <cstdio>
-#include <cstdlib>
 
 namespace reuleaux {
 
@@ -57,6 +55,11 @@ struct Neighbours {
 };
 Neighbours neighbours(const SurfaceGraph& g, Index e) {
   return {g.adjacency.data() + g.adjacency_offsets[std::size_t(e)], g.adjacency.data() + g.adjacency_offsets[std::size_t(e) + 1]};
+}
+/// The elements e touches, across creases too.
+Neighbours touching(const SurfaceGraph& g, Index e) {
+  if (g.touching_offsets.size() != g.size() + 1) return neighbours(g, e);
+  return {g.touching.data() + g.touching_offsets[std::size_t(e)], g.touching.data() + g.touching_offsets[std::size_t(e) + 1]};
 }
 
 double element_area(const SurfaceGraph& g, Index e) {
@@ -100,10 +103,7 @@ double element_noise(const SurfaceGraph& g, Index e) {
   return 2 * std::sqrt(v);
 }
 
-int debug_calls[4] = {0, 0, 0, 0};
-int debug_phase = 0;
 Classification classify_sums(const MomentSums& s, const SurfaceGraph& g, const ClassifyOptions& o) {
-  ++debug_calls[debug_phase];
   return classify(moment_matrix(s, g.samples.position_noise), o);
 }
 
@@ -149,18 +149,12 @@ class Segmenter {
   }
 
   Segmentation run() {
-    debug_phase = 0;
     grow_all();
     leftovers_as_free_patches();
-    debug_phase = 1;
     merge_compatible();
-    debug_phase = 2;
     fold_small();
     absorb_unlabelled();
-    debug_phase = 3;
-    auto r = finish();
-    if (std::getenv("RX_DEBUG")) std::fprintf(stderr, "classify calls: grow %d merge %d fold %d finish %d\n", debug_calls[0], debug_calls[1], debug_calls[2], debug_calls[3]);
-    return r;
+    return finish();
   }
 
  private:
@@ -192,16 +186,20 @@ class Segmenter {
     return order;
   }
 
-  /// Breadth-first from the seed through unclaimed elements, up to `count` of them.
-  std::vector<Index> seed_region(Index seed, std::size_t count) const {
+  /// Breadth-first from the seed through unclaimed elements, until they hold `samples` samples
+  /// and are at least 8.
+  std::vector<Index> seed_region(Index seed, std::size_t samples) const {
     std::vector<Index> out{seed};
+    std::size_t held = std::size_t(g_.first_sample[std::size_t(seed) + 1] - g_.first_sample[std::size_t(seed)]);
+    auto enough = [&] { return held >= samples && out.size() >= 8; };
     mark_[std::size_t(seed)] = stamp_;
-    for (std::size_t i = 0; i < out.size() && out.size() < count; ++i)
+    for (std::size_t i = 0; i < out.size() && !enough(); ++i)
       for (Index f : neighbours(g_, out[i])) {
         if (label_[std::size_t(f)] != -1 || mark_[std::size_t(f)] == stamp_) continue;
         mark_[std::size_t(f)] = stamp_;
         out.push_back(f);
-        if (out.size() >= count) break;
+        held += std::size_t(g_.first_sample[std::size_t(f) + 1] - g_.first_sample[std::size_t(f)]);
+        if (enough()) break;
       }
     ++stamp_;
     return out;
@@ -212,11 +210,10 @@ class Segmenter {
   Grown grow(Index seed, int id, int min_dof) {
     Grown best;
     Region r(origin_);
-    for (Index e : seed_region(seed, std::size_t(std::max(1, o_.seed_elements)))) {
+    for (Index e : seed_region(seed, std::size_t(std::max(1, o_.seed_samples)))) {
       r.elements.push_back(e), add_element(r.acc, g_, e), r.area += area_[std::size_t(e)];
     }
     Classification fit = classify_sums(r.acc.sums(), g_, o_.classify);
-    if (std::getenv("RX_DEBUG")) std::fprintf(stderr, "seed %ld pass %d: %s (%zu elements, residual %.3g, rms %.3g %.3g %.3g %.3g)\n", long(seed), min_dof, to_string(fit.symmetry.pair), r.elements.size(), fit.symmetry.residual, fit.corrected_rms_angle(0), fit.corrected_rms_angle(1), fit.corrected_rms_angle(2), fit.corrected_rms_angle(3));
     // No seed to grow from here; its neighbourhood would answer alike, so it is not tried again
     // in this pass.
     if (!symmetric(fit) || fit.symmetry.dof() < min_dof) return undo(r.elements);
@@ -501,9 +498,16 @@ class Segmenter {
     std::vector<Index> queue;
     for (Index e = 0; e < Index(g_.size()); ++e)
       if (label_[std::size_t(e)] >= 0) queue.push_back(e);
-    for (std::size_t i = 0; i < queue.size(); ++i)
-      for (Index f : neighbours(g_, queue[i]))
-        if (label_[std::size_t(f)] == -1) label_[std::size_t(f)] = label_[std::size_t(queue[i])], queue.push_back(f);
+    // Through smooth neighbours first, then across creases for what is still left (the step
+    // faces of a faceted thread, a sliver between two creases).
+    for (auto next : {neighbours, touching}) {
+      for (std::size_t i = 0; i < queue.size(); ++i)
+        for (Index f : next(g_, queue[i]))
+          if (label_[std::size_t(f)] == -1) label_[std::size_t(f)] = label_[std::size_t(queue[i])], queue.push_back(f);
+      queue.clear();
+      for (Index e = 0; e < Index(g_.size()); ++e)
+        if (label_[std::size_t(e)] >= 0) queue.push_back(e);
+    }
   }
 
   Segmentation finish();
@@ -686,7 +690,7 @@ void helical_from_positions(Patch& p, const SurfaceSamples& s, const std::vector
   if (P == 0) return;
   Symmetry& sym = p.symmetry;
   sym.pair = LowerPair::helical;
-  sym.pitch = P * (sym.axis_direction.dot(p.symmetry.axis_direction) >= 0 ? 1 : -1);
+  sym.pitch = P;  // z along d and φ right-handed about d: P > 0 is a right-handed thread either way d points
   sym.twists = {Twist<double>::screw(sym.axis_direction, sym.axis_point, sym.pitch)};
   sym.twist_rms_angle = {sym.residual};
   sym.reason = "pitch from the positions: the faces allow the rotation alone (a faceted thread whose advance is in the steps between facets)";
@@ -821,9 +825,42 @@ std::vector<Feature> find_features(const FeatureContext& c) {
                                return parallel(a.symmetry.axis_direction, b.symmetry.axis_direction) &&
                                       line_distance(a.symmetry.axis_point, a.symmetry.axis_direction.normalized(), b.symmetry.axis_point) <= offset;
                              })) {
-    if (m.size() < 2) continue;
-    const bool thread = std::any_of(m.begin(), m.end(), [&](int i) { return P[std::size_t(i)].symmetry.pair == LowerPair::helical; });
-    out.push_back(make_feature(c, thread ? "thread" : "coaxial", m));
+    if (m.size() >= 2) out.push_back(make_feature(c, "coaxial", m));
+    // A thread: the helical members of one pitch (within 2 %), with the coaxial cylinders they
+    // touch (crest and root).
+    std::vector<int> helical;
+    for (int i : m)
+      if (P[std::size_t(i)].symmetry.pair == LowerPair::helical) helical.push_back(i);
+    std::vector<bool> taken(helical.size(), false);
+    for (std::size_t a = 0; a < helical.size(); ++a) {
+      if (taken[a]) continue;
+      const double pitch = P[std::size_t(helical[a])].symmetry.pitch;
+      std::vector<int> flanks;
+      for (std::size_t b = a; b < helical.size(); ++b)
+        if (!taken[b] && std::abs(P[std::size_t(helical[b])].symmetry.pitch - pitch) <= 0.02 * std::abs(pitch)) taken[b] = true, flanks.push_back(helical[b]);
+      std::vector<int> members = flanks;
+      for (int i : m) {
+        const Patch& q = P[std::size_t(i)];
+        if (q.symmetry.pair != LowerPair::cylindrical) continue;
+        const bool touches = std::any_of(flanks.begin(), flanks.end(), [&](int f) {
+          const auto& nb = P[std::size_t(f)].neighbors;
+          return std::find(nb.begin(), nb.end(), i) != nb.end();
+        });
+        if (touches) members.push_back(i);
+      }
+      Feature f = make_feature(c, "thread", members);
+      if (f.symmetry.pair != LowerPair::helical) {
+        // Faceted flanks whose pitch came from their positions: the thread has their common pitch.
+        std::vector<double> pitches;
+        for (int i : flanks) pitches.push_back(P[std::size_t(i)].symmetry.pitch);
+        std::nth_element(pitches.begin(), pitches.begin() + std::ptrdiff_t(pitches.size() / 2), pitches.end());
+        const Symmetry& first = P[std::size_t(flanks[0])].symmetry;
+        f.symmetry = first;
+        f.symmetry.pitch = pitches[pitches.size() / 2];
+        f.symmetry.twists = {Twist<double>::screw(first.axis_direction, first.axis_point, f.symmetry.pitch)};
+      }
+      out.push_back(f);
+    }
   }
   for (const auto& m : group(P, [](const Patch& p) { return p.symmetry.pair == LowerPair::planar; },
                              [&](const Patch& a, const Patch& b) {
@@ -838,16 +875,17 @@ std::vector<Feature> find_features(const FeatureContext& c) {
                              }))
     if (m.size() >= 2) out.push_back(make_feature(c, "cospherical", m));
   // Prisms: planes (normal ⊥ d) and extrusions (direction ∥ d) around a common direction d taken
-  // from two adjacent planes, at least three members, connected through each other.
-  std::vector<bool> used(P.size(), false);
+  // from two touching planes, at least three members connected through each other. The largest
+  // candidates are taken first and a patch joins one prism at most (a hex head's six sides form
+  // one; the top, two opposite sides and the underside would form another around each pair).
+  std::vector<std::vector<int>> candidates;
   for (const Patch& a : P) {
-    if (a.symmetry.pair != LowerPair::planar || used[std::size_t(a.id)]) continue;
+    if (a.symmetry.pair != LowerPair::planar) continue;
     for (int bid : a.neighbors) {
       const Patch& b = P[std::size_t(bid)];
-      if (b.symmetry.pair != LowerPair::planar || used[std::size_t(b.id)] || parallel(a.symmetry.normal, b.symmetry.normal)) continue;
+      if (bid < a.id || b.symmetry.pair != LowerPair::planar || parallel(a.symmetry.normal, b.symmetry.normal)) continue;
       const Vec3 d = a.symmetry.normal.cross(b.symmetry.normal).normalized();
       auto along = [&](const Patch& p) {
-        if (used[std::size_t(p.id)]) return false;
         if (p.symmetry.pair == LowerPair::planar) return std::abs(p.symmetry.normal.normalized().dot(d)) <= std::sqrt(1 - cos_tol * cos_tol);
         if (p.symmetry.pair == LowerPair::prismatic) return parallel(p.symmetry.direction, d);
         if (p.symmetry.pair == LowerPair::cylindrical) return parallel(p.symmetry.axis_direction, d);
@@ -859,13 +897,18 @@ std::vector<Feature> find_features(const FeatureContext& c) {
       for (std::size_t i = 0; i < members.size(); ++i)
         for (int q : P[std::size_t(members[i])].neighbors)
           if (!in[std::size_t(q)] && along(P[std::size_t(q)])) in[std::size_t(q)] = true, members.push_back(q);
-      if (members.size() < 3) continue;
-      Feature f = make_feature(c, "prism", members);
-      if (f.symmetry.pair != LowerPair::prismatic) continue;
-      for (int q : members) used[std::size_t(q)] = true;
-      out.push_back(f);
-      break;
+      std::sort(members.begin(), members.end());
+      if (members.size() >= 3 && std::find(candidates.begin(), candidates.end(), members) == candidates.end()) candidates.push_back(members);
     }
+  }
+  std::stable_sort(candidates.begin(), candidates.end(), [](const auto& x, const auto& y) { return x.size() > y.size(); });
+  std::vector<bool> used(P.size(), false);
+  for (const auto& members : candidates) {
+    if (std::any_of(members.begin(), members.end(), [&](int q) { return used[std::size_t(q)]; })) continue;
+    Feature f = make_feature(c, "prism", members);
+    if (f.symmetry.pair != LowerPair::prismatic) continue;
+    for (int q : members) used[std::size_t(q)] = true;
+    out.push_back(f);
   }
   find_patterns(c, out);
   return out;
@@ -917,7 +960,7 @@ Segmentation Segmenter::finish() {
   for (Index e = 0; e < Index(g_.size()); ++e) {
     const int a = out.labels[std::size_t(e)];
     if (a < 0) continue;
-    for (Index f : neighbours(g_, e)) {
+    for (Index f : touching(g_, e)) {
       const int b = out.labels[std::size_t(f)];
       auto& nb = out.patches[std::size_t(a)].neighbors;
       if (b >= 0 && b != a && std::find(nb.begin(), nb.end(), b) == nb.end()) nb.push_back(b);
@@ -932,7 +975,9 @@ Segmentation Segmenter::finish() {
 
 Segmentation segment(const SurfaceGraph& graph, const PatchOptions& options) {
   if (graph.size() == 0) return {};
-  return Segmenter(graph, options).run();
+  PatchOptions o = options;
+  o.classify.cylinder_over_narrow_sphere = true;
+  return Segmenter(graph, o).run();
 }
 
 std::vector<Twist<double>> common_motions(const std::vector<const Symmetry*>& symmetries, const Frame& frame, double tolerance) {

@@ -69,9 +69,9 @@ Analysis analyze_part(const Part& part, const AnalysisOptions& options = {}, dou
 /// The part as a graph for segmentation: mesh faces joined across edges whose dihedral angle is
 /// under `crease_angle_deg` (the same angle that splits the smooth normals) and to nearby faces across
 /// gaps and steps whose normals agree within it, cloud points joined to
-/// their 8 nearest neighbours (both ways) whose normals agree within it. Elements are the mesh's
-/// faces in order, or the part's samples in order.
-SurfaceGraph surface_graph(const Part& part, double crease_angle_deg);
+/// their 8 nearest neighbours (both ways) whose normals agree within `neighbour_angle_deg` (or the
+/// crease angle if smaller). Elements are the mesh's faces in order, or the part's samples in order.
+SurfaceGraph surface_graph(const Part& part, double crease_angle_deg, double neighbour_angle_deg);
 
 /// Segments a loaded part into patches and features (symmetry/patches.hpp); `segment_ms`
 /// receives the time taken.

@@ -38,6 +38,11 @@ struct ClassifyOptions {
   double noise_uncertainty = 0.3;
   /// Extra noise variance (rad²) to assume on top of what the samples carry.
   double extra_normal_variance = 0;
+  /// When a sphere passes, also fit a cylinder and take it when its worst motion is significantly
+  /// better (by the pitch_significance rule): a narrow band of a noisy cylinder passes as a
+  /// sphere of the cylinder's radius. Off for whole parts (the larger subgroup that passes is the
+  /// answer); on for the patches of a segmentation, whose regions are often narrow bands.
+  bool cylinder_over_narrow_sphere = false;
 };
 
 /// A continuous symmetry with its parameters, in the input's own coordinates and units.

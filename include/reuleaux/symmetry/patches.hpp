@@ -21,6 +21,9 @@ struct SurfaceGraph {
   std::vector<Eigen::Index> first_sample;       ///< size elements + 1
   std::vector<Eigen::Index> adjacency_offsets;  ///< size elements + 1
   std::vector<Eigen::Index> adjacency;          ///< symmetric: e ∈ N(f) ⇔ f ∈ N(e)
+  /// Elements that touch, creases included (optional, the same layout; empty: `adjacency`):
+  /// which patches are neighbours, and where stray elements go.
+  std::vector<Eigen::Index> touching_offsets, touching;
   std::size_t size() const { return first_sample.empty() ? 0 : first_sample.size() - 1; }
 };
 
@@ -30,16 +33,21 @@ enum class SurfaceType { plane, sphere, cylinder, cone, torus, revolution, extru
 const char* to_string(SurfaceType s);
 
 struct PatchOptions {
+  /// The decision for each region (ClassifyOptions::cylinder_over_narrow_sphere is turned on by
+  /// segment()).
   ClassifyOptions classify;
   /// An element joins a growing region when no sample's normal line deviates from the region's
   /// motions by more than this many times the classification tolerance (plus twice the sample's
   /// own normal noise): wide enough that a region can outgrow a locally planar start and see its
   /// curvature, narrow enough to stop at any real crease.
   double growth = 3;
-  /// Elements in a seed region before its first classification.
-  int seed_elements = 32;
+  /// Samples in a seed region before its first classification (at least 8 elements): enough that
+  /// a noisy cloud's seed is not a coin toss between plane, sphere and cylinder.
+  int seed_samples = 128;
   /// Patches smaller than this fraction of the area are folded into the neighbour they fit best.
   double min_area_fraction = 0.005;
+  /// Clouds: neighbouring points whose normals differ by more than this (deg) are not joined.
+  double cloud_neighbour_angle_deg = 12;
   /// Features: axes or normals within this angle (deg), offsets within this fraction of the size.
   double feature_angle_deg = 1.5;
   double feature_offset = 0.01;
@@ -63,7 +71,8 @@ struct Patch {
 
 /// Patches that share a symmetry.
 struct Feature {
-  /// "coaxial" (cylinders, cones, tori… on one axis), "thread" (coaxial with helical flanks),
+  /// "coaxial" (cylinders, cones, tori, flanks… on one axis), "thread" (the helical flanks of one
+  /// pitch with the crest and root cylinders they touch),
   /// "coplanar", "cospherical", "prism" (planes and extrusions along one direction) or
   /// "pattern" (congruent patches repeating about an axis).
   std::string relation;

@@ -129,6 +129,7 @@ RawGeometry read_pcd(std::string_view b, const LoadLimits& limits) {
   if (!x || !y || !z) throw FormatError("the cloud has no x, y, z fields");
   const Field *nx = find("normal_x"), *ny = find("normal_y"), *nz = find("normal_z");
   const bool has_normals = nx && ny && nz;
+  const Field* label = find("label");
   const std::size_t body = t.pos;
   const std::uint64_t left = b.size() - body;
 
@@ -138,6 +139,7 @@ RawGeometry read_pcd(std::string_view b, const LoadLimits& limits) {
     scan::check_count(n, 2 * fields.size(), left, "points", limits);
     g.vertices.resize(3, Eigen::Index(n));
     if (has_normals) g.normals.resize(3, Eigen::Index(n));
+    if (label) g.labels.resize(Eigen::Index(n));
     std::vector<double> row;
     for (std::uint64_t i = 0; i < n; ++i) {
       row.clear();
@@ -155,16 +157,19 @@ RawGeometry read_pcd(std::string_view b, const LoadLimits& limits) {
       if (row.size() != columns) throw FormatError(t.where() + ": " + std::to_string(row.size()) + " values where the fields make " + std::to_string(columns));
       g.vertices.col(Eigen::Index(i)) << row[x->column], row[y->column], row[z->column];
       if (has_normals) g.normals.col(Eigen::Index(i)) << row[nx->column], row[ny->column], row[nz->column];
+      if (label) g.labels(Eigen::Index(i)) = row[label->column];
       t.rest_of_line();
     }
   } else if (data == "binary") {
     scan::check_count(n, std::max<std::size_t>(record, 1), left, "points", limits);
     g.vertices.resize(3, Eigen::Index(n));
     if (has_normals) g.normals.resize(3, Eigen::Index(n));
+    if (label) g.labels.resize(Eigen::Index(n));
     for (std::uint64_t i = 0; i < n; ++i) {
       const char* r = b.data() + body + i * record;
       g.vertices.col(Eigen::Index(i)) << field_value(*x, r + x->offset), field_value(*y, r + y->offset), field_value(*z, r + z->offset);
       if (has_normals) g.normals.col(Eigen::Index(i)) << field_value(*nx, r + nx->offset), field_value(*ny, r + ny->offset), field_value(*nz, r + nz->offset);
+      if (label) g.labels(Eigen::Index(i)) = field_value(*label, r + label->offset);
     }
   } else if (data == "binary_compressed") {
     if (left < 8) throw FormatError("truncated compressed PCD: no size words");
@@ -177,10 +182,12 @@ RawGeometry read_pcd(std::string_view b, const LoadLimits& limits) {
     // Field-major: field f of point i at n·offset_f + i·size_f·count_f.
     g.vertices.resize(3, Eigen::Index(n));
     if (has_normals) g.normals.resize(3, Eigen::Index(n));
+    if (label) g.labels.resize(Eigen::Index(n));
     auto at = [&](const Field* f, std::uint64_t i) { return field_value(*f, raw.data() + n * f->offset + i * f->size * f->count); };
     for (std::uint64_t i = 0; i < n; ++i) {
       g.vertices.col(Eigen::Index(i)) << at(x, i), at(y, i), at(z, i);
       if (has_normals) g.normals.col(Eigen::Index(i)) << at(nx, i), at(ny, i), at(nz, i);
+      if (label) g.labels(Eigen::Index(i)) = at(label, i);
     }
   } else {
     throw FormatError("unknown PCD DATA encoding '" + printable(data) + "'");
