@@ -6,6 +6,6 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh --target reuleaux
 mkdir -p build/results
-build/bin/reuleaux batch meshes --labels meshes/labels.json \
+build/bin/reuleaux batch meshes --patches --labels meshes/labels.json \
   --out build/results/meshes.jsonl --csv build/results/meshes.csv
 echo "results: build/results/meshes.jsonl (one JSON object per file), build/results/meshes.csv"

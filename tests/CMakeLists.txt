@@ -14,6 +14,7 @@ add_executable(reuleaux_tests
   test_kinematics.cpp
   test_grasp.cpp
   test_patches.cpp
+  test_joints.cpp
 )
 find_package(nlohmann_json 3 REQUIRED)
 find_package(orocos_kdl REQUIRED)  # the independent implementation the kinematics are checked against

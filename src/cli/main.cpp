@@ -2,6 +2,7 @@
 #include "args.hpp"
 #include "batch.hpp"
 #include "grasp_command.hpp"
+#include "joints_command.hpp"
 #include "kinematics_commands.hpp"
 
 #include <reuleaux/report/format.hpp>
@@ -24,7 +25,8 @@ int main(int argc, char** argv) {
   app.footer("Examples:\n  reuleaux analyze part.stl\n  reuleaux analyze --json scan.pcd bolt.obj\n"
              "  reuleaux batch meshes/ --out results.jsonl --csv summary.csv --jobs 2\n"
              "  reuleaux fk tests/data/ur5.urdf --q 0,-1.57,1.57,0,0,0\n"
-             "  reuleaux ik tests/data/ur5.urdf --pose 0.4,0.1,0.3,0,1,0,0 --json\n\n"
+             "  reuleaux ik tests/data/ur5.urdf --pose 0.4,0.1,0.3,0,1,0,0 --json\n"
+             "  reuleaux joints bushing.stl pin.stl --chain hinge.json\n\n"
              "Lengths are in the file's own units; angles in radians unless named in degrees.");
 
   io::PipelineOptions analyze_options, batch_options;
@@ -80,6 +82,8 @@ int main(int argc, char** argv) {
   cli::add_ik(app, ik_opt);
   cli::GraspCommandOptions grasp_opt;
   cli::add_grasp(app, grasp_opt);
+  cli::JointsCommandOptions joints_opt;
+  cli::add_joints(app, joints_opt);
 
   try {
     app.parse(argc, argv);
@@ -91,6 +95,7 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("fk")) return cli::run_fk(fk_opt);
   if (app.got_subcommand("ik")) return cli::run_ik(ik_opt);
   if (app.got_subcommand("grasp")) return cli::run_grasp(grasp_opt);
+  if (app.got_subcommand("joints")) return cli::run_joints(joints_opt);
   if (analyze->parsed()) {
     int status = 0;
     if (!patch_labels.empty()) analyze_options.patches = true;

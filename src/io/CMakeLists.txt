@@ -28,11 +28,11 @@ endif()
 
 # CGAL: the AABB-tree distance to a mesh for the finite-motion check.
 find_package(CGAL REQUIRED)
-add_library(reuleaux_io_cgal STATIC mesh_distance_cgal.cpp)
+add_library(reuleaux_io_cgal STATIC mesh_distance_cgal.cpp contact_cgal.cpp)
 target_link_libraries(reuleaux_io_cgal PUBLIC reuleaux_symmetry PRIVATE CGAL::CGAL reuleaux_warnings)
 
 # The loader: files to parts ready for the engine, and the writers.
-add_library(reuleaux_io STATIC part.cpp part_patches.cpp pipeline.cpp sandbox.cpp write.cpp)
+add_library(reuleaux_io STATIC part.cpp part_patches.cpp joints.cpp pipeline.cpp sandbox.cpp write.cpp)
 target_link_libraries(reuleaux_io PUBLIC reuleaux_core reuleaux_formats reuleaux_io_assimp reuleaux_io_pcl reuleaux_io_cgal
                       PRIVATE reuleaux_warnings)
 

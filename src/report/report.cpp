@@ -270,4 +270,55 @@ std::string labels_path(const std::string& folder, const std::string& file) {
   return (std::filesystem::path(folder) / (std::filesystem::path(file).filename().string() + ".labels.txt")).string();
 }
 
+json joints_json(const std::vector<io::Part>& parts, const std::vector<io::JointFound>& joints) {
+  json j = {{"schema", "reuleaux/joints-1"}, {"ok", true}};
+  json ps = json::array();
+  for (const io::Part& p : parts) ps.push_back({{"file", p.path}, {"node", nullptr}});
+  j["parts"] = ps;
+  json js = json::array();
+  for (const io::JointFound& f : joints) {
+    const Symmetry& s = f.symmetry;
+    json e = {{"parts", {f.parent, f.child}}, {"class", f.joint_class()}, {"dof", s.dof()}, {"contact_area", f.contact_area}, {"margin", s.margin}};
+    put_pair_parameters(e, s.pair, s);
+    json tw = json::array();
+    for (const auto& t : s.twists) tw.push_back(vec6(t));
+    e["twists"] = tw;
+    auto end = [](double x) { return std::isfinite(x) ? json(x) : json(nullptr); };
+    e["range"] = f.range ? json{{"min", end(f.range->min)}, {"max", end(f.range->max)}} : json(nullptr);
+    js.push_back(e);
+  }
+  j["joints"] = js;
+  return j;
+}
+
+std::string joints_text(const std::vector<io::Part>& parts, const std::vector<io::JointFound>& joints) {
+  std::ostringstream o;
+  for (std::size_t i = 0; i < parts.size(); ++i) o << "part " << i << ": " << parts[i].path << "\n";
+  if (joints.empty()) o << "no two parts touch (see --contact-distance)\n";
+  for (const io::JointFound& f : joints) {
+    const Symmetry& s = f.symmetry;
+    o << "joint " << f.parent << "–" << f.child << ": " << f.joint_class();
+    switch (s.pair) {
+      case LowerPair::revolute:
+      case LowerPair::cylindrical:
+      case LowerPair::helical:
+        o << " about the axis through " << format_vector(s.axis_point, 5) << " along " << format_vector(s.axis_direction, 5);
+        if (s.pair == LowerPair::helical) o << ", pitch " << fmt("%.6g", s.pitch) << " per turn";
+        break;
+      case LowerPair::prismatic: o << " along " << format_vector(s.direction, 5); break;
+      case LowerPair::spherical: o << " about " << format_vector(s.center, 5); break;
+      case LowerPair::planar: o << " in the plane through " << format_vector(s.point, 5) << " with normal " << format_vector(s.normal, 5); break;
+      default: break;
+    }
+    o << "; contact area " << fmt("%.4g", f.contact_area);
+    if (f.range) {
+      const char* unit = s.pair == LowerPair::prismatic ? "" : " rad";
+      auto end = [&](double x) { return std::isfinite(x) ? fmt("%.4g", x) + unit : std::string(x < 0 ? "−∞" : "+∞"); };
+      o << "; range " << end(f.range->min) << " to " << end(f.range->max);
+    }
+    o << "\n";
+  }
+  return o.str();
+}
+
 }  // namespace reuleaux::report

@@ -3,6 +3,7 @@
 
 #include "tessellate.hpp"
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -51,29 +52,42 @@ struct Builder {
         std::max(4, int(std::ceil(std::abs(a1 - a0) / (2 * M_PI) * res.segments_per_turn))), 0, 2 * M_PI, around(), true, t);
   }
 
-  /// The distance from the z axis to a regular hexagon of circumradius R (corners at multiples of
-  /// 60°) along the ray at angle φ.
-  static double hexagon(double R, double phi) {
-    const double sector = std::fmod(std::fmod(phi, M_PI / 3) + M_PI / 3, M_PI / 3);
-    return R * std::cos(M_PI / 6) / std::cos(sector - M_PI / 6);
+  /// The distance from the z axis to a regular n-gon of circumradius R (corners at multiples of
+  /// 2π/n) along the ray at angle φ.
+  static double polygon(double R, int n, double phi) {
+    const double a = 2 * M_PI / n;
+    const double sector = std::fmod(std::fmod(phi, a) + a, a);
+    return R * std::cos(a / 2) / std::cos(sector - a / 2);
+  }
+  static double hexagon(double R, double phi) { return polygon(R, 6, phi); }
+
+  /// The flat ring z = const between two n-gons of circumradii R > r (a disk when r = 0).
+  void polygon_ring(const std::string& name, double R, double r, int n, double z) {
+    PatchTruth t;
+    t.name = name;
+    t.surface = SurfaceType::plane, t.truth.pair = LowerPair::planar, t.truth.point = Vec3(0, 0, z);
+    add([=](double s, double ph) { const double ri = polygon(r, n, ph), ro = polygon(R, n, ph); return cyl(ri + s * (ro - ri), ph, z); }, 0, 1,
+        std::max(2, int(std::ceil((R - r) * res.segments_per_unit))), 0, 2 * M_PI, around(), true, t);
+  }
+
+  /// The side planes of an n-gonal prism z0 … z1 on the revolved pieces' angles.
+  void polygon_sides(const std::string& name, double R, int n, double z0, double z1) {
+    const int per_side = around() / n;
+    for (int k = 0; k < n; ++k) {
+      const double p0 = k * 2 * M_PI / n, p1 = (k + 1) * 2 * M_PI / n, mid = (p0 + p1) / 2;
+      PatchTruth t;
+      t.name = name + " " + std::to_string(k + 1);
+      t.surface = SurfaceType::plane, t.truth.pair = LowerPair::planar;
+      t.truth.normal = Vec3(std::cos(mid), std::sin(mid), 0);
+      t.truth.point = R * std::cos(M_PI / n) * t.truth.normal;
+      add([=](double z, double ph) { return cyl(polygon(R, n, ph), ph, z); }, z0, z1, std::max(2, int(std::ceil((z1 - z0) * res.segments_per_unit))),
+          p0, p1, per_side, false, t);
+    }
   }
 
   /// The six side planes of a hexagonal prism z0 … z1, tessellated on the revolved pieces' angles
   /// so that they weld to the annuli above and below.
-  void hex_sides(double R, double z0, double z1) {
-    const int per_side = around() / 6;
-    for (int k = 0; k < 6; ++k) {
-      const double p0 = k * M_PI / 3, p1 = (k + 1) * M_PI / 3;
-      PatchTruth t;
-      t.name = "hex side " + std::to_string(k + 1);
-      t.surface = SurfaceType::plane, t.truth.pair = LowerPair::planar;
-      const double mid = (p0 + p1) / 2;
-      t.truth.normal = Vec3(std::cos(mid), std::sin(mid), 0);
-      t.truth.point = R * std::cos(M_PI / 6) * t.truth.normal;
-      add([=](double z, double ph) { return cyl(hexagon(R, ph), ph, z); }, z0, z1,
-          std::max(2, int(std::ceil((z1 - z0) * res.segments_per_unit))), p0, p1, per_side, false, t);
-    }
-  }
+  void hex_sides(double R, double z0, double z1) { polygon_sides("hex side", R, 6, z0, z1); }
 
   /// The flat ring z = const between the hexagon of circumradius R and the circle of radius r
   /// (a disk of the hexagon when r = 0).
@@ -208,7 +222,123 @@ Composite build(const std::string& name, const Resolution& res) {
   return b.c;
 }
 
+
+/// A closed revolved part from a closed profile of straight pieces (r, z), pole to pole or loop.
+TriangleMesh revolved(const std::vector<std::array<double, 2>>& profile, const Resolution& res) {
+  Builder b{{}, res};
+  for (std::size_t i = 0; i + 1 < profile.size(); ++i)
+    b.revolve_line("piece", profile[i][0], profile[i][1], profile[i + 1][0], profile[i + 1][1]);
+  return b.c.mesh;
+}
+
+Truth truth_of(LowerPair pair, double size) {
+  Truth t;
+  t.pair = pair;
+  t.size = size;
+  return t;
+}
+
+Assembly build_assembly(const std::string& name, double c, const Resolution& res) {
+  Assembly a;
+  a.name = name;
+  const double size = 3;
+  // A bushing: bore r = 0.3 from z = −0.8 to 1, outer radius 1.
+  const std::vector<std::array<double, 2>> bushing = {{0.3, -0.8}, {1, -0.8}, {1, 1}, {0.3, 1}, {0.3, -0.8}};
+  if (name == "hinge") {
+    a.parts = {revolved(bushing, res), revolved({{0, -1}, {0.3 - c, -1}, {0.3 - c, 1}, {0.6, 1}, {0.6, 1.2}, {0, 1.2}}, res)};
+    a.joints = {{0, 1, truth_of(LowerPair::revolute, size)}};
+  } else if (name == "sleeve") {
+    a.parts = {revolved(bushing, res), revolved({{0, -1.5}, {0.3 - c, -1.5}, {0.3 - c, 1.5}, {0, 1.5}}, res)};
+    a.joints = {{0, 1, truth_of(LowerPair::cylindrical, size)}};
+  } else if (name == "ball_in_cup") {
+    Builder cup{{}, res};
+    cup.revolve_line("bottom", 0, -0.3, 1, -0.3);
+    cup.revolve_line("outside", 1, -0.3, 1, 0.5);
+    cup.revolve_line("rim", 1, 0.5, 0.5, 0.5);
+    cup.revolve_arc("cavity", 0, 0.5, 0.5, 0, -M_PI / 2);
+    Builder ball{{}, res};
+    ball.revolve_arc("ball", 0, 0.5, 0.5 - c, -M_PI / 2, M_PI / 2);
+    a.parts = {cup.c.mesh, ball.c.mesh};
+    Truth t = truth_of(LowerPair::spherical, size);
+    t.center = Vec3(0, 0, 0.5);
+    a.joints = {{0, 1, t}};
+  } else if (name == "screw_and_nut" || name == "left_screw_and_nut") {
+    const double P = 0.2;
+    Builder screw{{}, res}, nut{{}, res};
+    screw.thread(0.4, P, 5, -0.6, false);
+    nut.thread(0.4, P, 5, -0.6 + c, true);
+    a.parts = {nut.c.mesh, screw.c.mesh};
+    Truth t = truth_of(LowerPair::helical, size);
+    t.pitch = P;
+    if (name == "left_screw_and_nut") {
+      // The mirror image x → −x turns the thread left-handed.
+      for (TriangleMesh& m : a.parts) {
+        m.vertices.row(0) *= -1;
+        m.corner_normals.resize(3, 0);
+        for (Eigen::Index f = 0; f < m.faces.cols(); ++f) std::swap(m.faces(1, f), m.faces(2, f));
+      }
+      t.pitch = -P;
+    }
+    a.joints = {{0, 1, t}};
+  } else if (name == "block_on_plate") {
+    Builder plate{{}, res}, block{{}, res};
+    plate.polygon_sides("plate", 2.5, 4, -0.5, 0);
+    plate.polygon_ring("plate top", 2.5, 0, 4, 0);
+    plate.polygon_ring("plate bottom", 2.5, 0, 4, -0.5);
+    block.polygon_sides("block", 0.7, 4, c, 1 + c);
+    block.polygon_ring("block top", 0.7, 0, 4, 1 + c);
+    block.polygon_ring("block bottom", 0.7, 0, 4, c);
+    a.parts = {plate.c.mesh, block.c.mesh};
+    Truth t = truth_of(LowerPair::planar, size);
+    t.normal = Vec3::UnitZ();
+    t.point = Vec3::Zero();
+    a.joints = {{0, 1, t}};
+  } else if (name == "peg_in_hole" || name == "cube_in_pocket") {
+    // A square hole through a block (or a pocket with a floor), and a square peg (or cube) in it.
+    const bool pocket = name == "cube_in_pocket";
+    const double R = 1.4, r = 0.5;  // circumradii of the block's and the hole's squares
+    Builder block{{}, res}, peg{{}, res};
+    block.polygon_sides("outside", R, 4, -1, 1);
+    block.polygon_ring("top", R, r, 4, 1);
+    block.polygon_sides("hole", r, 4, pocket ? 0 : -1, 1);
+    if (pocket) {
+      block.polygon_ring("floor", r, 0, 4, 0);
+      block.polygon_ring("bottom", R, 0, 4, -1);
+    } else {
+      block.polygon_ring("bottom", R, r, 4, -1);
+    }
+    const double rp = r - c * std::sqrt(2.0), z0 = pocket ? c : -1.5, z1 = pocket ? 0.9 : 1.5;
+    peg.polygon_sides("peg", rp, 4, z0, z1);
+    peg.polygon_ring("peg top", rp, 0, 4, z1);
+    peg.polygon_ring("peg bottom", rp, 0, 4, z0);
+    a.parts = {block.c.mesh, peg.c.mesh};
+    Truth t = truth_of(pocket ? LowerPair::none : LowerPair::prismatic, size);
+    t.direction = Vec3::UnitZ();
+    a.joints = {{0, 1, t}};
+  } else if (name == "cone_in_seat") {
+    a.parts = {revolved({{0, -0.3}, {1, -0.3}, {1, 1}, {0.6, 1}, {0.2, 0}, {0, 0}}, res),
+               revolved({{0, c}, {0.2, c}, {0.6, 1 + c}, {0, 1 + c}}, res)};
+    a.joints = {{0, 1, truth_of(LowerPair::revolute, size)}};
+  } else if (name == "apart") {
+    Builder s1{{}, res}, s2{{}, res};
+    s1.revolve_arc("one", 0, 0, 0.5, -M_PI / 2, M_PI / 2);
+    s2.revolve_arc("two", 0, 2, 0.5, -M_PI / 2, M_PI / 2);
+    a.parts = {s1.c.mesh, s2.c.mesh};
+  } else {
+    throw std::invalid_argument("unknown assembly '" + name + "'");
+  }
+  return a;
+}
+
 }  // namespace
+
+const std::vector<std::string>& assembly_names() {
+  static const std::vector<std::string> all = {"hinge", "sleeve", "ball_in_cup", "screw_and_nut", "left_screw_and_nut", "block_on_plate",
+                                               "peg_in_hole", "cone_in_seat", "cube_in_pocket", "apart"};
+  return all;
+}
+
+Assembly make_assembly(const std::string& name, double clearance, const Resolution& res) { return build_assembly(name, clearance, res); }
 
 const std::vector<std::string>& composite_names() {
   static const std::vector<std::string> all = {"stepped_shaft", "hex_bolt", "nut", "flanged_bushing", "box_with_pins", "pulley",

@@ -2,6 +2,7 @@
 // readable text of `reuleaux analyze`, from a pipeline result.
 #pragma once
 
+#include <reuleaux/io/joints.hpp>
 #include <reuleaux/io/pipeline.hpp>
 
 #include <nlohmann/json.hpp>
@@ -18,6 +19,13 @@ std::string to_text(const io::Result& r);
 /// faces in the order analysed), "x y z id" per line for a cloud (its points as analysed), after
 /// '#' comment lines that say which. Returns an error line, empty on success.
 std::string write_patch_labels(const std::string& path, const io::Result& r);
+/// The joints between parts (schema reuleaux/joints-1): `parts` [{file, node}], `joints`
+/// [{parts: [parent, child], class (a lower pair or "rigid"), dof, the pair's parameters under the
+/// analysis names, twists, contact_area, range {min, max} (null ends unbounded; absent for
+/// multi-dof joints and open parts), margin}].
+nlohmann::json joints_json(const std::vector<io::Part>& parts, const std::vector<io::JointFound>& joints);
+std::string joints_text(const std::vector<io::Part>& parts, const std::vector<io::JointFound>& joints);
+
 /// `folder`/<file name>.labels.txt.
 std::string labels_path(const std::string& folder, const std::string& file);
 

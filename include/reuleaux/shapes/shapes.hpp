@@ -97,4 +97,24 @@ Composite make_composite(const std::string& name, const Resolution& res = {});
 /// Moves a composite (mesh and every piece's truth) by g after scaling it about the origin.
 Composite place(const Composite& c, const SE3<double>& g, double scale);
 
+/// Parts that touch along mating surfaces, all in one frame, with the joint each touching pair
+/// forms: the ground truth of `reuleaux joints`. Every part is a closed mesh except the threads.
+struct JointTruth {
+  int parent = 0, child = 0;
+  Truth truth;  ///< pair none: rigid
+};
+struct Assembly {
+  std::string name;
+  std::vector<TriangleMesh> parts;
+  std::vector<JointTruth> joints;  ///< every touching pair, parent < child
+};
+
+/// hinge (a pin with a head in a bushing: revolute), sleeve (a plain shaft: cylindrical),
+/// ball_in_cup (spherical), screw_and_nut and left_screw_and_nut (helical, pitch ±0.2),
+/// block_on_plate (planar), peg_in_hole (a square peg: prismatic), cone_in_seat (revolute),
+/// cube_in_pocket (rigid), apart (two spheres that do not touch: no joint). `clearance` opens the
+/// mating surfaces by that much (radially, or along the axis for threads, cones and blocks).
+const std::vector<std::string>& assembly_names();
+Assembly make_assembly(const std::string& name, double clearance = 0, const Resolution& res = {});
+
 }  // namespace reuleaux::shapes

@@ -1,0 +1,63 @@
+#include "joints_command.hpp"
+
+#include <reuleaux/report/format.hpp>
+#include <reuleaux/report/report.hpp>
+
+#include <fstream>
+#include <iostream>
+
+namespace reuleaux::cli {
+
+void add_joints(CLI::App& app, JointsCommandOptions& o) {
+  auto* c = app.add_subcommand("joints", "Which lower pair touching parts form (from their mating surfaces), its range, and the chain");
+  c->add_option("PART", o.files, "Two or more meshes, one rigid part each, all in one common frame; the first is the base")->required()->expected(2, -1);
+  c->add_flag("--json", o.json, "JSON (schema reuleaux/joints-1)");
+  c->add_option("--chain", o.chain, "Write the serial chain (JSON that `reuleaux fk` and `ik` read) here");
+  c->add_option("--urdf", o.urdf, "Write a URDF of the parts as links and the joints between them here");
+  c->add_option("--contact-distance", o.joints.contact_distance,
+                "Faces closer than this to the other part, and facing it, are in contact (file units); default 0.5 % of the smaller "
+                "part's RMS radius")
+      ->check(CLI::NonNegativeNumber);
+  c->add_option("--tolerance", o.joints.classify.tolerance, "As for analyze: motions under this RMS angle (rad) are allowed by the contact")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-9, 1.0));
+  c->footer("The joint's motions are the twists that every contact sample of both parts allows: the null space of the moment matrix\n"
+            "of the contact surfaces, classified like a part (rigid when nothing moves). For 1-dof joints between closed parts the\n"
+            "range is where the moving part does not sink into the other. Pairs that do not touch are not listed.\n"
+            "Example:\n  reuleaux joints bushing.stl pin.stl --chain hinge.json && reuleaux fk hinge.json --q 0.5\n"
+            "Exit status: 0 done, 1 a part could not be read, 2 usage error.");
+}
+
+int run_joints(const JointsCommandOptions& o) {
+  std::vector<io::Part> parts;
+  for (const std::string& f : o.files) {
+    try {
+      parts.push_back(io::load_part(f, o.load));
+    } catch (const std::exception& e) {
+      if (o.json) std::cout << report::json_line({{"schema", "reuleaux/joints-1"}, {"ok", false}, {"error", e.what()}}) << "\n";
+      std::cerr << "reuleaux: " << e.what() << "\n";
+      return 1;
+    }
+    if (parts.back().kind != io::PartKind::mesh) {
+      std::cerr << "reuleaux: " << f << ": joints need meshes (a point cloud has no inside to test contact against)\n";
+      return 1;
+    }
+  }
+  const auto joints = io::find_joints(parts, o.joints);
+  if (o.json) std::cout << report::json_line(report::joints_json(parts, joints)) << "\n";
+  else std::cout << report::joints_text(parts, joints);
+  auto write = [](const std::string& path, const std::string& text) {
+    std::ofstream out(path);
+    out << text;
+    if (!out) {
+      std::cerr << "reuleaux: " << path << ": cannot write\n";
+      return false;
+    }
+    return true;
+  };
+  if (!o.chain.empty() && !write(o.chain, io::chain_json(io::chain_from_joints(parts, joints)))) return 1;
+  if (!o.urdf.empty() && !write(o.urdf, io::joints_urdf(parts, joints))) return 1;
+  return 0;
+}
+
+}  // namespace reuleaux::cli
