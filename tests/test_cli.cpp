@@ -443,3 +443,43 @@ TEST_CASE("analyze --patches: JSON patches and features, --patch-labels one id p
   CHECK(json_lines(b.out).at(0)["patches"].size() == j["patches"].size());
   fs::remove_all(dir);
 }
+
+TEST_CASE("joints: JSON of schema reuleaux/joints-1, a chain that fk reads, a URDF, and no joint for parts apart", "[cli][joints]") {
+  const fs::path dir = reuleaux::test::temp_dir("cli_joints");
+  const reuleaux::shapes::Assembly hinge = reuleaux::shapes::make_assembly("hinge");
+  std::vector<std::string> files;
+  for (std::size_t i = 0; i < hinge.parts.size(); ++i) {
+    files.push_back((dir / ("hinge" + std::to_string(i) + ".stl")).string());
+    reuleaux::io::write_stl_binary(files.back(), hinge.parts[i]);
+  }
+  const std::string chain = (dir / "hinge.json").string(), urdf = (dir / "hinge.urdf").string();
+  const Run r = run("joints --json --chain " + chain + " --urdf " + urdf + " " + files[0] + " " + files[1]);
+  REQUIRE(r.status == 0);
+  const json j = json::parse(r.out);
+  CHECK(j["schema"] == "reuleaux/joints-1");
+  CHECK(j["ok"] == true);
+  REQUIRE(j["parts"].size() == 2);
+  REQUIRE(j["joints"].size() == 1);
+  const json& joint = j["joints"][0];
+  CHECK(joint["parts"] == json::array({0, 1}));
+  CHECK(joint["class"] == "revolute");
+  CHECK(joint["dof"] == 1);
+  CHECK(std::abs(std::abs(joint["axis"]["direction"][2].get<double>()) - 1) < 1e-6);
+  CHECK(joint["range"]["min"].is_null());  // a hinge turns all the way round
+  CHECK(joint["contact_area"].get<double>() > 0);
+  // fk on the written chain: the pin's centroid stays on the axis as it turns.
+  const Run fk = run("fk " + chain + " --q 0.7 --json");
+  REQUIRE(fk.status == 0);
+  CHECK(json::parse(fk.out).contains("pose"));
+  CHECK(reuleaux::test::slurp(urdf).find("type=\"continuous\"") != std::string::npos);
+  // Two spheres apart: no joint, and the text says why.
+  const reuleaux::shapes::Assembly apart = reuleaux::shapes::make_assembly("apart");
+  for (std::size_t i = 0; i < 2; ++i) reuleaux::io::write_obj((dir / ("apart" + std::to_string(i) + ".obj")).string(), apart.parts[i]);
+  const Run none = run("joints " + (dir / "apart0.obj").string() + " " + (dir / "apart1.obj").string());
+  CHECK(none.status == 0);
+  CHECK(none.out.find("no two parts touch") != std::string::npos);
+  // One part is not a joint; a missing file is an error with status 1.
+  CHECK(run("joints " + files[0]).status == 2);
+  CHECK(run("joints " + files[0] + " " + (dir / "missing.stl").string()).status == 1);
+  fs::remove_all(dir);
+}

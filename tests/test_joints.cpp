@@ -71,7 +71,7 @@ TEST_CASE("generated assemblies: every joint's class, axis and pitch, coincident
   fs::remove_all(dir);
 }
 
-TEST_CASE("moving the child along its joint keeps the contact; the range stops where it would sink in", "[joints]") {
+TEST_CASE("moving the child along its joint keeps the contact, and the range stops where it would sink in", "[joints]") {
   const fs::path dir = test::temp_dir("joints_motion");
   for (const char* name : {"hinge", "cone_in_seat", "screw_and_nut", "peg_in_hole"}) {
     const shapes::Assembly a = shapes::make_assembly(name);

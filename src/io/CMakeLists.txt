@@ -30,6 +30,9 @@ endif()
 find_package(CGAL REQUIRED)
 add_library(reuleaux_io_cgal STATIC mesh_distance_cgal.cpp contact_cgal.cpp)
 target_link_libraries(reuleaux_io_cgal PUBLIC reuleaux_symmetry PRIVATE CGAL::CGAL reuleaux_warnings)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(reuleaux_io_cgal PRIVATE OpenMP::OpenMP_CXX)
+endif()
 
 # The loader: files to parts ready for the engine, and the writers.
 add_library(reuleaux_io STATIC part.cpp part_patches.cpp joints.cpp pipeline.cpp sandbox.cpp write.cpp)

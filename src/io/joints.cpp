@@ -62,7 +62,7 @@ double free_until(const Eigen::Matrix3Xd& points, const Twist<double>& s, double
       continue;
     }
     double lo = ok, hi = theta;
-    for (int it = 0; it < 30; ++it) {
+    for (int it = 0; it < 24; ++it) {
       const double mid = 0.5 * (lo + hi);
       (depth_at(points, s, mid, depth) <= limit ? lo : hi) = mid;
     }
@@ -85,8 +85,8 @@ std::vector<JointFound> find_joints(const std::vector<Part>& parts, const JointO
     for (std::size_t j = i + 1; j < parts.size(); ++j) {
       if (parts[i].kind != PartKind::mesh || parts[j].kind != PartKind::mesh) continue;
       const double d = opt.contact_distance > 0 ? opt.contact_distance : 0.005 * std::min(radius[i], radius[j]);
-      const SurfaceSamples a = touching_samples(samples[i], parts[j].mesh, d);
-      const SurfaceSamples b = touching_samples(samples[j], parts[i].mesh, d);
+      const SurfaceSamples a = touching_samples(parts[i].mesh, parts[j].mesh, d);
+      const SurfaceSamples b = touching_samples(parts[j].mesh, parts[i].mesh, d);
       // Touching along a curve or at points leaves no area to constrain anything: not a joint.
       if (a.size() < 3 || b.size() < 3) continue;
       JointFound jf;
@@ -99,7 +99,7 @@ std::vector<JointFound> find_joints(const std::vector<Part>& parts, const JointO
         const auto depth = penetration_depth(parts[i].mesh);
         if (depth) {
           const Twist<double>& s = jf.symmetry.twists[0];
-          const Eigen::Matrix3Xd pts = thinned(samples[j], 1500);
+          const Eigen::Matrix3Xd pts = thinned(samples[j], 1000);
           const double limit = opt.penetration > 0 ? opt.penetration : 2 * d;
           const double size = 2 * std::max(radius[i], radius[j]) * 2;
           const double reach = jf.symmetry.pair == LowerPair::prismatic ? size : jf.symmetry.pair == LowerPair::helical ? 8 * M_PI : M_PI;

@@ -516,20 +516,52 @@ class Segmenter {
   /// tolerance (plus twice their own noise), twice over: a cloud's normals are biased where the
   /// neighbourhood straddles a crease, and those elements would bend a cylinder into a cone or a
   /// plane into a vast sphere. The others keep their label.
-  void refit_inliers(Grown& r) const {
+  /// For a cloud, only the patch's interior takes part: the elements at least three rings of
+  /// neighbours from any other patch (a cloud's normals are fitted over neighbourhoods a few
+  /// spacings wide, which straddle the patch's border), when they are at least a quarter of it.
+  void refit_inliers(Grown& r, int id) const {
     const double near = 1e-3 * scale_;
+    std::vector<Index> fitted = r.elements;
+    if (g_.samples.size() == g_.size()) {
+      const std::vector<Index> inner = interior(r.elements, id, 3);
+      if (inner.size() * 4 >= r.elements.size()) fitted = inner;
+    }
     for (int pass = 0; pass < 2 && symmetric(r.fit); ++pass) {
       MomentAccumulator acc(origin_);
       std::size_t kept = 0;
-      for (Index e : r.elements)
+      for (Index e : fitted)
         if (deviation(g_, e, r.fit.symmetry.twists, near) <= 1.5 * r.fit.tolerance + element_noise(g_, e)) add_element(acc, g_, e), ++kept;
-      if (kept < r.elements.size() / 2) return;  // the fit is not worth trimming to
+      if (kept < fitted.size() / 2) return;  // the fit is not worth trimming to
       const MomentSums sums = acc.sums();
       Classification fit = classify_sums(sums, g_, o_.classify);
       if (!symmetric(fit)) return;
       r.sums = sums, r.fit = fit;
     }
   }
+
+  /// The elements of a patch at least `rings` steps (through touching elements) from an element
+  /// of another label.
+  std::vector<Index> interior(const std::vector<Index>& elements, int id, int rings) const {
+    depth_.assign(g_.size(), -1);
+    std::vector<Index> queue;
+    for (Index e : elements)
+      for (Index f : touching(g_, e))
+        if (label_[std::size_t(f)] != id) {
+          depth_[std::size_t(e)] = 0, queue.push_back(e);
+          break;
+        }
+    for (std::size_t i = 0; i < queue.size(); ++i) {
+      const int d = depth_[std::size_t(queue[i])];
+      if (d + 1 >= rings) continue;
+      for (Index f : touching(g_, queue[i]))
+        if (label_[std::size_t(f)] == id && depth_[std::size_t(f)] < 0) depth_[std::size_t(f)] = d + 1, queue.push_back(f);
+    }
+    std::vector<Index> out;
+    for (Index e : elements)
+      if (depth_[std::size_t(e)] < 0) out.push_back(e);
+    return out;
+  }
+  mutable std::vector<int> depth_;
 
   const SurfaceGraph& g_;
   const PatchOptions& o_;
@@ -939,7 +971,7 @@ Segmentation Segmenter::finish() {
   }
   for (std::size_t k = 0; k < order.size(); ++k) {
     Grown& r = grown_[order[k]];
-    refit_inliers(r);
+    refit_inliers(r, int(order[k]));
     Patch p;
     p.id = int(k);
     p.symmetry = r.fit.symmetry;

@@ -10,10 +10,11 @@
 
 namespace reuleaux::io {
 
-/// The samples of `samples` (a part's quadrature samples, outward normals) that lie within
-/// `distance` of `other`'s surface and face it: the outward normal of the nearest face of `other`
-/// points back at them (n · n_other < −cos 60°). Those are where the parts touch.
-SurfaceSamples touching_samples(const SurfaceSamples& samples, const TriangleMesh& other, double distance);
+/// The quadrature samples of `mesh` (outward normals) that lie within `distance` of `other`'s
+/// surface and face it: the outward normal of the nearest face of `other` points back at them
+/// (n · n_other < −cos 60°). Those are where the parts touch. Faces whose box, grown by
+/// `distance`, meets no face of `other` are passed over whole.
+SurfaceSamples touching_samples(const TriangleMesh& mesh, const TriangleMesh& other, double distance);
 
 /// For a closed mesh: how deep each query lies inside it (0 outside or on it; input units).
 /// Empty when the mesh is not closed (no inside to speak of).

@@ -20,7 +20,9 @@ struct JointOptions {
   /// other (0: twice the contact distance); rotations are followed to ±π, translations to the
   /// larger part's diagonal, screws to ±4 turns.
   double penetration = 0;
-  int range_steps = 48;  ///< steps over each direction's reach before bisecting the first collision
+  /// Steps over each direction's reach before bisecting the first collision (an obstacle
+  /// narrower than one step, 7.5° of a turn, can be stepped over).
+  int range_steps = 24;
 };
 
 /// A closed interval of the joint variable (rad, or input units for translations); an open end is
