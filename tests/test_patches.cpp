@@ -201,9 +201,7 @@ TEST_CASE("the whole part's symmetry is the intersection of its patches' algebra
 TEST_CASE("features: a hex head's six faces repeat six times about the axis, a thread's flanks share the pitch", "[patches][features]") {
   test::Rng rng(13);
   const shapes::Composite c = shapes::place(shapes::make_composite("hex_bolt"), test::random_motion(rng), 4.0);
-  const io::Part part = prepared(c.mesh);
-  const TriangleMesh& mesh = part.mesh;
-  const Segmentation s = io::segment_part(part, {}, 40);
+  const Segmentation s = io::segment_part(prepared(c.mesh), {}, 40);
   const auto shank = std::find_if(c.pieces.begin(), c.pieces.end(), [](const shapes::PatchTruth& t) { return t.name == "shank"; });
   REQUIRE(shank != c.pieces.end());
   const Eigen::Vector3d axis = shank->truth.axis_direction.normalized();

@@ -263,7 +263,7 @@ class Segmenter {
       // under the tolerance, the refit can wait until growth ends.
       classified_area = r.area;
       const MomentSums sums = r.acc.sums();
-      if (rounds + 1 < 10000 && still_fits(sums, best.fit)) {
+      if (still_fits(sums, best.fit)) {
         best.elements = r.elements, best.sums = sums, refit_pending = true;
         continue;
       }
@@ -282,8 +282,8 @@ class Segmenter {
       limit = o_.growth * next.tolerance;
       if (!same) restart_frontier();
       else {
-        // The same motions, refitted: the rejected may fit now.
-        for (Index e : rejected) mark_[std::size_t(e)] = stamp_ - 1;
+        // The same motions, refitted: the rejected may fit now (unmarked, they can be offered).
+        for (Index e : rejected) mark_[std::size_t(e)] = 0;
         for (Index e : rejected) offer(e);
         rejected.clear();
       }

@@ -90,11 +90,13 @@ struct Segmentation {
   std::vector<Feature> features;
 };
 
-/// Segments the surface (precondition: a consistent graph). Patches grow from the smoothest
-/// unclaimed elements: an element joins when its normal lines slip along the region's motions;
-/// the region is reclassified as it grows by 30 %, and stops when its class would drop after it
-/// was established (fitted well within the tolerance twice). Adjacent patches whose union keeps
-/// their class are merged, small ones folded, stray elements labelled by their neighbours.
+/// Segments the surface (precondition: a consistent graph: symmetric adjacency, sample ranges in
+/// order). Patches grow from the smoothest unclaimed elements, planes, spheres and cylinders
+/// first: an element joins when its normal lines slip along the region's motions; the region is
+/// rechecked each time it grows by 30 % (its class may change as it sees more of its surface)
+/// and goes back to its last checkpoint when nothing passes any more. Adjacent patches whose union
+/// keeps their class are merged, small ones folded, stray elements labelled by their neighbours.
+/// docs/maths.md §6.
 Segmentation segment(const SurfaceGraph& graph, const PatchOptions& options = {});
 
 /// The common subalgebra of several symmetries (the motions every one of them allows): a basis
