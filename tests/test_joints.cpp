@@ -184,3 +184,24 @@ TEST_CASE("the written chain's forward kinematics is the joint's motion of the c
   }
   fs::remove_all(dir);
 }
+
+TEST_CASE("a base, a pin and an arm make a chain of two joints: cylindrical, then revolute", "[joints][kinematics]") {
+  const fs::path dir = test::temp_dir("joints_three");
+  const shapes::Assembly a = shapes::make_assembly("base_pin_arm");
+  const auto parts = load_assembly(a, dir);
+  const auto joints = io::find_joints(parts);
+  REQUIRE(joints.size() == 2);  // the arm clears the base
+  CHECK(joints[0].symmetry.pair == LowerPair::cylindrical);
+  CHECK(joints[1].symmetry.pair == LowerPair::revolute);
+  const Chain chain = io::chain_from_joints(parts, joints);
+  REQUIRE(chain.dof() == 3);  // the cylindrical pair's rotation and slide, then the arm's rotation
+  CHECK(chain.joints[0].type == JointType::revolute);
+  CHECK(chain.joints[1].type == JointType::prismatic);
+  CHECK(chain.joints[2].type == JointType::revolute);
+  // The arm's joint is the pin–arm twist; all three share the pin's axis (z).
+  const double align = std::abs(joints[1].symmetry.twists[0].coeffs.normalized().dot(chain.joints[2].screw.coeffs.normalized()));
+  CHECK(align > 1 - 1e-9);
+  for (const Joint& j : chain.joints) CHECK(std::abs(std::abs((j.type == JointType::prismatic ? j.screw.v() : j.screw.omega()).normalized().z()) - 1) < 1e-6);
+  fs::remove_all(dir);
+}
+

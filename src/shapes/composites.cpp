@@ -319,6 +319,12 @@ Assembly build_assembly(const std::string& name, double c, const Resolution& res
     a.parts = {revolved({{0, -0.3}, {1, -0.3}, {1, 1}, {0.6, 1}, {0.2, 0}, {0, 0}}, res),
                revolved({{0, c}, {0.2, c}, {0.6, 1 + c}, {0, 1 + c}}, res)};
     a.joints = {{0, 1, truth_of(LowerPair::revolute, size)}};
+  } else if (name == "base_pin_arm") {
+    // A pin through a base and an arm (a collar 0.1 above the base), its head resting on the
+    // arm: the pin slides and turns in the base, and the arm turns on the pin.
+    a.parts = {revolved(bushing, res), revolved({{0, -1}, {0.3 - c, -1}, {0.3 - c, 1.6}, {0.6, 1.6}, {0.6, 1.8}, {0, 1.8}}, res),
+               revolved({{0.3, 1.1}, {1.5, 1.1}, {1.5, 1.6}, {0.3, 1.6}, {0.3, 1.1}}, res)};
+    a.joints = {{0, 1, truth_of(LowerPair::cylindrical, size)}, {1, 2, truth_of(LowerPair::revolute, size)}};
   } else if (name == "apart") {
     Builder s1{{}, res}, s2{{}, res};
     s1.revolve_arc("one", 0, 0, 0.5, -M_PI / 2, M_PI / 2);
@@ -334,7 +340,7 @@ Assembly build_assembly(const std::string& name, double c, const Resolution& res
 
 const std::vector<std::string>& assembly_names() {
   static const std::vector<std::string> all = {"hinge", "sleeve", "ball_in_cup", "screw_and_nut", "left_screw_and_nut", "block_on_plate",
-                                               "peg_in_hole", "cone_in_seat", "cube_in_pocket", "apart"};
+                                               "peg_in_hole", "cone_in_seat", "cube_in_pocket", "base_pin_arm", "apart"};
   return all;
 }
 

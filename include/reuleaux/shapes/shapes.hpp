@@ -112,7 +112,8 @@ struct Assembly {
 /// hinge (a pin with a head in a bushing: revolute), sleeve (a plain shaft: cylindrical),
 /// ball_in_cup (spherical), screw_and_nut and left_screw_and_nut (helical, pitch ±0.2),
 /// block_on_plate (planar), peg_in_hole (a square peg: prismatic), cone_in_seat (revolute),
-/// cube_in_pocket (rigid), apart (two spheres that do not touch: no joint). `clearance` opens the
+/// cube_in_pocket (rigid), base_pin_arm (a pin sliding and turning in a base, an arm turning on
+/// the pin: two joints), apart (two spheres that do not touch: no joint). `clearance` opens the
 /// mating surfaces by that much (radially, or along the axis for threads, cones and blocks).
 const std::vector<std::string>& assembly_names();
 Assembly make_assembly(const std::string& name, double clearance = 0, const Resolution& res = {});
