@@ -480,6 +480,15 @@ TEST_CASE("joints: JSON of schema reuleaux/joints-1, a chain that fk reads, a UR
   CHECK(none.out.find("no two parts touch") != std::string::npos);
   // One part is not a joint; a missing file is an error with status 1.
   CHECK(run("joints " + files[0]).status == 2);
+  // A 3MF of two objects (tests/data/make_stacked_3mf.py): each a part, a planar joint.
+  const Run scene = run("joints --json " + std::string(REULEAUX_SOURCE_DIR) + "/tests/data/stacked_boxes.3mf");
+  REQUIRE(scene.status == 0);
+  const json sj = json::parse(scene.out);
+  REQUIRE(sj["parts"].size() == 2);
+  CHECK(sj["parts"][0]["node"].is_string());
+  REQUIRE(sj["joints"].size() == 1);
+  CHECK(sj["joints"][0]["class"] == "planar");
+  CHECK(std::abs(sj["joints"][0]["contact_area"].get<double>() - 100) < 1);  // the block's 10 × 10 mm bottom
   CHECK(run("joints " + files[0] + " " + (dir / "missing.stl").string()).status == 1);
   fs::remove_all(dir);
 }

@@ -10,7 +10,10 @@ namespace reuleaux::cli {
 
 void add_joints(CLI::App& app, JointsCommandOptions& o) {
   auto* c = app.add_subcommand("joints", "Which lower pair touching parts form (from their mating surfaces), its range, and the chain");
-  c->add_option("PART", o.files, "Two or more meshes, one rigid part each, all in one common frame; the first is the base")->required()->expected(2, -1);
+  c->add_option("PART", o.files,
+                "Meshes, one rigid part each, all in one common frame; a scene file (glTF, COLLADA, 3MF, …) gives each node that "
+                "holds meshes as a part. Two parts or more; the first is the base")
+      ->required();
   c->add_flag("--json", o.json, "JSON (schema reuleaux/joints-1)");
   c->add_option("--chain", o.chain, "Write the serial chain (JSON that `reuleaux fk` and `ik` read) here");
   c->add_option("--urdf", o.urdf, "Write a URDF of the parts as links and the joints between them here");
@@ -32,7 +35,7 @@ int run_joints(const JointsCommandOptions& o) {
   std::vector<io::Part> parts;
   for (const std::string& f : o.files) {
     try {
-      parts.push_back(io::load_part(f, o.load));
+      for (io::Part& p : io::load_parts(f, o.load)) parts.push_back(std::move(p));
     } catch (const std::exception& e) {
       if (o.json) std::cout << report::json_line({{"schema", "reuleaux/joints-1"}, {"ok", false}, {"error", e.what()}}) << "\n";
       std::cerr << "reuleaux: " << e.what() << "\n";
@@ -42,6 +45,10 @@ int run_joints(const JointsCommandOptions& o) {
       std::cerr << "reuleaux: " << f << ": joints need meshes (a point cloud has no inside to test contact against)\n";
       return 1;
     }
+  }
+  if (parts.size() < 2) {
+    std::cerr << "reuleaux: joints need two parts or more (" << parts.size() << " read)\n";
+    return 2;
   }
   const auto joints = io::find_joints(parts, o.joints);
   if (o.json) std::cout << report::json_line(report::joints_json(parts, joints)) << "\n";

@@ -88,10 +88,14 @@ std::vector<JointFound> find_joints(const std::vector<Part>& parts, const JointO
       const SurfaceSamples a = touching_samples(parts[i].mesh, parts[j].mesh, d);
       const SurfaceSamples b = touching_samples(parts[j].mesh, parts[i].mesh, d);
       // Touching along a curve or at points leaves no area to constrain anything: not a joint.
-      if (a.size() < 3 || b.size() < 3) continue;
+      // Either side alone can show the contact (a coarse plate has no sample under the small
+      // block standing on it, while the block's whole bottom touches the plate).
+      if (std::max(a.size(), b.size()) < 3) continue;
       JointFound jf;
       jf.parent = int(i), jf.child = int(j);
-      jf.contact_area = 0.5 * (a.areas.sum() + b.areas.sum());
+      // The smaller side's: a coarse face's few samples each stand for much more area than touches.
+      const bool a_shows = a.size() >= 3, b_shows = b.size() >= 3;
+      jf.contact_area = a_shows && b_shows ? std::min(a.areas.sum(), b.areas.sum()) : a_shows ? a.areas.sum() : b.areas.sum();
       const Classification c = classify(moment_matrix(joined(a, b)), opt.classify);
       jf.symmetry = c.symmetry;
       if (jf.symmetry.pair == LowerPair::insufficient) jf.symmetry.pair = LowerPair::none;

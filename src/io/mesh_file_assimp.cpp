@@ -57,6 +57,8 @@ MeshFile read_mesh(const std::string& path, const LoadLimits& limits) {
   faces.reserve(nf);
   std::function<void(const aiNode*, const aiMatrix4x4&)> walk = [&](const aiNode* node, const aiMatrix4x4& parent) {
     const aiMatrix4x4 T = parent * node->mTransformation;
+    const int node_index = int(out.node_names.size());
+    if (node->mNumMeshes > 0) out.node_names.emplace_back(node->mName.C_Str());
     for (unsigned k = 0; k < node->mNumMeshes; ++k) {
       const aiMesh* m = scene->mMeshes[node->mMeshes[k]];
       const int base = int(verts.size());
@@ -71,6 +73,7 @@ MeshFile read_mesh(const std::string& path, const LoadLimits& limits) {
           continue;
         }
         faces.emplace_back(base + int(face.mIndices[0]), base + int(face.mIndices[1]), base + int(face.mIndices[2]));
+        out.face_node.push_back(node_index);
       }
       ++out.meshes;
     }

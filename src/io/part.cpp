@@ -135,9 +135,21 @@ bool is_supported(const std::string& path) {
   return in(mesh_extensions()) || in(cloud_extensions());
 }
 
-Part load_part(const std::string& path, const PartOptions& opt) {
-  const auto t0 = std::chrono::steady_clock::now();
+namespace {
+
+/// A file read but not yet prepared: its geometry as the reader gave it, and for scene files the
+/// node of every face.
+struct Loaded {
   Part part;
+  RawGeometry raw;
+  std::vector<std::string> nodes;
+  std::vector<int> face_node;
+};
+
+Loaded read_file(const std::string& path, const PartOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Loaded l;
+  Part& part = l.part;
   part.path = path;
   std::error_code ec;
   const auto status = fs::status(path, ec);
@@ -156,7 +168,7 @@ Part load_part(const std::string& path, const PartOptions& opt) {
     throw LoadError(path, ext.empty() ? "no file extension, so no known format" : "unknown extension '." + ext + "'");
 
   part.format = ext;
-  RawGeometry raw;
+  RawGeometry& raw = l.raw;
   if (ext == "stl" || ext == "ply" || ext == "off" || ext == "obj" || ext == "pcd" || ext == "xyz" || ext == "pwn" || ext == "txt") {
     const std::string bytes = read_bytes(path, size);
     try {
@@ -177,21 +189,72 @@ Part load_part(const std::string& path, const PartOptions& opt) {
     part.unit_in_metres = f.unit_in_metres;
     raw.vertices = std::move(f.mesh.vertices);
     raw.faces = std::move(f.mesh.faces);
+    l.nodes = std::move(f.node_names);
+    l.face_node = std::move(f.face_node);
   }
   part.load_ms = ms_since(t0);
+  return l;
+}
+
+Part prepared(Loaded&& l, const PartOptions& opt) {
+  Part& part = l.part;
+  const std::string& ext = part.format;
   const bool cloud_format = ext == "pcd" || ext == "xyz" || ext == "pwn" || ext == "txt";
-  if (cloud_format || (ext == "ply" && raw.faces.cols() == 0)) {
+  if (cloud_format || (ext == "ply" && l.raw.faces.cols() == 0)) {
     part.kind = PartKind::points;
-    prepare_cloud(part, std::move(raw), opt);
+    prepare_cloud(part, std::move(l.raw), opt);
   } else {
     part.kind = PartKind::mesh;
-    if (raw.faces.cols() == 0) throw LoadError(path, "the file holds no triangles (empty, or points and lines only)");
+    if (l.raw.faces.cols() == 0) throw LoadError(part.path, "the file holds no triangles (empty, or points and lines only)");
     TriangleMesh mesh;
-    mesh.vertices = std::move(raw.vertices);
-    mesh.faces = std::move(raw.faces);
+    mesh.vertices = std::move(l.raw.vertices);
+    mesh.faces = std::move(l.raw.faces);
     prepare_mesh(part, std::move(mesh), opt);
   }
-  return part;
+  return std::move(part);
+}
+
+}  // namespace
+
+Part load_part(const std::string& path, const PartOptions& opt) { return prepared(read_file(path, opt), opt); }
+
+std::vector<Part> load_parts(const std::string& path, const PartOptions& opt) {
+  Loaded l = read_file(path, opt);
+  std::vector<Part> out;
+  if (l.nodes.size() <= 1) {
+    out.push_back(prepared(std::move(l), opt));
+    return out;
+  }
+  for (std::size_t k = 0; k < l.nodes.size(); ++k) {
+    // The faces of node k, with the vertices they use renumbered.
+    Loaded sub;
+    sub.part = l.part;
+    sub.part.node = l.nodes[k];
+    std::vector<int> remap(std::size_t(l.raw.vertices.cols()), -1);
+    std::vector<Eigen::Vector3i> faces;
+    std::vector<Eigen::Index> used;
+    for (Eigen::Index f = 0; f < l.raw.faces.cols(); ++f) {
+      if (l.face_node[std::size_t(f)] != int(k)) continue;
+      Eigen::Vector3i t;
+      for (int c = 0; c < 3; ++c) {
+        int& r = remap[std::size_t(l.raw.faces(c, f))];
+        if (r < 0) r = int(used.size()), used.push_back(l.raw.faces(c, f));
+        t(c) = r;
+      }
+      faces.push_back(t);
+    }
+    if (faces.empty()) continue;  // a node whose meshes hold only points or lines
+    sub.raw.vertices.resize(3, Eigen::Index(used.size()));
+    for (std::size_t i = 0; i < used.size(); ++i) sub.raw.vertices.col(Eigen::Index(i)) = l.raw.vertices.col(used[i]);
+    sub.raw.faces.resize(3, Eigen::Index(faces.size()));
+    for (std::size_t i = 0; i < faces.size(); ++i) sub.raw.faces.col(Eigen::Index(i)) = faces[i];
+    try {
+      out.push_back(prepared(std::move(sub), opt));
+    } catch (const LoadError& e) {
+      throw LoadError(path, "node '" + l.nodes[k] + "': " + std::string(e.what()).substr(path.size() + 2));
+    }
+  }
+  return out;
 }
 
 Analysis analyze_part(const Part& part, const AnalysisOptions& options, double* analysis_ms) {

@@ -43,6 +43,10 @@ struct Writer {
     w.value(f.unit_in_metres ? *f.unit_in_metres : std::nan(""));
     w.bytes(f.mesh.vertices.data(), sizeof(double) * std::size_t(f.mesh.vertices.size()));
     w.bytes(f.mesh.faces.data(), sizeof(int) * std::size_t(f.mesh.faces.size()));
+    // The parts: node count, each name as length and bytes, then the node of every face.
+    w.value(std::uint64_t(f.node_names.size()));
+    for (const std::string& n : f.node_names) w.value(std::uint64_t(n.size())), w.bytes(n.data(), n.size());
+    w.bytes(f.face_node.data(), sizeof(int) * f.face_node.size());
   } catch (const LoadError& e) {
     // The reason without the "path: " prefix, which the parent adds again.
     const std::string what = e.what();
@@ -135,7 +139,7 @@ MeshFile read_mesh_isolated(const std::string& path, const LoadLimits& limits, d
   const char* p = msg.data() + 1;
   std::memcpy(&nv, p, 8), std::memcpy(&nf, p + 8, 8), std::memcpy(&meshes, p + 16, 8), std::memcpy(&non_tri, p + 24, 8);
   std::memcpy(&unit, p + 32, 8);
-  if (nv > limits.max_elements || nf > limits.max_elements || msg.size() != head + 24 * nv + 12 * nf)
+  if (nv > limits.max_elements || nf > limits.max_elements || msg.size() < head + 24 * nv + 12 * nf + 8)
     throw LoadError(path, reader_name(path) + " sent a malformed result");
   MeshFile f;
   f.format = path.substr(path.rfind('.') + 1);
@@ -149,6 +153,29 @@ MeshFile read_mesh_isolated(const std::string& path, const LoadLimits& limits, d
   // The child read the indices from assimp; check them here, where a bad one would be used.
   if (nf > 0 && (f.mesh.faces.minCoeff() < 0 || f.mesh.faces.maxCoeff() >= Eigen::Index(nv)))
     throw LoadError(path, reader_name(path) + " returned a face index out of range");
+  // The parts, every length checked against what is left before it is used.
+  std::size_t at = head + 24 * nv + 12 * nf;
+  auto take = [&](std::size_t n) {
+    if (msg.size() - at < n) throw LoadError(path, reader_name(path) + " sent a malformed result");
+    const char* q = msg.data() + at;
+    at += n;
+    return q;
+  };
+  std::uint64_t nodes = 0;
+  std::memcpy(&nodes, take(8), 8);
+  if (nodes > nf) throw LoadError(path, reader_name(path) + " sent a malformed result");
+  for (std::uint64_t k = 0; k < nodes; ++k) {
+    std::uint64_t len = 0;
+    std::memcpy(&len, take(8), 8);
+    if (len > msg.size()) throw LoadError(path, reader_name(path) + " sent a malformed result");
+    const char* q = take(std::size_t(len));
+    f.node_names.emplace_back(q, std::size_t(len));
+  }
+  f.face_node.resize(std::size_t(nf));
+  if (nf > 0) std::memcpy(f.face_node.data(), take(4 * std::size_t(nf)), 4 * std::size_t(nf));
+  if (at != msg.size()) throw LoadError(path, reader_name(path) + " sent a malformed result");
+  for (int n : f.face_node)
+    if (n < 0 || std::uint64_t(n) >= nodes) throw LoadError(path, reader_name(path) + " returned a node index out of range");
   return f;
 }
 

@@ -273,7 +273,7 @@ std::string labels_path(const std::string& folder, const std::string& file) {
 json joints_json(const std::vector<io::Part>& parts, const std::vector<io::JointFound>& joints) {
   json j = {{"schema", "reuleaux/joints-1"}, {"ok", true}};
   json ps = json::array();
-  for (const io::Part& p : parts) ps.push_back({{"file", p.path}, {"node", nullptr}});
+  for (const io::Part& p : parts) ps.push_back({{"file", p.path}, {"node", p.node.empty() ? json(nullptr) : json(p.node)}});
   j["parts"] = ps;
   json js = json::array();
   for (const io::JointFound& f : joints) {
@@ -293,7 +293,8 @@ json joints_json(const std::vector<io::Part>& parts, const std::vector<io::Joint
 
 std::string joints_text(const std::vector<io::Part>& parts, const std::vector<io::JointFound>& joints) {
   std::ostringstream o;
-  for (std::size_t i = 0; i < parts.size(); ++i) o << "part " << i << ": " << parts[i].path << "\n";
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    o << "part " << i << ": " << parts[i].path << (parts[i].node.empty() ? "" : " (node '" + parts[i].node + "')") << "\n";
   if (joints.empty()) o << "no two parts touch (see --contact-distance)\n";
   for (const io::JointFound& f : joints) {
     const Symmetry& s = f.symmetry;

@@ -34,7 +34,7 @@ struct Range {
 struct JointFound {
   int parent = 0, child = 0;  ///< part indices; the child moves relative to the parent
   Symmetry symmetry;          ///< of the contact surfaces; LowerPair::none means rigid
-  double contact_area = 0;    ///< mean of the two sides' contact areas
+  double contact_area = 0;    ///< the smaller of the two sides' contact areas (the one side's, when the other's samples miss it)
   std::optional<Range> range; ///< 1-dof joints whose parts are closed
   const char* joint_class() const { return symmetry.pair == LowerPair::none ? "rigid" : to_string(symmetry.pair); }
 };

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace reuleaux::io {
 
@@ -15,6 +16,10 @@ struct MeshFile {
   std::size_t meshes = 0;        ///< meshes merged
   std::size_t non_triangles = 0; ///< point and line primitives skipped
   std::optional<double> unit_in_metres;  ///< when the file states its unit
+  /// The scene nodes that hold meshes, in the order met, and the node of every face: the parts of
+  /// an assembly stored in one file (glTF, COLLADA, 3MF objects).
+  std::vector<std::string> node_names;
+  std::vector<int> face_node;
 };
 
 /// Reads the scene formats assimp imports (glTF/GLB, 3MF, COLLADA, FBX, 3DS, AMF, …; the simple

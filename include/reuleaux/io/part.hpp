@@ -34,6 +34,7 @@ const char* to_string(NormalSource n);
 
 struct Part {
   std::string path;
+  std::string node;    ///< the scene node, for a part read by load_parts from a file of several
   PartKind kind = PartKind::mesh;
   std::string format;  ///< lower-case extension
   TriangleMesh mesh;       ///< meshes: welded, cleaned, with normals for the chosen mode
@@ -61,6 +62,11 @@ bool is_supported(const std::string& path);
 /// missing or unreadable file, unknown extension, over the limits, a header that declares more
 /// data than the file holds, truncated data, no triangles or points, all points identical.
 Part load_part(const std::string& path, const PartOptions& options = {});
+
+/// The parts of an assembly stored in one file: every scene node that holds meshes (glTF, COLLADA,
+/// 3MF objects, … with node transforms applied) as a part of its own; any other file is one part.
+/// Throws LoadError as load_part does.
+std::vector<Part> load_parts(const std::string& path, const PartOptions& options = {});
 
 /// The engine on a loaded part; the finite-motion check measures distances with CGAL's AABB tree
 /// (meshes) or the k-d tree of the samples (clouds). `analysis_ms` receives the time taken.
