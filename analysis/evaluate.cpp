@@ -83,22 +83,13 @@ SurfaceSamples partial(const SurfaceSamples& s, int cuts, std::mt19937_64& rng) 
   const Eigen::Vector3d c = s.points.rowwise().mean();
   std::vector<Eigen::Vector3d> dirs;
   for (int i = 0; i < cuts; ++i) dirs.push_back(Eigen::Vector3d(N(rng), N(rng), N(rng)).normalized());
-  SurfaceSamples out;
   std::vector<Eigen::Index> keep;
   for (Eigen::Index i = 0; i < s.points.cols(); ++i) {
     bool in = true;
     for (const auto& d : dirs) in = in && (s.points.col(i) - c).dot(d) > 0;
     if (in) keep.push_back(i);
   }
-  out.points.resize(3, Eigen::Index(keep.size()));
-  out.normals.resize(3, Eigen::Index(keep.size()));
-  out.areas.resize(Eigen::Index(keep.size()));
-  for (std::size_t k = 0; k < keep.size(); ++k) {
-    out.points.col(Eigen::Index(k)) = s.points.col(keep[k]);
-    out.normals.col(Eigen::Index(k)) = s.normals.col(keep[k]);
-    out.areas(Eigen::Index(k)) = s.areas(keep[k]);
-  }
-  return out;
+  return s.select(keep);
 }
 
 /// A simple SVG line chart: one polyline per series over shared x positions.

@@ -99,19 +99,12 @@ Score score(const shapes::Composite& c, const std::vector<int>& truth, const std
 
 /// Points drawn by area with the piece of each, and σ of Gaussian noise.
 SurfaceSamples sample_pieces(const shapes::Composite& c, std::size_t n, double sigma, std::mt19937_64& rng, std::vector<int>& piece) {
-  const AreaSampler sampler(c.mesh);
-  std::normal_distribution<double> N(0, 1);
-  SurfaceSamples s;
-  s.points.resize(3, Eigen::Index(n));
-  s.normals.resize(3, Eigen::Index(n));
-  s.areas = Eigen::VectorXd::Constant(Eigen::Index(n), sampler.area() / double(n));
-  piece.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const SurfacePoint p = sampler.draw(rng);
-    s.points.col(Eigen::Index(i)) = point_at(c.mesh, p) + sigma * Eigen::Vector3d(N(rng), N(rng), N(rng));
-    s.normals.col(Eigen::Index(i)) = normal_at(c.mesh, p);
-    piece[i] = c.face_piece[std::size_t(p.face)];
-  }
+  shapes::Shape whole;
+  whole.mesh = c.mesh;
+  std::vector<Eigen::Index> faces;
+  SurfaceSamples s = shapes::sample(whole, n, sigma, rng, &faces);
+  piece.clear();
+  for (Eigen::Index f : faces) piece.push_back(c.face_piece[std::size_t(f)]);
   return s;
 }
 

@@ -84,9 +84,7 @@ std::vector<Primitive> cgal_region_growing_segments(const SurfaceSamples& s, std
     for (std::size_t i = 0; i < s.size(); ++i)
       if (labels[i] < 0) left.push_back(i);
     if (left.size() < 20) return;
-    Pwns pts;
-    for (std::size_t i : left) pts.push_back({Kernel::Point_3(s.points(0, Eigen::Index(i)), s.points(1, Eigen::Index(i)), s.points(2, Eigen::Index(i))),
-                                              Kernel::Vector_3(s.normals(0, Eigen::Index(i)), s.normals(1, Eigen::Index(i)), s.normals(2, Eigen::Index(i)))});
+    const Pwns pts = to_pwns(s.select(std::vector<Eigen::Index>(left.begin(), left.end())));
     SD::K_neighbor_query<Kernel, Pwns, PointMap> neighbours(pts, 12);
     auto region = make_region(pts);
     CGAL::Shape_detection::Region_growing<Pwns, decltype(neighbours), decltype(region)> rg(pts, neighbours, region);
@@ -109,13 +107,7 @@ std::vector<Primitive> cgal_region_growing_segments(const SurfaceSamples& s, std
 
 Primitive cgal_ransac(const SurfaceSamples& s) {
   const auto t0 = std::chrono::steady_clock::now();
-  Pwns pts;
-  pts.reserve(s.size());
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const auto p = s.points.col(Eigen::Index(i));
-    const auto n = s.normals.col(Eigen::Index(i));
-    pts.emplace_back(Kernel::Point_3(p.x(), p.y(), p.z()), Kernel::Vector_3(n.x(), n.y(), n.z()));
-  }
+  Pwns pts = to_pwns(s);
   Ransac ransac;
   ransac.set_input(pts);
   ransac.add_shape_factory<CGAL::Shape_detection::Plane<Traits>>();

@@ -137,19 +137,16 @@ TEST_CASE("composite parts as noisy clouds, estimated normals: the large pieces 
   std::mt19937_64 gen(5);
   for (const char* name : {"stepped_shaft", "nut", "box_with_pins", "capped_extrusion", "cone_on_cylinder"}) {
     const shapes::Composite c = shapes::place(shapes::make_composite(name), test::random_motion(rng), 5.0);
-    const AreaSampler sampler(c.mesh);
     const std::size_t n = 40000;
-    Eigen::Matrix3Xd points(3, Eigen::Index(n));
-    std::vector<int> truth(n);
-    std::normal_distribution<double> N(0, 0.002 * c.size);
-    for (std::size_t i = 0; i < n; ++i) {
-      const SurfacePoint p = sampler.draw(gen);
-      points.col(Eigen::Index(i)) = point_at(c.mesh, p) + Eigen::Vector3d(N(gen), N(gen), N(gen));
-      truth[i] = c.face_piece[std::size_t(p.face)];
-    }
+    shapes::Shape whole;
+    whole.mesh = c.mesh;
+    std::vector<Eigen::Index> faces;
+    const SurfaceSamples raw = shapes::sample(whole, n, 0.002 * c.size, gen, &faces);
+    std::vector<int> truth;
+    for (Eigen::Index f : faces) truth.push_back(c.face_piece[std::size_t(f)]);
     io::Part cloud;
     cloud.kind = io::PartKind::points;
-    cloud.samples = io::estimate_normals(points);
+    cloud.samples = io::estimate_normals(raw.points);
     REQUIRE(cloud.samples.size() == n);
     const Segmentation s = io::segment_part(cloud, {}, 40);
     const std::vector<double> area(n, 1.0);

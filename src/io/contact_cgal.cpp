@@ -3,54 +3,19 @@
 #include <reuleaux/geometry/mesh.hpp>
 #include <reuleaux/symmetry/moment_matrix.hpp>
 
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
-#include <CGAL/Simple_cartesian.h>
+#include "triangle_tree_cgal.hpp"
 
 #include <cmath>
 #include <memory>
 #include <vector>
 
 namespace reuleaux::io {
-namespace {
 
-using K = CGAL::Simple_cartesian<double>;
-using Triangle = K::Triangle_3;
-using Iterator = std::vector<Triangle>::const_iterator;
-using Primitive = CGAL::AABB_triangle_primitive<K, Iterator>;
-using Traits = CGAL::AABB_traits<K, Primitive>;
-using Tree = CGAL::AABB_tree<Traits>;
-
-struct Index {
-  std::vector<Triangle> triangles;  // must outlive the tree, which refers to it
-  std::vector<Eigen::Vector3d> normals;
-  Tree tree;
-};
-
-std::shared_ptr<Index> index_of(const TriangleMesh& mesh) {
-  auto index = std::make_shared<Index>();
-  auto P = [&](int v) { return K::Point_3(mesh.vertices(0, v), mesh.vertices(1, v), mesh.vertices(2, v)); };
-  for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f) {
-    const Triangle t(P(mesh.faces(0, f)), P(mesh.faces(1, f)), P(mesh.faces(2, f)));
-    if (t.is_degenerate()) continue;
-    index->triangles.push_back(t);
-    const Eigen::Vector3d a = mesh.vertices.col(mesh.faces(0, f)), b = mesh.vertices.col(mesh.faces(1, f)), c = mesh.vertices.col(mesh.faces(2, f));
-    index->normals.push_back((b - a).cross(c - a).normalized());
-  }
-  if (index->triangles.empty()) return nullptr;
-  index->tree.insert(index->triangles.cbegin(), index->triangles.cend());
-  index->tree.build();
-  index->tree.accelerate_distance_queries();
-  return index;
-}
-
-}  // namespace
+using detail::K;
 
 SurfaceSamples touching_samples(const TriangleMesh& mesh, const TriangleMesh& other, double distance) {
-  SurfaceSamples out;
-  const auto index = index_of(other);
-  if (!index) return out;
+  const auto index = detail::triangle_tree(other);
+  if (!index) return {};
   std::vector<Eigen::Index> face_of;
   const SurfaceSamples s = quadrature_samples(mesh, &face_of);
   // Faces near the other part at all: their box grown by the distance meets one of its faces.
@@ -76,20 +41,12 @@ SurfaceSamples touching_samples(const TriangleMesh& mesh, const TriangleMesh& ot
   std::vector<Eigen::Index> keep;
   for (Eigen::Index i = 0; i < s.points.cols(); ++i)
     if (touches[std::size_t(i)]) keep.push_back(i);
-  out.points.resize(3, Eigen::Index(keep.size()));
-  out.normals.resize(3, Eigen::Index(keep.size()));
-  out.areas.resize(Eigen::Index(keep.size()));
-  for (std::size_t k = 0; k < keep.size(); ++k) {
-    out.points.col(Eigen::Index(k)) = s.points.col(keep[k]);
-    out.normals.col(Eigen::Index(k)) = s.normals.col(keep[k]);
-    out.areas(Eigen::Index(k)) = s.areas(keep[k]);
-  }
-  return out;
+  return s.select(keep);
 }
 
 std::function<Eigen::VectorXd(const Eigen::Matrix3Xd&)> penetration_depth(const TriangleMesh& closed) {
   if (!is_closed(closed)) return {};
-  const auto index = index_of(closed);
+  const auto index = detail::triangle_tree(closed);
   if (!index) return {};
   return [index](const Eigen::Matrix3Xd& q) {
     // Inside by the parity of ray crossings, voted over three rays in directions no part is

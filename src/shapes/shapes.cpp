@@ -299,9 +299,10 @@ Shape place(const Shape& s, const SE3<double>& g, double scale) {
   return out;
 }
 
-SurfaceSamples sample(const Shape& s, std::size_t count, double noise, std::mt19937_64& rng) {
+SurfaceSamples sample(const Shape& s, std::size_t count, double noise, std::mt19937_64& rng, std::vector<Eigen::Index>* faces) {
   const AreaSampler sampler(s.mesh);
   std::normal_distribution<double> N(0, 1);
+  if (faces) faces->clear();
   SurfaceSamples out;
   out.points.resize(3, Eigen::Index(count));
   out.normals.resize(3, Eigen::Index(count));
@@ -310,6 +311,7 @@ SurfaceSamples sample(const Shape& s, std::size_t count, double noise, std::mt19
     const SurfacePoint p = sampler.draw(rng);
     out.points.col(Eigen::Index(i)) = point_at(s.mesh, p) + noise * Vec3(N(rng), N(rng), N(rng));
     out.normals.col(Eigen::Index(i)) = normal_at(s.mesh, p);
+    if (faces) faces->push_back(p.face);
   }
   return out;
 }

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <cstddef>
+#include <vector>
 
 namespace reuleaux {
 
@@ -23,6 +24,21 @@ struct SurfaceSamples {
   double position_noise = 0;
 
   std::size_t size() const { return std::size_t(points.cols()); }
+  /// The samples at `indices`, in that order, every per-sample field kept.
+  SurfaceSamples select(const std::vector<Eigen::Index>& indices) const {
+    SurfaceSamples out;
+    const auto n = Eigen::Index(indices.size());
+    out.points.resize(3, n), out.normals.resize(3, n), out.areas.resize(n);
+    const bool variance = normal_variance.size() == points.cols();
+    if (variance) out.normal_variance.resize(n);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const Eigen::Index i = indices[std::size_t(k)];
+      out.points.col(k) = points.col(i), out.normals.col(k) = normals.col(i), out.areas(k) = areas(i);
+      if (variance) out.normal_variance(k) = normal_variance(i);
+    }
+    out.position_noise = position_noise;
+    return out;
+  }
   /// Keeps the first n samples of every per-sample field (filters compact in place, then cut).
   void truncate(Eigen::Index n) {
     points.conservativeResize(3, n);

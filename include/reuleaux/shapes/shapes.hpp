@@ -57,7 +57,9 @@ Shape place(const Shape& s, const SE3<double>& g, double scale);
 
 /// `count` points drawn uniformly by area with their exact (interpolated) normals and equal
 /// area weights; `position_noise` (input units, per coordinate, Gaussian) is added to the points.
-SurfaceSamples sample(const Shape& s, std::size_t count, double position_noise, std::mt19937_64& rng);
+/// `faces`, when given, receives the face each point was drawn on.
+SurfaceSamples sample(const Shape& s, std::size_t count, double position_noise, std::mt19937_64& rng,
+                      std::vector<Eigen::Index>* faces = nullptr);
 
 /// The truth of a shape with respect to a classified Symmetry: angle between axes (deg, for
 /// revolute/helical/cylindrical/prismatic/planar), offset of the axis, centre or plane relative to
