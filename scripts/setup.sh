@@ -8,7 +8,7 @@ set -euo pipefail
 packages=(
   g++ cmake make ninja-build git pkg-config python3
   libeigen3-dev libcgal-dev libassimp-dev libpcl-dev coinor-libipopt-dev catch2
-  nlohmann-json3-dev libcli11-dev
+  nlohmann-json3-dev libcli11-dev libnanoflann-dev
   liborocos-kdl-dev liburdfdom-dev
 )
 case "${1:-}" in

@@ -1,6 +1,11 @@
 find_package(Catch2 2.13 REQUIRED)
 include(Catch)
 
+# PCL's covariance sampling, the independent registration test (shared with analysis/).
+add_library(reuleaux_peer_covariance STATIC ${PROJECT_SOURCE_DIR}/analysis/peer_covariance_pcl.cpp)
+target_include_directories(reuleaux_peer_covariance PUBLIC ${PROJECT_SOURCE_DIR}/analysis)
+target_link_libraries(reuleaux_peer_covariance PUBLIC reuleaux_core PRIVATE reuleaux_pcl_deps)
+
 add_executable(reuleaux_tests
   main.cpp
   test_lie.cpp
@@ -15,11 +20,13 @@ add_executable(reuleaux_tests
   test_grasp.cpp
   test_patches.cpp
   test_joints.cpp
+  test_visibility.cpp
 )
 find_package(nlohmann_json 3 REQUIRED)
 find_package(orocos_kdl REQUIRED)  # the independent implementation the kinematics are checked against
 target_include_directories(reuleaux_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(reuleaux_tests PRIVATE reuleaux_io reuleaux_shapes reuleaux_robot reuleaux_kinematics_ipopt reuleaux_grasp_cgal reuleaux_grasp_ipopt ${orocos_kdl_LIBRARIES} nlohmann_json::nlohmann_json Catch2::Catch2 reuleaux_warnings)
+target_link_libraries(reuleaux_tests PRIVATE reuleaux_io reuleaux_shapes reuleaux_robot reuleaux_kinematics_ipopt reuleaux_grasp_cgal reuleaux_grasp_ipopt ${orocos_kdl_LIBRARIES} nlohmann_json::nlohmann_json Catch2::Catch2 reuleaux_warnings
+                      reuleaux_peer_covariance)
 add_dependencies(reuleaux_tests reuleaux)  # the end-to-end tests run the program
 target_include_directories(reuleaux_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(reuleaux_tests PRIVATE REULEAUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

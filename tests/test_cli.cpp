@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <reuleaux/io/part.hpp>
+#include <reuleaux/io/visibility.hpp>
 #include <reuleaux/io/write.hpp>
 #include <reuleaux/shapes/shapes.hpp>
 
@@ -490,5 +491,85 @@ TEST_CASE("joints: JSON of schema reuleaux/joints-1, a chain that fk reads, a UR
   CHECK(sj["joints"][0]["class"] == "planar");
   CHECK(std::abs(sj["joints"][0]["contact_area"].get<double>() - 100) < 1);  // the block's 10 × 10 mm bottom
   CHECK(run("joints " + files[0] + " " + (dir / "missing.stl").string()).status == 1);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("visibility: JSON of schema reuleaux/visibility-1 matching the library, plans, scans, and clean usage errors", "[cli][visibility]") {
+  const fs::path dir = reuleaux::test::temp_dir("cli_visibility");
+  const std::string box = (dir / "box.obj").string();
+  reuleaux::io::write_obj(box, reuleaux::shapes::make("box").mesh);  // 2 × 1.4 × 1, centred
+  const Run r = run("visibility --json " + box + " --view 0,0,6 --view 4,3,5");
+  REQUIRE(r.status == 0);
+  const json j = json::parse(r.out);
+  CHECK(j["schema"] == "reuleaux/visibility-1");
+  CHECK(j["ok"] == true);
+  REQUIRE(j["views"].size() == 2);
+  const json& face = j["views"][0];
+  CHECK(face["symmetry"]["class"] == "planar");
+  CHECK(face["invisible_motions"].size() == 3);
+  CHECK(face["registration"]["verdict"] == "degenerate");
+  CHECK(face["registration"]["degenerate_motions"].size() == 3);
+  CHECK(std::abs(face["visible_area_fraction"].get<double>() - 2.8 / 12.4) < 1e-9);
+  CHECK(face["spectrum"].size() == 6);
+  CHECK(face["eye"] == json::array({0.0, 0.0, 6.0}));
+  // The target defaults to the centroid of the (centred) box.
+  CHECK(std::abs(face["target"][2].get<double>()) < 1e-9);
+  CHECK(j["views"][1]["symmetry"]["class"] == "none");
+  CHECK(j["views"][1]["registration"]["verdict"] == "well-conditioned");
+  CHECK(j["combined"]["eyes"].size() == 2);
+  CHECK(j["combined"]["symmetry"]["class"] == "none");
+  CHECK(j["plan"].is_null());
+  // The same numbers as the library on the loaded file.
+  reuleaux::io::VisibilityRequest req;
+  reuleaux::io::Camera c;
+  c.eye = Eigen::Vector3d(4, 3, 5);
+  req.views = {c};
+  const reuleaux::io::VisibilityReport lib = reuleaux::io::analyze_views(reuleaux::io::load_part(box), req);
+  for (int i = 0; i < 6; ++i)
+    CHECK(j["views"][1]["spectrum"][std::size_t(i)].get<double>() == Approx(lib.views[0].analysis.classification.spectrum.rms_angle()(i)).margin(1e-9));
+
+  const Run plan = run("visibility --json " + box + " --plan 2 --candidates 30");
+  REQUIRE(plan.status == 0);
+  const json p = json::parse(plan.out);
+  CHECK(p["plan"]["eyes"].size() == 2);
+  CHECK(p["plan"]["unrevealable"]["class"] == "none");
+  CHECK(p["plan"]["combined"]["symmetry"]["class"] == "none");
+  CHECK(p["plan"]["smallest"].get<double>() <= p["plan"]["all_candidates"].get<double>() + 1e-12);
+  CHECK(run("visibility " + box + " --view 0,0,6").out.find("registration: degenerate") != std::string::npos);
+
+  // A scan is one view: the points as seen (the upper half of a sphere: still spherical).
+  reuleaux::shapes::Shape sphere = reuleaux::shapes::make("sphere");
+  std::mt19937_64 rng(5);
+  reuleaux::SurfaceSamples s = reuleaux::shapes::sample(sphere, 6000, 0, rng);
+  std::vector<Eigen::Index> upper;
+  for (Eigen::Index i = 0; i < s.points.cols(); ++i)
+    if (s.points(2, i) > 0.3) upper.push_back(i);
+  const std::string cap = (dir / "cap.xyz").string();
+  reuleaux::io::write_xyz(cap, s.select(upper), true);
+  const Run scan = run("visibility --json " + cap);
+  REQUIRE(scan.status == 0);
+  const json sj = json::parse(scan.out);
+  CHECK(sj["views"][0]["symmetry"]["class"] == "spherical");
+  CHECK(sj["views"][0]["eye"].is_null());
+  CHECK(sj["views"][0]["check"]["ran"] == true);
+  CHECK(run("visibility " + cap + " --plan 2").status == 2);
+
+  // From inside the box nothing is seen: a clean answer, not an error.
+  const Run inside = run("visibility --json " + box + " --view 0,0,0");
+  REQUIRE(inside.status == 0);
+  const json ij = json::parse(inside.out);
+  CHECK(ij["views"][0]["visible_area_fraction"] == 0.0);
+  CHECK(ij["views"][0]["symmetry"]["class"] == "insufficient");
+  CHECK(ij["views"][0]["registration"]["verdict"] == "unknown");
+
+  CHECK(run("visibility " + box).status == 2);                           // no view
+  CHECK(run("visibility " + box + " --view nan,0,1").status == 2);       // not finite
+  CHECK(run("visibility " + box + " --view 1,2").status == 2);           // not a point
+  CHECK(run("visibility " + box + " --view 1,2,x").status == 2);         // not a number
+  CHECK(run("visibility " + box + " --view 0,0,6,0,0,0,0").status == 2); // zero quaternion
+  const Run missing = run("visibility --json " + (dir / "missing.stl").string() + " --view 0,0,6");
+  CHECK(missing.status == 1);
+  CHECK(json::parse(missing.out)["ok"] == false);
+  CHECK(run("visibility --help").out.find("--plan") != std::string::npos);
   fs::remove_all(dir);
 }

@@ -22,7 +22,7 @@ std::vector<double> numbers(const std::string& s, const std::string& what) {
   return v;
 }
 
-void add_pipeline_options(CLI::App* app, io::PipelineOptions& o) {
+void add_pipeline_options(CLI::App* app, io::PipelineOptions& o, bool patches) {
   app->add_option("--tolerance", o.analysis.classify.tolerance,
                   "A motion whose noise-corrected RMS angle sqrt(λ) between velocity and tangent plane is below this "
                   "is a symmetry, in radians")
@@ -45,6 +45,13 @@ void add_pipeline_options(CLI::App* app, io::PipelineOptions& o) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   app->add_flag_callback("--no-check", [&o] { o.analysis.check.enabled = false; }, "Skip the finite-motion check of claimed symmetries");
+  if (patches) add_patch_options(app, o);
+  app->add_option("--max-elements", o.load.limits.max_elements, "Refuse files that declare more vertices, faces or points than this")
+      ->capture_default_str();
+  app->add_option("--max-bytes", o.load.limits.max_file_bytes, "Refuse files larger than this many bytes")->capture_default_str();
+}
+
+void add_patch_options(CLI::App* app, io::PipelineOptions& o) {
   app->add_flag("--patches", o.patches,
                 "Also segment the surface into patches, each with its own symmetry (plane, cylinder, cone, torus, "
                 "thread flank…), and group them into features (coaxial, coplanar, thread, prism, circular pattern)");
@@ -52,9 +59,6 @@ void add_pipeline_options(CLI::App* app, io::PipelineOptions& o) {
                   "With --patches: patches smaller than this fraction of the area are folded into a neighbour")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.5));
-  app->add_option("--max-elements", o.load.limits.max_elements, "Refuse files that declare more vertices, faces or points than this")
-      ->capture_default_str();
-  app->add_option("--max-bytes", o.load.limits.max_file_bytes, "Refuse files larger than this many bytes")->capture_default_str();
 }
 
 }  // namespace reuleaux::cli

@@ -4,6 +4,7 @@
 #include "grasp_command.hpp"
 #include "joints_command.hpp"
 #include "kinematics_commands.hpp"
+#include "visibility_command.hpp"
 
 #include <reuleaux/report/format.hpp>
 #include <reuleaux/report/report.hpp>
@@ -26,7 +27,8 @@ int main(int argc, char** argv) {
              "  reuleaux batch meshes/ --out results.jsonl --csv summary.csv --jobs 2\n"
              "  reuleaux fk tests/data/ur5.urdf --q 0,-1.57,1.57,0,0,0\n"
              "  reuleaux ik tests/data/ur5.urdf --pose 0.4,0.1,0.3,0,1,0,0 --json\n"
-             "  reuleaux joints bushing.stl pin.stl --chain hinge.json\n\n"
+             "  reuleaux joints bushing.stl pin.stl --chain hinge.json\n"
+             "  reuleaux visibility box.stl --view 0,0,5 --plan 3\n\n"
              "Lengths are in the file's own units; angles in radians unless named in degrees.");
 
   io::PipelineOptions analyze_options, batch_options;
@@ -84,6 +86,8 @@ int main(int argc, char** argv) {
   cli::add_grasp(app, grasp_opt);
   cli::JointsCommandOptions joints_opt;
   cli::add_joints(app, joints_opt);
+  cli::VisibilityCommandOptions visibility_opt;
+  cli::add_visibility(app, visibility_opt);
 
   try {
     app.parse(argc, argv);
@@ -96,6 +100,7 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("ik")) return cli::run_ik(ik_opt);
   if (app.got_subcommand("grasp")) return cli::run_grasp(grasp_opt);
   if (app.got_subcommand("joints")) return cli::run_joints(joints_opt);
+  if (app.got_subcommand("visibility")) return cli::run_visibility(visibility_opt);
   if (analyze->parsed()) {
     int status = 0;
     if (!patch_labels.empty()) analyze_options.patches = true;

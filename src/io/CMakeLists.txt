@@ -26,17 +26,25 @@ if(OpenMP_CXX_FOUND)
   target_link_libraries(reuleaux_io_pcl PRIVATE OpenMP::OpenMP_CXX)
 endif()
 
+# nanoflann (header-only): the k-d tree of nearest-sample queries.
+find_package(nanoflann REQUIRED)
+add_library(reuleaux_io_kdtree STATIC point_tree_nanoflann.cpp)
+target_link_libraries(reuleaux_io_kdtree PUBLIC reuleaux_symmetry PRIVATE nanoflann::nanoflann reuleaux_warnings)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(reuleaux_io_kdtree PRIVATE OpenMP::OpenMP_CXX)
+endif()
+
 # CGAL: the AABB-tree distance to a mesh for the finite-motion check.
 find_package(CGAL REQUIRED)
-add_library(reuleaux_io_cgal STATIC mesh_distance_cgal.cpp contact_cgal.cpp)
+add_library(reuleaux_io_cgal STATIC mesh_distance_cgal.cpp contact_cgal.cpp visibility_cgal.cpp)
 target_link_libraries(reuleaux_io_cgal PUBLIC reuleaux_symmetry PRIVATE CGAL::CGAL reuleaux_warnings)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(reuleaux_io_cgal PRIVATE OpenMP::OpenMP_CXX)
 endif()
 
 # The loader: files to parts ready for the engine, and the writers.
-add_library(reuleaux_io STATIC part.cpp part_patches.cpp joints.cpp pipeline.cpp sandbox.cpp write.cpp)
-target_link_libraries(reuleaux_io PUBLIC reuleaux_core reuleaux_formats reuleaux_io_assimp reuleaux_io_pcl reuleaux_io_cgal
+add_library(reuleaux_io STATIC part.cpp part_patches.cpp joints.cpp pipeline.cpp sandbox.cpp visibility.cpp write.cpp)
+target_link_libraries(reuleaux_io PUBLIC reuleaux_core reuleaux_formats reuleaux_io_assimp reuleaux_io_pcl reuleaux_io_kdtree reuleaux_io_cgal
                       PRIVATE reuleaux_warnings)
 
 # urdfdom and JSON chains: robots for the kinematics.

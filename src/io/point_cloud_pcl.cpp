@@ -185,35 +185,4 @@ void write_pcd(const std::string& path, const Eigen::Matrix3Xd& points, const Ei
   if (rc != 0) throw std::runtime_error(path + ": PCL could not write the PCD");
 }
 
-SurfaceDistance sample_distance(const SurfaceSamples& samples) {
-  auto cloud = to_pcl(samples.points);
-  auto tree = std::make_shared<pcl::KdTreeFLANN<pcl::PointXYZ>>();
-  tree->setInputCloud(cloud);
-  auto pts = std::make_shared<Eigen::Matrix3Xd>(samples.points);
-  auto nrm = std::make_shared<Eigen::Matrix3Xd>(samples.normals);
-  // Radius of each sample's share of the surface: sqrt(a / π).
-  auto reach = std::make_shared<Eigen::VectorXd>((samples.areas / M_PI).cwiseSqrt());
-  return [tree, pts, nrm, reach](const Eigen::Matrix3Xd& q) {
-    Eigen::VectorXd d(q.cols());
-    std::vector<int> idx(1);
-    std::vector<float> d2(1);
-    for (Eigen::Index i = 0; i < q.cols(); ++i) {
-      const pcl::PointXYZ p(float(q(0, i)), float(q(1, i)), float(q(2, i)));
-      // A query moved out of single precision (by a wild twist) is nowhere near the surface, and
-      // FLANN asserts on non-finite queries.
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || tree->nearestKSearch(p, 1, idx, d2) < 1) {
-        d(i) = std::numeric_limits<double>::infinity();
-        continue;
-      }
-      const Eigen::Index j = idx[0];
-      const Eigen::Vector3d r = q.col(i) - pts->col(j);
-      const double normal = nrm->col(j).dot(r);
-      const double tangent = (r - normal * nrm->col(j)).norm();
-      const double beyond = std::max(0.0, tangent - 2 * (*reach)(j));
-      d(i) = std::sqrt(normal * normal + beyond * beyond);
-    }
-    return d;
-  };
-}
-
 }  // namespace reuleaux::io

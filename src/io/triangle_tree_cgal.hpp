@@ -26,9 +26,9 @@ struct TriangleTree {
   Tree tree;
 };
 
-/// The tree over the mesh's non-degenerate faces, built and with distance queries accelerated;
-/// null when no face is left.
-inline std::shared_ptr<TriangleTree> triangle_tree(const TriangleMesh& mesh) {
+/// The tree over the mesh's non-degenerate faces, built, and with distance queries accelerated when
+/// asked (ray and segment queries do not need it); null when no face is left.
+inline std::shared_ptr<TriangleTree> triangle_tree(const TriangleMesh& mesh, bool distance_queries = true) {
   auto index = std::make_shared<TriangleTree>();
   index->triangles.reserve(mesh.num_faces());
   auto P = [&](int v) { return K::Point_3(mesh.vertices(0, v), mesh.vertices(1, v), mesh.vertices(2, v)); };
@@ -42,7 +42,7 @@ inline std::shared_ptr<TriangleTree> triangle_tree(const TriangleMesh& mesh) {
   if (index->triangles.empty()) return nullptr;
   index->tree.insert(index->triangles.cbegin(), index->triangles.cend());
   index->tree.build();
-  index->tree.accelerate_distance_queries();
+  if (distance_queries) index->tree.accelerate_distance_queries();
   return index;
 }
 

@@ -87,31 +87,14 @@ std::string patch_in_words(const Patch& p, const std::string& u) {
 
 }  // namespace
 
-json to_json(const io::Result& r, const io::PipelineOptions& options) {
+namespace {
+
+/// The analysis fields of schema reuleaux/analysis-1, from `frame` to `check`.
+json analysis_json(const Analysis& a, double tolerance) {
   json j;
-  j["schema"] = "reuleaux/analysis-1";
-  j["file"] = r.file;
-  j["ok"] = r.ok();
-  j["error"] = r.ok() ? json(nullptr) : json(r.error);
-  if (!valid_utf8(r.file)) j["file_bytes"] = percent_encoded(r.file);
-  if (const FileIdentity id = file_identity(r.file); id.ok) {
-    j["file_size"] = id.size;
-    j["file_mtime"] = id.mtime;  // Unix seconds, UTC
-  }
-  j["timing_ms"] = {{"load", r.timing.load}, {"normals", r.timing.normals}, {"analysis", r.timing.analysis}};
-  if (!r.part || !r.analysis) return j;
-  const io::Part& p = *r.part;
-  const Analysis& a = *r.analysis;
   const Symmetry& s = a.symmetry();
-  j["input"] = {{"kind", io::to_string(p.kind)},         {"format", p.format},       {"vertices", p.vertices},
-                {"faces", p.faces},       {"points", p.points},       {"normals", io::to_string(p.normals)},
-                {"degenerate_faces", p.degenerate_faces}, {"dropped_points", p.dropped_points},
-                {"repaired", {{"faces_flipped", p.faces_flipped}, {"t_junctions_split", p.t_junctions_split}}},
-                {"boundary_edges", p.kind == io::PartKind::mesh ? json(p.boundary_edges) : json(nullptr)},
-                {"closed", p.kind == io::PartKind::mesh ? json(p.closed) : json(nullptr)},
-                {"unit", p.unit_in_metres ? json(unit_name(p)) : json(nullptr)}};
   j["frame"] = {{"centroid", vec(a.moments.frame.centroid)}, {"scale", a.moments.frame.scale}, {"area", a.moments.frame.area}};
-  j["tolerance"] = options.analysis.classify.tolerance;
+  j["tolerance"] = tolerance;
   j["tolerance_effective"] = a.classification.tolerance;
   json spec = json::array(), corr = json::array();
   for (int i = 0; i < 6; ++i) {
@@ -142,8 +125,36 @@ json to_json(const io::Result& r, const io::PipelineOptions& options) {
   }
   j["weak_motions"] = weak;
   json checks = json::array();
-  for (const auto& c : a.checks) checks.push_back({{"twist", vec6(c.twist)}, {"steps", c.steps}, {"distance", c.distance}, {"passed", c.passed}});
+  for (const auto& c : a.checks) checks.push_back({{"twist", vec6(c.twist)}, {"steps", c.steps}, {"distance", c.distance}, {"inside", c.inside}, {"passed", c.passed}});
   j["check"] = {{"ran", a.checked}, {"motions", checks}, {"demoted_from", a.demoted_from.empty() ? json(nullptr) : json(a.demoted_from)}};
+  return j;
+}
+
+}  // namespace
+
+json to_json(const io::Result& r, const io::PipelineOptions& options) {
+  json j;
+  j["schema"] = "reuleaux/analysis-1";
+  j["file"] = r.file;
+  j["ok"] = r.ok();
+  j["error"] = r.ok() ? json(nullptr) : json(r.error);
+  if (!valid_utf8(r.file)) j["file_bytes"] = percent_encoded(r.file);
+  if (const FileIdentity id = file_identity(r.file); id.ok) {
+    j["file_size"] = id.size;
+    j["file_mtime"] = id.mtime;  // Unix seconds, UTC
+  }
+  j["timing_ms"] = {{"load", r.timing.load}, {"normals", r.timing.normals}, {"analysis", r.timing.analysis}};
+  if (!r.part || !r.analysis) return j;
+  const io::Part& p = *r.part;
+  const Analysis& a = *r.analysis;
+  j["input"] = {{"kind", io::to_string(p.kind)},         {"format", p.format},       {"vertices", p.vertices},
+                {"faces", p.faces},       {"points", p.points},       {"normals", io::to_string(p.normals)},
+                {"degenerate_faces", p.degenerate_faces}, {"dropped_points", p.dropped_points},
+                {"repaired", {{"faces_flipped", p.faces_flipped}, {"t_junctions_split", p.t_junctions_split}}},
+                {"boundary_edges", p.kind == io::PartKind::mesh ? json(p.boundary_edges) : json(nullptr)},
+                {"closed", p.kind == io::PartKind::mesh ? json(p.closed) : json(nullptr)},
+                {"unit", p.unit_in_metres ? json(unit_name(p)) : json(nullptr)}};
+  j.update(analysis_json(a, options.analysis.classify.tolerance));
   if (r.segmentation) {
     json patches = json::array(), features = json::array();
     for (const Patch& q : r.segmentation->patches) patches.push_back(patch_json(q));
@@ -155,26 +166,11 @@ json to_json(const io::Result& r, const io::PipelineOptions& options) {
   return j;
 }
 
-std::string to_text(const io::Result& r) {
-  std::ostringstream o;
-  o << r.file << "\n";
-  if (!r.ok()) {
-    o << "  error: " << r.error << "\n";
-    return o.str();
-  }
-  const io::Part& p = *r.part;
-  const Analysis& a = *r.analysis;
+namespace {
+
+/// The analysis lines of the text report, from the symmetry to the check.
+void put_analysis_text(std::ostream& o, const Analysis& a, const std::string& u, bool whole_part = true) {
   const Symmetry& s = a.symmetry();
-  const std::string u = unit_name(p);
-  o << "  input:     " << io::to_string(p.kind) << " (" << p.format << "), ";
-  if (p.kind == io::PartKind::mesh) o << p.faces << " faces, " << p.vertices << " vertices" << (p.closed ? ", closed" : ", open");
-  else o << p.points << " points";
-  o << ", normals " << io::to_string(p.normals);
-  if (p.degenerate_faces) o << ", " << p.degenerate_faces << " degenerate faces dropped";
-  if (p.dropped_points) o << ", " << p.dropped_points << " points dropped";
-  if (p.faces_flipped) o << ", " << p.faces_flipped << " faces re-wound outward";
-  if (p.t_junctions_split) o << ", " << p.t_junctions_split << " T-junctions closed";
-  o << "\n  frame:     centroid " << format_vector(a.moments.frame.centroid) << ", RMS radius " << fmt("%.6g", a.moments.frame.scale) << " " << u << "\n";
   o << "  symmetry:  " << pair_in_words(s.pair);
   if (!s.reason.empty()) o << " — " << s.reason;
   o << "\n";
@@ -191,7 +187,9 @@ std::string to_text(const io::Result& r) {
     case LowerPair::planar: o << "  plane:     normal " << format_vector(s.normal) << " through " << format_vector(s.point) << "\n"; break;
     default: break;
   }
-  if (s.pair == LowerPair::insufficient) {
+  if (!whole_part) {
+    // A view's symmetry says what the camera cannot see, not what fingers can hold.
+  } else if (s.pair == LowerPair::insufficient) {
     o << "  grippable: unknown\n";
   } else if (a.grippable()) {
     o << "  grippable: yes — no motion slides the surface along itself, so frictionless fingers can hold it (first order)\n";
@@ -217,6 +215,30 @@ std::string to_text(const io::Result& r) {
     if (!a.demoted_from.empty()) o << "— demoted from " << a.demoted_from;
     o << "\n";
   }
+}
+
+}  // namespace
+
+std::string to_text(const io::Result& r) {
+  std::ostringstream o;
+  o << r.file << "\n";
+  if (!r.ok()) {
+    o << "  error: " << r.error << "\n";
+    return o.str();
+  }
+  const io::Part& p = *r.part;
+  const Analysis& a = *r.analysis;
+  const std::string u = unit_name(p);
+  o << "  input:     " << io::to_string(p.kind) << " (" << p.format << "), ";
+  if (p.kind == io::PartKind::mesh) o << p.faces << " faces, " << p.vertices << " vertices" << (p.closed ? ", closed" : ", open");
+  else o << p.points << " points";
+  o << ", normals " << io::to_string(p.normals);
+  if (p.degenerate_faces) o << ", " << p.degenerate_faces << " degenerate faces dropped";
+  if (p.dropped_points) o << ", " << p.dropped_points << " points dropped";
+  if (p.faces_flipped) o << ", " << p.faces_flipped << " faces re-wound outward";
+  if (p.t_junctions_split) o << ", " << p.t_junctions_split << " T-junctions closed";
+  o << "\n  frame:     centroid " << format_vector(a.moments.frame.centroid) << ", RMS radius " << fmt("%.6g", a.moments.frame.scale) << " " << u << "\n";
+  put_analysis_text(o, a, u);
   if (r.segmentation) {
     const Segmentation& g = *r.segmentation;
     o << "  patches:   " << g.patches.size() << ", " << g.features.size() << " features\n";
@@ -319,6 +341,131 @@ std::string joints_text(const std::vector<io::Part>& parts, const std::vector<io
     }
     o << "\n";
   }
+  return o.str();
+}
+
+namespace {
+
+json camera_json(const io::Camera& c) {
+  json j = {{"eye", vec(c.eye)}, {"target", c.orientation ? json(nullptr) : vec(c.target)}, {"fov_deg", c.fov_deg > 0 ? json(c.fov_deg) : json(nullptr)}};
+  if (c.orientation) {
+    const Eigen::Quaterniond q = c.orientation->normalized();
+    j["orientation"] = {q.w(), q.x(), q.y(), q.z()};
+  }
+  return j;
+}
+
+json view_json(const io::ViewAnalysis& v, double tolerance, double registration_threshold) {
+  json j;
+  if (v.cameras.size() == 1) j = camera_json(v.cameras.front());
+  else if (v.cameras.empty()) j = {{"eye", nullptr}, {"target", nullptr}};
+  json eyes = json::array();
+  for (const io::Camera& c : v.cameras) eyes.push_back(camera_json(c));
+  j["eyes"] = eyes;
+  j["visible_area"] = v.visible_area;
+  j["visible_area_fraction"] = v.visible_area_fraction;
+  j["visible_samples"] = v.visible_samples;
+  j.update(analysis_json(v.analysis, tolerance));
+  j.erase("grippable");  // a view's symmetry is what the camera cannot see, not what fingers cannot hold
+  json degenerate = json::array();
+  const Eigen::Vector3d near = v.analysis.moments.frame.centroid;
+  for (const WeakMotion& w : v.degenerate)
+    degenerate.push_back({{"kind", motion_kind(w.twist)}, {"twist", vec6(w.twist)}, {"rms_angle", w.rms_angle},
+                          {"rms_angle_corrected", w.corrected}, {"description", describe(w.twist, 4, near)}});
+  const bool decided = v.analysis.symmetry().pair != LowerPair::insufficient;
+  j["registration"] = {{"verdict", !decided ? "unknown" : v.degenerate_registration() ? "degenerate" : "well-conditioned"},
+                       {"threshold", registration_threshold},
+                       {"degenerate_motions", degenerate}};
+  return j;
+}
+
+void put_view_text(std::ostream& o, const io::ViewAnalysis& v, const std::string& u, double registration_threshold) {
+  o << "  visible:   " << fmt("%.1f", 100 * v.visible_area_fraction) << " % of the surface (" << fmt("%.4g", v.visible_area) << " " << u
+    << "², " << v.visible_samples << " samples)\n";
+  if (v.visible_samples == 0) {
+    o << "  symmetry:  " << v.analysis.symmetry().reason << "\n";
+    return;
+  }
+  put_analysis_text(o, v.analysis, u, /*whole_part=*/false);
+  if (v.analysis.symmetry().pair == LowerPair::insufficient) return;
+  if (!v.degenerate_registration()) {
+    o << "  registration: well-conditioned (every motion's sqrt(λ) ≥ " << fmt("%.3g", registration_threshold) << " rad)\n";
+    return;
+  }
+  o << "  registration: degenerate along " << v.degenerate.size() << " motion" << (v.degenerate.size() > 1 ? "s" : "") << " (sqrt(λ) < "
+    << fmt("%.3g", registration_threshold) << " rad):\n";
+  for (const WeakMotion& w : v.degenerate)
+    o << "    " << describe(w.twist, 4, v.analysis.moments.frame.centroid) << "  [" << fmt("%.3g", w.corrected) << " rad]\n";
+}
+
+std::string eye_in_words(const io::Camera& c) {
+  std::string s = "eye " + format_vector(c.eye, 4);
+  if (c.orientation) s += ", optical axis " + format_vector(c.optical_axis(), 4);
+  else s += " looking at " + format_vector(c.target, 4);
+  if (c.fov_deg > 0 && c.fov_deg < 360) s += ", field of view " + fmt("%.4g", c.fov_deg) + "°";
+  return s;
+}
+
+}  // namespace
+
+json visibility_json(const io::Part& part, const io::VisibilityReport& v, const io::VisibilityRequest& request) {
+  const double tol = request.options.analysis.classify.tolerance, reg = request.options.registration_threshold;
+  json j = {{"schema", "reuleaux/visibility-1"}, {"file", part.path}, {"ok", true}, {"error", nullptr}};
+  if (!valid_utf8(part.path)) j["file_bytes"] = percent_encoded(part.path);
+  j["input"] = {{"kind", io::to_string(part.kind)}, {"format", part.format}, {"faces", part.faces}, {"points", part.points},
+                {"closed", part.kind == io::PartKind::mesh ? json(part.closed) : json(nullptr)},
+                {"unit", part.unit_in_metres ? json(unit_name(part)) : json(nullptr)}};
+  j["surface_area"] = v.total_area;
+  json views = json::array();
+  for (const io::ViewAnalysis& w : v.views) views.push_back(view_json(w, tol, reg));
+  j["views"] = views;
+  j["combined"] = v.views.empty() ? json(nullptr) : view_json(v.combined, tol, reg);
+  if (v.plan) {
+    json eyes = json::array();
+    for (const io::Camera& c : v.plan->cameras) eyes.push_back(camera_json(c));
+    const Symmetry& un = v.plan->unrevealable;
+    json motions = json::array();
+    for (const auto& t : un.twists) motions.push_back({{"kind", motion_kind(t)}, {"twist", vec6(t)}, {"description", describe(t, 4, v.planned->analysis.moments.frame.centroid)}});
+    json plan = {{"eyes", eyes}, {"candidates", request.candidates}, {"smallest", v.plan->smallest}, {"all_candidates", v.plan->all_candidates},
+                 {"whole_surface", v.plan->whole_surface},
+                 {"unrevealable", {{"class", to_string(un.pair)}, {"dof", un.dof()}, {"motions", motions}}}};
+    plan["combined"] = view_json(*v.planned, tol, reg);
+    j["plan"] = plan;
+  } else {
+    j["plan"] = nullptr;
+  }
+  j["timing_ms"] = v.ms;
+  return j;
+}
+
+std::string visibility_text(const io::Part& part, const io::VisibilityReport& v, const io::VisibilityRequest& request) {
+  std::ostringstream o;
+  const std::string u = unit_name(part);
+  const double reg = request.options.registration_threshold;
+  o << part.path << "\n";
+  for (std::size_t i = 0; i < v.views.size(); ++i) {
+    const io::ViewAnalysis& w = v.views[i];
+    o << "view " << i + 1 << ": " << (w.cameras.empty() ? std::string("the scan as its points show it") : eye_in_words(w.cameras.front())) << "\n";
+    put_view_text(o, w, u, reg);
+  }
+  if (v.views.size() > 1) {
+    o << "all " << v.views.size() << " views together:\n";
+    put_view_text(o, v.combined, u, reg);
+  }
+  if (v.plan) {
+    o << "plan: " << v.plan->cameras.size() << " views of " << request.candidates << " candidates\n";
+    for (const io::Camera& c : v.plan->cameras) o << "  " << eye_in_words(c) << "\n";
+    const Symmetry& un = v.plan->unrevealable;
+    o << "  weakest revealed motion: sqrt(λ) " << fmt("%.3g", v.plan->smallest) << " rad; all candidates together "
+      << fmt("%.3g", v.plan->all_candidates) << ", the whole surface " << fmt("%.3g", v.plan->whole_surface) << "\n";
+    if (un.dof() > 0) {
+      o << "  no view reveals (the part's own symmetry, " << pair_in_words(un.pair) << "):\n";
+      for (const auto& t : un.twists) o << "    " << describe(t, 4, v.planned->analysis.moments.frame.centroid) << "\n";
+    }
+    o << "the planned views together:\n";
+    put_view_text(o, *v.planned, u, reg);
+  }
+  o << "time: " << fmt("%.1f", v.ms) << " ms\n";
   return o.str();
 }
 

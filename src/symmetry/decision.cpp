@@ -8,23 +8,6 @@
 namespace reuleaux {
 namespace {
 
-/// An area-weighted deterministic subset of at most n samples (systematic sampling on the
-/// cumulative area), so that the check weighs the surface as the moment matrix does.
-Eigen::Matrix3Xd subset(const SurfaceSamples& s, std::size_t n) {
-  if (s.size() <= n) return s.points;
-  const double total = s.areas.sum();
-  Eigen::Matrix3Xd out(3, Eigen::Index(n));
-  double acc = 0;
-  Eigen::Index k = 0;
-  const double step = total / double(n);
-  double next = step / 2;
-  for (Eigen::Index i = 0; i < s.points.cols() && k < Eigen::Index(n); ++i) {
-    acc += s.areas(i);
-    while (acc > next && k < Eigen::Index(n)) out.col(k++) = s.points.col(i), next += step;
-  }
-  return out.leftCols(k);
-}
-
 double quantile(Eigen::VectorXd v, double q) {
   if (v.size() == 0) return 0;
   const auto k = Eigen::Index(std::clamp(q * double(v.size() - 1), 0.0, double(v.size() - 1)));
@@ -70,7 +53,7 @@ Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, con
 
   out.checked = true;
   const double L = moments.frame.scale;
-  const Eigen::Matrix3Xd pts = subset(samples, opt.check.max_points);
+  const Eigen::Matrix3Xd pts = samples.thinned(opt.check.max_points).points;
   const double noise = std::max(opt.check.position_noise, samples.position_noise);
   const double threshold = opt.check.threshold + 4 * noise / L;
   for (const Twist<double>& s : sym.twists) {
@@ -79,14 +62,27 @@ Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, con
     // The RMS speed of the unit twist over the surface, to turn displacements into θ.
     const Twist<double> sn = moments.frame.to_normalised(s);
     const double speed = L * std::sqrt(sn.coeffs.dot(moments.D * sn.coeffs));
-    for (double disp : opt.check.displacements) {
-      const double theta = disp * L / speed;
-      mc.steps.push_back(theta);
-      const SE3<double> g = exp(s * theta);
-      Eigen::Matrix3Xd moved = (g.R * pts).colwise() + g.t;
-      const Eigen::VectorXd d = distance(moved);
-      mc.distance = std::max(mc.distance, quantile(d.cwiseAbs(), 0.9) / L);
+    // A moved sample the distance reports as NaN left the sampled support (an open scan, one view of
+    // a part): it can neither confirm nor refute the motion. A step is judged when enough samples
+    // stay inside; when none is (a small patch and large steps), the steps shrink.
+    const auto needed = Eigen::Index(std::max(8.0, 0.25 * double(pts.cols())));
+    for (double shrink : {1.0, 0.25, 0.0625}) {
+      for (double disp : opt.check.displacements) {
+        const double theta = shrink * disp * L / speed;
+        const SE3<double> g = exp(s * theta);
+        const Eigen::VectorXd d = distance((g.R * pts).colwise() + g.t);
+        Eigen::VectorXd inside(d.size());
+        Eigen::Index k = 0;
+        for (Eigen::Index i = 0; i < d.size(); ++i)
+          if (!std::isnan(d(i))) inside(k++) = std::abs(d(i));
+        if (k < needed) continue;
+        mc.steps.push_back(theta);
+        mc.inside = std::min(mc.inside, double(k) / double(d.size()));
+        mc.distance = std::max(mc.distance, quantile(inside.head(k), 0.9) / L);
+      }
+      if (!mc.steps.empty()) break;
     }
+    if (mc.steps.empty()) mc.inside = 0;
     mc.passed = mc.distance <= threshold;
     out.checks.push_back(mc);
   }

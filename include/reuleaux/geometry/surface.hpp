@@ -39,6 +39,27 @@ struct SurfaceSamples {
     out.position_noise = position_noise;
     return out;
   }
+  /// At most n samples, spread as the area is: systematic sampling on the cumulative area (every
+  /// (A / n)-th unit of area, from the middle of the first), so that a subset weighs the surface as
+  /// the whole does; each kept sample then stands for A / m of the area (m kept). Deterministic. All of
+  /// them, unchanged, when there are no more than n.
+  SurfaceSamples thinned(std::size_t n) const {
+    if (size() <= n || n == 0) return *this;
+    const double total = areas.sum(), step = total / double(n);
+    std::vector<Eigen::Index> keep;
+    keep.reserve(n);
+    double acc = 0, next = step / 2;
+    for (Eigen::Index i = 0; i < points.cols() && keep.size() < n; ++i) {
+      acc += areas(i);
+      if (acc > next) {
+        keep.push_back(i);
+        while (acc > next) next += step;  // a sample larger than a step is kept once
+      }
+    }
+    SurfaceSamples out = select(keep);
+    out.areas.setConstant(total / double(keep.size()));
+    return out;
+  }
   /// Keeps the first n samples of every per-sample field (filters compact in place, then cut).
   void truncate(Eigen::Index n) {
     points.conservativeResize(3, n);

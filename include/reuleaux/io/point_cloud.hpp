@@ -45,8 +45,9 @@ Eigen::MatrixXi nearest_neighbours(const Eigen::Matrix3Xd& points, int k);
 void write_pcd(const std::string& path, const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals,
                const std::string& encoding);
 
-/// Distance from queries to the sampled surface: to the tangent plane of the nearest sample,
-/// plus how far the query lies beyond that sample's share of the surface (k-d tree).
+/// Distance from queries to the sampled surface (k-d tree): to the tangent plane of the nearest sample,
+/// and how far the query lies beyond that sample's share of the surface (radius 2 sqrt(a / π)); NaN,
+/// outside the support, for a query beyond that share and more along the tangent plane than off it.
 SurfaceDistance sample_distance(const SurfaceSamples& samples);
 
 }  // namespace reuleaux::io

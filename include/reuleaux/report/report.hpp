@@ -4,6 +4,7 @@
 
 #include <reuleaux/io/joints.hpp>
 #include <reuleaux/io/pipeline.hpp>
+#include <reuleaux/io/visibility.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -25,6 +26,14 @@ std::string write_patch_labels(const std::string& path, const io::Result& r);
 /// multi-dof joints and open parts), margin}].
 nlohmann::json joints_json(const std::vector<io::Part>& parts, const std::vector<io::JointFound>& joints);
 std::string joints_text(const std::vector<io::Part>& parts, const std::vector<io::JointFound>& joints);
+
+/// What views of a part show (schema reuleaux/visibility-1): `views` [{`eye`, `target`, `fov_deg`,
+/// `visible_area`, `visible_area_fraction`, the analysis fields of reuleaux/analysis-1 for the visible
+/// surface (`spectrum`, `symmetry`, `invisible_motions`, `weak_motions`, `check`, …), and `registration`
+/// {`verdict`, `threshold`, `degenerate_motions`}}], `combined` (the same fields, with `eyes`), and
+/// `plan` {`eyes`, `smallest`, `all_candidates`, `whole_surface`, `unrevealable`, `combined`} when asked.
+nlohmann::json visibility_json(const io::Part& part, const io::VisibilityReport& v, const io::VisibilityRequest& request);
+std::string visibility_text(const io::Part& part, const io::VisibilityReport& v, const io::VisibilityRequest& request);
 
 /// `folder`/<file name>.labels.txt.
 std::string labels_path(const std::string& folder, const std::string& file);

@@ -12,14 +12,19 @@ namespace reuleaux {
 
 /// Distance from each query point to the surface (input units). Implementations: an AABB tree
 /// over a mesh's faces (CGAL adapter), point-to-plane distance to the nearest sample (k-d tree
-/// adapter), or an analytic surface in tests.
+/// adapter), or an analytic surface in tests. NaN means the query landed outside the sampled support
+/// (beside an open scan's edge), where the surface is unknown: the check does not count it.
 using SurfaceDistance = std::function<Eigen::VectorXd(const Eigen::Matrix3Xd& queries)>;
 
 /// The result of moving the surface by e^{θS} along one claimed symmetry twist.
 struct MotionCheck {
   Twist<double> twist;            ///< input coordinates
-  std::vector<double> steps;      ///< θ tried (rad, or input units for translations)
+  std::vector<double> steps;      ///< θ judged (rad, or input units for translations)
   double distance = 0;            ///< worst over θ of the 90th-percentile distance back to the surface / scale
+  /// Smallest share, over the steps judged, of the moved samples that landed inside the support (1 for
+  /// a closed surface). A step where fewer than a quarter do is not judged; with no step judged at any
+  /// size (steps empty, inside 0) the motion passes unrefuted.
+  double inside = 1;
   bool passed = true;
 };
 

@@ -1,0 +1,27 @@
+// reuleaux visibility: what a camera or scanner at given poses cannot see move, and where to look from.
+#pragma once
+
+#include <reuleaux/io/pipeline.hpp>
+#include <reuleaux/io/visibility.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+namespace reuleaux::cli {
+
+struct VisibilityCommandOptions {
+  std::string file;
+  std::vector<std::string> views;  ///< "x,y,z" or "x,y,z,qw,qx,qy,qz"
+  std::string target;              ///< "x,y,z"; empty: the part's centroid
+  double fov_deg = 0;
+  bool json = false;
+  io::VisibilityRequest request;
+  io::PipelineOptions pipeline;
+};
+
+void add_visibility(CLI::App& app, VisibilityCommandOptions& o);
+int run_visibility(VisibilityCommandOptions& o);
+
+}  // namespace reuleaux::cli
