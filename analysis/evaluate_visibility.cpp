@@ -30,15 +30,7 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-io::Part part_of(TriangleMesh m) {
-  repair_mesh(m);
-  compute_crease_normals(m, 40);
-  io::Part p;
-  p.kind = io::PartKind::mesh;
-  p.mesh = m;
-  p.closed = is_closed(m);
-  return p;
-}
+io::Part part_of(const TriangleMesh& m) { return io::mesh_part(m); }
 
 io::Camera eye_at(const Eigen::Vector3d& eye) {
   io::Camera c;
@@ -50,22 +42,6 @@ double median(std::vector<double> v) {
   if (v.empty()) return NAN;
   std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
   return v[v.size() / 2];
-}
-
-double spearman(const std::vector<double>& x, const std::vector<double>& y) {
-  auto ranks = [](const std::vector<double>& v) {
-    std::vector<std::size_t> o(v.size());
-    for (std::size_t i = 0; i < o.size(); ++i) o[i] = i;
-    std::sort(o.begin(), o.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
-    std::vector<double> r(v.size());
-    for (std::size_t k = 0; k < o.size(); ++k) r[o[k]] = double(k);
-    return r;
-  };
-  const auto a = ranks(x), b = ranks(y);
-  double d2 = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) d2 += (a[i] - b[i]) * (a[i] - b[i]);
-  const double n = double(a.size());
-  return 1 - 6 * d2 / (n * (n * n - 1));
 }
 
 void closed_forms() {
@@ -127,7 +103,7 @@ void against_pcl(int eyes) {
     std::printf("| %s | %zu | %.3g | %.3g | %.3g |\n", verdict.c_str(), conds.size(), *lo, median(conds), *hi);
   }
   std::printf("\nSpearman rank correlation of −log sqrt(λ_min) and log(PCL condition number): %.3f over %zu views.\n\n",
-              spearman(ours, theirs), ours.size());
+              peers::rank_correlation(ours, theirs), ours.size());
 }
 
 void timing() {
@@ -196,9 +172,7 @@ void mosd(const std::string& dir) {
       if (idx.size() < 300) continue;
       Eigen::Matrix3Xd pts(3, Eigen::Index(idx.size()));
       for (std::size_t k = 0; k < idx.size(); ++k) pts.col(Eigen::Index(k)) = raw.vertices.col(idx[k]);
-      io::Part cloud;
-      cloud.kind = io::PartKind::points;
-      cloud.samples = io::estimate_normals(pts);
+      const io::Part cloud = io::cloud_part(pts);
       io::VisibilityRequest r;
       r.views = {eye_at(Eigen::Vector3d::Zero())};
       const io::ViewAnalysis a = io::analyze_views(cloud, r).views.front();

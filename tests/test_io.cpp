@@ -312,3 +312,34 @@ TEST_CASE("a few percent of wrong normals and stray points do not flip the verdi
     CHECK(b.symmetry().pair == s.truth.pair);
   }
 }
+
+TEST_CASE("parts from memory are prepared as files are: mesh_part and cloud_part", "[io]") {
+  // A box wound inside out, written and loaded, and handed over in memory: the same part.
+  TriangleMesh box = shapes::make("box").mesh;
+  box.faces.row(1).swap(box.faces.row(2));
+  box.corner_normals.resize(3, 0);
+  const fs::path dir = temp_dir("memory_parts");
+  io::write_obj((dir / "box.obj").string(), box);
+  const io::Part file = io::load_part((dir / "box.obj").string());
+  const io::Part memory = io::mesh_part(box);
+  CHECK(memory.closed);
+  CHECK(memory.faces_flipped == file.faces_flipped);
+  CHECK(memory.faces_flipped == box.num_faces());
+  CHECK(memory.mesh.corner_normals.isApprox(file.mesh.corner_normals, 1e-9));
+  CHECK(io::analyze_part(memory).symmetry().pair == LowerPair::none);
+  CHECK_THROWS_AS(io::mesh_part(TriangleMesh{}), io::LoadError);
+
+  std::mt19937_64 rng(3);
+  const SurfaceSamples s = shapes::sample(shapes::make("sphere"), 4000, 0, rng);
+  const io::Part given = io::cloud_part(s.points, s.normals), estimated = io::cloud_part(s.points);
+  CHECK(given.normals == io::NormalSource::given);
+  CHECK(estimated.normals == io::NormalSource::estimated);
+  CHECK(io::analyze_part(given).symmetry().pair == LowerPair::spherical);
+  CHECK(io::analyze_part(estimated).symmetry().pair == LowerPair::spherical);
+  Eigen::Matrix3Xd bad = s.points;
+  bad(0, 7) = std::nan("");
+  CHECK(io::cloud_part(bad).dropped_points >= 1);
+  CHECK_THROWS_AS(io::cloud_part(s.points, s.normals.leftCols(10)), io::LoadError);
+  CHECK_THROWS_AS(io::cloud_part(Eigen::Matrix3Xd::Zero(3, 5)), io::LoadError);  // all identical
+  fs::remove_all(dir);
+}

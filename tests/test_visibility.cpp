@@ -23,17 +23,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// A closed shape as the loader leaves a mesh: repaired and wound outward, crease-aware normals.
-io::Part part_of(TriangleMesh m) {
-  repair_mesh(m);
-  compute_crease_normals(m, 40);
-  io::Part p;
-  p.kind = io::PartKind::mesh;
-  p.mesh = m;
-  p.closed = is_closed(m);
-  p.faces = m.num_faces();
-  return p;
-}
+/// A shape as the loader leaves a mesh: repaired and wound outward, crease-aware normals.
+io::Part part_of(const TriangleMesh& m) { return io::mesh_part(m); }
 
 io::Part part_of(const std::string& shape) { return part_of(shapes::make(shape).mesh); }
 
@@ -228,20 +219,8 @@ TEST_CASE("the registration verdict agrees with PCL's covariance-sampling condit
   CHECK(invisible > 10);
   CHECK(clear > 5);
   // Spearman's rank correlation of our −log sqrt(λ_min) with PCL's log condition number.
-  auto ranks = [](const std::vector<double>& x) {
-    std::vector<std::size_t> order(x.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
-    std::vector<double> r(x.size());
-    for (std::size_t k = 0; k < order.size(); ++k) r[order[k]] = double(k);
-    return r;
-  };
-  const std::vector<double> a = ranks(ours), b = ranks(theirs);
-  const double n = double(a.size());
-  double d2 = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) d2 += (a[i] - b[i]) * (a[i] - b[i]);
-  const double rho = 1 - 6 * d2 / (n * (n * n - 1));
-  INFO("Spearman rho " << rho << " over " << a.size() << " views");
+  const double rho = peers::rank_correlation(ours, theirs);
+  INFO("Spearman rho " << rho << " over " << ours.size() << " views");
   CHECK(rho > 0.8);
 }
 
@@ -270,9 +249,7 @@ TEST_CASE("real Kinect scenes (mOSD): a can on the table, seen from one side, hi
     const Eigen::Vector3d table = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter / n - mean * mean.transpose()).eigenvectors().col(0);
     Eigen::Matrix3Xd points(3, Eigen::Index(can.size()));
     for (std::size_t k = 0; k < can.size(); ++k) points.col(Eigen::Index(k)) = raw.vertices.col(can[k]);
-    io::Part scan;
-    scan.kind = io::PartKind::points;
-    scan.samples = io::estimate_normals(points);
+    const io::Part scan = io::cloud_part(points);
     io::VisibilityRequest r;
     r.options.analysis.classify.tolerance = 0.12;
     const io::ViewAnalysis v = io::analyze_views(scan, r).views.front();

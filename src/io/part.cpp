@@ -218,6 +218,29 @@ Part prepared(Loaded&& l, const PartOptions& opt) {
 
 Part load_part(const std::string& path, const PartOptions& opt) { return prepared(read_file(path, opt), opt); }
 
+Part mesh_part(TriangleMesh mesh, const PartOptions& opt, const std::string& name) {
+  Part part;
+  part.path = name;
+  part.kind = PartKind::mesh;
+  if (mesh.faces.cols() == 0) throw LoadError(name, "no triangles");
+  mesh.corner_normals.resize(3, 0);  // normals come from `opt`, as for a file
+  prepare_mesh(part, std::move(mesh), opt);
+  return part;
+}
+
+Part cloud_part(Eigen::Matrix3Xd points, Eigen::Matrix3Xd normals, const PartOptions& opt, const std::string& name) {
+  Part part;
+  part.path = name;
+  part.kind = PartKind::points;
+  RawGeometry raw;
+  raw.vertices = std::move(points);
+  if (normals.cols() > 0 && normals.cols() != raw.vertices.cols())
+    throw LoadError(name, std::to_string(normals.cols()) + " normals for " + std::to_string(raw.vertices.cols()) + " points");
+  raw.normals = std::move(normals);
+  prepare_cloud(part, std::move(raw), opt);
+  return part;
+}
+
 std::vector<Part> load_parts(const std::string& path, const PartOptions& opt) {
   Loaded l = read_file(path, opt);
   std::vector<Part> out;

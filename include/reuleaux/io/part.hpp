@@ -63,6 +63,14 @@ bool is_supported(const std::string& path);
 /// data than the file holds, truncated data, no triangles or points, all points identical.
 Part load_part(const std::string& path, const PartOptions& options = {});
 
+/// A part from geometry already in memory, prepared exactly as load_part prepares a file's: a mesh
+/// repaired, wound outward and given normals by `options`; points cleaned and given normals (the
+/// `normals` given, one per point, or estimated when empty). `name` stands for the path in messages.
+/// Throws LoadError as load_part does.
+Part mesh_part(TriangleMesh mesh, const PartOptions& options = {}, const std::string& name = "mesh");
+Part cloud_part(Eigen::Matrix3Xd points, Eigen::Matrix3Xd normals = {}, const PartOptions& options = {},
+                const std::string& name = "points");
+
 /// The parts of an assembly stored in one file: every scene node that holds meshes (glTF, COLLADA,
 /// 3MF objects, … with node transforms applied) as a part of its own; any other file is one part.
 /// Throws LoadError as load_part does.
