@@ -21,6 +21,7 @@ add_executable(reuleaux_tests
   test_patches.cpp
   test_joints.cpp
   test_visibility.cpp
+  test_scans.cpp
 )
 find_package(nlohmann_json 3 REQUIRED)
 find_package(orocos_kdl REQUIRED)  # the independent implementation the kinematics are checked against

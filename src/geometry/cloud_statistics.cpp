@@ -18,6 +18,12 @@ double pca_normal_variance(double c, int k) {
   return 2 * c * (1 - c) / (k * (1 - 3 * c) * (1 - 3 * c));
 }
 
+double pca_normal_variance(const Eigen::Vector3d& l, int k) {
+  const double l0 = std::max(l(0), 0.0);
+  auto along = [&](double lj) { return lj > 0 ? pca_normal_variance(l0 / (l0 + 2 * lj), k) : pca_normal_variance(0.3, k); };
+  return 0.5 * (along(l(1)) + along(l(2)));
+}
+
 double position_noise_from_fits(const Eigen::VectorXd& c, int k, const Eigen::VectorXd& areas) {
   std::vector<double> sig2;
   sig2.reserve(std::size_t(c.size()));
@@ -42,8 +48,8 @@ int neighbours_for_noise(double sigma_p, double area_per_point, double rms_radiu
 }
 
 SurfaceSamples weigh_estimated_normals(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals, const Eigen::VectorXd& variation,
-                                       int k, const Eigen::VectorXd& areas, const Eigen::VectorXd& spacing,
-                                       const Eigen::Matrix3Xd& neighbour_mean) {
+                                       const Eigen::VectorXd& normal_variance, int k, const Eigen::VectorXd& areas,
+                                       const Eigen::VectorXd& spacing, const Eigen::Matrix3Xd& neighbour_mean) {
   const Eigen::Index n = points.cols();
   SurfaceSamples out;
   std::vector<double> curv;
@@ -67,7 +73,7 @@ SurfaceSamples weigh_estimated_normals(const Eigen::Matrix3Xd& points, const Eig
     out.points.col(m) = points.col(i);
     out.normals.col(m) = v.normalized();
     out.areas(m) = areas(i) * biweight(c / cut) * biweight(off / (off_cut + 1e-300)) * biweight(spacing(i) / (sparse_cut + 1e-300));
-    out.normal_variance(m) = pca_normal_variance(c, k);
+    out.normal_variance(m) = normal_variance(i);
     ++m;
   }
   out.truncate(m);

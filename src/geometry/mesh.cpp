@@ -1,5 +1,7 @@
 #include <reuleaux/geometry/mesh.hpp>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <array>
 #include <limits>
@@ -365,9 +367,12 @@ void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg) {
       if (mesh.faces(s, f) == vertex) return 3 * f + s;
     return -1;
   };
+  // Edge slot s of face f (from corner s to s + 1) is on the mesh's boundary (one face only).
+  std::vector<char> sharp(std::size_t(3 * nf), 0);
   for (std::size_t i = 0; i < edges.size();) {
     std::size_t j = i;
     while (j < edges.size() && edges[j].key == edges[i].key) ++j;
+    if (j - i == 1) sharp[std::size_t(3 * edges[i].face + edges[i].slot)] = 1;
     if (j - i == 2) {  // a manifold edge; boundary and non-manifold edges stay sharp
       const int f = edges[i].face, g = edges[i + 1].face;
       if (fn[std::size_t(f)].dot(fn[std::size_t(g)]) >= cos_crease) {
@@ -378,21 +383,115 @@ void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg) {
     }
     i = j;
   }
-  // Angle-weighted sum of face normals per wedge.
-  std::vector<Eigen::Vector3d> sum(std::size_t(3 * nf), Eigen::Vector3d::Zero());
+  // Angle-weighted sum of face normals per wedge, and of the faces' centroids (where that mean
+  // normal holds).
+  std::vector<Eigen::Vector3d> sum(std::size_t(3 * nf), Eigen::Vector3d::Zero()), at(std::size_t(3 * nf), Eigen::Vector3d::Zero());
+  std::vector<double> weight(std::size_t(3 * nf), 0);
+  std::vector<char> open(std::size_t(3 * nf), 0);
+  std::vector<Eigen::Matrix3d> along(std::size_t(3 * nf), Eigen::Matrix3d::Zero());  // Σ e eᵀ of the sharp edges' directions
   for (Eigen::Index f = 0; f < nf; ++f)
     for (int s = 0; s < 3; ++s) {
       const Eigen::Vector3d p = mesh.vertices.col(mesh.faces(s, f));
-      const Eigen::Vector3d e1 = (mesh.vertices.col(mesh.faces((s + 1) % 3, f)) - p).normalized();
-      const Eigen::Vector3d e2 = (mesh.vertices.col(mesh.faces((s + 2) % 3, f)) - p).normalized();
+      const Eigen::Vector3d q = mesh.vertices.col(mesh.faces((s + 1) % 3, f)), r = mesh.vertices.col(mesh.faces((s + 2) % 3, f));
+      const Eigen::Vector3d e1 = (q - p).normalized(), e2 = (r - p).normalized();
       const double angle = std::atan2(e1.cross(e2).norm(), e1.dot(e2));
-      sum[std::size_t(uf.find(int(3 * f + s)))] += angle * fn[std::size_t(f)];
+      const auto w = std::size_t(uf.find(int(3 * f + s)));
+      sum[w] += angle * fn[std::size_t(f)];
+      at[w] += angle * (p + q + r) / 3;
+      weight[w] += angle;
+      // A corner on a boundary edge (the edge leaving it, or the one arriving at it) makes its wedge
+      // one-sided. (A crease does too, but there the normal rarely turns across the crease as it does
+      // across an open patch's edge, and a cylinder's rim must stay exactly radial.)
+      if (sharp[std::size_t(3 * f + s)]) open[w] = 1, along[w] += e1 * e1.transpose();
+      if (sharp[std::size_t(3 * f + (s + 2) % 3)]) open[w] = 1, along[w] += e2 * e2.transpose();
     }
+  std::vector<Eigen::Vector3d> wedge(std::size_t(3 * nf));
+  for (std::size_t w = 0; w < wedge.size(); ++w) wedge[w] = sum[w].norm() > 0 ? Eigen::Vector3d(sum[w].normalized()) : Eigen::Vector3d::Zero();
+  // A one-sided wedge (at an open boundary) averages faces on one side only: its mean normal
+  // is that of the surface half a face inward, not at the vertex, which lifts the spectrum of a
+  // coarse open patch above the tolerance (a spherical cap of 16 segments per turn: 0.042 rad).
+  // Extrapolate from the full wedges of the neighbours inside the same smooth region: fit the
+  // normal's gradient J over the tangent plane, n_u − a ≈ J (x_u − x_a), by least squares (the
+  // pseudo-inverse: a direction the neighbours do not span gets no gradient), and take
+  // n(v) = a + J (v − x_a) across the edge, a and x_a the wedge's mean normal and where it holds.
+  std::vector<std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>> inner(std::size_t(3 * nf));  // (position, normal)
+  for (Eigen::Index f = 0; f < nf; ++f)
+    for (int s = 0; s < 3; ++s) {
+      const auto w = std::size_t(uf.find(int(3 * f + s)));
+      if (!open[w]) continue;
+      for (int o = 1; o < 3; ++o) {
+        const auto u = std::size_t(uf.find(int(3 * f + (s + o) % 3)));
+        if (open[u] || wedge[u].isZero()) continue;
+        const Eigen::Vector3d x = mesh.vertices.col(mesh.faces((s + o) % 3, f));
+        auto& list = inner[w];
+        if (std::none_of(list.begin(), list.end(), [&](const auto& e) { return e.first == x; })) list.emplace_back(x, wedge[u]);
+      }
+    }
+  auto extrapolated = [&](std::size_t w, const Eigen::Vector3d& v) -> Eigen::Vector3d {
+    const Eigen::Vector3d a = wedge[w], xa = at[w] / weight[w];
+    // A tangent basis at a.
+    const Eigen::Vector3d t1 = (std::abs(a.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).cross(a).normalized(), t2 = a.cross(t1);
+    Eigen::Matrix2d DD = Eigen::Matrix2d::Zero();
+    Eigen::Matrix<double, 3, 2> ND = Eigen::Matrix<double, 3, 2>::Zero();
+    for (const auto& [x, n] : inner[w]) {
+      if (n.dot(a) < cos_crease) continue;
+      const Eigen::Vector2d d((x - xa).dot(t1), (x - xa).dot(t2));
+      DD += d * d.transpose(), ND += (n - a) * d.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(DD);
+    const double top = es.eigenvalues()(1);
+    if (!(top > 0)) return a;
+    Eigen::Matrix2d pinv = Eigen::Matrix2d::Zero();
+    for (int i = 0; i < 2; ++i)
+      if (es.eigenvalues()(i) > 1e-3 * top) pinv += es.eigenvectors().col(i) * es.eigenvectors().col(i).transpose() / es.eigenvalues()(i);
+    // Only the offset across the sharp edges (their mean direction: the principal axis of Σ e eᵀ) is
+    // extrapolated:
+    // along the edge the wedge's faces straddle the vertex, but their centroids need not (a quad's
+    // diagonal puts one triangle on one side and two on the other).
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> edges(along[w]);
+    const Eigen::Vector3d edge = edges.eigenvectors().col(2);
+    Eigen::Vector3d inward = a.cross(edge);
+    if (!(inward.norm() > 1e-6)) return a;
+    inward.normalize();
+    // At a corner (sharp edges in two directions) the whole offset is across edges.
+    const bool corner = edges.eigenvalues()(1) > 0.25 * edges.eigenvalues()(2);
+    const Eigen::Vector3d offset = corner ? Eigen::Vector3d(v - xa) : Eigen::Vector3d((v - xa).dot(inward) * inward);
+    const Eigen::Vector2d dv(offset.dot(t1), offset.dot(t2));
+    const Eigen::Vector3d n = a + ND * pinv * dv;
+    return n.norm() > 0 && n.normalized().dot(a) >= cos_crease ? Eigen::Vector3d(n.normalized()) : a;
+  };
+  // Wedges with full neighbours first; then those with none (a patch's corner, whose faces touch only
+  // other edge vertices) from their neighbours as just extrapolated.
+  std::vector<Eigen::Vector3d> result(wedge);
+  std::vector<char> done(wedge.size(), 0);
+  for (Eigen::Index c = 0; c < 3 * nf; ++c) {
+    const auto w = std::size_t(uf.find(int(c)));
+    if (done[w] || wedge[w].isZero() || !open[w] || inner[w].empty()) continue;
+    result[w] = extrapolated(w, mesh.vertices.col(mesh.faces(c % 3, c / 3)));
+    done[w] = 1;
+  }
+  for (Eigen::Index f = 0; f < nf; ++f)
+    for (int s = 0; s < 3; ++s) {
+      const auto w = std::size_t(uf.find(int(3 * f + s)));
+      if (!open[w] || done[w] || wedge[w].isZero()) continue;
+      for (int o = 1; o < 3; ++o) {
+        const auto u = std::size_t(uf.find(int(3 * f + (s + o) % 3)));
+        if (!done[u]) continue;
+        const Eigen::Vector3d x = mesh.vertices.col(mesh.faces((s + o) % 3, f));
+        auto& list = inner[w];
+        if (std::none_of(list.begin(), list.end(), [&](const auto& e) { return e.first == x; })) list.emplace_back(x, result[u]);
+      }
+    }
+  for (Eigen::Index c = 0; c < 3 * nf; ++c) {
+    const auto w = std::size_t(uf.find(int(c)));
+    if (done[w] || wedge[w].isZero() || !open[w] || inner[w].empty()) continue;
+    result[w] = extrapolated(w, mesh.vertices.col(mesh.faces(c % 3, c / 3)));
+    done[w] = 2;
+  }
   mesh.corner_normals.resize(3, 3 * nf);
   for (Eigen::Index c = 0; c < 3 * nf; ++c) {
-    const Eigen::Vector3d& n = sum[std::size_t(uf.find(int(c)))];
-    const double len = n.norm();
-    mesh.corner_normals.col(c) = len > 0 ? Eigen::Vector3d(n / len) : fn[std::size_t(c / 3)];
+    const auto w = std::size_t(uf.find(int(c)));
+    mesh.corner_normals.col(c) = wedge[w].isZero() ? fn[std::size_t(c / 3)] : result[w];
   }
 }
 

@@ -5,7 +5,7 @@ find_package(assimp REQUIRED)
 add_library(reuleaux_io_assimp STATIC mesh_file_assimp.cpp)
 target_link_libraries(reuleaux_io_assimp PUBLIC reuleaux_geometry PRIVATE assimp::assimp reuleaux_warnings)
 
-# PCL: k-d trees, normal estimation, the PCD writer. PCLConfig.cmake on Debian 12 loads VTK,
+# PCL: the PCD writer (and, for the peers in analysis/, all of PCL). PCLConfig.cmake on Debian 12 loads VTK,
 # whose MPI targets break the configure step (and it is slow); five PCL libraries are found directly.
 find_library(LZ4_LIBRARY NAMES lz4)
 find_library(FLANN_CPP_LIBRARY NAMES flann_cpp)
@@ -26,9 +26,9 @@ if(OpenMP_CXX_FOUND)
   target_link_libraries(reuleaux_io_pcl PRIVATE OpenMP::OpenMP_CXX)
 endif()
 
-# nanoflann (header-only): the k-d tree of nearest-sample queries.
+# nanoflann (header-only): the k-d tree of nearest-sample queries, and the normals of clouds on it.
 find_package(nanoflann REQUIRED)
-add_library(reuleaux_io_kdtree STATIC point_tree_nanoflann.cpp)
+add_library(reuleaux_io_kdtree STATIC point_tree_nanoflann.cpp normals.cpp)
 target_link_libraries(reuleaux_io_kdtree PUBLIC reuleaux_symmetry PRIVATE nanoflann::nanoflann reuleaux_warnings)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(reuleaux_io_kdtree PRIVATE OpenMP::OpenMP_CXX)

@@ -49,6 +49,16 @@ Eigen::Index PointTree::nearest(const Eigen::Vector3d& q, double* squared_distan
   return Eigen::Index(index);
 }
 
+int PointTree::neighbours(const Eigen::Vector3d& q, int k, std::vector<Eigen::Index>& index, std::vector<double>& squared_distance) const {
+  index.resize(std::size_t(std::max(k, 0)));
+  squared_distance.resize(index.size());
+  if (!impl_->tree || !q.allFinite() || k <= 0) return 0;
+  std::vector<std::size_t> found(index.size());
+  const auto n = impl_->tree->knnSearch(q.data(), std::size_t(k), found.data(), squared_distance.data());
+  for (std::size_t i = 0; i < n; ++i) index[i] = Eigen::Index(found[i]);
+  return int(n);
+}
+
 SurfaceDistance sample_distance(const SurfaceSamples& samples) {
   // The tree is built at the first query: a caller whose check has nothing to check (no symmetry
   // claimed) pays nothing for it.

@@ -23,6 +23,13 @@ double biweight(double r);
 /// neighbourhood turns isotropic (c → 1/3, no surface left), where the slope formula
 /// underestimates the error by 2× and more (measured on noisy planes and spheres). c is capped at 0.3.
 double pca_normal_variance(double surface_variation, int k);
+/// The same for a neighbourhood that is not round, from its covariance's eigenvalues λ₀ ≤ λ₁ ≤ λ₂:
+/// the tilt towards each tangent eigen-direction j has variance λ₀ λⱼ / (k (λⱼ − λ₀)²), which is
+/// the round formula with c = λ₀ / (λ₀ + 2 λⱼ); the mean of the two. At a scan's edge the
+/// neighbourhood is a half disk, whose narrow direction tilts the normal about twice as much as the
+/// round formula says (measured on a plane at 2 % noise: 0.23 rad RMS, 0.18 predicted by the round
+/// formula, 0.22 by this one).
+double pca_normal_variance(const Eigen::Vector3d& eigenvalues, int k);
 
 /// RMS position noise from PCA fits of k neighbours: λ₀ = c (λ₀ + λ₁ + λ₂), the total being about
 /// r²/2 = k a / 2π for a disk of k samples of area a each; the median over the points (non-finite
@@ -38,14 +45,15 @@ void areas_from_spacing(const Eigen::VectorXd& r2, int m, Eigen::VectorXd& areas
 /// [16, 500] and capped so that the disk's radius stays under 20 % of the part's RMS radius.
 int neighbours_for_noise(double position_noise, double area_per_point, double rms_radius, double target_rms_angle);
 
-/// Samples from PCA normals: the area weights multiplied by biweights of (a) the fit's surface
+/// Samples from PCA normals (`normal_variance` the fits' predicted variances): the area weights multiplied by biweights of (a) the fit's surface
 /// variation against 4× its median (creases, isotropic blobs), (b) the point's offset from its
 /// neighbours' mean along the normal against max(6 σ_p, half the median spacing) (stray points off
 /// the surface), and (c) its spacing against 8× the median (points in empty space, whose π r²
 /// weight would magnify them). Points whose normal or variation is not finite are dropped.
 SurfaceSamples weigh_estimated_normals(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals,
-                                       const Eigen::VectorXd& surface_variation, int k, const Eigen::VectorXd& areas,
-                                       const Eigen::VectorXd& spacing, const Eigen::Matrix3Xd& neighbour_mean);
+                                       const Eigen::VectorXd& surface_variation, const Eigen::VectorXd& normal_variance, int k,
+                                       const Eigen::VectorXd& areas, const Eigen::VectorXd& spacing,
+                                       const Eigen::Matrix3Xd& neighbour_mean);
 
 /// Samples from given normals: `angle` is each normal's median angle to its neighbours' (orientation
 /// ignored) and `offset` the median offset of the neighbours from its tangent plane. Normals that

@@ -64,7 +64,10 @@ std::vector<std::pair<int, int>> boundary_edges(const TriangleMesh& mesh);
 /// faces joined across edges whose dihedral angle (between face normals) is below
 /// `crease_angle_deg`; sharp edges split the fan. The shared normal is the angle-weighted mean of
 /// the wedge's face normals (Thürmer & Wüthrich 1998), so tessellated cylinders, cones and spheres
-/// get the normals of the surface they approximate, while box edges stay sharp.
+/// get the normals of the surface they approximate, while box edges stay sharp. A wedge at the
+/// mesh's open boundary has faces on one side only, and its mean is the normal half a face inward:
+/// it is extrapolated to the vertex from the full wedges of its neighbours (first order; planes are
+/// unchanged, and so are closed meshes).
 /// Precondition: vertices welded (see weld_vertices).
 void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg = 40.0);
 

@@ -5,6 +5,7 @@
 #include <reuleaux/geometry/surface.hpp>
 
 #include <memory>
+#include <vector>
 
 namespace reuleaux::io {
 
@@ -14,6 +15,9 @@ class PointTree {
   explicit PointTree(Eigen::Matrix3Xd points);
   /// The nearest point's index and squared distance; index −1 for a non-finite query or no points.
   Eigen::Index nearest(const Eigen::Vector3d& q, double* squared_distance = nullptr) const;
+  /// The k nearest points (the query's own point among them when it is one of the points), nearest
+  /// first, into `index` and `squared_distance` (resized to k); returns how many were found.
+  int neighbours(const Eigen::Vector3d& q, int k, std::vector<Eigen::Index>& index, std::vector<double>& squared_distance) const;
   const Eigen::Matrix3Xd& points() const;
 
  private:

@@ -1,0 +1,207 @@
+// Stage 2 for point clouds: normals by PCA of k nearest neighbours, area weights from spacing,
+// and the noise of given normals, all on the one k-d tree of io/point_tree.hpp.
+#include <reuleaux/io/point_cloud.hpp>
+#include <reuleaux/io/point_tree.hpp>
+
+#include <reuleaux/geometry/cloud_statistics.hpp>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+namespace reuleaux::io {
+namespace {
+
+int thread_count(int requested) { return requested > 0 ? requested : int(std::max(1u, std::thread::hardware_concurrency())); }
+
+/// Area per point from the distance to the 8th neighbour, that distance, and the mean of the 8
+/// neighbours (the point itself excluded).
+void spacing_areas(const PointTree& tree, int threads, Eigen::VectorXd& areas, Eigen::VectorXd& spacing, Eigen::Matrix3Xd& neighbour_mean) {
+  const Eigen::Matrix3Xd& p = tree.points();
+  const Eigen::Index n = p.cols();
+  const int k = int(std::min<Eigen::Index>(9, n));
+  Eigen::VectorXd r2(n);
+  neighbour_mean.resize(3, n);
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<Eigen::Index> idx;
+    std::vector<double> d2;
+#pragma omp for schedule(static)
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const int found = tree.neighbours(p.col(i), k, idx, d2);
+      // Scaled so that r2 / (k − 1) is the squared distance per neighbour found.
+      r2(i) = found > 1 ? d2[std::size_t(found - 1)] * (k - 1) / (found - 1) : 0.0;
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      for (int j = 1; j < found; ++j) c += p.col(idx[std::size_t(j)]);
+      neighbour_mean.col(i) = found > 1 ? Eigen::Vector3d(c / (found - 1)) : Eigen::Vector3d(p.col(i));
+    }
+  }
+  areas_from_spacing(r2, k - 1, areas, spacing);
+}
+
+/// PCA of every point's k nearest neighbours (itself included, as PCL counts them).
+struct Fits {
+  Eigen::Matrix3Xd normals;
+  Eigen::VectorXd variation;  ///< λ₀ / (λ₀ + λ₁ + λ₂)
+  Eigen::VectorXd variance;   ///< the normal's predicted variance per tangent direction, rad²
+};
+
+Fits fit(const PointTree& tree, int k, int threads) {
+  const Eigen::Matrix3Xd& p = tree.points();
+  const Eigen::Index n = p.cols();
+  Fits f;
+  f.normals.resize(3, n), f.variation.resize(n), f.variance.resize(n);
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<Eigen::Index> idx;
+    std::vector<double> d2;
+#pragma omp for schedule(static)
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const int found = tree.neighbours(p.col(i), k, idx, d2);
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (int j = 0; j < found; ++j) mean += p.col(idx[std::size_t(j)]);
+      mean /= std::max(found, 1);
+      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+      for (int j = 0; j < found; ++j) {
+        const Eigen::Vector3d d = p.col(idx[std::size_t(j)]) - mean;
+        cov.selfadjointView<Eigen::Lower>().rankUpdate(d);
+      }
+      cov = cov.selfadjointView<Eigen::Lower>();
+      const double trace = cov.trace();
+      if (found < 3 || !(trace > 0)) {
+        f.normals.col(i).setConstant(std::numeric_limits<double>::quiet_NaN());
+        f.variation(i) = f.variance(i) = std::numeric_limits<double>::quiet_NaN();
+        continue;
+      }
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+      es.computeDirect(cov / trace);  // scaled to unit trace: the closed form stays accurate
+      const Eigen::Vector3d l = es.eigenvalues().cwiseMax(0);
+      f.normals.col(i) = es.eigenvectors().col(0);
+      f.variation(i) = l(0) / l.sum();
+      f.variance(i) = pca_normal_variance(l, found);
+    }
+  }
+  return f;
+}
+
+/// The fits with k chosen as estimate_normals documents (24, then sized to the noise).
+Fits sized_fits(const PointTree& tree, const NormalOptions& opt, const Eigen::VectorXd& areas, int threads, int& k) {
+  const Eigen::Matrix3Xd& points = tree.points();
+  const int n = int(points.cols());
+  k = std::min(opt.neighbours > 0 ? opt.neighbours : 24, n);
+  Fits f = fit(tree, k, threads);
+  if (opt.neighbours <= 0) {
+    // A first fit of 24 neighbours measures the noise; a second one sized to it follows when it
+    // differs by more than a third.
+    const Eigen::Vector3d mean = points.rowwise().mean();
+    const double rms = std::sqrt((points.colwise() - mean).colwise().squaredNorm().mean());
+    const double area_per_point = median(std::vector<double>(areas.data(), areas.data() + areas.size()));
+    const int k2 = std::min(neighbours_for_noise(position_noise_from_fits(f.variation, k, areas), area_per_point, rms, 0.03), n);
+    if (k2 > k + k / 3) {
+      k = k2;
+      f = fit(tree, k, threads);
+    }
+  }
+  return f;
+}
+
+}  // namespace
+
+SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& points, const NormalOptions& opt) {
+  if (points.cols() < 3) return {};
+  const int threads = thread_count(opt.threads);
+  const PointTree tree(points);
+  Eigen::VectorXd areas, spacing;
+  Eigen::Matrix3Xd neighbour_mean;
+  spacing_areas(tree, threads, areas, spacing, neighbour_mean);
+  int k = 0;
+  const Fits f = sized_fits(tree, opt, areas, threads, k);
+  return weigh_estimated_normals(points, f.normals, f.variation, f.variance, k, areas, spacing, neighbour_mean);
+}
+
+SurfaceSamples with_given_normals(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals) {
+  const Eigen::Index n = points.cols();
+  if (n == 0) return {};
+  const int threads = thread_count(0);
+  const PointTree tree(points);
+  Eigen::VectorXd areas, spacing;
+  Eigen::Matrix3Xd neighbour_mean;
+  spacing_areas(tree, threads, areas, spacing, neighbour_mean);
+  Eigen::Matrix3Xd unit(3, n);
+  std::vector<bool> valid(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double len = normals.col(i).norm();
+    valid[std::size_t(i)] = std::isfinite(len) && len > 1e-12;
+    unit.col(i) = valid[std::size_t(i)] ? Eigen::Vector3d(normals.col(i) / len) : Eigen::Vector3d::Zero();
+  }
+  // Angle of each normal to its neighbours' (orientation ignored), median over 10 neighbours, and
+  // the neighbours' median offset from its tangent plane.
+  const int k = int(std::min<Eigen::Index>(11, n));
+  std::vector<double> angle(static_cast<std::size_t>(n), 0.0), offset(static_cast<std::size_t>(n), 0.0);
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<Eigen::Index> idx;
+    std::vector<double> d2, a, off;
+#pragma omp for schedule(static)
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (!valid[std::size_t(i)]) continue;
+      const int found = tree.neighbours(points.col(i), k, idx, d2);
+      a.clear(), off.clear();
+      for (int j = 1; j < found; ++j) {
+        const Eigen::Index nb = idx[std::size_t(j)];
+        off.push_back(std::abs(unit.col(i).dot(points.col(nb) - points.col(i))));
+        if (valid[std::size_t(nb)]) a.push_back(std::acos(std::min(1.0, std::abs(unit.col(i).dot(unit.col(nb))))));
+      }
+      angle[std::size_t(i)] = median(a);
+      offset[std::size_t(i)] = median(off);
+    }
+  }
+  SurfaceSamples out = weigh_given_normals(points, unit, valid, angle, offset, areas);
+  // Neighbours' normals share the errors of whatever smoothed them (a scanner's or an exporter's own
+  // PCA), so their agreement understates the noise. Our PCA of the positions is a second opinion with
+  // a known variance σ²_pca: the given normals' difference from it has per-direction variance
+  // σ²_diff = E[θ²] / 2, which is σ²_given + σ²_pca when the two errors are independent and
+  // σ²_pca − σ²_given when the given normals come from a wider fit of the same points; so
+  // |σ²_diff − σ²_pca| is right in both cases, and 0 for exact normals. Both are means under the
+  // weights the analysis gives the samples (stray points and flipped normals weigh little there),
+  // and the noise is the larger of this and the neighbours' estimate.
+  int kp = 0;
+  const Fits f = sized_fits(tree, NormalOptions{}, areas, threads, kp);
+  double diff = 0, pca = 0, w = 0;
+  for (Eigen::Index i = 0, m = 0; i < n; ++i) {
+    if (!valid[std::size_t(i)]) continue;
+    const double a = out.areas(m++);
+    if (!f.normals.col(i).allFinite() || !std::isfinite(f.variance(i))) continue;
+    const double th = std::acos(std::min(1.0, std::abs(unit.col(i).dot(f.normals.col(i)))));
+    diff += a * th * th / 2, pca += a * f.variance(i), w += a;
+  }
+  if (w > 0) {
+    const double consistency = std::abs(diff - pca) / w;
+    for (Eigen::Index i = 0; i < out.normal_variance.size(); ++i) out.normal_variance(i) = std::max(out.normal_variance(i), consistency);
+  }
+  return out;
+}
+
+Eigen::MatrixXi nearest_neighbours(const Eigen::Matrix3Xd& points, int k) {
+  const Eigen::Index n = points.cols();
+  Eigen::MatrixXi out = Eigen::MatrixXi::Constant(k, n, -1);
+  if (n < 2 || k < 1) return out;
+  const PointTree tree(points);
+#pragma omp parallel
+  {
+    std::vector<Eigen::Index> idx;
+    std::vector<double> d2;
+#pragma omp for schedule(static)
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const int found = tree.neighbours(points.col(i), k + 1, idx, d2);
+      int c = 0;
+      for (int j = 0; j < found && c < k; ++j)
+        if (idx[std::size_t(j)] != i) out(c++, i) = int(idx[std::size_t(j)]);
+    }
+  }
+  return out;
+}
+
+}  // namespace reuleaux::io

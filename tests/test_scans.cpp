@@ -1,0 +1,140 @@
+// Accuracy on real scans and coarse CAD (issue #18): PCA noise at a scan's edges, given noisy
+// normals, one-sided vertex normals of coarse open patches, and the finite-motion check on partial
+// views, each against truth from the analytic shapes.
+#include <catch2/catch.hpp>
+
+#include <reuleaux/geometry/cloud_statistics.hpp>
+#include <reuleaux/geometry/mesh.hpp>
+#include <reuleaux/io/part.hpp>
+#include <reuleaux/shapes/shapes.hpp>
+
+#include "support.hpp"
+
+#include <cmath>
+
+using namespace reuleaux;
+
+namespace {
+
+/// Area-weighted RMS angular error per tangent direction of estimated normals against the truth.
+double rms_error(const SurfaceSamples& estimated, const SurfaceSamples& truth) {
+  double e = 0, w = 0;
+  for (Eigen::Index i = 0, j = 0; i < estimated.points.cols(); ++i) {
+    while ((truth.points.col(j) - estimated.points.col(i)).norm() > 0) ++j;  // estimate_normals keeps the order
+    const double c = std::abs(truth.normals.col(j).dot(estimated.normals.col(i)));
+    e += estimated.areas(i) * (1 - c * c) / 2, w += estimated.areas(i);
+  }
+  return std::sqrt(e / w);
+}
+
+double predicted(const SurfaceSamples& s) { return std::sqrt(s.areas.dot(s.normal_variance) / s.areas.sum()); }
+
+}  // namespace
+
+TEST_CASE("the PCA noise model holds at a scan's edges, where the neighbourhood is a half disk", "[scans][statistics]") {
+  // A square plane patch: a fifth of its points lie within a neighbourhood radius of the edge, where
+  // the round formula underestimates the tilt (0.18 against 0.23 rad at 2 % noise).
+  std::mt19937_64 rng(5);
+  const shapes::Shape plane = shapes::make("plane");
+  for (const double noise : {0.5, 1.0, 2.0}) {
+    const SurfaceSamples truth = shapes::sample(plane, 20000, noise / 100 * plane.truth.size, rng);
+    const SurfaceSamples s = io::estimate_normals(truth.points);
+    INFO("noise " << noise << " %: actual " << rms_error(s, truth) << " rad, predicted " << predicted(s));
+    CHECK(predicted(s) == Approx(rms_error(s, truth)).epsilon(0.12));
+  }
+  // The anisotropic formula reduces to the round one for a round neighbourhood.
+  CHECK(pca_normal_variance(Eigen::Vector3d(0.01, 0.2, 0.2), 30) == Approx(pca_normal_variance(0.01 / 0.41, 30)));
+  CHECK(pca_normal_variance(Eigen::Vector3d(0.01, 0.05, 0.35), 30) > pca_normal_variance(0.01 / 0.41, 30));
+}
+
+TEST_CASE("given noisy normals (a scanner's own PCA) are classified as well as estimated ones", "[scans]") {
+  // Normals from a PCA passed in as given: neighbours share their errors, so neighbour agreement alone
+  // understates the noise (0/5 planes at 0.5 % and 2 % before); the second opinion of our own PCA
+  // recovers it. Exact normals stay exact.
+  std::mt19937_64 rng(9);
+  for (const char* name : {"plane", "sphere", "tube", "tube_patch", "spherical_cap"}) {
+    const shapes::Shape base = shapes::make(name);
+    for (const double noise : {0.5, 2.0}) {
+      test::Rng pose(std::uint64_t(noise * 10));
+      const shapes::Shape s = shapes::place(base, test::random_motion(pose), 3.0);
+      const SurfaceSamples raw = shapes::sample(s, 20000, noise / 100 * s.truth.size, rng);
+      const io::Part p = io::cloud_part(raw.points, io::estimate_normals(raw.points).normals);  // no points dropped here
+      REQUIRE(p.normals == io::NormalSource::given);
+      const Analysis a = io::analyze_part(p);
+      INFO(name << " at " << noise << " %: " << to_string(a.symmetry().pair) << ", noise " << a.classification.noise_rms_angle);
+      CHECK(a.symmetry().pair == s.truth.pair);
+    }
+    const SurfaceSamples exact = shapes::sample(base, 5000, 0, rng);
+    const io::Part p = io::cloud_part(exact.points, exact.normals);
+    // Exact normals on a curved surface: what is left is the turning between neighbours (spacing ×
+    // curvature, about 0.05 at 5 000 points on a unit sphere), which neighbour agreement reads as noise.
+    CHECK(predicted(p.samples) < 0.05);
+    CHECK(io::analyze_part(p).symmetry().pair == base.truth.pair);
+  }
+}
+
+TEST_CASE("coarse open patches: vertex normals at the boundary are extrapolated, not one-sided", "[scans][mesh]") {
+  // 16 segments per turn: the boundary vertices of a tube patch and a spherical cap averaged the
+  // faces on one side only, half a face off (sqrt(λ) 0.04 > the tolerance: prismatic, revolute).
+  for (const char* name : {"tube_patch", "spherical_cap", "tube", "capped_cylinder", "cone", "box", "plane"}) {
+    const shapes::Shape s = shapes::make(name, {16, 4});
+    const io::Part p = io::mesh_part(s.mesh);
+    INFO(name);
+    CHECK(io::analyze_part(p).symmetry().pair == s.truth.pair);
+  }
+  // The tube patch's normals against the exact radial direction (the axis is z). It spans 120° in 6
+  // facets: a one-sided average is half a facet, 0.175 rad, off at every boundary vertex.
+  const io::Part tube = io::mesh_part(shapes::make("tube_patch", {16, 4}).mesh);
+  REQUIRE(!boundary_edges(tube.mesh).empty());
+  double worst = 0, sum2 = 0;
+  for (Eigen::Index f = 0; f < tube.mesh.faces.cols(); ++f)
+    for (int c = 0; c < 3; ++c) {
+      const Eigen::Vector3d v = tube.mesh.vertices.col(tube.mesh.faces(c, f));
+      const Eigen::Vector3d radial = Eigen::Vector3d(v.x(), v.y(), 0).normalized();
+      const double err = std::acos(std::min(1.0, std::abs(radial.dot(tube.mesh.corner_normals.col(3 * f + c)))));
+      worst = std::max(worst, err), sum2 += err * err;
+    }
+  const double rms = std::sqrt(sum2 / double(3 * tube.mesh.faces.cols()));
+  INFO("worst " << worst << " rad (at the patch's corners), RMS " << rms);
+  CHECK(worst < 0.12);
+  CHECK(rms < 0.03);
+}
+
+TEST_CASE("partial views down to a tenth of the surface: the check passes true symmetries and demotes false ones", "[scans][symmetry]") {
+  std::mt19937_64 rng(13);
+  // A patch around one point, a tenth of the area: the points within the matching geodesic-ish radius.
+  auto patch = [](const SurfaceSamples& s, double fraction) {
+    const Eigen::Vector3d seed = s.points.col(0);
+    Eigen::VectorXd d = (s.points.colwise() - seed).colwise().norm().transpose();
+    Eigen::VectorXd sorted = d;
+    std::sort(sorted.data(), sorted.data() + sorted.size());
+    const double r = sorted(Eigen::Index(fraction * double(sorted.size() - 1)));
+    std::vector<Eigen::Index> keep;
+    for (Eigen::Index i = 0; i < d.size(); ++i)
+      if (d(i) <= r) keep.push_back(i);
+    return s.select(keep);
+  };
+  for (const char* name : {"sphere", "tube", "cone"}) {
+    const shapes::Shape s = shapes::make(name);
+    const SurfaceSamples view = patch(shapes::sample(s, 60000, 0.001 * s.truth.size, rng), 0.1);
+    const io::Part p = io::cloud_part(view.points);
+    const Analysis a = io::analyze_part(p);
+    INFO(name << ": " << to_string(a.symmetry().pair) << (a.demoted_from.empty() ? "" : " demoted from " + a.demoted_from));
+    // A tenth of a cone around a point is a cone patch: still revolute; of a tube, cylindrical.
+    CHECK(a.symmetry().pair == s.truth.pair);
+    CHECK(a.checked);
+    CHECK(a.demoted_from.empty());
+  }
+  // False: a tenth of an ellipsoid (1 × 1.3 × 1.6), with a tolerance loose enough that the spectrum
+  // claims a sphere; the samples that stay inside the patch refute it (they land 2 % of the patch's
+  // radius off; exact positions, so that the check's noise allowance does not hide that).
+  const shapes::Shape e = shapes::make("ellipsoid");
+  const SurfaceSamples view = patch(shapes::sample(e, 60000, 0, rng), 0.1);
+  const io::Part p = io::cloud_part(view.points);
+  AnalysisOptions loose;
+  loose.classify.tolerance = 0.2;
+  const Analysis a = io::analyze_part(p, loose);
+  INFO("ellipsoid patch: claimed " << a.demoted_from << ", kept " << to_string(a.symmetry().pair));
+  CHECK(!a.demoted_from.empty());
+  CHECK(a.symmetry().pair != LowerPair::spherical);
+}
