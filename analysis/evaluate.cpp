@@ -32,10 +32,12 @@ struct Outcome {
 
 struct Stats {
   int n = 0, ok = 0;
+  int false_symmetries = 0;  ///< a class claiming motions the part resists (not a subgroup of the truth's)
   std::vector<double> axis, pitch, offset, ms;
   void add(const Outcome& o) {
     ++n;
     ms.push_back(o.ms);
+    if (o.found != LowerPair::insufficient && !is_subgroup(o.found, o.truth)) ++false_symmetries;
     if (!o.err.class_ok) return;
     ++ok;
     const LowerPair p = o.truth;
@@ -163,10 +165,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "noise %.1f %%: %d/%d\n", noise, by_noise[noise].ok, by_noise[noise].n);
   }
   md << "## Accuracy under position noise (normals estimated from the noisy points)\n\n"
-        "| σ (% of diagonal) | parts | class accuracy | axis error median / p90 (°) | pitch error median (%) | axis or centre offset median (% of size) | time median (ms) |\n|---|---|---|---|---|---|---|\n";
+        "| σ (% of diagonal) | parts | class accuracy | false symmetries | axis error median / p90 (°) | pitch error median (%) | axis or centre offset median (% of size) | time median (ms) |\n|---|---|---|---|---|---|---|---|\n";
   for (double noise : noises) {
     const Stats& s = by_noise[noise];
-    md << "| " << noise << " | " << s.n << " | " << f(100.0 * s.ok / s.n, "%.1f") << " % | " << f(pct(s.axis, 0.5)) << " / "
+    md << "| " << noise << " | " << s.n << " | " << f(100.0 * s.ok / s.n, "%.1f") << " % | " << s.false_symmetries << " | " << f(pct(s.axis, 0.5)) << " / "
        << f(pct(s.axis, 0.9)) << " | " << f(pct(s.pitch, 0.5)) << " | " << f(pct(s.offset, 0.5)) << " | " << f(pct(s.ms, 0.5), "%.0f") << " |\n";
   }
   std::vector<std::string> xl;

@@ -122,3 +122,28 @@ TEST_CASE("describe gives the motion in plain words", "[symmetry]") {
   CHECK(describe(Twist<double>::screw(Vec3::UnitX(), Vec3::Zero(), -3)).find("pitch -3 per turn (left-handed)") !=
         std::string::npos);
 }
+
+TEST_CASE("lower-pair subgroups: what a found class may be without claiming a motion the truth resists", "[symmetry]") {
+  // The continuous subgroups of the Reuleaux pairs (the lecture's lattice): a rotation, a slide and a
+  // screw about one axis lie in the cylindrical pair; a rotation in the spherical one; a rotation
+  // about the normal and a slide in the planar one.
+  using P = LowerPair;
+  for (P p : {P::none, P::revolute, P::prismatic, P::helical, P::cylindrical, P::spherical, P::planar}) {
+    CHECK(is_subgroup(p, p));
+    CHECK(is_subgroup(P::none, p));
+    CHECK(is_subgroup(p, P::none) == (p == P::none));  // any symmetry claimed on a part without one is false
+  }
+  CHECK(is_subgroup(P::revolute, P::cylindrical));
+  CHECK(is_subgroup(P::helical, P::cylindrical));
+  CHECK(is_subgroup(P::prismatic, P::cylindrical));
+  CHECK(is_subgroup(P::revolute, P::spherical));
+  CHECK_FALSE(is_subgroup(P::prismatic, P::spherical));
+  CHECK(is_subgroup(P::prismatic, P::planar));
+  CHECK_FALSE(is_subgroup(P::helical, P::planar));
+  CHECK_FALSE(is_subgroup(P::revolute, P::helical));  // a screw's group holds no rotation
+  CHECK_FALSE(is_subgroup(P::cylindrical, P::revolute));
+  // Every subgroup has fewer degrees of freedom, or is the group itself.
+  for (P a : {P::revolute, P::prismatic, P::helical, P::cylindrical, P::spherical, P::planar})
+    for (P b : {P::revolute, P::prismatic, P::helical, P::cylindrical, P::spherical, P::planar})
+      if (a != b && is_subgroup(a, b)) CHECK(degrees_of_freedom(a) < degrees_of_freedom(b));
+}

@@ -47,6 +47,16 @@ int degrees_of_freedom(LowerPair c) {
   }
 }
 
+bool is_subgroup(LowerPair sub, LowerPair group) {
+  if (sub == group || sub == LowerPair::none) return true;
+  switch (group) {
+    case LowerPair::cylindrical: return sub == LowerPair::revolute || sub == LowerPair::prismatic || sub == LowerPair::helical;
+    case LowerPair::spherical: return sub == LowerPair::revolute;
+    case LowerPair::planar: return sub == LowerPair::revolute || sub == LowerPair::prismatic;
+    default: return false;
+  }
+}
+
 namespace {
 
 using Vec3 = Eigen::Vector3d;

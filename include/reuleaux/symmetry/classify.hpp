@@ -19,6 +19,11 @@ enum class LowerPair { none, revolute, prismatic, helical, cylindrical, spherica
 const char* to_string(LowerPair c);
 /// Degrees of freedom of the pair's subgroup (0 for none and insufficient).
 int degrees_of_freedom(LowerPair c);
+/// Whether some subgroup of class `sub` lies in every group of class `group` up to placement: revolute,
+/// prismatic and helical in cylindrical; revolute in spherical; revolute and prismatic in planar; a
+/// class in itself; none in everything. Finding a subgroup of the truth misses motions; finding
+/// anything else claims a motion the part resists (a false symmetry, the worse error).
+bool is_subgroup(LowerPair sub, LowerPair group);
 
 /// Options of the decision. All angles in radians.
 struct ClassifyOptions {
