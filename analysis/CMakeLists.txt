@@ -43,6 +43,8 @@ target_compile_definitions(reuleaux_evaluate_visibility PRIVATE REULEAUX_SOURCE_
 add_executable(reuleaux_evaluate_real evaluate_real.cpp)
 target_link_libraries(reuleaux_evaluate_real PRIVATE reuleaux_io nlohmann_json::nlohmann_json)
 target_compile_definitions(reuleaux_evaluate_real PRIVATE REULEAUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(reuleaux_bench_scan bench_scan.cpp)
+target_link_libraries(reuleaux_bench_scan PRIVATE reuleaux_io reuleaux_shapes reuleaux_pcl_deps OpenMP::OpenMP_CXX)
 add_executable(reuleaux_bench_joints bench_joints.cpp)
 target_link_libraries(reuleaux_bench_joints PRIVATE reuleaux_io reuleaux_shapes)
 add_executable(reuleaux_evaluate_patches evaluate_patches.cpp)

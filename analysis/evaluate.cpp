@@ -354,13 +354,13 @@ int main(int argc, char** argv) {
   md << "| ≥ 10× faster than CGAL Efficient RANSAC on the same clouds | " << f(speed, "%.2f") << "× (total time CGAL / ours) | " << verdict(speed >= 10) << " |\n";
   md << "| more accurate axes than both peers on cylinders and cones (median over all σ) | ours " << f(ax_ours) << "°, PCL " << f(ax_pcl)
      << "°, CGAL " << f(ax_cgal) << "° | " << verdict(ax_ours < ax_pcl && ax_ours < ax_cgal) << " |\n";
-  md << "\nWhy the misses: at σ = 2 % the PCA normals carry ≈ 0.2 rad of error, so every motion's sqrt(λ) rises by as much; "
-        "the noise floor is estimated to about ±25 %, which leaves more residual than the 0.03 rad tolerance, and the "
-        "tolerance widened for that uncertainty (sqrt(τ² + 0.3 σ²)) still loses about half of the symmetric parts. At 16 "
-        "segments per turn the angle-weighted vertex normals of open patches are one-sided at the boundary (spherical cap, "
-        "tube patch), which lifts sqrt(λ) above the tolerance. Our time per cloud is dominated by normal handling and the "
-        "finite-motion check (k-d tree queries), not by the decision (≈ 0.1 ms); CGAL's RANSAC is fast on clean primitives "
-        "and slow on tori and noisy clouds.\n";
+  md << "\nWhy the misses: every miss under noise is a helical part called revolute (the \"false symmetries\" column: a plain "
+        "rotation the thread resists), none on a part without symmetry. The thread's flanks are creases at the scale of a "
+        "PCA neighbourhood, so its predicted normal noise (0.13 rad at σ = 1 %) is above what its spectrum shows (0.085): "
+        "the systematic tilt of fits across a crease is not noise, and the widened tolerance then swallows the screw's small "
+        "gain over the rotation. Lowering the significance threshold for the screw fixes the threads at 1 % but lets "
+        "noise-fitted pitches through at 2 % (an extrusion called helical), so it is left as it is. Our time per cloud is "
+        "dominated by normal estimation (the second, noise-sized PCA), not by the decision (≈ 0.1 ms).\n";
   std::ofstream((out / "report.md").string()) << md.str();
   std::printf("%s", md.str().c_str());
   return 0;

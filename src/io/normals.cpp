@@ -16,27 +16,50 @@ namespace {
 
 int thread_count(int requested) { return requested > 0 ? requested : int(std::max(1u, std::thread::hardware_concurrency())); }
 
-/// Area per point from the distance to the 8th neighbour, that distance, and the mean of the 8
-/// neighbours (the point itself excluded).
-void spacing_areas(const PointTree& tree, int threads, Eigen::VectorXd& areas, Eigen::VectorXd& spacing, Eigen::Matrix3Xd& neighbour_mean) {
+/// Every point's k nearest neighbours (itself first), found once and shared by the spacing, the
+/// first PCA fit and the given normals' agreement. Columns are points; −1 past the cloud's size.
+struct Neighbourhoods {
+  Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic> index;
+  Eigen::MatrixXf squared_distance;
+  int k = 0;
+};
+
+Neighbourhoods neighbourhoods(const PointTree& tree, int k, int threads) {
   const Eigen::Matrix3Xd& p = tree.points();
   const Eigen::Index n = p.cols();
-  const int k = int(std::min<Eigen::Index>(9, n));
-  Eigen::VectorXd r2(n);
-  neighbour_mean.resize(3, n);
+  Neighbourhoods nb;
+  nb.k = int(std::min<Eigen::Index>(k, n));
+  nb.index.setConstant(nb.k, n, -1);
+  nb.squared_distance.setZero(nb.k, n);
 #pragma omp parallel num_threads(threads)
   {
     std::vector<Eigen::Index> idx;
     std::vector<double> d2;
 #pragma omp for schedule(static)
     for (Eigen::Index i = 0; i < n; ++i) {
-      const int found = tree.neighbours(p.col(i), k, idx, d2);
-      // Scaled so that r2 / (k − 1) is the squared distance per neighbour found.
-      r2(i) = found > 1 ? d2[std::size_t(found - 1)] * (k - 1) / (found - 1) : 0.0;
-      Eigen::Vector3d c = Eigen::Vector3d::Zero();
-      for (int j = 1; j < found; ++j) c += p.col(idx[std::size_t(j)]);
-      neighbour_mean.col(i) = found > 1 ? Eigen::Vector3d(c / (found - 1)) : Eigen::Vector3d(p.col(i));
+      const int found = tree.neighbours(p.col(i), nb.k, idx, d2);
+      for (int j = 0; j < found; ++j) nb.index(j, i) = int(idx[std::size_t(j)]), nb.squared_distance(j, i) = float(d2[std::size_t(j)]);
     }
+  }
+  return nb;
+}
+
+/// Area per point from the distance to the 8th neighbour, that distance, and the mean of the 8
+/// neighbours (the point itself excluded).
+void spacing_areas(const Eigen::Matrix3Xd& p, const Neighbourhoods& nb, Eigen::VectorXd& areas, Eigen::VectorXd& spacing,
+                   Eigen::Matrix3Xd& neighbour_mean) {
+  const Eigen::Index n = p.cols();
+  const int k = std::min(9, nb.k);
+  Eigen::VectorXd r2(n);
+  neighbour_mean.resize(3, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    int found = 0;
+    while (found < k && nb.index(found, i) >= 0) ++found;
+    // Scaled so that r2 / (k − 1) is the squared distance per neighbour found.
+    r2(i) = found > 1 ? double(nb.squared_distance(found - 1, i)) * (k - 1) / (found - 1) : 0.0;
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (int j = 1; j < found; ++j) c += p.col(nb.index(j, i));
+    neighbour_mean.col(i) = found > 1 ? Eigen::Vector3d(c / (found - 1)) : Eigen::Vector3d(p.col(i));
   }
   areas_from_spacing(r2, k - 1, areas, spacing);
 }
@@ -48,9 +71,11 @@ struct Fits {
   Eigen::VectorXd variance;   ///< the normal's predicted variance per tangent direction, rad²
 };
 
-Fits fit(const PointTree& tree, int k, int threads) {
+/// `table`, when it holds k neighbours or more, serves them; else the tree is asked.
+Fits fit(const PointTree& tree, int k, int threads, const Neighbourhoods* table = nullptr) {
   const Eigen::Matrix3Xd& p = tree.points();
   const Eigen::Index n = p.cols();
+  const bool reuse = table && table->k >= k;
   Fits f;
   f.normals.resize(3, n), f.variation.resize(n), f.variance.resize(n);
 #pragma omp parallel num_threads(threads)
@@ -59,7 +84,13 @@ Fits fit(const PointTree& tree, int k, int threads) {
     std::vector<double> d2;
 #pragma omp for schedule(static)
     for (Eigen::Index i = 0; i < n; ++i) {
-      const int found = tree.neighbours(p.col(i), k, idx, d2);
+      int found = 0;
+      if (reuse) {
+        idx.resize(std::size_t(k));
+        while (found < k && table->index(found, i) >= 0) idx[std::size_t(found)] = table->index(found, i), ++found;
+      } else {
+        found = tree.neighbours(p.col(i), k, idx, d2);
+      }
       Eigen::Vector3d mean = Eigen::Vector3d::Zero();
       for (int j = 0; j < found; ++j) mean += p.col(idx[std::size_t(j)]);
       mean /= std::max(found, 1);
@@ -87,11 +118,12 @@ Fits fit(const PointTree& tree, int k, int threads) {
 }
 
 /// The fits with k chosen as estimate_normals documents (24, then sized to the noise).
-Fits sized_fits(const PointTree& tree, const NormalOptions& opt, const Eigen::VectorXd& areas, int threads, int& k) {
+Fits sized_fits(const PointTree& tree, const NormalOptions& opt, const Eigen::VectorXd& areas, int threads, int& k,
+                const Neighbourhoods& table) {
   const Eigen::Matrix3Xd& points = tree.points();
   const int n = int(points.cols());
   k = std::min(opt.neighbours > 0 ? opt.neighbours : 24, n);
-  Fits f = fit(tree, k, threads);
+  Fits f = fit(tree, k, threads, &table);
   if (opt.neighbours <= 0) {
     // A first fit of 24 neighbours measures the noise; a second one sized to it follows when it
     // differs by more than a third.
@@ -113,11 +145,13 @@ SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& points, const NormalOpti
   if (points.cols() < 3) return {};
   const int threads = thread_count(opt.threads);
   const PointTree tree(points);
+  // One search of 24 neighbours (or the fixed k) serves the spacing and the first fit.
+  const Neighbourhoods table = neighbourhoods(tree, std::max(9, opt.neighbours > 0 ? opt.neighbours : 24), threads);
   Eigen::VectorXd areas, spacing;
   Eigen::Matrix3Xd neighbour_mean;
-  spacing_areas(tree, threads, areas, spacing, neighbour_mean);
+  spacing_areas(points, table, areas, spacing, neighbour_mean);
   int k = 0;
-  const Fits f = sized_fits(tree, opt, areas, threads, k);
+  const Fits f = sized_fits(tree, opt, areas, threads, k, table);
   return weigh_estimated_normals(points, f.normals, f.variation, f.variance, k, areas, spacing, neighbour_mean);
 }
 
@@ -126,9 +160,10 @@ SurfaceSamples with_given_normals(const Eigen::Matrix3Xd& points, const Eigen::M
   if (n == 0) return {};
   const int threads = thread_count(0);
   const PointTree tree(points);
+  const Neighbourhoods table = neighbourhoods(tree, 24, threads);
   Eigen::VectorXd areas, spacing;
   Eigen::Matrix3Xd neighbour_mean;
-  spacing_areas(tree, threads, areas, spacing, neighbour_mean);
+  spacing_areas(points, table, areas, spacing, neighbour_mean);
   Eigen::Matrix3Xd unit(3, n);
   std::vector<bool> valid(static_cast<std::size_t>(n));
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -138,19 +173,17 @@ SurfaceSamples with_given_normals(const Eigen::Matrix3Xd& points, const Eigen::M
   }
   // Angle of each normal to its neighbours' (orientation ignored), median over 10 neighbours, and
   // the neighbours' median offset from its tangent plane.
-  const int k = int(std::min<Eigen::Index>(11, n));
+  const int k = std::min(11, table.k);
   std::vector<double> angle(static_cast<std::size_t>(n), 0.0), offset(static_cast<std::size_t>(n), 0.0);
 #pragma omp parallel num_threads(threads)
   {
-    std::vector<Eigen::Index> idx;
-    std::vector<double> d2, a, off;
+    std::vector<double> a, off;
 #pragma omp for schedule(static)
     for (Eigen::Index i = 0; i < n; ++i) {
       if (!valid[std::size_t(i)]) continue;
-      const int found = tree.neighbours(points.col(i), k, idx, d2);
       a.clear(), off.clear();
-      for (int j = 1; j < found; ++j) {
-        const Eigen::Index nb = idx[std::size_t(j)];
+      for (int j = 1; j < k && table.index(j, i) >= 0; ++j) {
+        const Eigen::Index nb = table.index(j, i);
         off.push_back(std::abs(unit.col(i).dot(points.col(nb) - points.col(i))));
         if (valid[std::size_t(nb)]) a.push_back(std::acos(std::min(1.0, std::abs(unit.col(i).dot(unit.col(nb))))));
       }
@@ -168,7 +201,7 @@ SurfaceSamples with_given_normals(const Eigen::Matrix3Xd& points, const Eigen::M
   // weights the analysis gives the samples (stray points and flipped normals weigh little there),
   // and the noise is the larger of this and the neighbours' estimate.
   int kp = 0;
-  const Fits f = sized_fits(tree, NormalOptions{}, areas, threads, kp);
+  const Fits f = sized_fits(tree, NormalOptions{}, areas, threads, kp, table);
   double diff = 0, pca = 0, w = 0;
   for (Eigen::Index i = 0, m = 0; i < n; ++i) {
     if (!valid[std::size_t(i)]) continue;

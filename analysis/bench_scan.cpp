@@ -1,0 +1,73 @@
+// Issue #19's first goal: a 200 000-point noisy scan without normals through the whole of
+// `reuleaux analyze` (load + normals + decision + check) against PCL's NormalEstimation alone
+// (k = 24) on the same cloud, one core each, in one run.
+//
+//   reuleaux_bench_scan [POINTS]
+#include <reuleaux/io/pipeline.hpp>
+#include <reuleaux/io/write.hpp>
+#include <reuleaux/shapes/shapes.hpp>
+
+#include <pcl/features/normal_3d.h>
+#include <pcl/point_types.h>
+#include <pcl/search/kdtree.h>
+
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+using namespace reuleaux;
+
+namespace {
+
+template <class F> double best_of(int n, F&& f) {
+  double best = 1e300;
+  for (int i = 0; i < n; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return best;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::size_t n = argc > 1 ? std::stoul(argv[1]) : 200000;
+  omp_set_num_threads(1);
+  std::mt19937_64 rng(19);
+  std::printf("| part | points | PCL NormalEstimation k = 24 (s) | reuleaux analyze, whole (s) | of which normals (s) | ratio (goal ≤ 0.5) | class | "
+              "with --neighbours 24 (s) | ratio |\n|---|---|---|---|---|---|---|---|---|\n");
+  for (const char* name : {"torus", "extrusion", "capped_cylinder"}) {
+    const shapes::Shape s = shapes::make(name);
+    const SurfaceSamples cloud = shapes::sample(s, n, 0.002 * s.truth.size, rng);
+    const std::string path = (std::filesystem::temp_directory_path() / (std::string("reuleaux_bench_scan_") + name + ".xyz")).string();
+    io::write_xyz(path, cloud, false);
+    pcl::PointCloud<pcl::PointXYZ>::Ptr pc(new pcl::PointCloud<pcl::PointXYZ>);
+    for (Eigen::Index i = 0; i < cloud.points.cols(); ++i)
+      pc->push_back(pcl::PointXYZ(float(cloud.points(0, i)), float(cloud.points(1, i)), float(cloud.points(2, i))));
+    const double theirs = best_of(2, [&] {
+      pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
+      ne.setInputCloud(pc);
+      ne.setSearchMethod(pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>));
+      ne.setKSearch(24);
+      pcl::PointCloud<pcl::Normal> out;
+      ne.compute(out);
+    });
+    io::PipelineOptions opt;
+    opt.load.estimation.threads = 1;
+    io::Result r;
+    const double ours = best_of(2, [&] { r = io::run_pipeline(path, opt); });
+    const double normals = r.timing.normals / 1000;
+    const std::string found = r.analysis ? to_string(r.analysis->symmetry().pair) : r.error;
+    // The first pass alone: 24 neighbours, no noise-sized second fit.
+    opt.load.estimation.neighbours = 24;
+    const double fixed = best_of(2, [&] { r = io::run_pipeline(path, opt); });
+    std::printf("| %s | %zu | %.3f | %.3f | %.3f | %.2f | %s | %.3f | %.2f |\n", name, cloud.size(), theirs, ours, normals, ours / theirs,
+                found.c_str(), fixed, fixed / theirs);
+    std::filesystem::remove(path);
+  }
+  return 0;
+}
