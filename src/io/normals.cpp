@@ -71,11 +71,12 @@ struct Fits {
   Eigen::VectorXd variance;   ///< the normal's predicted variance per tangent direction, rad²
 };
 
-/// `table`, when it holds k neighbours or more, serves them; else the tree is asked.
-Fits fit(const PointTree& tree, int k, int threads, const Neighbourhoods* table = nullptr) {
+/// `table`, when it holds k neighbours or more, serves them; with `radii` (one per point), the
+/// points within each radius are fitted instead of k; else the tree is asked for k.
+Fits fit(const PointTree& tree, int k, int threads, const Neighbourhoods* table = nullptr, const Eigen::VectorXd* radii = nullptr) {
   const Eigen::Matrix3Xd& p = tree.points();
   const Eigen::Index n = p.cols();
-  const bool reuse = table && table->k >= k;
+  const bool reuse = table && table->k >= k && !radii;
   Fits f;
   f.normals.resize(3, n), f.variation.resize(n), f.variance.resize(n);
 #pragma omp parallel num_threads(threads)
@@ -88,6 +89,8 @@ Fits fit(const PointTree& tree, int k, int threads, const Neighbourhoods* table 
       if (reuse) {
         idx.resize(std::size_t(k));
         while (found < k && table->index(found, i) >= 0) idx[std::size_t(found)] = table->index(found, i), ++found;
+      } else if (radii) {
+        found = tree.within(p.col(i), (*radii)(i), idx);
       } else {
         found = tree.neighbours(p.col(i), k, idx, d2);
       }
@@ -132,8 +135,17 @@ Fits sized_fits(const PointTree& tree, const NormalOptions& opt, const Eigen::Ve
     const double area_per_point = median(std::vector<double>(areas.data(), areas.data() + areas.size()));
     const int k2 = std::min(neighbours_for_noise(position_noise_from_fits(f.variation, k, areas), area_per_point, rms, 0.03), n);
     if (k2 > k + k / 3) {
+      // A ball holding about k2 points: the first pass's 24th-neighbour distance grown by
+      // sqrt(k2 / 24) (points on a surface), searched by radius, which is far cheaper than keeping
+      // hundreds of neighbours sorted; the fits use the count found.
+      Eigen::VectorXd radii(n);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        int last = table.k - 1;
+        while (last > 0 && table.index(last, i) < 0) --last;
+        radii(i) = std::sqrt(double(table.squared_distance(last, i)) * double(k2) / double(last + 1));
+      }
       k = k2;
-      f = fit(tree, k, threads);
+      f = fit(tree, k, threads, nullptr, &radii);
     }
   }
   return f;

@@ -59,6 +59,18 @@ int PointTree::neighbours(const Eigen::Vector3d& q, int k, std::vector<Eigen::In
   return int(n);
 }
 
+int PointTree::within(const Eigen::Vector3d& q, double radius, std::vector<Eigen::Index>& index) const {
+  index.clear();
+  if (!impl_->tree || !q.allFinite() || !(radius > 0)) return 0;
+  std::vector<std::pair<std::size_t, double>> found;
+  nanoflann::SearchParams params;
+  params.sorted = false;
+  impl_->tree->radiusSearch(q.data(), radius * radius, found, params);  // the L2 adaptor compares squared distances
+  index.reserve(found.size());
+  for (const auto& f : found) index.push_back(Eigen::Index(f.first));
+  return int(index.size());
+}
+
 SurfaceDistance sample_distance(const SurfaceSamples& samples) {
   // The tree is built at the first query: a caller whose check has nothing to check (no symmetry
   // claimed) pays nothing for it.

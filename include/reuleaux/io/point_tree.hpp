@@ -18,6 +18,9 @@ class PointTree {
   /// The k nearest points (the query's own point among them when it is one of the points), nearest
   /// first, into `index` and `squared_distance` (resized to k); returns how many were found.
   int neighbours(const Eigen::Vector3d& q, int k, std::vector<Eigen::Index>& index, std::vector<double>& squared_distance) const;
+  /// Every point within `radius` of q, in no particular order, into `index`; returns how many. For
+  /// large neighbourhoods this is much cheaper than neighbours(), which keeps its k sorted.
+  int within(const Eigen::Vector3d& q, double radius, std::vector<Eigen::Index>& index) const;
   const Eigen::Matrix3Xd& points() const;
 
  private:
