@@ -138,3 +138,15 @@ TEST_CASE("partial views down to a tenth of the surface: the check passes true s
   CHECK(!a.demoted_from.empty());
   CHECK(a.symmetry().pair != LowerPair::spherical);
 }
+
+TEST_CASE("noisy clouds with clusters of duplicate points keep their normals", "[scans][statistics]") {
+  // A plane at 1 % noise (the second, noise-sized fit runs) with 300 copies of one point: the ball
+  // around a duplicate has radius 0, and the first pass's neighbours stand in.
+  std::mt19937_64 rng(21);
+  const shapes::Shape plane = shapes::make("plane");
+  SurfaceSamples s = shapes::sample(plane, 20000, 0.01 * plane.truth.size, rng);
+  for (Eigen::Index i = 1; i <= 300; ++i) s.points.col(i) = s.points.col(0);
+  const SurfaceSamples e = io::estimate_normals(s.points);
+  CHECK(e.size() >= 19700);
+  CHECK(io::analyze_part(io::cloud_part(s.points)).symmetry().pair == LowerPair::planar);
+}

@@ -91,6 +91,11 @@ Fits fit(const PointTree& tree, int k, int threads, const Neighbourhoods* table 
         while (found < k && table->index(found, i) >= 0) idx[std::size_t(found)] = table->index(found, i), ++found;
       } else if (radii) {
         found = tree.within(p.col(i), (*radii)(i), idx);
+        if (found < 3 && table) {  // a ball of duplicates (radius 0): the first pass's neighbours
+          found = 0;
+          idx.resize(std::size_t(table->k));
+          while (found < table->k && table->index(found, i) >= 0) idx[std::size_t(found)] = table->index(found, i), ++found;
+        }
       } else {
         found = tree.neighbours(p.col(i), k, idx, d2);
       }
@@ -145,7 +150,7 @@ Fits sized_fits(const PointTree& tree, const NormalOptions& opt, const Eigen::Ve
         radii(i) = std::sqrt(double(table.squared_distance(last, i)) * double(k2) / double(last + 1));
       }
       k = k2;
-      f = fit(tree, k, threads, nullptr, &radii);
+      f = fit(tree, k, threads, &table, &radii);
     }
   }
   return f;
