@@ -354,8 +354,9 @@ int main(int argc, char** argv) {
   md << "| ≥ 10× faster than CGAL Efficient RANSAC on the same clouds | " << f(speed, "%.2f") << "× (total time CGAL / ours) | " << verdict(speed >= 10) << " |\n";
   md << "| more accurate axes than both peers on cylinders and cones (median over all σ) | ours " << f(ax_ours) << "°, PCL " << f(ax_pcl)
      << "°, CGAL " << f(ax_cgal) << "° | " << verdict(ax_ours < ax_pcl && ax_ours < ax_cgal) << " |\n";
-  md << "\nWhy the misses: every miss under noise is a helical part called revolute (the \"false symmetries\" column: a plain "
-        "rotation the thread resists), none on a part without symmetry. The thread's flanks are creases at the scale of a "
+  md << "\nWhy the misses: under noise the misses are helical parts called revolute (the \"false symmetries\" column: a plain "
+        "rotation the thread resists) and, at 2 %, one plane of five given a class that is not one of its subgroups; none is on "
+        "a part without symmetry. The thread's flanks are creases at the scale of a "
         "PCA neighbourhood, so its predicted normal noise (0.13 rad at σ = 1 %) is above what its spectrum shows (0.085): "
         "the systematic tilt of fits across a crease is not noise, and the widened tolerance then swallows the screw's small "
         "gain over the rotation. Lowering the significance threshold for the screw fixes the threads at 1 % but lets "
