@@ -5,7 +5,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh --bench
-bash scripts/build.sh --target reuleaux reuleaux_evaluate reuleaux_bench_lie reuleaux_bench_engine reuleaux_bench_load reuleaux_bench_kinematics reuleaux_bench_grasp
+bash scripts/build.sh --target reuleaux reuleaux_evaluate reuleaux_bench_lie reuleaux_bench_engine reuleaux_bench_load reuleaux_bench_kinematics reuleaux_bench_grasp \
+  reuleaux_evaluate_visibility reuleaux_evaluate_real reuleaux_bench_scan
 out=analysis/out
 mkdir -p "$out"
 build/bin/reuleaux_evaluate "$out" "$@" > /dev/null
@@ -28,5 +29,17 @@ build/bin/reuleaux_evaluate "$out" "$@" > /dev/null
   build/bin/reuleaux_bench_kinematics 10000
   echo
   build/bin/reuleaux_bench_grasp meshes
+  echo
+  echo "## Visibility from viewpoints (issue #17)"
+  echo
+  build/bin/reuleaux_evaluate_visibility | sed 's/^## /### /'
+  echo
+  echo "## Real third-party parts beside a plain slippage script (issue #18)"
+  echo
+  build/bin/reuleaux_evaluate_real
+  echo
+  echo "## A 200 000-point scan against PCL's normals, one core each (issue #19)"
+  echo
+  build/bin/reuleaux_bench_scan
 } >> "$out/report.md"
 echo "wrote $out/report.md"
