@@ -368,11 +368,11 @@ void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg) {
     return -1;
   };
   // Edge slot s of face f (from corner s to s + 1) is on the mesh's boundary (one face only).
-  std::vector<char> sharp(std::size_t(3 * nf), 0);
+  std::vector<char> boundary(std::size_t(3 * nf), 0);
   for (std::size_t i = 0; i < edges.size();) {
     std::size_t j = i;
     while (j < edges.size() && edges[j].key == edges[i].key) ++j;
-    if (j - i == 1) sharp[std::size_t(3 * edges[i].face + edges[i].slot)] = 1;
+    if (j - i == 1) boundary[std::size_t(3 * edges[i].face + edges[i].slot)] = 1;
     if (j - i == 2) {  // a manifold edge; boundary and non-manifold edges stay sharp
       const int f = edges[i].face, g = edges[i + 1].face;
       if (fn[std::size_t(f)].dot(fn[std::size_t(g)]) >= cos_crease) {
@@ -388,7 +388,7 @@ void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg) {
   std::vector<Eigen::Vector3d> sum(std::size_t(3 * nf), Eigen::Vector3d::Zero()), at(std::size_t(3 * nf), Eigen::Vector3d::Zero());
   std::vector<double> weight(std::size_t(3 * nf), 0);
   std::vector<char> open(std::size_t(3 * nf), 0);
-  std::vector<Eigen::Matrix3d> along(std::size_t(3 * nf), Eigen::Matrix3d::Zero());  // Σ e eᵀ of the sharp edges' directions
+  std::vector<Eigen::Matrix3d> along(std::size_t(3 * nf), Eigen::Matrix3d::Zero());  // Σ e eᵀ of the boundary edges' directions
   for (Eigen::Index f = 0; f < nf; ++f)
     for (int s = 0; s < 3; ++s) {
       const Eigen::Vector3d p = mesh.vertices.col(mesh.faces(s, f));
@@ -402,8 +402,8 @@ void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg) {
       // A corner on a boundary edge (the edge leaving it, or the one arriving at it) makes its wedge
       // one-sided. (A crease does too, but there the normal rarely turns across the crease as it does
       // across an open patch's edge, and a cylinder's rim must stay exactly radial.)
-      if (sharp[std::size_t(3 * f + s)]) open[w] = 1, along[w] += e1 * e1.transpose();
-      if (sharp[std::size_t(3 * f + (s + 2) % 3)]) open[w] = 1, along[w] += e2 * e2.transpose();
+      if (boundary[std::size_t(3 * f + s)]) open[w] = 1, along[w] += e1 * e1.transpose();
+      if (boundary[std::size_t(3 * f + (s + 2) % 3)]) open[w] = 1, along[w] += e2 * e2.transpose();
     }
   std::vector<Eigen::Vector3d> wedge(std::size_t(3 * nf));
   for (std::size_t w = 0; w < wedge.size(); ++w) wedge[w] = sum[w].norm() > 0 ? Eigen::Vector3d(sum[w].normalized()) : Eigen::Vector3d::Zero();
@@ -415,18 +415,22 @@ void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg) {
   // pseudo-inverse: a direction the neighbours do not span gets no gradient), and take
   // n(v) = a + J (v − x_a) across the edge, a and x_a the wedge's mean normal and where it holds.
   std::vector<std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>> inner(std::size_t(3 * nf));  // (position, normal)
-  for (Eigen::Index f = 0; f < nf; ++f)
-    for (int s = 0; s < 3; ++s) {
-      const auto w = std::size_t(uf.find(int(3 * f + s)));
-      if (!open[w]) continue;
-      for (int o = 1; o < 3; ++o) {
-        const auto u = std::size_t(uf.find(int(3 * f + (s + o) % 3)));
-        if (open[u] || wedge[u].isZero()) continue;
-        const Eigen::Vector3d x = mesh.vertices.col(mesh.faces((s + o) % 3, f));
-        auto& list = inner[w];
-        if (std::none_of(list.begin(), list.end(), [&](const auto& e) { return e.first == x; })) list.emplace_back(x, wedge[u]);
+  // For each open wedge w not yet extrapolated, the neighbours across its faces whose wedge `usable`
+  // accepts, each vertex once, with the normal `normal_of` gives it.
+  auto gather = [&](const std::vector<char>& skip, auto&& usable, const std::vector<Eigen::Vector3d>& normal_of) {
+    for (Eigen::Index f = 0; f < nf; ++f)
+      for (int s = 0; s < 3; ++s) {
+        const auto w = std::size_t(uf.find(int(3 * f + s)));
+        if (!open[w] || skip[w]) continue;
+        for (int o = 1; o < 3; ++o) {
+          const auto u = std::size_t(uf.find(int(3 * f + (s + o) % 3)));
+          if (!usable(u)) continue;
+          const Eigen::Vector3d x = mesh.vertices.col(mesh.faces((s + o) % 3, f));
+          auto& list = inner[w];
+          if (std::none_of(list.begin(), list.end(), [&](const auto& e) { return e.first == x; })) list.emplace_back(x, normal_of[u]);
+        }
       }
-    }
+  };
   auto extrapolated = [&](std::size_t w, const Eigen::Vector3d& v) -> Eigen::Vector3d {
     const Eigen::Vector3d a = wedge[w], xa = at[w] / weight[w];
     // A tangent basis at a.
@@ -444,16 +448,15 @@ void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg) {
     Eigen::Matrix2d pinv = Eigen::Matrix2d::Zero();
     for (int i = 0; i < 2; ++i)
       if (es.eigenvalues()(i) > 1e-3 * top) pinv += es.eigenvectors().col(i) * es.eigenvectors().col(i).transpose() / es.eigenvalues()(i);
-    // Only the offset across the sharp edges (their mean direction: the principal axis of Σ e eᵀ) is
-    // extrapolated:
-    // along the edge the wedge's faces straddle the vertex, but their centroids need not (a quad's
-    // diagonal puts one triangle on one side and two on the other).
+    // Only the offset across the boundary edges (their mean direction: the principal axis of Σ e eᵀ) is
+    // extrapolated: along the edge the wedge's faces straddle the vertex, but their centroids need not
+    // (a quad's diagonal puts one triangle on one side and two on the other).
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> edges(along[w]);
     const Eigen::Vector3d edge = edges.eigenvectors().col(2);
     Eigen::Vector3d inward = a.cross(edge);
     if (!(inward.norm() > 1e-6)) return a;
     inward.normalize();
-    // At a corner (sharp edges in two directions) the whole offset is across edges.
+    // At a corner (boundary edges in two directions) the whole offset is across edges.
     const bool corner = edges.eigenvalues()(1) > 0.25 * edges.eigenvalues()(2);
     const Eigen::Vector3d offset = corner ? Eigen::Vector3d(v - xa) : Eigen::Vector3d((v - xa).dot(inward) * inward);
     const Eigen::Vector2d dv(offset.dot(t1), offset.dot(t2));
@@ -464,30 +467,18 @@ void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg) {
   // other edge vertices) from their neighbours as just extrapolated.
   std::vector<Eigen::Vector3d> result(wedge);
   std::vector<char> done(wedge.size(), 0);
-  for (Eigen::Index c = 0; c < 3 * nf; ++c) {
-    const auto w = std::size_t(uf.find(int(c)));
-    if (done[w] || wedge[w].isZero() || !open[w] || inner[w].empty()) continue;
-    result[w] = extrapolated(w, mesh.vertices.col(mesh.faces(c % 3, c / 3)));
-    done[w] = 1;
-  }
-  for (Eigen::Index f = 0; f < nf; ++f)
-    for (int s = 0; s < 3; ++s) {
-      const auto w = std::size_t(uf.find(int(3 * f + s)));
-      if (!open[w] || done[w] || wedge[w].isZero()) continue;
-      for (int o = 1; o < 3; ++o) {
-        const auto u = std::size_t(uf.find(int(3 * f + (s + o) % 3)));
-        if (!done[u]) continue;
-        const Eigen::Vector3d x = mesh.vertices.col(mesh.faces((s + o) % 3, f));
-        auto& list = inner[w];
-        if (std::none_of(list.begin(), list.end(), [&](const auto& e) { return e.first == x; })) list.emplace_back(x, result[u]);
-      }
+  auto extrapolate_gathered = [&] {
+    for (Eigen::Index c = 0; c < 3 * nf; ++c) {
+      const auto w = std::size_t(uf.find(int(c)));
+      if (done[w] || wedge[w].isZero() || !open[w] || inner[w].empty()) continue;
+      result[w] = extrapolated(w, mesh.vertices.col(mesh.faces(c % 3, c / 3)));
+      done[w] = 1;
     }
-  for (Eigen::Index c = 0; c < 3 * nf; ++c) {
-    const auto w = std::size_t(uf.find(int(c)));
-    if (done[w] || wedge[w].isZero() || !open[w] || inner[w].empty()) continue;
-    result[w] = extrapolated(w, mesh.vertices.col(mesh.faces(c % 3, c / 3)));
-    done[w] = 2;
-  }
+  };
+  gather(done, [&](std::size_t u) { return !open[u] && !wedge[u].isZero(); }, wedge);
+  extrapolate_gathered();
+  gather(done, [&](std::size_t u) { return done[u] != 0; }, result);
+  extrapolate_gathered();
   mesh.corner_normals.resize(3, 3 * nf);
   for (Eigen::Index c = 0; c < 3 * nf; ++c) {
     const auto w = std::size_t(uf.find(int(c)));
