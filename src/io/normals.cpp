@@ -22,6 +22,20 @@ struct Neighbourhoods {
   Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic> index;
   Eigen::MatrixXf squared_distance;
   int k = 0;
+
+  /// How many of point i's first `upto` neighbours exist.
+  int found(Eigen::Index i, int upto) const {
+    int n = 0;
+    while (n < std::min(upto, k) && index(n, i) >= 0) ++n;
+    return n;
+  }
+  /// Point i's first `upto` neighbours into `out`; returns how many.
+  int copy(Eigen::Index i, int upto, std::vector<Eigen::Index>& out) const {
+    const int n = found(i, upto);
+    out.resize(std::size_t(n));
+    for (int j = 0; j < n; ++j) out[std::size_t(j)] = index(j, i);
+    return n;
+  }
 };
 
 Neighbourhoods neighbourhoods(const PointTree& tree, int k, int threads) {
@@ -53,8 +67,7 @@ void spacing_areas(const Eigen::Matrix3Xd& p, const Neighbourhoods& nb, Eigen::V
   Eigen::VectorXd r2(n);
   neighbour_mean.resize(3, n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    int found = 0;
-    while (found < k && nb.index(found, i) >= 0) ++found;
+    const int found = nb.found(i, k);
     // Scaled so that r2 / (k − 1) is the squared distance per neighbour found.
     r2(i) = found > 1 ? double(nb.squared_distance(found - 1, i)) * (k - 1) / (found - 1) : 0.0;
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
@@ -87,15 +100,10 @@ Fits fit(const PointTree& tree, int k, int threads, const Neighbourhoods* table 
     for (Eigen::Index i = 0; i < n; ++i) {
       int found = 0;
       if (reuse) {
-        idx.resize(std::size_t(k));
-        while (found < k && table->index(found, i) >= 0) idx[std::size_t(found)] = table->index(found, i), ++found;
+        found = table->copy(i, k, idx);
       } else if (radii) {
         found = tree.within(p.col(i), (*radii)(i), idx);
-        if (found < 3 && table) {  // a ball of duplicates (radius 0): the first pass's neighbours
-          found = 0;
-          idx.resize(std::size_t(table->k));
-          while (found < table->k && table->index(found, i) >= 0) idx[std::size_t(found)] = table->index(found, i), ++found;
-        }
+        if (found < 3 && table) found = table->copy(i, table->k, idx);  // a ball of duplicates (radius 0): the first pass's neighbours
       } else {
         found = tree.neighbours(p.col(i), k, idx, d2);
       }
@@ -145,9 +153,8 @@ Fits sized_fits(const PointTree& tree, const NormalOptions& opt, const Eigen::Ve
       // hundreds of neighbours sorted; the fits use the count found.
       Eigen::VectorXd radii(n);
       for (Eigen::Index i = 0; i < n; ++i) {
-        int last = table.k - 1;
-        while (last > 0 && table.index(last, i) < 0) --last;
-        radii(i) = std::sqrt(double(table.squared_distance(last, i)) * double(k2) / double(last + 1));
+        const int found = std::max(table.found(i, table.k), 1);
+        radii(i) = std::sqrt(double(table.squared_distance(found - 1, i)) * double(k2) / double(found));
       }
       k = k2;
       f = fit(tree, k, threads, &table, &radii);
@@ -199,7 +206,8 @@ SurfaceSamples with_given_normals(const Eigen::Matrix3Xd& points, const Eigen::M
     for (Eigen::Index i = 0; i < n; ++i) {
       if (!valid[std::size_t(i)]) continue;
       a.clear(), off.clear();
-      for (int j = 1; j < k && table.index(j, i) >= 0; ++j) {
+      const int found = table.found(i, k);
+      for (int j = 1; j < found; ++j) {
         const Eigen::Index nb = table.index(j, i);
         off.push_back(std::abs(unit.col(i).dot(points.col(nb) - points.col(i))));
         if (valid[std::size_t(nb)]) a.push_back(std::acos(std::min(1.0, std::abs(unit.col(i).dot(unit.col(nb))))));
