@@ -57,7 +57,7 @@ io::Camera parse_view(const std::string& text, const std::optional<Eigen::Vector
     c.orientation = q.normalized();
   }
   if (!c.eye.allFinite()) throw std::invalid_argument("--view " + text + ": not a finite point");
-  if (target) c.target = *target;
+  c.target = target;  // none: the part's centroid (analyze_views)
   return c;
 }
 
@@ -91,12 +91,6 @@ int run_visibility(VisibilityCommandOptions& o) {
   if (part.kind == io::PartKind::mesh && req.views.empty() && req.plan == 0)
     return fail(o.file + ": give --view EYE (or --plan N) to say where the camera is", 2);
   if (part.kind == io::PartKind::points && req.plan > 0) return fail(o.file + ": --plan needs a mesh (a scan shows only what it shows)", 2);
-  if (!target) {
-    // Look at the area-weighted centroid of the surface.
-    const SurfaceSamples s = part.kind == io::PartKind::mesh ? quadrature_samples(part.mesh) : part.samples;
-    const Eigen::Vector3d c = s.points * s.areas / s.areas.sum();
-    for (io::Camera& cam : req.views) cam.target = c;
-  }
   io::VisibilityReport r;
   try {
     r = io::analyze_views(part, req);

@@ -10,6 +10,17 @@
 #include <cmath>
 
 namespace reuleaux::io {
+namespace {
+
+/// The samples any of the masks flags.
+std::vector<char> union_of(const std::vector<std::vector<char>>& masks, std::size_t size) {
+  std::vector<char> any(size, 0);
+  for (const auto& m : masks)
+    for (std::size_t i = 0; i < size && i < m.size(); ++i) any[i] |= m[i];
+  return any;
+}
+
+}  // namespace
 
 ViewAnalysis analyze_visible(const SurfaceSamples& all, const std::vector<char>& visible, double total_area,
                              const VisibilityOptions& options, double position_noise) {
@@ -105,18 +116,15 @@ ViewPlan plan_views(const ViewSampler& sampler, const std::vector<Camera>& candi
 
   // What all candidates see together bounds every choice: its symmetry stays invisible whatever is
   // chosen, so the objective is the weakest of the other motions.
-  std::vector<char> any(s.size(), 0);
-  for (const auto& m : masks)
-    for (std::size_t i = 0; i < any.size(); ++i) any[i] |= m[i];
-  plan.unrevealable = analyze_visible(s, any, sampler.area(), options).analysis.symmetry();
+  plan.unrevealable = analyze_visible(s, union_of(masks, s.size()), sampler.area(), options).analysis.symmetry();
   const int skip = std::clamp(plan.unrevealable.dof(), 0, 5);
   const Eigen::Vector3d origin = s.size() ? Eigen::Vector3d(s.points.col(0)) : Eigen::Vector3d::Zero();
-  const std::vector<std::vector<char>> whole_mask = {std::vector<char>(s.size(), 1)};
-  const MomentMatrix whole = moment_matrix(union_sums(s, whole_mask, {0}, origin));
+  const MomentSums whole_sums = union_sums(s, {std::vector<char>(s.size(), 1)}, {0}, origin);
+  const MomentMatrix whole = moment_matrix(whole_sums);
   if (s.size() == 0 || !degenerate_reason(whole).empty()) return plan;
   auto objective = [&](const std::vector<int>& chosen) { return revealed(union_sums(s, masks, chosen, origin), whole)(skip); };
   plan.all_candidates = objective(everyone);
-  plan.whole_surface = revealed(union_sums(s, whole_mask, {0}, origin), whole)(skip);
+  plan.whole_surface = revealed(whole_sums, whole)(skip);
 
   // Greedy: each pick the candidate that most raises the objective with those already chosen.
   std::vector<int> chosen;
@@ -152,19 +160,20 @@ ViewPlan plan_views(const ViewSampler& sampler, const std::vector<Camera>& candi
   return plan;
 }
 
-}  // namespace reuleaux::io
-
-namespace reuleaux::io {
-
 VisibilityReport analyze_views(const Part& part, const VisibilityRequest& request) {
   const auto t0 = std::chrono::steady_clock::now();
   VisibilityReport out;
   const VisibilityOptions& opt = request.options;
+  auto aimed = [](Camera c, const Eigen::Vector3d& centroid) {
+    if (!c.orientation && !c.target) c.target = centroid;
+    return c;
+  };
   if (part.kind == PartKind::points) {
     if (request.plan > 0) throw std::invalid_argument(part.path + ": --plan needs a mesh (a scan shows only what it shows)");
-    out.total_area = part.samples.areas.sum();
-    ViewAnalysis v = analyze_visible(part.samples, std::vector<char>(part.samples.size(), 1), out.total_area, opt);
-    if (!request.views.empty()) v.cameras.push_back(request.views.front());
+    const SurfaceSamples& s = part.samples;
+    out.total_area = s.areas.sum();
+    ViewAnalysis v = analyze_visible(s, std::vector<char>(s.size(), 1), out.total_area, opt);
+    if (!request.views.empty()) v.cameras.push_back(aimed(request.views.front(), s.points * s.areas / out.total_area));
     out.views.push_back(v);
     out.combined = v;
     out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -174,24 +183,26 @@ VisibilityReport analyze_views(const Part& part, const VisibilityRequest& reques
   const SurfaceSamples& s = sampler.samples();
   out.total_area = sampler.area();
   const double sagitta = tessellation_deviation(part.mesh);
-  auto together = [&](const std::vector<Camera>& cams) {
-    std::vector<char> any(s.size(), 0);
-    for (const Camera& c : cams) {
-      const std::vector<char> seen = sampler.visible(c);
-      for (std::size_t i = 0; i < any.size(); ++i) any[i] |= seen[i];
-    }
-    ViewAnalysis v = analyze_visible(s, any, out.total_area, opt, sagitta);
-    v.cameras = cams;
+  // Each camera is ray cast once; a set of views is the union of theirs.
+  auto together = [&](const std::vector<Camera>& cams, const std::vector<std::vector<char>>& masks) {
+    ViewAnalysis v = analyze_visible(s, union_of(masks, s.size()), out.total_area, opt, sagitta);
+    for (const Camera& c : cams) v.cameras.push_back(aimed(c, sampler.centroid()));
     return v;
   };
-  for (const Camera& c : request.views) out.views.push_back(together({c}));
-  if (!request.views.empty()) out.combined = request.views.size() == 1 ? out.views.front() : together(request.views);
+  std::vector<std::vector<char>> masks;
+  for (const Camera& c : request.views) {
+    masks.push_back(sampler.visible(c));
+    out.views.push_back(together({c}, {masks.back()}));
+  }
+  if (!request.views.empty()) out.combined = request.views.size() == 1 ? out.views.front() : together(request.views, masks);
   if (request.plan > 0) {
-    const Eigen::Vector3d c = s.size() ? Eigen::Vector3d(s.points * s.areas / s.areas.sum()) : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d c = sampler.centroid();
     const double radius = (part.mesh.vertices.colwise() - c).colwise().norm().maxCoeff();
     const double distance = request.distance > 0 ? request.distance : 3 * radius;
     out.plan = plan_views(sampler, sphere_of_eyes(c, distance, request.candidates), request.plan, opt);
-    out.planned = together(out.plan->cameras);
+    std::vector<std::vector<char>> planned;
+    for (const Camera& cam : out.plan->cameras) planned.push_back(sampler.visible(cam));
+    out.planned = together(out.plan->cameras, planned);
   }
   out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;

@@ -18,6 +18,7 @@ struct ViewSampler::Impl {
   std::vector<Eigen::Index> face_of_sample;
   std::shared_ptr<detail::TriangleTree> tree;
   double area = 0;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   double offset = 0;  // how far a ray starts off its surface point, so that it does not hit its own face
   bool closed = false;
 };
@@ -81,6 +82,7 @@ ViewSampler::ViewSampler(const TriangleMesh& mesh, bool closed, std::size_t targ
         if (i + j < kf - 1) put(f, (3 * i + 2) * third, (3 * j + 2) * third, a);
       }
   }
+  impl->centroid = s.points * s.areas / s.areas.sum();
   const Eigen::Vector3d lo = mesh.vertices.rowwise().minCoeff(), hi = mesh.vertices.rowwise().maxCoeff();
   impl->offset = 1e-7 * (hi - lo).norm();
   impl_ = impl;
@@ -88,13 +90,14 @@ ViewSampler::ViewSampler(const TriangleMesh& mesh, bool closed, std::size_t targ
 
 const SurfaceSamples& ViewSampler::samples() const { return impl_->samples; }
 double ViewSampler::area() const { return impl_->area; }
+Eigen::Vector3d ViewSampler::centroid() const { return impl_->centroid; }
 
 std::vector<char> ViewSampler::visible(const Camera& camera) const {
   const Impl& m = *impl_;
   const SurfaceSamples& s = m.samples;
   std::vector<char> seen(s.size(), 0);
   if (!m.tree || !camera.eye.allFinite()) return seen;
-  const Eigen::Vector3d axis = camera.optical_axis();
+  const Eigen::Vector3d axis = camera.optical_axis(m.centroid);
   const bool limited = camera.fov_deg > 0 && camera.fov_deg < 360;
   const double cos_half = std::cos(camera.fov_deg * M_PI / 360);
   const K::Point_3 eye(camera.eye.x(), camera.eye.y(), camera.eye.z());

@@ -347,7 +347,8 @@ std::string joints_text(const std::vector<io::Part>& parts, const std::vector<io
 namespace {
 
 json camera_json(const io::Camera& c) {
-  json j = {{"eye", vec(c.eye)}, {"target", c.orientation ? json(nullptr) : vec(c.target)}, {"fov_deg", c.fov_deg > 0 ? json(c.fov_deg) : json(nullptr)}};
+  json j = {{"eye", vec(c.eye)}, {"target", c.orientation || !c.target ? json(nullptr) : vec(*c.target)},
+            {"fov_deg", c.fov_deg > 0 ? json(c.fov_deg) : json(nullptr)}};
   if (c.orientation) {
     const Eigen::Quaterniond q = c.orientation->normalized();
     j["orientation"] = {q.w(), q.x(), q.y(), q.z()};
@@ -400,8 +401,8 @@ void put_view_text(std::ostream& o, const io::ViewAnalysis& v, const std::string
 
 std::string eye_in_words(const io::Camera& c) {
   std::string s = "eye " + format_vector(c.eye, 4);
-  if (c.orientation) s += ", optical axis " + format_vector(c.optical_axis(), 4);
-  else s += " looking at " + format_vector(c.target, 4);
+  if (c.orientation) s += ", optical axis " + format_vector(c.optical_axis(c.eye), 4);
+  else if (c.target) s += " looking at " + format_vector(*c.target, 4);
   if (c.fov_deg > 0 && c.fov_deg < 360) s += ", field of view " + fmt("%.4g", c.fov_deg) + "°";
   return s;
 }

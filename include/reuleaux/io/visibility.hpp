@@ -18,21 +18,21 @@
 
 namespace reuleaux::io {
 
-/// A perspective camera, or a scanner's origin. Either it looks at `target` (look-at form), or
-/// `orientation` (camera to world) gives its pose and its optical axis is the camera's +z (the
-/// optical-frame convention of OpenCV and ROS).
+/// A perspective camera, or a scanner's origin. Either it looks at `target` (look-at form; without
+/// one, at the part's area-weighted centroid), or `orientation` (camera to world) gives its pose and
+/// its optical axis is the camera's +z (the optical-frame convention of OpenCV and ROS).
 struct Camera {
   Eigen::Vector3d eye = Eigen::Vector3d::Zero();
-  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  std::optional<Eigen::Vector3d> target;
   std::optional<Eigen::Quaterniond> orientation;
   /// Full apex angle of the circular cone of view about the optical axis, degrees; 0 or ≥ 360:
   /// no limit (everything in front of the surface's faces is in view).
   double fov_deg = 0;
 
-  /// Unit; +z for a look-at camera whose eye is its target.
-  Eigen::Vector3d optical_axis() const {
+  /// Unit; a look-at camera without a target looks at `default_target`; +z when it is at the eye.
+  Eigen::Vector3d optical_axis(const Eigen::Vector3d& default_target) const {
     if (orientation) return (orientation->normalized() * Eigen::Vector3d::UnitZ()).normalized();
-    const Eigen::Vector3d d = target - eye;
+    const Eigen::Vector3d d = target.value_or(default_target) - eye;
     return d.norm() > 0 ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d::UnitZ();
   }
 };
@@ -50,6 +50,7 @@ class ViewSampler {
 
   const SurfaceSamples& samples() const;  ///< all of them, input coordinates
   double area() const;                    ///< of the whole surface
+  Eigen::Vector3d centroid() const;       ///< area-weighted: where a look-at camera without a target looks
   /// One flag per sample: the sample faces the eye, lies in the cone of view, and the segment from it
   /// to the eye meets no other part of the surface. Rays are cast in parallel (OpenMP).
   std::vector<char> visible(const Camera& camera) const;
@@ -127,9 +128,10 @@ struct VisibilityReport {
   double ms = 0;
 };
 
-/// The views of a loaded part. A mesh is ray cast from each view. A point cloud is already one view
-/// (a scan): its points are what was seen, so it is analysed as it is, once, under the first view's
-/// camera if one is given; a plan needs a mesh (throws std::invalid_argument for a cloud).
+/// The views of a loaded part. A mesh is ray cast from each view, once. A point cloud is already one
+/// view (a scan): its points are what was seen, so it is analysed as it is, once, under the first
+/// view's camera if one is given; a plan needs a mesh (throws std::invalid_argument for a cloud). The
+/// reported cameras have their targets filled in (the centroid where none was given).
 VisibilityReport analyze_views(const Part& part, const VisibilityRequest& request);
 
 }  // namespace reuleaux::io
