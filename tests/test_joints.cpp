@@ -84,15 +84,11 @@ TEST_CASE("moving the child along its joint keeps the contact, and the range sto
     // The child's contact samples moved by exp(θ s) stay on the parent's surface.
     const auto distance = io::mesh_distance(parts[0].mesh);
     const SurfaceSamples child = quadrature_samples(parts[1].mesh);
-    Eigen::Matrix3Xd on_parent(3, 0);
-    {
-      const Eigen::VectorXd d = distance(child.points);
-      std::vector<Eigen::Index> keep;
-      for (Eigen::Index i = 0; i < d.size(); ++i)
-        if (d(i) < 1e-6) keep.push_back(i);
-      on_parent.resize(3, Eigen::Index(keep.size()));
-      for (std::size_t k = 0; k < keep.size(); ++k) on_parent.col(Eigen::Index(k)) = child.points.col(keep[k]);
-    }
+    std::vector<Eigen::Index> keep;
+    const Eigen::VectorXd touching = distance(child.points);
+    for (Eigen::Index i = 0; i < touching.size(); ++i)
+      if (touching(i) < 1e-6) keep.push_back(i);
+    const Eigen::Matrix3Xd on_parent = child.select(keep).points;
     REQUIRE(on_parent.cols() > 10);
     for (double theta : {0.05, 0.3, 1.0}) {
       const double q = s.omega().norm() > 0 ? theta : 0.05 * theta;
