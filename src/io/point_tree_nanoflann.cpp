@@ -75,7 +75,8 @@ SurfaceDistance sample_distance(const SurfaceSamples& samples) {
   // The tree is built at the first query: a caller whose check has nothing to check (no symmetry
   // claimed) pays nothing for it.
   struct Index {
-    Eigen::Matrix3Xd points, normals;
+    Eigen::Matrix3Xd points;  // until the tree is built, which then holds them
+    Eigen::Matrix3Xd normals;
     Eigen::VectorXd reach;  // radius of each sample's share of the surface, sqrt(a / π)
     std::once_flag built;
     std::unique_ptr<PointTree> tree;
@@ -85,8 +86,9 @@ SurfaceDistance sample_distance(const SurfaceSamples& samples) {
   index->normals = samples.normals;
   index->reach = (samples.areas / M_PI).cwiseSqrt();
   return [index](const Eigen::Matrix3Xd& q) {
-    std::call_once(index->built, [&] { index->tree = std::make_unique<PointTree>(index->points); });
+    std::call_once(index->built, [&] { index->tree = std::make_unique<PointTree>(std::move(index->points)); });
     const PointTree& tree = *index->tree;
+    const Eigen::Matrix3Xd& points = tree.points();
     Eigen::VectorXd d(q.cols());
 #pragma omp parallel for schedule(static)
     for (Eigen::Index i = 0; i < q.cols(); ++i) {
@@ -96,7 +98,7 @@ SurfaceDistance sample_distance(const SurfaceSamples& samples) {
         d(i) = std::numeric_limits<double>::infinity();
         continue;
       }
-      const Eigen::Vector3d r = q.col(i) - index->points.col(j);
+      const Eigen::Vector3d r = q.col(i) - points.col(j);
       const double normal = index->normals.col(j).dot(r);
       const double tangent = (r - normal * index->normals.col(j)).norm();
       // Farther along the surface than the sample's own share reaches, and more along it than off it:
