@@ -19,17 +19,10 @@ using namespace reuleaux;
 
 namespace {
 
-LowerPair pair_named(const std::string& name) {
-  for (LowerPair p : {LowerPair::none, LowerPair::revolute, LowerPair::prismatic, LowerPair::helical, LowerPair::cylindrical,
-                      LowerPair::spherical, LowerPair::planar, LowerPair::insufficient})
-    if (name == to_string(p)) return p;
-  return LowerPair::insufficient;
-}
-
 /// A class that claims a motion the truth does not allow (not insufficient, not a subgroup of it).
 bool false_symmetry(const std::string& truth, const std::string& found) {
-  const LowerPair f = pair_named(found);
-  return f != LowerPair::insufficient && !is_subgroup(f, pair_named(truth));
+  const LowerPair f = lower_pair_named(found);
+  return f != LowerPair::insufficient && !is_subgroup(f, lower_pair_named(truth));
 }
 
 }  // namespace

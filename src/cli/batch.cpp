@@ -107,18 +107,12 @@ Eigen::Vector3d v3(const json& a) {
                                        : Eigen::Vector3d::Constant(std::nan(""));
 }
 double number(const json& j, const char* key) { return j.contains(key) && j[key].is_number() ? j[key].get<double>() : std::nan(""); }
-LowerPair pair_named(const std::string& name) {
-  for (LowerPair p : {LowerPair::none, LowerPair::revolute, LowerPair::prismatic, LowerPair::helical, LowerPair::cylindrical,
-                      LowerPair::spherical, LowerPair::planar, LowerPair::insufficient})
-    if (name == to_string(p)) return p;
-  return LowerPair::insufficient;
-}
 
 /// A label (meshes/labels.json, or ../shared/data/labels.json with "axis_point"/"axis_dir") as a
 /// Truth; what it does not give is NaN, so it is not compared.
 shapes::Truth truth_of(const json& label, double default_size) {
   shapes::Truth t;
-  t.pair = pair_named(label.value("class", std::string()));
+  t.pair = lower_pair_named(label.value("class", std::string()));
   t.axis_direction = label.contains("axis") ? v3(label["axis"]["direction"]) : v3(label.value("axis_dir", json()));
   t.axis_point = label.contains("axis") ? v3(label["axis"]["point"]) : v3(label.value("axis_point", json()));
   t.pitch = number(label, "pitch"), t.radius = number(label, "radius");
@@ -131,7 +125,7 @@ shapes::Truth truth_of(const json& label, double default_size) {
 /// The symmetry of a result object, as far as the comparison reads it.
 Symmetry symmetry_of(const json& s) {
   Symmetry y;
-  y.pair = pair_named(s.value("class", std::string()));
+  y.pair = lower_pair_named(s.value("class", std::string()));
   if (s.contains("axis")) y.axis_point = v3(s["axis"]["point"]), y.axis_direction = v3(s["axis"]["direction"]);
   y.pitch = s.value("pitch", 0.0), y.radius = s.value("radius", 0.0);
   if (s.contains("direction")) y.direction = v3(s["direction"]);

@@ -35,6 +35,13 @@ const char* to_string(LowerPair c) {
   return "?";
 }
 
+LowerPair lower_pair_named(const std::string& name) {
+  for (LowerPair p : {LowerPair::none, LowerPair::revolute, LowerPair::prismatic, LowerPair::helical, LowerPair::cylindrical,
+                      LowerPair::spherical, LowerPair::planar, LowerPair::insufficient})
+    if (name == to_string(p)) return p;
+  return LowerPair::insufficient;
+}
+
 int degrees_of_freedom(LowerPair c) {
   switch (c) {
     case LowerPair::revolute:

@@ -17,6 +17,8 @@ enum class LowerPair { none, revolute, prismatic, helical, cylindrical, spherica
 
 /// "none", "revolute", …, as in the JSON schema.
 const char* to_string(LowerPair c);
+/// The inverse of to_string; `insufficient` for a name that is none of them.
+LowerPair lower_pair_named(const std::string& name);
 /// Degrees of freedom of the pair's subgroup (0 for none and insufficient).
 int degrees_of_freedom(LowerPair c);
 /// Whether some subgroup of class `sub` lies in every group of class `group` up to placement: revolute,
