@@ -28,11 +28,33 @@ int main() {
 
   std::printf("| what | rate | note |\n|---|---|---|\n");
   {
-    const int reps = 5;
-    const auto t0 = Clock::now();
-    for (int r = 0; r < reps; ++r) sink = sink + moment_matrix(samples).C(0, 0);
-    const double rate = reps * double(samples.size()) / seconds(t0);
-    std::printf("| samples into C (reuleaux, one pass, 8-lane blocks) | %.1f M/s | one core |\n", rate / 1e6);
+    // From memory (4 M samples, 224 MB: every pass streams from DRAM) and from cache (20 000
+    // samples, 1.1 MB, summed again and again), beside the ceiling: the same bytes only read,
+    // in 8 lanes (what one core's loads and the memory bus allow, with no arithmetic).
+    const auto rate = [](const SurfaceSamples& s, int reps) {
+      const auto t0 = Clock::now();
+      for (int r = 0; r < reps; ++r) sink = sink + moment_matrix(s).C(0, 0);
+      return reps * double(s.size()) / seconds(t0);
+    };
+    const auto read_rate = [](const SurfaceSamples& s, int reps) {
+      const auto t0 = Clock::now();
+      for (int r = 0; r < reps; ++r) {
+        double lanes[8] = {};
+        const auto add = [&](const double* x, Eigen::Index count) {
+          for (Eigen::Index i = 0; i + 8 <= count; i += 8)
+            for (int j = 0; j < 8; ++j) lanes[j] += x[i + j];
+        };
+        add(s.points.data(), 3 * s.points.cols()), add(s.normals.data(), 3 * s.normals.cols()), add(s.areas.data(), s.areas.size());
+        for (double l : lanes) sink = sink + l;
+      }
+      return reps * double(s.size()) / seconds(t0);
+    };
+    SurfaceSamples small = samples;
+    small.points.conservativeResize(3, 20000), small.normals.conservativeResize(3, 20000), small.areas.conservativeResize(20000);
+    std::printf("| samples into C (reuleaux, blocks of 256, AVX2+FMA clone when the CPU has it), from memory | %.1f M/s | one core, 4 M samples |\n", rate(samples, 5) / 1e6);
+    std::printf("| the same samples only read (bandwidth ceiling), from memory | %.1f M/s | 56 bytes a sample |\n", read_rate(samples, 5) / 1e6);
+    std::printf("| samples into C (reuleaux), from cache | %.1f M/s | 20 000 samples, 1000 passes |\n", rate(small, 1000) / 1e6);
+    std::printf("| the same samples only read, from cache | %.1f M/s | |\n", read_rate(small, 1000) / 1e6);
   }
   {
     // The obvious way: per sample a 6-vector and a 6×6 outer product in Eigen.

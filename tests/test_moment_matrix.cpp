@@ -153,3 +153,60 @@ TEST_CASE("degenerate inputs are reported, not classified", "[moment][symmetry]"
   // Non-finite samples are skipped, not propagated.
   CHECK(moment_matrix(nan).C.allFinite());
 }
+
+TEST_CASE("the block kernel equals a plain sum of outer products whatever the count and the unusable samples", "[moment]") {
+  // The accumulator sums whole blocks of 256 in a SIMD kernel (an AVX2 clone on CPUs that have
+  // it) and the rest sample by sample; both must give Σ a w wᵀ, Σ a y yᵀ, Σ a y and Σ a of the
+  // usable samples, as a direct double loop computes them.
+  std::mt19937_64 rng(41);
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> u(0.1, 2);
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  for (const Eigen::Index n : {1, 7, 255, 256, 257, 1000, 3001}) {
+    for (int bad = 0; bad < 3; ++bad) {
+      SurfaceSamples s;
+      s.points.resize(3, n), s.normals.resize(3, n), s.areas.resize(n), s.normal_variance.resize(n);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        s.points.col(i) = Vec3(g(rng), g(rng), g(rng)) + Vec3(100, -50, 20);
+        s.normals.col(i) = Vec3(g(rng), g(rng), g(rng)).normalized();
+        s.areas(i) = u(rng), s.normal_variance(i) = 1e-3 * u(rng);
+      }
+      // bad = 1: a few unusable samples in random places; bad = 2: one in every block.
+      std::uniform_int_distribution<Eigen::Index> at(0, n - 1);
+      const int spoiled = bad == 0 ? 0 : bad == 1 ? 3 : int(n / 200 + 1);
+      for (int k = 0; k < spoiled; ++k) {
+        const Eigen::Index i = at(rng);
+        switch (k % 4) {
+          case 0: s.points(1, i) = nan; break;
+          case 1: s.normals(2, i) = inf; break;
+          case 2: s.areas(i) = 0; break;
+          default: s.areas(i) = nan; break;
+        }
+      }
+      MomentSums expected;
+      expected.origin = Vec3(100, -50, 20);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        if (!(s.areas(i) > 0) || !std::isfinite(s.areas(i)) || !s.points.col(i).allFinite() || !s.normals.col(i).allFinite()) continue;
+        const Vec3 y = s.points.col(i) - expected.origin, m = y.cross(Vec3(s.normals.col(i)));
+        Vector6<double> w;
+        w << m, s.normals.col(i);
+        expected.C += s.areas(i) * w * w.transpose();
+        expected.second += s.areas(i) * y * y.transpose();
+        expected.first += s.areas(i) * y;
+        expected.area += s.areas(i), expected.variance += s.areas(i) * s.normal_variance(i), ++expected.samples;
+      }
+      MomentAccumulator acc(expected.origin);
+      // In two calls split at an odd place, so that a block starts with a part-filled buffer.
+      const Eigen::Index split = n / 3;
+      acc.add(s, 0, split), acc.add(s, split, n);
+      const MomentSums got = acc.sums();
+      INFO("n " << n << " bad " << bad);
+      CHECK(got.samples == expected.samples);
+      CHECK((got.C - expected.C).norm() <= 1e-12 * expected.C.norm());
+      CHECK((got.second - expected.second).norm() <= 1e-12 * expected.second.norm());
+      CHECK((got.first - expected.first).norm() <= 1e-12 * (expected.area + expected.first.norm()));
+      CHECK(got.area == Approx(expected.area).epsilon(1e-13));
+      CHECK(got.variance == Approx(expected.variance).epsilon(1e-12));
+    }
+  }
+}

@@ -4,11 +4,6 @@
 #include <cmath>
 
 namespace reuleaux {
-namespace {
-
-bool finite(const Eigen::Vector3d& x) { return std::isfinite(x.x()) && std::isfinite(x.y()) && std::isfinite(x.z()); }
-
-}  // namespace
 
 MomentSums MomentSums::about(const Eigen::Vector3d& o) const {
   if (o == origin) return *this;
@@ -31,28 +26,165 @@ MomentSums& MomentSums::operator+=(const MomentSums& other) {
   return *this;
 }
 
-// The 21 + 6 + 3 + 1 sums are accumulated lane by lane, so that the compiler vectorises the
-// inner loops.
-void MomentAccumulator::flush() {
-  for (int j = filled_; j < kLanes; ++j) buf_[6][j] = 0;  // padding lanes weigh nothing
-  double w[6][kLanes];
+namespace {
+
+// The kernels below are compiled twice, for the x86-64 baseline (SSE2) and for Haswell-class
+// CPUs (AVX2 + FMA), and the loader picks one by the CPU it runs on (GCC function
+// multi-versioning, an ifunc): the default build stays portable, no -march=native. Elsewhere
+// there is one portable version.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__gnu_linux__)
+#define REULEAUX_CPU_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define REULEAUX_CPU_CLONES
+#endif
+
+constexpr int kLanes = 8, kSums = 21 + 6 + 3 + 1;
+static_assert(kLanes == MomentAccumulator::kLanes && kSums == MomentAccumulator::kSums);
+using Lanes = double[kLanes];
+
+// The 21 + 6 + 3 + 1 sums of eight samples (y, n, a in lanes), lane by lane so that each line is
+// one vector operation: w = (y × n, n); C += a w wᵀ (upper triangle); Σ a y yᵀ; Σ a y; Σ a.
+// a w_r is formed once per row, so C costs one multiply-add per entry.
+[[gnu::always_inline]] inline void accumulate_lanes(const Lanes* in, Lanes* acc) {
+  const Lanes &y0 = in[0], &y1 = in[1], &y2 = in[2], &n0 = in[3], &n1 = in[4], &n2 = in[5], &a = in[6];
+  Lanes w[6], aw[6];
   for (int j = 0; j < kLanes; ++j) {
-    w[0][j] = buf_[1][j] * buf_[5][j] - buf_[2][j] * buf_[4][j];
-    w[1][j] = buf_[2][j] * buf_[3][j] - buf_[0][j] * buf_[5][j];
-    w[2][j] = buf_[0][j] * buf_[4][j] - buf_[1][j] * buf_[3][j];
-    w[3][j] = buf_[3][j], w[4][j] = buf_[4][j], w[5][j] = buf_[5][j];
+    w[0][j] = y1[j] * n2[j] - y2[j] * n1[j];
+    w[1][j] = y2[j] * n0[j] - y0[j] * n2[j];
+    w[2][j] = y0[j] * n1[j] - y1[j] * n0[j];
+    w[3][j] = n0[j], w[4][j] = n1[j], w[5][j] = n2[j];
   }
+  for (int r = 0; r < 6; ++r)
+    for (int j = 0; j < kLanes; ++j) aw[r][j] = a[j] * w[r][j];
   int k = 0;
   for (int r = 0; r < 6; ++r)
     for (int c = r; c < 6; ++c, ++k)
-      for (int j = 0; j < kLanes; ++j) acc_[k][j] += buf_[6][j] * w[r][j] * w[c][j];
+      for (int j = 0; j < kLanes; ++j) acc[k][j] += aw[r][j] * w[c][j];
   for (int r = 0; r < 3; ++r)
     for (int c = r; c < 3; ++c, ++k)
-      for (int j = 0; j < kLanes; ++j) acc_[k][j] += buf_[6][j] * buf_[r][j] * buf_[c][j];
+      for (int j = 0; j < kLanes; ++j) acc[k][j] += a[j] * in[r][j] * in[c][j];
   for (int r = 0; r < 3; ++r, ++k)
-    for (int j = 0; j < kLanes; ++j) acc_[k][j] += buf_[6][j] * buf_[r][j];
-  for (int j = 0; j < kLanes; ++j) acc_[k][j] += buf_[6][j];
+    for (int j = 0; j < kLanes; ++j) acc[k][j] += a[j] * in[r][j];
+  for (int j = 0; j < kLanes; ++j) acc[k][j] += a[j];
+}
+
+REULEAUX_CPU_CLONES void accumulate_buffer(const Lanes* in, Lanes* acc) { accumulate_lanes(in, acc); }
+
+constexpr Eigen::Index kBlock = 256;  // samples per block: 9 rows of 256 doubles stay in L1
+
+// Four lanes of doubles as a GCC/Clang vector: one AVX register in the AVX2 clone, two SSE2
+// registers in the baseline one. `Quad` loads from any 8-byte aligned address.
+// (The helpers are always inlined, so -Wpsabi's warning about passing such vectors by value
+// between differently compiled functions does not apply.)
+typedef double Quad __attribute__((vector_size(32), aligned(8)));
+#pragma GCC diagnostic ignored "-Wpsabi"  // to the end of the file: the warning is reported there
+[[gnu::always_inline]] inline Quad load(const double* x) { return *reinterpret_cast<const Quad*>(x); }
+
+/// Row R of C over a block: Σ a w_R w_c for c = R…5, four lanes per sum, all 6 − R sums held in
+/// registers for the whole block (one multiply-add per entry, no accumulator traffic).
+template <int R> [[gnu::always_inline]] inline void row_of_c(const double* const* w, const double* a, Lanes* acc) {
+  constexpr int kCols = 6 - R;
+  Quad s[kCols] = {};
+  for (Eigen::Index i = 0; i < kBlock; i += 4) {
+    const Quad aw = load(a + i) * load(w[R] + i);
+    for (int c = 0; c < kCols; ++c) s[c] += aw * load(w[R + c] + i);
+  }
+  for (int c = 0; c < kCols; ++c)
+    for (int j = 0; j < 4; ++j) acc[c][j] += s[c][j];
+}
+
+/// kBlock usable samples straight from column-major 3×N points and normals, about `origin`:
+/// transposed once into rows (y, n, m = y × n), then summed row of C by row of C, so that every
+/// pass keeps its sums in registers.
+REULEAUX_CPU_CLONES void accumulate_block(const double* p, const double* n, const double* a, const double* origin, Lanes* acc) {
+  alignas(64) double y[3][kBlock], nn[3][kBlock], m[3][kBlock];
+  // The next block's points and normals are fetched while this one is summed (one prefetch
+  // per 64-byte line; the hardware prefetcher alone leaves a third of the bandwidth unused).
+  for (Eigen::Index k = 3 * kBlock; k < 6 * kBlock; k += 8) __builtin_prefetch(p + k), __builtin_prefetch(n + k);
+  for (Eigen::Index i = 0; i < kBlock; ++i)
+    for (int d = 0; d < 3; ++d) y[d][i] = p[3 * i + d] - origin[d], nn[d][i] = n[3 * i + d];
+  for (Eigen::Index i = 0; i < kBlock; ++i) {
+    m[0][i] = y[1][i] * nn[2][i] - y[2][i] * nn[1][i];
+    m[1][i] = y[2][i] * nn[0][i] - y[0][i] * nn[2][i];
+    m[2][i] = y[0][i] * nn[1][i] - y[1][i] * nn[0][i];
+  }
+  const double* w[6] = {m[0], m[1], m[2], nn[0], nn[1], nn[2]};
+  row_of_c<0>(w, a, acc);
+  row_of_c<1>(w, a, acc + 6);
+  row_of_c<2>(w, a, acc + 11);
+  row_of_c<3>(w, a, acc + 15);
+  row_of_c<4>(w, a, acc + 18);
+  row_of_c<5>(w, a, acc + 20);
+  // Σ a y yᵀ (upper triangle), Σ a y, Σ a: ten sums in one pass.
+  Quad t[10] = {};
+  for (Eigen::Index i = 0; i < kBlock; i += 4) {
+    const Quad ai = load(a + i), y0 = load(y[0] + i), y1 = load(y[1] + i), y2 = load(y[2] + i);
+    const Quad ay0 = ai * y0, ay1 = ai * y1, ay2 = ai * y2;
+    t[0] += ay0 * y0, t[1] += ay0 * y1, t[2] += ay0 * y2, t[3] += ay1 * y1, t[4] += ay1 * y2, t[5] += ay2 * y2;
+    t[6] += ay0, t[7] += ay1, t[8] += ay2, t[9] += ai;
+  }
+  for (int k = 0; k < 10; ++k)
+    for (int j = 0; j < 4; ++j) acc[21 + k][j] += t[k][j];
+}
+
+/// Whether `count` samples (column-major 3×N points and normals) are all usable: finite, with
+/// finite areas > 0. x·0 is 0 for finite x and NaN otherwise, so one lane-wise sum of x·0 tests
+/// them all without a branch per value.
+REULEAUX_CPU_CLONES bool all_usable(const double* p, const double* n, const double* a, Eigen::Index count) {
+  double zero[kLanes] = {}, smallest[kLanes];
+  for (int j = 0; j < kLanes; ++j) smallest[j] = a[j];
+  for (Eigen::Index i = 0; i < 3 * count; i += kLanes)
+    for (int j = 0; j < kLanes; ++j) zero[j] += p[i + j] * 0.0 + n[i + j] * 0.0;
+  for (Eigen::Index i = 0; i < count; i += kLanes)
+    for (int j = 0; j < kLanes; ++j) zero[j] += a[i + j] * 0.0, smallest[j] = std::min(smallest[j], a[i + j]);
+  bool ok = true;
+  for (int j = 0; j < kLanes; ++j) ok = ok && zero[j] == 0 && smallest[j] > 0;
+  return ok;
+}
+
+}  // namespace
+
+void MomentAccumulator::flush() {
+  for (int j = filled_; j < kLanes; ++j) buf_[6][j] = 0;  // padding lanes weigh nothing
+  accumulate_buffer(buf_, acc_);
   filled_ = 0;
+}
+
+void MomentAccumulator::add(const SurfaceSamples& s, Eigen::Index begin, Eigen::Index end) {
+  if (end <= begin) return;
+  const bool has_variance = s.normal_variance.size() == s.points.cols();
+  add_columns(s.points.col(begin).data(), s.normals.col(begin).data(), s.areas.data() + begin,
+              has_variance ? s.normal_variance.data() + begin : nullptr, end - begin);
+}
+
+void MomentAccumulator::add_columns(const double* p, const double* n, const double* a, const double* variance, Eigen::Index count) {
+  const auto sigma2 = [&](Eigen::Index i) { return variance && std::isfinite(variance[i]) ? variance[i] : 0.0; };
+  const auto one = [&](Eigen::Index i) {
+    const Eigen::Map<const Eigen::Vector3d> pi(p + 3 * i), ni(n + 3 * i);
+    if (a[i] > 0 && std::isfinite(a[i]) && pi.allFinite() && ni.allFinite()) add(pi, ni, a[i], sigma2(i));
+  };
+  Eigen::Index i = 0;
+  // Blocks checked at once (they are then in cache for the kernel); a block with an unusable
+  // sample goes sample by sample, through the buffer, until the buffer is empty again.
+  while (i + kBlock <= count) {
+    if (filled_ != 0) {
+      one(i++);
+      continue;
+    }
+    if (!all_usable(p + 3 * i, n + 3 * i, a + i, kBlock)) {
+      for (const Eigen::Index stop = i + kBlock; i < stop;) one(i++);
+      continue;
+    }
+    accumulate_block(p + 3 * i, n + 3 * i, a + i, origin_.data(), acc_);
+    if (variance) {
+      double v = 0;
+      for (Eigen::Index j = i; j < i + kBlock; ++j) v += a[j] * sigma2(j);
+      variance_ += v;
+    }
+    count_ += std::size_t(kBlock);
+    i += kBlock;
+  }
+  for (; i < count; ++i) one(i);
 }
 
 MomentSums MomentAccumulator::sums() const {
@@ -144,30 +276,29 @@ template <class F> void for_each_quadrature_sample(const TriangleMesh& mesh, F&&
   }
 }
 
-bool usable(const SurfaceSamples& s, Eigen::Index i) {
-  const double a = s.areas(i);
-  return a > 0 && std::isfinite(a) && finite(s.points.col(i)) && finite(s.normals.col(i));
-}
 
 }  // namespace
 
 MomentMatrix moment_matrix(const SurfaceSamples& s) {
   // The first usable sample is the origin of the sums: a point of the surface.
   Eigen::Index first = 0;
-  while (first < s.points.cols() && !usable(s, first)) ++first;
+  while (first < s.points.cols() && !s.usable(first)) ++first;
   MomentAccumulator acc(first < s.points.cols() ? Eigen::Vector3d(s.points.col(first)) : Eigen::Vector3d::Zero());
-  const bool has_variance = s.normal_variance.size() == s.points.cols();
-  for (Eigen::Index i = first; i < s.points.cols(); ++i) {
-    if (!usable(s, i)) continue;
-    const double v = has_variance && std::isfinite(s.normal_variance(i)) ? s.normal_variance(i) : 0.0;
-    acc.add(s.points.col(i), s.normals.col(i), s.areas(i), v);
-  }
+  acc.add(s, first, s.points.cols());
   return moment_matrix(acc.sums(), s.position_noise);
 }
 
 MomentMatrix moment_matrix(const TriangleMesh& mesh) {
   MomentAccumulator acc(mesh.vertices.cols() > 0 ? Eigen::Vector3d(mesh.vertices.col(0)) : Eigen::Vector3d::Zero());
-  for_each_quadrature_sample(mesh, [&](Eigen::Index, const Eigen::Vector3d& p, const Eigen::Vector3d& n, double a) { acc.add(p, n, a); });
+  // Quadrature samples are staged in blocks, so that they take the block kernel.
+  Eigen::Matrix<double, 3, kBlock> p, n;
+  Eigen::Matrix<double, kBlock, 1> a;
+  Eigen::Index staged = 0;
+  for_each_quadrature_sample(mesh, [&](Eigen::Index, const Eigen::Vector3d& pi, const Eigen::Vector3d& ni, double ai) {
+    p.col(staged) = pi, n.col(staged) = ni, a(staged) = ai;
+    if (++staged == kBlock) acc.add_columns(p.data(), n.data(), a.data(), nullptr, kBlock), staged = 0;
+  });
+  acc.add_columns(p.data(), n.data(), a.data(), nullptr, staged);
   // The count is of quadrature points (3 or 6 per face), which is what the six-sample rule
   // needs: a tetrahedron's 4 faces pin all six motions.
   return moment_matrix(acc.sums());

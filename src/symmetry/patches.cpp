@@ -68,14 +68,8 @@ double element_area(const SurfaceGraph& g, Index e) {
   return a;
 }
 
-bool usable(const SurfaceSamples& s, Index j) {
-  return s.areas(j) > 0 && std::isfinite(s.areas(j)) && s.points.col(j).allFinite() && s.normals.col(j).allFinite();
-}
-
 void add_element(MomentAccumulator& acc, const SurfaceGraph& g, Index e) {
-  const bool var = g.samples.normal_variance.size() == g.samples.points.cols();
-  for (Index j = g.first_sample[std::size_t(e)]; j < g.first_sample[std::size_t(e) + 1]; ++j)
-    if (usable(g.samples, j)) acc.add(g.samples.points.col(j), g.samples.normals.col(j), g.samples.areas(j), var ? g.samples.normal_variance(j) : 0.0);
+  acc.add(g.samples, g.first_sample[std::size_t(e)], g.first_sample[std::size_t(e) + 1]);
 }
 
 /// The largest angle (rad) between a sample's normal line and the velocity of any of the motions
@@ -84,7 +78,7 @@ void add_element(MomentAccumulator& acc, const SurfaceGraph& g, Index e) {
 double deviation(const SurfaceGraph& g, Index e, const std::vector<Twist<double>>& motions, double near) {
   double worst = 0;
   for (Index j = g.first_sample[std::size_t(e)]; j < g.first_sample[std::size_t(e) + 1]; ++j) {
-    if (!usable(g.samples, j)) continue;
+    if (!g.samples.usable(j)) continue;
     const Vec3 p = g.samples.points.col(j), n = g.samples.normals.col(j);
     for (const Twist<double>& s : motions) {
       const Vec3 u = s.velocity(p);
@@ -172,7 +166,7 @@ class Segmenter {
     std::vector<Vec3> mean(std::size_t(n), Vec3::Zero());
     for (Index e = 0; e < n; ++e)
       for (Index j = g_.first_sample[std::size_t(e)]; j < g_.first_sample[std::size_t(e) + 1]; ++j)
-        if (usable(g_.samples, j)) mean[std::size_t(e)] += g_.samples.areas(j) * g_.samples.normals.col(j);
+        if (g_.samples.usable(j)) mean[std::size_t(e)] += g_.samples.areas(j) * g_.samples.normals.col(j);
     std::vector<double> turn(std::size_t(n), 0.0);
     for (Index e = 0; e < n; ++e) {
       const Vec3 a = mean[std::size_t(e)].normalized();
@@ -967,7 +961,7 @@ Segmentation Segmenter::finish() {
     const int p = out.labels[std::size_t(e)];
     if (p < 0) continue;
     for (Index j = g_.first_sample[std::size_t(e)]; j < g_.first_sample[std::size_t(e) + 1]; ++j)
-      if (usable(g_.samples, j)) samples_of[std::size_t(p)].push_back(j);
+      if (g_.samples.usable(j)) samples_of[std::size_t(p)].push_back(j);
   }
   for (std::size_t k = 0; k < order.size(); ++k) {
     Grown& r = grown_[order[k]];

@@ -24,6 +24,11 @@ struct SurfaceSamples {
   double position_noise = 0;
 
   std::size_t size() const { return std::size_t(points.cols()); }
+  /// Whether sample i can enter the analysis: finite point and normal, finite area > 0.
+  bool usable(Eigen::Index i) const {
+    const double a = areas(i);
+    return a > 0 && std::isfinite(a) && points.col(i).allFinite() && normals.col(i).allFinite();
+  }
   /// The samples at `indices`, in that order, every per-sample field kept.
   SurfaceSamples select(const std::vector<Eigen::Index>& indices) const {
     SurfaceSamples out;

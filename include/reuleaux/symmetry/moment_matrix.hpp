@@ -82,12 +82,20 @@ class MomentAccumulator {
     ++count_;
     if (++filled_ == kLanes) flush();
   }
+  /// Adds samples [begin, end) of `s` whose point, normal and area are finite with a > 0 (the rest
+  /// are skipped, as moment_matrix(samples) does), their normal variance when `s` has one. Whole
+  /// blocks go straight from the column-major arrays into the sums, without the per-sample buffer.
+  void add(const SurfaceSamples& s, Eigen::Index begin, Eigen::Index end);
+  /// The same from raw arrays: `count` samples, column-major (3 doubles per point and per normal),
+  /// `variance` null or one per sample.
+  void add_columns(const double* p, const double* n, const double* a, const double* variance, Eigen::Index count);
   /// The sums so far (the accumulator can go on adding).
   MomentSums sums() const;
 
+  static constexpr int kLanes = 8;             // the kernels' lanes (moment_matrix.cpp)
+  static constexpr int kSums = 21 + 6 + 3 + 1;  // C's upper triangle, Σ y yᵀ, Σ y, Σ a
+
  private:
-  static constexpr int kLanes = 8;
-  static constexpr int kSums = 21 + 6 + 3 + 1;
   void flush();
   Eigen::Vector3d origin_;
   double variance_ = 0;
