@@ -28,9 +28,28 @@ json label(const shapes::Shape& s, const std::string& kind) {
 
 }  // namespace
 
+/// `--scans DIR COUNT POINTS`: COUNT noisy scans (1 % of the diagonal, no normals, binary PLY) of
+/// the analytic shapes in turn, for batch throughput (analysis/bench_batch.sh); not bundled.
+int write_scans(const std::filesystem::path& dir, int count, int points) {
+  std::filesystem::create_directories(dir);
+  std::mt19937_64 rng(20261215);
+  const std::vector<std::string> names = shapes::names();
+  for (int k = 0; k < count; ++k) {
+    const std::string& name = names[std::size_t(k) % names.size()];
+    const shapes::Shape s = shapes::place(shapes::make(name, {96, 24}), SE3<double>(), 10.0);
+    char file[64];
+    std::snprintf(file, sizeof file, "%05d_%s.ply", k, name.c_str());
+    io::write_ply_cloud((dir / file).string(), shapes::sample(s, std::size_t(points), 0.01 * s.truth.size, rng), false, true);
+  }
+  std::cout << "wrote " << count << " scans of " << points << " points to " << dir.string() << "\n";
+  return 0;
+}
+
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: reuleaux_make_samples OUTPUT_DIR\n";
+  if (argc == 5 && argv[1] == std::string("--scans")) return write_scans(argv[2], std::atoi(argv[3]), std::atoi(argv[4]));
+  if (argc != 2 || argv[1][0] == '-') {
+    std::cerr << "usage: reuleaux_make_samples OUTPUT_DIR\n"
+                 "       reuleaux_make_samples --scans DIR COUNT POINTS\n";
     return 2;
   }
   const std::filesystem::path dir = argv[1];

@@ -1,5 +1,7 @@
 #include "workers.hpp"
 
+#include <reuleaux/io/threads.hpp>
+
 #include <reuleaux/io/sandbox.hpp>
 #include <reuleaux/report/format.hpp>
 #include <reuleaux/report/report.hpp>
@@ -152,6 +154,8 @@ void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerL
       close(to[1]), close(from[0]);
       for (const Worker& o : workers)
         if (o.pid > 0) close(o.to), close(o.from);
+      // J workers share the cores: each gets cores / J threads (at least one), not one per core.
+      io::set_threads(std::max(1, int(std::thread::hardware_concurrency()) / int(n_workers)));
       work(files, to[0], from[1], limits, options);
     }
     close(to[0]), close(from[1]);

@@ -28,7 +28,7 @@ endif()
 
 # nanoflann (header-only): the k-d tree of nearest-sample queries, and the normals of clouds on it.
 find_package(nanoflann REQUIRED)
-add_library(reuleaux_io_kdtree STATIC point_tree_nanoflann.cpp normals.cpp)
+add_library(reuleaux_io_kdtree STATIC point_tree_nanoflann.cpp normals.cpp threads.cpp)
 target_link_libraries(reuleaux_io_kdtree PUBLIC reuleaux_symmetry PRIVATE nanoflann::nanoflann reuleaux_warnings)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(reuleaux_io_kdtree PRIVATE OpenMP::OpenMP_CXX)

@@ -2,6 +2,7 @@
 // and the noise of given normals, all on the one k-d tree of io/point_tree.hpp.
 #include <reuleaux/io/point_cloud.hpp>
 #include <reuleaux/io/point_tree.hpp>
+#include <reuleaux/io/threads.hpp>
 
 #include <reuleaux/geometry/cloud_statistics.hpp>
 
@@ -14,7 +15,7 @@
 namespace reuleaux::io {
 namespace {
 
-int thread_count(int requested) { return requested > 0 ? requested : int(std::max(1u, std::thread::hardware_concurrency())); }
+int thread_count(int requested) { return requested > 0 ? requested : io::threads(); }
 
 /// Every point's k nearest neighbours (itself first), found once and shared by the spacing, the
 /// first PCA fit and the given normals' agreement. Columns are points; −1 past the cloud's size.
