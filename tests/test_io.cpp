@@ -4,6 +4,7 @@
 
 #include <reuleaux/io/mesh_file.hpp>
 #include <reuleaux/io/part.hpp>
+#include <reuleaux/io/point_tree.hpp>
 #include <reuleaux/io/write.hpp>
 #include <reuleaux/geometry/mesh.hpp>
 #include <reuleaux/shapes/shapes.hpp>
@@ -13,6 +14,7 @@
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <numeric>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
@@ -342,4 +344,49 @@ TEST_CASE("parts from memory are prepared as files are: mesh_part and cloud_part
   CHECK_THROWS_AS(io::cloud_part(s.points, s.normals.leftCols(10)), io::LoadError);
   CHECK_THROWS_AS(io::cloud_part(Eigen::Matrix3Xd::Zero(3, 5)), io::LoadError);  // all identical
   fs::remove_all(dir);
+}
+
+TEST_CASE("the k-d tree answers as a brute-force search does, for clouds in any order", "[io][tree]") {
+  // PointTree stores its points in Morton order and maps its answers back to the input's indices;
+  // against an exhaustive search over random, clustered and duplicated points (and a NaN point).
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g;
+  for (int trial = 0; trial < 4; ++trial) {
+    const Eigen::Index n = trial == 0 ? 1 : 400 * trial;
+    Eigen::Matrix3Xd p(3, n);
+    for (Eigen::Index i = 0; i < n; ++i) p.col(i) = Vec3(g(rng), g(rng), trial == 2 ? 1e-3 * g(rng) : g(rng)) * (1 + 10 * (i % 3));
+    if (n > 10) p.col(7) = p.col(3), p.col(9).setConstant(std::numeric_limits<double>::quiet_NaN());
+    const std::vector<Eigen::Index> order = io::spatial_order(p);
+    std::vector<Eigen::Index> sorted = order;
+    std::sort(sorted.begin(), sorted.end());
+    std::vector<Eigen::Index> identity(static_cast<std::size_t>(n));
+    std::iota(identity.begin(), identity.end(), Eigen::Index(0));
+    CHECK(sorted == identity);  // a permutation
+
+    const io::PointTree tree(p);
+    for (int q = 0; q < 50; ++q) {
+      const Vec3 x(g(rng), g(rng), g(rng));
+      std::vector<std::pair<double, Eigen::Index>> all;
+      for (Eigen::Index i = 0; i < n; ++i)
+        if (p.col(i).allFinite()) all.push_back({(p.col(i) - x).squaredNorm(), i});
+      std::sort(all.begin(), all.end());
+      double d2 = 0;
+      const Eigen::Index nearest = tree.nearest(x, &d2);
+      CHECK(d2 == Approx(all[0].first));
+      CHECK((p.col(nearest) - x).squaredNorm() == Approx(all[0].first));
+      const int k = int(std::min<std::size_t>(12, all.size()));
+      std::vector<Eigen::Index> idx;
+      std::vector<double> dist;
+      REQUIRE(tree.neighbours(x, k, idx, dist) == k);
+      for (int j = 0; j < k; ++j) CHECK((p.col(idx[std::size_t(j)]) - x).squaredNorm() == Approx(all[std::size_t(j)].first));
+      const double r = std::sqrt(all[std::size_t(k - 1)].first) * 1.0000001;
+      tree.within(x, r, idx);
+      std::sort(idx.begin(), idx.end());
+      std::vector<Eigen::Index> expected;
+      for (const auto& [dd, i] : all)
+        if (dd <= r * r) expected.push_back(i);
+      std::sort(expected.begin(), expected.end());
+      CHECK(idx == expected);
+    }
+  }
 }

@@ -140,13 +140,17 @@ TEST_CASE("partial views down to a tenth of the surface: the check passes true s
 }
 
 TEST_CASE("noisy clouds with clusters of duplicate points keep their normals", "[scans][statistics]") {
-  // A plane at 1 % noise (the second, noise-sized fit runs) with 300 copies of one point: the ball
-  // around a duplicate has radius 0, and the first pass's neighbours stand in.
+  // A plane at 1 % noise (the second, noise-sized fit runs) with 300 copies of one point: the
+  // copies' 24 nearest neighbours are copies (no first fit), and their noise-sized ball would have
+  // radius 0; they take the cloud's median ball, which holds the plane around them.
   std::mt19937_64 rng(21);
   const shapes::Shape plane = shapes::make("plane");
   SurfaceSamples s = shapes::sample(plane, 20000, 0.01 * plane.truth.size, rng);
   for (Eigen::Index i = 1; i <= 300; ++i) s.points.col(i) = s.points.col(0);
   const SurfaceSamples e = io::estimate_normals(s.points);
-  CHECK(e.size() >= 19700);
+  REQUIRE(e.size() == 20000);  // the order is the input's: the copies are samples 0 to 300
+  // Within 0.1 rad: the 301 copies sit at one noisy point of their own ball, which tilts its fit a
+  // little beyond the 0.03 rad the ball is sized for.
+  for (Eigen::Index i = 0; i <= 300; ++i) CHECK(std::abs(e.normals.col(i).dot(plane.truth.normal)) > std::cos(0.1));
   CHECK(io::analyze_part(io::cloud_part(s.points)).symmetry().pair == LowerPair::planar);
 }

@@ -99,24 +99,17 @@ Fits fit(const PointTree& tree, int k, int threads, const Neighbourhoods* table 
     std::vector<double> d2;
 #pragma omp for schedule(static)
     for (Eigen::Index i = 0; i < n; ++i) {
-      int found = 0;
-      if (reuse) {
-        found = table->copy(i, k, idx);
-      } else if (radii) {
-        found = tree.within(p.col(i), (*radii)(i), idx);
-        if (found < 3 && table) found = table->copy(i, table->k, idx);  // a ball of duplicates (radius 0): the first pass's neighbours
-      } else {
-        found = tree.neighbours(p.col(i), k, idx, d2);
+      // The neighbourhood's moments about the point itself (one pass; the offsets are at most the
+      // neighbourhood's radius, so forming the covariance from them loses nothing that matters).
+      PointTree::Moments m;
+      if (radii) m = tree.ball_moments(p.col(i), (*radii)(i));
+      if (!radii || (m.count < 3 && table)) {  // a ball of duplicates (radius 0): the first pass's neighbours
+        const int found = reuse || radii ? table->copy(i, radii ? table->k : k, idx) : tree.neighbours(p.col(i), k, idx, d2);
+        m = {};
+        for (int j = 0; j < found; ++j) m.add(p.col(idx[std::size_t(j)]) - p.col(i));
       }
-      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-      for (int j = 0; j < found; ++j) mean += p.col(idx[std::size_t(j)]);
-      mean /= std::max(found, 1);
-      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-      for (int j = 0; j < found; ++j) {
-        const Eigen::Vector3d d = p.col(idx[std::size_t(j)]) - mean;
-        cov.selfadjointView<Eigen::Lower>().rankUpdate(d);
-      }
-      cov = cov.selfadjointView<Eigen::Lower>();
+      const int found = m.count;
+      const Eigen::Matrix3d cov = m.outer - m.sum * m.sum.transpose() / std::max(found, 1);
       const double trace = cov.trace();
       if (found < 3 || !(trace > 0)) {
         f.normals.col(i).setConstant(std::numeric_limits<double>::quiet_NaN());
@@ -132,6 +125,32 @@ Fits fit(const PointTree& tree, int k, int threads, const Neighbourhoods* table 
     }
   }
   return f;
+}
+
+/// The columns of m in the given order. The clouds are processed in spatial_order: neighbours in
+/// space are then neighbours in memory, which roughly halves the time of the neighbour searches
+/// and fits on clouds stored in scan or random order.
+Eigen::Matrix3Xd in_order(const Eigen::Matrix3Xd& m, const std::vector<Eigen::Index>& order) {
+  Eigen::Matrix3Xd out(3, Eigen::Index(order.size()));
+  for (Eigen::Index j = 0; j < out.cols(); ++j) out.col(j) = m.col(order[std::size_t(j)]);
+  return out;
+}
+
+/// Undoes in_order: element order[j] of the result is element j of x (columns of a matrix).
+Eigen::Matrix3Xd to_input_order(const Eigen::Matrix3Xd& x, const std::vector<Eigen::Index>& order) {
+  Eigen::Matrix3Xd out(3, x.cols());
+  for (Eigen::Index j = 0; j < x.cols(); ++j) out.col(order[std::size_t(j)]) = x.col(j);
+  return out;
+}
+Eigen::VectorXd to_input_order(const Eigen::VectorXd& x, const std::vector<Eigen::Index>& order) {
+  Eigen::VectorXd out(x.size());
+  for (Eigen::Index j = 0; j < x.size(); ++j) out(order[std::size_t(j)]) = x(j);
+  return out;
+}
+template <class T> std::vector<T> to_input_order(const std::vector<T>& x, const std::vector<Eigen::Index>& order) {
+  std::vector<T> out(x.size());
+  for (std::size_t j = 0; j < x.size(); ++j) out[std::size_t(order[j])] = x[j];
+  return out;
 }
 
 /// The fits with k chosen as estimate_normals documents (24, then sized to the noise).
@@ -153,10 +172,17 @@ Fits sized_fits(const PointTree& tree, const NormalOptions& opt, const Eigen::Ve
       // sqrt(k2 / 24) (points on a surface), searched by radius, which is far cheaper than keeping
       // hundreds of neighbours sorted; the fits use the count found.
       Eigen::VectorXd radii(n);
+      std::vector<double> positive;
       for (Eigen::Index i = 0; i < n; ++i) {
         const int found = std::max(table.found(i, table.k), 1);
         radii(i) = std::sqrt(double(table.squared_distance(found - 1, i)) * double(k2) / double(found));
+        if (radii(i) > 0) positive.push_back(radii(i));
       }
+      // A point with k copies of itself has a ball of radius 0; it takes the cloud's median ball,
+      // which holds the surface around the copies.
+      const double typical = median(positive);
+      for (Eigen::Index i = 0; i < n; ++i)
+        if (!(radii(i) > 0)) radii(i) = typical;
       k = k2;
       f = fit(tree, k, threads, &table, &radii);
     }
@@ -166,8 +192,11 @@ Fits sized_fits(const PointTree& tree, const NormalOptions& opt, const Eigen::Ve
 
 }  // namespace
 
-SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& points, const NormalOptions& opt) {
-  if (points.cols() < 3) return {};
+SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& input, const NormalOptions& opt) {
+  if (input.cols() < 3) return {};
+  // Processed in spatial order (in_order); the per-point results go back to the input's order.
+  const std::vector<Eigen::Index> order = spatial_order(input);
+  const Eigen::Matrix3Xd points = in_order(input, order);
   const int threads = thread_count(opt.threads);
   const PointTree tree(points);
   // One search of 24 neighbours (or the fixed k) serves the spacing and the first fit.
@@ -177,12 +206,16 @@ SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& points, const NormalOpti
   spacing_areas(points, table, areas, spacing, neighbour_mean);
   int k = 0;
   const Fits f = sized_fits(tree, opt, areas, threads, k, table);
-  return weigh_estimated_normals(points, f.normals, f.variation, f.variance, k, areas, spacing, neighbour_mean);
+  const auto back = [&](const auto& x) { return to_input_order(x, order); };
+  return weigh_estimated_normals(input, back(f.normals), back(f.variation), back(f.variance), k, back(areas), back(spacing),
+                                 back(neighbour_mean));
 }
 
-SurfaceSamples with_given_normals(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals) {
-  const Eigen::Index n = points.cols();
+SurfaceSamples with_given_normals(const Eigen::Matrix3Xd& input, const Eigen::Matrix3Xd& given) {
+  const Eigen::Index n = input.cols();
   if (n == 0) return {};
+  const std::vector<Eigen::Index> order = spatial_order(input);
+  const Eigen::Matrix3Xd points = in_order(input, order), normals = in_order(given, order);
   const int threads = thread_count(0);
   const PointTree tree(points);
   const Neighbourhoods table = neighbourhoods(tree, 24, threads);
@@ -217,7 +250,13 @@ SurfaceSamples with_given_normals(const Eigen::Matrix3Xd& points, const Eigen::M
       offset[std::size_t(i)] = median(off);
     }
   }
-  SurfaceSamples out = weigh_given_normals(points, unit, valid, angle, offset, areas);
+  int kp = 0;
+  Fits f = sized_fits(tree, NormalOptions{}, areas, threads, kp, table);
+  // Back to the input's order (the work above ran in spatial order, as in estimate_normals).
+  unit = to_input_order(unit, order), valid = to_input_order(valid, order), angle = to_input_order(angle, order);
+  offset = to_input_order(offset, order), areas = to_input_order(areas, order);
+  f.normals = to_input_order(f.normals, order), f.variance = to_input_order(f.variance, order);
+  SurfaceSamples out = weigh_given_normals(input, unit, valid, angle, offset, areas);
   // Neighbours' normals share the errors of whatever smoothed them (a scanner's or an exporter's own
   // PCA), so their agreement understates the noise. Our PCA of the positions is a second opinion with
   // a known variance σ²_pca: the given normals' difference from it has per-direction variance
@@ -226,8 +265,6 @@ SurfaceSamples with_given_normals(const Eigen::Matrix3Xd& points, const Eigen::M
   // |σ²_diff − σ²_pca| is right in both cases, and 0 for exact normals. Both are means under the
   // weights the analysis gives the samples (stray points and flipped normals weigh little there),
   // and the noise is the larger of this and the neighbours' estimate.
-  int kp = 0;
-  const Fits f = sized_fits(tree, NormalOptions{}, areas, threads, kp, table);
   double diff = 0, pca = 0, w = 0;
   for (Eigen::Index i = 0, m = 0; i < n; ++i) {
     if (!valid[std::size_t(i)]) continue;

@@ -4,7 +4,10 @@
 
 #include <nanoflann.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <numeric>
 #include <limits>
 #include <mutex>
 
@@ -20,23 +23,76 @@ struct Columns {
   template <class Box> bool kdtree_get_bbox(Box&) const { return false; }
 };
 
+constexpr std::size_t kLeafSize = 10;  // points per leaf
 using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Columns>, Columns, 3, std::size_t>;
 
 }  // namespace
 
+namespace {
+
+/// 63-bit Morton code of a point quantised to 21 bits per axis in [lo, lo + extent].
+std::uint64_t morton(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, double inv_extent) {
+  const auto spread = [](std::uint64_t x) {  // the 21 low bits of x to every third bit
+    x &= 0x1fffff;
+    x = (x | x << 32) & 0x1f00000000ffff;
+    x = (x | x << 16) & 0x1f0000ff0000ff;
+    x = (x | x << 8) & 0x100f00f00f00f00f;
+    x = (x | x << 4) & 0x10c30c30c30c30c3;
+    x = (x | x << 2) & 0x1249249249249249;
+    return x;
+  };
+  std::uint64_t code = 0;
+  for (int d = 0; d < 3; ++d) {
+    const double t = (p(d) - lo(d)) * inv_extent;
+    code |= spread(std::uint64_t((t > 0 ? std::min(t, 1.0) : 0.0) * 2097151.0)) << d;  // NaN → 0
+  }
+  return code;
+}
+
+}  // namespace
+
 struct PointTree::Impl {
-  Columns data;
+  Eigen::Matrix3Xd points;          // as given
+  Columns data;                     // the same points in Morton order, which the tree indexes
+  std::vector<Eigen::Index> order;  // data column j is points column order[j]
   std::unique_ptr<Tree> tree;
 };
 
+std::vector<Eigen::Index> spatial_order(const Eigen::Matrix3Xd& points) {
+  const Eigen::Index n = points.cols();
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), Eigen::Index(0));
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (points.col(i).allFinite()) lo = lo.cwiseMin(points.col(i)), hi = hi.cwiseMax(points.col(i));
+  if (n == 0 || !(hi - lo).allFinite()) return order;
+  const double extent = (hi - lo).maxCoeff();
+  const double inv = extent > 0 ? 1 / extent : 0;
+  std::vector<std::uint64_t> key(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) key[std::size_t(i)] = morton(points.col(i), lo, inv);  // NaN clamps to a corner
+  std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return key[std::size_t(a)] < key[std::size_t(b)]; });
+  return order;
+}
+
+// Points are stored and indexed in Morton (Z-curve) order: neighbours in space are neighbours in
+// memory, so a query touches few cache lines however the input was ordered (scans come in scan
+// lines, samplers in random order).
 PointTree::PointTree(Eigen::Matrix3Xd points) {
   auto impl = std::make_shared<Impl>();
-  impl->data.points = std::move(points);
-  if (impl->data.points.cols() > 0) impl->tree = std::make_unique<Tree>(3, impl->data, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  impl->points = std::move(points);
+  impl->order = spatial_order(impl->points);
+  // Non-finite points are left out of the tree (a NaN coordinate would corrupt its splits).
+  impl->order.erase(std::remove_if(impl->order.begin(), impl->order.end(), [&](Eigen::Index i) { return !impl->points.col(i).allFinite(); }),
+                    impl->order.end());
+  const Eigen::Index m = Eigen::Index(impl->order.size());
+  impl->data.points.resize(3, m);
+  for (Eigen::Index j = 0; j < m; ++j) impl->data.points.col(j) = impl->points.col(impl->order[std::size_t(j)]);
+  if (m > 0) impl->tree = std::make_unique<Tree>(3, impl->data, nanoflann::KDTreeSingleIndexAdaptorParams(kLeafSize));
   impl_ = impl;
 }
 
-const Eigen::Matrix3Xd& PointTree::points() const { return impl_->data.points; }
+const Eigen::Matrix3Xd& PointTree::points() const { return impl_->points; }
+const std::vector<Eigen::Index>& PointTree::order() const { return impl_->order; }
 
 Eigen::Index PointTree::nearest(const Eigen::Vector3d& q, double* squared_distance) const {
   if (!impl_->tree || !q.allFinite()) return -1;
@@ -46,7 +102,7 @@ Eigen::Index PointTree::nearest(const Eigen::Vector3d& q, double* squared_distan
   result.init(&index, &d2);
   impl_->tree->findNeighbors(result, q.data(), nanoflann::SearchParams());
   if (squared_distance) *squared_distance = d2;
-  return Eigen::Index(index);
+  return impl_->order[index];
 }
 
 int PointTree::neighbours(const Eigen::Vector3d& q, int k, std::vector<Eigen::Index>& index, std::vector<double>& squared_distance) const {
@@ -55,7 +111,7 @@ int PointTree::neighbours(const Eigen::Vector3d& q, int k, std::vector<Eigen::In
   if (!impl_->tree || !q.allFinite() || k <= 0) return 0;
   std::vector<std::size_t> found(index.size());
   const auto n = impl_->tree->knnSearch(q.data(), std::size_t(k), found.data(), squared_distance.data());
-  for (std::size_t i = 0; i < n; ++i) index[i] = Eigen::Index(found[i]);
+  for (std::size_t i = 0; i < n; ++i) index[i] = impl_->order[found[i]];
   return int(n);
 }
 
@@ -67,8 +123,34 @@ int PointTree::within(const Eigen::Vector3d& q, double radius, std::vector<Eigen
   params.sorted = false;
   impl_->tree->radiusSearch(q.data(), radius * radius, found, params);  // the L2 adaptor compares squared distances
   index.reserve(found.size());
-  for (const auto& f : found) index.push_back(Eigen::Index(f.first));
+  for (const auto& f : found) index.push_back(impl_->order[f.first]);
   return int(index.size());
+}
+
+namespace {
+
+/// A nanoflann result set that sums the points within the radius instead of listing them.
+struct MomentsInBall {
+  double radius2;
+  const Eigen::Matrix3Xd& points;
+  Eigen::Vector3d q;
+  PointTree::Moments& m;
+  bool full() const { return true; }
+  double worstDist() const { return radius2; }
+  bool addPoint(double d2, std::size_t index) {
+    if (d2 < radius2) m.add(points.col(Eigen::Index(index)) - q);
+    return true;
+  }
+};
+
+}  // namespace
+
+PointTree::Moments PointTree::ball_moments(const Eigen::Vector3d& q, double radius) const {
+  Moments m;
+  if (!impl_->tree || !q.allFinite() || !(radius > 0)) return m;
+  MomentsInBall result{radius * radius, impl_->data.points, q, m};
+  impl_->tree->findNeighbors(result, q.data(), nanoflann::SearchParams());
+  return m;
 }
 
 SurfaceDistance sample_distance(const SurfaceSamples& samples) {

@@ -30,7 +30,8 @@ struct NormalOptions {
 /// (π r₈² / 8, so uneven scan density does not bias the analysis), and its normal variance
 /// 2c(1 − c) / (k (1 − 3c)²) from the fit's surface variation c = λ₀ / (λ₀ + λ₁ + λ₂)
 /// (eigenvector perturbation). Samples whose fit is far rougher than the cloud's median (stray points,
-/// creases) are down-weighted. Points whose normal cannot be estimated are dropped.
+/// creases) are down-weighted. Points whose normal cannot be estimated are dropped; the others keep
+/// the input's order.
 SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& points, const NormalOptions& options = {});
 
 /// Samples from points with given normals (normalised here): area weights from local spacing, and
