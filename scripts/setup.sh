@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages Reuleaux needs, only those that are missing,
 # without questions. Runs `apt-get update` at most once, and only when something is missing.
-# Uses sudo when not root. `--bench` adds the peers that only the benchmarks use (DART); `--fuzz`
-# adds clang and its libFuzzer runtime for scripts/fuzz.sh.
+# Uses sudo when not root. `--test` adds what only the tests use (chromium, to open the HTML
+# reports in a real browser); `--bench` adds the peers that only the benchmarks use (DART);
+# `--fuzz` adds clang and its libFuzzer runtime for scripts/fuzz.sh.
 set -euo pipefail
 
 packages=(
@@ -12,6 +13,7 @@ packages=(
   liborocos-kdl-dev liburdfdom-dev
 )
 case "${1:-}" in
+  --test) packages+=(chromium) ;;
   --bench) packages+=(libdart-dev libdart-external-ikfast-dev) ;;
   --fuzz) packages+=(clang libclang-rt-14-dev) ;;  # libFuzzer and the sanitizers' runtimes
 esac

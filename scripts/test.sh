@@ -2,6 +2,6 @@
 # Installs what is missing, builds, and runs every test. The README's second command.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
+bash scripts/setup.sh --test
 bash scripts/build.sh --target reuleaux_tests reuleaux
 ctest --test-dir build --output-on-failure --timeout 900 -j "$(nproc)"

@@ -22,11 +22,12 @@ add_executable(reuleaux_tests
   test_joints.cpp
   test_visibility.cpp
   test_scans.cpp
+  test_html.cpp
 )
 find_package(nlohmann_json 3 REQUIRED)
 find_package(orocos_kdl REQUIRED)  # the independent implementation the kinematics are checked against
 target_include_directories(reuleaux_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(reuleaux_tests PRIVATE reuleaux_io reuleaux_shapes reuleaux_robot reuleaux_kinematics_ipopt reuleaux_grasp_cgal reuleaux_grasp_ipopt ${orocos_kdl_LIBRARIES} nlohmann_json::nlohmann_json Catch2::Catch2 reuleaux_warnings
+target_link_libraries(reuleaux_tests PRIVATE reuleaux_io reuleaux_report reuleaux_shapes reuleaux_robot reuleaux_kinematics_ipopt reuleaux_grasp_cgal reuleaux_grasp_ipopt ${orocos_kdl_LIBRARIES} nlohmann_json::nlohmann_json Catch2::Catch2 reuleaux_warnings
                       reuleaux_peer_covariance)
 add_dependencies(reuleaux_tests reuleaux)  # the end-to-end tests run the program
 target_include_directories(reuleaux_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -35,3 +36,16 @@ target_compile_definitions(reuleaux_tests PRIVATE REULEAUX_SOURCE_DIR="${PROJECT
 # --warn NoTests: a CTest entry whose name filter matches nothing fails instead of passing silently
 # (a test name with a semicolon, for one, is split in two by CMake).
 catch_discover_tests(reuleaux_tests EXTRA_ARGS --warn NoTests)
+
+# The HTML reports in a real browser (tests/browser/check_pages.py), when chromium is installed
+# (scripts/setup.sh --test installs it).
+find_program(REULEAUX_CHROMIUM NAMES chromium chromium-browser)
+find_package(Python3 COMPONENTS Interpreter)
+if(REULEAUX_CHROMIUM AND Python3_Interpreter_FOUND)
+  add_test(NAME "HTML pages open in headless chromium with no error and show the JSON numbers"
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_pages.py $<TARGET_FILE:reuleaux> ${REULEAUX_CHROMIUM}
+                   ${PROJECT_SOURCE_DIR}/meshes)
+  set_tests_properties("HTML pages open in headless chromium with no error and show the JSON numbers" PROPERTIES TIMEOUT 900)
+else()
+  message(STATUS "chromium not found: the HTML pages are not tested in a browser (bash scripts/setup.sh --test installs it)")
+endif()

@@ -1,5 +1,7 @@
 #include "batch.hpp"
 
+#include <reuleaux/report/html.hpp>
+
 #include "workers.hpp"
 
 #include <reuleaux/shapes/shapes.hpp>
@@ -182,6 +184,19 @@ int run_batch(const BatchOptions& b, const io::PipelineOptions& options) {
   std::map<std::string, json> results = previous;
   // Results are taken as the workers finish them; a line is written whole, and flushed, so that an
   // interruption leaves whole lines only.
+  std::string page_dir;
+  if (!b.html.empty()) {
+    page_dir = fs::path(b.html).parent_path().string();
+    if (page_dir.empty()) page_dir = ".";
+    std::error_code ec;
+    fs::create_directories(page_dir, ec);
+    const std::string err = ec ? page_dir + ": " + ec.message()
+                               : report::write_file((fs::path(page_dir) / report::kViewerScriptsName).string(), report::viewer_scripts());
+    if (!err.empty()) {
+      std::cerr << "reuleaux batch: cannot write the HTML pages: " << err << "\n";
+      return 2;
+    }
+  }
   run_isolated(todo, jobs, b.limits, options, [&](std::size_t i, const json& j) {
     const std::string line = json_line(j) + "\n";
     if (out.is_open()) {
@@ -204,7 +219,20 @@ int run_batch(const BatchOptions& b, const io::PipelineOptions& options) {
       if (ok) std::fprintf(stderr, "%zu/%zu %s: %s\n", finished, todo.size(), todo[i].c_str(), j["symmetry"]["class"].get<std::string>().c_str());
       else std::fprintf(stderr, "%zu/%zu %s\n", finished, todo.size(), j.value("error", std::string("?")).c_str());
     }
-  });
+  }, page_dir);
+  if (!b.html.empty()) {
+    // The index of everything in the output, this run and the resumed one; a file links to its
+    // page when the page is there (resumed files keep theirs from the earlier run).
+    std::vector<json> rows;
+    std::vector<std::string> pages;
+    for (const auto& [file, j] : results) {
+      rows.push_back(j);
+      const std::string page = report::page_name(file);
+      pages.push_back(fs::exists(fs::path(page_dir) / page) ? page : std::string());
+    }
+    if (const std::string err = report::write_file(b.html, report::index_page(rows, pages)); !err.empty())
+      std::cerr << "reuleaux batch: " << err << "\n";
+  }
   if (tty && !b.quiet) std::fprintf(stderr, "\n");
 
   // Summary over everything in the output, this run and the resumed one.

@@ -16,6 +16,7 @@ struct BatchOptions {
   std::string out;     ///< JSON lines, appended per file as it finishes
   std::string csv;     ///< summary CSV, written at the end
   std::string labels;  ///< ground truth to compare with (meshes/labels.json format)
+  std::string html;    ///< index page; each part's page is written beside it
   int jobs = 0;
   bool resume = false;
   bool retry_failed = false;  ///< with resume: analyse again the files whose earlier line failed

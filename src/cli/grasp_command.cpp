@@ -3,6 +3,8 @@
 #include "args.hpp"
 
 #include <reuleaux/report/format.hpp>
+#include <reuleaux/report/html.hpp>
+#include <reuleaux/report/report.hpp>
 
 #include <reuleaux/grasp/grasp.hpp>
 #include <reuleaux/grasp/certificate.hpp>
@@ -120,6 +122,8 @@ void add_grasp(CLI::App& app, GraspCommandOptions& o) {
                 "Rate these contacts instead of synthesising: JSON (as this command prints) or text lines 'x y z nx ny nz', normals "
                 "pointing into the part");
   c->add_flag("--json", o.json, "Print JSON");
+  c->add_option("--html", o.html, "Also write an HTML page here: the part in 3D with the fingers and the directions they push, ε, "
+                                  "its symmetry and spectrum (opens offline in a browser)");
   add_pipeline_options(c, o.pipeline);
   c->footer("ε is the Ferrari–Canny quality: the radius of the largest ball about the origin inside the convex hull of the contact\n"
             "wrenches (p − c) × n / L and n, with c the part's area centroid and L its RMS radius or --torque-length (both\n"
@@ -179,41 +183,45 @@ int run_grasp(const GraspCommandOptions& o) {
       g.found = cert.form_closure;
     }
     const Symmetry& sym = a.symmetry();
-    if (o.json) {
-      json contacts = json::array();
-      for (const Contact& c : g.contacts) contacts.push_back({{"point", vec(c.point)}, {"normal", vec(c.normal)}, {"face", c.face}});
-      json j = {{"file", o.file},
-                {"found", g.found},
-                {"reason", g.reason.empty() ? json(nullptr) : json(g.reason)},
-                {"symmetry", to_string(sym.pair)},
-                {"contacts", contacts},
-                {"epsilon", g.quality.epsilon},
-                {"torque_scale", g.torque_scale},
-                {"torque_origin", vec(g.torque_origin)}};
-      if (!g.contacts.empty()) j["certificate"] = certificate_json(cert);
-      if (sym.dof() > 0) j["defeating_twist"] = vec6(sym.twists[0]);
-      if (o.contacts_file.empty() && !g.contacts.empty()) {
-        j["best_random_epsilon"] = g.best_random_epsilon;
-        j["searched_epsilon"] = g.searched_epsilon;
-        j["refined"] = refined;
-        if (refined) j["refine"] = {{"rounds", refine.rounds}, {"face_crossings", refine.crossings}};
-      }
-      std::cout << json_line(j) << "\n";
-    } else if (g.found) {
-      std::cout << o.file << ": form closure with " << g.contacts.size() << " frictionless fingers, ε = " << g.quality.epsilon << "\n"
-                << "  torques about " << format_vector(g.torque_origin) << " (the part's area centroid) divided by " << g.torque_scale
-                << (o.torque_length > 0 ? " (--torque-length)" : " (its RMS radius)") << "\n";
+    json contacts = json::array();
+    for (const Contact& c : g.contacts) contacts.push_back({{"point", vec(c.point)}, {"normal", vec(c.normal)}, {"face", c.face}});
+    json j = {{"file", o.file},
+              {"found", g.found},
+              {"reason", g.reason.empty() ? json(nullptr) : json(g.reason)},
+              {"symmetry", to_string(sym.pair)},
+              {"contacts", contacts},
+              {"epsilon", g.quality.epsilon},
+              {"torque_scale", g.torque_scale},
+              {"torque_origin", vec(g.torque_origin)}};
+    if (!g.contacts.empty()) j["certificate"] = certificate_json(cert);
+    if (sym.dof() > 0) j["defeating_twist"] = vec6(sym.twists[0]);
+    if (o.contacts_file.empty() && !g.contacts.empty()) {
+      j["best_random_epsilon"] = g.best_random_epsilon;
+      j["searched_epsilon"] = g.searched_epsilon;
+      j["refined"] = refined;
+      if (refined) j["refine"] = {{"rounds", refine.rounds}, {"face_crossings", refine.crossings}};
+    }
+    std::ostringstream text;
+    if (g.found) {
+      text << o.file << ": form closure with " << g.contacts.size() << " frictionless fingers, ε = " << g.quality.epsilon << "\n"
+           << "  torques about " << format_vector(g.torque_origin) << " (the part's area centroid) divided by " << g.torque_scale
+           << (o.torque_length > 0 ? " (--torque-length)" : " (its RMS radius)") << "\n";
       if (o.contacts_file.empty())
-        std::cout << "  ε: best of " << o.random_sets << " random sets " << g.best_random_epsilon << ", after local search " << g.searched_epsilon
-                  << (refined ? ", refined on the surface (" + std::to_string(refine.rounds) + " Ipopt rounds)" : std::string()) << "\n";
-      for (const Contact& c : g.contacts) std::cout << "  finger at " << format_vector(c.point) << " pushing along " << format_vector(c.normal) << (c.face >= 0 ? ", face " + std::to_string(c.face) : std::string()) << "\n";
-      std::cout << "  certificate (exact LP): the wrenches balance with multipliers " << cert.multipliers.transpose() << " (all ≥ 1), rank 6\n";
+        text << "  ε: best of " << o.random_sets << " random sets " << g.best_random_epsilon << ", after local search " << g.searched_epsilon
+             << (refined ? ", refined on the surface (" + std::to_string(refine.rounds) + " Ipopt rounds)" : std::string()) << "\n";
+      for (const Contact& c : g.contacts) text << "  finger at " << format_vector(c.point) << " pushing along " << format_vector(c.normal) << (c.face >= 0 ? ", face " + std::to_string(c.face) : std::string()) << "\n";
+      text << "  certificate (exact LP): the wrenches balance with multipliers " << cert.multipliers.transpose() << " (all ≥ 1), rank 6\n";
     } else {
-      std::cout << o.file << ": no grasp — " << g.reason << "\n";
+      text << o.file << ": no grasp — " << g.reason << "\n";
       if (!g.contacts.empty() && o.contacts_file.size()) {
         const Twist<double>& e = cert.escape;
-        std::cout << "  every contact lets the part move with the twist ω = " << format_vector(e.omega()) << ", v = " << format_vector(e.v()) << "\n";
+        text << "  every contact lets the part move with the twist ω = " << format_vector(e.omega()) << ", v = " << format_vector(e.v()) << "\n";
       }
+    }
+    std::cout << (o.json ? json_line(j) + "\n" : text.str());
+    if (!o.html.empty()) {
+      const std::string page_text = text.str() + "\n" + report::to_text(r);
+      if (const std::string err = report::write_part_page(o.html, r, o.pipeline, &j, &page_text); !err.empty()) throw std::runtime_error(err);
     }
     return g.found ? 0 : 1;
   } catch (const std::exception& e) {

@@ -19,6 +19,7 @@ struct GraspCommandOptions {
   std::vector<int> excluded_faces;
   std::vector<std::string> exclude_boxes;
   std::string contacts_file;  ///< certify these contacts instead of synthesising
+  std::string html;           ///< also write the HTML page here
   bool no_refine = false, json = false;
   io::PipelineOptions pipeline;  ///< loading and the symmetry analysis, as for `analyze`
 };

@@ -7,10 +7,12 @@
 #include "visibility_command.hpp"
 
 #include <reuleaux/report/format.hpp>
+#include <reuleaux/report/html.hpp>
 #include <reuleaux/report/report.hpp>
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <iostream>
 #include <unistd.h>
 
@@ -43,7 +45,11 @@ int main(int argc, char** argv) {
                       "With --patches (implied): write the patch id of every face (one per line, in the order of the mesh's faces "
                       "as analysed) or point (x y z id per line) here; with several files, OUT is a folder and gets <name>.labels.txt "
                       "per file");
-  analyze->footer("Examples:\n  reuleaux analyze bolt.stl\n  reuleaux analyze --patches --patch-labels bolt.labels.txt bolt.stl\n  reuleaux analyze --json --tolerance 0.05 scan.xyz\n"
+  std::string html_out;
+  analyze->add_option("--html", html_out,
+                      "Also write an HTML page of the part (a 3D view with its axes, motions and spectrum; opens offline in a "
+                      "browser) here; with several files, OUT is a folder and gets one page per file");
+  analyze->footer("Examples:\n  reuleaux analyze bolt.stl\n  reuleaux analyze bolt.stl --html bolt.html\n  reuleaux analyze --patches --patch-labels bolt.labels.txt bolt.stl\n  reuleaux analyze --json --tolerance 0.05 scan.xyz\n"
                   "Exit status: 0 when every file was analysed, 1 when some could not be, 2 for usage errors.");
 
   auto* batch = app.add_subcommand("batch", "Analyse every supported file under folders, in parallel, as JSON lines");
@@ -70,6 +76,9 @@ int main(int argc, char** argv) {
                                                                 "reported as over the memory limit; default: the machine's memory; 0: no limit")
       ->check(CLI::NonNegativeNumber);
   batch->add_option("--labels", bopt.labels, "Ground truth (labels.json) to compare the results with");
+  batch->add_option("--html", bopt.html,
+                    "Write an index page here (every file, sortable and filterable by class, grippable, margin, pitch) and each "
+                    "part's own page beside it (a 3D view with its axes, motions and spectrum; they open offline)");
   batch->add_flag("--quiet", bopt.quiet, "No progress on standard error");
   cli::add_pipeline_options(batch, batch_options);
   batch->footer("Each file is analysed in a worker process of its own: a file that crashes, hangs or runs out of memory is\n"
@@ -109,6 +118,14 @@ int main(int argc, char** argv) {
       if (!patch_labels.empty() && r.ok()) {
         const std::string out = files.size() == 1 ? patch_labels : report::labels_path(patch_labels, f);
         if (const std::string err = report::write_patch_labels(out, r); !err.empty()) {
+          std::cerr << "reuleaux: " << err << "\n";
+          status = 1;
+        }
+      }
+      if (!html_out.empty() && r.part) {
+        std::string out = html_out;
+        if (files.size() > 1) std::filesystem::create_directories(html_out), out = (std::filesystem::path(html_out) / report::page_name(f)).string();
+        if (const std::string err = report::write_part_page(out, r, analyze_options); !err.empty()) {
           std::cerr << "reuleaux: " << err << "\n";
           status = 1;
         }

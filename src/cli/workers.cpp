@@ -1,6 +1,7 @@
 #include "workers.hpp"
 
 #include <reuleaux/io/threads.hpp>
+#include <reuleaux/report/html.hpp>
 
 #include <reuleaux/io/sandbox.hpp>
 #include <reuleaux/report/format.hpp>
@@ -9,6 +10,7 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <filesystem>
 #include <cstdlib>
 #include <cstring>
 #include <poll.h>
@@ -72,7 +74,7 @@ bool write_all(int fd, const std::string& s) {
 /// its input exit without running the parent's destructors or flushing its buffers (they belong
 /// to the parent).
 [[noreturn]] void work(const std::vector<std::string>& files, int in, int out, const WorkerLimits& limits,
-                       const io::PipelineOptions& options) {
+                       const io::PipelineOptions& options, const std::string& page_dir) {
   if (limits.max_memory_mib > 0) {
     const auto bytes = rlim_t(limits.max_memory_mib * 1024 * 1024);
     const rlimit lim{bytes, bytes};
@@ -98,6 +100,11 @@ bool write_all(int fd, const std::string& s) {
       if (limits.max_memory_mib > 0 && r.error == file + ": out of memory")
         r.error = file + ": over the memory limit (--max-memory " + std::to_string(long(limits.max_memory_mib)) + " MiB)";
       line = report::json_line(report::to_json(r, options)) + "\n";  // one line: JSON escapes every newline inside strings
+      if (!page_dir.empty() && r.part)
+        if (const std::string err = report::write_part_page((std::filesystem::path(page_dir) / report::page_name(file)).string(), r, options,
+                                                            nullptr, nullptr, report::kViewerScriptsName);
+            !err.empty())
+          std::fprintf(stderr, "reuleaux batch: %s\n", err.c_str());
     } catch (const std::bad_alloc&) {
       _exit(3);  // not even the result could be made: the parent reports the memory limit
     } catch (...) {
@@ -137,7 +144,7 @@ std::string death(int status, bool timed_out, const WorkerLimits& limits) {
 }  // namespace
 
 void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerLimits& limits, const io::PipelineOptions& options,
-                  const std::function<void(std::size_t, const json&)>& done) {
+                  const std::function<void(std::size_t, const json&)>& done, const std::string& page_dir) {
   std::signal(SIGPIPE, SIG_IGN);  // a worker that died must not take the parent with it
   const std::size_t n_workers = std::min<std::size_t>(std::size_t(std::max(1, jobs)), files.size());
   std::vector<Worker> workers(n_workers);
@@ -156,7 +163,7 @@ void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerL
         if (o.pid > 0) close(o.to), close(o.from);
       // J workers share the cores: each gets cores / J threads (at least one), not one per core.
       io::set_threads(std::max(1, int(std::thread::hardware_concurrency()) / int(n_workers)));
-      work(files, to[0], from[1], limits, options);
+      work(files, to[0], from[1], limits, options, page_dir);
     }
     close(to[0]), close(from[1]);
     w = Worker{pid, to[1], from[0], false, 0, {}, {}};

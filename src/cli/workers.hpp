@@ -25,7 +25,11 @@ struct WorkerLimits {
 /// For tests of the isolation itself, REULEAUX_FAULT_INJECTION="segv:NAME,abort:NAME,hang:NAME,
 /// alloc:NAME" makes a worker whose file path contains NAME raise SIGSEGV, abort, sleep forever or
 /// allocate without end; it is read only here, in the workers.
+///
+/// With `page_dir` set, each worker also writes the HTML page of each part it analysed there, as
+/// report::page_name(file), loading the viewer from report::kViewerScriptsName beside it (a page
+/// that cannot be written is named on standard error).
 void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerLimits& limits, const io::PipelineOptions& options,
-                  const std::function<void(std::size_t, const nlohmann::json&)>& done);
+                  const std::function<void(std::size_t, const nlohmann::json&)>& done, const std::string& page_dir = "");
 
 }  // namespace reuleaux::cli

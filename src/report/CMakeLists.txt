@@ -1,5 +1,21 @@
 # Reports: the JSON of schema reuleaux/analysis-1 and the readable text, for the program and the
-# coming Python module alike.
+# coming Python module alike; and the HTML pages, with three.js and the viewer embedded.
 find_package(nlohmann_json 3 REQUIRED)
-add_library(reuleaux_report STATIC format.cpp report.cpp)
+set(embedded_sources
+  ${CMAKE_CURRENT_SOURCE_DIR}/three/three.min.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/three/OrbitControls.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/viewer.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/index.js)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/embedded_scripts.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/embedded_scripts.cpp -DNAMESPACE=reuleaux::report
+          "-DENTRIES=kThreeJs=${CMAKE_CURRENT_SOURCE_DIR}/three/three.min.js|kOrbitControlsJs=${CMAKE_CURRENT_SOURCE_DIR}/three/OrbitControls.js|kViewerJs=${CMAKE_CURRENT_SOURCE_DIR}/viewer.js|kIndexJs=${CMAKE_CURRENT_SOURCE_DIR}/index.js"
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  DEPENDS ${embedded_sources} ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  COMMENT "Embedding three.js and the viewer"
+  VERBATIM)
+add_library(reuleaux_report STATIC format.cpp report.cpp html.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_scripts.cpp)
 target_link_libraries(reuleaux_report PUBLIC reuleaux_io nlohmann_json::nlohmann_json PRIVATE reuleaux_warnings)
+# One literal of 850 kB (three.js, concatenated from 16 kB pieces) is beyond what -Wpedantic
+# wants compilers to promise, and fine for GCC and Clang.
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/embedded_scripts.cpp PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)

@@ -1,0 +1,262 @@
+#include <reuleaux/report/html.hpp>
+
+#include <reuleaux/report/format.hpp>
+#include <reuleaux/report/report.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <unordered_map>
+
+namespace reuleaux::report {
+
+// The embedded scripts (generated at build time from src/report/three/*.js and viewer.js, index.js
+// by cmake/embed.cmake).
+extern const char* const kThreeJs;
+extern const char* const kOrbitControlsJs;
+extern const char* const kViewerJs;
+extern const char* const kIndexJs;
+
+namespace {
+
+using nlohmann::json;
+
+std::string base64(const void* data, std::size_t bytes) {
+  static const char* const k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  const auto* p = static_cast<const unsigned char*>(data);
+  std::string out;
+  out.reserve((bytes + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 3 <= bytes; i += 3) {
+    const unsigned v = unsigned(p[i]) << 16 | unsigned(p[i + 1]) << 8 | p[i + 2];
+    out += k[v >> 18], out += k[v >> 12 & 63], out += k[v >> 6 & 63], out += k[v & 63];
+  }
+  if (i < bytes) {
+    const unsigned v = unsigned(p[i]) << 16 | (i + 1 < bytes ? unsigned(p[i + 1]) << 8 : 0u);
+    out += k[v >> 18], out += k[v >> 12 & 63];
+    out += i + 1 < bytes ? k[v >> 6 & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+/// Text safe inside HTML elements.
+std::string escaped(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+/// JSON safe inside <script type="application/json">: "</" cannot end the element early.
+std::string script_json(const json& j) {
+  std::string s = json_line(j);
+  std::string out;
+  out.reserve(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '<' && i + 1 < s.size() && (s[i + 1] == '/' || s[i + 1] == '!')) out += "\\u003c";
+    else out += s[i];
+  }
+  return out;
+}
+
+/// Vertex clustering: vertices snapped to a grid of `cell`, faces kept when their three corners
+/// fall in three different cells (Rossignac & Borrel 1993).
+DisplayGeometry cluster(const TriangleMesh& mesh, const std::vector<int>& labels, double cell) {
+  DisplayGeometry g;
+  const Eigen::Vector3d lo = mesh.vertices.rowwise().minCoeff();
+  std::unordered_map<std::uint64_t, int> index;
+  std::vector<Eigen::Vector3d> sum;
+  std::vector<int> count, of_vertex(std::size_t(mesh.vertices.cols()));
+  for (Eigen::Index v = 0; v < mesh.vertices.cols(); ++v) {
+    const Eigen::Vector3d q = ((mesh.vertices.col(v) - lo) / cell).array().floor();
+    const std::uint64_t key = std::uint64_t(q.x()) | std::uint64_t(q.y()) << 21 | std::uint64_t(q.z()) << 42;
+    const auto [it, fresh] = index.emplace(key, int(sum.size()));
+    if (fresh) sum.emplace_back(Eigen::Vector3d::Zero()), count.push_back(0);
+    sum[std::size_t(it->second)] += mesh.vertices.col(v), ++count[std::size_t(it->second)];
+    of_vertex[std::size_t(v)] = it->second;
+  }
+  g.positions.resize(3, Eigen::Index(sum.size()));
+  for (std::size_t c = 0; c < sum.size(); ++c) g.positions.col(Eigen::Index(c)) = (sum[c] / count[c]).cast<float>();
+  std::vector<Eigen::Vector3i> faces;
+  for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f) {
+    const Eigen::Vector3i t(of_vertex[std::size_t(mesh.faces(0, f))], of_vertex[std::size_t(mesh.faces(1, f))], of_vertex[std::size_t(mesh.faces(2, f))]);
+    if (t(0) == t(1) || t(1) == t(2) || t(0) == t(2)) continue;
+    faces.push_back(t);
+    if (!labels.empty()) g.labels.push_back(labels[std::size_t(f)]);
+  }
+  g.faces.resize(3, Eigen::Index(faces.size()));
+  for (std::size_t f = 0; f < faces.size(); ++f) g.faces.col(Eigen::Index(f)) = faces[f];
+  return g;
+}
+
+}  // namespace
+
+DisplayGeometry display_geometry(const io::Part& part, const Segmentation* segmentation, std::size_t max_elements) {
+  const std::vector<int> no_labels;
+  const std::vector<int>& labels = segmentation ? segmentation->labels : no_labels;
+  DisplayGeometry g;
+  if (part.kind == io::PartKind::mesh) {
+    const TriangleMesh& m = part.mesh;
+    const std::size_t faces = std::size_t(m.faces.cols());
+    const bool labelled = labels.size() == faces;
+    if (faces <= max_elements || m.vertices.cols() == 0) {
+      g.positions = m.vertices.cast<float>();
+      g.faces = m.faces;
+      if (labelled) g.labels = labels;
+    } else {
+      // A cell that leaves about max_elements faces on a surface: faces ∝ (size / cell)².
+      const double diagonal = (m.vertices.rowwise().maxCoeff() - m.vertices.rowwise().minCoeff()).norm();
+      double cell = diagonal / std::sqrt(double(max_elements) / 2);
+      do {
+        g = cluster(m, labelled ? labels : no_labels, cell);
+        cell *= 1.5;
+      } while (std::size_t(g.faces.cols()) > max_elements);
+    }
+    g.elements = faces;
+    return g;
+  }
+  const SurfaceSamples& s = part.samples;
+  const std::size_t n = s.size();
+  const std::size_t stride = n > max_elements ? (n + max_elements - 1) / max_elements : 1;
+  const Eigen::Index kept = Eigen::Index((n + stride - 1) / stride);
+  g.positions.resize(3, kept), g.normals.resize(3, kept);
+  const bool labelled = labels.size() == n;
+  for (Eigen::Index j = 0; j < kept; ++j) {
+    const Eigen::Index i = j * Eigen::Index(stride);
+    g.positions.col(j) = s.points.col(i).cast<float>(), g.normals.col(j) = s.normals.col(i).cast<float>();
+    if (labelled) g.labels.push_back(labels[std::size_t(i)]);
+  }
+  g.elements = n;
+  return g;
+}
+
+std::string viewer_scripts() {
+  return std::string(kThreeJs) + "\n;\n" + kOrbitControlsJs + "\n;\n" + kViewerJs + "\n";
+}
+
+std::string part_page(const json& analysis, const std::string& text, const DisplayGeometry& g, const json* grasp, const std::string& scripts) {
+  json geometry = {{"kind", g.faces.cols() > 0 ? "mesh" : "points"},
+                   {"positions", base64(g.positions.data(), sizeof(float) * std::size_t(g.positions.size()))},
+                   {"count", g.positions.cols()},
+                   {"elements", g.elements}};
+  if (g.faces.cols() > 0) {
+    const Eigen::Matrix<std::uint32_t, 3, Eigen::Dynamic> f = g.faces.cast<std::uint32_t>();
+    geometry["faces"] = base64(f.data(), sizeof(std::uint32_t) * std::size_t(f.size()));
+    geometry["face_count"] = f.cols();
+  }
+  if (g.normals.cols() > 0) geometry["normals"] = base64(g.normals.data(), sizeof(float) * std::size_t(g.normals.size()));
+  if (!g.labels.empty()) geometry["labels"] = base64(g.labels.data(), sizeof(int) * g.labels.size());
+  const json data = {{"analysis", analysis}, {"geometry", geometry}, {"grasp", grasp ? *grasp : json(nullptr)}};
+  const std::string title = analysis.value("file", std::string("part"));
+  std::string page;
+  page += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>Reuleaux: " + escaped(title) + "</title>\n";
+  page += R"css(<style>
+body { margin: 0; font: 14px/1.4 system-ui, sans-serif; color: #222; display: flex; height: 100vh; }
+#view { flex: 1 1 auto; position: relative; min-width: 0; background: #f4f5f7; }
+#view canvas { display: block; }
+#side { flex: 0 0 430px; overflow: auto; padding: 12px 16px; border-left: 1px solid #ccd; background: #fff; }
+h1 { font-size: 16px; margin: 0 0 6px; word-break: break-all; }
+h2 { font-size: 14px; margin: 14px 0 4px; }
+table { border-collapse: collapse; } td { padding: 1px 8px 1px 0; vertical-align: top; }
+button { margin: 2px 4px 2px 0; padding: 3px 8px; }
+button.on { background: #246; color: #fff; }
+pre { font-size: 12px; white-space: pre-wrap; background: #f7f7f9; padding: 6px; }
+#legend { position: absolute; left: 10px; bottom: 10px; background: rgba(255,255,255,.85); padding: 6px 8px; font-size: 12px; }
+#status { position: absolute; right: 10px; top: 10px; font-size: 12px; color: #666; }
+.swatch { display: inline-block; width: 80px; height: 10px; vertical-align: middle; }
+</style>
+)css";
+  page += "</head><body>\n<div id=\"view\"><div id=\"legend\"></div><div id=\"status\" data-ready=\"0\">loading…</div></div>\n";
+  page += "<div id=\"side\"><h1>" + escaped(title) + "</h1>\n<table id=\"summary\"></table>\n<h2>Motions</h2><div id=\"motions\"></div>\n"
+          "<h2>Spectrum: sqrt(λ) of the six eigen-motions</h2><svg id=\"spectrum\" width=\"400\" height=\"150\"></svg>\n"
+          "<h2>Grasp</h2><div id=\"grasp\">none in this report (reuleaux grasp FILE --html OUT)</div>\n"
+          "<h2>Report</h2><pre id=\"report\">" +
+          escaped(text) + "</pre></div>\n";
+  page += "<script type=\"application/json\" id=\"reuleaux-data\">" + script_json(data) + "</script>\n";
+  if (scripts.empty())
+    page += "<script>\n" + std::string(kThreeJs) + "\n</script>\n<script>\n" + std::string(kOrbitControlsJs) + "\n</script>\n<script>\n" +
+            std::string(kViewerJs) + "\n</script>\n";
+  else
+    page += "<script src=\"" + escaped(scripts) + "\"></script>\n";
+  page += "</body></html>\n";
+  return page;
+}
+
+std::string index_page(const std::vector<json>& results, const std::vector<std::string>& pages) {
+  json rows = json::array();
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const json& r = results[i];
+    const json& s = r.value("symmetry", json::object());
+    const auto number = [&](const char* key) { return s.contains(key) && s[key].is_number() ? s[key] : json(nullptr); };
+    rows.push_back({{"file", r.value("file", std::string())},
+                    {"page", i < pages.size() ? pages[i] : std::string()},
+                    {"ok", r.value("ok", false)},
+                    {"class", s.value("class", std::string(r.value("ok", false) ? "" : "error"))},
+                    {"dof", number("dof")},
+                    {"grippable", r.contains("grippable") ? r["grippable"] : json(nullptr)},
+                    {"margin", number("margin")},
+                    {"pitch", number("pitch")},
+                    {"error", r.contains("error") ? r["error"] : json(nullptr)}});
+  }
+  std::string page = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>Reuleaux batch: " +
+                     std::to_string(results.size()) + " files</title>\n";
+  page += R"css(<style>
+body { font: 14px/1.4 system-ui, sans-serif; margin: 16px; color: #222; }
+table { border-collapse: collapse; } th, td { padding: 3px 10px 3px 0; text-align: left; border-bottom: 1px solid #e4e4ea; }
+th { cursor: pointer; user-select: none; } th.sorted::after { content: " ▾"; } th.sorted.up::after { content: " ▴"; }
+td.num { font-variant-numeric: tabular-nums; } tr.error td { color: #a22; }
+#filters { margin: 8px 0 12px; } #filters label { margin-right: 14px; }
+</style>
+)css";
+  page += "</head><body>\n<h1>Reuleaux batch: <span id=\"count\">" + std::to_string(results.size()) + "</span> files</h1>\n";
+  page += "<div id=\"filters\"><label>class <select id=\"class\"><option value=\"\">all</option></select></label>"
+          "<label>grippable <select id=\"grippable\"><option value=\"\">all</option><option>yes</option><option>no</option></select></label>"
+          "<label>name <input id=\"name\" type=\"search\" placeholder=\"part of the path\"></label> <span id=\"shown\"></span></div>\n";
+  page += "<table id=\"results\"><thead><tr><th data-key=\"file\">file</th><th data-key=\"class\">class</th><th data-key=\"dof\">dof</th>"
+          "<th data-key=\"grippable\">grippable</th><th data-key=\"margin\">margin (rad)</th><th data-key=\"pitch\">pitch (per turn)</th>"
+          "<th data-key=\"error\">error</th></tr></thead><tbody></tbody></table>\n";
+  page += "<script type=\"application/json\" id=\"reuleaux-rows\">" + script_json(rows) + "</script>\n";
+  page += "<script>\n" + std::string(kIndexJs) + "\n</script>\n</body></html>\n";
+  return page;
+}
+
+std::string write_file(const std::string& path, const std::string& content) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) return path + ": cannot write the page";
+  out << content;
+  out.close();
+  return out ? "" : path + ": writing the page failed";
+}
+
+std::string write_part_page(const std::string& path, const io::Result& r, const io::PipelineOptions& options, const json* grasp,
+                            const std::string* text, const std::string& scripts) {
+  if (!r.part) return path + ": no part to draw (" + r.error + ")";
+  const DisplayGeometry g = display_geometry(*r.part, r.segmentation ? &*r.segmentation : nullptr);
+  return write_file(path, part_page(to_json(r, options), text ? *text : to_text(r), g, grasp, scripts));
+}
+
+std::string page_name(const std::string& file) {
+  std::string name;
+  for (unsigned char c : file) name += std::isalnum(c) || c == '-' || c == '.' ? char(c) : '_';
+  while (!name.empty() && (name[0] == '.' || name[0] == '_')) name.erase(0, 1);
+  if (name.size() > 120) name = name.substr(name.size() - 120);  // keeps the distinguishing end
+  // The path's FNV-1a hash tells apart paths that differ only in replaced characters.
+  std::uint32_t h = 2166136261u;
+  for (unsigned char c : file) h = (h ^ c) * 16777619u;
+  char tag[16];
+  std::snprintf(tag, sizeof tag, "-%08x", h);
+  return name + tag + ".html";
+}
+
+}  // namespace reuleaux::report

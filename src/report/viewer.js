@@ -1,0 +1,370 @@
+// The part page of `reuleaux analyze|grasp FILE --html OUT`: draws the part (three.js, embedded
+// beside this script) with its symmetry in place, plays its motions, and lists the numbers of the
+// report. Everything comes from the JSON in #reuleaux-data: `analysis` (reuleaux/analysis-1, input
+// coordinates), `geometry` (base64 Float32/Uint32/Int32 arrays) and `grasp` (or null).
+// Conventions as everywhere in Reuleaux: twist = (ω, v), a point p moves with ω × p + v; pitch is
+// the translation per full turn.
+(function () {
+  'use strict';
+  var status = document.getElementById('status');
+  var errors = [];
+  function fail(message) {
+    errors.push(String(message));
+    status.dataset.errors = errors.join(' | ');
+    status.textContent = 'error: ' + errors.join(' | ');
+  }
+  window.addEventListener('error', function (e) { fail(e.message); });
+  // three.js reports shader and context failures through console.error: they count as errors too.
+  var consoleError = console.error;
+  console.error = function () {
+    fail(Array.prototype.join.call(arguments, ' '));
+    consoleError.apply(console, arguments);
+  };
+
+  function decode(text, Type) {
+    var bin = atob(text || '');
+    var bytes = new Uint8Array(bin.length);
+    for (var i = 0; i < bin.length; ++i) bytes[i] = bin.charCodeAt(i);
+    return new Type(bytes.buffer);
+  }
+  function el(tag, attrs, text) {
+    var e = document.createElement(tag);
+    for (var k in attrs || {}) e.setAttribute(k, attrs[k]);
+    if (text !== undefined) e.textContent = text;
+    return e;
+  }
+  function fmt(x, digits) {
+    if (x === null || x === undefined || typeof x !== 'number') return '–';
+    return Number(x).toPrecision(digits || 4);
+  }
+  function vec(a) { return new THREE.Vector3(a[0], a[1], a[2]); }
+
+  var data = JSON.parse(document.getElementById('reuleaux-data').textContent);
+  var A = data.analysis || {};
+  var S = A.symmetry || {};
+  var G = data.geometry;
+
+  // ---- summary table (ids so that tests can compare the page with the JSON) ----
+  var summary = document.getElementById('summary');
+  function row(label, value, id) {
+    var tr = el('tr');
+    tr.appendChild(el('td', {}, label));
+    var td = el('td', id ? { id: id } : {}, value);
+    tr.appendChild(td);
+    summary.appendChild(tr);
+  }
+  row('class', S['class'] || (A.ok === false ? 'error' : '–'), 'class');
+  row('degrees of freedom', S.dof !== undefined ? String(S.dof) : '–', 'dof');
+  row('grippable', A.grippable === true ? 'yes' : A.grippable === false ? 'no' : '–', 'grippable');
+  row('margin (rad)', fmt(S.margin), 'margin');
+  if (S.pitch !== undefined) row('pitch (per turn)', fmt(S.pitch), 'pitch');
+  if (S.axis) row('axis', 'through (' + S.axis.point.map(function (x) { return fmt(x); }).join(', ') + ') along (' +
+                   S.axis.direction.map(function (x) { return fmt(x); }).join(', ') + ')', 'axis');
+  if (S.normal) row('plane normal', '(' + S.normal.map(function (x) { return fmt(x); }).join(', ') + ')', 'normal');
+  if (S.center) row('centre', '(' + S.center.map(function (x) { return fmt(x); }).join(', ') + ')', 'center');
+  if (S.direction) row('direction', '(' + S.direction.map(function (x) { return fmt(x); }).join(', ') + ')', 'direction');
+  row('tolerance (rad)', fmt(A.tolerance_effective !== undefined ? A.tolerance_effective : A.tolerance), 'tolerance');
+  var shown = G.kind === 'mesh' ? G.face_count + ' faces' : G.count + ' points';
+  row('drawn', shown + (G.elements > (G.kind === 'mesh' ? G.face_count : G.count) ? ' (of ' + G.elements + ', decimated for display)' : ''), 'drawn');
+
+  // ---- spectrum chart: sqrt(λ) per eigen-motion, with the tolerance line ----
+  (function () {
+    var svg = document.getElementById('spectrum');
+    var ns = 'http://www.w3.org/2000/svg';
+    var values = A.spectrum_corrected || A.spectrum || [];
+    var tol = A.tolerance_effective !== undefined ? A.tolerance_effective : A.tolerance;
+    var top = Math.max(0.05, tol || 0, Math.max.apply(null, values.concat([0]))) * 1.1;
+    var W = 400, H = 150, left = 34, bottom = 20, bar = (W - left) / Math.max(values.length, 1);
+    function add(tag, attrs, text) {
+      var e = document.createElementNS(ns, tag);
+      for (var k in attrs) e.setAttribute(k, attrs[k]);
+      if (text !== undefined) e.textContent = text;
+      svg.appendChild(e);
+      return e;
+    }
+    values.forEach(function (v, i) {
+      var h = (H - bottom - 10) * v / top;
+      add('rect', { x: left + i * bar + 4, y: H - bottom - h, width: bar - 8, height: Math.max(h, 1),
+                    fill: v < tol ? '#d2552d' : '#5a7fa8', 'class': 'bar', 'data-value': String(v) });
+      add('text', { x: left + i * bar + bar / 2, y: H - 5, 'font-size': 10, 'text-anchor': 'middle' }, fmt(v, 3));
+    });
+    if (tol) {
+      var y = H - bottom - (H - bottom - 10) * tol / top;
+      add('line', { x1: left, x2: W, y1: y, y2: y, stroke: '#222', 'stroke-dasharray': '4 3', id: 'tolerance-line' });
+      add('text', { x: 2, y: y + 3, 'font-size': 10 }, 'τ ' + fmt(tol, 2));
+    }
+  })();
+
+  // ---- the scene ----
+  var view = document.getElementById('view');
+  var renderer;
+  try {
+    renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  } catch (e) {
+    fail('WebGL is not available in this browser: ' + e.message);
+    return;
+  }
+  renderer.setPixelRatio(window.devicePixelRatio || 1);
+  renderer.setClearColor(0xf4f5f7);
+  view.appendChild(renderer.domElement);
+  var scene = new THREE.Scene();
+  var camera = new THREE.PerspectiveCamera(35, 1, 1e-3, 1e7);
+  scene.add(new THREE.AmbientLight(0xffffff, 0.45));
+  var light = new THREE.DirectionalLight(0xffffff, 0.75);
+  camera.add(light);
+  light.position.set(1, 1, 2);
+  scene.add(camera);
+
+  var positions = decode(G.positions, Float32Array);
+  var n = G.count;
+  var box = new THREE.Box3();
+  for (var i = 0; i < n; ++i) box.expandByPoint(new THREE.Vector3(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]));
+  var centre = box.getCenter(new THREE.Vector3());
+  var size = Math.max(box.getSize(new THREE.Vector3()).length(), 1e-9);
+
+  // Elements (faces or points): centre and unit normal of each, for the colouring.
+  var faces = G.kind === 'mesh' ? decode(G.faces, Uint32Array) : null;
+  var count = faces ? G.face_count : n;
+  var elementCentre = new Float32Array(3 * count), elementNormal = new Float32Array(3 * count);
+  if (faces) {
+    for (var f = 0; f < count; ++f) {
+      var a = faces[3 * f], b = faces[3 * f + 1], c = faces[3 * f + 2];
+      var pa = vec([positions[3 * a], positions[3 * a + 1], positions[3 * a + 2]]);
+      var pb = vec([positions[3 * b], positions[3 * b + 1], positions[3 * b + 2]]);
+      var pc = vec([positions[3 * c], positions[3 * c + 1], positions[3 * c + 2]]);
+      var nrm = new THREE.Vector3().crossVectors(pb.clone().sub(pa), pc.clone().sub(pa)).normalize();
+      var m = pa.add(pb).add(pc).multiplyScalar(1 / 3);
+      elementCentre.set([m.x, m.y, m.z], 3 * f);
+      elementNormal.set([nrm.x, nrm.y, nrm.z], 3 * f);
+    }
+  } else {
+    elementCentre = positions;
+    elementNormal = decode(G.normals, Float32Array);
+  }
+
+  // Colour: by patch when the segmentation ran, else by how strongly each element resists the
+  // weakest constrained motion, |n · (ω × p + v)| / max |ω × p + v| (where a finger should go).
+  var labels = G.labels ? decode(G.labels, Int32Array) : null;
+  var weakest = (A.weak_motions && A.weak_motions.length) ? A.weak_motions[0] : null;
+  var colours = new Float32Array(3 * count);
+  var legend = document.getElementById('legend');
+  var palette = [0x4e79a7, 0xf28e2b, 0xe15759, 0x76b7b2, 0x59a14f, 0xedc948, 0xb07aa1, 0xff9da7, 0x9c755f, 0xbab0ac];
+  function velocity(t, p) {  // ω × p + v of the twist t = [ω, v]
+    return new THREE.Vector3(t[1] * p.z - t[2] * p.y + t[3], t[2] * p.x - t[0] * p.z + t[4], t[0] * p.y - t[1] * p.x + t[5]);
+  }
+  if (labels) {
+    var used = {};
+    for (var e = 0; e < count; ++e) {
+      var l = labels[e];
+      var col = new THREE.Color(l < 0 ? 0xcccccc : palette[l % palette.length]);
+      colours.set([col.r, col.g, col.b], 3 * e);
+      used[l] = true;
+    }
+    legend.textContent = 'colour: patch (' + Object.keys(used).filter(function (k) { return k >= 0; }).length + ' patches; ids as in the report)';
+  } else if (weakest) {
+    var resist = new Float32Array(count), top = 0;
+    for (var e2 = 0; e2 < count; ++e2) {
+      var p = vec([elementCentre[3 * e2], elementCentre[3 * e2 + 1], elementCentre[3 * e2 + 2]]);
+      var u = velocity(weakest.twist, p);
+      resist[e2] = Math.abs(u.x * elementNormal[3 * e2] + u.y * elementNormal[3 * e2 + 1] + u.z * elementNormal[3 * e2 + 2]);
+      top = Math.max(top, u.length());
+    }
+    var low = new THREE.Color(0xc9d3de), high = new THREE.Color(0xd2552d);
+    for (var e3 = 0; e3 < count; ++e3) {
+      var t = top > 0 ? Math.min(1, resist[e3] / top) : 0;
+      var c3 = low.clone().lerp(high, t);
+      colours.set([c3.r, c3.g, c3.b], 3 * e3);
+    }
+    legend.innerHTML = 'colour: resistance to the weakest constrained motion |n·v| / max|v| ' +
+      '<span class="swatch" style="background: linear-gradient(90deg, #c9d3de, #d2552d)"></span> 0 → 1 (fingers go on the orange)';
+  } else {
+    for (var e4 = 0; e4 < count; ++e4) colours.set([0.6, 0.66, 0.74], 3 * e4);
+  }
+
+  var part = new THREE.Group();  // moved by the motions; the glyphs stay in place
+  scene.add(part);
+  if (faces) {
+    // Unindexed, so that every face has its own colour and flat normal.
+    var flat = new Float32Array(9 * count), flatColours = new Float32Array(9 * count);
+    for (var f2 = 0; f2 < count; ++f2)
+      for (var k = 0; k < 3; ++k) {
+        var v = faces[3 * f2 + k];
+        flat.set([positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]], 9 * f2 + 3 * k);
+        flatColours.set([colours[3 * f2], colours[3 * f2 + 1], colours[3 * f2 + 2]], 9 * f2 + 3 * k);
+      }
+    var geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.BufferAttribute(flat, 3));
+    geometry.setAttribute('color', new THREE.BufferAttribute(flatColours, 3));
+    geometry.computeVertexNormals();
+    part.add(new THREE.Mesh(geometry, new THREE.MeshLambertMaterial({ vertexColors: THREE.VertexColors, side: THREE.DoubleSide })));
+  } else {
+    var cloud = new THREE.BufferGeometry();
+    cloud.setAttribute('position', new THREE.BufferAttribute(positions, 3));
+    cloud.setAttribute('color', new THREE.BufferAttribute(colours, 3));
+    var spacing = size / Math.sqrt(Math.max(n, 1)) * 0.9;
+    part.add(new THREE.Points(cloud, new THREE.PointsMaterial({ size: spacing, vertexColors: THREE.VertexColors })));
+  }
+
+  // ---- the symmetry, drawn in place ----
+  var glyphs = new THREE.Group();
+  scene.add(glyphs);
+  var ink = 0x1b2a41;
+  function arrow(origin, direction, length, colour, headFraction) {
+    var head = headFraction ? headFraction * length : Math.min(0.06 * length, 0.05 * size);
+    glyphs.add(new THREE.ArrowHelper(direction.clone().normalize(), origin, length, colour || ink, head, 0.45 * head));
+  }
+  function line(points, colour) {
+    var g = new THREE.BufferGeometry().setFromPoints(points);
+    glyphs.add(new THREE.Line(g, new THREE.LineBasicMaterial({ color: colour || ink })));
+  }
+  // The part's extent along a direction: [min, max] of p · d over the drawn points.
+  function extent(d) {
+    var lo = Infinity, hi = -Infinity;
+    for (var i = 0; i < n; ++i) {
+      var x = positions[3 * i] * d.x + positions[3 * i + 1] * d.y + positions[3 * i + 2] * d.z;
+      lo = Math.min(lo, x), hi = Math.max(hi, x);
+    }
+    return [lo, hi];
+  }
+  if (S.axis) {
+    var d = vec(S.axis.direction).normalize(), q = vec(S.axis.point);
+    var span = extent(d), length = span[1] - span[0];
+    var mid = q.clone().add(d.clone().multiplyScalar(0.5 * (span[0] + span[1]) - q.dot(d)));
+    var shaft = Math.max(length, 0.3 * size) + 0.4 * size;
+    arrow(mid.clone().sub(d.clone().multiplyScalar(0.5 * shaft)), d, shaft);
+    if (S['class'] === 'helical' && S.pitch) {
+      // A helix glyph of the found pitch around the axis, over the part's length.
+      var ref = Math.abs(d.x) < 0.9 ? new THREE.Vector3(1, 0, 0) : new THREE.Vector3(0, 1, 0);
+      var e1 = ref.sub(d.clone().multiplyScalar(ref.dot(d))).normalize(), e2 = new THREE.Vector3().crossVectors(d, e1);
+      var turns = Math.min(24, Math.max(1, length / Math.abs(S.pitch))), radius = 0.15 * size, pts = [];
+      for (var s = 0; s <= 64 * turns; ++s) {
+        var phi = 2 * Math.PI * s / 64, h = (phi / (2 * Math.PI)) * S.pitch - 0.5 * turns * S.pitch;
+        pts.push(mid.clone().add(e1.clone().multiplyScalar(radius * Math.cos(phi))).add(e2.clone().multiplyScalar(radius * Math.sin(phi)))
+          .add(d.clone().multiplyScalar(h)));
+      }
+      line(pts, 0xd2552d);
+    }
+  }
+  if (S.normal) {
+    var nn = vec(S.normal).normalize(), o = S.point ? vec(S.point) : centre.clone();
+    o = o.clone().add(nn.clone().multiplyScalar(centre.clone().sub(o).dot(nn)));
+    o = centre.clone().sub(nn.clone().multiplyScalar(centre.clone().sub(o).dot(nn)));
+    arrow(o, nn, 0.5 * size);
+    var plane = new THREE.Mesh(new THREE.PlaneGeometry(0.8 * size, 0.8 * size),
+      new THREE.MeshBasicMaterial({ color: 0x5a7fa8, transparent: true, opacity: 0.15, side: THREE.DoubleSide }));
+    plane.position.copy(o);
+    plane.lookAt(o.clone().add(nn));
+    glyphs.add(plane);
+  }
+  if (S.center) {
+    var ball = new THREE.Mesh(new THREE.SphereGeometry(0.02 * size, 16, 12), new THREE.MeshBasicMaterial({ color: 0xd2552d }));
+    ball.position.copy(vec(S.center));
+    glyphs.add(ball);
+    [[1, 0, 0], [0, 1, 0], [0, 0, 1]].forEach(function (a) { arrow(vec(S.center), vec(a), 0.3 * size, 0x777777); });
+  }
+  if (S.direction && !S.axis) arrow(centre.clone().sub(vec(S.direction).normalize().multiplyScalar(0.6 * size)), vec(S.direction), 1.2 * size);
+
+  // ---- the grasp: fingers and the directions they push ----
+  var graspBox = document.getElementById('grasp');
+  if (data.grasp) {
+    var gr = data.grasp;
+    graspBox.textContent = '';
+    graspBox.appendChild(el('div', { id: 'grasp-verdict' }, gr.found ? 'form closure with ' + gr.contacts.length + ' fingers' : 'no grasp: ' + (gr.reason || '')));
+    graspBox.appendChild(el('div', {}, 'ε = '));
+    graspBox.lastChild.appendChild(el('span', { id: 'epsilon' }, fmt(gr.epsilon)));
+    (gr.contacts || []).forEach(function (c) {
+      var p = vec(c.point), dir = vec(c.normal).normalize();
+      arrow(p.clone().sub(dir.clone().multiplyScalar(0.18 * size)), dir, 0.18 * size, 0x2b8a3e, 0.25);
+      var tip = new THREE.Mesh(new THREE.SphereGeometry(0.012 * size, 12, 8), new THREE.MeshBasicMaterial({ color: 0x2b8a3e }));
+      tip.position.copy(p);
+      glyphs.add(tip);
+    });
+  }
+
+  // ---- motions: play each invisible one (the surface seems to stand still) and the weakest ----
+  // exp of t·(ω, v) as a matrix: R = Rodrigues(ω̂, |ω| t), p = (I − R)(ω̂ × v/|ω|) + ω̂ ω̂ᵀ v t
+  // (Murray, Li & Sastry 1994, eq. 2.36, for the unit twist (ω̂, v/|ω|) and angle |ω| t).
+  function motion(twist, t) {
+    var w = new THREE.Vector3(twist[0], twist[1], twist[2]), v = new THREE.Vector3(twist[3], twist[4], twist[5]);
+    var m = new THREE.Matrix4();
+    var speed = w.length();
+    if (speed < 1e-12) return m.makeTranslation(v.x * t, v.y * t, v.z * t);
+    var axis = w.clone().divideScalar(speed), vu = v.clone().divideScalar(speed);
+    m.makeRotationAxis(axis, speed * t);
+    var R = new THREE.Matrix3().setFromMatrix4(m);
+    var c = new THREE.Vector3().crossVectors(axis, vu);
+    var p = c.clone().sub(c.clone().applyMatrix3(R)).add(axis.clone().multiplyScalar(axis.dot(vu) * speed * t));
+    m.setPosition(p);
+    return m;
+  }
+  var playing = null, start = 0;
+  var list = document.getElementById('motions');
+  function button(label, twist, kind) {
+    var b = el('button', { 'data-kind': kind }, label);
+    b.addEventListener('click', function () {
+      var again = playing && playing.button === b;
+      if (playing) playing.button.classList.remove('on');
+      part.matrix.identity();
+      playing = again ? null : { button: b, twist: twist, kind: kind };
+      if (playing) b.classList.add('on'), start = performance.now();
+      render();
+    });
+    list.appendChild(b);
+  }
+  (A.invisible_motions || []).forEach(function (m, i) {
+    button('▶ invisible ' + (i + 1) + ': ' + m.kind, m.twist, 'invisible');
+    list.appendChild(el('div', { 'class': 'description' }, m.description));
+  });
+  if (weakest) {
+    button('▶ weakest constrained (sqrt λ ' + fmt(weakest.rms_angle, 3) + ')', weakest.twist, 'weak');
+    list.appendChild(el('div', { 'class': 'description' }, weakest.description));
+  }
+  if (!list.children.length) list.textContent = 'no motions in this report';
+  // The amplitude: the fastest point of the box moves 0.15 of the size (a full turn for pure
+  // rotations, which an invisible rotation makes look still).
+  function amplitude(twist) {
+    var top = 0;
+    for (var cx = 0; cx < 2; ++cx)
+      for (var cy = 0; cy < 2; ++cy)
+        for (var cz = 0; cz < 2; ++cz)
+          top = Math.max(top, velocity(twist, new THREE.Vector3(cx ? box.max.x : box.min.x, cy ? box.max.y : box.min.y, cz ? box.max.z : box.min.z)).length());
+    return top > 0 ? 0.15 * size / top : 0;
+  }
+  part.matrixAutoUpdate = false;
+
+  // ---- camera, controls, loop ----
+  camera.position.copy(centre.clone().add(new THREE.Vector3(0.9, 0.6, 1.2).normalize().multiplyScalar(2.2 * size)));
+  camera.near = size / 1000, camera.far = size * 100;
+  camera.updateProjectionMatrix();
+  var controls = new THREE.OrbitControls(camera, renderer.domElement);
+  controls.target.copy(centre);
+  controls.update();
+  function resize() {
+    var w = view.clientWidth || 800, h = view.clientHeight || 600;
+    renderer.setSize(w, h);
+    camera.aspect = w / h;
+    camera.updateProjectionMatrix();
+  }
+  function render() { renderer.render(scene, camera); }
+  function frame(now) {
+    if (playing) {
+      var w = new THREE.Vector3(playing.twist[0], playing.twist[1], playing.twist[2]).length();
+      var pure = w > 1e-12 && Math.abs(new THREE.Vector3(playing.twist[3], playing.twist[4], playing.twist[5]).dot(
+        new THREE.Vector3(playing.twist[0], playing.twist[1], playing.twist[2]))) < 1e-9 * w * size;
+      var phase = (now - start) / 4000;
+      var t = playing.kind === 'invisible' && pure ? 2 * Math.PI * (phase % 1) / w : amplitude(playing.twist) * Math.sin(2 * Math.PI * phase);
+      part.matrix.copy(motion(playing.twist, t));
+      render();
+    }
+    requestAnimationFrame(frame);
+  }
+  controls.addEventListener('change', render);
+  window.addEventListener('resize', function () { resize(); render(); });
+  resize();
+  render();
+  var gl = renderer.getContext();
+  status.dataset.ready = gl && !gl.isContextLost() ? '1' : '0';
+  status.dataset.elements = String(count);
+  if (!errors.length) status.textContent = '';
+  requestAnimationFrame(frame);
+})();

@@ -1,0 +1,188 @@
+#!/usr/bin/env python3
+"""The HTML reports in a real browser (issue #20): Debian's chromium, headless, opens each page
+from a file URL. Every page must run without a script or console error, its 3D view must render
+(pixels in the canvas region differ from the background, in many colours), and the numbers it
+shows must be those of the program's JSON for the same file.
+
+    check_pages.py REULEAUX CHROMIUM MESHES_DIR
+
+Pages checked: a mesh (analyze), a noisy point cloud with --patches (analyze), a grasp (grasp)
+and a batch index with its part pages (batch). Exit status 0 when all pass.
+"""
+import json
+import os
+import re
+import shutil
+import struct
+import subprocess
+import sys
+import tempfile
+import zlib
+
+REULEAUX, CHROMIUM, MESHES = sys.argv[1:4]
+failures = []
+
+
+def check(condition, what):
+    if not condition:
+        failures.append(what)
+        print("FAILED:", what)
+    return condition
+
+
+def run(*args):
+    return subprocess.run([REULEAUX, *args], check=True, capture_output=True, text=True).stdout
+
+
+def chromium(url, *extra):
+    """Runs headless chromium on a file URL; software WebGL (SwiftShader), no GPU, no sandbox
+    (tests may run as root in containers)."""
+    cmd = [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--use-angle=swiftshader",
+           "--enable-unsafe-swiftshader", "--window-size=1200,700", "--hide-scrollbars",
+           "--virtual-time-budget=4000", *extra, url]
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+
+
+def dom(path):
+    return chromium("file://" + os.path.abspath(path), "--dump-dom").stdout
+
+
+def attribute(html, element_id, name):
+    m = re.search(r'<[^>]*\bid="%s"[^>]*>' % re.escape(element_id), html)
+    if not m:
+        return None
+    a = re.search(r'\b%s="([^"]*)"' % re.escape(name), m.group(0))
+    return a.group(1) if a else None
+
+
+def text_of(html, element_id):
+    m = re.search(r'<(\w+)[^>]*\bid="%s"[^>]*>(.*?)</\1>' % re.escape(element_id), html, re.S)
+    return re.sub(r"<[^>]+>", "", m.group(2)).strip() if m else None
+
+
+def png_pixels(path):
+    """Decodes an 8-bit RGB or RGBA, non-interlaced PNG (what chromium writes): (width, height, rows)."""
+    data = open(path, "rb").read()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
+    pos, idat, header = 8, b"", None
+    while pos < len(data):
+        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        if kind == b"IHDR":
+            header = struct.unpack(">IIBBBBB", body)
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + length
+    width, height, depth, colour, _, _, interlace = header
+    assert depth == 8 and colour in (2, 6) and interlace == 0, "unsupported PNG layout %s" % (header,)
+    channels = 3 if colour == 2 else 4
+    raw, stride = zlib.decompress(idat), width * channels
+    rows, previous = [], bytearray(stride)
+    for y in range(height):
+        kind, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            left = line[i - channels] if i >= channels else 0
+            up, corner = previous[i], previous[i - channels] if i >= channels else 0
+            if kind == 1:
+                line[i] = (line[i] + left) & 255
+            elif kind == 2:
+                line[i] = (line[i] + up) & 255
+            elif kind == 3:
+                line[i] = (line[i] + (left + up) // 2) & 255
+            elif kind == 4:
+                p = left + up - corner
+                pa, pb, pc = abs(p - left), abs(p - up), abs(p - corner)
+                line[i] = (line[i] + (left if pa <= pb and pa <= pc else up if pb <= pc else corner)) & 255
+        rows.append([tuple(line[x * channels:x * channels + 3]) for x in range(width)])
+        previous = line
+    return width, height, rows
+
+
+def check_view(page, name):
+    """A screenshot of the page: the 3D view (left of the 430 px side panel) is not blank."""
+    shot = os.path.join(os.path.dirname(page), name + ".png")
+    chromium("file://" + os.path.abspath(page), "--screenshot=" + shot)
+    if not check(os.path.exists(shot), name + ": chromium wrote a screenshot"):
+        return
+    width, height, rows = png_pixels(shot)
+    background = (0xF4, 0xF5, 0xF7)
+    region = [rows[y][x] for y in range(0, height, 4) for x in range(0, width - 440, 4)]
+    drawn = [p for p in region if max(abs(a - b) for a, b in zip(p, background)) > 24]
+    colours = {tuple(c // 16 for c in p) for p in drawn}
+    check(len(drawn) > 0.02 * len(region), "%s: the 3D view shows the part (%d of %d sampled pixels drawn)" % (name, len(drawn), len(region)))
+    check(len(colours) >= 8, "%s: the view is shaded, not one flat colour (%d colours)" % (name, len(colours)))
+
+
+def check_part_page(page, result, name, grasp=None):
+    html = dom(page)
+    check(attribute(html, "status", "data-ready") == "1", name + ": the view rendered (status data-ready=1)")
+    errors = attribute(html, "status", "data-errors")
+    check(errors is None, "%s: no script or console error (%s)" % (name, errors))
+    s = result["symmetry"]
+    check(text_of(html, "class") == s["class"], "%s: class %s on the page, %s in the JSON" % (name, text_of(html, "class"), s["class"]))
+    check(text_of(html, "dof") == str(s["dof"]), name + ": degrees of freedom")
+    shown = float(text_of(html, "margin"))
+    check(abs(shown - s["margin"]) <= 5e-4 * abs(s["margin"]) + 1e-12, "%s: margin %s against %s" % (name, shown, s["margin"]))
+    bars = [float(v) for v in re.findall(r'class="bar"[^>]*data-value="([^"]+)"', html)]
+    spectrum = result.get("spectrum_corrected") or result["spectrum"]
+    check(len(bars) == len(spectrum) and all(abs(a - b) <= 1e-12 * max(1, abs(b)) for a, b in zip(bars, spectrum)),
+          "%s: spectrum bars %s against %s" % (name, bars, spectrum))
+    if "pitch" in s:
+        check(abs(float(text_of(html, "pitch")) - s["pitch"]) <= 5e-4 * abs(s["pitch"]), name + ": pitch")
+    motions = len(re.findall(r'data-kind="invisible"', html))
+    check(motions == len(result["invisible_motions"]), "%s: one play button per invisible motion (%d, %d)" % (name, motions, len(result["invisible_motions"])))
+    if grasp is not None:
+        eps = float(text_of(html, "epsilon"))
+        check(abs(eps - grasp["epsilon"]) <= 5e-4 * abs(grasp["epsilon"]), "%s: ε %s against %s" % (name, eps, grasp["epsilon"]))
+    check_view(page, name)
+
+
+def main():
+    work = tempfile.mkdtemp(prefix="reuleaux_pages_")
+    try:
+        mesh = os.path.join(MESHES, "generated", "thread.obj")
+        page = os.path.join(work, "thread.html")
+        run("analyze", mesh, "--html", page)
+        check_part_page(page, json.loads(run("analyze", mesh, "--json")), "mesh")
+
+        cloud = os.path.join(MESHES, "generated", "torus_noisy.pcd")
+        page = os.path.join(work, "torus_noisy.html")
+        run("analyze", cloud, "--patches", "--html", page)
+        result = json.loads(run("analyze", cloud, "--patches", "--json"))
+        check_part_page(page, result, "cloud")
+        check("patch" in (text_of(dom(page), "legend") or ""), "cloud: coloured by patch when --patches ran")
+
+        box = os.path.join(MESHES, "generated", "box.off")
+        page = os.path.join(work, "box_grasp.html")
+        grasp = json.loads(subprocess.run([REULEAUX, "grasp", box, "--json", "--html", page], capture_output=True, text=True).stdout)
+        check_part_page(page, json.loads(run("analyze", box, "--json")), "grasp", grasp)
+
+        folder = os.path.join(work, "parts")
+        os.makedirs(folder)
+        for f in ("box.off", "sphere.obj", "helicoid.off", "plane_noisy.ply"):
+            shutil.copy(os.path.join(MESHES, "generated", f), folder)
+        open(os.path.join(folder, "broken.stl"), "w").write("solid nothing\nendsolid\n")
+        index = os.path.join(work, "report", "index.html")
+        subprocess.run([REULEAUX, "batch", folder, "--html", index, "--out", os.path.join(work, "batch.jsonl"), "--quiet"],
+                       capture_output=True, text=True)
+        lines = [json.loads(l) for l in open(os.path.join(work, "batch.jsonl"))]
+        html = dom(index)
+        check(re.search(r'<body[^>]*data-ready="1"', html) is not None, "index: the script ran")
+        check(len(re.findall(r"<tr", html)) == len(lines) + 1, "index: one row per file (%d files)" % len(lines))
+        links = re.findall(r'<a href="([^"]+)"', html)
+        check(len(links) == 4, "index: the four analysed files link to their pages (%s)" % links)
+        by_file = {l["file"]: l for l in lines}
+        for link in links:
+            page = os.path.join(work, "report", link)
+            result = next(l for f, l in by_file.items() if os.path.basename(f) in link)
+            check_part_page(page, result, "batch page " + os.path.basename(result["file"]))
+    finally:
+        if failures:
+            print("pages kept in", work)
+        else:
+            shutil.rmtree(work)
+    print("%d failures" % len(failures))
+    return 1 if failures else 0
+
+
+sys.exit(main())
