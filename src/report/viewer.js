@@ -362,6 +362,26 @@
   window.addEventListener('resize', function () { resize(); render(); });
   resize();
   render();
+  // Self-check of motion(): the closed-form exponential against integrating ṗ = ω × p + v by
+  // RK4 (200 steps) from a vertex, for every motion the page can play; the largest gap, relative
+  // to the size, is published for the tests (data-motion-error).
+  var worst = 0;
+  list.querySelectorAll('button').forEach(function (b, k) {
+    var twist = k < (A.invisible_motions || []).length ? A.invisible_motions[k].twist : weakest.twist;
+    var t = amplitude(twist) || 1, p0 = vec([positions[0], positions[1], positions[2]]);
+    var p = p0.clone(), h = t / 200;
+    for (var step = 0; step < 200; ++step) {
+      var k1 = velocity(twist, p), k2 = velocity(twist, p.clone().addScaledVector(k1, h / 2));
+      var k3 = velocity(twist, p.clone().addScaledVector(k2, h / 2)), k4 = velocity(twist, p.clone().addScaledVector(k3, h));
+      p.addScaledVector(k1.add(k2.multiplyScalar(2)).add(k3.multiplyScalar(2)).add(k4), h / 6);
+    }
+    worst = Math.max(worst, p.distanceTo(p0.clone().applyMatrix4(motion(twist, t))) / size);
+  });
+  status.dataset.motionError = String(worst);
+  // #play=K starts playing the K-th motion (0: the first invisible one), for links and tests.
+  var play = /play=(\d+)/.exec(window.location.hash);
+  if (play && list.querySelectorAll('button')[+play[1]]) list.querySelectorAll('button')[+play[1]].click();
+  status.dataset.playing = playing ? playing.kind : '';
   var gl = renderer.getContext();
   status.dataset.ready = gl && !gl.isContextLost() ? '1' : '0';
   status.dataset.elements = String(count);

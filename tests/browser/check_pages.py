@@ -44,7 +44,11 @@ def chromium(url, *extra):
 
 
 def dom(path):
-    return chromium("file://" + os.path.abspath(path), "--dump-dom").stdout
+    hash_part = ""
+    if "#" in path:
+        path, hash_part = path.split("#", 1)
+        hash_part = "#" + hash_part
+    return chromium("file://" + os.path.abspath(path) + hash_part, "--dump-dom").stdout
 
 
 def attribute(html, element_id, name):
@@ -131,6 +135,13 @@ def check_part_page(page, result, name, grasp=None):
         check(abs(float(text_of(html, "pitch")) - s["pitch"]) <= 5e-4 * abs(s["pitch"]), name + ": pitch")
     motions = len(re.findall(r'data-kind="invisible"', html))
     check(motions == len(result["invisible_motions"]), "%s: one play button per invisible motion (%d, %d)" % (name, motions, len(result["invisible_motions"])))
+    motion_error = attribute(html, "status", "data-motion-error")
+    check(motion_error is not None and float(motion_error) < 1e-8,
+          "%s: the played motions are exp of the twists (closed form against RK4 in the page: %s of the size)" % (name, motion_error))
+    if motions:
+        played = dom(page + "#play=0")
+        check(attribute(played, "status", "data-playing") == "invisible" and attribute(played, "status", "data-errors") is None,
+              name + ": #play=0 plays the first invisible motion without error")
     if grasp is not None:
         eps = float(text_of(html, "epsilon"))
         check(abs(eps - grasp["epsilon"]) <= 5e-4 * abs(grasp["epsilon"]), "%s: ε %s against %s" % (name, eps, grasp["epsilon"]))
