@@ -222,6 +222,9 @@ td.num { font-variant-numeric: tabular-nums; } tr.error td { color: #a22; }
   page += "</head><body>\n<h1>Reuleaux batch: <span id=\"count\">" + std::to_string(results.size()) + "</span> files</h1>\n";
   page += "<div id=\"filters\"><label>class <select id=\"class\"><option value=\"\">all</option></select></label>"
           "<label>grippable <select id=\"grippable\"><option value=\"\">all</option><option>yes</option><option>no</option></select></label>"
+          "<label>margin below <input id=\"margin\" type=\"number\" step=\"any\" style=\"width:6em\"> rad</label>"
+          "<label>|pitch| from <input id=\"pitch-min\" type=\"number\" step=\"any\" style=\"width:6em\"> to "
+          "<input id=\"pitch-max\" type=\"number\" step=\"any\" style=\"width:6em\"></label>"
           "<label>name <input id=\"name\" type=\"search\" placeholder=\"part of the path\"></label> <span id=\"shown\"></span></div>\n";
   page += "<table id=\"results\"><thead><tr><th data-key=\"file\">file</th><th data-key=\"class\">class</th><th data-key=\"dof\">dof</th>"
           "<th data-key=\"grippable\">grippable</th><th data-key=\"margin\">margin (rad)</th><th data-key=\"pitch\">pitch (per turn)</th>"

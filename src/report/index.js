@@ -1,6 +1,7 @@
 // The index page of `reuleaux batch DIR --html index.html`: one row per file from #reuleaux-rows,
-// sortable by clicking a column's header (again to reverse), filterable by class, grippable and
-// a search in the path; each file links to its own page, written beside the index.
+// sortable by clicking a column's header (again to reverse), filterable by class, grippable,
+// margin, |pitch| and a search in the path; each file links to its own page, written beside the
+// index.
 (function () {
   'use strict';
   window.addEventListener('error', function (e) { document.body.dataset.errors = (document.body.dataset.errors || '') + e.message; });
@@ -31,8 +32,13 @@
   }
   function draw() {
     var c = select.value, g = document.getElementById('grippable').value, name = document.getElementById('name').value.toLowerCase();
+    function bound(id) { var v = document.getElementById(id).value; return v === '' ? null : Number(v); }
+    var margin = bound('margin'), low = bound('pitch-min'), high = bound('pitch-max');
     var kept = rows.filter(function (r) {
-      return (!c || r['class'] === c) && (!g || grippable(r) === g) && (!name || r.file.toLowerCase().indexOf(name) >= 0);
+      var pitch = typeof r.pitch === 'number' ? Math.abs(r.pitch) : null;
+      return (!c || r['class'] === c) && (!g || grippable(r) === g) && (!name || r.file.toLowerCase().indexOf(name) >= 0) &&
+        (margin === null || (typeof r.margin === 'number' && r.margin < margin)) &&
+        (low === null || (pitch !== null && pitch >= low)) && (high === null || (pitch !== null && pitch <= high));
     }).sort(compare);
     body.textContent = '';
     kept.forEach(function (r) {
@@ -67,7 +73,14 @@
       draw();
     });
   });
-  ['class', 'grippable', 'name'].forEach(function (id) { document.getElementById(id).addEventListener('input', draw); });
+  ['class', 'grippable', 'name', 'margin', 'pitch-min', 'pitch-max'].forEach(function (id) { document.getElementById(id).addEventListener('input', draw); });
+  // The state can be given in the address, for links and tests: #class=helical&margin=0.05&sort=-margin
+  // (sort by a column's key, '-' for descending; the other keys are the filters' ids).
+  window.location.hash.replace(/^#/, '').split('&').forEach(function (kv) {
+    var parts = kv.split('='), k = decodeURIComponent(parts[0] || ''), v = decodeURIComponent(parts[1] || '');
+    if (k === 'sort') up = v.charAt(0) !== '-', key = v.replace(/^-/, '');
+    else if (document.getElementById(k) && k !== 'results') document.getElementById(k).value = v;
+  });
   draw();
   document.body.dataset.ready = '1';
 })();

@@ -180,6 +180,15 @@ def main():
         html = dom(index)
         check(re.search(r'<body[^>]*data-ready="1"', html) is not None, "index: the script ran")
         check(len(re.findall(r"<tr", html)) == len(lines) + 1, "index: one row per file (%d files)" % len(lines))
+        # Filters and sorting, given in the address: the rows shown are those the JSON says.
+        helical = dom(index + "#class=helical")
+        check(len(re.findall(r"<tr", helical)) == 1 + sum(l.get("symmetry", {}).get("class") == "helical" for l in lines),
+              "index: #class=helical shows the helical files only")
+        ordered = dom(index + "#sort=-margin")
+        margins = [float(m) for m in re.findall(r'<td class="num">([-0-9.e+]+)</td><td class="num">', ordered)]
+        expected = sorted((l["symmetry"]["margin"] for l in lines if l.get("ok")), reverse=True)
+        check(len(margins) == len(expected) and all(abs(a - b) <= 5e-4 * b for a, b in zip(margins, expected)),
+              "index: #sort=-margin orders by margin, largest first (%s, %s)" % (margins, expected))
         links = re.findall(r'<a href="([^"]+)"', html)
         check(len(links) == 4, "index: the four analysed files link to their pages (%s)" % links)
         by_file = {l["file"]: l for l in lines}
