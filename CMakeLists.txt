@@ -8,6 +8,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# The static libraries also go into the Python module and into installed shared consumers.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# Debian's interpreter, which python3-numpy, python3-pytest and pybind11-dev serve, even when
+# another python3 (pyenv, conda) comes first on PATH; -DPython_EXECUTABLE=… chooses another.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
 
 option(REULEAUX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(REULEAUX_BUILD_TESTS "Build the Catch2 tests" ON)

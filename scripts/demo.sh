@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-bash scripts/build.sh --target reuleaux
+bash scripts/build.sh --target reuleaux _reuleaux
 mkdir -p build/results
 build/bin/reuleaux batch meshes --patches --labels meshes/labels.json \
   --out build/results/meshes.jsonl --csv build/results/meshes.csv

@@ -19,6 +19,7 @@ add_subdirectory(shapes)
 add_subdirectory(io)
 add_subdirectory(report)
 add_subdirectory(cli)
+add_subdirectory(python)
 
 # The engine without any heavy dependency: what `Reuleaux::core` will export.
 add_library(reuleaux_core INTERFACE)

@@ -49,3 +49,18 @@ if(REULEAUX_CHROMIUM AND Python3_Interpreter_FOUND)
 else()
   message(STATUS "chromium not found: the HTML pages are not tested in a browser (bash scripts/setup.sh --test installs it)")
 endif()
+
+# The Python package (tests/python, pytest), when it was built and pytest and scipy are there
+# (scripts/setup.sh --test installs them).
+if(TARGET _reuleaux)
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest, scipy, numpy" RESULT_VARIABLE python_test_modules OUTPUT_QUIET ERROR_QUIET)
+  if(python_test_modules EQUAL 0)
+    add_test(NAME "Python package against scipy expm and finite differences and the CLI JSON and FK"
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties("Python package against scipy expm and finite differences and the CLI JSON and FK" PROPERTIES
+                         ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;REULEAUX_BIN=$<TARGET_FILE:reuleaux>;REULEAUX_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                         TIMEOUT 900)
+  else()
+    message(STATUS "pytest or scipy missing for ${Python_EXECUTABLE}: the Python package is not tested (bash scripts/setup.sh --test)")
+  endif()
+endif()

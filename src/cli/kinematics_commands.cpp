@@ -113,11 +113,7 @@ int run_ik(const RobotOptions& o) {
   try {
     const Chain chain = io::read_robot(o.robot, o.base, o.tip);
     const SE3<double> goal = parse_pose(o.pose);
-    Eigen::VectorXd seed(Eigen::Index(chain.dof()));
-    for (std::size_t i = 0; i < chain.dof(); ++i) {
-      const Joint& j = chain.joints[i];
-      seed(Eigen::Index(i)) = std::isfinite(j.lower) && std::isfinite(j.upper) && !j.continuous ? 0.5 * (j.lower + j.upper) : 0.0;
-    }
+    Eigen::VectorXd seed = middle_of_limits(chain);
     if (!o.seed.empty()) seed = joint_vector(o.seed, chain, "--seed");
     IkOptions opt;
     opt.max_residual = o.max_residual;

@@ -4,26 +4,49 @@
 
 namespace reuleaux::io {
 
-Result run_pipeline(const std::string& file, const PipelineOptions& options) {
-  Result r;
-  r.file = file;
+namespace {
+
+/// Runs `stages` into r, turning every failure into r.error (one line naming r.file).
+template <class F> void guarded(Result& r, F&& stages) {
   try {
-    r.part = load_part(file, options.load);
-    r.timing.load = r.part->load_ms;
-    r.timing.normals = r.part->normals_ms;
-    r.analysis = analyze_part(*r.part, options.analysis, &r.timing.analysis);
-    if (options.patches) {
-      PatchOptions po = options.patch;
-      po.classify = options.analysis.classify;
-      r.segmentation = segment_part(*r.part, po, options.load.crease_angle_deg, &r.timing.patches);
-    }
+    stages();
   } catch (const LoadError& e) {
     r.error = e.what();
   } catch (const std::bad_alloc&) {
-    r.error = file + ": out of memory";  // batch workers name their --max-memory instead
+    r.error = r.file + ": out of memory";  // batch workers name their --max-memory instead
   } catch (const std::exception& e) {
-    r.error = file + ": " + e.what();
+    r.error = r.file + ": " + e.what();
   }
+}
+
+void analyse(Result& r, const PipelineOptions& options) {
+  r.timing.load = r.part->load_ms;
+  r.timing.normals = r.part->normals_ms;
+  r.analysis = analyze_part(*r.part, options.analysis, &r.timing.analysis);
+  if (options.patches) {
+    PatchOptions po = options.patch;
+    po.classify = options.analysis.classify;
+    r.segmentation = segment_part(*r.part, po, options.load.crease_angle_deg, &r.timing.patches);
+  }
+}
+
+}  // namespace
+
+Result run_pipeline(const std::string& file, const PipelineOptions& options) {
+  Result r;
+  r.file = file;
+  guarded(r, [&] {
+    r.part = load_part(file, options.load);
+    analyse(r, options);
+  });
+  return r;
+}
+
+Result run_pipeline(Part part, const PipelineOptions& options) {
+  Result r;
+  r.file = part.path;
+  r.part = std::move(part);
+  guarded(r, [&] { analyse(r, options); });
   return r;
 }
 

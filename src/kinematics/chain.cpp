@@ -119,6 +119,15 @@ Jac jacobian_body(const Chain& chain, const Eigen::VectorXd& q) {
   return Ad(T.inverse()) * J;
 }
 
+Eigen::VectorXd middle_of_limits(const Chain& chain) {
+  Eigen::VectorXd q(Eigen::Index(chain.dof()));
+  for (std::size_t i = 0; i < chain.dof(); ++i) {
+    const Joint& j = chain.joints[i];
+    q(Eigen::Index(i)) = std::isfinite(j.lower) && std::isfinite(j.upper) && !j.continuous ? 0.5 * (j.lower + j.upper) : 0.0;
+  }
+  return q;
+}
+
 Dexterity dexterity(const Chain& chain, const Eigen::VectorXd& q) {
   const Jac J = jacobian_space(chain, q);
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);

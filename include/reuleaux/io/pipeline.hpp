@@ -38,5 +38,8 @@ struct Result {
 
 /// Loads and analyses one file. Never throws: every failure lands in Result::error.
 Result run_pipeline(const std::string& file, const PipelineOptions& options);
+/// The same for a part already loaded or made in memory (mesh_part, cloud_part); the result's
+/// `file` is the part's path (its name).
+Result run_pipeline(Part part, const PipelineOptions& options);
 
 }  // namespace reuleaux::io

@@ -86,6 +86,9 @@ struct Dexterity {
 };
 Dexterity dexterity(const Chain& chain, const Eigen::VectorXd& q);
 
+/// The default IK seed: each limited joint at the middle of its range, the others at 0.
+Eigen::VectorXd middle_of_limits(const Chain& chain);
+
 struct IkOptions {
   double max_residual = 1e-5;    ///< success when |log(T_goal T⁻¹)| is below this (rad and length units mixed, as TRAC-IK)
   int max_iterations = 100;      ///< per start

@@ -1,0 +1,217 @@
+// The compiled half of the Python package `reuleaux` (python/reuleaux/__init__.py is the other):
+// numpy arrays in and out, the pipeline's results as the JSON text that `reuleaux analyze --json`
+// prints (the package parses it, so the dict is the CLI's object exactly). The GIL is released
+// while C++ works; errors are raised as Python exceptions carrying the CLI's messages.
+#include <reuleaux/io/pipeline.hpp>
+#include <reuleaux/io/robot.hpp>
+#include <reuleaux/kinematics/chain.hpp>
+#include <reuleaux/lie/dexp.hpp>
+#include <reuleaux/lie/se3.hpp>
+#include <reuleaux/report/format.hpp>
+#include <reuleaux/report/report.hpp>
+
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace py = pybind11;
+using namespace reuleaux;
+
+namespace {
+
+using Rows3 = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+/// An (N, 3) array of finite numbers as the 3 × N columns the library takes (one copy: numpy's
+/// row-major N × 3 is exactly Eigen's column-major 3 × N, so the copy is a memcpy).
+Eigen::Matrix3Xd columns(const Rows3& a, const char* what, bool allow_empty = false) {
+  if (a.ndim() != 2 || a.shape(1) != 3)
+    throw py::value_error(std::string(what) + ": expected an array of shape (N, 3), got one of " + std::to_string(a.ndim()) + " dimensions" +
+                          (a.ndim() == 2 ? " and shape (" + std::to_string(a.shape(0)) + ", " + std::to_string(a.shape(1)) + ")" : std::string()));
+  if (a.shape(0) == 0 && !allow_empty) throw py::value_error(std::string(what) + ": the array is empty");
+  Eigen::Matrix3Xd m = Eigen::Map<const Eigen::Matrix3Xd>(a.data(), 3, a.shape(0));
+  for (Eigen::Index i = 0; i < m.cols(); ++i)
+    if (!m.col(i).allFinite()) throw py::value_error(std::string(what) + ": row " + std::to_string(i) + " is not finite (NaN or infinity)");
+  return m;
+}
+
+/// Validates a fixed-size array argument, so that a wrong shape says which argument.
+template <int R, int C> Eigen::Matrix<double, R, C> fixed(const py::array_t<double, py::array::c_style | py::array::forcecast>& a, const char* what) {
+  const bool vector = C == 1;
+  const bool ok = vector ? (a.ndim() == 1 && a.shape(0) == R) : (a.ndim() == 2 && a.shape(0) == R && a.shape(1) == C);
+  if (!ok) throw py::value_error(std::string(what) + ": expected shape " + (vector ? "(" + std::to_string(R) + ",)" : "(" + std::to_string(R) + ", " + std::to_string(C) + ")"));
+  Eigen::Matrix<double, R, C> m;
+  for (int r = 0; r < R; ++r)
+    for (int c = 0; c < C; ++c) m(r, c) = a.data()[r * C + c];
+  if (!m.allFinite()) throw py::value_error(std::string(what) + ": not finite (NaN or infinity)");
+  return m;
+}
+
+/// The CLI's options from keyword arguments with the CLI's names (--crease-angle → crease_angle).
+io::PipelineOptions options_from(const py::dict& kw) {
+  io::PipelineOptions o;
+  for (const auto& item : kw) {
+    const std::string key = py::str(item.first);
+    const py::handle v = item.second;
+    if (key == "tolerance") o.analysis.classify.tolerance = v.cast<double>();
+    else if (key == "crease_angle") o.load.crease_angle_deg = v.cast<double>();
+    else if (key == "neighbours") o.load.estimation.neighbours = v.cast<int>();
+    else if (key == "no_check") o.analysis.check.enabled = !v.cast<bool>();
+    else if (key == "patches") o.patches = v.cast<bool>();
+    else if (key == "min_patch_area") o.patch.min_area_fraction = v.cast<double>();
+    else if (key == "max_elements") o.load.limits.max_elements = v.cast<std::size_t>();
+    else if (key == "max_bytes") o.load.limits.max_file_bytes = v.cast<std::size_t>();
+    else if (key == "normals") {
+      const std::string m = v.cast<std::string>();
+      if (m == "auto") o.load.normals = io::NormalMode::automatic;
+      else if (m == "face") o.load.normals = io::NormalMode::face;
+      else if (m == "smooth") o.load.normals = io::NormalMode::smooth;
+      else if (m == "given") o.load.normals = io::NormalMode::given;
+      else if (m == "estimate") o.load.normals = io::NormalMode::estimate;
+      else throw py::value_error("normals: expected 'auto', 'face', 'smooth', 'given' or 'estimate', got '" + m + "'");
+    } else {
+      throw py::type_error("unexpected option '" + key + "' (options: tolerance, normals, crease_angle, neighbours, no_check, patches, "
+                           "min_patch_area, max_elements, max_bytes)");
+    }
+  }
+  if (!(o.analysis.classify.tolerance > 0 && o.analysis.classify.tolerance <= 1)) throw py::value_error("tolerance: expected a value in (0, 1] rad");
+  if (!(o.load.crease_angle_deg >= 0 && o.load.crease_angle_deg <= 180)) throw py::value_error("crease_angle: expected degrees in [0, 180]");
+  if (o.load.estimation.neighbours < 0) throw py::value_error("neighbours: expected 0 (automatic) or more");
+  return o;
+}
+
+/// Runs `make` (which builds the part) and the pipeline without the GIL; the JSON line of the
+/// result, or RuntimeError with its message.
+template <class Make> std::string analysed(Make&& make, const io::PipelineOptions& o) {
+  std::string line, error;
+  {
+    py::gil_scoped_release unlocked;
+    io::Result r;
+    try {
+      r = make();
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    if (error.empty() && !r.ok()) error = r.error;
+    if (error.empty()) line = report::json_line(report::to_json(r, o));
+  }
+  if (!error.empty()) throw std::runtime_error(error);
+  return line;
+}
+
+py::array_t<double> matrix_out(const Eigen::MatrixXd& m) {
+  py::array_t<double> a({m.rows(), m.cols()});
+  auto v = a.mutable_unchecked<2>();
+  for (Eigen::Index r = 0; r < m.rows(); ++r)
+    for (Eigen::Index c = 0; c < m.cols(); ++c) v(r, c) = m(r, c);
+  return a;
+}
+
+py::array_t<double> vector_out(const Eigen::VectorXd& x) {
+  py::array_t<double> a(x.size());
+  std::copy(x.data(), x.data() + x.size(), a.mutable_data());
+  return a;
+}
+
+using Any = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+}  // namespace
+
+PYBIND11_MODULE(_reuleaux, m) {
+  m.doc() = "Compiled core of the reuleaux package; use `import reuleaux`.";
+
+  // ---- Lie group core: twists are (ω, v), ω first ----
+  m.def("se3_exp", [](const Any& s) { return matrix_out(exp(Twist<double>(fixed<6, 1>(s, "s"))).matrix()); }, py::arg("s"));
+  m.def("se3_log", [](const Any& T) {
+    const Eigen::Matrix4d g = fixed<4, 4>(T, "T");
+    return vector_out(log(SE3<double>(g)).coeffs);
+  }, py::arg("T"));
+  m.def("so3_exp", [](const Any& w) { return matrix_out(exp(Eigen::Vector3d(fixed<3, 1>(w, "w"))).R); }, py::arg("w"));
+  m.def("so3_log", [](const Any& R) { return vector_out(log(SO3<double>(fixed<3, 3>(R, "R")))); }, py::arg("R"));
+  m.def("adjoint", [](const Any& T) { return matrix_out(Ad(SE3<double>(Eigen::Matrix4d(fixed<4, 4>(T, "T"))))); }, py::arg("T"));
+  m.def("dexp", [](const Any& s) { return matrix_out(dexp(Twist<double>(fixed<6, 1>(s, "s")))); }, py::arg("s"));
+  m.def("dexp_inverse", [](const Any& s) { return matrix_out(dexp_inverse(Twist<double>(fixed<6, 1>(s, "s")))); }, py::arg("s"));
+
+  // ---- the pipeline: JSON text of schema reuleaux/analysis-1 ----
+  m.def("analyze_file", [](const std::string& path, const py::dict& kw) {
+    const io::PipelineOptions o = options_from(kw);
+    return analysed([&] { return io::run_pipeline(path, o); }, o);
+  }, py::arg("path"), py::arg("options"));
+  m.def("analyze_points", [](const Rows3& points, const py::object& normals, const py::dict& kw) {
+    const io::PipelineOptions o = options_from(kw);
+    Eigen::Matrix3Xd p = columns(points, "points"), n;
+    if (!normals.is_none()) {
+      n = columns(normals.cast<Rows3>(), "normals");
+      if (n.cols() != p.cols())
+        throw py::value_error("normals: " + std::to_string(n.cols()) + " rows for " + std::to_string(p.cols()) + " points");
+    }
+    return analysed([&] { return io::run_pipeline(io::cloud_part(std::move(p), std::move(n), o.load, "points"), o); }, o);
+  }, py::arg("points"), py::arg("normals"), py::arg("options"));
+  m.def("analyze_mesh", [](const Rows3& vertices, const py::array_t<long long, py::array::c_style | py::array::forcecast>& faces, const py::dict& kw) {
+    const io::PipelineOptions o = options_from(kw);
+    TriangleMesh mesh;
+    mesh.vertices = columns(vertices, "vertices");
+    if (faces.ndim() != 2 || faces.shape(1) != 3 || faces.shape(0) == 0) throw py::value_error("faces: expected a non-empty integer array of shape (F, 3)");
+    mesh.faces.resize(3, faces.shape(0));
+    for (py::ssize_t f = 0; f < faces.shape(0); ++f)
+      for (int k = 0; k < 3; ++k) {
+        const long long v = faces.at(f, k);
+        if (v < 0 || v >= mesh.vertices.cols())
+          throw py::value_error("faces: row " + std::to_string(f) + " refers to vertex " + std::to_string(v) + ", which does not exist (" +
+                                std::to_string(mesh.vertices.cols()) + " vertices)");
+        mesh.faces(k, Eigen::Index(f)) = int(v);
+      }
+    return analysed([&] { return io::run_pipeline(io::mesh_part(std::move(mesh), o.load, "mesh"), o); }, o);
+  }, py::arg("vertices"), py::arg("faces"), py::arg("options"));
+
+  // ---- serial chains ----
+  py::class_<Chain>(m, "Chain")
+      .def_static("from_urdf", [](const std::string& path, const std::string& base, const std::string& tip) {
+        py::gil_scoped_release unlocked;
+        return io::read_robot(path, base, tip);
+      }, py::arg("path"), py::arg("base") = "", py::arg("tip") = "")
+      .def_property_readonly("dof", [](const Chain& c) { return int(c.dof()); })
+      .def("fk", [](const Chain& c, const py::array_t<double, py::array::c_style | py::array::forcecast>& q) {
+        if (q.ndim() != 1 || q.shape(0) != py::ssize_t(c.dof())) throw py::value_error("q: expected shape (" + std::to_string(c.dof()) + ",)");
+        const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(q.data(), q.shape(0));
+        if (!x.allFinite()) throw py::value_error("q: not finite");
+        return matrix_out(forward_kinematics(c, x).matrix());
+      }, py::arg("q"))
+      .def("jacobian", [](const Chain& c, const py::array_t<double, py::array::c_style | py::array::forcecast>& q) {
+        if (q.ndim() != 1 || q.shape(0) != py::ssize_t(c.dof())) throw py::value_error("q: expected shape (" + std::to_string(c.dof()) + ",)");
+        const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(q.data(), q.shape(0));
+        if (!x.allFinite()) throw py::value_error("q: not finite");
+        return matrix_out(jacobian_space(c, x));
+      }, py::arg("q"))
+      .def("ik", [](const Chain& c, const Any& pose, const py::object& seed, double tolerance) {
+        const SE3<double> goal(Eigen::Matrix4d(fixed<4, 4>(pose, "pose")));
+        Eigen::VectorXd q0 = middle_of_limits(c);
+        if (!seed.is_none()) {
+          const auto s = seed.cast<py::array_t<double, py::array::c_style | py::array::forcecast>>();
+          if (s.ndim() != 1 || s.shape(0) != py::ssize_t(c.dof())) throw py::value_error("seed: expected shape (" + std::to_string(c.dof()) + ",)");
+          q0 = Eigen::Map<const Eigen::VectorXd>(s.data(), s.shape(0));
+        }
+        IkOptions opt;
+        opt.max_residual = tolerance;
+        IkResult r;
+        {
+          py::gil_scoped_release unlocked;
+          r = ik_newton(c, goal, q0, opt);
+        }
+        py::dict out;
+        out["q"] = vector_out(r.q), out["success"] = r.success, out["residual"] = r.residual;
+        return out;
+      }, py::arg("pose"), py::arg("seed") = py::none(), py::arg("tolerance") = 1e-5);
+
+  // The library's errors carry the CLI's messages; LoadError is a RuntimeError in Python.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const std::invalid_argument& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+}
