@@ -48,6 +48,8 @@ if(REULEAUX_FUZZ)
   return()
 endif()
 
+include(cmake/install.cmake)
+
 if(REULEAUX_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

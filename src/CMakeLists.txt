@@ -4,7 +4,7 @@ set(REULEAUX_INCLUDE ${PROJECT_SOURCE_DIR}/include)
 
 # lie: header-only, Eigen only.
 add_library(reuleaux_lie INTERFACE)
-target_include_directories(reuleaux_lie INTERFACE ${REULEAUX_INCLUDE})
+target_include_directories(reuleaux_lie INTERFACE $<BUILD_INTERFACE:${REULEAUX_INCLUDE}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(reuleaux_lie INTERFACE Eigen3::Eigen)
 
 add_subdirectory(geometry)

@@ -64,3 +64,9 @@ if(TARGET _reuleaux)
     message(STATUS "pytest or scipy missing for ${Python_EXECUTABLE}: the Python package is not tested (bash scripts/setup.sh --test)")
   endif()
 endif()
+
+# The installed package, used by a separate project (tests/consumer): cmake --install into a
+# temporary prefix, find_package(Reuleaux), pkg-config.
+add_test(NAME "installed package builds a separate project with find_package and pkg-config"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties("installed package builds a separate project with find_package and pkg-config" PROPERTIES TIMEOUT 900)

@@ -15,6 +15,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -166,6 +167,18 @@ PYBIND11_MODULE(_reuleaux, m) {
       }
     return analysed([&] { return io::run_pipeline(io::mesh_part(std::move(mesh), o.load, "mesh"), o); }, o);
   }, py::arg("vertices"), py::arg("faces"), py::arg("options"));
+
+  // For analysis/bench_python.py: the same analysis as analyze_points, timed inside C++ (points
+  // already converted), so that the per-call overhead of the binding can be measured beside it.
+  m.def("_seconds_in_cpp", [](const Rows3& points, const Rows3& normals, int reps) {
+    const io::PipelineOptions o;
+    const Eigen::Matrix3Xd p = columns(points, "points"), n = columns(normals, "normals");
+    py::gil_scoped_release unlocked;
+    const auto t0 = std::chrono::steady_clock::now();
+    std::size_t bytes = 0;
+    for (int r = 0; r < reps; ++r) bytes += report::json_line(report::to_json(io::run_pipeline(io::cloud_part(p, n, o.load, "points"), o), o)).size();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / reps + 0 * double(bytes);
+  });
 
   // ---- serial chains ----
   py::class_<Chain>(m, "Chain")
