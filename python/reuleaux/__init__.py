@@ -35,7 +35,9 @@ from . import _reuleaux
 from ._reuleaux import Chain
 
 __all__ = ["se3_exp", "se3_log", "so3_exp", "so3_log", "adjoint", "dexp", "dexp_inverse",
-           "analyze", "analyze_points", "analyze_mesh", "Chain"]
+           "analyze", "analyze_points", "analyze_mesh", "grasp", "joints", "Chain"]
+
+_GRASP_OPTIONS = ("candidates", "random_sets", "seed", "min_distance", "torque_length", "refine", "exclude_faces")
 
 
 def se3_exp(s):
@@ -91,6 +93,28 @@ def analyze_mesh(vertices, faces, **options):
     """Analyses a triangle mesh: ``vertices`` (V, 3) floats, ``faces`` (F, 3) vertex indices. It is
     repaired, wound outward and given crease-aware normals as a loaded file is. Returns the dict."""
     return _json.loads(_reuleaux.analyze_mesh(vertices, faces, options))
+
+
+def grasp(part, fingers=7, **options):
+    """A frictionless grasp of a closed mesh, certified by form closure: the object
+    ``reuleaux grasp --json`` prints (found, contacts with point and pushing normal, epsilon, the
+    exact certificate, ...). ``part`` is a path or a (vertices (V, 3), faces (F, 3)) pair.
+    Grasp options: ``fingers`` (7–12), ``candidates``, ``random_sets``, ``seed``,
+    ``min_distance``, ``torque_length``, ``refine`` (bool), ``exclude_faces`` (list of face
+    indices); the others are the analysis options. A part with a continuous symmetry has no
+    grasp: ``found`` is False and ``defeating_twist`` the motion that escapes."""
+    grasp_options = {k: options.pop(k) for k in list(options) if k in _GRASP_OPTIONS}
+    grasp_options["fingers"] = fingers
+    if not isinstance(part, tuple):
+        part = str(part)
+    return _json.loads(_reuleaux.grasp(part, grasp_options, options))
+
+
+def joints(paths, **options):
+    """The joints between the parts of an assembly (files, each scene node a part; meshes only):
+    the object ``reuleaux joints --json`` prints (schema reuleaux/joints-1): for each pair in
+    contact, the lower pair its contact surfaces leave free, its parameters, twists and range."""
+    return _json.loads(_reuleaux.joints([str(p) for p in paths], options))
 
 
 Chain.__doc__ = """A serial chain: joint screws in the home pose and the tool's home pose.

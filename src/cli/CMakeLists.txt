@@ -2,6 +2,6 @@
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 add_executable(reuleaux main.cpp args.cpp batch.cpp workers.cpp kinematics_commands.cpp grasp_command.cpp joints_command.cpp visibility_command.cpp)
-target_link_libraries(reuleaux PRIVATE reuleaux_report reuleaux_io reuleaux_shapes reuleaux_robot reuleaux_kinematics_ipopt reuleaux_grasp_cgal reuleaux_grasp_ipopt
+target_link_libraries(reuleaux PRIVATE reuleaux_report reuleaux_report_grasp reuleaux_io reuleaux_shapes reuleaux_robot reuleaux_kinematics_ipopt reuleaux_grasp_cgal reuleaux_grasp_ipopt
                       nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads reuleaux_warnings)
 target_compile_definitions(reuleaux PRIVATE REULEAUX_VERSION="${PROJECT_VERSION}")

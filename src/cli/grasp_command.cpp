@@ -3,6 +3,7 @@
 #include "args.hpp"
 
 #include <reuleaux/report/format.hpp>
+#include <reuleaux/report/grasp_report.hpp>
 #include <reuleaux/report/html.hpp>
 #include <reuleaux/report/report.hpp>
 
@@ -76,29 +77,12 @@ std::vector<Contact> read_contacts(const std::string& path) {
   return out;
 }
 
-// Faces whose centroid lies in any of the boxes "x0,y0,z0,x1,y1,z1".
-std::vector<int> faces_in_boxes(const TriangleMesh& mesh, const std::vector<std::string>& boxes) {
-  std::vector<int> faces;
-  for (const std::string& b : boxes) {
-    const std::vector<double> v = numbers(b, "--exclude-box");
-    if (v.size() != 6) throw std::invalid_argument("--exclude-box takes 6 numbers (x0,y0,z0,x1,y1,z1), got " + std::to_string(v.size()));
-    const Eigen::Vector3d lo = Eigen::Vector3d(v[0], v[1], v[2]).cwiseMin(Eigen::Vector3d(v[3], v[4], v[5]));
-    const Eigen::Vector3d hi = Eigen::Vector3d(v[0], v[1], v[2]).cwiseMax(Eigen::Vector3d(v[3], v[4], v[5]));
-    for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f) {
-      const Eigen::Vector3d c = (mesh.vertices.col(mesh.faces(0, f)) + mesh.vertices.col(mesh.faces(1, f)) + mesh.vertices.col(mesh.faces(2, f))) / 3;
-      if ((c.array() >= lo.array()).all() && (c.array() <= hi.array()).all()) faces.push_back(int(f));
-    }
-  }
-  return faces;
-}
-
-json certificate_json(const ClosureCertificate& c) {
-  json j = {{"form_closure", c.form_closure}, {"rank", c.rank}, {"method", "exact LP: rank 6 and k >= 1 with W k = 0 (CGAL, Gmpzf)"}};
-  if (c.form_closure)
-    j["multipliers"] = std::vector<double>(c.multipliers.data(), c.multipliers.data() + c.multipliers.size());
-  else
-    j["escape"] = vec6(c.escape);
-  return j;
+// A box "x0,y0,z0,x1,y1,z1" of --exclude-box.
+Eigen::AlignedBox3d box(const std::string& b) {
+  const std::vector<double> v = numbers(b, "--exclude-box");
+  if (v.size() != 6) throw std::invalid_argument("--exclude-box takes 6 numbers (x0,y0,z0,x1,y1,z1), got " + std::to_string(v.size()));
+  const Eigen::Vector3d a(v[0], v[1], v[2]), c(v[3], v[4], v[5]);
+  return Eigen::AlignedBox3d(a.cwiseMin(c), a.cwiseMax(c));
 }
 
 }  // namespace
@@ -140,88 +124,17 @@ int run_grasp(const GraspCommandOptions& o) {
     // The same pipeline as `analyze`, with the same options (--tolerance, --normals, …).
     io::Result r = io::run_pipeline(o.file, o.pipeline);
     if (!r.ok()) throw std::runtime_error(r.error);
-    const io::Part& part = *r.part;
-    const Analysis& a = *r.analysis;
-    Frame torques = a.moments.frame;
-    if (o.torque_length > 0) torques.scale = o.torque_length;
-    Grasp g;
-    ClosureCertificate cert;
-    RefineReport refine;
-    bool refined = false;
-    if (!o.contacts_file.empty()) {
-      g.contacts = read_contacts(o.contacts_file);
-      g.torque_scale = torques.scale, g.torque_origin = torques.centroid;
-      g.quality = grasp_quality(g.contacts, g.torque_scale, g.torque_origin);
-    } else {
-      if (part.kind != io::PartKind::mesh) throw std::runtime_error(o.file + ": grasp synthesis needs a closed mesh (to know inside from outside), not a point cloud; use --contacts to rate given contacts");
-      if (!part.closed)
-        throw std::runtime_error(
-            o.file + ": grasp synthesis needs a closed mesh (to know inside from outside), and this one is not: " +
-            (part.boundary_edges > 0 ? std::to_string(part.boundary_edges) +
-                                           " edges have one face after welding and closing T-junctions, the largest gap at " + part.largest_gap
-                                     : std::string("some edges have three or more faces (non-manifold)")) +
-            "; use --contacts to rate given contacts");
-      GraspOptions opt;
-      opt.fingers = o.fingers, opt.candidates = o.candidates, opt.random_sets = o.random_sets, opt.seed = o.seed;
-      opt.min_distance = o.min_distance;
-      opt.excluded_faces = o.excluded_faces;
-      for (int f : o.excluded_faces)
-        if (f < 0 || f >= part.mesh.faces.cols()) throw std::invalid_argument("--exclude-faces: no face " + std::to_string(f) + " (the mesh has " + std::to_string(part.mesh.faces.cols()) + ")");
-      for (int f : faces_in_boxes(part.mesh, o.exclude_boxes)) opt.excluded_faces.push_back(f);
-      g = synthesise_grasp(part.mesh, a.symmetry(), torques, opt);
-      if (g.found && !o.no_refine) g = refine_grasp(part.mesh, g, opt, 40, &refine), refined = true;
-    }
-    if (!g.contacts.empty()) {
-      // The exact LP has the last word on closure (ε > 0 is computed in floating point).
-      cert = certify_form_closure(g.contacts, g.torque_scale, g.torque_origin);
-      if (cert.form_closure)
-        g.reason.clear();
-      else if (g.quality.form_closure)
-        g.reason = "the contacts fail the exact certificate (ε is within rounding of 0)";
-      else if (g.reason.empty())
-        g.reason = cert.rank < 6 ? "the contact wrenches have rank " + std::to_string(cert.rank) + " < 6" : "the contacts do not balance with positive forces";
-      g.found = cert.form_closure;
-    }
-    const Symmetry& sym = a.symmetry();
-    json contacts = json::array();
-    for (const Contact& c : g.contacts) contacts.push_back({{"point", vec(c.point)}, {"normal", vec(c.normal)}, {"face", c.face}});
-    json j = {{"file", o.file},
-              {"found", g.found},
-              {"reason", g.reason.empty() ? json(nullptr) : json(g.reason)},
-              {"symmetry", to_string(sym.pair)},
-              {"contacts", contacts},
-              {"epsilon", g.quality.epsilon},
-              {"torque_scale", g.torque_scale},
-              {"torque_origin", vec(g.torque_origin)}};
-    if (!g.contacts.empty()) j["certificate"] = certificate_json(cert);
-    if (sym.dof() > 0) j["defeating_twist"] = vec6(sym.twists[0]);
-    if (o.contacts_file.empty() && !g.contacts.empty()) {
-      j["best_random_epsilon"] = g.best_random_epsilon;
-      j["searched_epsilon"] = g.searched_epsilon;
-      j["refined"] = refined;
-      if (refined) j["refine"] = {{"rounds", refine.rounds}, {"face_crossings", refine.crossings}};
-    }
-    std::ostringstream text;
-    if (g.found) {
-      text << o.file << ": form closure with " << g.contacts.size() << " frictionless fingers, ε = " << g.quality.epsilon << "\n"
-           << "  torques about " << format_vector(g.torque_origin) << " (the part's area centroid) divided by " << g.torque_scale
-           << (o.torque_length > 0 ? " (--torque-length)" : " (its RMS radius)") << "\n";
-      if (o.contacts_file.empty())
-        text << "  ε: best of " << o.random_sets << " random sets " << g.best_random_epsilon << ", after local search " << g.searched_epsilon
-             << (refined ? ", refined on the surface (" + std::to_string(refine.rounds) + " Ipopt rounds)" : std::string()) << "\n";
-      for (const Contact& c : g.contacts) text << "  finger at " << format_vector(c.point) << " pushing along " << format_vector(c.normal) << (c.face >= 0 ? ", face " + std::to_string(c.face) : std::string()) << "\n";
-      text << "  certificate (exact LP): the wrenches balance with multipliers " << cert.multipliers.transpose() << " (all ≥ 1), rank 6\n";
-    } else {
-      text << o.file << ": no grasp — " << g.reason << "\n";
-      if (!g.contacts.empty() && o.contacts_file.size()) {
-        const Twist<double>& e = cert.escape;
-        text << "  every contact lets the part move with the twist ω = " << format_vector(e.omega()) << ", v = " << format_vector(e.v()) << "\n";
-      }
-    }
-    std::cout << (o.json ? json_line(j) + "\n" : text.str());
+    GraspRequest q;
+    q.fingers = o.fingers, q.candidates = o.candidates, q.random_sets = o.random_sets, q.seed = o.seed;
+    q.min_distance = o.min_distance, q.torque_length = o.torque_length, q.refine = !o.no_refine;
+    q.excluded_faces = o.excluded_faces;
+    for (const std::string& b : o.exclude_boxes) q.excluded_boxes.push_back(box(b));
+    if (!o.contacts_file.empty()) q.contacts = read_contacts(o.contacts_file);
+    const GraspOutcome g = grasp_part(r, q);
+    std::cout << (o.json ? json_line(g.json) + "\n" : g.text);
     if (!o.html.empty()) {
-      const std::string page_text = text.str() + "\n" + report::to_text(r);
-      if (const std::string err = report::write_part_page(o.html, r, o.pipeline, &j, &page_text); !err.empty()) throw std::runtime_error(err);
+      const std::string page_text = g.text + "\n" + report::to_text(r);
+      if (const std::string err = report::write_part_page(o.html, r, o.pipeline, &g.json, &page_text); !err.empty()) throw std::runtime_error(err);
     }
     return g.found ? 0 : 1;
   } catch (const std::exception& e) {

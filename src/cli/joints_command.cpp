@@ -33,22 +33,15 @@ void add_joints(CLI::App& app, JointsCommandOptions& o) {
 
 int run_joints(const JointsCommandOptions& o) {
   std::vector<io::Part> parts;
-  for (const std::string& f : o.files) {
-    try {
-      for (io::Part& p : io::load_parts(f, o.load)) parts.push_back(std::move(p));
-    } catch (const std::exception& e) {
-      if (o.json) std::cout << report::json_line({{"schema", "reuleaux/joints-1"}, {"ok", false}, {"error", e.what()}}) << "\n";
-      std::cerr << "reuleaux: " << e.what() << "\n";
-      return 1;
-    }
-    if (parts.back().kind != io::PartKind::mesh) {
-      std::cerr << "reuleaux: " << f << ": joints need meshes (a point cloud has no inside to test contact against)\n";
-      return 1;
-    }
-  }
-  if (parts.size() < 2) {
-    std::cerr << "reuleaux: joints need two parts or more (" << parts.size() << " read)\n";
+  try {
+    parts = io::load_assembly(o.files, o.load);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "reuleaux: " << e.what() << "\n";
     return 2;
+  } catch (const std::exception& e) {
+    if (o.json) std::cout << report::json_line({{"schema", "reuleaux/joints-1"}, {"ok", false}, {"error", e.what()}}) << "\n";
+    std::cerr << "reuleaux: " << e.what() << "\n";
+    return 1;
   }
   const auto joints = io::find_joints(parts, o.joints);
   if (o.json) std::cout << report::json_line(report::joints_json(parts, joints)) << "\n";

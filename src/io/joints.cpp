@@ -286,4 +286,15 @@ std::string joints_urdf(const std::vector<Part>& parts, const std::vector<JointF
   return o.str();
 }
 
+std::vector<Part> load_assembly(const std::vector<std::string>& files, const PartOptions& options) {
+  std::vector<Part> parts;
+  for (const std::string& f : files) {
+    for (Part& p : load_parts(f, options)) parts.push_back(std::move(p));
+    if (!parts.empty() && parts.back().kind != PartKind::mesh)
+      throw LoadError(f, "joints need meshes (a point cloud has no inside to test contact against)");
+  }
+  if (parts.size() < 2) throw std::invalid_argument("joints need two parts or more (" + std::to_string(parts.size()) + " read)");
+  return parts;
+}
+
 }  // namespace reuleaux::io

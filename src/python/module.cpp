@@ -2,12 +2,14 @@
 // numpy arrays in and out, the pipeline's results as the JSON text that `reuleaux analyze --json`
 // prints (the package parses it, so the dict is the CLI's object exactly). The GIL is released
 // while C++ works; errors are raised as Python exceptions carrying the CLI's messages.
+#include <reuleaux/io/joints.hpp>
 #include <reuleaux/io/pipeline.hpp>
 #include <reuleaux/io/robot.hpp>
 #include <reuleaux/kinematics/chain.hpp>
 #include <reuleaux/lie/dexp.hpp>
 #include <reuleaux/lie/se3.hpp>
 #include <reuleaux/report/format.hpp>
+#include <reuleaux/report/grasp_report.hpp>
 #include <reuleaux/report/report.hpp>
 
 #include <pybind11/eigen.h>
@@ -17,6 +19,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 namespace py = pybind11;
@@ -167,6 +170,72 @@ PYBIND11_MODULE(_reuleaux, m) {
       }
     return analysed([&] { return io::run_pipeline(io::mesh_part(std::move(mesh), o.load, "mesh"), o); }, o);
   }, py::arg("vertices"), py::arg("faces"), py::arg("options"));
+
+  // ---- grasps and joints ----
+  m.def("grasp", [](const py::object& part, const py::dict& grasp_kw, const py::dict& kw) {
+    const io::PipelineOptions o = options_from(kw);
+    report::GraspRequest q;
+    for (const auto& item : grasp_kw) {
+      const std::string key = py::str(item.first);
+      if (key == "fingers") q.fingers = item.second.cast<int>();
+      else if (key == "candidates") q.candidates = item.second.cast<int>();
+      else if (key == "random_sets") q.random_sets = item.second.cast<int>();
+      else if (key == "seed") q.seed = item.second.cast<unsigned>();
+      else if (key == "min_distance") q.min_distance = item.second.cast<double>();
+      else if (key == "torque_length") q.torque_length = item.second.cast<double>();
+      else if (key == "refine") q.refine = item.second.cast<bool>();
+      else if (key == "exclude_faces") q.excluded_faces = item.second.cast<std::vector<int>>();
+      else throw py::type_error("unexpected grasp option '" + key + "'");
+    }
+    if (q.fingers < 7 || q.fingers > 12) throw py::value_error("fingers: expected 7 to 12 (7 is the least that holds a part without friction)");
+    if (q.candidates < 1 || q.random_sets < 1) throw py::value_error("candidates and random_sets: expected at least 1");
+    std::optional<TriangleMesh> mesh;
+    std::string path;
+    if (py::isinstance<py::tuple>(part) && py::len(part) == 2) {
+      const py::tuple t = part.cast<py::tuple>();
+      mesh.emplace();
+      mesh->vertices = columns(t[0].cast<Rows3>(), "vertices");
+      const auto faces = t[1].cast<py::array_t<long long, py::array::c_style | py::array::forcecast>>();
+      if (faces.ndim() != 2 || faces.shape(1) != 3 || faces.shape(0) == 0) throw py::value_error("faces: expected a non-empty integer array of shape (F, 3)");
+      mesh->faces.resize(3, faces.shape(0));
+      for (py::ssize_t f = 0; f < faces.shape(0); ++f)
+        for (int k = 0; k < 3; ++k) {
+          const long long v = faces.at(f, k);
+          if (v < 0 || v >= mesh->vertices.cols()) throw py::value_error("faces: row " + std::to_string(f) + " refers to vertex " + std::to_string(v) + ", which does not exist");
+          mesh->faces(k, Eigen::Index(f)) = int(v);
+        }
+    } else {
+      path = py::str(part);
+    }
+    std::string line, error;
+    {
+      py::gil_scoped_release unlocked;
+      try {
+        const io::Result r = mesh ? io::run_pipeline(io::mesh_part(std::move(*mesh), o.load, "mesh"), o) : io::run_pipeline(path, o);
+        if (!r.ok()) throw std::runtime_error(r.error);
+        line = report::json_line(report::grasp_part(r, q).json);
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
+    }
+    if (!error.empty()) throw std::runtime_error(error);
+    return line;
+  }, py::arg("part"), py::arg("grasp_options"), py::arg("options"));
+  m.def("joints", [](const std::vector<std::string>& paths, const py::dict& kw) {
+    const io::PipelineOptions o = options_from(kw);
+    std::string line, error;
+    {
+      py::gil_scoped_release unlocked;
+      try {
+        const std::vector<io::Part> parts = io::load_assembly(paths, o.load);
+        line = report::json_line(report::joints_json(parts, io::find_joints(parts)));
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
+    }
+    if (!error.empty()) throw std::runtime_error(error);
+    return line;
+  }, py::arg("paths"), py::arg("options"));
 
   // For analysis/bench_python.py: the same analysis as analyze_points, timed inside C++ (points
   // already converted), so that the per-call overhead of the binding can be measured beside it.

@@ -19,3 +19,8 @@ target_link_libraries(reuleaux_report PUBLIC reuleaux_io nlohmann_json::nlohmann
 # One literal of 850 kB (three.js, concatenated from 16 kB pieces) is beyond what -Wpedantic
 # wants compilers to promise, and fine for GCC and Clang.
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/embedded_scripts.cpp PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
+
+# The grasp report (synthesis, refinement, certificate, JSON and text) for the program and the
+# Python package.
+add_library(reuleaux_report_grasp STATIC grasp_report.cpp)
+target_link_libraries(reuleaux_report_grasp PUBLIC reuleaux_report reuleaux_grasp PRIVATE reuleaux_grasp_cgal reuleaux_grasp_ipopt reuleaux_warnings)

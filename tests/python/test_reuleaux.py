@@ -226,3 +226,40 @@ def test_chain_ik_reaches_poses_it_can_reach():
         chain.fk(np.zeros(6))
     with pytest.raises(RuntimeError):
         reuleaux.Chain.from_urdf("/nonexistent.urdf")
+
+
+# ---- grasps and joints: the CLI's objects ----
+
+def cli(*args):
+    return json.loads(subprocess.run([BIN, *args], capture_output=True, text=True).stdout)
+
+
+def test_grasp_is_the_cli_json():
+    box = os.path.join(SOURCE, "meshes", "generated", "box.off")
+    r = reuleaux.grasp(box, fingers=7, refine=False)
+    assert r == cli("grasp", box, "--json", "--no-refine")
+    assert r["found"] and len(r["contacts"]) == 7 and r["epsilon"] > 0
+    # The same box from arrays.
+    lines = [l.split() for l in open(box) if l.strip() and not l.startswith("#")]
+    nv, nf = int(lines[1][0]), int(lines[1][1])
+    v, f = np.array(lines[2:2 + nv], dtype=float), np.array([l[1:4] for l in lines[2 + nv:2 + nv + nf]], dtype=np.int64)
+    assert reuleaux.grasp((v, f), refine=False)["epsilon"] == pytest.approx(r["epsilon"], rel=1e-9)
+    # A surface of revolution has no grasp: the motion that escapes is named.
+    cyl = os.path.join(SOURCE, "meshes", "generated", "capped_cylinder.obj")
+    r = reuleaux.grasp(cyl, refine=False)
+    assert not r["found"] and len(r["defeating_twist"]) == 6
+    with pytest.raises(ValueError, match="fingers"):
+        reuleaux.grasp(box, fingers=3)
+    with pytest.raises(TypeError, match="unexpected"):
+        reuleaux.grasp(box, finger_count=7)
+    with pytest.raises(RuntimeError, match="point cloud"):
+        reuleaux.grasp(os.path.join(SOURCE, "meshes", "generated", "box_noisy.pcd"))
+
+
+def test_joints_is_the_cli_json():
+    stacked = os.path.join(SOURCE, "tests", "data", "stacked_boxes.3mf")
+    r = reuleaux.joints([stacked])
+    assert r == cli("joints", stacked, "--json")
+    assert r["joints"] and r["joints"][0]["class"] == "planar"
+    with pytest.raises(RuntimeError, match="two parts"):
+        reuleaux.joints([os.path.join(SOURCE, "meshes", "generated", "box.off")])

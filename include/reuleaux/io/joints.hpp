@@ -42,6 +42,11 @@ struct JointFound {
 /// Joints between every pair of parts that touch (all in one frame).
 std::vector<JointFound> find_joints(const std::vector<Part>& parts, const JointOptions& options = {});
 
+/// The parts of an assembly for find_joints: every scene node of every file (load_parts), meshes
+/// only, two or more in all. Throws LoadError (a file that cannot be read, or is a point cloud)
+/// or std::invalid_argument (fewer than two parts), each one line for the user.
+std::vector<Part> load_assembly(const std::vector<std::string>& files, const PartOptions& options = {});
+
 /// A serial chain from the joints, part 0 the base: each joint is found on the path from the base
 /// through the parts (a tree is walked depth first; parts not reached are left out). Multi-dof
 /// joints become their 1-dof factors about the same axis or centre (cylindrical: rotation then
