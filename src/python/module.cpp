@@ -54,6 +54,39 @@ template <int R, int C> Eigen::Matrix<double, R, C> fixed(const py::array_t<doub
   return m;
 }
 
+/// A mesh from (V, 3) vertices and (F, 3) vertex indices, each index checked.
+TriangleMesh mesh_from(const Rows3& vertices, const py::array_t<long long, py::array::c_style | py::array::forcecast>& faces) {
+  TriangleMesh mesh;
+  mesh.vertices = columns(vertices, "vertices");
+  if (faces.ndim() != 2 || faces.shape(1) != 3 || faces.shape(0) == 0) throw py::value_error("faces: expected a non-empty integer array of shape (F, 3)");
+  mesh.faces.resize(3, faces.shape(0));
+  for (py::ssize_t f = 0; f < faces.shape(0); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const long long v = faces.at(f, k);
+      if (v < 0 || v >= mesh.vertices.cols())
+        throw py::value_error("faces: row " + std::to_string(f) + " refers to vertex " + std::to_string(v) + ", which does not exist (" +
+                              std::to_string(mesh.vertices.cols()) + " vertices)");
+      mesh.faces(k, Eigen::Index(f)) = int(v);
+    }
+  return mesh;
+}
+
+/// Runs `work` (returning text) without the GIL; a C++ exception becomes RuntimeError with its
+/// message once the GIL is back.
+template <class Work> std::string without_gil(Work&& work) {
+  std::string out, error;
+  {
+    py::gil_scoped_release unlocked;
+    try {
+      out = work();
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  }
+  if (!error.empty()) throw std::runtime_error(error);
+  return out;
+}
+
 /// The CLI's options from keyword arguments with the CLI's names (--crease-angle → crease_angle).
 io::PipelineOptions options_from(const py::dict& kw) {
   io::PipelineOptions o;
@@ -87,23 +120,14 @@ io::PipelineOptions options_from(const py::dict& kw) {
   return o;
 }
 
-/// Runs `make` (which builds the part) and the pipeline without the GIL; the JSON line of the
-/// result, or RuntimeError with its message.
+/// The JSON line of the pipeline's result on the part `make` builds, without the GIL; a failure
+/// is RuntimeError with its message.
 template <class Make> std::string analysed(Make&& make, const io::PipelineOptions& o) {
-  std::string line, error;
-  {
-    py::gil_scoped_release unlocked;
-    io::Result r;
-    try {
-      r = make();
-    } catch (const std::exception& e) {
-      error = e.what();
-    }
-    if (error.empty() && !r.ok()) error = r.error;
-    if (error.empty()) line = report::json_line(report::to_json(r, o));
-  }
-  if (!error.empty()) throw std::runtime_error(error);
-  return line;
+  return without_gil([&] {
+    const io::Result r = make();
+    if (!r.ok()) throw std::runtime_error(r.error);
+    return report::json_line(report::to_json(r, o));
+  });
 }
 
 py::array_t<double> matrix_out(const Eigen::MatrixXd& m) {
@@ -156,18 +180,7 @@ PYBIND11_MODULE(_reuleaux, m) {
   }, py::arg("points"), py::arg("normals"), py::arg("options"));
   m.def("analyze_mesh", [](const Rows3& vertices, const py::array_t<long long, py::array::c_style | py::array::forcecast>& faces, const py::dict& kw) {
     const io::PipelineOptions o = options_from(kw);
-    TriangleMesh mesh;
-    mesh.vertices = columns(vertices, "vertices");
-    if (faces.ndim() != 2 || faces.shape(1) != 3 || faces.shape(0) == 0) throw py::value_error("faces: expected a non-empty integer array of shape (F, 3)");
-    mesh.faces.resize(3, faces.shape(0));
-    for (py::ssize_t f = 0; f < faces.shape(0); ++f)
-      for (int k = 0; k < 3; ++k) {
-        const long long v = faces.at(f, k);
-        if (v < 0 || v >= mesh.vertices.cols())
-          throw py::value_error("faces: row " + std::to_string(f) + " refers to vertex " + std::to_string(v) + ", which does not exist (" +
-                                std::to_string(mesh.vertices.cols()) + " vertices)");
-        mesh.faces(k, Eigen::Index(f)) = int(v);
-      }
+    TriangleMesh mesh = mesh_from(vertices, faces);
     return analysed([&] { return io::run_pipeline(io::mesh_part(std::move(mesh), o.load, "mesh"), o); }, o);
   }, py::arg("vertices"), py::arg("faces"), py::arg("options"));
 
@@ -193,48 +206,22 @@ PYBIND11_MODULE(_reuleaux, m) {
     std::string path;
     if (py::isinstance<py::tuple>(part) && py::len(part) == 2) {
       const py::tuple t = part.cast<py::tuple>();
-      mesh.emplace();
-      mesh->vertices = columns(t[0].cast<Rows3>(), "vertices");
-      const auto faces = t[1].cast<py::array_t<long long, py::array::c_style | py::array::forcecast>>();
-      if (faces.ndim() != 2 || faces.shape(1) != 3 || faces.shape(0) == 0) throw py::value_error("faces: expected a non-empty integer array of shape (F, 3)");
-      mesh->faces.resize(3, faces.shape(0));
-      for (py::ssize_t f = 0; f < faces.shape(0); ++f)
-        for (int k = 0; k < 3; ++k) {
-          const long long v = faces.at(f, k);
-          if (v < 0 || v >= mesh->vertices.cols()) throw py::value_error("faces: row " + std::to_string(f) + " refers to vertex " + std::to_string(v) + ", which does not exist");
-          mesh->faces(k, Eigen::Index(f)) = int(v);
-        }
+      mesh = mesh_from(t[0].cast<Rows3>(), t[1].cast<py::array_t<long long, py::array::c_style | py::array::forcecast>>());
     } else {
       path = py::str(part);
     }
-    std::string line, error;
-    {
-      py::gil_scoped_release unlocked;
-      try {
-        const io::Result r = mesh ? io::run_pipeline(io::mesh_part(std::move(*mesh), o.load, "mesh"), o) : io::run_pipeline(path, o);
-        if (!r.ok()) throw std::runtime_error(r.error);
-        line = report::json_line(report::grasp_part(r, q).json);
-      } catch (const std::exception& e) {
-        error = e.what();
-      }
-    }
-    if (!error.empty()) throw std::runtime_error(error);
-    return line;
+    return without_gil([&] {
+      const io::Result r = mesh ? io::run_pipeline(io::mesh_part(std::move(*mesh), o.load, "mesh"), o) : io::run_pipeline(path, o);
+      if (!r.ok()) throw std::runtime_error(r.error);
+      return report::json_line(report::grasp_part(r, q).json);
+    });
   }, py::arg("part"), py::arg("grasp_options"), py::arg("options"));
   m.def("joints", [](const std::vector<std::string>& paths, const py::dict& kw) {
     const io::PipelineOptions o = options_from(kw);
-    std::string line, error;
-    {
-      py::gil_scoped_release unlocked;
-      try {
-        const std::vector<io::Part> parts = io::load_assembly(paths, o.load);
-        line = report::json_line(report::joints_json(parts, io::find_joints(parts)));
-      } catch (const std::exception& e) {
-        error = e.what();
-      }
-    }
-    if (!error.empty()) throw std::runtime_error(error);
-    return line;
+    return without_gil([&] {
+      const std::vector<io::Part> parts = io::load_assembly(paths, o.load);
+      return report::json_line(report::joints_json(parts, io::find_joints(parts)));
+    });
   }, py::arg("paths"), py::arg("options"));
 
   // For analysis/bench_python.py: the same analysis as analyze_points, timed inside C++ (points
