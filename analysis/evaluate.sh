@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh --bench
 bash scripts/build.sh --target reuleaux reuleaux_evaluate reuleaux_bench_lie reuleaux_bench_engine reuleaux_bench_load reuleaux_bench_kinematics reuleaux_bench_grasp \
-  reuleaux_evaluate_visibility reuleaux_evaluate_real reuleaux_bench_scan reuleaux_make_samples
+  reuleaux_evaluate_visibility reuleaux_evaluate_real reuleaux_bench_scan reuleaux_make_samples _reuleaux
 out=analysis/out
 mkdir -p "$out"
 build/bin/reuleaux_evaluate "$out" "$@" > /dev/null
@@ -45,5 +45,9 @@ build/bin/reuleaux_evaluate "$out" "$@" > /dev/null
   echo "## Batch throughput, 1 and 2 jobs (issue #19): \`bash analysis/bench_batch.sh\`"
   echo
   bash analysis/bench_batch.sh build/bin
+  echo
+  echo "## The Python binding's per-call overhead (issue #21): \`analysis/bench_python.py\`"
+  echo
+  PYTHONPATH=build/python /usr/bin/python3 analysis/bench_python.py
 } >> "$out/report.md"
 echo "wrote $out/report.md"
