@@ -9,7 +9,12 @@ if(orocos_kdl_FOUND)
   add_executable(reuleaux_bench_lie bench_lie.cpp)
   target_include_directories(reuleaux_bench_lie SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   target_link_libraries(reuleaux_bench_lie PRIVATE reuleaux_core ${orocos_kdl_LIBRARIES})
-  find_package(DART QUIET CONFIG)
+  # Looked for without QUIET when its config is there: DART 6.12's config, asked QUIET, reports
+  # itself not found inside this project (its own dependency lookups), though it is installed.
+  find_path(REULEAUX_DART_CONFIG_DIR DARTConfig.cmake PATHS /usr/share/dart/cmake /usr/lib/cmake/dart /usr/local/share/dart/cmake)
+  if(REULEAUX_DART_CONFIG_DIR)
+    find_package(DART CONFIG PATHS ${REULEAUX_DART_CONFIG_DIR})
+  endif()
   if(DART_FOUND)
     target_compile_definitions(reuleaux_bench_lie PRIVATE REULEAUX_HAVE_DART)
     target_link_libraries(reuleaux_bench_lie PRIVATE dart)
