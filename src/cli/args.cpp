@@ -28,9 +28,7 @@ void add_pipeline_options(CLI::App* app, io::PipelineOptions& o, bool patches) {
                   "is a symmetry, in radians")
       ->capture_default_str()
       ->check(CLI::Range(1e-9, 1.0));
-  const std::map<std::string, io::NormalMode> modes = {{"auto", io::NormalMode::automatic}, {"face", io::NormalMode::face},
-                                                       {"smooth", io::NormalMode::smooth},  {"given", io::NormalMode::given},
-                                                       {"estimate", io::NormalMode::estimate}};
+  const std::map<std::string, io::NormalMode> modes(io::normal_modes().begin(), io::normal_modes().end());
   app->add_option("--normals", o.load.normals,
                   "auto | face | smooth (meshes) | given | estimate (point clouds). auto: crease-aware smooth "
                   "normals for meshes, the file's normals for clouds that have them, else estimated")

@@ -111,6 +111,13 @@ void prepare_cloud(Part& part, RawGeometry&& raw, const PartOptions& opt) {
 }  // namespace
 
 const char* to_string(PartKind k) { return k == PartKind::mesh ? "mesh" : "points"; }
+const std::vector<std::pair<std::string, NormalMode>>& normal_modes() {
+  static const std::vector<std::pair<std::string, NormalMode>> modes = {
+      {"auto", NormalMode::automatic}, {"face", NormalMode::face}, {"smooth", NormalMode::smooth},
+      {"given", NormalMode::given},    {"estimate", NormalMode::estimate}};
+  return modes;
+}
+
 const char* to_string(NormalSource n) {
   switch (n) {
     case NormalSource::face: return "face";

@@ -26,10 +26,6 @@ struct Columns {
 constexpr std::size_t kLeafSize = 10;  // points per leaf
 using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Columns>, Columns, 3, std::size_t>;
 
-}  // namespace
-
-namespace {
-
 /// 63-bit Morton code of a point quantised to 21 bits per axis in [lo, lo + extent].
 std::uint64_t morton(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, double inv_extent) {
   const auto spread = [](std::uint64_t x) {  // the 21 low bits of x to every third bit
@@ -70,7 +66,9 @@ std::vector<Eigen::Index> spatial_order(const Eigen::Matrix3Xd& points) {
   const double inv = extent > 0 ? 1 / extent : 0;
   std::vector<std::uint64_t> key(static_cast<std::size_t>(n));
   for (Eigen::Index i = 0; i < n; ++i) key[std::size_t(i)] = morton(points.col(i), lo, inv);  // NaN clamps to a corner
-  std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return key[std::size_t(a)] < key[std::size_t(b)]; });
+  // Points already in this order (estimate_normals hands its tree a sorted cloud) are not sorted again.
+  if (!std::is_sorted(key.begin(), key.end()))
+    std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return key[std::size_t(a)] < key[std::size_t(b)]; });
   return order;
 }
 
@@ -92,7 +90,6 @@ PointTree::PointTree(Eigen::Matrix3Xd points) {
 }
 
 const Eigen::Matrix3Xd& PointTree::points() const { return impl_->points; }
-const std::vector<Eigen::Index>& PointTree::order() const { return impl_->order; }
 
 Eigen::Index PointTree::nearest(const Eigen::Vector3d& q, double* squared_distance) const {
   if (!impl_->tree || !q.allFinite()) return -1;

@@ -17,6 +17,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -103,12 +104,10 @@ io::PipelineOptions options_from(const py::dict& kw) {
     else if (key == "max_bytes") o.load.limits.max_file_bytes = v.cast<std::size_t>();
     else if (key == "normals") {
       const std::string m = v.cast<std::string>();
-      if (m == "auto") o.load.normals = io::NormalMode::automatic;
-      else if (m == "face") o.load.normals = io::NormalMode::face;
-      else if (m == "smooth") o.load.normals = io::NormalMode::smooth;
-      else if (m == "given") o.load.normals = io::NormalMode::given;
-      else if (m == "estimate") o.load.normals = io::NormalMode::estimate;
-      else throw py::value_error("normals: expected 'auto', 'face', 'smooth', 'given' or 'estimate', got '" + m + "'");
+      const auto& modes = io::normal_modes();
+      const auto it = std::find_if(modes.begin(), modes.end(), [&](const auto& named) { return named.first == m; });
+      if (it == modes.end()) throw py::value_error("normals: expected 'auto', 'face', 'smooth', 'given' or 'estimate', got '" + m + "'");
+      o.load.normals = it->second;
     } else {
       throw py::type_error("unexpected option '" + key + "' (options: tolerance, normals, crease_angle, neighbours, no_check, patches, "
                            "min_patch_area, max_elements, max_bytes)");
@@ -145,6 +144,14 @@ py::array_t<double> vector_out(const Eigen::VectorXd& x) {
 }
 
 using Any = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+/// Joint values for `chain`: shape (dof,), finite.
+Eigen::VectorXd joint_values(const Chain& chain, const Any& q, const char* what) {
+  if (q.ndim() != 1 || q.shape(0) != py::ssize_t(chain.dof())) throw py::value_error(std::string(what) + ": expected shape (" + std::to_string(chain.dof()) + ",)");
+  const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(q.data(), q.shape(0));
+  if (!x.allFinite()) throw py::value_error(std::string(what) + ": not finite");
+  return x;
+}
 
 }  // namespace
 
@@ -231,9 +238,8 @@ PYBIND11_MODULE(_reuleaux, m) {
     const Eigen::Matrix3Xd p = columns(points, "points"), n = columns(normals, "normals");
     py::gil_scoped_release unlocked;
     const auto t0 = std::chrono::steady_clock::now();
-    std::size_t bytes = 0;
-    for (int r = 0; r < reps; ++r) bytes += report::json_line(report::to_json(io::run_pipeline(io::cloud_part(p, n, o.load, "points"), o), o)).size();
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / reps + 0 * double(bytes);
+    for (int r = 0; r < reps; ++r) report::json_line(report::to_json(io::run_pipeline(io::cloud_part(p, n, o.load, "points"), o), o));
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / reps;
   });
 
   // ---- serial chains ----
@@ -243,26 +249,16 @@ PYBIND11_MODULE(_reuleaux, m) {
         return io::read_robot(path, base, tip);
       }, py::arg("path"), py::arg("base") = "", py::arg("tip") = "")
       .def_property_readonly("dof", [](const Chain& c) { return int(c.dof()); })
-      .def("fk", [](const Chain& c, const py::array_t<double, py::array::c_style | py::array::forcecast>& q) {
-        if (q.ndim() != 1 || q.shape(0) != py::ssize_t(c.dof())) throw py::value_error("q: expected shape (" + std::to_string(c.dof()) + ",)");
-        const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(q.data(), q.shape(0));
-        if (!x.allFinite()) throw py::value_error("q: not finite");
-        return matrix_out(forward_kinematics(c, x).matrix());
+      .def("fk", [](const Chain& c, const Any& q) {
+        return matrix_out(forward_kinematics(c, joint_values(c, q, "q")).matrix());
       }, py::arg("q"))
-      .def("jacobian", [](const Chain& c, const py::array_t<double, py::array::c_style | py::array::forcecast>& q) {
-        if (q.ndim() != 1 || q.shape(0) != py::ssize_t(c.dof())) throw py::value_error("q: expected shape (" + std::to_string(c.dof()) + ",)");
-        const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(q.data(), q.shape(0));
-        if (!x.allFinite()) throw py::value_error("q: not finite");
-        return matrix_out(jacobian_space(c, x));
+      .def("jacobian", [](const Chain& c, const Any& q) {
+        return matrix_out(jacobian_space(c, joint_values(c, q, "q")));
       }, py::arg("q"))
       .def("ik", [](const Chain& c, const Any& pose, const py::object& seed, double tolerance) {
         const SE3<double> goal(Eigen::Matrix4d(fixed<4, 4>(pose, "pose")));
         Eigen::VectorXd q0 = middle_of_limits(c);
-        if (!seed.is_none()) {
-          const auto s = seed.cast<py::array_t<double, py::array::c_style | py::array::forcecast>>();
-          if (s.ndim() != 1 || s.shape(0) != py::ssize_t(c.dof())) throw py::value_error("seed: expected shape (" + std::to_string(c.dof()) + ",)");
-          q0 = Eigen::Map<const Eigen::VectorXd>(s.data(), s.shape(0));
-        }
+        if (!seed.is_none()) q0 = joint_values(c, seed.cast<Any>(), "seed");
         IkOptions opt;
         opt.max_residual = tolerance;
         IkResult r;

@@ -160,8 +160,8 @@ void MomentAccumulator::add(const SurfaceSamples& s, Eigen::Index begin, Eigen::
 void MomentAccumulator::add_columns(const double* p, const double* n, const double* a, const double* variance, Eigen::Index count) {
   const auto sigma2 = [&](Eigen::Index i) { return variance && std::isfinite(variance[i]) ? variance[i] : 0.0; };
   const auto one = [&](Eigen::Index i) {
-    const Eigen::Map<const Eigen::Vector3d> pi(p + 3 * i), ni(n + 3 * i);
-    if (a[i] > 0 && std::isfinite(a[i]) && pi.allFinite() && ni.allFinite()) add(pi, ni, a[i], sigma2(i));
+    if (usable_sample(p + 3 * i, n + 3 * i, a[i]))
+      add(Eigen::Map<const Eigen::Vector3d>(p + 3 * i), Eigen::Map<const Eigen::Vector3d>(n + 3 * i), a[i], sigma2(i));
   };
   Eigen::Index i = 0;
   // Blocks checked at once (they are then in cache for the kernel); a block with an unusable

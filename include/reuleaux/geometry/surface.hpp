@@ -5,10 +5,17 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
 namespace reuleaux {
+
+/// Whether a sample (point p, normal n, both 3 doubles; area a) can enter the analysis: finite
+/// point and normal, finite area > 0.
+inline bool usable_sample(const double* p, const double* n, double a) {
+  return a > 0 && std::isfinite(a) && Eigen::Map<const Eigen::Vector3d>(p).allFinite() && Eigen::Map<const Eigen::Vector3d>(n).allFinite();
+}
 
 /// Oriented surface samples: point pᵢ, unit normal nᵢ, area weight aᵢ (the share of surface
 /// area the sample stands for). Normal orientation is irrelevant to the analysis.
@@ -25,10 +32,7 @@ struct SurfaceSamples {
 
   std::size_t size() const { return std::size_t(points.cols()); }
   /// Whether sample i can enter the analysis: finite point and normal, finite area > 0.
-  bool usable(Eigen::Index i) const {
-    const double a = areas(i);
-    return a > 0 && std::isfinite(a) && points.col(i).allFinite() && normals.col(i).allFinite();
-  }
+  bool usable(Eigen::Index i) const { return usable_sample(points.col(i).data(), normals.col(i).data(), areas(i)); }
   /// The samples at `indices`, in that order, every per-sample field kept.
   SurfaceSamples select(const std::vector<Eigen::Index>& indices) const {
     SurfaceSamples out;

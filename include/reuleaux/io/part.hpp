@@ -15,6 +15,9 @@
 namespace reuleaux::io {
 
 enum class NormalMode { automatic, face, smooth, given, estimate };
+/// The modes by the names of `--normals` ("auto", "face", "smooth", "given", "estimate"), for the
+/// command line and the Python package alike.
+const std::vector<std::pair<std::string, NormalMode>>& normal_modes();
 
 struct PartOptions {
   /// auto: crease-aware smooth normals for meshes; the file's normals for clouds that have them,

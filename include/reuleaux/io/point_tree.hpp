@@ -39,8 +39,6 @@ class PointTree {
     void add(const Eigen::Vector3d& d) { ++count, sum += d, outer.noalias() += d * d.transpose(); }
   };
   Moments ball_moments(const Eigen::Vector3d& q, double radius) const;
-  /// The finite points' indices in spatial_order, the order the tree stores them in.
-  const std::vector<Eigen::Index>& order() const;
 
  private:
   struct Impl;
