@@ -73,3 +73,8 @@ if(QHULL_R_LIBRARY AND QHULL_R_INCLUDE_DIR)
   target_link_libraries(reuleaux_bench_grasp PRIVATE reuleaux_peer_qhull)
   target_compile_definitions(reuleaux_bench_grasp PRIVATE REULEAUX_HAVE_QHULL)
 endif()
+
+# The results store under concurrent writers, beside JSON lines (issue #22).
+add_executable(reuleaux_bench_store bench_store.cpp)
+target_link_libraries(reuleaux_bench_store PRIVATE reuleaux_store reuleaux_report reuleaux_io nlohmann_json::nlohmann_json)
+target_compile_definitions(reuleaux_bench_store PRIVATE REULEAUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

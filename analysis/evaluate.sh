@@ -49,5 +49,17 @@ build/bin/reuleaux_evaluate "$out" "$@" > /dev/null
   echo "## The Python binding's per-call overhead (issue #21): \`analysis/bench_python.py\`"
   echo
   PYTHONPATH=build/python /usr/bin/python3 analysis/bench_python.py
+  echo
+  echo "## The results store under concurrent writers (issue #22): \`reuleaux_bench_store\`"
+  echo
+  # PostgreSQL beside SQLite when a server can be started here (scripts/setup.sh --test).
+  pg_dir=$(mktemp -d /tmp/reuleaux_bench_pg.XXXXXX)
+  if pg_uri=$(bash scripts/pg_throwaway.sh start "$pg_dir" 2>/dev/null); then
+    build/bin/reuleaux_bench_store --postgres "$pg_uri"
+    bash scripts/pg_throwaway.sh stop "$pg_dir"
+  else
+    build/bin/reuleaux_bench_store
+  fi
+  rm -rf "$pg_dir"
 } >> "$out/report.md"
 echo "wrote $out/report.md"

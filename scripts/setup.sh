@@ -2,20 +2,22 @@
 # Installs the Debian 12 packages Reuleaux needs, only those that are missing,
 # without questions. Runs `apt-get update` at most once, and only when something is missing.
 # Uses sudo when not root. `--test` adds what only the tests use (chromium, to open the HTML
-# reports in a real browser; pytest and scipy for the Python package); `--bench` adds the peers that only the benchmarks use (DART);
+# reports in a real browser; pytest and scipy for the Python package; a PostgreSQL server for the
+# store's tests); `--cluster` what scripts/slurm_smoke.sh runs (Slurm, munge, PostgreSQL); `--bench` adds the peers that only the benchmarks use (DART);
 # `--fuzz` adds clang and its libFuzzer runtime for scripts/fuzz.sh.
 set -euo pipefail
 
 packages=(
   g++ cmake make ninja-build git pkg-config python3
   libeigen3-dev libcgal-dev libassimp-dev libpcl-dev coinor-libipopt-dev catch2
-  nlohmann-json3-dev libcli11-dev libnanoflann-dev pybind11-dev python3-dev python3-numpy
+  nlohmann-json3-dev libcli11-dev libnanoflann-dev pybind11-dev python3-dev python3-numpy libsqlite3-dev libpq-dev
   liborocos-kdl-dev liburdfdom-dev
 )
 case "${1:-}" in
-  --test) packages+=(chromium python3-pytest python3-scipy) ;;
+  --test) packages+=(chromium python3-pytest python3-scipy postgresql) ;;
   --bench) packages+=(libdart-dev libdart-external-ikfast-dev) ;;
   --fuzz) packages+=(clang libclang-rt-14-dev) ;;  # libFuzzer and the sanitizers' runtimes
+  --cluster) packages+=(slurm-wlm munge postgresql) ;;  # scripts/slurm_smoke.sh: a one-node Slurm and a PostgreSQL server
 esac
 
 missing=()

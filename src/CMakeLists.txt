@@ -18,6 +18,7 @@ add_subdirectory(grasp)
 add_subdirectory(shapes)
 add_subdirectory(io)
 add_subdirectory(report)
+add_subdirectory(store)
 add_subdirectory(cli)
 add_subdirectory(python)
 

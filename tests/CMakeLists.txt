@@ -23,11 +23,12 @@ add_executable(reuleaux_tests
   test_visibility.cpp
   test_scans.cpp
   test_html.cpp
+  test_store.cpp
 )
 find_package(nlohmann_json 3 REQUIRED)
 find_package(orocos_kdl REQUIRED)  # the independent implementation the kinematics are checked against
 target_include_directories(reuleaux_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(reuleaux_tests PRIVATE reuleaux_io reuleaux_report reuleaux_shapes reuleaux_robot reuleaux_kinematics_ipopt reuleaux_grasp_cgal reuleaux_grasp_ipopt ${orocos_kdl_LIBRARIES} nlohmann_json::nlohmann_json Catch2::Catch2 reuleaux_warnings
+target_link_libraries(reuleaux_tests PRIVATE reuleaux_io reuleaux_report reuleaux_shapes reuleaux_robot reuleaux_kinematics_ipopt reuleaux_grasp_cgal reuleaux_grasp_ipopt reuleaux_store ${orocos_kdl_LIBRARIES} nlohmann_json::nlohmann_json Catch2::Catch2 reuleaux_warnings
                       reuleaux_peer_covariance)
 add_dependencies(reuleaux_tests reuleaux)  # the end-to-end tests run the program
 target_include_directories(reuleaux_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -63,6 +64,18 @@ if(TARGET _reuleaux)
   else()
     message(STATUS "pytest or scipy missing for ${Python_EXECUTABLE}: the Python package is not tested (bash scripts/setup.sh --test)")
   endif()
+endif()
+
+# The results store under concurrent shards, a SIGKILL and a resume (tests/store), read back by
+# Python's sqlite3 and hashlib and by psql; the PostgreSQL half runs when a server is installed.
+execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest" RESULT_VARIABLE store_test_modules OUTPUT_QUIET ERROR_QUIET)
+if(store_test_modules EQUAL 0)
+  add_test(NAME "results store holds every file once after three shards and a SIGKILL in SQLite and PostgreSQL"
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/store)
+  set_tests_properties("results store holds every file once after three shards and a SIGKILL in SQLite and PostgreSQL" PROPERTIES
+                       ENVIRONMENT "REULEAUX_BIN=$<TARGET_FILE:reuleaux>;REULEAUX_SOURCE_DIR=${PROJECT_SOURCE_DIR}" TIMEOUT 900)
+else()
+  message(STATUS "pytest missing for ${Python_EXECUTABLE}: the results store's batch tests are not run (bash scripts/setup.sh --test)")
 endif()
 
 # The installed package, used by a separate project (tests/consumer): cmake --install into a

@@ -4,11 +4,16 @@
 
 #include "workers.hpp"
 
+#include <reuleaux/io/threads.hpp>
+#include <reuleaux/store/sha256.hpp>
+#include <reuleaux/store/store.hpp>
+
 #include <reuleaux/shapes/shapes.hpp>
 
 #include <reuleaux/report/format.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +22,7 @@
 #include <iostream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <thread>
 #include <unistd.h>
 
@@ -62,11 +68,6 @@ std::string file_key(const std::string& path) {
   return id.ok ? file_key(path, id.size, id.mtime) : path;
 }
 
-/// The file a result line names: `file_bytes` holds the exact bytes when the name is not UTF-8.
-std::string file_of(const json& j) {
-  return j.contains("file_bytes") ? percent_decoded(j["file_bytes"].get<std::string>()) : j["file"].get<std::string>();
-}
-
 /// Reads the JSON lines of an earlier run, dropping a torn last line (an interrupted write) so
 /// that appending keeps the file valid. Returns the keys of the files done.
 std::set<std::string> read_done(const std::string& out, bool retry_failed, std::map<std::string, json>& previous) {
@@ -95,13 +96,6 @@ std::set<std::string> read_done(const std::string& out, bool retry_failed, std::
     }
   }
   return done;
-}
-
-std::string csv_escape(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string o = "\"";
-  for (char c : s) o += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return o + "\"";
 }
 
 Eigen::Vector3d v3(const json& a) {
@@ -136,7 +130,104 @@ Symmetry symmetry_of(const json& s) {
   return y;
 }
 
+/// What the store holds of the files: those it has under the same path, size and modification
+/// time are done (`resumed`); those whose content it has under another path (moved, renamed or
+/// copied) get that analysis filed under their own path (`reused`); the rest are to be analysed,
+/// each distinct content once, the later copies filed when the first is done (`copies`).
+struct StorePlan {
+  std::vector<std::string> todo, todo_sha256;
+  std::multimap<std::string, std::string> copies;  ///< content hash → paths waiting for its analysis
+  std::size_t resumed = 0, reused = 0;
+};
+
+/// The summary a store's row gives without its JSON (class, ok, error), for the counts.
+json summary_of(const store::Row& r) {
+  json j = {{"file", r.file}, {"ok", r.ok}, {"error", r.error.empty() ? json(nullptr) : json(r.error)}};
+  if (r.ok) j["symmetry"] = {{"class", r.pair_class}};
+  return j;
+}
+
+StorePlan plan_with_store(store::Store& db, const std::vector<std::string>& files, bool retry_failed, std::map<std::string, json>& results) {
+  std::map<std::string, store::Row> known;  // by exact path
+  db.each("", false, [&](store::Row&& r) {
+    const std::string path = r.path();
+    known.emplace(path, std::move(r));
+  });
+  StorePlan plan;
+  std::vector<std::string> unknown;
+  std::vector<FileIdentity> ids;
+  for (const std::string& f : files) {
+    const FileIdentity id = file_identity(f);
+    const auto k = known.find(f);
+    if (id.ok && k != known.end() && k->second.size == id.size && k->second.mtime == id.mtime && (k->second.ok || !retry_failed)) {
+      ++plan.resumed;
+      results[f] = summary_of(k->second);
+    } else {
+      unknown.push_back(f);
+      ids.push_back(id);
+    }
+  }
+  // Hashing reads every new file once; the reading is shared by threads (none runs when the
+  // workers are forked).
+  std::vector<std::string> sha(unknown.size());
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> pool;
+  for (int t = 0; t < io::threads(); ++t)
+    pool.emplace_back([&] {
+      for (std::size_t i; (i = next++) < unknown.size();) sha[i] = store::sha256_of_file(unknown[i]).value_or("");
+    });
+  for (auto& t : pool) t.join();
+  std::set<std::string> in_this_run;
+  for (std::size_t i = 0; i < unknown.size(); ++i) {
+    const std::string& f = unknown[i];
+    if (sha[i].empty()) {  // unreadable: the analysis reports why
+      plan.todo.push_back(f), plan.todo_sha256.push_back("");
+    } else if (in_this_run.count(sha[i])) {
+      plan.copies.emplace(sha[i], f);
+    } else if (const auto r = db.by_hash(sha[i]); r && (r->ok || !retry_failed) && ids[i].ok) {
+      const store::Row copy = store::row_for_path(*r, f, ids[i].size, ids[i].mtime);
+      db.put(copy);
+      results[f] = json::parse(copy.json);
+      ++plan.reused;
+    } else {
+      in_this_run.insert(sha[i]);
+      plan.todo.push_back(f), plan.todo_sha256.push_back(sha[i]);
+    }
+  }
+  return plan;
+}
+
 }  // namespace
+
+static std::string csv_escape(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string o = "\"";
+  for (char c : s) o += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return o + "\"";
+}
+
+std::string file_of(const json& j) {
+  return j.contains("file_bytes") ? percent_decoded(j["file_bytes"].get<std::string>()) : j["file"].get<std::string>();
+}
+
+std::string csv_header() { return "file,ok,class,dof,axis_px,axis_py,axis_pz,axis_dx,axis_dy,axis_dz,pitch,radius,margin,grippable,error\n"; }
+
+std::string csv_line(const json& j) {
+  std::ostringstream csv;
+  csv << csv_escape(j.value("file", std::string())) << ',' << (j.value("ok", false) ? "true" : "false") << ',';
+  if (j.value("ok", false)) {
+    const json& s = j["symmetry"];
+    csv << s["class"].get<std::string>() << ',' << s["dof"].get<int>();
+    for (int k = 0; k < 3; ++k) csv << ',' << (s.contains("axis") ? std::to_string(s["axis"]["point"][k].get<double>()) : "");
+    for (int k = 0; k < 3; ++k) csv << ',' << (s.contains("axis") ? std::to_string(s["axis"]["direction"][k].get<double>()) : "");
+    csv << ',' << (s.contains("pitch") ? std::to_string(s["pitch"].get<double>()) : "") << ','
+        << (s.contains("radius") ? std::to_string(s["radius"].get<double>()) : "") << ',' << s["margin"].get<double>() << ','
+        << (j["grippable"].is_boolean() ? (j["grippable"].get<bool>() ? "true" : "false") : "") << ",\n";
+  } else {
+    csv << ",,,,,,,,,,,,," << csv_escape(j.value("error", std::string())) << '\n';
+  }
+  return csv.str();
+}
 
 std::string compare_with_label(const json& r, const json& label) {
   if (!r.value("ok", false)) return "failed: " + r.value("error", std::string("?"));
@@ -160,15 +251,42 @@ int run_batch(const BatchOptions& b, const io::PipelineOptions& options) {
   std::vector<std::string> missing;
   std::vector<std::string> files = collect(b.paths, missing);
 
+  if (b.shards > 1) {
+    std::vector<std::string> mine;
+    for (const auto& f : files)
+      if (store::shard_of(f, b.shards) == b.shard) mine.push_back(f);
+    files.swap(mine);
+  }
+
   std::map<std::string, json> previous;
   std::set<std::string> done;
   if (b.resume && !b.out.empty()) done = read_done(b.out, b.retry_failed, previous);
-  std::vector<std::string> todo;
+  std::unique_ptr<store::Store> db;
+  StorePlan plan;
   std::size_t skipped = 0;
-  for (const auto& f : files) {
-    if (done.count(file_key(f))) ++skipped;
-    else todo.push_back(f);
+  if (!b.db.empty()) {
+    try {
+      db = store::open(b.db, store::Access::write);
+      plan = plan_with_store(*db, files, b.retry_failed, previous);
+    } catch (const std::exception& e) {
+      std::cerr << "reuleaux batch: " << e.what() << "\n";
+      return 2;
+    }
+    skipped = plan.resumed + plan.reused;
+  } else {
+    for (const auto& f : files) {
+      if (done.count(file_key(f))) ++skipped;
+      else plan.todo.push_back(f);
+    }
   }
+  const std::vector<std::string>& todo = plan.todo;
+  // A resumed file from a store carries only its summary; what needs the whole object reads it.
+  auto full = [&](const std::string& file, const json& j) {
+    if (!db || j.contains("schema")) return j;
+    const auto r = db->by_path(file);
+    return r ? json::parse(r->json) : j;
+  };
+  std::string store_error;
 
   std::ofstream out;
   if (!b.out.empty()) {
@@ -202,10 +320,25 @@ int run_batch(const BatchOptions& b, const io::PipelineOptions& options) {
     if (out.is_open()) {
       out << line;
       out.flush();
-    } else {
+    } else if (!db) {
       std::cout << line << std::flush;
     }
     results[todo[i]] = j;
+    if (db && store_error.empty()) {
+      try {  // the row first, then its copies: a kill in between leaves them to the next run
+        const store::Row row = store::row_of(j, plan.todo_sha256[i]);
+        db->put(row);
+        const auto [from, to] = plan.copies.equal_range(plan.todo_sha256[i]);
+        for (auto c = from; c != to && !row.sha256.empty(); ++c) {
+          const FileIdentity id = file_identity(c->second);
+          const store::Row copy = store::row_for_path(row, c->second, id.size, id.mtime);
+          db->put(copy);
+          results[c->second] = json::parse(copy.json);
+        }
+      } catch (const std::exception& e) {
+        store_error = e.what();  // said once at the end; the workers' results still go to --out
+      }
+    }
     ++finished;
     if (b.quiet) return;
     const bool ok = j.value("ok", false);
@@ -226,7 +359,7 @@ int run_batch(const BatchOptions& b, const io::PipelineOptions& options) {
     std::vector<json> rows;
     std::vector<std::string> pages;
     for (const auto& [file, j] : results) {
-      rows.push_back(j);
+      rows.push_back(full(file, j));
       const std::string page = report::page_name(file);
       pages.push_back(fs::exists(fs::path(page_dir) / page) ? page : std::string());
     }
@@ -251,26 +384,17 @@ int run_batch(const BatchOptions& b, const io::PipelineOptions& options) {
   std::fprintf(stderr, "\n%-14s %5s\n", "class", "files");
   for (const auto& [c, n] : per_class) std::fprintf(stderr, "%-14s %5d\n", c.c_str(), n);
   std::fprintf(stderr, "%-14s %5d\n", "failed", failures);
-  std::fprintf(stderr, "%zu files (%zu analysed now, %zu resumed) in %.1f s with %d jobs\n", results.size(), todo.size(), skipped, secs, jobs);
+  if (db)
+    std::fprintf(stderr, "%zu files (%zu analysed now, %zu already in the store, %zu found there by content, %zu copies of files analysed now) in %.1f s with %d jobs\n",
+                 results.size(), todo.size(), plan.resumed, plan.reused, plan.copies.size(), secs, jobs);
+  else
+    std::fprintf(stderr, "%zu files (%zu analysed now, %zu resumed) in %.1f s with %d jobs\n", results.size(), todo.size(), skipped, secs, jobs);
   for (const auto& [f, e] : failed) std::fprintf(stderr, "  failed: %s\n", e.c_str());
 
   if (!b.csv.empty()) {
     std::ofstream csv(b.csv);
-    csv << "file,ok,class,dof,axis_px,axis_py,axis_pz,axis_dx,axis_dy,axis_dz,pitch,radius,margin,grippable,error\n";
-    for (const auto& [file, j] : results) {
-      csv << csv_escape(file) << ',' << (j.value("ok", false) ? "true" : "false") << ',';
-      if (j.value("ok", false)) {
-        const json& s = j["symmetry"];
-        csv << s["class"].get<std::string>() << ',' << s["dof"].get<int>();
-        for (int k = 0; k < 3; ++k) csv << ',' << (s.contains("axis") ? std::to_string(s["axis"]["point"][k].get<double>()) : "");
-        for (int k = 0; k < 3; ++k) csv << ',' << (s.contains("axis") ? std::to_string(s["axis"]["direction"][k].get<double>()) : "");
-        csv << ',' << (s.contains("pitch") ? std::to_string(s["pitch"].get<double>()) : "") << ','
-            << (s.contains("radius") ? std::to_string(s["radius"].get<double>()) : "") << ',' << s["margin"].get<double>() << ','
-            << (j["grippable"].is_boolean() ? (j["grippable"].get<bool>() ? "true" : "false") : "") << ",\n";
-      } else {
-        csv << ",,,,,,,,,,,,," << csv_escape(j.value("error", std::string())) << '\n';
-      }
-    }
+    csv << csv_header();
+    for (const auto& [file, j] : results) csv << csv_line(full(file, j));
   }
 
   if (!b.labels.empty()) {
@@ -289,11 +413,15 @@ int run_batch(const BatchOptions& b, const io::PipelineOptions& options) {
       const std::string rel = fs::relative(file, base).generic_string();
       if (!labels.contains(rel)) continue;
       ++compared;
-      const std::string diff = compare_with_label(j, labels[rel]);
+      const std::string diff = compare_with_label(full(file, j), labels[rel]);
       if (diff.empty()) ++agree;
       else std::fprintf(stderr, "  disagrees: %s: %s\n", rel.c_str(), diff.c_str());
     }
     std::fprintf(stderr, "%d of %d labelled files agree with the ground truth\n", agree, compared);
+  }
+  if (!store_error.empty()) {
+    std::cerr << "reuleaux batch: the store stopped taking results: " << store_error << "\n";
+    return 2;
   }
   // Disagreements with the labels are reported above; the exit status speaks of failures only.
   return failures > 0 ? 1 : 0;

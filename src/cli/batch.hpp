@@ -17,6 +17,8 @@ struct BatchOptions {
   std::string csv;     ///< summary CSV, written at the end
   std::string labels;  ///< ground truth to compare with (meshes/labels.json format)
   std::string html;    ///< index page; each part's page is written beside it
+  std::string db;      ///< results store (SQLite file or postgresql:// address); resumes by content
+  unsigned shard = 0, shards = 1;  ///< --shard I/N: only the files of shard I of N
   int jobs = 0;
   bool resume = false;
   bool retry_failed = false;  ///< with resume: analyse again the files whose earlier line failed
@@ -26,6 +28,14 @@ struct BatchOptions {
 
 /// Exit status: 0 all succeeded, 1 some failed; label disagreements are reported, not counted.
 int run_batch(const BatchOptions& batch, const io::PipelineOptions& options);
+
+/// The CSV summary (`batch --csv`, `query --csv`): the header line, and one line per result
+/// object (schema reuleaux/analysis-1), each ending in a newline.
+std::string csv_header();
+std::string csv_line(const nlohmann::json& result);
+
+/// The path a result object names (its exact bytes when the name is not UTF-8).
+std::string file_of(const nlohmann::json& result);
 
 /// Compares a result object (schema reuleaux/analysis-1) with one label; empty when they agree,
 /// else what differs.

@@ -4,16 +4,19 @@
 #include "grasp_command.hpp"
 #include "joints_command.hpp"
 #include "kinematics_commands.hpp"
+#include "store_commands.hpp"
 #include "visibility_command.hpp"
 
 #include <reuleaux/report/format.hpp>
 #include <reuleaux/report/html.hpp>
 #include <reuleaux/report/report.hpp>
+#include <reuleaux/store/store.hpp>
 
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
 #include <iostream>
+#include <tuple>
 #include <unistd.h>
 
 using namespace reuleaux;
@@ -30,7 +33,8 @@ int main(int argc, char** argv) {
              "  reuleaux fk tests/data/ur5.urdf --q 0,-1.57,1.57,0,0,0\n"
              "  reuleaux ik tests/data/ur5.urdf --pose 0.4,0.1,0.3,0,1,0,0 --json\n"
              "  reuleaux joints bushing.stl pin.stl --chain hinge.json\n"
-             "  reuleaux visibility box.stl --view 0,0,5 --plan 3\n\n"
+             "  reuleaux visibility box.stl --view 0,0,5 --plan 3\n"
+             "  reuleaux batch scans/ --db results.sqlite && reuleaux query results.sqlite --where \"class = 'helical'\"\n\n"
              "Lengths are in the file's own units; angles in radians unless named in degrees.");
 
   io::PipelineOptions analyze_options, batch_options;
@@ -79,6 +83,14 @@ int main(int argc, char** argv) {
   batch->add_option("--html", bopt.html,
                     "Write an index page here (every file, sortable and filterable by class, grippable, margin, pitch) and each "
                     "part's own page beside it (a 3D view with its axes, motions and spectrum; they open offline)");
+  batch->add_option("--db", bopt.db,
+                    "Write each result into this store as it finishes: an SQLite file (created when missing; several processes of "
+                    "one machine may write it at once) or a postgresql://user@host/database address. Files the store holds "
+                    "already are not analysed again: same path, size and time, or the same content (SHA-256) under another name");
+  std::string shard;
+  batch->add_option("--shard", shard,
+                    "I/N: analyse only shard I (0 … N-1) of N, a split of the files by a hash of their path that is the same on "
+                    "every machine (for job arrays: --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT)");
   batch->add_flag("--quiet", bopt.quiet, "No progress on standard error");
   cli::add_pipeline_options(batch, batch_options);
   batch->footer("Each file is analysed in a worker process of its own: a file that crashes, hangs or runs out of memory is\n"
@@ -86,6 +98,7 @@ int main(int argc, char** argv) {
                 "Examples:\n  reuleaux batch scans/ --out results.jsonl --csv summary.csv\n"
                 "  reuleaux batch scans/ --out results.jsonl --resume   # after an interruption\n"
                 "  reuleaux batch meshes/ --labels meshes/labels.json\n"
+                "  reuleaux batch scans/ --db results.sqlite --shard 0/4   # then: reuleaux query results.sqlite --where …\n"
                 "Exit status: 0 when all files succeeded, 1 when some failed, 2 for usage errors (disagreements with --labels are\nreported, not counted as failures).");
 
   cli::RobotOptions fk_opt, ik_opt;
@@ -97,6 +110,8 @@ int main(int argc, char** argv) {
   cli::add_joints(app, joints_opt);
   cli::VisibilityCommandOptions visibility_opt;
   cli::add_visibility(app, visibility_opt);
+  cli::StoreCommandOptions query_opt, export_opt, merge_opt;
+  cli::add_store_commands(app, query_opt, export_opt, merge_opt);
 
   try {
     app.parse(argc, argv);
@@ -110,6 +125,9 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("grasp")) return cli::run_grasp(grasp_opt);
   if (app.got_subcommand("joints")) return cli::run_joints(joints_opt);
   if (app.got_subcommand("visibility")) return cli::run_visibility(visibility_opt);
+  if (app.got_subcommand("query")) return cli::run_query(query_opt);
+  if (app.got_subcommand("export")) return cli::run_export(export_opt);
+  if (app.got_subcommand("merge")) return cli::run_merge(merge_opt);
   if (analyze->parsed()) {
     int status = 0;
     if (!patch_labels.empty()) analyze_options.patches = true;
@@ -139,5 +157,11 @@ int main(int argc, char** argv) {
     }
     return status;
   }
+  if (!shard.empty()) try {
+      std::tie(bopt.shard, bopt.shards) = store::parse_shard(shard);
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "reuleaux batch: " << e.what() << "\n";
+      return 2;
+    }
   return cli::run_batch(bopt, batch_options);
 }

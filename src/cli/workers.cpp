@@ -15,6 +15,7 @@
 #include <cstring>
 #include <poll.h>
 #include <sstream>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <thread>
@@ -155,9 +156,14 @@ void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerL
     int to[2], from[2];
     if (pipe(to) != 0 || pipe(from) != 0) throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
     std::fflush(nullptr);  // nothing buffered in the parent may be written twice
+    const pid_t parent = getpid();
     const pid_t pid = fork();
     if (pid < 0) throw std::runtime_error(std::string("cannot start a worker: ") + std::strerror(errno));
     if (pid == 0) {
+      // A batch killed from outside (SIGKILL, a job's time limit) takes its workers along: a
+      // worker stuck in a file must not outlive it, holding a core and the store.
+      prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (getppid() != parent) _exit(0);  // the parent died before the line above
       close(to[1]), close(from[0]);
       for (const Worker& o : workers)
         if (o.pid > 0) close(o.to), close(o.from);

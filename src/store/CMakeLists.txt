@@ -1,0 +1,16 @@
+# store: the results table, in SQLite (always) or PostgreSQL (when libpq is found); each
+# database library stays in its own file behind store.hpp.
+find_package(nlohmann_json 3 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBPQ IMPORTED_TARGET libpq)
+add_library(reuleaux_store STATIC store.cpp sha256.cpp sqlite_store.cpp)
+target_link_libraries(reuleaux_store PUBLIC reuleaux_lie nlohmann_json::nlohmann_json PRIVATE reuleaux_report SQLite::SQLite3 reuleaux_warnings)
+if(LIBPQ_FOUND)
+  target_sources(reuleaux_store PRIVATE postgres_store.cpp)
+  target_link_libraries(reuleaux_store PRIVATE PkgConfig::LIBPQ)
+  target_compile_definitions(reuleaux_store PUBLIC REULEAUX_HAVE_POSTGRES=1)
+else()
+  message(STATUS "libpq not found: stores are SQLite only (install libpq-dev for postgresql://)")
+  target_sources(reuleaux_store PRIVATE no_postgres.cpp)
+endif()
