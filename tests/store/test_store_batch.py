@@ -176,13 +176,19 @@ def test_copies_moves_and_renames_are_found_by_content(tmp_path):
     box = PARTS / "box.off"
     for name in ("a.off", "b.off", "c.off"):
         shutil.copy(box, parts / name)
+    odd = os.path.join(os.fsencode(parts), b"caf\xe9.off")  # Latin-1, not UTF-8
+    shutil.copy(box, odd)
     shutil.copy(PARTS / "thread.obj", parts / "thread.obj")
     db = str(tmp_path / "results.sqlite")
     first = subprocess.run([BIN, "batch", str(parts), "--db", db], capture_output=True, text=True)
     assert first.returncode == 0, first.stderr
-    assert "2 analysed now, 0 already in the store, 0 found there by content, 2 copies" in first.stderr
+    assert "2 analysed now, 0 already in the store, 0 found there by content, 3 copies" in first.stderr
     rows = {Path(r[0]).name: json.loads(r[4]) for r in sqlite_rows(db)}
-    assert sorted(rows) == ["a.off", "b.off", "c.off", "thread.obj"]
+    assert sorted(rows) == ["a.off", "b.off", "c.off", "caf\ufffd.off", "thread.obj"]
+    # The name that is not UTF-8 is kept exactly, percent-encoded, in the column and the object.
+    with sqlite3.connect(db) as c:
+        (file_bytes,) = c.execute("select file_bytes from results where file_bytes != ''").fetchone()
+    assert file_bytes.endswith("caf%E9.off") and rows["caf\ufffd.off"]["file_bytes"] == file_bytes
     # One analysis of the box, filed three times: the copies carry its very timing.
     assert rows["a.off"]["timing_ms"] == rows["b.off"]["timing_ms"] == rows["c.off"]["timing_ms"]
     assert rows["b.off"]["file"] == str(parts / "b.off")
@@ -192,7 +198,7 @@ def test_copies_moves_and_renames_are_found_by_content(tmp_path):
     shutil.copy(box, parts / "sub" / "late_copy.off")
     again = subprocess.run([BIN, "batch", str(parts), "--db", db], capture_output=True, text=True)
     assert again.returncode == 0, again.stderr
-    assert "0 analysed now, 3 already in the store, 2 found there by content" in again.stderr
+    assert "0 analysed now, 4 already in the store, 2 found there by content" in again.stderr
     rows = {Path(r[0]).name: json.loads(r[4]) for r in sqlite_rows(db)}
     assert rows["moved.obj"]["symmetry"] == rows["thread.obj"]["symmetry"]
     assert rows["late_copy.off"]["file"] == str(parts / "sub" / "late_copy.off")
