@@ -90,6 +90,79 @@ TEST_CASE("log at exactly pi returns an angle of pi about the right axis", "[lie
   }
 }
 
+TEST_CASE("the rotation log equals the quaternion route, Shepperd's pivot and one atan2, at every angle", "[lie]") {
+  // An independent computation of the same logarithm: the unit quaternion (w, q) of R and
+  // ω = 2 atan2(|q|, w) q / |q|; and the V⁻¹ coefficient (1 − (θ/2) cot(θ/2))/θ² from θ directly.
+  Rng rng(41);
+  double worst_omega = 0, worst_coefficient = 0;
+  for (int i = 0; i < kSamples; ++i) {
+    const double angle = test_angle(rng, i);
+    const SO3<double> R = exp(Vec3(rng.unit() * angle));
+    const Eigen::Vector4d q = quaternion(R);
+    const double n = q.tail<3>().norm();
+    const Vec3 expected = n > 0 ? Vec3(2 * std::atan2(n, q(0)) / n * q.tail<3>()) : Vec3::Zero();
+    const auto got = detail::rotation_log(R.R);
+    worst_omega = std::max(worst_omega, max_abs(got.omega - expected));
+    const double theta = expected.norm();
+    if (theta > 0.1) {  // the closed form itself cancels below, to ε/θ² relative
+      const double k = (1 - 0.5 * theta / std::tan(0.5 * theta)) / (theta * theta);
+      worst_coefficient = std::max(worst_coefficient, std::abs(got.v_coefficient - k) / k);
+    } else {  // its Taylor series, from x cot x = 1 − x²/3 − x⁴/45 − 2x⁶/945 − x⁸/4725 − … at x = θ/2
+      const double t2 = theta * theta;
+      const double k = 1.0 / 12 + t2 / 720 + t2 * t2 / 30240 + t2 * t2 * t2 / 1209600;
+      worst_coefficient = std::max(worst_coefficient, std::abs(got.v_coefficient - k) / k);
+    }
+  }
+  CHECK(worst_omega < 1e-14);
+  INFO("worst relative error of the V⁻¹ coefficient " << worst_coefficient);
+  CHECK(worst_coefficient < 1e-12);
+  // Exactly π about each coordinate axis and the identity.
+  for (int a = 0; a < 3; ++a) {
+    const Vec3 w = detail::rotation_log(exp(Vec3(Vec3::Unit(a) * M_PI)).R).omega;
+    CHECK(std::abs(std::abs(w(a)) - M_PI) < 1e-15);
+  }
+  CHECK(detail::rotation_log(Matrix3<double>(Matrix3<double>::Identity())).omega.norm() == 0);
+  CHECK(detail::rotation_log(Matrix3<double>(Matrix3<double>::Identity())).v_coefficient == 1.0 / 12);
+}
+
+TEST_CASE("sin_cos agrees with the library's sin and cos, near every quadrant's edge too", "[lie]") {
+  Rng rng(43);
+  double worst = 0;
+  auto check = [&](double x) {
+    double s, c;
+    detail::sin_cos(x, s, c);
+    worst = std::max({worst, std::abs(s - std::sin(x)), std::abs(c - std::cos(x))});
+  };
+  for (int i = 0; i < 200000; ++i) check(rng.uniform(-50, 50));
+  for (int i = 0; i < 20000; ++i) check(rng.uniform(-1e5, 1e5));
+  for (int k = -2000; k <= 2000; ++k)  // the reduction's hardest inputs: next to multiples of π/2
+    for (double d : {0.0, 1e-300, 1e-16, -1e-16, 1e-9, -1e-9, 1e-3}) check(k * M_PI_2 + d);
+  for (double x : {0.0, -0.0, 1e-310, M_PI_4, -M_PI_4, 99999.9999, -99999.9999, 1e5, 3e7, 1e300}) check(x);
+  CHECK(worst < 2.5e-16);
+  double s, c;
+  detail::sin_cos(-0.0, s, c);
+  CHECK(std::signbit(s));
+  detail::sin_cos(std::nan(""), s, c);
+  CHECK((std::isnan(s) && std::isnan(c)));
+  detail::sin_cos(std::numeric_limits<double>::infinity(), s, c);
+  CHECK((std::isnan(s) && std::isnan(c)));
+}
+
+TEST_CASE("exp_unit_screw is exp(q S) for revolute, helical and prismatic joint screws", "[lie]") {
+  Rng rng(44);
+  double worst = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Vec3 axis = rng.unit(), point(rng.normal(), rng.normal(), rng.normal());
+    const int kind = i % 3;
+    const Twist<double> S = kind == 0   ? Twist<double>::rotation(axis, point)
+                            : kind == 1 ? Twist<double>::screw(axis, point, rng.normal())
+                                        : Twist<double>::translation(axis);
+    const double q = i < 100 ? (i - 50) * 1e-9 : rng.uniform(-10, 10);
+    worst = std::max(worst, max_abs(exp_unit_screw(S, q).matrix() - exp(S * q).matrix()) / (1 + std::abs(q) * S.v().norm()));
+  }
+  CHECK(worst < 1e-14);
+}
+
 TEST_CASE("the float instantiation is accurate to float precision", "[lie]") {
   Rng rng(5);
   float worst = 0;

@@ -33,6 +33,13 @@ Eigen::VectorXd damped_solve(const Jac& A, const Vector6<double>& e, double lamb
   return H.ldlt().solve(A.transpose() * e);
 }
 
+/// e^{q S} of a joint: by the unit-screw form when S has a unit or zero ω, as every joint the
+/// constructors and the robot readers make has, else by the general exponential.
+SE3<double> joint_motion(const Joint& joint, double q) {
+  const double w2 = joint.screw.omega().squaredNorm();
+  return w2 == 0 || std::abs(w2 - 1) < 1e-12 ? exp_unit_screw(joint.screw, q) : exp(joint.screw * q);
+}
+
 }  // namespace
 
 Joint Joint::revolute(const std::string& name, const Eigen::Vector3d& axis, const Eigen::Vector3d& point) {
@@ -72,8 +79,9 @@ void Chain::add_planar(const std::string& name, const Eigen::Vector3d& normal, c
 }
 
 SE3<double> forward_kinematics(const Chain& chain, const Eigen::VectorXd& q) {
-  SE3<double> K;
-  for (std::size_t i = 0; i < chain.dof(); ++i) K = K * exp(chain.joints[i].screw * q(Eigen::Index(i)));
+  if (chain.dof() == 0) return chain.home;
+  SE3<double> K = joint_motion(chain.joints[0], q(0));  // no product with the identity
+  for (std::size_t i = 1; i < chain.dof(); ++i) K = K * joint_motion(chain.joints[i], q(Eigen::Index(i)));
   return K * chain.home;
 }
 
@@ -86,10 +94,12 @@ SE3<double> forward_kinematics_body(const Chain& chain, const Eigen::VectorXd& q
 
 SE3<double> forward_kinematics(const Chain& chain, const Eigen::VectorXd& q, Jac& J) {
   J.resize(6, Eigen::Index(chain.dof()));
-  SE3<double> K;
-  for (std::size_t i = 0; i < chain.dof(); ++i) {
+  if (chain.dof() == 0) return chain.home;
+  J.col(0) = chain.joints[0].screw.coeffs;  // the first joint's screw is where the home pose put it
+  SE3<double> K = joint_motion(chain.joints[0], q(0));
+  for (std::size_t i = 1; i < chain.dof(); ++i) {
     J.col(Eigen::Index(i)) = transform(K, chain.joints[i].screw).coeffs;  // Ad(e^{q₁S₁}⋯e^{qᵢ₋₁Sᵢ₋₁}) Sᵢ
-    K = K * exp(chain.joints[i].screw * q(Eigen::Index(i)));
+    K = K * joint_motion(chain.joints[i], q(Eigen::Index(i)));
   }
   return K * chain.home;
 }

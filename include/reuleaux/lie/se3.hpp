@@ -125,42 +125,36 @@ template <class S> inline SE3<S> exp(const Twist<S>& s) {
   const Vector3<S> v = s.v();
   const S t2 = w.squaredNorm();
   const auto k = detail::exp_coefficients(std::sqrt(t2));
-  // [ω]² = ω ωᵀ − θ² I, so R = (1 − bθ²) I + a[ω] + b ωωᵀ and [ω]² v = ω (ω·v) − θ² v:
-  // no 3×3 products.
+  // [ω]² v = ω (ω·v) − θ² v: no 3×3 products, in t as in R (detail::rodrigues).
   const S wv = w.dot(v);
   const Vector3<S> wxv = w.cross(v);
-  Matrix3<S> R = (k.b * w) * w.transpose();
-  R.diagonal().array() += S(1) - k.b * t2;
-  R(0, 1) -= k.a * w(2), R(1, 0) += k.a * w(2);
-  R(0, 2) += k.a * w(1), R(2, 0) -= k.a * w(1);
-  R(1, 2) -= k.a * w(0), R(2, 1) += k.a * w(0);
-  return SE3<S>(R, Vector3<S>((S(1) - k.c * t2) * v + k.b * wxv + (k.c * wv) * w));
+  return SE3<S>(detail::rodrigues(w, t2, k.a, k.b), Vector3<S>((S(1) - k.c * t2) * v + k.b * wxv + (k.c * wv) * w));
+}
+
+/// e^{q S} for a joint's screw S = (ω, v) with |ω| = 1 (revolute, helical) or ω = 0
+/// (prismatic), in the product-of-exponentials form of Murray, Li and Sastry (1994), eq. 2.36:
+/// R = I + sin q [ω] + (1 − cos q) [ω]², t = (I − R)(ω × v) + ω (ω·v) q; for ω = 0, (I, q v).
+/// The same motion as exp(q S), with one sine and cosine (detail::sin_cos) and no division or
+/// square root.
+/// Precondition: |ω| = 1 to rounding, or ω = 0 (Twist::rotation, ::screw, ::translation).
+template <class S> inline SE3<S> exp_unit_screw(const Twist<S>& screw, S q) {
+  const Vector3<S> w = screw.omega();
+  const Vector3<S> v = screw.v();
+  if (w.squaredNorm() < S(0.5)) return SE3<S>(Matrix3<S>::Identity(), Vector3<S>(q * v));
+  S s, c;
+  detail::sin_cos(q, s, c);
+  const Matrix3<S> R = detail::rodrigues(w, S(1), s, S(1) - c);
+  const Vector3<S> wxv = w.cross(v);
+  return SE3<S>(R, Vector3<S>(wxv - R * wxv + (w.dot(v) * q) * w));
 }
 
 /// log: SE(3) → se(3), with θ = |ω| ∈ [0, π]. v = V⁻¹ t, where
-/// V⁻¹ = I − ½[ω] + ((1 − (θ/2) cot(θ/2)) / θ²) [ω]²; the coefficient → 1/12 as θ → 0 and is
-/// regular up to θ = π (it equals 1/π² there), so only small θ needs a series.
+/// V⁻¹ = I − ½[ω] + ((1 − (θ/2) cot(θ/2)) / θ²) [ω]² (detail::rotation_log gives ω and the
+/// coefficient).
 template <class S> inline Twist<S> log(const SE3<S>& g) {
-  using std::atan2;
-  // From the quaternion (cos θ/2, sin θ/2 · axis): θ by one atan2, and cot(θ/2) = q_w / |q_v|
-  // for the coefficient of V⁻¹, so no further trigonometry.
-  const Eigen::Matrix<S, 4, 1> q = quaternion(g.rotation());
-  const Vector3<S> qv = q.template tail<3>();
-  const S n = qv.norm(), qw = q(0);
-  S scale, c;
-  if (n < detail::small_angle<S>()) {
-    const S r2 = n * n / (qw * qw);
-    scale = S(2) / qw * (S(1) - r2 / S(3) + r2 * r2 / S(5));
-    const S t2 = scale * scale * n * n;
-    c = S(1) / S(12) + t2 / S(720) + t2 * t2 / S(30240);
-  } else {
-    const S theta = S(2) * atan2(n, qw);
-    scale = theta / n;
-    c = (S(1) - S(0.5) * theta * qw / n) / (theta * theta);
-  }
-  const Vector3<S> w = scale * qv;
-  const Vector3<S> wt = w.cross(g.t);
-  return Twist<S>(w, Vector3<S>(g.t - S(0.5) * wt + c * w.cross(wt)));
+  const auto r = detail::rotation_log(g.R);
+  const Vector3<S> wt = r.omega.cross(g.t);
+  return Twist<S>(r.omega, Vector3<S>(g.t - S(0.5) * wt + r.v_coefficient * r.omega.cross(wt)));
 }
 
 /// Ad(g) acting on twists (ω first): [[R, 0], [[t]× R, R]]. Ad(g) s is the twist s seen after
