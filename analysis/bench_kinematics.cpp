@@ -75,7 +75,8 @@ int main(int argc, char** argv) {
   const int samples = argc > 1 ? std::atoi(argv[1]) : 10000;
   std::printf("| arm | operation | reuleaux (µs) | KDL (µs) | ratio KDL / reuleaux |\n|---|---|---|---|---|\n");
   std::vector<std::pair<std::string, std::string>> arms = {{"UR5", "tests/data/ur5.urdf"}, {"iiwa14", "tests/data/iiwa14.urdf"}};
-  std::vector<std::tuple<std::string, Summary, Summary>> ik_rows;
+  std::vector<std::tuple<std::string, Summary, Summary, Summary>> ik_rows;
+  std::vector<double> table_ms;
   std::vector<std::pair<std::string, Summary>> ipopt_rows;
   for (const auto& [name, file] : arms) {
     const Chain chain = io::read_robot(file);
@@ -135,7 +136,12 @@ int main(int argc, char** argv) {
 
     // IK, TRAC-IK's protocol.
     const Eigen::VectorXd mid = 0.5 * (lo + hi);
-    Summary ours, kdl;
+    Summary ours, tabled, kdl;
+    // The seed table is built from a random stream of its own, not the goals' (seed 7): no
+    // goal's configuration is in it. Its cost is paid once per chain and reported.
+    const auto tb = Clock::now();
+    const IkSeedTable table = make_seed_table(chain, 4096, 20261217);
+    table_ms.push_back(us(tb, Clock::now()) / 1000);
     IkOptions opt;
     opt.max_residual = 1e-5;
     opt.timeout_ms = 5;
@@ -151,6 +157,14 @@ int main(int argc, char** argv) {
       ours.t.push_back(us(a, b));
       ++ours.n;
       if (r.success) ++ours.solved;
+      IkOptions with_table = opt;
+      with_table.table = &table;
+      a = Clock::now();
+      const IkResult rt = ik_newton(chain, goal, mid, with_table);
+      b = Clock::now();
+      tabled.t.push_back(us(a, b));
+      ++tabled.n;
+      if (rt.success) ++tabled.solved;
       kq.data = q;
       fk.JntToCart(kq, f);
       a = Clock::now();
@@ -160,7 +174,7 @@ int main(int argc, char** argv) {
       ++kdl.n;
       if (rc >= 0) ++kdl.solved;
     }
-    ik_rows.emplace_back(name, ours, kdl);
+    ik_rows.emplace_back(name, ours, tabled, kdl);
     // Ipopt on the first 200 goals (it is an NLP solver, not meant for 5 ms budgets).
     Summary nlp;
     for (int i = 0; i < std::min(samples, 200); ++i) {
@@ -175,8 +189,12 @@ int main(int argc, char** argv) {
   }
   std::printf("\nIK, %d random reachable poses per arm, mid-limit seed, tolerance 1e-5, 5 ms budget (ours)\n\n"
               "| arm | solver | success | mean (ms) | median (ms) | p95 (ms) |\n|---|---|---|---|---|---|\n", samples);
-  for (const auto& [arm, ours, kdl] : ik_rows) {
+  for (std::size_t a = 0; a < ik_rows.size(); ++a) {
+    const auto& [arm, ours, tabled, kdl] = ik_rows[a];
     print(arm.c_str(), "reuleaux ik_newton (DLS, exact dexp⁻¹ error Jacobian, restarts)", ours);
+    char label[160];
+    std::snprintf(label, sizeof label, "reuleaux ik_newton, then the 8 nearest of a 4096-pose seed table (built once: %.1f ms)", table_ms[a]);
+    print(arm.c_str(), label, tabled);
     print(arm.c_str(), "KDL ChainIkSolverPos_NR_JL (100 iterations, no restarts)", kdl);
   }
   for (const auto& [arm, nlp] : ipopt_rows) print(arm.c_str(), "reuleaux ik_ipopt (first 200 goals)", nlp);

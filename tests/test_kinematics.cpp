@@ -138,6 +138,59 @@ TEST_CASE("IK reaches random reachable poses of UR5 and iiwa14 within the limits
   }
 }
 
+TEST_CASE("an IK seed table finds its nearest poses and seeds solutions that KDL's FK confirms", "[kinematics][ik]") {
+  Rng rng(54);
+  for (const Arm* arm : {&kUR5, &kIiwa}) {
+    const Chain chain = io::read_urdf(kData + arm->urdf);
+    const IkSeedTable table = make_seed_table(chain, 4096, 99);
+    REQUIRE(table.size() == 4096);
+    // The nearest entries, against a brute force over the same metric written from the rotation
+    // angle between the poses: 1 − cos²(θ/2) = sin²(θ/2).
+    for (int t = 0; t < 20; ++t) {
+      const SE3<double> goal = forward_kinematics(chain, random_q(chain, rng));
+      std::vector<std::pair<double, std::size_t>> brute;
+      for (std::size_t j = 0; j < table.size(); ++j) {
+        const SE3<double> T = forward_kinematics(chain, table.q[j]);
+        const double half = 0.5 * log(SO3<double>(Matrix3<double>(goal.R.transpose() * T.R))).norm();
+        brute.emplace_back((T.t - goal.t).squaredNorm() / (table.length_scale * table.length_scale) + std::sin(half) * std::sin(half), j);
+      }
+      std::sort(brute.begin(), brute.end());
+      const std::vector<std::size_t> near = nearest_seeds(table, goal, 5);
+      REQUIRE(near.size() == 5);
+      for (std::size_t k = 0; k < 5; ++k) CHECK(near[k] == brute[k].second);
+    }
+    // A goal that is an entry's own pose finds that entry first.
+    CHECK(nearest_seeds(table, forward_kinematics(chain, table.q[321]), 1).front() == 321);
+
+    // IK with the table: every success is the goal by KDL's own FK, within the limits.
+    KDL::Chain kc = kdl_chain(*arm);
+    KDL::ChainFkSolverPos_recursive kdl_fk(kc);
+    IkOptions opt;
+    opt.timeout_ms = 0;
+    opt.table = &table;
+    opt.restarts = 0;  // the seed and the table's starts only
+    int solved = 0;
+    const int trials = 200;
+    for (int t = 0; t < trials; ++t) {
+      const SE3<double> goal = forward_kinematics(chain, random_q(chain, rng));
+      const IkResult r = ik_newton(chain, goal, middle_of_limits(chain), opt);
+      if (!r.success) continue;
+      ++solved;
+      KDL::JntArray kq(kc.getNrOfJoints());
+      kq.data = r.q;
+      KDL::Frame f;
+      kdl_fk.JntToCart(kq, f);
+      for (int i = 0; i < 3; ++i) {
+        CHECK(std::abs(f.p(i) - goal.t(i)) < 1e-5);
+        for (int j = 0; j < 3; ++j) CHECK(std::abs(f.M(i, j) - goal.R(i, j)) < 1e-5);
+      }
+      for (std::size_t i = 0; i < chain.dof(); ++i) CHECK((r.q(Eigen::Index(i)) >= chain.joints[i].lower && r.q(Eigen::Index(i)) <= chain.joints[i].upper));
+    }
+    INFO(arm->urdf << ": " << solved << " of " << trials << " from the seed and 8 table entries, no random restart");
+    CHECK(solved >= trials * 97 / 100);
+  }
+}
+
 TEST_CASE("a helical joint: the screw press of tests/data, derived by hand", "[kinematics]") {
   const Chain chain = io::read_chain_json(kData + "helical_press.json");
   REQUIRE(chain.dof() == 2);

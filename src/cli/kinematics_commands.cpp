@@ -119,6 +119,7 @@ int run_ik(const RobotOptions& o) {
     opt.max_residual = o.max_residual;
     opt.timeout_ms = o.timeout_ms;
     opt.seed_weight = o.seed_weight;
+    opt.table_on_failure = true;
     const IkResult r = o.method == "ode"     ? ik_screw_path(chain, goal, seed, opt)
                        : o.method == "ipopt" ? ik_ipopt(chain, goal, seed, opt)
                                              : ik_newton(chain, goal, seed, opt);

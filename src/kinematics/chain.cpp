@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/SVD>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -166,9 +167,16 @@ bool newton_run(const Chain& chain, const SE3<double>& goal, Eigen::VectorXd& q,
   Twist<double> e = pose_error(goal, T);
   residual = e.coeffs.norm();
   double lambda = opt.damping;
+  double residual_10_ago = residual;
   for (int it = 0; it < opt.max_iterations; ++it) {
     if (residual < opt.max_residual) return true;
     if (timed && std::chrono::steady_clock::now() > deadline) return false;
+    // Newton near a solution converges quadratically; a run that has not halved its residual in
+    // ten iterations is crawling along a singular or limit-bound path: another start pays better.
+    if (it % 10 == 0 && it > 0) {
+      if (residual > 0.5 * residual_10_ago) return false;
+      residual_10_ago = residual;
+    }
     ++iterations;
     // de/dq = −dexp(−e)⁻¹ J: the exact derivative of the logarithmic error.
     d.error_jacobian.noalias() = dexp_right_inverse(e) * d.jacobian;
@@ -212,6 +220,41 @@ Eigen::VectorXd random_configuration(const Chain& chain, std::mt19937& rng) {
   return q;
 }
 
+IkSeedTable make_seed_table(const Chain& chain, std::size_t count, unsigned seed) {
+  IkSeedTable t;
+  std::mt19937 rng(seed);
+  t.pose.resize(7, Eigen::Index(count));
+  for (std::size_t j = 0; j < count; ++j) {
+    t.q.push_back(random_configuration(chain, rng));
+    const SE3<double> T = forward_kinematics(chain, t.q.back());
+    t.pose.col(Eigen::Index(j)) << T.t, quaternion(T.rotation());
+  }
+  if (count > 0) {
+    const Eigen::Vector3d mean = t.pose.topRows<3>().rowwise().mean();
+    t.length_scale = std::sqrt((t.pose.topRows<3>().colwise() - mean).squaredNorm() / double(count));
+    if (!(t.length_scale > 0)) t.length_scale = 1;
+  }
+  return t;
+}
+
+std::vector<std::size_t> nearest_seeds(const IkSeedTable& table, const SE3<double>& goal, std::size_t k) {
+  const Eigen::Vector4d qg = quaternion(goal.rotation());
+  const double inv_l2 = 1 / (table.length_scale * table.length_scale);
+  const Eigen::Index n = Eigen::Index(table.size());
+  Eigen::VectorXd d(n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const auto c = table.pose.col(j);
+    const double dot = qg(0) * c(3) + qg(1) * c(4) + qg(2) * c(5) + qg(3) * c(6);
+    d(j) = (c.head<3>() - goal.t).squaredNorm() * inv_l2 + (1 - dot * dot);
+  }
+  std::vector<std::size_t> order(static_cast<std::size_t>(n));
+  for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
+  k = std::min(k, order.size());
+  std::partial_sort(order.begin(), order.begin() + long(k), order.end(), [&](std::size_t a, std::size_t b) { return d(Eigen::Index(a)) < d(Eigen::Index(b)); });
+  order.resize(k);
+  return order;
+}
+
 IkResult ik_newton(const Chain& chain, const SE3<double>& goal, const Eigen::VectorXd& seed, const IkOptions& opt) {
   const auto start = std::chrono::steady_clock::now();
   const bool timed = opt.timeout_ms > 0;
@@ -222,8 +265,14 @@ IkResult ik_newton(const Chain& chain, const SE3<double>& goal, const Eigen::Vec
   Eigen::VectorXd best = clamp_to_limits(chain, seed);
   double best_res = std::numeric_limits<double>::infinity();
   ChainData data(chain);
-  for (int attempt = 0; attempt <= opt.restarts; ++attempt) {
-    Eigen::VectorXd q = attempt == 0 ? clamp_to_limits(chain, seed) : random_configuration(chain, rng);
+  // The seed, then the table's entries nearest the goal, then random configurations.
+  const std::vector<std::size_t> near =
+      opt.table && opt.table_starts > 0 ? nearest_seeds(*opt.table, goal, std::size_t(opt.table_starts)) : std::vector<std::size_t>();
+  const int starts = 1 + int(near.size()) + opt.restarts;
+  for (int attempt = 0; attempt < starts; ++attempt) {
+    Eigen::VectorXd q = attempt == 0                  ? clamp_to_limits(chain, seed)
+                        : attempt <= int(near.size()) ? opt.table->q[near[std::size_t(attempt - 1)]]
+                                                      : random_configuration(chain, rng);
     double res = 0;
     const bool ok = newton_run(chain, goal, q, opt, r.iterations, res, deadline, timed, data);
     if (res < best_res) best_res = res, best = q;
@@ -233,6 +282,15 @@ IkResult ik_newton(const Chain& chain, const SE3<double>& goal, const Eigen::Vec
   r.q = best;
   r.residual = best_res;
   r.success = best_res < opt.max_residual;
+  if (!r.success && !opt.table && opt.table_on_failure && opt.table_starts > 0) {
+    const IkSeedTable table = make_seed_table(chain);
+    IkOptions again = opt;
+    again.table = &table;
+    again.restarts = 0;
+    const IkResult t = ik_newton(chain, goal, best, again);
+    if (t.residual < r.residual) r.q = t.q, r.residual = t.residual, r.success = t.success;
+    r.iterations += t.iterations;
+  }
   return r;
 }
 

@@ -261,6 +261,7 @@ PYBIND11_MODULE(_reuleaux, m) {
         if (!seed.is_none()) q0 = joint_values(c, seed.cast<Any>(), "seed");
         IkOptions opt;
         opt.max_residual = tolerance;
+        opt.table_on_failure = true;
         IkResult r;
         {
           py::gil_scoped_release unlocked;

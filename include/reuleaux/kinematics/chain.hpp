@@ -89,6 +89,21 @@ Dexterity dexterity(const Chain& chain, const Eigen::VectorXd& q);
 /// The default IK seed: each limited joint at the middle of its range, the others at 0.
 Eigen::VectorXd middle_of_limits(const Chain& chain);
 
+/// Solved configurations of one chain, to start IK near the goal instead of at random: the poses
+/// of `count` random configurations within the limits, each kept as its position and unit
+/// quaternion (structure of arrays, so the nearest are found by one linear pass). The IK
+/// literature's cached-seed trick; built once per chain (4096 entries: about 1 ms and 0.4 MB).
+struct IkSeedTable {
+  std::vector<Eigen::VectorXd> q;
+  Eigen::Matrix<double, 7, Eigen::Dynamic> pose;  ///< per column: x, y, z, qw, qx, qy, qz
+  double length_scale = 1;                        ///< RMS distance of the positions from their mean
+  std::size_t size() const { return q.size(); }
+};
+IkSeedTable make_seed_table(const Chain& chain, std::size_t count = 4096, unsigned seed = 7);
+/// Indices of the `k` entries nearest the goal, nearest first, by
+/// |p − p_j|² / L² + (1 − (q·q_j)²) (the squared sine of half the rotation between them).
+std::vector<std::size_t> nearest_seeds(const IkSeedTable& table, const SE3<double>& goal, std::size_t k);
+
 struct IkOptions {
   double max_residual = 1e-5;    ///< success when |log(T_goal T⁻¹)| is below this (rad and length units mixed, as TRAC-IK)
   int max_iterations = 100;      ///< per start
@@ -97,6 +112,14 @@ struct IkOptions {
   double damping = 1e-4;         ///< Levenberg–Marquardt damping of the least-squares step
   unsigned seed = 1;             ///< random restarts
   double seed_weight = 0;        ///< ipopt: weight of ½|q − seed|² in the objective
+  /// newton: after the seed fails, start from the `table_starts` table entries nearest the goal
+  /// before the random restarts (none without a table). Not owned.
+  const IkSeedTable* table = nullptr;
+  int table_starts = 8;
+  /// newton without a table: when every start failed, build one (make_seed_table) and try its
+  /// nearest entries. For single queries (the program, the Python Chain.ik), where building a
+  /// table costs more than most solves; many queries should build one table and pass it.
+  bool table_on_failure = false;
 };
 
 struct IkResult {
