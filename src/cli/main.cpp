@@ -86,7 +86,8 @@ int main(int argc, char** argv) {
   batch->add_option("--db", bopt.db,
                     "Write each result into this store as it finishes: an SQLite file (created when missing; several processes of "
                     "one machine may write it at once) or a postgresql://user@host/database address. Files the store holds "
-                    "already are not analysed again: same path, size and time, or the same content (SHA-256) under another name");
+                    "already are not analysed again: same path, size and time, or the same content (SHA-256) under another name. "
+                    "Without --out, no JSON lines go to standard output (reuleaux export writes them)");
   std::string shard;
   batch->add_option("--shard", shard,
                     "I/N: analyse only shard I (0 … N-1) of N, a split of the files by a hash of their path that is the same on "

@@ -50,13 +50,11 @@ std::string text_of(const Value& v, bool& null) {
 
 class PostgresStore final : public Store {
  public:
-  PostgresStore(const std::string& uri, Access access) : name_(without_password(uri)), conn_(PQconnectdb(uri.c_str())) {
-    if (!conn_ || PQstatus(conn_) != CONNECTION_OK) {
-      const std::string why = conn_ ? trimmed(PQerrorMessage(conn_)) : "out of memory";
-      PQfinish(conn_);
-      conn_ = nullptr;
-      throw std::runtime_error(name_ + ": cannot connect (" + why + ")");
-    }
+  PostgresStore(const std::string& uri, Access access)
+      : name_(without_password(uri)), connection_(PQconnectdb(uri.c_str()), PQfinish), conn_(connection_.get()) {
+    // The holder finishes the connection, also when a step below throws.
+    if (!conn_ || PQstatus(conn_) != CONNECTION_OK)
+      throw std::runtime_error(name_ + ": cannot connect (" + (conn_ ? trimmed(PQerrorMessage(conn_)) : std::string("out of memory")) + ")");
     PQsetClientEncoding(conn_, "UTF8");
     exec("SET client_min_messages = warning", {});  // no NOTICE for a table that exists
     if (access == Access::write) {
@@ -78,7 +76,6 @@ class PostgresStore final : public Store {
     if (layout != kLayout)
       throw std::runtime_error(name_ + ": a store of layout " + std::to_string(layout) + ", this program reads layout " + std::to_string(kLayout));
   }
-  ~PostgresStore() override { PQfinish(conn_); }
 
   void put(const Row& row) override {
     std::vector<std::string> text;
@@ -132,7 +129,8 @@ class PostgresStore final : public Store {
   }
 
   std::string name_;
-  PGconn* conn_;
+  std::unique_ptr<PGconn, void (*)(PGconn*)> connection_;
+  PGconn* conn_;  ///< connection_.get()
 };
 
 }  // namespace

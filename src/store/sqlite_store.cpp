@@ -12,6 +12,7 @@
 #include <sqlite3.h>
 
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 
 namespace reuleaux::store::detail {
@@ -21,12 +22,11 @@ class SqliteStore final : public Store {
  public:
   SqliteStore(const std::string& path, Access access) : path_(path) {
     const int flags = access == Access::write ? SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE : SQLITE_OPEN_READONLY;
-    if (sqlite3_open_v2(path.c_str(), &db_, flags | SQLITE_OPEN_NOMUTEX, nullptr) != SQLITE_OK) {
-      const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
-      sqlite3_close(db_);
-      db_ = nullptr;
-      throw std::runtime_error(path + ": cannot open the store (" + why + ")");
-    }
+    sqlite3* db = nullptr;
+    const int rc = sqlite3_open_v2(path.c_str(), &db, flags | SQLITE_OPEN_NOMUTEX, nullptr);
+    connection_.reset(db);  // closed by the holder, also when a step below throws
+    db_ = db;
+    if (rc != SQLITE_OK) throw std::runtime_error(path + ": cannot open the store (" + (db ? sqlite3_errmsg(db) : "out of memory") + ")");
     sqlite3_busy_timeout(db_, 60000);
     sqlite3_extended_result_codes(db_, 1);
     if (access == Access::write) {
@@ -41,7 +41,6 @@ class SqliteStore final : public Store {
     }
     check_layout();
   }
-  ~SqliteStore() override { sqlite3_close(db_); }
 
   void put(const Row& row) override {
     Statement s(*this, kUpsert);
@@ -140,7 +139,8 @@ class SqliteStore final : public Store {
   }
 
   std::string path_;
-  sqlite3* db_ = nullptr;
+  std::unique_ptr<sqlite3, int (*)(sqlite3*)> connection_{nullptr, sqlite3_close};
+  sqlite3* db_ = nullptr;  ///< connection_.get()
 };
 
 }  // namespace
