@@ -130,6 +130,13 @@ Symmetry symmetry_of(const json& s) {
   return y;
 }
 
+std::string csv_escape(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string o = "\"";
+  for (char c : s) o += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return o + "\"";
+}
+
 /// What the store holds of the files: those it has under the same path, size and modification
 /// time are done (`resumed`); those whose content it has under another path (moved, renamed or
 /// copied) get that analysis filed under their own path (`reused`); the rest are to be analysed,
@@ -198,17 +205,6 @@ StorePlan plan_with_store(store::Store& db, const std::vector<std::string>& file
 }
 
 }  // namespace
-
-static std::string csv_escape(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string o = "\"";
-  for (char c : s) o += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return o + "\"";
-}
-
-std::string file_of(const json& j) {
-  return j.contains("file_bytes") ? percent_decoded(j["file_bytes"].get<std::string>()) : j["file"].get<std::string>();
-}
 
 std::string csv_header() { return "file,ok,class,dof,axis_px,axis_py,axis_pz,axis_dx,axis_dy,axis_dz,pitch,radius,margin,grippable,error\n"; }
 

@@ -34,9 +34,6 @@ int run_batch(const BatchOptions& batch, const io::PipelineOptions& options);
 std::string csv_header();
 std::string csv_line(const nlohmann::json& result);
 
-/// The path a result object names (its exact bytes when the name is not UTF-8).
-std::string file_of(const nlohmann::json& result);
-
 /// Compares a result object (schema reuleaux/analysis-1) with one label; empty when they agree,
 /// else what differs.
 std::string compare_with_label(const nlohmann::json& result, const nlohmann::json& label);

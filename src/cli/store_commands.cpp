@@ -147,7 +147,7 @@ int run_merge(const StoreCommandOptions& o) {
             std::cerr << "reuleaux merge: " << source << ":" << number << ": not a result object, skipped\n";
             continue;
           }
-          db->put(store::row_of(j, store::sha256_of_file(file_of(j)).value_or("")));
+          db->put(store::row_of(j, store::sha256_of_file(report::file_of(j)).value_or("")));
           ++from_source;
         }
       } else {

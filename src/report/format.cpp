@@ -78,4 +78,18 @@ FileIdentity file_identity(const std::string& path) {
   return {std::uintmax_t(st.st_size), std::int64_t(st.st_mtime), true};
 }
 
+void set_file_fields(nlohmann::json& j, const std::string& path, const FileIdentity& id) {
+  j["file"] = path;
+  if (valid_utf8(path)) j.erase("file_bytes");
+  else j["file_bytes"] = percent_encoded(path);
+  if (id.ok) {
+    j["file_size"] = id.size;
+    j["file_mtime"] = id.mtime;  // Unix seconds, UTC
+  }
+}
+
+std::string file_of(const nlohmann::json& j) {
+  return j.contains("file_bytes") ? percent_decoded(j["file_bytes"].get<std::string>()) : j.value("file", std::string());
+}
+
 }  // namespace reuleaux::report

@@ -135,14 +135,9 @@ json analysis_json(const Analysis& a, double tolerance) {
 json to_json(const io::Result& r, const io::PipelineOptions& options) {
   json j;
   j["schema"] = "reuleaux/analysis-1";
-  j["file"] = r.file;
   j["ok"] = r.ok();
   j["error"] = r.ok() ? json(nullptr) : json(r.error);
-  if (!valid_utf8(r.file)) j["file_bytes"] = percent_encoded(r.file);
-  if (const FileIdentity id = file_identity(r.file); id.ok) {
-    j["file_size"] = id.size;
-    j["file_mtime"] = id.mtime;  // Unix seconds, UTC
-  }
+  set_file_fields(j, r.file, file_identity(r.file));
   j["timing_ms"] = {{"load", r.timing.load}, {"normals", r.timing.normals}, {"analysis", r.timing.analysis}};
   if (!r.part || !r.analysis) return j;
   const io::Part& p = *r.part;
@@ -411,8 +406,8 @@ std::string eye_in_words(const io::Camera& c) {
 
 json visibility_json(const io::Part& part, const io::VisibilityReport& v, const io::VisibilityRequest& request) {
   const double tol = request.options.analysis.classify.tolerance, reg = request.options.registration_threshold;
-  json j = {{"schema", "reuleaux/visibility-1"}, {"file", part.path}, {"ok", true}, {"error", nullptr}};
-  if (!valid_utf8(part.path)) j["file_bytes"] = percent_encoded(part.path);
+  json j = {{"schema", "reuleaux/visibility-1"}, {"ok", true}, {"error", nullptr}};
+  set_file_fields(j, part.path, FileIdentity{});  // names the part; no size or time
   j["input"] = {{"kind", io::to_string(part.kind)}, {"format", part.format}, {"faces", part.faces}, {"points", part.points},
                 {"closed", part.kind == io::PartKind::mesh ? json(part.closed) : json(nullptr)},
                 {"unit", part.unit_in_metres ? json(unit_name(part)) : json(nullptr)}};

@@ -9,7 +9,6 @@ target_link_libraries(reuleaux_store PUBLIC reuleaux_lie nlohmann_json::nlohmann
 if(LIBPQ_FOUND)
   target_sources(reuleaux_store PRIVATE postgres_store.cpp)
   target_link_libraries(reuleaux_store PRIVATE PkgConfig::LIBPQ)
-  target_compile_definitions(reuleaux_store PUBLIC REULEAUX_HAVE_POSTGRES=1)
 else()
   message(STATUS "libpq not found: stores are SQLite only (install libpq-dev for postgresql://)")
   target_sources(reuleaux_store PRIVATE no_postgres.cpp)

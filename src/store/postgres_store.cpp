@@ -51,11 +51,11 @@ std::string text_of(const Value& v, bool& null) {
 class PostgresStore final : public Store {
  public:
   PostgresStore(const std::string& uri, Access access)
-      : name_(without_password(uri)), connection_(PQconnectdb(uri.c_str()), PQfinish), conn_(connection_.get()) {
+      : name_(without_password(uri)), connection_(PQconnectdb(uri.c_str()), PQfinish) {
     // The holder finishes the connection, also when a step below throws.
-    if (!conn_ || PQstatus(conn_) != CONNECTION_OK)
-      throw std::runtime_error(name_ + ": cannot connect (" + (conn_ ? trimmed(PQerrorMessage(conn_)) : std::string("out of memory")) + ")");
-    PQsetClientEncoding(conn_, "UTF8");
+    if (!conn() || PQstatus(conn()) != CONNECTION_OK)
+      throw std::runtime_error(name_ + ": cannot connect (" + (conn() ? trimmed(PQerrorMessage(conn())) : std::string("out of memory")) + ")");
+    PQsetClientEncoding(conn(), "UTF8");
     exec("SET client_min_messages = warning", {});  // no NOTICE for a table that exists
     if (access == Access::write) {
       exec("BEGIN", {});
@@ -97,12 +97,12 @@ class PostgresStore final : public Store {
     const std::string sql = select(where, with_json, order == Order::file ? "file COLLATE \"C\", file_bytes COLLATE \"C\"" : "ok DESC, analysed_at DESC", limit);
     std::vector<const char*> p;
     for (const auto& s : params) p.push_back(s.c_str());
-    if (!PQsendQueryParams(conn_, sql.c_str(), int(p.size()), nullptr, p.data(), nullptr, nullptr, 0))
-      throw std::runtime_error(name_ + ": query failed: " + trimmed(PQerrorMessage(conn_)));
-    PQsetSingleRowMode(conn_);  // a row at a time: an export of a million rows is not held at once
+    if (!PQsendQueryParams(conn(), sql.c_str(), int(p.size()), nullptr, p.data(), nullptr, nullptr, 0))
+      throw std::runtime_error(name_ + ": query failed: " + trimmed(PQerrorMessage(conn())));
+    PQsetSingleRowMode(conn());  // a row at a time: an export of a million rows is not held at once
     std::string error;
     for (;;) {
-      const Result r(PQgetResult(conn_), PQclear);
+      const Result r(PQgetResult(conn()), PQclear);
       if (!r) break;
       const ExecStatusType status = PQresultStatus(r.get());
       if (status == PGRES_SINGLE_TUPLE) {
@@ -121,16 +121,16 @@ class PostgresStore final : public Store {
   Result exec(const std::string& sql, const std::vector<std::string>& params, const std::vector<bool>* null = nullptr) {
     std::vector<const char*> p;
     for (std::size_t i = 0; i < params.size(); ++i) p.push_back(null && (*null)[i] ? nullptr : params[i].c_str());
-    Result r(PQexecParams(conn_, sql.c_str(), int(p.size()), nullptr, p.data(), nullptr, nullptr, 0), PQclear);
+    Result r(PQexecParams(conn(), sql.c_str(), int(p.size()), nullptr, p.data(), nullptr, nullptr, 0), PQclear);
     const ExecStatusType status = r ? PQresultStatus(r.get()) : PGRES_FATAL_ERROR;
     if (status != PGRES_COMMAND_OK && status != PGRES_TUPLES_OK)
-      throw std::runtime_error(name_ + ": " + trimmed(r ? PQresultErrorMessage(r.get()) : PQerrorMessage(conn_)));
+      throw std::runtime_error(name_ + ": " + trimmed(r ? PQresultErrorMessage(r.get()) : PQerrorMessage(conn())));
     return r;
   }
 
   std::string name_;
   std::unique_ptr<PGconn, void (*)(PGconn*)> connection_;
-  PGconn* conn_;  ///< connection_.get()
+  PGconn* conn() const { return connection_.get(); }
 };
 
 }  // namespace

@@ -22,13 +22,12 @@ class SqliteStore final : public Store {
  public:
   SqliteStore(const std::string& path, Access access) : path_(path) {
     const int flags = access == Access::write ? SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE : SQLITE_OPEN_READONLY;
-    sqlite3* db = nullptr;
-    const int rc = sqlite3_open_v2(path.c_str(), &db, flags | SQLITE_OPEN_NOMUTEX, nullptr);
-    connection_.reset(db);  // closed by the holder, also when a step below throws
-    db_ = db;
-    if (rc != SQLITE_OK) throw std::runtime_error(path + ": cannot open the store (" + (db ? sqlite3_errmsg(db) : "out of memory") + ")");
-    sqlite3_busy_timeout(db_, 60000);
-    sqlite3_extended_result_codes(db_, 1);
+    sqlite3* opened = nullptr;
+    const int rc = sqlite3_open_v2(path.c_str(), &opened, flags | SQLITE_OPEN_NOMUTEX, nullptr);
+    connection_.reset(opened);  // closed by the holder, also when a step below throws
+    if (rc != SQLITE_OK) throw std::runtime_error(path + ": cannot open the store (" + (opened ? sqlite3_errmsg(opened) : "out of memory") + ")");
+    sqlite3_busy_timeout(db(), 60000);
+    sqlite3_extended_result_codes(db(), 1);
     if (access == Access::write) {
       exec("PRAGMA journal_mode=WAL");
       exec("PRAGMA synchronous=NORMAL");
@@ -65,7 +64,7 @@ class SqliteStore final : public Store {
   struct Statement {
     Statement(SqliteStore& store, const std::string& sql) : store_(store) {
       const char* tail = nullptr;
-      if (sqlite3_prepare_v2(store.db_, sql.c_str(), int(sql.size()), &stmt, &tail) != SQLITE_OK) store.fail("cannot run the query");
+      if (sqlite3_prepare_v2(store.db(), sql.c_str(), int(sql.size()), &stmt, &tail) != SQLITE_OK) store.fail("cannot run the query");
       if (tail && std::string(tail).find_first_not_of(" \t\r\n;") != std::string::npos) {
         sqlite3_finalize(stmt);
         throw std::runtime_error(store.path_ + ": one condition only, no second statement");
@@ -118,8 +117,8 @@ class SqliteStore final : public Store {
 
   void exec(const std::string& sql) {
     char* err = nullptr;
-    if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
-      const std::string why = err ? err : sqlite3_errmsg(db_);
+    if (sqlite3_exec(db(), sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
+      const std::string why = err ? err : sqlite3_errmsg(db());
       sqlite3_free(err);
       throw std::runtime_error(path_ + ": " + why);
     }
@@ -133,14 +132,14 @@ class SqliteStore final : public Store {
   }
 
   [[noreturn]] void fail(const std::string& what) {
-    std::string why = sqlite3_errmsg(db_);
-    if (sqlite3_errcode(db_) == SQLITE_BUSY) why += " (another process held the store for over a minute)";
+    std::string why = sqlite3_errmsg(db());
+    if (sqlite3_errcode(db()) == SQLITE_BUSY) why += " (another process held the store for over a minute)";
     throw std::runtime_error(path_ + ": " + what + ": " + why);
   }
 
   std::string path_;
   std::unique_ptr<sqlite3, int (*)(sqlite3*)> connection_{nullptr, sqlite3_close};
-  sqlite3* db_ = nullptr;  ///< connection_.get()
+  sqlite3* db() const { return connection_.get(); }
 };
 
 }  // namespace

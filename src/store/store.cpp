@@ -123,10 +123,7 @@ double number_at(const json& j, const char* key) {
 
 /// The identity fields of a result object and its row, for a path.
 void set_identity(json& j, Row& r, const std::string& path, std::uint64_t size, std::int64_t mtime, bool stat_ok) {
-  j["file"] = path;
-  j.erase("file_bytes");
-  if (!report::valid_utf8(path)) j["file_bytes"] = report::percent_encoded(path);
-  if (stat_ok) j["file_size"] = size, j["file_mtime"] = mtime;
+  report::set_file_fields(j, path, report::FileIdentity{size, mtime, stat_ok});
   std::tie(r.file, r.file_bytes) = detail::identity(path);
   r.size = size, r.mtime = mtime;
 }
@@ -135,7 +132,7 @@ void set_identity(json& j, Row& r, const std::string& path, std::uint64_t size, 
 
 Row row_of(const json& j, const std::string& sha256) {
   Row r;
-  const std::string path = j.contains("file_bytes") ? report::percent_decoded(j["file_bytes"].get<std::string>()) : j.value("file", std::string());
+  const std::string path = report::file_of(j);
   json copy = j;
   set_identity(copy, r, path, j.value("file_size", std::uint64_t(0)), j.value("file_mtime", std::int64_t(0)), j.contains("file_size"));
   r.sha256 = sha256;
@@ -162,19 +159,10 @@ Row row_for_path(const Row& analysed, const std::string& path, std::uint64_t siz
   return r;
 }
 
-bool have_postgres() {
-#ifdef REULEAUX_HAVE_POSTGRES
-  return true;
-#else
-  return false;
-#endif
-}
-
-bool is_postgres(const std::string& target) { return target.rfind("postgresql://", 0) == 0 || target.rfind("postgres://", 0) == 0; }
-
 std::unique_ptr<Store> open(const std::string& target, Access access) {
   if (target.empty()) throw std::runtime_error("no store named (give an SQLite file or a postgresql:// address)");
-  return is_postgres(target) ? detail::open_postgres(target, access) : detail::open_sqlite(target, access);
+  const bool postgres = target.rfind("postgresql://", 0) == 0 || target.rfind("postgres://", 0) == 0;
+  return postgres ? detail::open_postgres(target, access) : detail::open_sqlite(target, access);
 }
 
 unsigned shard_of(const std::string& path, unsigned count) {

@@ -54,4 +54,10 @@ struct FileIdentity {
 };
 FileIdentity file_identity(const std::string& path);
 
+/// A result object's file fields for a path: `file`, `file_bytes` (exactly when the name is not
+/// UTF-8; removed when it is) and, when `id.ok`, `file_size` and `file_mtime`.
+void set_file_fields(nlohmann::json& result, const std::string& path, const FileIdentity& id);
+/// The path a result object names: its exact bytes (`file_bytes`) when the name is not UTF-8.
+std::string file_of(const nlohmann::json& result);
+
 }  // namespace reuleaux::report

@@ -87,10 +87,6 @@ class Store {
 /// store and the cause.
 std::unique_ptr<Store> open(const std::string& target, Access access);
 
-bool is_postgres(const std::string& target);
-/// Whether this build can open PostgreSQL stores (libpq was found).
-bool have_postgres();
-
 /// The shard (0 ≤ shard < count) a path belongs to: the first 8 bytes of SHA-256 of its bytes,
 /// modulo count. The same path lands in the same shard on every machine and in every run.
 unsigned shard_of(const std::string& path, unsigned count);
