@@ -1,7 +1,7 @@
 // The evaluation harness: labelled random parts of every class under noise, tessellation,
 // partial views, outliers and given/estimated normals; the peers (PCL SAC, CGAL Efficient
 // RANSAC) on the same clouds; a Markdown report and SVG plots.
-//   build/bin/reuleaux_evaluate OUT_DIR [--quick]
+//   build/bin/reuleaux_evaluate OUT_DIR [--quick] [--misses]
 #include "peers.hpp"
 
 #include <reuleaux/symmetry/decision.hpp>
@@ -70,13 +70,28 @@ SE3<double> random_motion(std::mt19937_64& rng) {
 
 double random_scale(std::mt19937_64& rng) { return std::pow(10.0, std::uniform_real_distribution<double>(-1, 2)(rng)); }
 
+/// --misses: every wrong class is written to standard error with what the decision saw, so that a
+/// missed goal can be traced to its parts without rerunning them one by one.
+bool print_misses = false;
+std::string condition = "";
+
 /// Ours on a cloud: estimated (or given) normals, the moment matrix, the decision and the check.
 Outcome run_cloud(const shapes::Shape& s, const SurfaceSamples& raw, bool estimate) {
   const auto t0 = Clock::now();
   const SurfaceSamples samples = estimate ? io::estimate_normals(raw.points) : io::with_given_normals(raw.points, raw.normals);
   const Analysis a = analyze(moment_matrix(samples), samples, io::sample_distance(samples));
   const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-  return {s.name, s.truth.pair, a.symmetry().pair, shapes::compare(s.truth, a.symmetry()), ms};
+  const Outcome o{s.name, s.truth.pair, a.symmetry().pair, shapes::compare(s.truth, a.symmetry()), ms};
+  if (print_misses && !o.err.class_ok) {
+    const Classification& c = a.classification;
+    std::fprintf(stderr, "miss [%s] %s: truth %s, found %s%s%s; sqrt(lambda) corrected", condition.c_str(), s.name.c_str(),
+                 to_string(o.truth), to_string(o.found), a.demoted_from.empty() ? "" : " demoted from ", a.demoted_from.c_str());
+    for (int i = 0; i < 6; ++i) std::fprintf(stderr, " %.4g", c.corrected_rms_angle(i));
+    std::fprintf(stderr, "; noise %.4g tol %.4g; checks", c.noise_rms_angle, c.tolerance);
+    for (const MotionCheck& m : a.checks) std::fprintf(stderr, " %.4g(in %.2f)", m.distance, m.inside);
+    std::fprintf(stderr, "\n");
+  }
+  return o;
 }
 
 /// Keeps the samples on one side of `cuts` random planes through the centroid (a partial view).
@@ -129,11 +144,20 @@ void svg_chart(const std::string& path, const std::string& title, const std::vec
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: reuleaux_evaluate OUT_DIR [--quick]\n");
+    std::fprintf(stderr, "usage: reuleaux_evaluate OUT_DIR [--quick] [--misses]\n");
     return 2;
   }
   const std::filesystem::path out = argv[1];
-  const bool quick = argc > 2 && std::string(argv[2]) == "--quick";
+  bool quick = false;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--quick") quick = true;
+    else if (a == "--misses") print_misses = true;
+    else {
+      std::fprintf(stderr, "reuleaux_evaluate: unknown option %s\n", a.c_str());
+      return 2;
+    }
+  }
   std::filesystem::create_directories(out);
   std::mt19937_64 rng(2026);
   const int reps = quick ? 2 : 5;
@@ -151,6 +175,7 @@ int main(int argc, char** argv) {
   std::map<std::string, std::map<std::string, int>> confusion;
   std::map<std::pair<std::string, double>, Stats> by_class_noise;
   for (double noise : noises) {
+    condition = "noise " + f(noise) + " %";
     for (const std::string& name : shapes::names()) {
       const shapes::Shape base = shapes::make(name, {96, 24});
       for (int r = 0; r < reps; ++r) {
@@ -230,18 +255,33 @@ int main(int argc, char** argv) {
   // 3. Partial views, outliers, given normals -------------------------------------------------
   const std::vector<std::string> keep_class = {"sphere", "tube", "torus", "helicoid", "extrusion", "plane", "capped_cylinder", "spring", "cone"};
   md << "\n## Partial views, outliers, given versus estimated normals\n\nShapes whose patches keep the class: "
-     << "sphere, tube, torus, helicoid, extrusion, plane, capped cylinder, spring, cone.\n\n"
+     << "sphere, tube, torus, helicoid, extrusion, plane, capped cylinder, spring, cone. A view is cut from the noise-free "
+        "samples by one or two random planes through the centroid and the noise is added after (a scanner sees part of the "
+        "true surface; cutting the noisy cloud would keep one sign of the noise wherever a cut grazes the surface, a tilted "
+        "rim that is in the data and not in the part). Stray points are drawn uniformly in the cloud's bounding box.\n\n"
         "| condition | parts | class accuracy | axis error median (°) | pitch error median (%) |\n|---|---|---|---|---|\n";
   struct Cond { std::string name; double noise; int cuts; double outliers; bool estimate; };
+  std::mt19937_64 view_noise(4242);
   for (const Cond& cond : {Cond{"half view, σ = 0.2 %", 0.2, 1, 0, true}, Cond{"quarter view, σ = 0.2 %", 0.2, 2, 0, true},
                            Cond{"1 % stray points, σ = 0.2 %", 0.2, 0, 0.01, true}, Cond{"5 % stray points, σ = 0.2 %", 0.2, 0, 0.05, true},
                            Cond{"given exact normals, σ = 0.5 %", 0.5, 0, 0, false}, Cond{"estimated normals, σ = 0.5 %", 0.5, 0, 0, true}}) {
     Stats st;
+    condition = cond.name;
     for (const std::string& name : keep_class)
       for (int r = 0; r < reps; ++r) {
         const shapes::Shape s = shapes::place(shapes::make(name, {96, 24}), random_motion(rng), random_scale(rng));
-        SurfaceSamples raw = shapes::sample(s, points * (1 + cond.cuts), cond.noise / 100 * s.truth.size, rng);
-        if (cond.cuts) raw = partial(raw, cond.cuts, rng);
+        // A view keeps part of the true surface and the scanner's noise comes after: cutting the
+        // noisy cloud instead would select points by their noise wherever a cut grazes the surface
+        // (a plane cut at 80° to a plane keeps the upper half of the noise over a band 6σ wide),
+        // a tilted rim that is in the data, not in the part.
+        SurfaceSamples raw = shapes::sample(s, points * (1 + cond.cuts), cond.cuts ? 0.0 : cond.noise / 100 * s.truth.size, rng);
+        if (cond.cuts) {
+          raw = partial(raw, cond.cuts, rng);
+          // The noise has its own generator, so that the parts and views drawn from rng stay those
+          // of every earlier evaluation (sample draws its noise variates whatever the noise).
+          std::normal_distribution<double> N(0, cond.noise / 100 * s.truth.size);
+          for (Eigen::Index i = 0; i < raw.points.cols(); ++i) raw.points.col(i) += Eigen::Vector3d(N(view_noise), N(view_noise), N(view_noise));
+        }
         if (cond.outliers > 0) {
           const Eigen::Vector3d lo = raw.points.rowwise().minCoeff(), hi = raw.points.rowwise().maxCoeff();
           std::uniform_real_distribution<double> U(0, 1);
@@ -354,14 +394,14 @@ int main(int argc, char** argv) {
   md << "| ≥ 10× faster than CGAL Efficient RANSAC on the same clouds | " << f(speed, "%.2f") << "× (total time CGAL / ours) | " << verdict(speed >= 10) << " |\n";
   md << "| more accurate axes than both peers on cylinders and cones (median over all σ) | ours " << f(ax_ours) << "°, PCL " << f(ax_pcl)
      << "°, CGAL " << f(ax_cgal) << "° | " << verdict(ax_ours < ax_pcl && ax_ours < ax_cgal) << " |\n";
-  md << "\nWhy the misses: under noise the misses are helical parts called revolute (the \"false symmetries\" column: a plain "
-        "rotation the thread resists) and, at 2 %, one plane of five given a class that is not one of its subgroups; none is on "
-        "a part without symmetry. The thread's flanks are creases at the scale of a "
-        "PCA neighbourhood, so its predicted normal noise (0.13 rad at σ = 1 %) is above what its spectrum shows (0.085): "
-        "the systematic tilt of fits across a crease is not noise, and the widened tolerance then swallows the screw's small "
-        "gain over the rotation. Lowering the significance threshold for the screw fixes the threads at 1 % but lets "
-        "noise-fitted pitches through at 2 % (an extrusion called helical), so it is left as it is. Our time per cloud is "
-        "dominated by normal estimation (the second, noise-sized PCA), not by the decision (≈ 0.1 ms).\n";
+  md << "\nWhy the misses: the misses under noise are threads at 2 % called revolute (the \"false symmetries\" column: a plain "
+        "rotation the thread resists); none is on a part without symmetry. At 2 % the noise-sized neighbourhoods (radius about "
+        "0.6 of the thread's pitch) blur its flanks until the screw gains only 0.02–0.03 σ over the rotation, less than a fitted "
+        "pitch gains from noise alone on parts without one (up to 0.08 σ): the data no longer tell the two apart. The screw's "
+        "gain is judged against that fluctuation (significance_threshold), not against the noise-widened tolerance: the noise "
+        "floor is subtracted from both models alike. At 1 % the same blur leaves the threads helical with their pitch 10–25 % "
+        "low. Our time per cloud is dominated by normal estimation (the second, noise-sized PCA), not by the decision "
+        "(≈ 0.1 ms).\n";
   std::ofstream((out / "report.md").string()) << md.str();
   std::printf("%s", md.str().c_str());
   return 0;

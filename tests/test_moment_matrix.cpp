@@ -194,6 +194,8 @@ TEST_CASE("the block kernel equals a plain sum of outer products whatever the co
         expected.second += s.areas(i) * y * y.transpose();
         expected.first += s.areas(i) * y;
         expected.area += s.areas(i), expected.variance += s.areas(i) * s.normal_variance(i), ++expected.samples;
+        expected.variance_first += s.areas(i) * s.normal_variance(i) * y;
+        expected.variance_second += s.areas(i) * s.normal_variance(i) * y * y.transpose();
       }
       MomentAccumulator acc(expected.origin);
       // In two calls split at an odd place, so that a block starts with a part-filled buffer.
@@ -207,6 +209,80 @@ TEST_CASE("the block kernel equals a plain sum of outer products whatever the co
       CHECK((got.first - expected.first).norm() <= 1e-12 * (expected.area + expected.first.norm()));
       CHECK(got.area == Approx(expected.area).epsilon(1e-13));
       CHECK(got.variance == Approx(expected.variance).epsilon(1e-12));
+      CHECK((got.variance_first - expected.variance_first).norm() <= 1e-12 * (expected.variance + expected.variance_first.norm()));
+      CHECK((got.variance_second - expected.variance_second).norm() <= 1e-12 * expected.variance_second.norm());
     }
   }
+}
+
+TEST_CASE("the normal-noise matrix: σ̄² D for even noise, and additive over pieces about any origin", "[moment]") {
+  // ∫ σ² JᵀJ / A against its definition: with one σ² for every sample it is σ̄² D exactly; for
+  // uneven σ², a direct sum of σᵢ² Jᵢᵀ Jᵢ in the normalised frame; and the sums of two pieces
+  // accumulated about different origins add to the sums of the whole.
+  std::mt19937_64 rng(43);
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> u(0.1, 2);
+  const Eigen::Index n = 900;
+  SurfaceSamples s;
+  s.points.resize(3, n), s.normals.resize(3, n), s.areas.resize(n), s.normal_variance.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    s.points.col(i) = Vec3(g(rng), 2 * g(rng), g(rng)) + Vec3(5, 1, -3);
+    s.normals.col(i) = Vec3(g(rng), g(rng), g(rng)).normalized();
+    s.areas(i) = u(rng), s.normal_variance(i) = 2e-3;
+  }
+  MomentMatrix even = moment_matrix(s);
+  CHECK((even.noise - 2e-3 * even.D).norm() <= 1e-14 * even.D.norm());
+
+  for (Eigen::Index i = 0; i < n; ++i) s.normal_variance(i) = 1e-3 * u(rng) * (1 + s.points(0, i) * s.points(0, i));
+  const MomentMatrix m = moment_matrix(s);
+  Matrix6<double> direct = Matrix6<double>::Zero();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Vec3 y = m.frame.to_normalised(Vec3(s.points.col(i)));
+    Eigen::Matrix<double, 3, 6> J;
+    J << -hat(y), Eigen::Matrix3d::Identity();
+    direct += s.areas(i) * s.normal_variance(i) * J.transpose() * J;
+  }
+  direct /= s.areas.sum();
+  CHECK((m.noise - direct).norm() <= 1e-12 * direct.norm());
+
+  MomentAccumulator a(Vec3(5, 1, -3)), b(Vec3(-40, 7, 2)), whole(Vec3(0, 0, 0));
+  a.add(s, 0, 300), b.add(s, 300, n), whole.add(s, 0, n);
+  MomentSums sum = a.sums();
+  sum += b.sums();
+  const MomentSums w = whole.sums().about(sum.origin);
+  CHECK((sum.variance_first - w.variance_first).norm() <= 1e-10 * (w.variance + w.variance_first.norm()));
+  CHECK((sum.variance_second - w.variance_second).norm() <= 1e-10 * w.variance_second.norm());
+}
+
+TEST_CASE("uneven normal noise is corrected motion by motion: a plane with a noisy rim stays planar", "[moment][symmetry]") {
+  // A square plane sampled on a grid with exact normals, tilted at random by a known amount that
+  // is seven times larger on a strip at one edge (a scan's rim). The mean noise subtracted from every
+  // λ is too small for a rotation about the far corner, which moves the rim fastest; the noise
+  // matrix ∫ σ² JᵀJ corrects each motion by the noise of the samples it moves.
+  std::mt19937_64 rng(44);
+  std::normal_distribution<double> g;
+  SurfaceSamples s;
+  const int side = 200;
+  const Eigen::Index n = side * side;
+  s.points.resize(3, n), s.normals.resize(3, n), s.areas.setConstant(n, 1.0), s.normal_variance.resize(n);
+  for (int i = 0; i < side; ++i)
+    for (int j = 0; j < side; ++j) {
+      const Eigen::Index k = i * side + j;
+      const double x = -1 + 2 * (i + 0.5) / side, y = -1 + 2 * (j + 0.5) / side;
+      const double sigma = x > 0.8 ? 0.2 : 0.03;  // rad per tangent direction
+      s.points.col(k) = Vec3(x, y, 0);
+      s.normals.col(k) = Vec3(sigma * g(rng), sigma * g(rng), 1).normalized();
+      s.normal_variance(k) = sigma * sigma;
+    }
+  const MomentMatrix m = moment_matrix(s);
+  const Classification c = classify(m);
+  INFO("corrected sqrt(λ): " << c.corrected_rms_angle.transpose() << ", tolerance " << c.tolerance);
+  CHECK(c.symmetry.pair == LowerPair::planar);
+  CHECK(c.corrected_rms_angle(2) < 0.5 * c.tolerance);
+  // The same moments corrected by the mean alone (the noise matrix replaced by σ̄² D) resist a motion.
+  MomentMatrix mean_only = m;
+  mean_only.noise = m.normal_variance * m.D;
+  const Classification cm = classify(mean_only);
+  CHECK(cm.corrected_rms_angle(2) > cm.tolerance);
+  CHECK(cm.symmetry.pair != LowerPair::planar);
 }

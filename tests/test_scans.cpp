@@ -154,3 +154,91 @@ TEST_CASE("noisy clouds with clusters of duplicate points keep their normals", "
   for (Eigen::Index i = 0; i <= 300; ++i) CHECK(std::abs(e.normals.col(i).dot(plane.truth.normal)) > std::cos(0.1));
   CHECK(io::analyze_part(io::cloud_part(s.points)).symmetry().pair == LowerPair::planar);
 }
+
+TEST_CASE("stray points in empty space weigh nothing, and the surface keeps its weight", "[scans][statistics]") {
+  // An extrusion at 0.2 % noise with 5 % of its points replaced by points drawn uniformly in its
+  // bounding box (the evaluation's stray points). A stray far from the surface has a neighbourhood
+  // of other strays, as thick as it is wide, and the fit's residual from its plane (against 4× the
+  // median) gives it no weight, even when those few neighbours lie nearly in a plane; the slide
+  // then stays within the tolerance.
+  std::mt19937_64 rng(22);
+  const shapes::Shape part = shapes::make("extrusion");
+  const double sigma = 0.002 * part.truth.size;
+  SurfaceSamples s = shapes::sample(part, 20000, sigma, rng);
+  const SurfaceSamples clean = io::estimate_normals(s.points);
+  const Eigen::Vector3d lo = s.points.rowwise().minCoeff(), hi = s.points.rowwise().maxCoeff();
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Eigen::Index> strays;
+  for (Eigen::Index i = 0; i < s.points.cols(); i += 20) {
+    s.points.col(i) = lo + (hi - lo).cwiseProduct(Eigen::Vector3d(u(rng), u(rng), u(rng)));
+    strays.push_back(i);
+  }
+  const SurfaceSamples e = io::estimate_normals(s.points);
+  REQUIRE(e.size() == s.size());
+  // A stray's distance from the surface, from the clean cloud (brute force: nearest clean point).
+  double far_weight = 0;
+  int far = 0;
+  for (const Eigen::Index i : strays) {
+    const double d = (clean.points.colwise() - e.points.col(i)).colwise().norm().minCoeff();
+    if (d > 10 * sigma) far_weight += e.areas(i), ++far;
+  }
+  INFO(far << " strays farther than 10 σ carry " << 100 * far_weight / e.areas.sum() << " % of the weight");
+  CHECK(far > 500);
+  CHECK(far_weight < 1e-3 * e.areas.sum());
+  // The surface samples weigh what they weigh without strays, to within the strays' share.
+  double surface = 0, surface_clean = 0;
+  for (Eigen::Index i = 0; i < e.points.cols(); ++i)
+    if (i % 20) surface += e.areas(i), surface_clean += clean.areas(i);
+  CHECK(surface == Approx(surface_clean).epsilon(0.1));
+  const Classification c = classify(moment_matrix(e));
+  INFO("slide sqrt(λ) " << c.corrected_rms_angle(0) << ", tolerance " << c.tolerance);
+  CHECK(c.symmetry.pair == LowerPair::prismatic);
+  CHECK(c.corrected_rms_angle(0) < 0.75 * c.tolerance);
+}
+
+TEST_CASE("a screw's gain over a rotation is judged against the noise's fluctuation, not the widened tolerance", "[scans][symmetry]") {
+  // The noise floor σ² is subtracted from a rotation and a screw alike, so the uncertainty of its
+  // estimate (which widens the tolerance) cancels in their difference. A thread at 1 % noise (its
+  // screw gains ≈ 0.12 σ over the rotation) is then helical, with its pitch; parts without a screw
+  // or a sphere at 2 % noise (their fitted pitch or centre gains under 0.08 σ) keep their class.
+  std::mt19937_64 rng(23);
+  const auto analyse = [&](const std::string& name, double noise) {
+    const shapes::Shape s = shapes::make(name);
+    const SurfaceSamples raw = shapes::sample(s, 20000, noise / 100 * s.truth.size, rng);
+    const SurfaceSamples e = io::estimate_normals(raw.points);
+    return std::make_pair(s, classify(moment_matrix(e)));
+  };
+  for (int r = 0; r < 3; ++r) {
+    const auto [thread, c] = analyse("thread", 1.0);
+    INFO("thread: " << to_string(c.symmetry.pair) << ", pitch " << c.symmetry.pitch << " against " << thread.truth.pitch);
+    CHECK(c.symmetry.pair == LowerPair::helical);
+    // The pitch comes out low: the noise-sized neighbourhoods (radius ≈ 0.6 of the thread's pitch
+    // at 1 % noise) blur the flanks. The sign and the magnitude to within a third.
+    CHECK(c.symmetry.pitch * thread.truth.pitch > 0);
+    CHECK(std::abs(c.symmetry.pitch - thread.truth.pitch) < std::abs(thread.truth.pitch) / 3);
+  }
+  for (const std::string name : {"extrusion", "revolution", "plane", "tube"})
+    for (int r = 0; r < 2; ++r) {
+      const auto [part, c] = analyse(name, 2.0);
+      INFO(name << " at 2 %: " << to_string(c.symmetry.pair));
+      CHECK(c.symmetry.pair == part.truth.pair);
+    }
+}
+
+TEST_CASE("points strewn through a volume are not a surface: insufficient, not a false symmetry", "[scans][symmetry]") {
+  // 1000 points uniform in a cube: their PCA normals scatter by about 0.43 rad, and with that noise
+  // subtracted every motion looked nearly free (the cloud was called revolute). A 2 % noisy spring,
+  // the noisiest part of the evaluation (0.25 rad), still gets a class.
+  std::mt19937_64 rng(24);
+  std::uniform_real_distribution<double> u(0, 1);
+  Eigen::Matrix3Xd cube(3, 1000);
+  for (Eigen::Index i = 0; i < cube.cols(); ++i) cube.col(i) = Eigen::Vector3d(u(rng), u(rng), u(rng));
+  const Analysis a = io::analyze_part(io::cloud_part(cube));
+  INFO(a.symmetry().reason);
+  CHECK(a.symmetry().pair == LowerPair::insufficient);
+  CHECK(a.symmetry().reason.find("do not lie on a surface") != std::string::npos);
+  const shapes::Shape spring = shapes::make("spring");
+  const SurfaceSamples noisy = shapes::sample(spring, 20000, 0.02 * spring.truth.size, rng);
+  const Analysis b = io::analyze_part(io::cloud_part(noisy.points));
+  CHECK(b.symmetry().pair != LowerPair::insufficient);
+}

@@ -48,7 +48,7 @@ int neighbours_for_noise(double sigma_p, double area_per_point, double rms_radiu
 }
 
 SurfaceSamples weigh_estimated_normals(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals, const Eigen::VectorXd& variation,
-                                       const Eigen::VectorXd& normal_variance, int k, const Eigen::VectorXd& areas,
+                                       const Eigen::VectorXd& normal_variance, const Eigen::VectorXd& residual, int k, const Eigen::VectorXd& areas,
                                        const Eigen::VectorXd& spacing, const Eigen::Matrix3Xd& neighbour_mean) {
   const Eigen::Index n = points.cols();
   SurfaceSamples out;
@@ -60,6 +60,10 @@ SurfaceSamples weigh_estimated_normals(const Eigen::Matrix3Xd& points, const Eig
   const double med_spacing = median(std::vector<double>(spacing.data(), spacing.data() + spacing.size()));
   const double off_cut = std::max(6 * out.position_noise, 0.5 * med_spacing);
   const double sparse_cut = 8 * med_spacing;
+  std::vector<double> finite_residuals;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (std::isfinite(residual(i))) finite_residuals.push_back(residual(i));
+  const double residual_cut = 4 * median(finite_residuals);
   out.points.resize(3, n);
   out.normals.resize(3, n);
   out.areas.resize(n);
@@ -72,7 +76,8 @@ SurfaceSamples weigh_estimated_normals(const Eigen::Matrix3Xd& points, const Eig
     const double off = std::abs(v.normalized().dot(points.col(i) - neighbour_mean.col(i)));
     out.points.col(m) = points.col(i);
     out.normals.col(m) = v.normalized();
-    out.areas(m) = areas(i) * biweight(c / cut) * biweight(off / (off_cut + 1e-300)) * biweight(spacing(i) / (sparse_cut + 1e-300));
+    out.areas(m) = areas(i) * biweight(c / cut) * biweight(off / (off_cut + 1e-300)) * biweight(spacing(i) / (sparse_cut + 1e-300)) *
+                   (residual_cut > 0 ? biweight(residual(i) / residual_cut) : 1.0);
     out.normal_variance(m) = normal_variance(i);
     ++m;
   }

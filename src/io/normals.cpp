@@ -83,6 +83,7 @@ struct Fits {
   Eigen::Matrix3Xd normals;
   Eigen::VectorXd variation;  ///< λ₀ / (λ₀ + λ₁ + λ₂)
   Eigen::VectorXd variance;   ///< the normal's predicted variance per tangent direction, rad²
+  Eigen::VectorXd residual;   ///< RMS distance of the neighbours from the fitted plane, input units
 };
 
 /// `table`, when it holds k neighbours or more, serves them; with `radii` (one per point), the
@@ -92,7 +93,7 @@ Fits fit(const PointTree& tree, int k, int threads, const Neighbourhoods* table 
   const Eigen::Index n = p.cols();
   const bool reuse = table && table->k >= k && !radii;
   Fits f;
-  f.normals.resize(3, n), f.variation.resize(n), f.variance.resize(n);
+  f.normals.resize(3, n), f.variation.resize(n), f.variance.resize(n), f.residual.resize(n);
 #pragma omp parallel num_threads(threads)
   {
     std::vector<Eigen::Index> idx;
@@ -113,7 +114,7 @@ Fits fit(const PointTree& tree, int k, int threads, const Neighbourhoods* table 
       const double trace = cov.trace();
       if (found < 3 || !(trace > 0)) {
         f.normals.col(i).setConstant(std::numeric_limits<double>::quiet_NaN());
-        f.variation(i) = f.variance(i) = std::numeric_limits<double>::quiet_NaN();
+        f.variation(i) = f.variance(i) = f.residual(i) = std::numeric_limits<double>::quiet_NaN();
         continue;
       }
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
@@ -122,6 +123,7 @@ Fits fit(const PointTree& tree, int k, int threads, const Neighbourhoods* table 
       f.normals.col(i) = es.eigenvectors().col(0);
       f.variation(i) = l(0) / l.sum();
       f.variance(i) = pca_normal_variance(l, found);
+      f.residual(i) = std::sqrt(l(0) * trace / found);
     }
   }
   return f;
@@ -207,8 +209,8 @@ SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& input, const NormalOptio
   int k = 0;
   const Fits f = sized_fits(tree, opt, areas, threads, k, table);
   const auto back = [&](const auto& x) { return to_input_order(x, order); };
-  return weigh_estimated_normals(input, back(f.normals), back(f.variation), back(f.variance), k, back(areas), back(spacing),
-                                 back(neighbour_mean));
+  return weigh_estimated_normals(input, back(f.normals), back(f.variation), back(f.variance), back(f.residual), k, back(areas),
+                                 back(spacing), back(neighbour_mean));
 }
 
 SurfaceSamples with_given_normals(const Eigen::Matrix3Xd& input, const Eigen::Matrix3Xd& given) {

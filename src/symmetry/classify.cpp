@@ -258,6 +258,12 @@ MomentMatrix position_corrected(const MomentMatrix& m, const ClassifyOptions& op
   MomentMatrix out = m;
   if (opt.correct_noise && m.position_variance > 0)
     out.C.topLeftCorner<3, 3>() -= m.position_variance * (Eigen::Matrix3d::Identity() - m.C.bottomRightCorner<3, 3>());
+  // Normal noise of variance σᵢ² adds σᵢ² |P u|² ≈ σᵢ² |u|² to (w·s)² at each sample (u the
+  // sample's velocity under s, P the tangent projector; |n·u|² is small for the motions that
+  // matter): ∫ σ² JᵀJ / A in all. The decision subtracts its mean σ̄² D as a scalar from every λ
+  // (normal_noise_variance); the uneven rest is taken out of C here, so that a motion moving the
+  // noisiest samples fastest is not mistaken for a resisted one.
+  if (opt.correct_noise && m.normal_variance > 0) out.C -= m.noise - m.normal_variance * m.D;
   return out;
 }
 
@@ -267,6 +273,11 @@ double normal_noise_variance(const MomentMatrix& m, const ClassifyOptions& opt) 
 
 double effective_tolerance(const MomentMatrix& m, const ClassifyOptions& opt) {
   return std::sqrt(opt.tolerance * opt.tolerance + opt.noise_uncertainty * normal_noise_variance(m, opt));
+}
+
+double significance_threshold(const MomentMatrix& m, const ClassifyOptions& opt) {
+  const double sigma = std::sqrt(std::max(0.0, normal_noise_variance(m, opt)));
+  return std::max(opt.pitch_significance * opt.tolerance, opt.noise_significance * sigma);
 }
 
 double corrected_rms_angle(double lambda, const MomentMatrix& m, const ClassifyOptions& opt) {
@@ -320,8 +331,9 @@ Classification classify(const MomentMatrix& m, const ClassifyOptions& opt) {
 
   // Among the passing models of one dimension the simplest wins (fewest parameters: translation
   // < rotation < screw, plane < sphere), unless a richer one explains significantly more:
-  // sqrt(λ_simple − λ_rich) > pitch_significance × tolerance. Under noise a free fit always finds
+  // sqrt(λ_simple − λ_rich) > significance_threshold. Under noise a free fit always finds
   // some pitch, and a plane is the limit of ever larger spheres, so energy alone cannot decide.
+  const double significant = significance_threshold(m, opt);
   std::optional<Fit> chosen;
   for (int kk = k; kk >= 1 && !chosen; --kk) {
     const Basis X = out.spectrum.twists.leftCols(kk);
@@ -329,7 +341,7 @@ Classification classify(const MomentMatrix& m, const ClassifyOptions& opt) {
       Fit f = refine(corrected_m, model);
       if (std::sqrt(corrected(f.energy.maxCoeff(), sigma2)) >= tol) continue;
       const double gain = chosen ? chosen->energy.sum() - f.energy.sum() : 1.0;
-      if (!chosen || std::sqrt(std::max(0.0, gain)) > opt.pitch_significance * tol) chosen = f;
+      if (!chosen || std::sqrt(std::max(0.0, gain)) > significant) chosen = f;
     }
   }
   if (opt.cylinder_over_narrow_sphere && chosen && chosen->pair == LowerPair::spherical) {

@@ -49,6 +49,18 @@ Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, con
   out.moments = moments;
   out.classification = classify(moments, opt.classify);
   Symmetry& sym = out.classification.symmetry;
+  if (const double sigma = out.classification.noise_rms_angle; sym.pair != LowerPair::insufficient && sigma > opt.max_normal_noise) {
+    char why[200];
+    std::snprintf(why, sizeof why,
+                  "the normals scatter by %.2f rad (%.0f°) about the surface they estimate, above %.2f: too noisy, "
+                  "or the points do not lie on a surface",
+                  sigma, sigma * 180 / M_PI, opt.max_normal_noise);
+    Symmetry none;
+    none.pair = LowerPair::insufficient;
+    none.reason = why;
+    sym = none;
+    return out;
+  }
   if (!opt.check.enabled || !distance || sym.dof() == 0 || samples.size() == 0) return out;
 
   out.checked = true;

@@ -16,6 +16,8 @@ MomentSums MomentSums::about(const Eigen::Vector3d& o) const {
   s.C = T * C * T.transpose();
   s.second = second + first * delta.transpose() + delta * first.transpose() + area * delta * delta.transpose();
   s.first = first + area * delta;
+  s.variance_second = variance_second + variance_first * delta.transpose() + delta * variance_first.transpose() + variance * delta * delta.transpose();
+  s.variance_first = variance_first + variance * delta;
   return s;
 }
 
@@ -23,6 +25,7 @@ MomentSums& MomentSums::operator+=(const MomentSums& other) {
   const MomentSums o = other.about(origin);
   C += o.C, second += o.second, first += o.first;
   area += o.area, variance += o.variance, samples += o.samples;
+  variance_first += o.variance_first, variance_second += o.variance_second;
   return *this;
 }
 
@@ -176,11 +179,9 @@ void MomentAccumulator::add_columns(const double* p, const double* n, const doub
       continue;
     }
     accumulate_block(p + 3 * i, n + 3 * i, a + i, origin_.data(), acc_);
-    if (variance) {
-      double v = 0;
-      for (Eigen::Index j = i; j < i + kBlock; ++j) v += a[j] * sigma2(j);
-      variance_ += v;
-    }
+    if (variance)
+      for (Eigen::Index j = i; j < i + kBlock; ++j)
+        if (const double w = a[j] * sigma2(j); w > 0) add_variance(Eigen::Map<const Eigen::Vector3d>(p + 3 * j) - origin_, w);
     count_ += std::size_t(kBlock);
     i += kBlock;
   }
@@ -204,6 +205,8 @@ MomentSums MomentAccumulator::sums() const {
   s.first << sum[27], sum[28], sum[29];
   s.area = sum[30];
   s.variance = variance_;
+  s.variance_first = variance_first_;
+  s.variance_second = variance_second_;
   s.samples = count_;
   return s;
 }
@@ -231,6 +234,14 @@ MomentMatrix moment_matrix(const MomentSums& sums, double position_noise) {
   m.D.bottomLeftCorner<3, 3>().setZero();
   m.D.bottomRightCorner<3, 3>().setIdentity();
   m.normal_variance = sums.variance / area;
+  // ∫ σ² JᵀJ / A in the normalised frame, with J(y)ᵀJ(y) = [[|y|² I − y yᵀ, [y]×], [[y]×ᵀ, I]]
+  // (the σ²-weighted first moment need not vanish at the centroid).
+  const Eigen::Matrix3d vs = s.variance_second * (inv_L * inv_L / area);
+  const Eigen::Vector3d vf = s.variance_first * (inv_L / area);
+  m.noise.topLeftCorner<3, 3>() = vs.trace() * Eigen::Matrix3d::Identity() - vs;
+  m.noise.topRightCorner<3, 3>() = hat(vf);
+  m.noise.bottomLeftCorner<3, 3>() = hat(vf).transpose();
+  m.noise.bottomRightCorner<3, 3>() = m.normal_variance * Eigen::Matrix3d::Identity();
   m.position_variance = std::pow(position_noise / m.frame.scale, 2);
   return m;
 }

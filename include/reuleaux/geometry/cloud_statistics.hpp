@@ -49,9 +49,15 @@ int neighbours_for_noise(double position_noise, double area_per_point, double rm
 /// variation against 4× its median (creases, isotropic blobs), (b) the point's offset from its
 /// neighbours' mean along the normal against max(6 σ_p, half the median spacing) (stray points off
 /// the surface), and (c) its spacing against 8× the median (points in empty space, whose π r²
-/// weight would magnify them). Points whose normal or variation is not finite are dropped.
+/// weight would magnify them), and (d) the fit's RMS residual from its plane (`fit_residual`, input
+/// units) against 4× its median: a surface's neighbourhood is as thick as the noise (and the
+/// curvature across it) however sparse the sampling, while the neighbourhood of a stray point in
+/// empty space is made of other stray points, as thick as it is wide; surface variation alone
+/// misses those whose few neighbours happen to lie nearly in a plane. Points whose normal or
+/// variation is not finite are dropped.
 SurfaceSamples weigh_estimated_normals(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals,
-                                       const Eigen::VectorXd& surface_variation, const Eigen::VectorXd& normal_variance, int k,
+                                       const Eigen::VectorXd& surface_variation, const Eigen::VectorXd& normal_variance,
+                                       const Eigen::VectorXd& fit_residual, int k,
                                        const Eigen::VectorXd& areas, const Eigen::VectorXd& spacing,
                                        const Eigen::Matrix3Xd& neighbour_mean);
 

@@ -37,8 +37,10 @@ struct ClassifyOptions {
   bool correct_noise = true;
   /// A model with more parameters (a screw rather than a rotation, a sphere rather than a plane)
   /// replaces a simpler one that also passes only when it lowers the energy significantly:
-  /// sqrt(λ_simple − λ_rich) > pitch_significance × tolerance.
+  /// sqrt(λ_simple − λ_rich) > significance_threshold (see there).
   double pitch_significance = 0.3;
+  /// The noise term of that threshold, per rad of normal noise σ (see significance_threshold).
+  double noise_significance = 0.1;
   /// Relative uncertainty of the estimated noise variance σ²: the decision allows for it by
   /// widening the tolerance to sqrt(τ² + u σ²). (The estimate is good to about 25 %; at σ = 0.2 rad
   /// a 25 % error alone leaves sqrt(0.25 · 0.04) = 0.1 rad of spurious λ.)
@@ -46,7 +48,7 @@ struct ClassifyOptions {
   /// Extra noise variance (rad²) to assume on top of what the samples carry.
   double extra_normal_variance = 0;
   /// When a sphere passes, also fit a cylinder and take it when its worst motion is significantly
-  /// better (by the pitch_significance rule): a narrow band of a noisy cylinder passes as a
+  /// better (sqrt of the gain above pitch_significance × tolerance): a narrow band of a noisy cylinder passes as a
   /// sphere of the cylinder's radius. Off for whole parts (the larger subgroup that passes is the
   /// answer); on for the patches of a segmentation, whose regions are often narrow bands.
   bool cylinder_over_narrow_sphere = false;
@@ -103,6 +105,17 @@ Classification classify(const MomentMatrix& m, const ClassifyOptions& options = 
 MomentMatrix position_corrected(const MomentMatrix& m, const ClassifyOptions& options);
 double normal_noise_variance(const MomentMatrix& m, const ClassifyOptions& options);
 double effective_tolerance(const MomentMatrix& m, const ClassifyOptions& options);
+/// How much a richer model must lower the energy to replace a simpler one that also passes:
+/// sqrt(λ_simple − λ_rich) above max(pitch_significance × τ, noise_significance × σ), τ the base
+/// tolerance and σ the normal noise.
+/// The noise floor σ² is subtracted from both models alike, so the uncertainty of its estimate,
+/// which widens the tolerance, cancels in the difference; what a free pitch (or centre) gains
+/// from noise alone is a sampling fluctuation, ∝ σ / sqrt(effective samples). Calibrated on
+/// 20 000-point clouds of the analytic shapes at 1 % and 2 % noise: the gain of a fitted screw or
+/// sphere on parts without one stays under 0.08 σ, a thread's screw over its rotation is 0.12 σ at
+/// 1 %. (Fewer samples fluctuate more; a threshold grown as 1/sqrt(samples) changed how the
+/// segmentation grows its small seed regions, and is not used.)
+double significance_threshold(const MomentMatrix& m, const ClassifyOptions& options);
 double corrected_rms_angle(double lambda, const MomentMatrix& m, const ClassifyOptions& options);
 
 /// The model's energy under C of a candidate subalgebra basis (normalised coordinates, columns):

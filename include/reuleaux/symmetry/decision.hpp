@@ -44,6 +44,12 @@ struct CheckOptions {
 struct AnalysisOptions {
   ClassifyOptions classify;
   CheckOptions check;
+  /// A whole part whose normals scatter by more than this (rad, per tangent direction, the noise
+  /// the decision subtracts) is `insufficient`: the normals no longer describe a surface. 0.35 rad
+  /// (20°) is above every part of the evaluation at 2 % noise (the worst, a spring, 0.25) and below
+  /// points strewn through a volume (0.43), which otherwise passed for a surface of revolution:
+  /// with σ² subtracted, every motion looks nearly free.
+  double max_normal_noise = 0.35;
 };
 
 /// What users are told about one surface.
@@ -63,7 +69,8 @@ struct Analysis {
   }
 };
 
-/// Runs the decision on a moment matrix, then checks every claimed symmetry by moving `samples`
+/// Runs the decision on a moment matrix (`insufficient` when the normal noise exceeds
+/// max_normal_noise), then checks every claimed symmetry by moving `samples`
 /// (input coordinates) and measuring the distance back with `distance`. A claim whose check fails
 /// is demoted: a cylinder whose slide fails but whose rotation holds becomes revolute, anything
 /// else becomes none, and `demoted_from` says what was claimed.

@@ -38,7 +38,12 @@ struct MomentMatrix {
   Matrix6<double> D = Matrix6<double>::Zero();  ///< ∫ Jᵀ J / A
   Eigen::Vector3d first = Eigen::Vector3d::Zero();   ///< ∫ y / A (0: the frame is centred)
   Eigen::Matrix3d second = Eigen::Matrix3d::Zero();  ///< ∫ y yᵀ / A (trace 1)
-  double normal_variance = 0;  ///< area-weighted mean normal variance, rad² (0 when unknown)
+  double normal_variance = 0;  ///< area-weighted mean normal variance σ̄², rad² (0 when unknown)
+  /// ∫ σ² Jᵀ J / A, σ² each sample's normal variance: what the normals' noise adds to C
+  /// (docs/maths.md §3). It is σ̄² D when every sample has the same variance; it differs where the
+  /// noise is uneven (the rim of a scan, the tip of a wedge), and a motion that moves the noisy
+  /// samples most is then corrected by their noise, not by the mean. Zero when unknown.
+  Matrix6<double> noise = Matrix6<double>::Zero();
   double position_variance = 0;  ///< variance of the points' position noise, normalised units² (0 when unknown)
   std::size_t samples = 0;     ///< samples that contributed (for meshes, quadrature points)
 
@@ -47,7 +52,8 @@ struct MomentMatrix {
 };
 
 /// The raw, additive sums behind a moment matrix, about a fixed `origin` (input coordinates):
-/// Σ a w wᵀ with w = ((p − origin) × n, n), Σ a y yᵀ and Σ a y with y = p − origin, Σ a, Σ a σ².
+/// Σ a w wᵀ with w = ((p − origin) × n, n), Σ a y yᵀ and Σ a y with y = p − origin, Σ a, and
+/// the same three moments weighted by the normals' variances σ².
 /// Sums of disjoint pieces of a surface add, so a region's moment matrix is the sum of its parts'
 /// (the segmentation grows and merges regions this way, without revisiting samples).
 struct MomentSums {
@@ -57,6 +63,8 @@ struct MomentSums {
   Eigen::Vector3d first = Eigen::Vector3d::Zero();
   double area = 0;
   double variance = 0;  ///< Σ a σ², rad²
+  Eigen::Vector3d variance_first = Eigen::Vector3d::Zero();   ///< Σ a σ² y
+  Eigen::Matrix3d variance_second = Eigen::Matrix3d::Zero();  ///< Σ a σ² y yᵀ
   std::size_t samples = 0;
 
   /// The same sums about another origin: moments about o' are m + (o − o') × n.
@@ -78,7 +86,7 @@ class MomentAccumulator {
     buf_[0][j] = p.x() - origin_.x(), buf_[1][j] = p.y() - origin_.y(), buf_[2][j] = p.z() - origin_.z();
     buf_[3][j] = n.x(), buf_[4][j] = n.y(), buf_[5][j] = n.z();
     buf_[6][j] = a;
-    variance_ += a * normal_variance;
+    if (normal_variance > 0) add_variance(p - origin_, a * normal_variance);
     ++count_;
     if (++filled_ == kLanes) flush();
   }
@@ -97,8 +105,13 @@ class MomentAccumulator {
 
  private:
   void flush();
+  void add_variance(const Eigen::Vector3d& y, double weight) {
+    variance_ += weight, variance_first_ += weight * y, variance_second_ += weight * y * y.transpose();
+  }
   Eigen::Vector3d origin_;
   double variance_ = 0;
+  Eigen::Vector3d variance_first_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d variance_second_ = Eigen::Matrix3d::Zero();
   std::size_t count_ = 0;
   alignas(64) double buf_[7][kLanes] = {};  // y, n, a per lane
   alignas(64) double acc_[kSums][kLanes] = {};
