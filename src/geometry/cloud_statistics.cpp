@@ -11,6 +11,17 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+namespace {
+/// The median of the finite entries (0 when there are none).
+double median_of_finite(const Eigen::VectorXd& x) {
+  std::vector<double> v;
+  v.reserve(std::size_t(x.size()));
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+    if (std::isfinite(x(i))) v.push_back(x(i));
+  return median(std::move(v));
+}
+}  // namespace
+
 double biweight(double r) { return r >= 1 ? 0.0 : (1 - r * r) * (1 - r * r); }
 
 double pca_normal_variance(double c, int k) {
@@ -52,18 +63,12 @@ SurfaceSamples weigh_estimated_normals(const Eigen::Matrix3Xd& points, const Eig
                                        const Eigen::VectorXd& spacing, const Eigen::Matrix3Xd& neighbour_mean) {
   const Eigen::Index n = points.cols();
   SurfaceSamples out;
-  std::vector<double> curv;
-  for (Eigen::Index i = 0; i < n; ++i)
-    if (std::isfinite(variation(i))) curv.push_back(variation(i));
   out.position_noise = position_noise_from_fits(variation, k, areas);
-  const double cut = 4 * median(curv) + 1e-6;  // biweight: half weight at 2.2× the median, none at 4×
+  const double cut = 4 * median_of_finite(variation) + 1e-6;  // biweight: half weight at 2.2× the median, none at 4×
   const double med_spacing = median(std::vector<double>(spacing.data(), spacing.data() + spacing.size()));
   const double off_cut = std::max(6 * out.position_noise, 0.5 * med_spacing);
   const double sparse_cut = 8 * med_spacing;
-  std::vector<double> finite_residuals;
-  for (Eigen::Index i = 0; i < n; ++i)
-    if (std::isfinite(residual(i))) finite_residuals.push_back(residual(i));
-  const double residual_cut = 4 * median(finite_residuals);
+  const double residual_cut = 4 * median_of_finite(residual);
   out.points.resize(3, n);
   out.normals.resize(3, n);
   out.areas.resize(n);

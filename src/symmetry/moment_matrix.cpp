@@ -4,6 +4,25 @@
 #include <cmath>
 
 namespace reuleaux {
+namespace {
+
+/// Σ m y'y'ᵀ of weights m (areas, or areas × σ²) at y' = y + δ, from Σ m y yᵀ, Σ m y and Σ m.
+Eigen::Matrix3d shifted_second(const Eigen::Matrix3d& second, const Eigen::Vector3d& first, double mass, const Eigen::Vector3d& delta) {
+  return second + first * delta.transpose() + delta * first.transpose() + mass * delta * delta.transpose();
+}
+
+/// ∫ m JᵀJ / A from the weighted moments per unit area (second ∫ m y yᵀ, first ∫ m y, mass ∫ m):
+/// J(y)ᵀJ(y) = [[|y|² I − y yᵀ, [y]×], [[y]×ᵀ, I]]. With m = 1 about the centroid, D.
+Matrix6<double> speed_metric(const Eigen::Matrix3d& second, const Eigen::Vector3d& first, double mass) {
+  Matrix6<double> out;
+  out.topLeftCorner<3, 3>() = second.trace() * Eigen::Matrix3d::Identity() - second;
+  out.topRightCorner<3, 3>() = hat(first);
+  out.bottomLeftCorner<3, 3>() = hat(first).transpose();
+  out.bottomRightCorner<3, 3>() = mass * Eigen::Matrix3d::Identity();
+  return out;
+}
+
+}  // namespace
 
 MomentSums MomentSums::about(const Eigen::Vector3d& o) const {
   if (o == origin) return *this;
@@ -14,9 +33,9 @@ MomentSums MomentSums::about(const Eigen::Vector3d& o) const {
   MomentSums s = *this;
   s.origin = o;
   s.C = T * C * T.transpose();
-  s.second = second + first * delta.transpose() + delta * first.transpose() + area * delta * delta.transpose();
+  s.second = shifted_second(second, first, area, delta);
   s.first = first + area * delta;
-  s.variance_second = variance_second + variance_first * delta.transpose() + delta * variance_first.transpose() + variance * delta * delta.transpose();
+  s.variance_second = shifted_second(variance_second, variance_first, variance, delta);
   s.variance_first = variance_first + variance * delta;
   return s;
 }
@@ -229,19 +248,10 @@ MomentMatrix moment_matrix(const MomentSums& sums, double position_noise) {
   m.C = scale.asDiagonal() * s.C * scale.asDiagonal() / area;
   m.second = s.second * (inv_L * inv_L / area);
   m.first.setZero();
-  m.D.topLeftCorner<3, 3>() = m.second.trace() * Eigen::Matrix3d::Identity() - m.second;
-  m.D.topRightCorner<3, 3>().setZero();
-  m.D.bottomLeftCorner<3, 3>().setZero();
-  m.D.bottomRightCorner<3, 3>().setIdentity();
+  m.D = speed_metric(m.second, m.first, 1);
   m.normal_variance = sums.variance / area;
-  // ∫ σ² JᵀJ / A in the normalised frame, with J(y)ᵀJ(y) = [[|y|² I − y yᵀ, [y]×], [[y]×ᵀ, I]]
-  // (the σ²-weighted first moment need not vanish at the centroid).
-  const Eigen::Matrix3d vs = s.variance_second * (inv_L * inv_L / area);
-  const Eigen::Vector3d vf = s.variance_first * (inv_L / area);
-  m.noise.topLeftCorner<3, 3>() = vs.trace() * Eigen::Matrix3d::Identity() - vs;
-  m.noise.topRightCorner<3, 3>() = hat(vf);
-  m.noise.bottomLeftCorner<3, 3>() = hat(vf).transpose();
-  m.noise.bottomRightCorner<3, 3>() = m.normal_variance * Eigen::Matrix3d::Identity();
+  // The same metric weighted by σ² (its first moment need not vanish at the centroid).
+  m.noise = speed_metric(s.variance_second * (inv_L * inv_L / area), s.variance_first * (inv_L / area), m.normal_variance);
   m.position_variance = std::pow(position_noise / m.frame.scale, 2);
   return m;
 }
