@@ -24,6 +24,7 @@ add_executable(reuleaux_tests
   test_scans.cpp
   test_html.cpp
   test_store.cpp
+  test_neighbourhoods.cpp
 )
 find_package(nlohmann_json 3 REQUIRED)
 find_package(orocos_kdl REQUIRED)  # the independent implementation the kinematics are checked against

@@ -1,8 +1,12 @@
 // Stage 2 for point clouds: normals by PCA of k nearest neighbours, area weights from spacing,
-// and the noise of given normals, all on the one k-d tree of io/point_tree.hpp.
+// and the noise of given normals. The neighbourhoods come from a grid of cubes visited cube by
+// cube (cell_grid.hpp), with the k-d tree of io/point_tree.hpp for the points the grid's blocks
+// cannot answer exactly; both give the same neighbours and the same sums.
 #include <reuleaux/io/point_cloud.hpp>
 #include <reuleaux/io/point_tree.hpp>
 #include <reuleaux/io/threads.hpp>
+
+#include "cell_grid.hpp"
 
 #include <reuleaux/geometry/cloud_statistics.hpp>
 
@@ -10,12 +14,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
+#include <cstdint>
+#include <cstring>
 
 namespace reuleaux::io {
 namespace {
 
 int thread_count(int requested) { return requested > 0 ? requested : io::threads(); }
+
+/// A non-negative float's bits, which order as the floats do.
+std::uint32_t float_bits(float x) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  return bits;
+}
 
 /// Every point's k nearest neighbours (itself first), found once and shared by the spacing, the
 /// first PCA fit and the given normals' agreement. Columns are points; −1 past the cloud's size.
@@ -30,14 +42,30 @@ struct Neighbourhoods {
     while (n < std::min(upto, k) && index(n, i) >= 0) ++n;
     return n;
   }
-  /// Point i's first `upto` neighbours into `out`; returns how many.
-  int copy(Eigen::Index i, int upto, std::vector<Eigen::Index>& out) const {
-    const int n = found(i, upto);
-    out.resize(std::size_t(n));
-    for (int j = 0; j < n; ++j) out[std::size_t(j)] = index(j, i);
-    return n;
-  }
 };
+
+/// The distance within which a typical point has k neighbours: the median of the k-th neighbour's
+/// distance over up to 256 points spread through the cloud (its spatial order), from the tree.
+double typical_kth_distance(const PointTree& tree, int k) {
+  const Eigen::Matrix3Xd& p = tree.points();
+  const Eigen::Index step = std::max<Eigen::Index>(1, p.cols() / 256);
+  std::vector<Eigen::Index> idx;
+  std::vector<double> d2, kth;
+  for (Eigen::Index i = step / 2; i < p.cols(); i += step)
+    if (tree.neighbours(p.col(i), k, idx, d2) == k) kth.push_back(std::sqrt(d2[std::size_t(k - 1)]));
+  return median(kth);
+}
+
+/// The grid's cube side per typical reach of a query (the k-th neighbour's distance, the ball's
+/// radius): with h = 1.2 r a block reaches 1.2 r or more from every point of its cube
+/// (cell_grid.hpp), so that about 1 % of the points are left to the tree, while it gathers about
+/// 3.4 (h / r)² ≈ 5 times the points the query needs on a surface. Measured on the 200 000-point
+/// scans of analysis/bench_scan.cpp: 1.0 leaves 20 % to the tree and is slower, 1.4 gathers more
+/// for no gain.
+constexpr double kCellPerReach = 1.2;
+/// A block denser than this (thousands of copies of a point, a cluster far denser than the rest)
+/// is left to the tree: its members would each scan all of it.
+constexpr std::size_t kLargestBlock = 8192;
 
 Neighbourhoods neighbourhoods(const PointTree& tree, int k, int threads) {
   const Eigen::Matrix3Xd& p = tree.points();
@@ -46,15 +74,70 @@ Neighbourhoods neighbourhoods(const PointTree& tree, int k, int threads) {
   nb.k = int(std::min<Eigen::Index>(k, n));
   nb.index.setConstant(nb.k, n, -1);
   nb.squared_distance.setZero(nb.k, n);
+  const auto from_tree = [&](Eigen::Index i, std::vector<Eigen::Index>& idx, std::vector<double>& d2) {
+    const int found = tree.neighbours(p.col(i), nb.k, idx, d2);
+    for (int j = 0; j < found; ++j) nb.index(j, i) = int(idx[std::size_t(j)]), nb.squared_distance(j, i) = float(d2[std::size_t(j)]);
+  };
+  // Cube by cube: a point's k nearest in its block are its k nearest in the cloud when the k-th
+  // lies within the block's reach; else the tree is asked. Only the block's points within a
+  // threshold are ranked: the previous point's k-th distance grown by a third (points of a cube
+  // are close, and so are their k-th distances), widened to the reach when fewer than k fall within.
+  struct Scratch {
+    std::vector<double> d2;
+    std::vector<std::uint64_t> ranked;  // (float d², position in block): integer order = distance order
+    std::vector<Eigen::Index> idx;
+    std::vector<double> tree_d2;
+    double previous_kth = 0;  // squared; the blocks come in space-filling order, so it carries over
+  };
+  std::vector<Scratch> scratch(std::size_t(std::max(threads, 1)));
+  const auto by_block = [&](const CellBlock& b, int thread) {
+    Scratch& s = scratch[std::size_t(thread)];
+    double& previous_kth = s.previous_kth;
+    for (const Eigen::Index i : b.members) {
+      if (b.index.size() > kLargestBlock) {
+        from_tree(i, s.idx, s.tree_d2);
+        continue;
+      }
+      const Eigen::Vector3d q = p.col(i) - b.centre;
+      const double reach2 = std::pow(std::max(b.reach(q), 0.0), 2);
+      b.squared_distances(q, s.d2);
+      const auto rank_within = [&](double t2) {
+        s.ranked.resize(s.d2.size());
+        std::size_t c = 0;
+        for (std::size_t m = 0; m < s.d2.size(); ++m) {  // branch-free: every point written, the kept ones advance
+          s.ranked[c] = std::uint64_t(float_bits(float(s.d2[m]))) << 32 | m;
+          c += s.d2[m] < t2;
+        }
+        s.ranked.resize(c);
+        return c >= std::size_t(nb.k);
+      };
+      const double guess = previous_kth * (4.0 / 3.0);
+      if ((guess > 0 && guess < reach2 && rank_within(guess)) || rank_within(reach2)) {
+        std::sort(s.ranked.begin(), s.ranked.end());
+        // Distances equal as floats (rare) are ordered by their exact values, as the tree orders them.
+        for (auto run = s.ranked.begin(); run < s.ranked.begin() + nb.k;) {
+          const auto end = std::find_if(run, s.ranked.end(), [&](std::uint64_t r) { return r >> 32 != *run >> 32; });
+          if (end - run > 1)
+            std::sort(run, end, [&](std::uint64_t a, std::uint64_t b) { return s.d2[a & 0xffffffff] < s.d2[b & 0xffffffff]; });
+          run = end;
+        }
+        for (int j = 0; j < nb.k; ++j) {
+          const std::size_t m = s.ranked[std::size_t(j)] & 0xffffffff;
+          nb.index(j, i) = int(b.index[m]), nb.squared_distance(j, i) = float(s.d2[m]);
+        }
+        previous_kth = s.d2[s.ranked[std::size_t(nb.k - 1)] & 0xffffffff];
+        continue;
+      }
+      from_tree(i, s.idx, s.tree_d2);
+    }
+  };
+  if (nb.k > 0 && for_each_cell(p, kCellPerReach * typical_kth_distance(tree, nb.k), threads, by_block)) return nb;
 #pragma omp parallel num_threads(threads)
   {
     std::vector<Eigen::Index> idx;
     std::vector<double> d2;
 #pragma omp for schedule(static)
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const int found = tree.neighbours(p.col(i), nb.k, idx, d2);
-      for (int j = 0; j < found; ++j) nb.index(j, i) = int(idx[std::size_t(j)]), nb.squared_distance(j, i) = float(d2[std::size_t(j)]);
-    }
+    for (Eigen::Index i = 0; i < n; ++i) from_tree(i, idx, d2);
   }
   return nb;
 }
@@ -86,46 +169,71 @@ struct Fits {
   Eigen::VectorXd residual;   ///< RMS distance of the neighbours from the fitted plane, input units
 };
 
-/// `table`, when it holds k neighbours or more, serves them; with `radii` (one per point), the
-/// points within each radius are fitted instead of k; else the tree is asked for k.
-Fits fit(const PointTree& tree, int k, int threads, const Neighbourhoods* table = nullptr, const Eigen::VectorXd* radii = nullptr) {
-  const Eigen::Matrix3Xd& p = tree.points();
-  const Eigen::Index n = p.cols();
-  const bool reuse = table && table->k >= k && !radii;
+Fits sized(Eigen::Index n) {
   Fits f;
   f.normals.resize(3, n), f.variation.resize(n), f.variance.resize(n), f.residual.resize(n);
-#pragma omp parallel num_threads(threads)
-  {
-    std::vector<Eigen::Index> idx;
-    std::vector<double> d2;
-#pragma omp for schedule(static)
-    for (Eigen::Index i = 0; i < n; ++i) {
-      // The neighbourhood's moments about the point itself (one pass; the offsets are at most the
-      // neighbourhood's radius, so forming the covariance from them loses nothing that matters).
-      PointTree::Moments m;
-      if (radii) m = tree.ball_moments(p.col(i), (*radii)(i));
-      if (!radii || (m.count < 3 && table)) {  // a ball of duplicates (radius 0): the first pass's neighbours
-        const int found = reuse || radii ? table->copy(i, radii ? table->k : k, idx) : tree.neighbours(p.col(i), k, idx, d2);
-        m = {};
-        for (int j = 0; j < found; ++j) m.add(p.col(idx[std::size_t(j)]) - p.col(i));
-      }
-      const int found = m.count;
-      const Eigen::Matrix3d cov = m.outer - m.sum * m.sum.transpose() / std::max(found, 1);
-      const double trace = cov.trace();
-      if (found < 3 || !(trace > 0)) {
-        f.normals.col(i).setConstant(std::numeric_limits<double>::quiet_NaN());
-        f.variation(i) = f.variance(i) = f.residual(i) = std::numeric_limits<double>::quiet_NaN();
-        continue;
-      }
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-      es.computeDirect(cov / trace);  // scaled to unit trace: the closed form stays accurate
-      const Eigen::Vector3d l = es.eigenvalues().cwiseMax(0);
-      f.normals.col(i) = es.eigenvectors().col(0);
-      f.variation(i) = l(0) / l.sum();
-      f.variance(i) = pca_normal_variance(l, found);
-      f.residual(i) = std::sqrt(l(0) * trace / found);
-    }
+  return f;
+}
+
+/// The PCA of one neighbourhood, from its moments about point i, into column i of f. The offsets
+/// are at most the neighbourhood's radius, so forming the covariance from moments about the point
+/// (one pass) loses nothing that matters.
+void fit_point(const PointTree::Moments& m, Eigen::Index i, Fits& f) {
+  const int found = m.count;
+  const Eigen::Matrix3d cov = m.outer - m.sum * m.sum.transpose() / std::max(found, 1);
+  const double trace = cov.trace();
+  if (found < 3 || !(trace > 0)) {
+    f.normals.col(i).setConstant(std::numeric_limits<double>::quiet_NaN());
+    f.variation(i) = f.variance(i) = f.residual(i) = std::numeric_limits<double>::quiet_NaN();
+    return;
   }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+  es.computeDirect(cov / trace);  // scaled to unit trace: the closed form stays accurate
+  const Eigen::Vector3d l = es.eigenvalues().cwiseMax(0);
+  f.normals.col(i) = es.eigenvectors().col(0);
+  f.variation(i) = l(0) / l.sum();
+  f.variance(i) = pca_normal_variance(l, found);
+  f.residual(i) = std::sqrt(l(0) * trace / found);
+}
+
+/// The moments of point i's first `upto` neighbours in the table, about the point.
+PointTree::Moments table_moments(const Eigen::Matrix3Xd& p, const Neighbourhoods& table, Eigen::Index i, int upto) {
+  PointTree::Moments m;
+  for (int j = 0, found = table.found(i, upto); j < found; ++j) m.add(p.col(table.index(j, i)) - p.col(i));
+  return m;
+}
+
+/// PCA of every point's first k neighbours in the table (itself included, as PCL counts them).
+Fits fit_neighbours(const Eigen::Matrix3Xd& p, const Neighbourhoods& table, int k, int threads) {
+  Fits f = sized(p.cols());
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (Eigen::Index i = 0; i < p.cols(); ++i) fit_point(table_moments(p, table, i, k), i, f);
+  return f;
+}
+
+/// PCA of the points within radii(i) of every point i, cube by cube (cell_grid.hpp), the tree
+/// summing the balls that reach past their block. A ball of fewer than 3 points (copies of the
+/// point, radius 0) takes the table's neighbours instead.
+Fits fit_balls(const PointTree& tree, const Neighbourhoods& table, const Eigen::VectorXd& radii, int threads) {
+  const Eigen::Matrix3Xd& p = tree.points();
+  Fits f = sized(p.cols());
+  const auto finish = [&](PointTree::Moments m, Eigen::Index i) {
+    fit_point(m.count < 3 ? table_moments(p, table, i, table.k) : m, i, f);
+  };
+  const auto by_block = [&](const CellBlock& b, int) {
+    for (const Eigen::Index i : b.members) {
+      const Eigen::Vector3d q = p.col(i) - b.centre;
+      const double r = radii(i), reach = b.reach(q);
+      finish(r <= reach && b.index.size() <= kLargestBlock ? b.moments_within(q, r * r) : tree.ball_moments(p.col(i), r), i);
+    }
+  };
+  // Non-finite points are in no cube; their fits are NaN.
+  for (Eigen::Index i = 0; i < p.cols(); ++i)
+    if (!p.col(i).allFinite()) fit_point({}, i, f);
+  const std::vector<double> r(radii.data(), radii.data() + radii.size());
+  if (for_each_cell(p, kCellPerReach * median(r), threads, by_block)) return f;
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (Eigen::Index i = 0; i < p.cols(); ++i) finish(tree.ball_moments(p.col(i), radii(i)), i);
   return f;
 }
 
@@ -161,7 +269,7 @@ Fits sized_fits(const PointTree& tree, const NormalOptions& opt, const Eigen::Ve
   const Eigen::Matrix3Xd& points = tree.points();
   const int n = int(points.cols());
   k = std::min(opt.neighbours > 0 ? opt.neighbours : 24, n);
-  Fits f = fit(tree, k, threads, &table);
+  Fits f = fit_neighbours(points, table, k, threads);
   if (opt.neighbours <= 0) {
     // A first fit of 24 neighbours measures the noise; a second one sized to it follows when it
     // differs by more than a third.
@@ -186,7 +294,7 @@ Fits sized_fits(const PointTree& tree, const NormalOptions& opt, const Eigen::Ve
       for (Eigen::Index i = 0; i < n; ++i)
         if (!(radii(i) > 0)) radii(i) = typical;
       k = k2;
-      f = fit(tree, k, threads, &table, &radii);
+      f = fit_balls(tree, table, radii, threads);
     }
   }
   return f;

@@ -1,5 +1,7 @@
 #include <reuleaux/symmetry/moment_matrix.hpp>
 
+#include "../cpu_clones.hpp"
+
 #include <array>
 #include <cmath>
 
@@ -50,16 +52,6 @@ MomentSums& MomentSums::operator+=(const MomentSums& other) {
 
 namespace {
 
-// The kernels below are compiled twice, for the x86-64 baseline (SSE2) and for Haswell-class
-// CPUs (AVX2 + FMA), and the loader picks one by the CPU it runs on (GCC function
-// multi-versioning, an ifunc): the default build stays portable, no -march=native. Elsewhere
-// there is one portable version.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__gnu_linux__)
-#define REULEAUX_CPU_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
-#define REULEAUX_CPU_CLONES
-#endif
-
 constexpr int kLanes = 8, kSums = 21 + 6 + 3 + 1;
 static_assert(kLanes == MomentAccumulator::kLanes && kSums == MomentAccumulator::kSums);
 using Lanes = double[kLanes];
@@ -94,13 +86,8 @@ REULEAUX_CPU_CLONES void accumulate_buffer(const Lanes* in, Lanes* acc) { accumu
 
 constexpr Eigen::Index kBlock = 256;  // samples per block: 9 rows of 256 doubles stay in L1
 
-// Four lanes of doubles as a GCC/Clang vector: one AVX register in the AVX2 clone, two SSE2
-// registers in the baseline one. `Quad` loads from any 8-byte aligned address.
-// (The helpers are always inlined, so -Wpsabi's warning about passing such vectors by value
-// between differently compiled functions does not apply.)
-typedef double Quad __attribute__((vector_size(32), aligned(8)));
-#pragma GCC diagnostic ignored "-Wpsabi"  // to the end of the file: the warning is reported there
-[[gnu::always_inline]] inline Quad load(const double* x) { return *reinterpret_cast<const Quad*>(x); }
+using simd::Quad;
+using simd::load;
 
 /// Row R of C over a block: Σ a w_R w_c for c = R…5, four lanes per sum, all 6 − R sums held in
 /// registers for the whole block (one multiply-add per entry, no accumulator traffic).
