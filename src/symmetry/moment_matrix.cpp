@@ -88,18 +88,51 @@ constexpr Eigen::Index kBlock = 256;  // samples per block: 9 rows of 256 double
 
 using simd::Quad;
 using simd::load;
+using simd::store;
 
-/// Row R of C over a block: Σ a w_R w_c for c = R…5, four lanes per sum, all 6 − R sums held in
-/// registers for the whole block (one multiply-add per entry, no accumulator traffic).
-template <int R> [[gnu::always_inline]] inline void row_of_c(const double* const* w, const double* a, Lanes* acc) {
-  constexpr int kCols = 6 - R;
-  Quad s[kCols] = {};
+/// Rows R and R + 1 of C over a block: Σ a w_R w_c (c = R…5) and Σ a w_{R+1} w_c (c = R+1…5),
+/// four lanes per sum, all 11 − 2R sums held in registers for the whole block (one multiply-add
+/// per entry, no accumulator traffic). Two rows per pass share the loads of w_c: 7 + 5 + 3 loads
+/// per four samples for the whole of C instead of 27 row by row.
+template <int R> [[gnu::always_inline]] inline void rows_of_c(const double* const* w, const double* a, Lanes* acc) {
+  constexpr int kFirst = 6 - R, kSecond = 5 - R;
+  Quad s[kFirst + kSecond] = {};
   for (Eigen::Index i = 0; i < kBlock; i += 4) {
-    const Quad aw = load(a + i) * load(w[R] + i);
-    for (int c = 0; c < kCols; ++c) s[c] += aw * load(w[R + c] + i);
+    const Quad ai = load(a + i), wr = load(w[R] + i), aw = ai * wr, aw1 = ai * load(w[R + 1] + i);
+    s[0] += aw * wr;
+    for (int c = 1; c < kFirst; ++c) {
+      const Quad wc = load(w[R + c] + i);
+      s[c] += aw * wc, s[kFirst + c - 1] += aw1 * wc;
+    }
   }
-  for (int c = 0; c < kCols; ++c)
+  for (int c = 0; c < kFirst + kSecond; ++c)
     for (int j = 0; j < 4; ++j) acc[c][j] += s[c][j];
+}
+
+/// kBlock columns of a column-major 3×N matrix (x y z x y z …) into three rows, less `origin`
+/// when given. Four columns are three Quads a = [x0 y0 z0 x1], b = [y1 z1 x2 y2],
+/// c = [z2 x3 y3 z3]; two blends and a swap of 128-bit halves make u = [x0 y0 | x2 y2],
+/// v = [z0 x1 | z2 x3], w = [y1 z1 | y3 z3], and one in-lane shuffle each makes the rows (six
+/// single-cycle AVX instructions instead of twelve scalar loads and stores).
+[[gnu::always_inline]] inline void deinterleave(const double* xyz, const double* origin, double* x, double* y, double* z) {
+#if defined(__GNUC__) && !defined(__clang__)
+  typedef long Select __attribute__((vector_size(32)));  // 0–3 pick from the first operand, 4–7 from the second
+  const Quad o0 = Quad{} + (origin ? origin[0] : 0.0), o1 = Quad{} + (origin ? origin[1] : 0.0), o2 = Quad{} + (origin ? origin[2] : 0.0);
+  for (Eigen::Index i = 0; i < kBlock; i += 4) {
+    const Quad a = load(xyz + 3 * i), b = load(xyz + 3 * i + 4), c = load(xyz + 3 * i + 8);
+    const Quad u = __builtin_shuffle(a, b, Select{0, 1, 6, 7}), v = __builtin_shuffle(a, c, Select{2, 3, 4, 5}),
+               w = __builtin_shuffle(b, c, Select{0, 1, 6, 7});
+    store(x + i, __builtin_shuffle(u, v, Select{0, 5, 2, 7}) - o0);
+    store(y + i, __builtin_shuffle(u, w, Select{1, 4, 3, 6}) - o1);
+    store(z + i, __builtin_shuffle(v, w, Select{0, 5, 2, 7}) - o2);
+  }
+#else
+  for (Eigen::Index i = 0; i < kBlock; ++i) {
+    x[i] = xyz[3 * i] - (origin ? origin[0] : 0.0);
+    y[i] = xyz[3 * i + 1] - (origin ? origin[1] : 0.0);
+    z[i] = xyz[3 * i + 2] - (origin ? origin[2] : 0.0);
+  }
+#endif
 }
 
 /// kBlock usable samples straight from column-major 3×N points and normals, about `origin`:
@@ -110,20 +143,17 @@ REULEAUX_CPU_CLONES void accumulate_block(const double* p, const double* n, cons
   // The next block's points and normals are fetched while this one is summed (one prefetch
   // per 64-byte line; the hardware prefetcher alone leaves a third of the bandwidth unused).
   for (Eigen::Index k = 3 * kBlock; k < 6 * kBlock; k += 8) __builtin_prefetch(p + k), __builtin_prefetch(n + k);
-  for (Eigen::Index i = 0; i < kBlock; ++i)
-    for (int d = 0; d < 3; ++d) y[d][i] = p[3 * i + d] - origin[d], nn[d][i] = n[3 * i + d];
+  deinterleave(p, origin, y[0], y[1], y[2]);
+  deinterleave(n, nullptr, nn[0], nn[1], nn[2]);
   for (Eigen::Index i = 0; i < kBlock; ++i) {
     m[0][i] = y[1][i] * nn[2][i] - y[2][i] * nn[1][i];
     m[1][i] = y[2][i] * nn[0][i] - y[0][i] * nn[2][i];
     m[2][i] = y[0][i] * nn[1][i] - y[1][i] * nn[0][i];
   }
   const double* w[6] = {m[0], m[1], m[2], nn[0], nn[1], nn[2]};
-  row_of_c<0>(w, a, acc);
-  row_of_c<1>(w, a, acc + 6);
-  row_of_c<2>(w, a, acc + 11);
-  row_of_c<3>(w, a, acc + 15);
-  row_of_c<4>(w, a, acc + 18);
-  row_of_c<5>(w, a, acc + 20);
+  rows_of_c<0>(w, a, acc);  // C's upper triangle row by row: rows 0–1 are entries 0–10,
+  rows_of_c<2>(w, a, acc + 11);  // rows 2–3 entries 11–17,
+  rows_of_c<4>(w, a, acc + 18);  // rows 4–5 entries 18–20
   // Σ a y yᵀ (upper triangle), Σ a y, Σ a: ten sums in one pass.
   Quad t[10] = {};
   for (Eigen::Index i = 0; i < kBlock; i += 4) {
