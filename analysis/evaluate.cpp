@@ -6,6 +6,7 @@
 
 #include <reuleaux/symmetry/decision.hpp>
 #include <reuleaux/io/point_cloud.hpp>
+#include <reuleaux/io/threads.hpp>
 #include <reuleaux/geometry/mesh.hpp>
 #include <reuleaux/shapes/shapes.hpp>
 
@@ -76,9 +77,9 @@ bool print_misses = false;
 std::string condition = "";
 
 /// Ours on a cloud: estimated (or given) normals, the moment matrix, the decision and the check.
-Outcome run_cloud(const shapes::Shape& s, const SurfaceSamples& raw, bool estimate) {
-  const auto t0 = Clock::now();
-  const SurfaceSamples samples = estimate ? io::estimate_normals(raw.points) : io::with_given_normals(raw.points, raw.normals);
+/// The decision on samples ready for the engine, as `reuleaux analyze` makes it after loading a
+/// cloud; the time counts from t0 (before the samples were made).
+Outcome run_samples(const shapes::Shape& s, const SurfaceSamples& samples, Clock::time_point t0) {
   const Analysis a = analyze(moment_matrix(samples), samples, io::sample_distance(samples));
   const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   const Outcome o{s.name, s.truth.pair, a.symmetry().pair, shapes::compare(s.truth, a.symmetry()), ms};
@@ -92,6 +93,11 @@ Outcome run_cloud(const shapes::Shape& s, const SurfaceSamples& raw, bool estima
     std::fprintf(stderr, "\n");
   }
   return o;
+}
+
+Outcome run_cloud(const shapes::Shape& s, const SurfaceSamples& raw, bool estimate) {
+  const auto t0 = Clock::now();
+  return run_samples(s, estimate ? io::estimate_normals(raw.points) : io::with_given_normals(raw.points, raw.normals), t0);
 }
 
 /// Keeps the samples on one side of `cuts` random planes through the centroid (a partial view).
@@ -297,6 +303,7 @@ int main(int argc, char** argv) {
   }
 
   // 4. Peers ---------------------------------------------------------------------------------
+  io::set_threads(1);  // one core for every tool (CGAL and PCL are sequential here)
   md << "\n## Side by side with PCL SACSegmentationFromNormals and CGAL Efficient RANSAC\n\n"
         "Same clouds, with the same PCA normals (estimated once by reuleaux's estimate_normals) given to all three, so "
         "that normal quality does not differ; with exact normals, normal-based fits (CGAL's cylinder axis is a cross "
@@ -330,13 +337,11 @@ int main(int argc, char** argv) {
         const SurfaceSamples noisy = shapes::sample(s, points, noise / 100 * s.truth.size, rng);
         const auto te = Clock::now();
         const SurfaceSamples raw = io::estimate_normals(noisy.points);
-        const double normals_ms = std::chrono::duration<double, std::milli>(Clock::now() - te).count();
         const Eigen::Vector3d axis = s.truth.pair == LowerPair::planar ? s.truth.normal : s.truth.axis_direction;
         auto angle = [&](const Eigen::Vector3d& a) { return std::atan2(a.cross(axis).norm(), std::abs(a.dot(axis))) * 180 / M_PI; };
-        // Ours.
+        // Ours: `reuleaux analyze` on the points alone (normals, decision, check), timed from the points.
         {
-          Outcome o = run_cloud(s, raw, false);  // the estimated normals, taken as given
-          o.ms += normals_ms;
+          const Outcome o = run_samples(s, raw, te);
           PeerStats& p = ps["reuleaux"];
           ++p.n;
           p.ms.push_back(o.ms);
@@ -346,7 +351,12 @@ int main(int argc, char** argv) {
             if (s.truth.radius > 0) p.radius.push_back(100 * o.err.radius);
           }
         }
-        for (const auto& [tool, prim] : {std::pair{"PCL SAC", peers::pcl_sac(raw)}, std::pair{"CGAL RANSAC", peers::cgal_ransac(raw)}}) {
+        // CGAL end to end: its own PCA normals (k = 24), then its RANSAC on them.
+        const auto tc = Clock::now();
+        peers::Primitive own = peers::cgal_ransac(peers::cgal_pca_normals(noisy.points));
+        own.ms = std::chrono::duration<double, std::milli>(Clock::now() - tc).count();
+        for (const auto& [tool, prim] : {std::pair{"PCL SAC", peers::pcl_sac(raw)}, std::pair{"CGAL RANSAC", peers::cgal_ransac(raw)},
+                                         std::pair{"CGAL RANSAC, own normals, end to end", own}}) {
           PeerStats& p = ps[tool];
           ++p.n;
           p.ms.push_back(prim.ms);
@@ -368,9 +378,12 @@ int main(int argc, char** argv) {
     }
     std::fprintf(stderr, "peers on %s done\n", name.c_str());
   }
-  md << "\nOur time includes normal estimation, the decision and the finite-motion check; the peers' is detection only "
-        "(on normals estimated for them).\n";
+  md << "\nOne core for every tool. Our time is `reuleaux analyze` on the points alone: normal estimation, the decision and "
+        "the finite-motion check. PCL SAC's and CGAL RANSAC's is detection only, on our normals; \"CGAL RANSAC, own normals, "
+        "end to end\" is CGAL's pca_estimate_normals (k = 24) and its RANSAC on those normals, the whole of CGAL's way to the "
+        "same answer.\n";
 
+  io::set_threads(0);
   // 5. The issue's goals, met or not ------------------------------------------------------------
   Stats low;
   for (double n : noises)
@@ -383,7 +396,7 @@ int main(int argc, char** argv) {
   const Stats& high = by_noise[2];
   auto verdict = [](bool ok) { return ok ? "met" : "**missed**"; };
   const double acc_low = 100.0 * low.ok / low.n, acc_high = 100.0 * high.ok / high.n;
-  const double speed = total_ms["CGAL RANSAC"] / std::max(1e-9, total_ms["reuleaux"]);
+  const double speed = total_ms["CGAL RANSAC, own normals, end to end"] / std::max(1e-9, total_ms["reuleaux"]);
   const double ax_ours = pct(axis_by_tool["reuleaux"], 0.5), ax_pcl = pct(axis_by_tool["PCL SAC"], 0.5), ax_cgal = pct(axis_by_tool["CGAL RANSAC"], 0.5);
   md << "\n## Goals\n\n| goal | measured | |\n|---|---|---|\n";
   md << "| σ ≤ 0.5 %, estimated normals: class accuracy ≥ 98 % | " << f(acc_low, "%.1f") << " % | " << verdict(acc_low >= 98) << " |\n";
@@ -391,7 +404,8 @@ int main(int argc, char** argv) {
   md << "| σ ≤ 0.5 %: pitch median ≤ 1 % | " << f(pct(low.pitch, 0.5)) << " % | " << verdict(pct(low.pitch, 0.5) <= 1) << " |\n";
   md << "| σ = 2 %: class accuracy ≥ 90 % | " << f(acc_high, "%.1f") << " % | " << verdict(acc_high >= 90) << " |\n";
   md << "| 16 segments per turn: every class right | " << coarse16.ok << "/" << coarse16.n << " | " << verdict(coarse16.ok == coarse16.n) << " |\n";
-  md << "| ≥ 10× faster than CGAL Efficient RANSAC on the same clouds | " << f(speed, "%.2f") << "× (total time CGAL / ours) | " << verdict(speed >= 10) << " |\n";
+  md << "| ≥ 10× faster than CGAL Efficient RANSAC on the same clouds, normals included on both sides | " << f(speed, "%.2f")
+     << "× (total time of CGAL end to end / ours, one core each) | " << verdict(speed >= 10) << " |\n";
   md << "| more accurate axes than both peers on cylinders and cones (median over all σ) | ours " << f(ax_ours) << "°, PCL " << f(ax_pcl)
      << "°, CGAL " << f(ax_cgal) << "° | " << verdict(ax_ours < ax_pcl && ax_ours < ax_cgal) << " |\n";
   md << "\nWhy the misses: the misses under noise are threads at 2 % called revolute (the \"false symmetries\" column: a plain "

@@ -28,6 +28,10 @@ Primitive pcl_sac(const SurfaceSamples& s);
 /// min points 1 %); the shape with the most assigned points is the answer.
 Primitive cgal_ransac(const SurfaceSamples& s);
 
+/// CGAL's own normals for its RANSAC: pca_estimate_normals of the k nearest points (sequential,
+/// unoriented, as Efficient RANSAC accepts them), every area 1.
+SurfaceSamples cgal_pca_normals(const Eigen::Matrix3Xd& points, int k = 24);
+
 /// CGAL Efficient RANSAC as a segmentation: every shape it detects, with `labels` the shape of
 /// each sample (−1 unassigned). Same factories and defaults as cgal_ransac.
 std::vector<Primitive> cgal_ransac_segments(const SurfaceSamples& s, std::vector<int>& labels);

@@ -4,6 +4,7 @@
 #include <CGAL/Shape_detection/Efficient_RANSAC.h>
 #include <CGAL/Shape_detection/Region_growing/Region_growing.h>
 #include <CGAL/Shape_detection/Region_growing/Region_growing_on_point_set.h>
+#include <CGAL/pca_estimate_normals.h>
 #include <CGAL/property_map.h>
 
 #include <chrono>
@@ -47,6 +48,21 @@ Primitive primitive_of(const Ransac::Shape* shape) {
 }
 
 }  // namespace
+
+SurfaceSamples cgal_pca_normals(const Eigen::Matrix3Xd& points, int k) {
+  Pwns pts;
+  pts.reserve(std::size_t(points.cols()));
+  for (Eigen::Index i = 0; i < points.cols(); ++i) pts.emplace_back(Kernel::Point_3(points(0, i), points(1, i), points(2, i)), Kernel::Vector_3(0, 0, 0));
+  CGAL::pca_estimate_normals<CGAL::Sequential_tag>(pts, unsigned(k),
+                                                   CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Pwn>())
+                                                       .normal_map(CGAL::Second_of_pair_property_map<Pwn>()));
+  SurfaceSamples out;
+  out.points = points;
+  out.normals.resize(3, points.cols());
+  out.areas.setConstant(points.cols(), 1.0);
+  for (Eigen::Index i = 0; i < points.cols(); ++i) out.normals.col(i) = E(pts[std::size_t(i)].second);
+  return out;
+}
 
 std::vector<Primitive> cgal_ransac_segments(const SurfaceSamples& s, std::vector<int>& labels) {
   Pwns pts = to_pwns(s);
