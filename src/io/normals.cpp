@@ -31,10 +31,20 @@ std::uint32_t float_bits(float x) {
 
 /// Every point's k nearest neighbours (itself first), found once and shared by the spacing, the
 /// first PCA fit and the given normals' agreement. Columns are points; −1 past the cloud's size.
+/// Of the distances only two are kept (a table of them all would be most of the memory the normals
+/// touch): the spacing's neighbour's and the last one's.
 struct Neighbourhoods {
+  static constexpr int kSpacing = 9;  ///< the point itself and 8 neighbours measure the spacing
   Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic> index;
-  Eigen::MatrixXf squared_distance;
+  Eigen::VectorXf spacing_d2;  ///< squared distance of the min(kSpacing, found)-th nearest
+  Eigen::VectorXf last_d2;     ///< squared distance of the last nearest found
   int k = 0;
+
+  /// Records point i's `found` nearest, nearest first: neighbour(j) its column, d2(j) its squared distance.
+  template <class Neighbour, class Distance> void set(Eigen::Index i, int found, Neighbour&& neighbour, Distance&& d2) {
+    for (int j = 0; j < found; ++j) index(j, i) = int(neighbour(j));
+    if (found > 0) spacing_d2(i) = float(d2(std::min(kSpacing, found) - 1)), last_d2(i) = float(d2(found - 1));
+  }
 
   /// How many of point i's first `upto` neighbours exist.
   int found(Eigen::Index i, int upto) const {
@@ -66,6 +76,9 @@ constexpr double kCellPerReach = 1.2;
 /// A block denser than this (thousands of copies of a point, a cluster far denser than the rest)
 /// is left to the tree: its members would each scan all of it.
 constexpr std::size_t kLargestBlock = 8192;
+/// Points whose first fit measures a large cloud's noise (a median; its relative standard error
+/// is then about 1 %, well inside the third by which the second fit's size must differ).
+constexpr Eigen::Index kNoiseSample = 25000;
 
 Neighbourhoods neighbourhoods(const PointTree& tree, int k, int threads) {
   const Eigen::Matrix3Xd& p = tree.points();
@@ -73,10 +86,10 @@ Neighbourhoods neighbourhoods(const PointTree& tree, int k, int threads) {
   Neighbourhoods nb;
   nb.k = int(std::min<Eigen::Index>(k, n));
   nb.index.setConstant(nb.k, n, -1);
-  nb.squared_distance.setZero(nb.k, n);
+  nb.spacing_d2.setZero(n), nb.last_d2.setZero(n);
   const auto from_tree = [&](Eigen::Index i, std::vector<Eigen::Index>& idx, std::vector<double>& d2) {
     const int found = tree.neighbours(p.col(i), nb.k, idx, d2);
-    for (int j = 0; j < found; ++j) nb.index(j, i) = int(idx[std::size_t(j)]), nb.squared_distance(j, i) = float(d2[std::size_t(j)]);
+    nb.set(i, found, [&](int j) { return idx[std::size_t(j)]; }, [&](int j) { return d2[std::size_t(j)]; });
   };
   // Cube by cube: a point's k nearest in its block are its k nearest in the cloud when the k-th
   // lies within the block's reach; else the tree is asked. Only the block's points within a
@@ -121,10 +134,8 @@ Neighbourhoods neighbourhoods(const PointTree& tree, int k, int threads) {
             std::sort(run, end, [&](std::uint64_t a, std::uint64_t b) { return s.d2[a & 0xffffffff] < s.d2[b & 0xffffffff]; });
           run = end;
         }
-        for (int j = 0; j < nb.k; ++j) {
-          const std::size_t m = s.ranked[std::size_t(j)] & 0xffffffff;
-          nb.index(j, i) = int(b.index[m]), nb.squared_distance(j, i) = float(s.d2[m]);
-        }
+        const auto at = [&](int j) { return s.ranked[std::size_t(j)] & 0xffffffff; };
+        nb.set(i, nb.k, [&](int j) { return b.index[at(j)]; }, [&](int j) { return s.d2[at(j)]; });
         previous_kth = s.d2[s.ranked[std::size_t(nb.k - 1)] & 0xffffffff];
         continue;
       }
@@ -147,13 +158,13 @@ Neighbourhoods neighbourhoods(const PointTree& tree, int k, int threads) {
 void spacing_areas(const Eigen::Matrix3Xd& p, const Neighbourhoods& nb, Eigen::VectorXd& areas, Eigen::VectorXd& spacing,
                    Eigen::Matrix3Xd& neighbour_mean) {
   const Eigen::Index n = p.cols();
-  const int k = std::min(9, nb.k);
+  const int k = std::min(Neighbourhoods::kSpacing, nb.k);
   Eigen::VectorXd r2(n);
   neighbour_mean.resize(3, n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const int found = nb.found(i, k);
     // Scaled so that r2 / (k − 1) is the squared distance per neighbour found.
-    r2(i) = found > 1 ? double(nb.squared_distance(found - 1, i)) * (k - 1) / (found - 1) : 0.0;
+    r2(i) = found > 1 ? double(nb.spacing_d2(i)) * (k - 1) / (found - 1) : 0.0;
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     for (int j = 1; j < found; ++j) c += p.col(nb.index(j, i));
     neighbour_mean.col(i) = found > 1 ? Eigen::Vector3d(c / (found - 1)) : Eigen::Vector3d(p.col(i));
@@ -203,11 +214,12 @@ PointTree::Moments table_moments(const Eigen::Matrix3Xd& p, const Neighbourhoods
   return m;
 }
 
-/// PCA of every point's first k neighbours in the table (itself included, as PCL counts them).
-Fits fit_neighbours(const Eigen::Matrix3Xd& p, const Neighbourhoods& table, int k, int threads) {
-  Fits f = sized(p.cols());
+/// PCA of the first k neighbours in the table (itself included, as PCL counts them) of every
+/// `stride`-th point: column j of the result is point j · stride's.
+Fits fit_neighbours(const Eigen::Matrix3Xd& p, const Neighbourhoods& table, int k, int threads, Eigen::Index stride = 1) {
+  Fits f = sized((p.cols() + stride - 1) / stride);
 #pragma omp parallel for num_threads(threads) schedule(static)
-  for (Eigen::Index i = 0; i < p.cols(); ++i) fit_point(table_moments(p, table, i, k), i, f);
+  for (Eigen::Index j = 0; j < f.variation.size(); ++j) fit_point(table_moments(p, table, j * stride, k), j, f);
   return f;
 }
 
@@ -269,35 +281,44 @@ Fits sized_fits(const PointTree& tree, const NormalOptions& opt, const Eigen::Ve
   const Eigen::Matrix3Xd& points = tree.points();
   const int n = int(points.cols());
   k = std::min(opt.neighbours > 0 ? opt.neighbours : 24, n);
-  Fits f = fit_neighbours(points, table, k, threads);
-  if (opt.neighbours <= 0) {
-    // A first fit of 24 neighbours measures the noise; a second one sized to it follows when it
-    // differs by more than a third.
-    const Eigen::Vector3d mean = points.rowwise().mean();
-    const double rms = std::sqrt((points.colwise() - mean).colwise().squaredNorm().mean());
-    const double area_per_point = median(std::vector<double>(areas.data(), areas.data() + areas.size()));
-    const int k2 = std::min(neighbours_for_noise(position_noise_from_fits(f.variation, k, areas), area_per_point, rms, 0.03), n);
-    if (k2 > k + k / 3) {
-      // A ball holding about k2 points: the first pass's 24th-neighbour distance grown by
-      // sqrt(k2 / 24) (points on a surface), searched by radius, which is far cheaper than keeping
-      // hundreds of neighbours sorted; the fits use the count found.
-      Eigen::VectorXd radii(n);
-      std::vector<double> positive;
-      for (Eigen::Index i = 0; i < n; ++i) {
-        const int found = std::max(table.found(i, table.k), 1);
-        radii(i) = std::sqrt(double(table.squared_distance(found - 1, i)) * double(k2) / double(found));
-        if (radii(i) > 0) positive.push_back(radii(i));
-      }
-      // A point with k copies of itself has a ball of radius 0; it takes the cloud's median ball,
-      // which holds the surface around the copies.
-      const double typical = median(positive);
-      for (Eigen::Index i = 0; i < n; ++i)
-        if (!(radii(i) > 0)) radii(i) = typical;
-      k = k2;
-      f = fit_balls(tree, table, radii, threads);
-    }
+  if (opt.neighbours > 0) return fit_neighbours(points, table, k, threads);
+  // A first fit of 24 neighbours measures the noise; a second one sized to it follows when it
+  // differs by more than a third. The noise is a median over the points, so on large clouds the
+  // first fit of every stride-th point (about kNoiseSample of them, spread over the whole surface
+  // by the spatial order) measures it, and the whole first fit is made only when it is the answer.
+  // (The mean and RMS radius are over the finite points: a NaN must not make the cap NaN.)
+  const Eigen::Index stride = std::max<Eigen::Index>(1, n / kNoiseSample);
+  Fits f = fit_neighbours(points, table, k, threads, stride);
+  Eigen::VectorXd sampled_areas(f.variation.size());
+  for (Eigen::Index j = 0; j < sampled_areas.size(); ++j) sampled_areas(j) = areas(j * stride);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  double count = 0, squares = 0;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (points.col(i).allFinite()) mean += points.col(i), ++count;
+  mean /= std::max(count, 1.0);
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (points.col(i).allFinite()) squares += (points.col(i) - mean).squaredNorm();
+  const double rms = std::sqrt(squares / std::max(count, 1.0));
+  const double area_per_point = median(std::vector<double>(areas.data(), areas.data() + areas.size()));
+  const int k2 = std::min(neighbours_for_noise(position_noise_from_fits(f.variation, k, sampled_areas), area_per_point, rms, 0.03), n);
+  if (k2 <= k + k / 3) return stride == 1 ? f : fit_neighbours(points, table, k, threads);
+  // A ball holding about k2 points: the first pass's 24th-neighbour distance grown by
+  // sqrt(k2 / 24) (points on a surface), searched by radius, which is far cheaper than keeping
+  // hundreds of neighbours sorted; the fits use the count found.
+  Eigen::VectorXd radii(n);
+  std::vector<double> positive;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const int found = std::max(table.found(i, table.k), 1);
+    radii(i) = std::sqrt(double(table.last_d2(i)) * double(k2) / double(found));
+    if (radii(i) > 0) positive.push_back(radii(i));
   }
-  return f;
+  // A point with k copies of itself has a ball of radius 0; it takes the cloud's median ball,
+  // which holds the surface around the copies.
+  const double typical = median(positive);
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (!(radii(i) > 0)) radii(i) = typical;
+  k = k2;
+  return fit_balls(tree, table, radii, threads);
 }
 
 }  // namespace
