@@ -2,6 +2,11 @@
 // `reuleaux analyze` (load + normals + decision + check) against PCL's NormalEstimation alone
 // (k = 24) on the same cloud, one core each, in one run.
 //
+// Ours is the program itself, `reuleaux analyze --threads 1 --json FILE` in a process of its own
+// (wall time, process start included), as a user runs it; PCL's is a plain PCL program's call in
+// this process. Beside it, the library call io::run_pipeline in this process: the program also
+// asks for huge pages at start-up (src/cli/huge_pages.hpp), which a library call does not get.
+//
 //   reuleaux_bench_scan [POINTS]
 #include <reuleaux/io/pipeline.hpp>
 #include <reuleaux/io/write.hpp>
@@ -11,11 +16,14 @@
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
 
+#include <nlohmann/json.hpp>
+
 #include <omp.h>
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 using namespace reuleaux;
@@ -32,14 +40,28 @@ template <class F> double best_of(int n, F&& f) {
   return best;
 }
 
+/// The first line `command` prints (the program's JSON result).
+std::string first_line(const std::string& command) {
+  FILE* p = ::popen(command.c_str(), "r");
+  if (!p) throw std::runtime_error("cannot run " + command);
+  std::string line;
+  char buf[65536];
+  if (std::fgets(buf, sizeof buf, p)) line = buf;
+  while (std::fgets(buf, sizeof buf, p)) {
+  }
+  ::pclose(p);
+  return line;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::size_t n = argc > 1 ? std::stoul(argv[1]) : 200000;
   omp_set_num_threads(1);
+  const std::string program = std::string(REULEAUX_BINARY_DIR) + "/bin/reuleaux analyze --threads 1 --json ";
   std::mt19937_64 rng(19);
   std::printf("| part | points | PCL NormalEstimation k = 24 (s) | reuleaux analyze, whole (s) | of which normals (s) | ratio (goal ≤ 0.5) | class | "
-              "with --neighbours 24 (s) | ratio |\n|---|---|---|---|---|---|---|---|---|\n");
+              "with --neighbours 24 (s) | ratio | library call, this process (s) |\n|---|---|---|---|---|---|---|---|---|---|\n");
   for (const char* name : {"torus", "extrusion", "capped_cylinder"}) {
     const shapes::Shape s = shapes::make(name);
     const SurfaceSamples cloud = shapes::sample(s, n, 0.002 * s.truth.size, rng);
@@ -56,17 +78,18 @@ int main(int argc, char** argv) {
       pcl::PointCloud<pcl::Normal> out;
       ne.compute(out);
     });
+    std::string json;
+    const double ours = best_of(2, [&] { json = first_line(program + path); });
+    const nlohmann::json r = nlohmann::json::parse(json);
+    const double normals = r["timing_ms"]["normals"].get<double>() / 1000;
+    const std::string found = r["error"].is_string() ? r["error"].get<std::string>() : r["symmetry"]["class"].get<std::string>();
+    // The first pass alone: 24 neighbours, no noise-sized second fit.
+    const double fixed = best_of(2, [&] { first_line(program + "--neighbours 24 " + path); });
     io::PipelineOptions opt;
     opt.load.estimation.threads = 1;
-    io::Result r;
-    const double ours = best_of(2, [&] { r = io::run_pipeline(path, opt); });
-    const double normals = r.timing.normals / 1000;
-    const std::string found = r.analysis ? to_string(r.analysis->symmetry().pair) : r.error;
-    // The first pass alone: 24 neighbours, no noise-sized second fit.
-    opt.load.estimation.neighbours = 24;
-    const double fixed = best_of(2, [&] { r = io::run_pipeline(path, opt); });
-    std::printf("| %s | %zu | %.3f | %.3f | %.3f | %.2f | %s | %.3f | %.2f |\n", name, cloud.size(), theirs, ours, normals, ours / theirs,
-                found.c_str(), fixed, fixed / theirs);
+    const double library = best_of(2, [&] { io::run_pipeline(path, opt); });
+    std::printf("| %s | %zu | %.3f | %.3f | %.3f | %.2f | %s | %.3f | %.2f | %.3f |\n", name, cloud.size(), theirs, ours, normals, ours / theirs,
+                found.c_str(), fixed, fixed / theirs, library);
     std::filesystem::remove(path);
   }
   return 0;

@@ -5,6 +5,7 @@
 #include <reuleaux/io/point_tree.hpp>
 
 #include "../src/io/cell_grid.hpp"
+#include "../src/io/radix_sort.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -13,6 +14,8 @@
 #include <algorithm>
 #include <atomic>
 #include <mutex>
+#include <numeric>
+#include <random>
 
 #include "support.hpp"
 
@@ -121,4 +124,22 @@ TEST_CASE("fixed-k normals are the PCA of the k nearest points found by brute fo
   }
   CHECK(checked > 300);
   CHECK(wrong == 0);
+}
+
+TEST_CASE("the radix sort orders keys as a stable comparison sort does", "[io][neighbourhoods]") {
+  std::mt19937_64 gen(1904);
+  // Random keys; keys with few distinct values (many ties, whose input order must be kept); keys
+  // differing only in their high bits, or only in their low bits (skipped digits); none; one.
+  std::vector<std::vector<std::uint64_t>> cases(6);
+  for (int i = 0; i < 50000; ++i) cases[0].push_back(gen());
+  for (int i = 0; i < 50000; ++i) cases[1].push_back(gen() % 7);
+  for (int i = 0; i < 50000; ++i) cases[2].push_back(gen() << 48);
+  for (int i = 0; i < 50000; ++i) cases[3].push_back((gen() & 0xff) | (std::uint64_t(1) << 62));
+  cases[5].push_back(42);
+  for (const auto& keys : cases) {
+    std::vector<Eigen::Index> expected(keys.size());
+    std::iota(expected.begin(), expected.end(), Eigen::Index(0));
+    std::stable_sort(expected.begin(), expected.end(), [&](Eigen::Index a, Eigen::Index b) { return keys[std::size_t(a)] < keys[std::size_t(b)]; });
+    CHECK(io::stable_order(keys) == expected);
+  }
 }

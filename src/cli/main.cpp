@@ -2,11 +2,13 @@
 #include "args.hpp"
 #include "batch.hpp"
 #include "grasp_command.hpp"
+#include "huge_pages.hpp"
 #include "joints_command.hpp"
 #include "kinematics_commands.hpp"
 #include "store_commands.hpp"
 #include "visibility_command.hpp"
 
+#include <reuleaux/io/threads.hpp>
 #include <reuleaux/report/format.hpp>
 #include <reuleaux/report/html.hpp>
 #include <reuleaux/report/report.hpp>
@@ -22,6 +24,7 @@
 using namespace reuleaux;
 
 int main(int argc, char** argv) {
+  cli::reexec_with_huge_pages(argv);
   CLI::App app{"reuleaux — which rigid motions a part's surface cannot resist.\n"
                "Finds the continuous symmetries (revolute, prismatic, helical, cylindrical, spherical, planar) of a mesh\n"
                "or point cloud: the motions frictionless fingers cannot stop and a camera cannot see.",
@@ -43,6 +46,9 @@ int main(int argc, char** argv) {
   bool json_out = false;
   analyze->add_option("FILE", files, "Mesh (stl obj ply off gltf glb 3mf dae …) or point cloud (pcd ply xyz pwn txt)")->required();
   analyze->add_flag("--json", json_out, "One JSON object per file and line (schema reuleaux/analysis-1)");
+  int analyze_threads = 0;
+  analyze->add_option("--threads", analyze_threads, "Threads for the parallel stages (normals, neighbour queries, the check; default: one per core)")
+      ->check(CLI::NonNegativeNumber);
   cli::add_pipeline_options(analyze, analyze_options);
   std::string patch_labels;
   analyze->add_option("--patch-labels", patch_labels,
@@ -130,6 +136,7 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("export")) return cli::run_export(export_opt);
   if (app.got_subcommand("merge")) return cli::run_merge(merge_opt);
   if (analyze->parsed()) {
+    io::set_threads(analyze_threads);
     int status = 0;
     if (!patch_labels.empty()) analyze_options.patches = true;
     for (const auto& f : files) {

@@ -28,7 +28,7 @@ endif()
 
 # nanoflann (header-only): the k-d tree of nearest-sample queries; the grid of cubes and the normals of clouds on both.
 find_package(nanoflann REQUIRED)
-add_library(reuleaux_io_kdtree STATIC point_tree_nanoflann.cpp cell_grid.cpp normals.cpp threads.cpp)
+add_library(reuleaux_io_kdtree STATIC point_tree_nanoflann.cpp cell_grid.cpp radix_sort.cpp normals.cpp threads.cpp)
 target_link_libraries(reuleaux_io_kdtree PUBLIC reuleaux_symmetry PRIVATE nanoflann::nanoflann reuleaux_warnings)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(reuleaux_io_kdtree PRIVATE OpenMP::OpenMP_CXX)

@@ -1,4 +1,5 @@
 #include "cell_grid.hpp"
+#include "radix_sort.hpp"
 
 #include "../cpu_clones.hpp"
 
@@ -95,22 +96,21 @@ bool for_each_cell(const Eigen::Matrix3Xd& points, double cell, int threads,
     const auto c = cube(finite[m]);
     keys[m] = key(c(0), c(1), c(2));
   }
-  std::vector<std::size_t> by_cube(finite.size());
-  std::iota(by_cube.begin(), by_cube.end(), std::size_t(0));
-  std::stable_sort(by_cube.begin(), by_cube.end(), [&](std::size_t a, std::size_t b) { return keys[a] < keys[b]; });
+  const std::vector<Eigen::Index> by_cube = stable_order(keys);
   std::vector<std::uint64_t> cube_key;     // each occupied cube's key, ascending
   std::vector<std::size_t> cube_start{0};  // its points are by_cube[cube_start[c] .. cube_start[c + 1])
   for (std::size_t m = 0; m < by_cube.size(); ++m) {
-    if (m > 0 && keys[by_cube[m]] == keys[by_cube[m - 1]]) continue;
+    const std::uint64_t km = keys[std::size_t(by_cube[m])];
+    if (m > 0 && km == cube_key.back()) continue;
     if (m > 0) cube_start.push_back(m);
-    cube_key.push_back(keys[by_cube[m]]);
+    cube_key.push_back(km);
   }
   cube_start.push_back(by_cube.size());
   const auto cubes = std::int64_t(cube_key.size());
   // The points themselves in cube order, so that a block copies contiguous runs.
   Eigen::Matrix3Xd sorted(3, Eigen::Index(by_cube.size()));
   std::vector<Eigen::Index> sorted_index(by_cube.size());
-  for (std::size_t m = 0; m < by_cube.size(); ++m) sorted_index[m] = finite[by_cube[m]], sorted.col(Eigen::Index(m)) = points.col(sorted_index[m]);
+  for (std::size_t m = 0; m < by_cube.size(); ++m) sorted_index[m] = finite[std::size_t(by_cube[m])], sorted.col(Eigen::Index(m)) = points.col(sorted_index[m]);
 
 #pragma omp parallel num_threads(std::max(threads, 1))
   {
