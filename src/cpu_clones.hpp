@@ -21,6 +21,6 @@ namespace reuleaux::simd {
 #pragma GCC diagnostic ignored "-Wpsabi"
 typedef double Quad __attribute__((vector_size(32), aligned(8)));
 [[gnu::always_inline]] inline Quad load(const double* x) { return *reinterpret_cast<const Quad*>(x); }
-[[gnu::always_inline]] inline void store(double* x, Quad v) { *reinterpret_cast<Quad*>(x) = v; }
+[[gnu::always_inline]] inline void store(double* x, const Quad& v) { *reinterpret_cast<Quad*>(x) = v; }
 
 }  // namespace reuleaux::simd
