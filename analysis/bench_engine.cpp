@@ -51,7 +51,7 @@ int main() {
     };
     SurfaceSamples small = samples;
     small.points.conservativeResize(3, 20000), small.normals.conservativeResize(3, 20000), small.areas.conservativeResize(20000);
-    std::printf("| samples into C (reuleaux, blocks of 256, AVX2+FMA clone when the CPU has it), from memory | %.1f M/s | one core, 4 M samples |\n", rate(samples, 5) / 1e6);
+    std::printf("| samples into C (reuleaux, blocks of 256, AVX2 or AVX-512 clone when the CPU has it), from memory | %.1f M/s | one core, 4 M samples |\n", rate(samples, 5) / 1e6);
     std::printf("| the same samples only read (bandwidth ceiling), from memory | %.1f M/s | 56 bytes a sample |\n", read_rate(samples, 5) / 1e6);
     std::printf("| samples into C (reuleaux), from cache | %.1f M/s | 20 000 samples, 1000 passes |\n", rate(small, 1000) / 1e6);
     std::printf("| the same samples only read, from cache | %.1f M/s | |\n", read_rate(small, 1000) / 1e6);

@@ -75,6 +75,35 @@ TEST_CASE("flat-face integration is exact: subdividing the mesh does not change 
   }
 }
 
+TEST_CASE("a mesh's moment matrix equals that of its quadrature samples with broken faces among them", "[moment]") {
+  // moment_matrix(mesh) stages its quadrature points as rows for the block kernel; the samples
+  // go through the column path. A face with a NaN corner and a face of zero area must be skipped
+  // by both.
+  Rng rng(22);
+  for (const bool smooth : {false, true}) {
+    shapes::Shape s = shapes::place(shapes::make("torus", {40, 13}), random_motion(rng), 3);
+    if (!smooth) s.mesh.corner_normals.resize(3, 0);
+    TriangleMesh& m = s.mesh;
+    const Eigen::Index v = m.vertices.cols(), f = m.faces.cols();
+    m.vertices.conservativeResize(3, v + 1);
+    m.vertices.col(v).setConstant(std::numeric_limits<double>::quiet_NaN());
+    m.faces.conservativeResize(3, f + 2);
+    m.faces.col(f) << 0, 1, int(v);   // a NaN corner
+    m.faces.col(f + 1) << 2, 2, 3;    // zero area
+    if (smooth) {
+      m.corner_normals.conservativeResize(3, 3 * (f + 2));
+      m.corner_normals.rightCols(6).setConstant(1 / std::sqrt(3.0));
+    }
+    INFO("smooth " << smooth << " faces " << m.faces.cols());
+    const MomentMatrix a = moment_matrix(m), b = moment_matrix(quadrature_samples(m));
+    CHECK(a.samples == b.samples);
+    CHECK(a.samples == std::size_t((smooth ? 6 : 3) * f));
+    CHECK(max_abs(a.C - b.C) < 1e-12);
+    CHECK(max_abs(a.D - b.D) < 1e-12);
+    CHECK(a.frame.area == Approx(b.frame.area).epsilon(1e-13));
+  }
+}
+
 TEST_CASE("smooth-normal quadrature converges to the analytic sphere", "[moment]") {
   const MomentMatrix M = moment_matrix(shapes::make("sphere", {256, 8}).mesh);
   Mat6 expected = Mat6::Zero();
@@ -155,8 +184,8 @@ TEST_CASE("degenerate inputs are reported, not classified", "[moment][symmetry]"
 }
 
 TEST_CASE("the block kernel equals a plain sum of outer products whatever the count and the unusable samples", "[moment]") {
-  // The accumulator sums whole blocks of 256 in a SIMD kernel (an AVX2 clone on CPUs that have
-  // it) and the rest sample by sample; both must give Σ a w wᵀ, Σ a y yᵀ, Σ a y and Σ a of the
+  // The accumulator sums whole blocks of 256 in a SIMD kernel (AVX2 and AVX-512 clones on CPUs
+  // that have them) and the rest sample by sample; both must give Σ a w wᵀ, Σ a y yᵀ, Σ a y and Σ a of the
   // usable samples, as a direct double loop computes them.
   std::mt19937_64 rng(41);
   std::normal_distribution<double> g;
@@ -173,14 +202,18 @@ TEST_CASE("the block kernel equals a plain sum of outer products whatever the co
       }
       // bad = 1: a few unusable samples in random places; bad = 2: one in every block.
       std::uniform_int_distribution<Eigen::Index> at(0, n - 1);
-      const int spoiled = bad == 0 ? 0 : bad == 1 ? 3 : int(n / 200 + 1);
+      const int spoiled = bad == 0 ? 0 : bad == 1 ? 7 : int(n / 200 + 1);
       for (int k = 0; k < spoiled; ++k) {
         const Eigen::Index i = at(rng);
-        switch (k % 4) {
+        // Every kind of value the kernel's check (read off the block's sums) must catch.
+        switch (k % 7) {
           case 0: s.points(1, i) = nan; break;
           case 1: s.normals(2, i) = inf; break;
           case 2: s.areas(i) = 0; break;
-          default: s.areas(i) = nan; break;
+          case 3: s.areas(i) = nan; break;
+          case 4: s.areas(i) = -u(rng); break;
+          case 5: s.points(0, i) = -inf; break;
+          default: s.normals(0, i) = nan; break;
         }
       }
       MomentSums expected;

@@ -84,7 +84,7 @@ using Lanes = double[kLanes];
 
 REULEAUX_CPU_CLONES void accumulate_buffer(const Lanes* in, Lanes* acc) { accumulate_lanes(in, acc); }
 
-constexpr Eigen::Index kBlock = 256;  // samples per block: 9 rows of 256 doubles stay in L1
+constexpr Eigen::Index kBlock = MomentAccumulator::kBlock;  // 9 rows of 256 doubles stay in L1
 
 using simd::Quad;
 using simd::load;
@@ -94,7 +94,7 @@ using simd::store;
 /// four lanes per sum, all 11 − 2R sums held in registers for the whole block (one multiply-add
 /// per entry, no accumulator traffic). Two rows per pass share the loads of w_c: 7 + 5 + 3 loads
 /// per four samples for the whole of C instead of 27 row by row.
-template <int R> [[gnu::always_inline]] inline void rows_of_c(const double* const* w, const double* a, Lanes* acc) {
+template <int R> [[gnu::always_inline]] inline void rows_of_c(const double* const* w, const double* a, Quad* out) {
   constexpr int kFirst = 6 - R, kSecond = 5 - R;
   Quad s[kFirst + kSecond] = {};
   for (Eigen::Index i = 0; i < kBlock; i += 4) {
@@ -105,8 +105,7 @@ template <int R> [[gnu::always_inline]] inline void rows_of_c(const double* cons
       s[c] += aw * wc, s[kFirst + c - 1] += aw1 * wc;
     }
   }
-  for (int c = 0; c < kFirst + kSecond; ++c)
-    for (int j = 0; j < 4; ++j) acc[c][j] += s[c][j];
+  for (int c = 0; c < kFirst + kSecond; ++c) out[c] = s[c];
 }
 
 /// kBlock columns of a column-major 3×N matrix (x y z x y z …) into three rows, less `origin`
@@ -135,50 +134,60 @@ template <int R> [[gnu::always_inline]] inline void rows_of_c(const double* cons
 #endif
 }
 
-/// kBlock usable samples straight from column-major 3×N points and normals, about `origin`:
-/// transposed once into rows (y, n, m = y × n), then summed row of C by row of C, so that every
-/// pass keeps its sums in registers.
-REULEAUX_CPU_CLONES void accumulate_block(const double* p, const double* n, const double* a, const double* origin, Lanes* acc) {
-  alignas(64) double y[3][kBlock], nn[3][kBlock], m[3][kBlock];
-  // The next block's points and normals are fetched while this one is summed (one prefetch
-  // per 64-byte line; the hardware prefetcher alone leaves a third of the bandwidth unused).
-  for (Eigen::Index k = 3 * kBlock; k < 6 * kBlock; k += 8) __builtin_prefetch(p + k), __builtin_prefetch(n + k);
-  deinterleave(p, origin, y[0], y[1], y[2]);
-  deinterleave(n, nullptr, nn[0], nn[1], nn[2]);
+/// kBlock samples as rows about the origin (y, n; rows of kBlock doubles) into `acc`, when they
+/// are all usable: m = y × n once, then summed row of C by row of C, so that every pass keeps its
+/// sums in registers. Whether they are usable is read off the block's own sums rather than a pass
+/// of its own (which, first to touch a block from memory, cost as much as the kernel): every
+/// value enters some sum with its weight a (Σ a y yᵀ, Σ a n nᵀ within C, Σ a), so with all a > 0
+/// the 31 sums are finite exactly when the samples are (finite samples whose sums overflow are
+/// then taken one by one, to the same infinite sums). Returns false, adding nothing, otherwise.
+[[gnu::always_inline]] inline bool accumulate_rows(const double (*y)[kBlock], const double (*nn)[kBlock], const double* a, Lanes* acc) {
+  alignas(64) double m[3][kBlock];
   for (Eigen::Index i = 0; i < kBlock; ++i) {
     m[0][i] = y[1][i] * nn[2][i] - y[2][i] * nn[1][i];
     m[1][i] = y[2][i] * nn[0][i] - y[0][i] * nn[2][i];
     m[2][i] = y[0][i] * nn[1][i] - y[1][i] * nn[0][i];
   }
   const double* w[6] = {m[0], m[1], m[2], nn[0], nn[1], nn[2]};
-  rows_of_c<0>(w, a, acc);  // C's upper triangle row by row: rows 0–1 are entries 0–10,
-  rows_of_c<2>(w, a, acc + 11);  // rows 2–3 entries 11–17,
-  rows_of_c<4>(w, a, acc + 18);  // rows 4–5 entries 18–20
-  // Σ a y yᵀ (upper triangle), Σ a y, Σ a: ten sums in one pass.
-  Quad t[10] = {};
+  Quad sums[kSums];
+  rows_of_c<0>(w, a, sums);  // C's upper triangle row by row: rows 0–1 are entries 0–10,
+  rows_of_c<2>(w, a, sums + 11);  // rows 2–3 entries 11–17,
+  rows_of_c<4>(w, a, sums + 18);  // rows 4–5 entries 18–20
+  // Σ a y yᵀ (upper triangle), Σ a y, Σ a: ten sums in one pass, and the smallest a.
+  Quad t[10] = {}, smallest = load(a);
   for (Eigen::Index i = 0; i < kBlock; i += 4) {
     const Quad ai = load(a + i), y0 = load(y[0] + i), y1 = load(y[1] + i), y2 = load(y[2] + i);
     const Quad ay0 = ai * y0, ay1 = ai * y1, ay2 = ai * y2;
     t[0] += ay0 * y0, t[1] += ay0 * y1, t[2] += ay0 * y2, t[3] += ay1 * y1, t[4] += ay1 * y2, t[5] += ay2 * y2;
     t[6] += ay0, t[7] += ay1, t[8] += ay2, t[9] += ai;
+    smallest = smallest < ai ? smallest : ai;
   }
-  for (int k = 0; k < 10; ++k)
-    for (int j = 0; j < 4; ++j) acc[21 + k][j] += t[k][j];
+  for (int k = 0; k < 10; ++k) sums[21 + k] = t[k];
+  // x·0 is 0 for finite x and NaN otherwise; NaN areas fail `> 0`.
+  Quad zero = {};
+  for (int k = 0; k < kSums; ++k) zero += sums[k] * 0.0;
+  for (int j = 0; j < 4; ++j)
+    if (!(zero[j] == 0 && smallest[j] > 0)) return false;
+  for (int k = 0; k < kSums; ++k)
+    for (int j = 0; j < 4; ++j) acc[k][j] += sums[k][j];
+  return true;
 }
 
-/// Whether `count` samples (column-major 3×N points and normals) are all usable: finite, with
-/// finite areas > 0. x·0 is 0 for finite x and NaN otherwise, so one lane-wise sum of x·0 tests
-/// them all without a branch per value.
-REULEAUX_CPU_CLONES bool all_usable(const double* p, const double* n, const double* a, Eigen::Index count) {
-  double zero[kLanes] = {}, smallest[kLanes];
-  for (int j = 0; j < kLanes; ++j) smallest[j] = a[j];
-  for (Eigen::Index i = 0; i < 3 * count; i += kLanes)
-    for (int j = 0; j < kLanes; ++j) zero[j] += p[i + j] * 0.0 + n[i + j] * 0.0;
-  for (Eigen::Index i = 0; i < count; i += kLanes)
-    for (int j = 0; j < kLanes; ++j) zero[j] += a[i + j] * 0.0, smallest[j] = std::min(smallest[j], a[i + j]);
-  bool ok = true;
-  for (int j = 0; j < kLanes; ++j) ok = ok && zero[j] == 0 && smallest[j] > 0;
-  return ok;
+/// The same straight from column-major 3×N points and normals, about `origin`: transposed once
+/// into rows, then summed as rows.
+REULEAUX_CPU_CLONES bool accumulate_block(const double* p, const double* n, const double* a, const double* origin, Lanes* acc) {
+  alignas(64) double y[3][kBlock], nn[3][kBlock];
+  // The next block's points and normals are fetched while this one is summed (one prefetch
+  // per 64-byte line; the hardware prefetcher alone leaves a third of the bandwidth unused).
+  for (Eigen::Index k = 3 * kBlock; k < 6 * kBlock; k += 8) __builtin_prefetch(p + k), __builtin_prefetch(n + k);
+  deinterleave(p, origin, y[0], y[1], y[2]);
+  deinterleave(n, nullptr, nn[0], nn[1], nn[2]);
+  return accumulate_rows(y, nn, a, acc);
+}
+
+/// The same from samples staged as rows (the mesh quadrature writes them so: no transposition).
+REULEAUX_CPU_CLONES bool accumulate_row_block(const double (*y)[kBlock], const double (*nn)[kBlock], const double* a, Lanes* acc) {
+  return accumulate_rows(y, nn, a, acc);
 }
 
 }  // namespace
@@ -203,18 +212,17 @@ void MomentAccumulator::add_columns(const double* p, const double* n, const doub
       add(Eigen::Map<const Eigen::Vector3d>(p + 3 * i), Eigen::Map<const Eigen::Vector3d>(n + 3 * i), a[i], sigma2(i));
   };
   Eigen::Index i = 0;
-  // Blocks checked at once (they are then in cache for the kernel); a block with an unusable
-  // sample goes sample by sample, through the buffer, until the buffer is empty again.
+  // Whole blocks through the block kernel; a block with an unusable sample goes sample by
+  // sample, through the buffer, until the buffer is empty again.
   while (i + kBlock <= count) {
     if (filled_ != 0) {
       one(i++);
       continue;
     }
-    if (!all_usable(p + 3 * i, n + 3 * i, a + i, kBlock)) {
+    if (!accumulate_block(p + 3 * i, n + 3 * i, a + i, origin_.data(), acc_)) {
       for (const Eigen::Index stop = i + kBlock; i < stop;) one(i++);
       continue;
     }
-    accumulate_block(p + 3 * i, n + 3 * i, a + i, origin_.data(), acc_);
     if (variance)
       for (Eigen::Index j = i; j < i + kBlock; ++j)
         if (const double w = a[j] * sigma2(j); w > 0) add_variance(Eigen::Map<const Eigen::Vector3d>(p + 3 * j) - origin_, w);
@@ -222,6 +230,21 @@ void MomentAccumulator::add_columns(const double* p, const double* n, const doub
     i += kBlock;
   }
   for (; i < count; ++i) one(i);
+}
+
+void MomentAccumulator::add_rows(const double* y, const double* n, const double* a) {
+  using Rows = const double(*)[kBlock];
+  if (accumulate_row_block(reinterpret_cast<Rows>(y), reinterpret_cast<Rows>(n), a, acc_))
+    count_ += std::size_t(kBlock);
+  else
+    add_row_samples(y, n, a, kBlock);
+}
+
+void MomentAccumulator::add_row_samples(const double* y, const double* n, const double* a, Eigen::Index count) {
+  for (Eigen::Index i = 0; i < count; ++i) {
+    const Eigen::Vector3d yi(y[i], y[kBlock + i], y[2 * kBlock + i]), ni(n[i], n[kBlock + i], n[2 * kBlock + i]);
+    if (usable_sample(yi.data(), ni.data(), a[i])) add_about_origin(yi, ni, a[i]);
+  }
 }
 
 MomentSums MomentAccumulator::sums() const {
@@ -285,7 +308,7 @@ const std::array<std::array<double, 4>, 6> kDunavant4 = {{
 }};
 
 /// Calls f(face, p, n, a) for the quadrature samples of every face with positive area.
-template <class F> void for_each_quadrature_sample(const TriangleMesh& mesh, F&& f) {
+template <class F> [[gnu::always_inline]] inline void for_each_quadrature_sample(const TriangleMesh& mesh, F&& f) {
   const bool smooth = mesh.smooth();
   for (Eigen::Index i = 0; i < mesh.faces.cols(); ++i) {
     const Eigen::Vector3d a = mesh.vertices.col(mesh.faces(0, i));
@@ -326,17 +349,28 @@ MomentMatrix moment_matrix(const SurfaceSamples& s) {
   return moment_matrix(acc.sums(), s.position_noise);
 }
 
-MomentMatrix moment_matrix(const TriangleMesh& mesh) {
-  MomentAccumulator acc(mesh.vertices.cols() > 0 ? Eigen::Vector3d(mesh.vertices.col(0)) : Eigen::Vector3d::Zero());
-  // Quadrature samples are staged in blocks, so that they take the block kernel.
-  Eigen::Matrix<double, 3, kBlock> p, n;
-  Eigen::Matrix<double, kBlock, 1> a;
+namespace {
+
+/// The mesh's quadrature samples into `acc`, staged in blocks as rows about its origin for the
+/// block kernel. A clone of its own: the per-face set-up (gathers, a cross product, a square root
+/// and a division) costs more than the block kernel it feeds.
+REULEAUX_CPU_CLONES void add_quadrature(const TriangleMesh& mesh, MomentAccumulator& acc) {
+  alignas(64) double y[3][kBlock], n[3][kBlock], a[kBlock];
+  const Eigen::Vector3d o = acc.origin();
   Eigen::Index staged = 0;
   for_each_quadrature_sample(mesh, [&](Eigen::Index, const Eigen::Vector3d& pi, const Eigen::Vector3d& ni, double ai) {
-    p.col(staged) = pi, n.col(staged) = ni, a(staged) = ai;
-    if (++staged == kBlock) acc.add_columns(p.data(), n.data(), a.data(), nullptr, kBlock), staged = 0;
+    for (int r = 0; r < 3; ++r) y[r][staged] = pi[r] - o[r], n[r][staged] = ni[r];
+    a[staged] = ai;
+    if (++staged == kBlock) acc.add_rows(y[0], n[0], a), staged = 0;
   });
-  acc.add_columns(p.data(), n.data(), a.data(), nullptr, staged);
+  acc.add_row_samples(y[0], n[0], a, staged);
+}
+
+}  // namespace
+
+MomentMatrix moment_matrix(const TriangleMesh& mesh) {
+  MomentAccumulator acc(mesh.vertices.cols() > 0 ? Eigen::Vector3d(mesh.vertices.col(0)) : Eigen::Vector3d::Zero());
+  add_quadrature(mesh, acc);
   // The count is of quadrature points (3 or 6 per face), which is what the six-sample rule
   // needs: a tetrahedron's 4 faces pin all six motions.
   return moment_matrix(acc.sums());

@@ -82,13 +82,9 @@ class MomentAccumulator {
   /// Precondition: finite p and n, a > 0 (moment_matrix(samples) filters; callers with their own
   /// samples must too).
   void add(const Eigen::Vector3d& p, const Eigen::Vector3d& n, double a, double normal_variance = 0) {
-    const int j = filled_;
-    buf_[0][j] = p.x() - origin_.x(), buf_[1][j] = p.y() - origin_.y(), buf_[2][j] = p.z() - origin_.z();
-    buf_[3][j] = n.x(), buf_[4][j] = n.y(), buf_[5][j] = n.z();
-    buf_[6][j] = a;
-    if (normal_variance > 0) add_variance(p - origin_, a * normal_variance);
-    ++count_;
-    if (++filled_ == kLanes) flush();
+    const Eigen::Vector3d y = p - origin_;
+    if (normal_variance > 0) add_variance(y, a * normal_variance);
+    add_about_origin(y, n, a);
   }
   /// Adds samples [begin, end) of `s` whose point, normal and area are finite with a > 0 (the rest
   /// are skipped, as moment_matrix(samples) does), their normal variance when `s` has one. Whole
@@ -102,8 +98,26 @@ class MomentAccumulator {
 
   static constexpr int kLanes = 8;             // the kernels' lanes (moment_matrix.cpp)
   static constexpr int kSums = 21 + 6 + 3 + 1;  // C's upper triangle, Σ y yᵀ, Σ y, Σ a
+  static constexpr Eigen::Index kBlock = 256;    // samples per block of the block kernel
+
+  /// The point the sums are taken about.
+  const Eigen::Vector3d& origin() const { return origin_; }
+  /// kBlock samples staged as rows about origin(): y = p − origin (three rows of kBlock doubles,
+  /// one after another), n likewise, a (kBlock). Unusable samples are skipped.
+  void add_rows(const double* y, const double* n, const double* a);
+  /// The first `count` (< kBlock) of such staged samples, one by one.
+  void add_row_samples(const double* y, const double* n, const double* a, Eigen::Index count);
 
  private:
+  /// One sample at y = p − origin.
+  void add_about_origin(const Eigen::Vector3d& y, const Eigen::Vector3d& n, double a) {
+    const int j = filled_;
+    buf_[0][j] = y.x(), buf_[1][j] = y.y(), buf_[2][j] = y.z();
+    buf_[3][j] = n.x(), buf_[4][j] = n.y(), buf_[5][j] = n.z();
+    buf_[6][j] = a;
+    ++count_;
+    if (++filled_ == kLanes) flush();
+  }
   void flush();
   void add_variance(const Eigen::Vector3d& y, double weight) {
     variance_ += weight, variance_first_ += weight * y, variance_second_ += weight * y * y.transpose();
