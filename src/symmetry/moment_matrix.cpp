@@ -94,10 +94,27 @@ using simd::store;
 /// four lanes per sum, all 11 − 2R sums held in registers for the whole block (one multiply-add
 /// per entry, no accumulator traffic). Two rows per pass share the loads of w_c: 7 + 5 + 3 loads
 /// per four samples for the whole of C instead of 27 row by row.
-template <int R> [[gnu::always_inline]] inline void rows_of_c(const double* const* w, const double* a, Quad* out) {
+/// The next block's points, normals and areas (null when there is none to fetch), fetched one
+/// 64-byte line per iteration of the block's four passes. Spread so, the fetches overlap the
+/// arithmetic; issued all at once at the start of a block they stall it until the line-fill
+/// buffers drain, and fetching and summing then take turns.
+struct NextBlock {
+  const double *p = nullptr, *n = nullptr, *a = nullptr;
+  static constexpr int kLines = int(3 * kBlock / 8), kSlots = int(kBlock / 4);  // lines of p (and n); iterations a pass
+  static_assert(2 * kLines + kLines / 3 <= 4 * kSlots, "the four passes fetch every line");
+  [[gnu::always_inline]] void fetch(int pass, Eigen::Index i) const {
+    if (!p) return;
+    const int line = pass * kSlots + int(i / 4);
+    const double* at = line < kLines ? p + 8 * line : line < 2 * kLines ? n + 8 * (line - kLines) : a + 8 * (line - 2 * kLines);
+    if (line < 2 * kLines + kLines / 3) __builtin_prefetch(at);
+  }
+};
+
+template <int R> [[gnu::always_inline]] inline void rows_of_c(const double* const* w, const double* a, const NextBlock& next, Quad* out) {
   constexpr int kFirst = 6 - R, kSecond = 5 - R;
   Quad s[kFirst + kSecond] = {};
   for (Eigen::Index i = 0; i < kBlock; i += 4) {
+    next.fetch(R / 2, i);
     const Quad ai = load(a + i), wr = load(w[R] + i), aw = ai * wr, aw1 = ai * load(w[R + 1] + i);
     s[0] += aw * wr;
     for (int c = 1; c < kFirst; ++c) {
@@ -141,7 +158,8 @@ template <int R> [[gnu::always_inline]] inline void rows_of_c(const double* cons
 /// value enters some sum with its weight a (Σ a y yᵀ, Σ a n nᵀ within C, Σ a), so with all a > 0
 /// the 31 sums are finite exactly when the samples are (finite samples whose sums overflow are
 /// then taken one by one, to the same infinite sums). Returns false, adding nothing, otherwise.
-[[gnu::always_inline]] inline bool accumulate_rows(const double (*y)[kBlock], const double (*nn)[kBlock], const double* a, Lanes* acc) {
+[[gnu::always_inline]] inline bool accumulate_rows(const double (*y)[kBlock], const double (*nn)[kBlock], const double* a, const NextBlock& next,
+                                                   Lanes* acc) {
   alignas(64) double m[3][kBlock];
   for (Eigen::Index i = 0; i < kBlock; ++i) {
     m[0][i] = y[1][i] * nn[2][i] - y[2][i] * nn[1][i];
@@ -150,12 +168,13 @@ template <int R> [[gnu::always_inline]] inline void rows_of_c(const double* cons
   }
   const double* w[6] = {m[0], m[1], m[2], nn[0], nn[1], nn[2]};
   Quad sums[kSums];
-  rows_of_c<0>(w, a, sums);  // C's upper triangle row by row: rows 0–1 are entries 0–10,
-  rows_of_c<2>(w, a, sums + 11);  // rows 2–3 entries 11–17,
-  rows_of_c<4>(w, a, sums + 18);  // rows 4–5 entries 18–20
+  rows_of_c<0>(w, a, next, sums);  // C's upper triangle row by row: rows 0–1 are entries 0–10,
+  rows_of_c<2>(w, a, next, sums + 11);  // rows 2–3 entries 11–17,
+  rows_of_c<4>(w, a, next, sums + 18);  // rows 4–5 entries 18–20
   // Σ a y yᵀ (upper triangle), Σ a y, Σ a: ten sums in one pass, and the smallest a.
   Quad t[10] = {}, smallest = load(a);
   for (Eigen::Index i = 0; i < kBlock; i += 4) {
+    next.fetch(3, i);
     const Quad ai = load(a + i), y0 = load(y[0] + i), y1 = load(y[1] + i), y2 = load(y[2] + i);
     const Quad ay0 = ai * y0, ay1 = ai * y1, ay2 = ai * y2;
     t[0] += ay0 * y0, t[1] += ay0 * y1, t[2] += ay0 * y2, t[3] += ay1 * y1, t[4] += ay1 * y2, t[5] += ay2 * y2;
@@ -177,17 +196,16 @@ template <int R> [[gnu::always_inline]] inline void rows_of_c(const double* cons
 /// into rows, then summed as rows.
 REULEAUX_CPU_CLONES bool accumulate_block(const double* p, const double* n, const double* a, const double* origin, Lanes* acc) {
   alignas(64) double y[3][kBlock], nn[3][kBlock];
-  // The next block's points and normals are fetched while this one is summed (one prefetch
-  // per 64-byte line; the hardware prefetcher alone leaves a third of the bandwidth unused).
-  for (Eigen::Index k = 3 * kBlock; k < 6 * kBlock; k += 8) __builtin_prefetch(p + k), __builtin_prefetch(n + k);
   deinterleave(p, origin, y[0], y[1], y[2]);
   deinterleave(n, nullptr, nn[0], nn[1], nn[2]);
-  return accumulate_rows(y, nn, a, acc);
+  // The next block is fetched while this one is summed (the hardware prefetcher alone leaves
+  // much of the bandwidth unused).
+  return accumulate_rows(y, nn, a, NextBlock{p + 3 * kBlock, n + 3 * kBlock, a + kBlock}, acc);
 }
 
 /// The same from samples staged as rows (the mesh quadrature writes them so: no transposition).
 REULEAUX_CPU_CLONES bool accumulate_row_block(const double (*y)[kBlock], const double (*nn)[kBlock], const double* a, Lanes* acc) {
-  return accumulate_rows(y, nn, a, acc);
+  return accumulate_rows(y, nn, a, NextBlock{}, acc);
 }
 
 }  // namespace
