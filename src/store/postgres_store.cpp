@@ -7,10 +7,13 @@
 // under an advisory lock, since CREATE TABLE IF NOT EXISTS races with itself.
 #include "backend.hpp"
 
-#include <libpq-fe.h>
+#include <libpq-fe.h>  // declarations only: the library is loaded at run time (pq())
+
+#include <dlfcn.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <stdexcept>
 
@@ -48,14 +51,68 @@ std::string text_of(const Value& v, bool& null) {
   return {};
 }
 
+/// libpq, loaded when the first PostgreSQL store is opened rather than linked: linked, it and the
+/// libraries it needs (TLS, Kerberos, LDAP) cost every start of the program about 10 ms of dynamic
+/// loading (measured: an empty program 3.4 ms, linked to libpq 13 ms), though most runs never
+/// open a database. REULEAUX_LIBPQ names another library file to load instead of libpq.so.5.
+struct Libpq {
+  decltype(&::PQclear) clear;
+  decltype(&::PQconnectdb) connectdb;
+  decltype(&::PQerrorMessage) errorMessage;
+  decltype(&::PQexecParams) execParams;
+  decltype(&::PQfinish) finish;
+  decltype(&::PQgetResult) getResult;
+  decltype(&::PQgetisnull) getisnull;
+  decltype(&::PQgetvalue) getvalue;
+  decltype(&::PQresultErrorMessage) resultErrorMessage;
+  decltype(&::PQresultStatus) resultStatus;
+  decltype(&::PQsendQueryParams) sendQueryParams;
+  decltype(&::PQsetClientEncoding) setClientEncoding;
+  decltype(&::PQsetSingleRowMode) setSingleRowMode;
+  decltype(&::PQstatus) status;
+};
+
+const Libpq& pq() {
+  static const Libpq lib = [] {
+    const char* chosen = std::getenv("REULEAUX_LIBPQ");
+    const std::string file = chosen && *chosen ? chosen : "libpq.so.5";
+    void* handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle)
+      throw std::runtime_error("PostgreSQL stores need the client library " + file + ", which could not be loaded (" + trimmed(::dlerror()) +
+                               "); on Debian: apt install libpq5");
+    const auto symbol = [&](const char* name) {
+      void* f = ::dlsym(handle, name);
+      if (!f) throw std::runtime_error(file + " has no " + name + ": not a PostgreSQL client library");
+      return f;
+    };
+    Libpq l;
+    l.clear = reinterpret_cast<decltype(&::PQclear)>(symbol("PQclear"));
+    l.connectdb = reinterpret_cast<decltype(&::PQconnectdb)>(symbol("PQconnectdb"));
+    l.errorMessage = reinterpret_cast<decltype(&::PQerrorMessage)>(symbol("PQerrorMessage"));
+    l.execParams = reinterpret_cast<decltype(&::PQexecParams)>(symbol("PQexecParams"));
+    l.finish = reinterpret_cast<decltype(&::PQfinish)>(symbol("PQfinish"));
+    l.getResult = reinterpret_cast<decltype(&::PQgetResult)>(symbol("PQgetResult"));
+    l.getisnull = reinterpret_cast<decltype(&::PQgetisnull)>(symbol("PQgetisnull"));
+    l.getvalue = reinterpret_cast<decltype(&::PQgetvalue)>(symbol("PQgetvalue"));
+    l.resultErrorMessage = reinterpret_cast<decltype(&::PQresultErrorMessage)>(symbol("PQresultErrorMessage"));
+    l.resultStatus = reinterpret_cast<decltype(&::PQresultStatus)>(symbol("PQresultStatus"));
+    l.sendQueryParams = reinterpret_cast<decltype(&::PQsendQueryParams)>(symbol("PQsendQueryParams"));
+    l.setClientEncoding = reinterpret_cast<decltype(&::PQsetClientEncoding)>(symbol("PQsetClientEncoding"));
+    l.setSingleRowMode = reinterpret_cast<decltype(&::PQsetSingleRowMode)>(symbol("PQsetSingleRowMode"));
+    l.status = reinterpret_cast<decltype(&::PQstatus)>(symbol("PQstatus"));
+    return l;  // the handle stays open for the life of the program
+  }();
+  return lib;
+}
+
 class PostgresStore final : public Store {
  public:
   PostgresStore(const std::string& uri, Access access)
-      : name_(without_password(uri)), connection_(PQconnectdb(uri.c_str()), PQfinish) {
+      : name_(without_password(uri)), connection_(pq().connectdb(uri.c_str()), pq().finish) {
     // The holder finishes the connection, also when a step below throws.
-    if (!conn() || PQstatus(conn()) != CONNECTION_OK)
-      throw std::runtime_error(name_ + ": cannot connect (" + (conn() ? trimmed(PQerrorMessage(conn())) : std::string("out of memory")) + ")");
-    PQsetClientEncoding(conn(), "UTF8");
+    if (!conn() || pq().status(conn()) != CONNECTION_OK)
+      throw std::runtime_error(name_ + ": cannot connect (" + (conn() ? trimmed(pq().errorMessage(conn())) : std::string("out of memory")) + ")");
+    pq().setClientEncoding(conn(), "UTF8");
     exec("SET client_min_messages = warning", {});  // no NOTICE for a table that exists
     if (access == Access::write) {
       exec("BEGIN", {});
@@ -72,7 +129,7 @@ class PostgresStore final : public Store {
       exec("SET default_transaction_read_only = on", {});
     }
     const Result r = exec("SELECT max(layout) FROM reuleaux_store", {});
-    const int layout = PQgetisnull(r.get(), 0, 0) ? 0 : std::atoi(PQgetvalue(r.get(), 0, 0));
+    const int layout = pq().getisnull(r.get(), 0, 0) ? 0 : std::atoi(pq().getvalue(r.get(), 0, 0));
     if (layout != kLayout)
       throw std::runtime_error(name_ + ": a store of layout " + std::to_string(layout) + ", this program reads layout " + std::to_string(kLayout));
   }
@@ -97,21 +154,21 @@ class PostgresStore final : public Store {
     const std::string sql = select(where, with_json, order == Order::file ? "file COLLATE \"C\", file_bytes COLLATE \"C\"" : "ok DESC, analysed_at DESC", limit);
     std::vector<const char*> p;
     for (const auto& s : params) p.push_back(s.c_str());
-    if (!PQsendQueryParams(conn(), sql.c_str(), int(p.size()), nullptr, p.data(), nullptr, nullptr, 0))
-      throw std::runtime_error(name_ + ": query failed: " + trimmed(PQerrorMessage(conn())));
-    PQsetSingleRowMode(conn());  // a row at a time: an export of a million rows is not held at once
+    if (!pq().sendQueryParams(conn(), sql.c_str(), int(p.size()), nullptr, p.data(), nullptr, nullptr, 0))
+      throw std::runtime_error(name_ + ": query failed: " + trimmed(pq().errorMessage(conn())));
+    pq().setSingleRowMode(conn());  // a row at a time: an export of a million rows is not held at once
     std::string error;
     for (;;) {
-      const Result r(PQgetResult(conn()), PQclear);
+      const Result r(pq().getResult(conn()), pq().clear);
       if (!r) break;
-      const ExecStatusType status = PQresultStatus(r.get());
+      const ExecStatusType status = pq().resultStatus(r.get());
       if (status == PGRES_SINGLE_TUPLE) {
         std::vector<const char*> c(kColumnCount, nullptr);
         for (int i = 0; i < kColumnCount; ++i)
-          if (!PQgetisnull(r.get(), 0, i)) c[std::size_t(i)] = PQgetvalue(r.get(), 0, i);
+          if (!pq().getisnull(r.get(), 0, i)) c[std::size_t(i)] = pq().getvalue(r.get(), 0, i);
         if (error.empty()) fn(row_from_text(c));
       } else if (status != PGRES_TUPLES_OK && error.empty()) {
-        error = trimmed(PQresultErrorMessage(r.get()));
+        error = trimmed(pq().resultErrorMessage(r.get()));
       }
     }
     if (!error.empty()) throw std::runtime_error(name_ + ": query failed: " + error);
@@ -121,10 +178,10 @@ class PostgresStore final : public Store {
   Result exec(const std::string& sql, const std::vector<std::string>& params, const std::vector<bool>* null = nullptr) {
     std::vector<const char*> p;
     for (std::size_t i = 0; i < params.size(); ++i) p.push_back(null && (*null)[i] ? nullptr : params[i].c_str());
-    Result r(PQexecParams(conn(), sql.c_str(), int(p.size()), nullptr, p.data(), nullptr, nullptr, 0), PQclear);
-    const ExecStatusType status = r ? PQresultStatus(r.get()) : PGRES_FATAL_ERROR;
+    Result r(pq().execParams(conn(), sql.c_str(), int(p.size()), nullptr, p.data(), nullptr, nullptr, 0), pq().clear);
+    const ExecStatusType status = r ? pq().resultStatus(r.get()) : PGRES_FATAL_ERROR;
     if (status != PGRES_COMMAND_OK && status != PGRES_TUPLES_OK)
-      throw std::runtime_error(name_ + ": " + trimmed(r ? PQresultErrorMessage(r.get()) : PQerrorMessage(conn())));
+      throw std::runtime_error(name_ + ": " + trimmed(r ? pq().resultErrorMessage(r.get()) : pq().errorMessage(conn())));
     return r;
   }
 

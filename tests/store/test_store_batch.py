@@ -8,6 +8,7 @@ with the same JSON the plain run gives. Copies, renames and moves must be found 
 import hashlib
 import json
 import os
+import re
 import shutil
 import signal
 import sqlite3
@@ -222,6 +223,25 @@ def test_bad_stores_and_shards_are_usage_errors(tmp_path):
         r = subprocess.run([BIN, *args], capture_output=True, text=True)
         assert r.returncode == 2, (args, r.stderr)
         assert r.stderr.startswith("reuleaux") and "Traceback" not in r.stderr and len(r.stderr) < 600, r.stderr
+
+
+def test_postgres_without_its_client_library_is_a_usage_error(tmp_path):
+    # libpq is loaded only when a PostgreSQL store is opened: a program whose libpq cannot be
+    # loaded still analyses and uses SQLite, and a postgresql:// store gives one clear line.
+    env = {**os.environ, "REULEAUX_LIBPQ": str(tmp_path / "libpq-missing.so")}
+    r = subprocess.run([BIN, "batch", str(PARTS), "--db", "postgresql:///nothing?host=/nonexistent&port=1"], capture_output=True, text=True, env=env)
+    assert r.returncode == 2, r.stderr
+    assert "libpq-missing.so" in r.stderr and "could not be loaded" in r.stderr and len(r.stderr) < 600, r.stderr
+    db = str(tmp_path / "results.sqlite")
+    ok = subprocess.run([BIN, "batch", str(PARTS), "--db", db], capture_output=True, text=True, env=env)
+    assert ok.returncode == 0, ok.stderr
+    analysed = re.search(r"(\d+) files \((\d+) analysed now", ok.stderr)
+    assert analysed and analysed.group(1) == analysed.group(2), ok.stderr
+    assert len(sqlite_rows(db)) == int(analysed.group(1)) > 0
+    # Another file that is not libpq is refused by name, not by a crash.
+    env["REULEAUX_LIBPQ"] = "libsqlite3.so.0"
+    r = subprocess.run([BIN, "export", "postgresql:///nothing?host=/nonexistent&port=1"], capture_output=True, text=True, env=env)
+    assert r.returncode == 2 and "not a PostgreSQL client library" in r.stderr, r.stderr
 
 
 # --- PostgreSQL, when a server can be started here (scripts/setup.sh --test installs it) --------
