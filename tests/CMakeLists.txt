@@ -25,6 +25,7 @@ add_executable(reuleaux_tests
   test_html.cpp
   test_store.cpp
   test_neighbourhoods.cpp
+  ${PROJECT_SOURCE_DIR}/src/cli/huge_pages.cpp  # the program's huge-pages policy, tested as a function
 )
 find_package(nlohmann_json 3 REQUIRED)
 find_package(orocos_kdl REQUIRED)  # the independent implementation the kinematics are checked against

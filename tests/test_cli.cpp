@@ -8,6 +8,7 @@
 #include <reuleaux/shapes/shapes.hpp>
 
 #include "support.hpp"
+#include "../src/cli/huge_pages.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -571,5 +572,31 @@ TEST_CASE("visibility: JSON of schema reuleaux/visibility-1 matching the library
   CHECK(missing.status == 1);
   CHECK(json::parse(missing.out)["ok"] == false);
   CHECK(run("visibility --help").out.find("--plan") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("the program executes itself again for huge pages only for a folder or 1 MiB of files", "[cli]") {
+  // The second start costs more than a small input's whole analysis (cli/huge_pages.hpp).
+  const fs::path dir = fs::temp_directory_path() / ("reuleaux_huge_pages_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const auto file_of = [&](const char* name, std::size_t bytes) {
+    const fs::path p = dir / name;
+    std::ofstream(p, std::ios::binary) << std::string(bytes, 'x');
+    return p.string();
+  };
+  const std::string small = file_of("small.xyz", 1000), half = file_of("half.xyz", reuleaux::cli::kHugePagesMinBytes / 2),
+                    whole = file_of("whole.xyz", reuleaux::cli::kHugePagesMinBytes), folder = dir.string();
+  const auto worth = [](std::vector<std::string> args) {
+    std::vector<char*> argv{const_cast<char*>("reuleaux")};
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    return reuleaux::cli::worth_huge_pages(argv.data());
+  };
+  CHECK_FALSE(worth({"analyze", small}));
+  CHECK_FALSE(worth({"analyze", "--json", half, "no-such-file.stl"}));
+  CHECK(worth({"analyze", half, half}));  // the sizes add up
+  CHECK(worth({"analyze", whole}));
+  CHECK(worth({"batch", folder, "--jobs", "2"}));
+  CHECK_FALSE(worth({"--version"}));
   fs::remove_all(dir);
 }
