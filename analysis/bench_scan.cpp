@@ -78,14 +78,14 @@ int main(int argc, char** argv) {
       pcl::PointCloud<pcl::Normal> out;
       ne.compute(out);
     });
-    // The normals' share is read from the fastest run's own report.
+    // Best of two, and the normals' share read from that fastest run's own report.
     std::string json;
-    double fastest = 1e300;
-    const double ours = best_of(2, [&] {
+    double ours = 1e300;
+    for (int run = 0; run < 2; ++run) {
       const auto t0 = std::chrono::steady_clock::now();
       std::string line = first_line(program + path);
-      if (const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); t < fastest) fastest = t, json = std::move(line);
-    });
+      if (const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); t < ours) ours = t, json = std::move(line);
+    }
     const nlohmann::json r = nlohmann::json::parse(json);
     const double normals = r["timing_ms"]["normals"].get<double>() / 1000;
     const std::string found = r["error"].is_string() ? r["error"].get<std::string>() : r["symmetry"]["class"].get<std::string>();

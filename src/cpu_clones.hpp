@@ -15,10 +15,10 @@
 namespace reuleaux::simd {
 
 // Four lanes of doubles as a GCC/Clang vector: one AVX register in the AVX2 and AVX-512 clones,
-// two SSE2 registers in the baseline one. `Quad` loads from any 8-byte aligned address. Helpers taking or
-// returning it are always inlined, so -Wpsabi's warning about passing such vectors by value
-// between differently compiled functions does not apply; the warning is silenced for the rest of
-// any file that includes this header (only kernel files do).
+// two SSE2 registers in the baseline one. `Quad` loads from any 8-byte aligned address. Helpers
+// taking or returning it are always inlined, so -Wpsabi's warning about passing such vectors by
+// value between differently compiled functions does not apply; the warning is silenced for the
+// rest of any file that includes this header (only kernel files do).
 #pragma GCC diagnostic ignored "-Wpsabi"
 typedef double Quad __attribute__((vector_size(32), aligned(8)));
 [[gnu::always_inline]] inline Quad load(const double* x) { return *reinterpret_cast<const Quad*>(x); }

@@ -185,8 +185,8 @@ TEST_CASE("degenerate inputs are reported, not classified", "[moment][symmetry]"
 
 TEST_CASE("the block kernel equals a plain sum of outer products whatever the count and the unusable samples", "[moment]") {
   // The accumulator sums whole blocks of 256 in a SIMD kernel (AVX2 and AVX-512 clones on CPUs
-  // that have them) and the rest sample by sample; both must give Σ a w wᵀ, Σ a y yᵀ, Σ a y and Σ a of the
-  // usable samples, as a direct double loop computes them.
+  // that have them) and the rest sample by sample; both must give Σ a w wᵀ, Σ a y yᵀ, Σ a y and
+  // Σ a of the usable samples, as a direct double loop computes them.
   std::mt19937_64 rng(41);
   std::normal_distribution<double> g;
   std::uniform_real_distribution<double> u(0.1, 2);

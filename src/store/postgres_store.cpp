@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <memory>
 #include <stdexcept>
+#include <type_traits>
 
 namespace reuleaux::store::detail {
 namespace {
@@ -80,26 +81,29 @@ const Libpq& pq() {
     if (!handle)
       throw std::runtime_error("PostgreSQL stores need the client library " + file + ", which could not be loaded (" + trimmed(::dlerror()) +
                                "); on Debian: apt install libpq5");
-    const auto symbol = [&](const char* name) {
+    const auto bind = [&](auto& function, const char* name) {
       void* f = ::dlsym(handle, name);
-      if (!f) throw std::runtime_error(file + " has no " + name + ": not a PostgreSQL client library");
-      return f;
+      if (!f) {
+        ::dlclose(handle);
+        throw std::runtime_error(file + " has no " + name + ": not a PostgreSQL client library");
+      }
+      function = reinterpret_cast<std::remove_reference_t<decltype(function)>>(f);
     };
     Libpq l;
-    l.clear = reinterpret_cast<decltype(&::PQclear)>(symbol("PQclear"));
-    l.connectdb = reinterpret_cast<decltype(&::PQconnectdb)>(symbol("PQconnectdb"));
-    l.errorMessage = reinterpret_cast<decltype(&::PQerrorMessage)>(symbol("PQerrorMessage"));
-    l.execParams = reinterpret_cast<decltype(&::PQexecParams)>(symbol("PQexecParams"));
-    l.finish = reinterpret_cast<decltype(&::PQfinish)>(symbol("PQfinish"));
-    l.getResult = reinterpret_cast<decltype(&::PQgetResult)>(symbol("PQgetResult"));
-    l.getisnull = reinterpret_cast<decltype(&::PQgetisnull)>(symbol("PQgetisnull"));
-    l.getvalue = reinterpret_cast<decltype(&::PQgetvalue)>(symbol("PQgetvalue"));
-    l.resultErrorMessage = reinterpret_cast<decltype(&::PQresultErrorMessage)>(symbol("PQresultErrorMessage"));
-    l.resultStatus = reinterpret_cast<decltype(&::PQresultStatus)>(symbol("PQresultStatus"));
-    l.sendQueryParams = reinterpret_cast<decltype(&::PQsendQueryParams)>(symbol("PQsendQueryParams"));
-    l.setClientEncoding = reinterpret_cast<decltype(&::PQsetClientEncoding)>(symbol("PQsetClientEncoding"));
-    l.setSingleRowMode = reinterpret_cast<decltype(&::PQsetSingleRowMode)>(symbol("PQsetSingleRowMode"));
-    l.status = reinterpret_cast<decltype(&::PQstatus)>(symbol("PQstatus"));
+    bind(l.clear, "PQclear");
+    bind(l.connectdb, "PQconnectdb");
+    bind(l.errorMessage, "PQerrorMessage");
+    bind(l.execParams, "PQexecParams");
+    bind(l.finish, "PQfinish");
+    bind(l.getResult, "PQgetResult");
+    bind(l.getisnull, "PQgetisnull");
+    bind(l.getvalue, "PQgetvalue");
+    bind(l.resultErrorMessage, "PQresultErrorMessage");
+    bind(l.resultStatus, "PQresultStatus");
+    bind(l.sendQueryParams, "PQsendQueryParams");
+    bind(l.setClientEncoding, "PQsetClientEncoding");
+    bind(l.setSingleRowMode, "PQsetSingleRowMode");
+    bind(l.status, "PQstatus");
     return l;  // the handle stays open for the life of the program
   }();
   return lib;

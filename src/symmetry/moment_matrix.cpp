@@ -90,26 +90,28 @@ using simd::Quad;
 using simd::load;
 using simd::store;
 
-/// Rows R and R + 1 of C over a block: Σ a w_R w_c (c = R…5) and Σ a w_{R+1} w_c (c = R+1…5),
-/// four lanes per sum, all 11 − 2R sums held in registers for the whole block (one multiply-add
-/// per entry, no accumulator traffic). Two rows per pass share the loads of w_c: 7 + 5 + 3 loads
-/// per four samples for the whole of C instead of 27 row by row.
 /// The next block's points, normals and areas (null when there is none to fetch), fetched one
 /// 64-byte line per iteration of the block's four passes. Spread so, the fetches overlap the
 /// arithmetic; issued all at once at the start of a block they stall it until the line-fill
 /// buffers drain, and fetching and summing then take turns.
 struct NextBlock {
   const double *p = nullptr, *n = nullptr, *a = nullptr;
-  static constexpr int kLines = int(3 * kBlock / 8), kSlots = int(kBlock / 4);  // lines of p (and n); iterations a pass
-  static_assert(2 * kLines + kLines / 3 <= 4 * kSlots, "the four passes fetch every line");
+  static constexpr int kPointLines = int(3 * kBlock / 8), kAreaLines = int(kBlock / 8);  // 8 doubles a line; n as p
+  static constexpr int kSlots = int(kBlock / 4);  // iterations of one pass
+  static_assert(2 * kPointLines + kAreaLines <= 4 * kSlots, "the four passes fetch every line");
   [[gnu::always_inline]] void fetch(int pass, Eigen::Index i) const {
-    if (!p) return;
     const int line = pass * kSlots + int(i / 4);
-    const double* at = line < kLines ? p + 8 * line : line < 2 * kLines ? n + 8 * (line - kLines) : a + 8 * (line - 2 * kLines);
-    if (line < 2 * kLines + kLines / 3) __builtin_prefetch(at);
+    if (!p || line >= 2 * kPointLines + kAreaLines) return;
+    __builtin_prefetch(line < kPointLines       ? p + 8 * line
+                       : line < 2 * kPointLines ? n + 8 * (line - kPointLines)
+                                                : a + 8 * (line - 2 * kPointLines));
   }
 };
 
+/// Rows R and R + 1 of C over a block: Σ a w_R w_c (c = R…5) and Σ a w_{R+1} w_c (c = R+1…5),
+/// four lanes per sum, all 11 − 2R sums held in registers for the whole block (one multiply-add
+/// per entry, no accumulator traffic). Two rows per pass share the loads of w_c: 7 + 5 + 3 loads
+/// per four samples for the whole of C instead of 27 row by row.
 template <int R> [[gnu::always_inline]] inline void rows_of_c(const double* const* w, const double* a, const NextBlock& next, Quad* out) {
   constexpr int kFirst = 6 - R, kSecond = 5 - R;
   Quad s[kFirst + kSecond] = {};
