@@ -3,5 +3,5 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh --test
-bash scripts/build.sh --target reuleaux_tests reuleaux _reuleaux
+bash scripts/build.sh --target reuleaux_tests reuleaux _reuleaux reuleaux_examples
 ctest --test-dir build --output-on-failure --timeout 900 -j "$(nproc)"

@@ -2,35 +2,37 @@ find_package(Catch2 2.13 REQUIRED)
 include(Catch)
 
 # PCL's covariance sampling, the independent registration test (shared with analysis/).
-add_library(reuleaux_peer_covariance STATIC ${PROJECT_SOURCE_DIR}/analysis/peer_covariance_pcl.cpp)
-target_include_directories(reuleaux_peer_covariance PUBLIC ${PROJECT_SOURCE_DIR}/analysis)
+add_library(reuleaux_peer_covariance STATIC ${PROJECT_SOURCE_DIR}/analysis/peers/peer_covariance_pcl.cpp)
+target_include_directories(reuleaux_peer_covariance PUBLIC ${PROJECT_SOURCE_DIR}/analysis/peers)
 target_link_libraries(reuleaux_peer_covariance PUBLIC reuleaux_core PRIVATE reuleaux_pcl_deps)
 
+# One folder per room of src/, as src/ has them.
 add_executable(reuleaux_tests
   main.cpp
-  test_lie.cpp
-  test_moment_matrix.cpp
-  test_symmetry.cpp
-  test_io.cpp
-  test_formats.cpp
-  test_cloud_statistics.cpp
-  test_allocation.cpp
-  test_cli.cpp
-  test_kinematics.cpp
-  test_grasp.cpp
-  test_patches.cpp
-  test_joints.cpp
-  test_visibility.cpp
-  test_scans.cpp
-  test_html.cpp
-  test_store.cpp
-  test_neighbourhoods.cpp
+  lie/test_lie.cpp
+  geometry/test_cloud_statistics.cpp
+  symmetry/test_moment_matrix.cpp
+  symmetry/test_symmetry.cpp
+  segmentation/test_patches.cpp
+  kinematics/test_kinematics.cpp
+  kinematics/test_allocation.cpp
+  grasp/test_grasp.cpp
+  io/test_io.cpp
+  io/test_formats.cpp
+  spatial/test_neighbourhoods.cpp
+  pipeline/test_scans.cpp
+  assembly/test_joints.cpp
+  visibility/test_visibility.cpp
+  report/test_html.cpp
+  report/test_schema.cpp
+  store/test_store.cpp
+  cli/test_cli.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/huge_pages.cpp  # the program's huge-pages policy, tested as a function
 )
 find_package(nlohmann_json 3 REQUIRED)
 find_package(orocos_kdl REQUIRED)  # the independent implementation the kinematics are checked against
 target_include_directories(reuleaux_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(reuleaux_tests PRIVATE reuleaux_io reuleaux_report reuleaux_shapes reuleaux_robot reuleaux_kinematics_ipopt reuleaux_grasp_cgal reuleaux_grasp_ipopt reuleaux_store ${orocos_kdl_LIBRARIES} nlohmann_json::nlohmann_json Catch2::Catch2 reuleaux_warnings
+target_link_libraries(reuleaux_tests PRIVATE reuleaux_pipeline reuleaux_assembly reuleaux_visibility reuleaux_report reuleaux_shapes reuleaux_parsers reuleaux_kinematics_ipopt reuleaux_grasp_cgal reuleaux_grasp_ipopt reuleaux_store ${orocos_kdl_LIBRARIES} nlohmann_json::nlohmann_json Catch2::Catch2 reuleaux_warnings
                       reuleaux_peer_covariance)
 add_dependencies(reuleaux_tests reuleaux)  # the end-to-end tests run the program
 target_include_directories(reuleaux_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -46,9 +46,7 @@ struct Rng {
 };
 
 /// The angles every property test must cover, then uniform ones in (0, π).
-inline std::vector<double> hard_angles() {
-  return {0.0, 1e-12, 1e-8, 1e-4, 1e-2, 0.5, M_PI - 1e-4, M_PI - 1e-9, M_PI};
-}
+inline std::vector<double> hard_angles() { return {0.0, 1e-12, 1e-8, 1e-4, 1e-2, 0.5, M_PI - 1e-4, M_PI - 1e-9, M_PI}; }
 
 /// The i-th test angle: the hard ones first, then uniform on [0, π).
 inline double test_angle(Rng& rng, int i) {

@@ -1,7 +1,7 @@
-// Surfaces as the engine takes them: weighted samples with normals and triangle meshes, and the
-// mesh clean-up, repair and crease-aware normals that every loaded mesh gets.
+// Umbrella header of the geometry room: the engine's two inputs, mesh repair and normals, cloud statistics, surface distance.
 #pragma once
 
 #include <reuleaux/geometry/cloud_statistics.hpp>
 #include <reuleaux/geometry/mesh.hpp>
 #include <reuleaux/geometry/surface.hpp>
+#include <reuleaux/geometry/surface_distance.hpp>

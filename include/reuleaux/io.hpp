@@ -1,13 +1,9 @@
-// Reading parts and robots, and writing meshes and clouds: the format readers, the loader that
-// prepares a part for the engine, and the adapters (assimp, PCL, CGAL, urdfdom) behind Eigen types.
+// Umbrella header of the io room: files in and out (the extension table, the strict readers, assimp's scene reader in its sandbox, the writers).
 #pragma once
 
 #include <reuleaux/io/errors.hpp>
+#include <reuleaux/io/file_types.hpp>
 #include <reuleaux/io/formats.hpp>
-#include <reuleaux/io/mesh_distance.hpp>
 #include <reuleaux/io/mesh_file.hpp>
-#include <reuleaux/io/part.hpp>
-#include <reuleaux/io/point_cloud.hpp>
-#include <reuleaux/io/robot.hpp>
 #include <reuleaux/io/sandbox.hpp>
 #include <reuleaux/io/write.hpp>

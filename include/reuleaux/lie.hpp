@@ -1,8 +1,7 @@
-// The Lie group core, header-only and templated on the scalar: SO(3) and SE(3) with exp and log,
-// twists and wrenches (ω first), the adjoint, screws (axis, pitch, Chasles), and the derivative
-// of the exponential with its inverse.
+// Umbrella header of the lie room: SO(3), SE(3), twists, screws, dexp, and motions in words.
 #pragma once
 
+#include <reuleaux/lie/describe.hpp>
 #include <reuleaux/lie/dexp.hpp>
 #include <reuleaux/lie/screw.hpp>
 #include <reuleaux/lie/se3.hpp>

@@ -1,5 +1,4 @@
-// The symmetry engine, stage by stage: moment matrix → spectrum → classification → decision with
-// the finite-motion check.
+// Umbrella header of the symmetry room: the moment matrix, its spectrum, the lower pair and the finite-motion check.
 #pragma once
 
 #include <reuleaux/symmetry/classify.hpp>

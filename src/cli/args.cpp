@@ -1,10 +1,28 @@
 #include "args.hpp"
 
+#include <cstring>
 #include <map>
 #include <sstream>
 #include <stdexcept>
 
 namespace reuleaux::cli {
+
+std::string with_flags(std::string message) {
+  // The options' fields, as the library's messages name them, and the flags that set them.
+  static const std::pair<const char*, const char*> flags[] = {{"option max_elements", "--max-elements"},
+                                                              {"option max_file_bytes", "--max-bytes"},
+                                                              {"option normals", "--normals"},
+                                                              {"option contacts", "--contacts"},
+                                                              {"option excluded_faces", "--exclude-faces"},
+                                                              {"option tip", "--tip"},
+                                                              {"option contact_distance", "--contact-distance"},
+                                                              {"option patches", "--patches"},
+                                                              {"option candidates", "--candidates"},
+                                                              {"option plan", "--plan"}};
+  for (const auto& [field, flag] : flags)
+    for (std::size_t at; (at = message.find(field)) != std::string::npos;) message.replace(at, std::strlen(field), flag);
+  return message;
+}
 
 std::vector<double> numbers(const std::string& s, const std::string& what) {
   std::vector<double> v;
@@ -22,13 +40,13 @@ std::vector<double> numbers(const std::string& s, const std::string& what) {
   return v;
 }
 
-void add_pipeline_options(CLI::App* app, io::PipelineOptions& o, bool patches) {
+void add_pipeline_options(CLI::App* app, pipeline::PipelineOptions& o, bool patches) {
   app->add_option("--tolerance", o.analysis.classify.tolerance,
                   "A motion whose noise-corrected RMS angle sqrt(λ) between velocity and tangent plane is below this "
                   "is a symmetry, in radians")
       ->capture_default_str()
       ->check(CLI::Range(1e-9, 1.0));
-  const std::map<std::string, io::NormalMode> modes(io::normal_modes().begin(), io::normal_modes().end());
+  const std::map<std::string, pipeline::NormalMode> modes(pipeline::normal_modes().begin(), pipeline::normal_modes().end());
   app->add_option("--normals", o.load.normals,
                   "auto | face | smooth (meshes) | given | estimate (point clouds). auto: crease-aware smooth "
                   "normals for meshes, the file's normals for clouds that have them, else estimated")
@@ -42,14 +60,15 @@ void add_pipeline_options(CLI::App* app, io::PipelineOptions& o, bool patches) {
                   "Neighbours per normal estimate for point clouds; 0 chooses from the cloud's density and noise")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  app->add_flag_callback("--no-check", [&o] { o.analysis.check.enabled = false; }, "Skip the finite-motion check of claimed symmetries");
+  app->add_flag_callback(
+      "--no-check", [&o] { o.analysis.check.enabled = false; }, "Skip the finite-motion check of claimed symmetries");
   if (patches) add_patch_options(app, o);
   app->add_option("--max-elements", o.load.limits.max_elements, "Refuse files that declare more vertices, faces or points than this")
       ->capture_default_str();
   app->add_option("--max-bytes", o.load.limits.max_file_bytes, "Refuse files larger than this many bytes")->capture_default_str();
 }
 
-void add_patch_options(CLI::App* app, io::PipelineOptions& o) {
+void add_patch_options(CLI::App* app, pipeline::PipelineOptions& o) {
   app->add_flag("--patches", o.patches,
                 "Also segment the surface into patches, each with its own symmetry (plane, cylinder, cone, torus, "
                 "thread flank…), and group them into features (coaxial, coplanar, thread, prism, circular pattern)");

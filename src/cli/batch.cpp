@@ -1,10 +1,12 @@
 #include "batch.hpp"
 
+#include <reuleaux/io/file_types.hpp>
+
 #include <reuleaux/report/html.hpp>
 
 #include "workers.hpp"
 
-#include <reuleaux/io/threads.hpp>
+#include <reuleaux/spatial/threads.hpp>
 #include <reuleaux/store/sha256.hpp>
 #include <reuleaux/store/store.hpp>
 
@@ -34,18 +36,23 @@ using namespace reuleaux::report;
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::vector<std::string> collect(const std::vector<std::string>& paths, std::vector<std::string>& missing) {
+/// The files under `paths`: a folder's supported files, recursively, in order, except .txt (read
+/// when named, but in folders mostly prose), counted in `skipped_txt`.
+std::vector<std::string> collect(const std::vector<std::string>& paths, std::vector<std::string>& missing, std::size_t& skipped_txt) {
   std::vector<std::string> files;
   for (const auto& p : paths) {
     std::error_code ec;
     if (fs::is_directory(p, ec)) {
       std::vector<std::string> found;
-      for (auto it = fs::recursive_directory_iterator(p, fs::directory_options::skip_permission_denied, ec);
-           it != fs::recursive_directory_iterator(); it.increment(ec)) {
+      for (auto it = fs::recursive_directory_iterator(p, fs::directory_options::skip_permission_denied, ec); it != fs::recursive_directory_iterator();
+           it.increment(ec)) {
         if (ec) break;
-        // .txt is read when named, but not collected from folders, where it is mostly prose.
         const std::string name = it->path().string();
-        if (it->is_regular_file(ec) && io::is_supported(name) && it->path().extension() != ".txt") found.push_back(name);
+        if (!it->is_regular_file(ec) || !pipeline::is_supported(name)) continue;
+        if (io::extension_of(name) == "txt")
+          ++skipped_txt;
+        else
+          found.push_back(name);
       }
       std::sort(found.begin(), found.end());
       files.insert(files.end(), found.begin(), found.end());
@@ -179,7 +186,7 @@ StorePlan plan_with_store(store::Store& db, const std::vector<std::string>& file
   std::vector<std::string> sha(unknown.size());
   std::atomic<std::size_t> next{0};
   std::vector<std::thread> pool;
-  for (int t = 0; t < io::threads(); ++t)
+  for (int t = 0; t < spatial::threads(); ++t)
     pool.emplace_back([&] {
       for (std::size_t i; (i = next++) < unknown.size();) sha[i] = store::sha256_of_file(unknown[i]).value_or("");
     });
@@ -209,18 +216,19 @@ StorePlan plan_with_store(store::Store& db, const std::vector<std::string>& file
 std::string csv_header() { return "file,ok,class,dof,axis_px,axis_py,axis_pz,axis_dx,axis_dy,axis_dz,pitch,radius,margin,grippable,error\n"; }
 
 std::string csv_line(const json& j) {
+  const report::AnalysisSummary s = report::summary_of(j);
   std::ostringstream csv;
-  csv << csv_escape(j.value("file", std::string())) << ',' << (j.value("ok", false) ? "true" : "false") << ',';
-  if (j.value("ok", false)) {
-    const json& s = j["symmetry"];
-    csv << s["class"].get<std::string>() << ',' << s["dof"].get<int>();
-    for (int k = 0; k < 3; ++k) csv << ',' << (s.contains("axis") ? std::to_string(s["axis"]["point"][k].get<double>()) : "");
-    for (int k = 0; k < 3; ++k) csv << ',' << (s.contains("axis") ? std::to_string(s["axis"]["direction"][k].get<double>()) : "");
-    csv << ',' << (s.contains("pitch") ? std::to_string(s["pitch"].get<double>()) : "") << ','
-        << (s.contains("radius") ? std::to_string(s["radius"].get<double>()) : "") << ',' << s["margin"].get<double>() << ','
-        << (j["grippable"].is_boolean() ? (j["grippable"].get<bool>() ? "true" : "false") : "") << ",\n";
+  csv << csv_escape(s.file) << ',' << (s.ok ? "true" : "false") << ',';
+  if (s.ok) {
+    auto number = [](const std::optional<double>& x) { return x ? std::to_string(*x) : std::string(); };
+    csv << s.pair_class << ',' << (s.dof ? std::to_string(*s.dof) : std::string());
+    for (int k = 0; k < 3; ++k) csv << ',' << (s.axis_point ? std::to_string((*s.axis_point)[std::size_t(k)]) : "");
+    for (int k = 0; k < 3; ++k) csv << ',' << (s.axis_direction ? std::to_string((*s.axis_direction)[std::size_t(k)]) : "");
+    csv << ',' << number(s.pitch) << ',' << number(s.radius) << ',';
+    if (s.margin) csv << *s.margin;
+    csv << ',' << (s.grippable ? (*s.grippable ? "true" : "false") : "") << ",\n";
   } else {
-    csv << ",,,,,,,,,,,,," << csv_escape(j.value("error", std::string())) << '\n';
+    csv << ",,,,,,,,,,,,," << csv_escape(s.error) << '\n';
   }
   return csv.str();
 }
@@ -242,10 +250,14 @@ std::string compare_with_label(const json& r, const json& label) {
   return diff;
 }
 
-int run_batch(const BatchOptions& b, const io::PipelineOptions& options) {
+int run_batch(const BatchOptions& b, const pipeline::PipelineOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<std::string> missing;
-  std::vector<std::string> files = collect(b.paths, missing);
+  std::size_t skipped_txt = 0;
+  std::vector<std::string> files = collect(b.paths, missing, skipped_txt);
+  if (skipped_txt > 0 && !b.quiet)
+    std::fprintf(stderr, "reuleaux batch: %zu .txt file%s in the folders left out (often prose; name a .txt file to analyse it as points)\n",
+                 skipped_txt, skipped_txt == 1 ? "" : "s");
 
   if (b.shards > 1) {
     std::vector<std::string> mine;
@@ -271,8 +283,10 @@ int run_batch(const BatchOptions& b, const io::PipelineOptions& options) {
     skipped = plan.resumed + plan.reused;
   } else {
     for (const auto& f : files) {
-      if (done.count(file_key(f))) ++skipped;
-      else plan.todo.push_back(f);
+      if (done.count(file_key(f)))
+        ++skipped;
+      else
+        plan.todo.push_back(f);
     }
   }
   const std::vector<std::string>& todo = plan.todo;
@@ -311,44 +325,49 @@ int run_batch(const BatchOptions& b, const io::PipelineOptions& options) {
       return 2;
     }
   }
-  run_isolated(todo, jobs, b.limits, options, [&](std::size_t i, const json& j) {
-    const std::string line = json_line(j) + "\n";
-    if (out.is_open()) {
-      out << line;
-      out.flush();
-    } else if (!db) {
-      std::cout << line << std::flush;
-    }
-    results[todo[i]] = j;
-    if (db && store_error.empty()) {
-      try {  // the row first, then its copies: a kill in between leaves them to the next run
-        const store::Row row = store::row_of(j, plan.todo_sha256[i]);
-        db->put(row);
-        const auto [from, to] = plan.copies.equal_range(plan.todo_sha256[i]);
-        for (auto c = from; c != to && !row.sha256.empty(); ++c) {
-          const FileIdentity id = file_identity(c->second);
-          const store::Row copy = store::row_for_path(row, c->second, id.size, id.mtime);
-          db->put(copy);
-          results[c->second] = json::parse(copy.json);
+  run_isolated(
+      todo, jobs, b.limits, options,
+      [&](std::size_t i, const json& j) {
+        const std::string line = json_line(j) + "\n";
+        if (out.is_open()) {
+          out << line;
+          out.flush();
+        } else if (!db) {
+          std::cout << line << std::flush;
         }
-      } catch (const std::exception& e) {
-        store_error = e.what();  // said once at the end; the workers' results still go to --out
-      }
-    }
-    ++finished;
-    if (b.quiet) return;
-    const bool ok = j.value("ok", false);
-    if (tty) {
-      const int width = 30, filled = int(width * finished / std::max<std::size_t>(1, todo.size()));
-      std::fprintf(stderr, "\r[%s%s] %zu/%zu %-40.40s", std::string(std::size_t(filled), '#').c_str(),
-                   std::string(std::size_t(width - filled), '.').c_str(), finished, todo.size(), fs::path(todo[i]).filename().c_str());
-      std::fflush(stderr);
-    } else {
-      // An error names its file already.
-      if (ok) std::fprintf(stderr, "%zu/%zu %s: %s\n", finished, todo.size(), todo[i].c_str(), j["symmetry"]["class"].get<std::string>().c_str());
-      else std::fprintf(stderr, "%zu/%zu %s\n", finished, todo.size(), j.value("error", std::string("?")).c_str());
-    }
-  }, page_dir);
+        results[todo[i]] = j;
+        if (db && store_error.empty()) {
+          try {  // the row first, then its copies: a kill in between leaves them to the next run
+            const store::Row row = store::row_of(j, plan.todo_sha256[i]);
+            db->put(row);
+            const auto [from, to] = plan.copies.equal_range(plan.todo_sha256[i]);
+            for (auto c = from; c != to && !row.sha256.empty(); ++c) {
+              const FileIdentity id = file_identity(c->second);
+              const store::Row copy = store::row_for_path(row, c->second, id.size, id.mtime);
+              db->put(copy);
+              results[c->second] = json::parse(copy.json);
+            }
+          } catch (const std::exception& e) {
+            store_error = e.what();  // said once at the end; the workers' results still go to --out
+          }
+        }
+        ++finished;
+        if (b.quiet) return;
+        const report::AnalysisSummary sum = report::summary_of(j);
+        if (tty) {
+          const int width = 30, filled = int(width * finished / std::max<std::size_t>(1, todo.size()));
+          std::fprintf(stderr, "\r[%s%s] %zu/%zu %-40.40s", std::string(std::size_t(filled), '#').c_str(),
+                       std::string(std::size_t(width - filled), '.').c_str(), finished, todo.size(), fs::path(todo[i]).filename().c_str());
+          std::fflush(stderr);
+        } else {
+          // An error names its file already.
+          if (sum.ok)
+            std::fprintf(stderr, "%zu/%zu %s: %s\n", finished, todo.size(), todo[i].c_str(), sum.pair_class.c_str());
+          else
+            std::fprintf(stderr, "%zu/%zu %s\n", finished, todo.size(), sum.error.empty() ? "?" : sum.error.c_str());
+        }
+      },
+      page_dir);
   if (!b.html.empty()) {
     // The index of everything in the output, this run and the resumed one; a file links to its
     // page when the page is there (resumed files keep theirs from the earlier run).
@@ -369,11 +388,12 @@ int run_batch(const BatchOptions& b, const io::PipelineOptions& options) {
   int failures = 0;
   std::vector<std::pair<std::string, std::string>> failed;
   for (const auto& [file, j] : results) {
-    if (!j.value("ok", false)) {
+    const report::AnalysisSummary sum = report::summary_of(j);
+    if (!sum.ok) {
       ++failures;
-      failed.emplace_back(file, j.value("error", std::string()));
+      failed.emplace_back(file, sum.error);
     } else {
-      per_class[j["symmetry"]["class"].get<std::string>()]++;
+      per_class[sum.pair_class]++;
     }
   }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -381,7 +401,9 @@ int run_batch(const BatchOptions& b, const io::PipelineOptions& options) {
   for (const auto& [c, n] : per_class) std::fprintf(stderr, "%-14s %5d\n", c.c_str(), n);
   std::fprintf(stderr, "%-14s %5d\n", "failed", failures);
   if (db)
-    std::fprintf(stderr, "%zu files (%zu analysed now, %zu already in the store, %zu found there by content, %zu copies of files analysed now) in %.1f s with %d jobs\n",
+    std::fprintf(stderr,
+                 "%zu files (%zu analysed now, %zu already in the store, %zu found there by content, %zu copies of files analysed now) in %.1f s "
+                 "with %d jobs\n",
                  results.size(), todo.size(), plan.resumed, plan.reused, plan.copies.size(), secs, jobs);
   else
     std::fprintf(stderr, "%zu files (%zu analysed now, %zu resumed) in %.1f s with %d jobs\n", results.size(), todo.size(), skipped, secs, jobs);
@@ -410,8 +432,10 @@ int run_batch(const BatchOptions& b, const io::PipelineOptions& options) {
       if (!labels.contains(rel)) continue;
       ++compared;
       const std::string diff = compare_with_label(full(file, j), labels[rel]);
-      if (diff.empty()) ++agree;
-      else std::fprintf(stderr, "  disagrees: %s: %s\n", rel.c_str(), diff.c_str());
+      if (diff.empty())
+        ++agree;
+      else
+        std::fprintf(stderr, "  disagrees: %s: %s\n", rel.c_str(), diff.c_str());
     }
     std::fprintf(stderr, "%d of %d labelled files agree with the ground truth\n", agree, compared);
   }

@@ -1,6 +1,6 @@
 #pragma once
 
-#include <reuleaux/io/pipeline.hpp>
+#include <reuleaux/pipeline/pipeline.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -13,11 +13,11 @@ namespace reuleaux::cli {
 
 struct BatchOptions {
   std::vector<std::string> paths;
-  std::string out;     ///< JSON lines, appended per file as it finishes
-  std::string csv;     ///< summary CSV, written at the end
-  std::string labels;  ///< ground truth to compare with (meshes/labels.json format)
-  std::string html;    ///< index page; each part's page is written beside it
-  std::string db;      ///< results store (SQLite file or postgresql:// address); resumes by content
+  std::string out;                 ///< JSON lines, appended per file as it finishes
+  std::string csv;                 ///< summary CSV, written at the end
+  std::string labels;              ///< ground truth to compare with (meshes/labels.json format)
+  std::string html;                ///< index page; each part's page is written beside it
+  std::string db;                  ///< results store (SQLite file or postgresql:// address); resumes by content
   unsigned shard = 0, shards = 1;  ///< --shard I/N: only the files of shard I of N
   int jobs = 0;
   bool resume = false;
@@ -27,7 +27,7 @@ struct BatchOptions {
 };
 
 /// Exit status: 0 all succeeded, 1 some failed; label disagreements are reported, not counted.
-int run_batch(const BatchOptions& batch, const io::PipelineOptions& options);
+int run_batch(const BatchOptions& batch, const pipeline::PipelineOptions& options);
 
 /// The CSV summary (`batch --csv`, `query --csv`): the header line, and one line per result
 /// object (schema reuleaux/analysis-1), each ending in a newline.

@@ -10,7 +10,7 @@
 #include <reuleaux/grasp/grasp.hpp>
 #include <reuleaux/grasp/certificate.hpp>
 #include <reuleaux/grasp/refine.hpp>
-#include <reuleaux/io/part.hpp>
+#include <reuleaux/pipeline/part.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -35,7 +35,8 @@ std::vector<Contact> read_contacts(const std::string& path) {
   const std::string text = buffer.str();
   std::vector<Contact> out;
   auto add = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& n, int face, const std::string& where) {
-    if (!p.allFinite() || !n.allFinite() || !(n.norm() > 0)) throw std::runtime_error(path + ": " + where + ": needs a finite point and a non-zero normal");
+    if (!p.allFinite() || !n.allFinite() || !(n.norm() > 0))
+      throw std::runtime_error(path + ": " + where + ": needs a finite point and a non-zero normal");
     out.push_back({p, n.normalized(), face});
   };
   const auto first = text.find_first_not_of(" \t\r\n");
@@ -73,7 +74,8 @@ std::vector<Contact> read_contacts(const std::string& path) {
     }
   }
   if (out.empty()) throw std::runtime_error(path + ": no contacts");
-  if (int(out.size()) > max_fingers) throw std::runtime_error(path + ": " + std::to_string(out.size()) + " contacts; at most " + std::to_string(max_fingers) + " are rated");
+  if (int(out.size()) > max_fingers)
+    throw std::runtime_error(path + ": " + std::to_string(out.size()) + " contacts; at most " + std::to_string(max_fingers) + " are rated");
   return out;
 }
 
@@ -88,13 +90,18 @@ Eigen::AlignedBox3d box(const std::string& b) {
 }  // namespace
 
 void add_grasp(CLI::App& app, GraspCommandOptions& o) {
-  auto* c = app.add_subcommand("grasp", "A frictionless grasp of a closed mesh, certified by form closure, with its quality; or the rating of given contacts");
+  auto* c = app.add_subcommand("grasp",
+                               "A frictionless grasp of a closed mesh, certified by form closure, with its quality; or the rating of given contacts");
   c->add_option("FILE", o.file, "The part: a closed mesh in any format analyze reads (any part with --contacts)")->required();
   c->add_option("--fingers", o.fingers, "Number of fingers, 7 (the least that can hold a part without friction) to 12")
       ->capture_default_str()
       ->check(CLI::Range(7, max_fingers));
-  c->add_option("--candidates", o.candidates, "Surface points drawn by area as contact candidates")->capture_default_str()->check(CLI::PositiveNumber);
-  c->add_option("--random-sets", o.random_sets, "Random finger sets tried before the local search")->capture_default_str()->check(CLI::PositiveNumber);
+  c->add_option("--candidates", o.candidates, "Surface points drawn by area as contact candidates")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  c->add_option("--random-sets", o.random_sets, "Random finger sets tried before the local search")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   c->add_option("--seed", o.seed, "Random seed")->capture_default_str();
   c->add_option("--torque-length", o.torque_length, "Length the torques are divided by in ε, file units (default: the part's RMS radius)")
       ->check(CLI::PositiveNumber);
@@ -106,39 +113,41 @@ void add_grasp(CLI::App& app, GraspCommandOptions& o) {
                 "Rate these contacts instead of synthesising: JSON (as this command prints) or text lines 'x y z nx ny nz', normals "
                 "pointing into the part");
   c->add_flag("--json", o.json, "Print JSON");
-  c->add_option("--html", o.html, "Also write an HTML page here: the part in 3D with the fingers and the directions they push, ε, "
-                                  "its symmetry and spectrum (opens offline in a browser)");
+  c->add_option("--html", o.html,
+                "Also write an HTML page here: the part in 3D with the fingers and the directions they push, ε, "
+                "its symmetry and spectrum (opens offline in a browser)");
   add_pipeline_options(c, o.pipeline);
-  c->footer("ε is the Ferrari–Canny quality: the radius of the largest ball about the origin inside the convex hull of the contact\n"
-            "wrenches (p − c) × n / L and n, with c the part's area centroid and L its RMS radius or --torque-length (both\n"
-            "reported). The certificate is an exact linear program: rank 6 and multipliers k ≥ 1 that balance the wrenches.\n"
-            "Without closure a twist that every contact allows is given. A part with a continuous symmetry has no grasp: its\n"
-            "symmetry twist is reported.\n"
-            "Exit status: 0 form closure, 1 none, 2 usage or input error.\n"
-            "Examples:\n  reuleaux grasp meshes/generated/box.off --json\n  reuleaux grasp part.stl --fingers 9 --exclude-box -1,-1,0.9,1,1,2\n"
-            "  reuleaux grasp part.stl --contacts fingers.txt");
+  c->footer(
+      "ε is the Ferrari–Canny quality: the radius of the largest ball about the origin inside the convex hull of the contact\n"
+      "wrenches (p − c) × n / L and n, with c the part's area centroid and L its RMS radius or --torque-length (both\n"
+      "reported). The certificate is an exact linear program: rank 6 and multipliers k ≥ 1 that balance the wrenches.\n"
+      "Without closure a twist that every contact allows is given. A part with a continuous symmetry has no grasp: its\n"
+      "symmetry twist is reported.\n"
+      "Exit status: 0 form closure, 1 none, 2 usage or input error.\n"
+      "Examples:\n  reuleaux grasp meshes/generated/box.off --json\n  reuleaux grasp part.stl --fingers 9 --exclude-box -1,-1,0.9,1,1,2\n"
+      "  reuleaux grasp part.stl --contacts fingers.txt");
 }
 
 int run_grasp(const GraspCommandOptions& o) {
   try {
     // The same pipeline as `analyze`, with the same options (--tolerance, --normals, …).
-    io::Result r = io::run_pipeline(o.file, o.pipeline);
+    pipeline::Result r = pipeline::run_pipeline(o.file, o.pipeline);
     if (!r.ok()) throw std::runtime_error(r.error);
-    GraspRequest q;
+    pipeline::GraspRequest q;
     q.fingers = o.fingers, q.candidates = o.candidates, q.random_sets = o.random_sets, q.seed = o.seed;
     q.min_distance = o.min_distance, q.torque_length = o.torque_length, q.refine = !o.no_refine;
     q.excluded_faces = o.excluded_faces;
     for (const std::string& b : o.exclude_boxes) q.excluded_boxes.push_back(box(b));
     if (!o.contacts_file.empty()) q.contacts = read_contacts(o.contacts_file);
-    const GraspOutcome g = grasp_part(r, q);
-    std::cout << (o.json ? json_line(g.json) + "\n" : g.text);
+    const GraspOutcome g = report::grasp_report(r, q, pipeline::grasp_part(r, q));
+    std::cout << (o.json ? json_line(g.json) + "\n" : with_flags(g.text));
     if (!o.html.empty()) {
       const std::string page_text = g.text + "\n" + report::to_text(r);
-      if (const std::string err = report::write_part_page(o.html, r, o.pipeline, &g.json, &page_text); !err.empty()) throw std::runtime_error(err);
+      if (const std::string err = report::write_part_page(o.html, r, &g.json, &page_text); !err.empty()) throw std::runtime_error(err);
     }
     return g.found ? 0 : 1;
   } catch (const std::exception& e) {
-    std::cerr << "reuleaux grasp: " << e.what() << "\n";
+    std::cerr << "reuleaux grasp: " << with_flags(e.what()) << "\n";
     return 2;
   }
 }

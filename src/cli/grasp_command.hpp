@@ -1,7 +1,7 @@
 // `reuleaux grasp`: synthesise, refine and certify a frictionless grasp, or certify given contacts.
 #pragma once
 
-#include <reuleaux/io/pipeline.hpp>
+#include <reuleaux/pipeline/pipeline.hpp>
 
 #include <CLI/CLI.hpp>
 
@@ -21,7 +21,7 @@ struct GraspCommandOptions {
   std::string contacts_file;  ///< certify these contacts instead of synthesising
   std::string html;           ///< also write the HTML page here
   bool no_refine = false, json = false;
-  io::PipelineOptions pipeline;  ///< loading and the symmetry analysis, as for `analyze`
+  pipeline::PipelineOptions pipeline;  ///< loading and the symmetry analysis, as for `analyze`
 };
 
 void add_grasp(CLI::App& app, GraspCommandOptions& o);

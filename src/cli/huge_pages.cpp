@@ -12,7 +12,7 @@ namespace reuleaux::cli {
 bool worth_huge_pages(char** argv) {
   unsigned long long bytes = 0;
   for (char** a = argv + 1; *a; ++a) {
-    struct stat st{};
+    struct stat st {};
     if (::stat(*a, &st) != 0) continue;
     if (S_ISDIR(st.st_mode)) return true;
     if (S_ISREG(st.st_mode)) bytes += static_cast<unsigned long long>(st.st_size);

@@ -1,4 +1,5 @@
 #include "joints_command.hpp"
+#include "args.hpp"
 
 #include <reuleaux/report/format.hpp>
 #include <reuleaux/report/report.hpp>
@@ -21,31 +22,35 @@ void add_joints(CLI::App& app, JointsCommandOptions& o) {
                 "Faces closer than this to the other part, and facing it, are in contact (file units); default 0.5 % of the smaller "
                 "part's RMS radius")
       ->check(CLI::NonNegativeNumber);
-  c->add_option("--tolerance", o.joints.classify.tolerance, "As for analyze: motions under this RMS angle (rad) are allowed by the contact")
+  c->add_option("--tolerance", o.pipeline.analysis.classify.tolerance,
+                "As for analyze: motions under this RMS angle (rad) are allowed by the contact")
       ->capture_default_str()
       ->check(CLI::Range(1e-9, 1.0));
-  c->footer("The joint's motions are the twists that every contact sample of both parts allows: the null space of the moment matrix\n"
-            "of the contact surfaces, classified like a part (rigid when nothing moves). For 1-dof joints between closed parts the\n"
-            "range is where the moving part does not sink into the other. Pairs that do not touch are not listed.\n"
-            "Example:\n  reuleaux joints bushing.stl pin.stl --chain hinge.json && reuleaux fk hinge.json --q 0.5\n"
-            "Exit status: 0 done, 1 a part could not be read, 2 usage error.");
+  c->footer(
+      "The joint's motions are the twists that every contact sample of both parts allows: the null space of the moment matrix\n"
+      "of the contact surfaces, classified like a part (rigid when nothing moves). For 1-dof joints between closed parts the\n"
+      "range is where the moving part does not sink into the other. Pairs that do not touch are not listed.\n"
+      "Example:\n  reuleaux joints bushing.stl pin.stl --chain hinge.json && reuleaux fk hinge.json --q 0.5\n"
+      "Exit status: 0 done, 1 a part could not be read, 2 usage error.");
 }
 
 int run_joints(const JointsCommandOptions& o) {
-  std::vector<io::Part> parts;
+  std::vector<pipeline::Part> parts;
   try {
-    parts = io::load_assembly(o.files, o.load);
+    parts = assembly::load_assembly(o.files, o.pipeline.load);
   } catch (const std::invalid_argument& e) {
-    std::cerr << "reuleaux: " << e.what() << "\n";
+    std::cerr << "reuleaux: " << with_flags(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
     if (o.json) std::cout << report::json_line({{"schema", "reuleaux/joints-1"}, {"ok", false}, {"error", e.what()}}) << "\n";
-    std::cerr << "reuleaux: " << e.what() << "\n";
+    std::cerr << "reuleaux: " << with_flags(e.what()) << "\n";
     return 1;
   }
-  const auto joints = io::find_joints(parts, o.joints);
-  if (o.json) std::cout << report::json_line(report::joints_json(parts, joints)) << "\n";
-  else std::cout << report::joints_text(parts, joints);
+  const auto joints = assembly::find_joints(parts, o.pipeline.analysis.classify, o.joints);
+  if (o.json)
+    std::cout << report::json_line(report::joints_json(parts, joints)) << "\n";
+  else
+    std::cout << with_flags(report::joints_text(parts, joints));
   auto write = [](const std::string& path, const std::string& text) {
     std::ofstream out(path);
     out << text;
@@ -55,8 +60,8 @@ int run_joints(const JointsCommandOptions& o) {
     }
     return true;
   };
-  if (!o.chain.empty() && !write(o.chain, io::chain_json(io::chain_from_joints(parts, joints)))) return 1;
-  if (!o.urdf.empty() && !write(o.urdf, io::joints_urdf(parts, joints))) return 1;
+  if (!o.chain.empty() && !write(o.chain, assembly::joints_chain_json(parts, joints))) return 1;
+  if (!o.urdf.empty() && !write(o.urdf, assembly::joints_urdf(parts, joints))) return 1;
   return 0;
 }
 

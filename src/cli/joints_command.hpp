@@ -1,7 +1,8 @@
 // reuleaux joints: the lower pairs between touching parts, and the chain they make.
 #pragma once
 
-#include <reuleaux/io/joints.hpp>
+#include <reuleaux/assembly/joints.hpp>
+#include <reuleaux/pipeline/pipeline.hpp>
 
 #include <CLI/CLI.hpp>
 
@@ -14,8 +15,8 @@ struct JointsCommandOptions {
   std::vector<std::string> files;
   bool json = false;
   std::string chain, urdf;
-  io::JointOptions joints;
-  io::PartOptions load;
+  assembly::JointOptions joints;
+  pipeline::PipelineOptions pipeline;  ///< the load options and the tolerance, as analyze has them
 };
 
 void add_joints(CLI::App& app, JointsCommandOptions& o);

@@ -3,7 +3,7 @@
 #include "args.hpp"
 
 #include <reuleaux/kinematics/ik_ipopt.hpp>
-#include <reuleaux/io/robot.hpp>
+#include <reuleaux/kinematics/parsers/robot.hpp>
 #include <reuleaux/kinematics/chain.hpp>
 
 #include <nlohmann/json.hpp>
@@ -65,8 +65,9 @@ void add_fk(CLI::App& app, RobotOptions& o) {
   auto* c = app.add_subcommand("fk", "Forward kinematics: the tool pose and the spatial Jacobian at joint values");
   add_robot(c, o);
   c->add_option("--q", o.q, "Joint values, comma-separated (rad for revolute and helical, length units for prismatic)")->required();
-  c->footer("Example:\n  reuleaux fk tests/data/ur5.urdf --q 0,-1.57,1.57,0,0,0 --json\n"
-            "Output: pose (4×4, row-major rows) and jacobian_space (6 rows, ω first, reference point the base origin).");
+  c->footer(
+      "Example:\n  reuleaux fk tests/data/ur5.urdf --q 0,-1.57,1.57,0,0,0 --json\n"
+      "Output: pose (4×4, row-major rows) and jacobian_space (6 rows, ω first, reference point the base origin).");
 }
 
 void add_ik(CLI::App& app, RobotOptions& o) {
@@ -75,43 +76,49 @@ void add_ik(CLI::App& app, RobotOptions& o) {
   c->add_option("--pose", o.pose, "Goal: 16 numbers (row-major 4×4) or x,y,z,qw,qx,qy,qz")->required();
   c->add_option("--seed", o.seed, "Start configuration (default: the middle of the limits)");
   c->add_option("--method", o.method,
-                 "newton (damped least squares, random restarts), ode (integrate J q' = s along the screw path) or "
-                 "ipopt (bound-constrained NLP; --seed-weight prefers solutions near the seed)")
+                "newton (damped least squares, random restarts), ode (integrate J q' = s along the screw path) or "
+                "ipopt (bound-constrained NLP; --seed-weight prefers solutions near the seed)")
       ->capture_default_str()
       ->check(CLI::IsMember({"newton", "ode", "ipopt"}));
   c->add_option("--seed-weight", o.seed_weight, "ipopt: weight of ½|q − seed|² in the objective")->capture_default_str();
-  c->add_option("--max-residual", o.max_residual, "Success when the twist error |log(T_goal T(q)^-1)| is below this (radians and robot length units, mixed as TRAC-IK does)")->capture_default_str();
+  c->add_option("--max-residual", o.max_residual,
+                "Success when the twist error |log(T_goal T(q)^-1)| is below this (radians and robot length units, mixed as TRAC-IK does)")
+      ->capture_default_str();
   c->add_option("--timeout", o.timeout_ms, "Time budget in milliseconds (0: none)")->capture_default_str();
-  c->footer("Example:\n  reuleaux ik tests/data/ur5.urdf --pose 0.4,0.1,0.3,0,1,0,0 --json\n"
-            "Exit status: 0 when a solution was found, 1 when not, 2 for usage errors.");
+  c->footer(
+      "Example:\n  reuleaux ik tests/data/ur5.urdf --pose 0.4,0.1,0.3,0,1,0,0 --json\n"
+      "Exit status: 0 when a solution was found, 1 when not, 2 for usage errors.");
 }
 
 int run_fk(const RobotOptions& o) {
   try {
-    const Chain chain = io::read_robot(o.robot, o.base, o.tip);
+    const Chain chain = parsers::read_robot(o.robot, o.base, o.tip);
     const Eigen::VectorXd q = joint_vector(o.q, chain, "--q");
     Eigen::Matrix<double, 6, Eigen::Dynamic> J;
     const SE3<double> T = forward_kinematics(chain, q, J);
     const Dexterity d = dexterity(chain, q);
     if (o.json) {
-      std::cout << json{{"pose", matrix_json(T.matrix())}, {"jacobian_space", matrix_json(J)}, {"manipulability", d.manipulability},
+      std::cout << json{{"pose", matrix_json(T.matrix())},
+                        {"jacobian_space", matrix_json(J)},
+                        {"manipulability", d.manipulability},
                         {"min_singular_value", d.min_singular_value}}
                        .dump()
                 << "\n";
     } else {
-      std::cout << "pose:\n" << T.matrix() << "\njacobian_space (rows ω, v):\n" << J << "\nmanipulability " << d.manipulability
-                << ", smallest singular value " << d.min_singular_value << "\n";
+      std::cout << "pose:\n"
+                << T.matrix() << "\njacobian_space (rows ω, v):\n"
+                << J << "\nmanipulability " << d.manipulability << ", smallest singular value " << d.min_singular_value << "\n";
     }
     return 0;
   } catch (const std::exception& e) {
-    std::cerr << "reuleaux fk: " << e.what() << "\n";
+    std::cerr << "reuleaux fk: " << with_flags(e.what()) << "\n";
     return 2;
   }
 }
 
 int run_ik(const RobotOptions& o) {
   try {
-    const Chain chain = io::read_robot(o.robot, o.base, o.tip);
+    const Chain chain = parsers::read_robot(o.robot, o.base, o.tip);
     const SE3<double> goal = parse_pose(o.pose);
     Eigen::VectorXd seed = middle_of_limits(chain);
     if (!o.seed.empty()) seed = joint_vector(o.seed, chain, "--seed");
@@ -124,17 +131,20 @@ int run_ik(const RobotOptions& o) {
                        : o.method == "ipopt" ? ik_ipopt(chain, goal, seed, opt)
                                              : ik_newton(chain, goal, seed, opt);
     if (o.json) {
-      std::cout << json{{"success", r.success}, {"q", std::vector<double>(r.q.data(), r.q.data() + r.q.size())},
-                        {"residual", r.residual}, {"iterations", r.iterations}, {"method", r.method}}
+      std::cout << json{{"success", r.success},
+                        {"q", std::vector<double>(r.q.data(), r.q.data() + r.q.size())},
+                        {"residual", r.residual},
+                        {"iterations", r.iterations},
+                        {"method", r.method}}
                        .dump()
                 << "\n";
     } else {
-      std::cout << (r.success ? "solved" : "no solution found") << " (" << r.method << ", " << r.iterations << " iterations, residual "
-                << r.residual << ")\nq = " << r.q.transpose() << "\n";
+      std::cout << (r.success ? "solved" : "no solution found") << " (" << r.method << ", " << r.iterations << " iterations, residual " << r.residual
+                << ")\nq = " << r.q.transpose() << "\n";
     }
     return r.success ? 0 : 1;
   } catch (const std::exception& e) {
-    std::cerr << "reuleaux ik: " << e.what() << "\n";
+    std::cerr << "reuleaux ik: " << with_flags(e.what()) << "\n";
     return 2;
   }
 }

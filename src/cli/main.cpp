@@ -8,7 +8,7 @@
 #include "store_commands.hpp"
 #include "visibility_command.hpp"
 
-#include <reuleaux/io/threads.hpp>
+#include <reuleaux/spatial/threads.hpp>
 #include <reuleaux/report/format.hpp>
 #include <reuleaux/report/html.hpp>
 #include <reuleaux/report/report.hpp>
@@ -25,22 +25,24 @@ using namespace reuleaux;
 
 int main(int argc, char** argv) {
   cli::reexec_with_huge_pages(argv);
-  CLI::App app{"reuleaux — which rigid motions a part's surface cannot resist.\n"
-               "Finds the continuous symmetries (revolute, prismatic, helical, cylindrical, spherical, planar) of a mesh\n"
-               "or point cloud: the motions frictionless fingers cannot stop and a camera cannot see.",
-               "reuleaux"};
+  CLI::App app{
+      "reuleaux — which rigid motions a part's surface cannot resist.\n"
+      "Finds the continuous symmetries (revolute, prismatic, helical, cylindrical, spherical, planar) of a mesh\n"
+      "or point cloud: the motions frictionless fingers cannot stop and a camera cannot see.",
+      "reuleaux"};
   app.set_version_flag("--version", std::string("reuleaux ") + REULEAUX_VERSION);
   app.require_subcommand(1);
-  app.footer("Examples:\n  reuleaux analyze part.stl\n  reuleaux analyze --json scan.pcd bolt.obj\n"
-             "  reuleaux batch meshes/ --out results.jsonl --csv summary.csv --jobs 2\n"
-             "  reuleaux fk tests/data/ur5.urdf --q 0,-1.57,1.57,0,0,0\n"
-             "  reuleaux ik tests/data/ur5.urdf --pose 0.4,0.1,0.3,0,1,0,0 --json\n"
-             "  reuleaux joints bushing.stl pin.stl --chain hinge.json\n"
-             "  reuleaux visibility box.stl --view 0,0,5 --plan 3\n"
-             "  reuleaux batch scans/ --db results.sqlite && reuleaux query results.sqlite --where \"class = 'helical'\"\n\n"
-             "Lengths are in the file's own units; angles in radians unless named in degrees.");
+  app.footer(
+      "Examples:\n  reuleaux analyze part.stl\n  reuleaux analyze --json scan.pcd bolt.obj\n"
+      "  reuleaux batch meshes/ --out results.jsonl --csv summary.csv --jobs 2\n"
+      "  reuleaux fk tests/data/ur5.urdf --q 0,-1.57,1.57,0,0,0\n"
+      "  reuleaux ik tests/data/ur5.urdf --pose 0.4,0.1,0.3,0,1,0,0 --json\n"
+      "  reuleaux joints bushing.stl pin.stl --chain hinge.json\n"
+      "  reuleaux visibility box.stl --view 0,0,5 --plan 3\n"
+      "  reuleaux batch scans/ --db results.sqlite && reuleaux query results.sqlite --where \"class = 'helical'\"\n\n"
+      "Lengths are in the file's own units; angles in radians unless named in degrees.");
 
-  io::PipelineOptions analyze_options, batch_options;
+  pipeline::PipelineOptions analyze_options, batch_options;
   auto* analyze = app.add_subcommand("analyze", "Analyse files and print a report (or JSON with --json)");
   std::vector<std::string> files;
   bool json_out = false;
@@ -59,8 +61,10 @@ int main(int argc, char** argv) {
   analyze->add_option("--html", html_out,
                       "Also write an HTML page of the part (a 3D view with its axes, motions and spectrum; opens offline in a "
                       "browser) here; with several files, OUT is a folder and gets one page per file");
-  analyze->footer("Examples:\n  reuleaux analyze bolt.stl\n  reuleaux analyze bolt.stl --html bolt.html\n  reuleaux analyze --patches --patch-labels bolt.labels.txt bolt.stl\n  reuleaux analyze --json --tolerance 0.05 scan.xyz\n"
-                  "Exit status: 0 when every file was analysed, 1 when some could not be, 2 for usage errors.");
+  analyze->footer(
+      "Examples:\n  reuleaux analyze bolt.stl\n  reuleaux analyze bolt.stl --html bolt.html\n  reuleaux analyze --patches --patch-labels "
+      "bolt.labels.txt bolt.stl\n  reuleaux analyze --json --tolerance 0.05 scan.xyz\n"
+      "Exit status: 0 when every file was analysed, 1 when some could not be, 2 for usage errors.");
 
   auto* batch = app.add_subcommand("batch", "Analyse every supported file under folders, in parallel, as JSON lines");
   cli::BatchOptions bopt;
@@ -68,12 +72,17 @@ int main(int argc, char** argv) {
   batch->add_option("--out", bopt.out, "Append one JSON line per file here as each finishes (default: standard output)");
   batch->add_option("--csv", bopt.csv, "Write a one-line-per-file CSV summary here at the end");
   batch->add_option("--jobs", bopt.jobs, "Files analysed at once (default: one per core)")->check(CLI::NonNegativeNumber);
-  batch->add_flag("--resume", bopt.resume,
-                  "Skip files already in --out with the same path, size and modification time, failed ones included");
-  batch->add_flag("--retry-failed", bopt.retry_failed, "With --resume: analyse again the files whose earlier result failed "
-                                                       "(crashed, timed out, unreadable); their new line supersedes the old");
-  batch->add_option("--timeout", bopt.limits.timeout_s, "Seconds one file may take before its worker is stopped and the file reported "
-                                                        "as timed out; 0: no limit")
+  auto* resume = batch->add_flag("--resume", bopt.resume,
+                                 "Skip files already in --out (or --db) with the same path, size and modification time, failed ones included");
+  batch
+      ->add_flag("--retry-failed", bopt.retry_failed,
+                 "With --resume: analyse again the files whose earlier result failed "
+                 "(crashed, timed out, unreadable); their new line supersedes the old")
+      ->needs(resume);
+  batch
+      ->add_option("--timeout", bopt.limits.timeout_s,
+                   "Seconds one file may take before its worker is stopped and the file reported "
+                   "as timed out; 0: no limit")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
 #if defined(__SANITIZE_ADDRESS__)
@@ -82,8 +91,10 @@ int main(int argc, char** argv) {
 #else
   bopt.limits.max_memory_mib = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
 #endif
-  batch->add_option("--max-memory", bopt.limits.max_memory_mib, "MiB of address space one worker may use (RLIMIT_AS) before the file is "
-                                                                "reported as over the memory limit; default: the machine's memory; 0: no limit")
+  batch
+      ->add_option("--max-memory", bopt.limits.max_memory_mib,
+                   "MiB of address space one worker may use (RLIMIT_AS) before the file is "
+                   "reported as over the memory limit; default: the machine's memory; 0: no limit")
       ->check(CLI::NonNegativeNumber);
   batch->add_option("--labels", bopt.labels, "Ground truth (labels.json) to compare the results with");
   batch->add_option("--html", bopt.html,
@@ -100,13 +111,15 @@ int main(int argc, char** argv) {
                     "every machine (for job arrays: --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT)");
   batch->add_flag("--quiet", bopt.quiet, "No progress on standard error");
   cli::add_pipeline_options(batch, batch_options);
-  batch->footer("Each file is analysed in a worker process of its own: a file that crashes, hangs or runs out of memory is\n"
-                "reported as failed (\"crashed: signal 11 (SIGSEGV)\", \"timed out after 900 s\") and the batch goes on.\n"
-                "Examples:\n  reuleaux batch scans/ --out results.jsonl --csv summary.csv\n"
-                "  reuleaux batch scans/ --out results.jsonl --resume   # after an interruption\n"
-                "  reuleaux batch meshes/ --labels meshes/labels.json\n"
-                "  reuleaux batch scans/ --db results.sqlite --shard 0/4   # then: reuleaux query results.sqlite --where …\n"
-                "Exit status: 0 when all files succeeded, 1 when some failed, 2 for usage errors (disagreements with --labels are\nreported, not counted as failures).");
+  batch->footer(
+      "Each file is analysed in a worker process of its own: a file that crashes, hangs or runs out of memory is\n"
+      "reported as failed (\"crashed: signal 11 (SIGSEGV)\", \"timed out after 900 s\") and the batch goes on.\n"
+      "Examples:\n  reuleaux batch scans/ --out results.jsonl --csv summary.csv\n"
+      "  reuleaux batch scans/ --out results.jsonl --resume   # after an interruption\n"
+      "  reuleaux batch meshes/ --labels meshes/labels.json\n"
+      "  reuleaux batch scans/ --db results.sqlite --shard 0/4   # then: reuleaux query results.sqlite --where …\n"
+      "Exit status: 0 when all files succeeded, 1 when some failed, 2 for usage errors (disagreements with --labels are\nreported, not counted as "
+      "failures).");
 
   cli::RobotOptions fk_opt, ik_opt;
   cli::add_fk(app, fk_opt);
@@ -136,28 +149,31 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("export")) return cli::run_export(export_opt);
   if (app.got_subcommand("merge")) return cli::run_merge(merge_opt);
   if (analyze->parsed()) {
-    io::set_threads(analyze_threads);
+    spatial::set_threads(analyze_threads);
     int status = 0;
     if (!patch_labels.empty()) analyze_options.patches = true;
     for (const auto& f : files) {
-      const io::Result r = io::run_pipeline(f, analyze_options);
+      pipeline::Result r = pipeline::run_pipeline(f, analyze_options);
+      r.error = cli::with_flags(r.error);
       if (!patch_labels.empty() && r.ok()) {
         const std::string out = files.size() == 1 ? patch_labels : report::labels_path(patch_labels, f);
         if (const std::string err = report::write_patch_labels(out, r); !err.empty()) {
-          std::cerr << "reuleaux: " << err << "\n";
+          std::cerr << "reuleaux: " << cli::with_flags(err) << "\n";
           status = 1;
         }
       }
       if (!html_out.empty() && r.part) {
         std::string out = html_out;
         if (files.size() > 1) std::filesystem::create_directories(html_out), out = (std::filesystem::path(html_out) / report::page_name(f)).string();
-        if (const std::string err = report::write_part_page(out, r, analyze_options); !err.empty()) {
+        if (const std::string err = report::write_part_page(out, r); !err.empty()) {
           std::cerr << "reuleaux: " << err << "\n";
           status = 1;
         }
       }
-      if (json_out) std::cout << report::json_line(report::to_json(r, analyze_options)) << "\n";
-      else std::cout << report::to_text(r) << (files.size() > 1 ? "\n" : "");
+      if (json_out)
+        std::cout << report::json_line(report::to_json(r)) << "\n";
+      else
+        std::cout << report::to_text(r) << (files.size() > 1 ? "\n" : "");
       if (!r.ok()) {
         if (!json_out) std::cerr << "reuleaux: " << r.error << "\n";
         status = 1;
@@ -165,10 +181,14 @@ int main(int argc, char** argv) {
     }
     return status;
   }
+  if (bopt.resume && bopt.out.empty() && bopt.db.empty()) {
+    std::cerr << "reuleaux batch: --resume needs --out FILE or --db STORE: without them there is no earlier run to resume\n";
+    return 2;
+  }
   if (!shard.empty()) try {
       std::tie(bopt.shard, bopt.shards) = store::parse_shard(shard);
     } catch (const std::invalid_argument& e) {
-      std::cerr << "reuleaux batch: " << e.what() << "\n";
+      std::cerr << "reuleaux batch: --" << e.what() << "\n";
       return 2;
     }
   return cli::run_batch(bopt, batch_options);

@@ -67,18 +67,22 @@ void add_store_commands(CLI::App& app, StoreCommandOptions& q, StoreCommandOptio
   exported->add_flag("--jsonl", e.jsonl, "JSON lines, one result object a line (the default and only format)");
   exported->add_option("--where", e.where, "Only the rows where this SQL condition holds");
   exported->add_option("--out", e.out, "Write here instead of standard output");
-  exported->footer("Rows come in file order. `reuleaux merge DB results.jsonl` reads such a file back into a store.\n"
-                   "Example:\n  reuleaux export results.sqlite --jsonl --out results.jsonl");
+  exported->footer(
+      "Rows come in file order. `reuleaux merge DB results.jsonl` reads such a file back into a store.\n"
+      "Example:\n  reuleaux export results.sqlite --jsonl --out results.jsonl");
 
   auto* merge = app.add_subcommand("merge", "Copy the results of other stores or of JSON-lines files into a store");
   merge->add_option("DB", m.db, "The store written (created when missing): an SQLite file or a postgresql:// address")->required();
-  merge->add_option("SOURCE", m.sources,
-                    "Stores (SQLite files, postgresql:// addresses) or JSON-lines files (.jsonl, from `batch --out` or `export`)")
+  merge
+      ->add_option("SOURCE", m.sources, "Stores (SQLite files, postgresql:// addresses) or JSON-lines files (.jsonl, from `batch --out` or `export`)")
       ->required();
-  merge->footer("A file already in DB is replaced by the source's row; with several sources, the last one named wins.\n"
-                "Rows read from JSON lines get their content hash from the file when it is still there ('' when not), so a\n"
-                "later `batch --db` finds them by content.\n"
-                "Example (the shards of a Slurm array on a shared disk):\n  reuleaux merge results.sqlite results.shard-*.sqlite");
+  merge->footer(
+      "A file already in DB is replaced by the source's row; with several sources, the last one named wins.\n"
+      "Rows read from JSON lines get their content hash from the file when it is still there ('' when not), so a\n"
+      "later `batch --db` finds them by content.\n"
+      "Example (the shards of a Slurm array on a shared disk):\n  reuleaux merge results.sqlite results.shard-*.sqlite\n"
+      "Exit status: 0 merged, 1 a source held no result object (neither a store nor JSON lines of results), 2 a store could not\n"
+      "be opened or written.");
 }
 
 int run_query(const StoreCommandOptions& o) {
@@ -88,12 +92,26 @@ int run_query(const StoreCommandOptions& o) {
   std::size_t count = 0;
   try {
     const auto db = store::open(o.db, store::Access::read);
-    if (o.json) os << "[";
-    if (o.csv) os << csv_header();
-    if (!o.json && !o.csv) std::fprintf(stdout, "%-48s %-12s %3s %10s %10s  %s\n", "file", "class", "dof", "margin", "pitch", "error");
+    // The header goes out with the first row (or after the last, when there is none), so that a
+    // condition the database refuses gives its error alone.
+    bool begun = false;
+    auto begin = [&] {
+      if (begun) return;
+      begun = true;
+      if (o.json) os << "[";
+      if (o.csv) os << csv_header();
+      if (!o.json && !o.csv) {
+        char line[160];
+        std::snprintf(line, sizeof line, "%-48s %-12s %3s %10s %10s  %s\n", "file", "class", "dof", "margin", "pitch", "error");
+        os << line;
+      }
+    };
     db->each(o.where, o.json || o.csv, [&](store::Row&& r) {
-      if (o.json) os << (count ? ",\n" : "\n") << r.json;
-      else if (o.csv) os << csv_line(json::parse(r.json));
+      begin();
+      if (o.json)
+        os << (count ? ",\n" : "\n") << r.json;
+      else if (o.csv)
+        os << csv_line(json::parse(r.json));
       else {
         char line[512];
         std::snprintf(line, sizeof line, "%-48s %-12s %3s %10s %10s  %s\n", r.file.c_str(), r.ok ? r.pair_class.c_str() : "(failed)",
@@ -102,6 +120,7 @@ int run_query(const StoreCommandOptions& o) {
       }
       ++count;
     });
+    begin();
     if (o.json) os << (count ? "\n]\n" : "]\n");
   } catch (const std::exception& e) {
     return store_failure("query", e);
@@ -125,10 +144,11 @@ int run_export(const StoreCommandOptions& o) {
 
 int run_merge(const StoreCommandOptions& o) {
   std::size_t rows = 0;
+  std::vector<std::string> empty_sources;  // sources that gave no row and had lines that were not results
   try {
     const auto db = store::open(o.db, store::Access::write);
     for (const std::string& source : o.sources) {
-      std::size_t from_source = 0;
+      std::size_t from_source = 0, skipped = 0;
       const bool jsonl = source.size() > 6 && source.compare(source.size() - 6, 6, ".jsonl") == 0;
       if (jsonl) {
         std::ifstream in(source, std::ios::binary);
@@ -141,10 +161,12 @@ int run_merge(const StoreCommandOptions& o) {
             j = json::parse(line);
           } catch (const std::exception&) {
             std::cerr << "reuleaux merge: " << source << ":" << number << ": not a JSON object, skipped\n";
+            ++skipped;
             continue;
           }
           if (!j.is_object() || !j.contains("file") || !j.contains("schema")) {
             std::cerr << "reuleaux merge: " << source << ":" << number << ": not a result object, skipped\n";
+            ++skipped;
             continue;
           }
           db->put(store::row_of(j, store::sha256_of_file(report::file_of(j)).value_or("")));
@@ -158,13 +180,16 @@ int run_merge(const StoreCommandOptions& o) {
         });
       }
       std::fprintf(stderr, "%s: %zu rows\n", source.c_str(), from_source);
+      if (from_source == 0 && skipped > 0) empty_sources.push_back(source);
       rows += from_source;
     }
     std::fprintf(stderr, "%zu rows merged into %s\n", rows, db->name().c_str());
   } catch (const std::exception& e) {
     return store_failure("merge", e);
   }
-  return 0;
+  for (const std::string& s : empty_sources)
+    std::cerr << "reuleaux merge: " << s << ": no result object in it (neither a store nor JSON lines of results)\n";
+  return empty_sources.empty() ? 0 : 1;
 }
 
 }  // namespace reuleaux::cli

@@ -20,12 +20,14 @@ void add_visibility(CLI::App& app, VisibilityCommandOptions& o) {
   c->add_option("--target", o.target, "x,y,z the cameras of the x,y,z form look at (default: the part's centroid)");
   c->add_option("--fov", o.fov_deg, "Full apex angle of each camera's cone of view, degrees (default: no limit)")->check(CLI::Range(0.0, 360.0));
   c->add_flag("--json", o.json, "JSON (schema reuleaux/visibility-1)");
-  c->add_option("--plan", o.request.plan, "Choose this many views from a sphere of candidate eyes that together leave the weakest motion "
-                                          "as strongly seen as possible")
+  c->add_option("--plan", o.request.plan,
+                "Choose this many views from a sphere of candidate eyes that together leave the weakest motion "
+                "as strongly seen as possible")
       ->check(CLI::Range(0, 64));
   c->add_option("--candidates", o.request.candidates, "Candidate eyes on the sphere for --plan")->capture_default_str()->check(CLI::Range(1, 2000));
-  c->add_option("--distance", o.request.distance, "Distance of the candidate eyes from the centroid, file units (default: 3 × the "
-                                                  "part's bounding radius)")
+  c->add_option("--distance", o.request.distance,
+                "Distance of the candidate eyes from the centroid, file units (default: 3 × the "
+                "part's bounding radius)")
       ->check(CLI::NonNegativeNumber);
   c->add_option("--registration-threshold", o.request.options.registration_threshold,
                 "Registration (ICP point-to-plane) is degenerate along motions whose sqrt(λ) is below this, in radians like --tolerance")
@@ -35,20 +37,21 @@ void add_visibility(CLI::App& app, VisibilityCommandOptions& o) {
       ->capture_default_str()
       ->check(CLI::Range(100, 10000000));
   add_pipeline_options(c, o.pipeline, /*patches=*/false);
-  c->footer("A motion is invisible from a view when its velocity is tangent to every surface point the view sees: the null space of\n"
-            "the moment matrix of the visible normal lines. The same motions are those along which registering the view to a model\n"
-            "(ICP point-to-plane) is degenerate; weakly seen ones (sqrt(λ) under --registration-threshold) are listed too.\n"
-            "Examples:\n  reuleaux visibility box.stl --view 0,0,5 --view 3,3,3\n"
-            "  reuleaux visibility bracket.obj --plan 3 --json\n  reuleaux visibility scan.pcd\n"
-            "Exit status: 0 done, 1 the file could not be read, 2 usage error.");
+  c->footer(
+      "A motion is invisible from a view when its velocity is tangent to every surface point the view sees: the null space of\n"
+      "the moment matrix of the visible normal lines. The same motions are those along which registering the view to a model\n"
+      "(ICP point-to-plane) is degenerate; weakly seen ones (sqrt(λ) under --registration-threshold) are listed too.\n"
+      "Examples:\n  reuleaux visibility box.stl --view 0,0,5 --view 3,3,3\n"
+      "  reuleaux visibility bracket.obj --plan 3 --json\n  reuleaux visibility scan.pcd\n"
+      "Exit status: 0 done, 1 the file could not be read, 2 usage error.");
 }
 
 namespace {
 
-io::Camera parse_view(const std::string& text, const std::optional<Eigen::Vector3d>& target, double fov) {
+visibility::Camera parse_view(const std::string& text, const std::optional<Eigen::Vector3d>& target, double fov) {
   const std::vector<double> x = numbers(text, "--view");
   if (x.size() != 3 && x.size() != 7) throw std::invalid_argument("--view " + text + ": give x,y,z or x,y,z,qw,qx,qy,qz");
-  io::Camera c;
+  visibility::Camera c;
   c.eye = Eigen::Vector3d(x[0], x[1], x[2]);
   c.fov_deg = fov;
   if (x.size() == 7) {
@@ -64,9 +67,9 @@ io::Camera parse_view(const std::string& text, const std::optional<Eigen::Vector
 }  // namespace
 
 int run_visibility(VisibilityCommandOptions& o) {
-  io::VisibilityRequest& req = o.request;
-  req.options.analysis = o.pipeline.analysis;
-  auto fail = [&](const std::string& message, int status) {
+  visibility::VisibilityRequest& req = o.request;
+  auto fail = [&](const std::string& what, int status) {
+    const std::string message = with_flags(what);
     if (o.json) std::cout << report::json_line({{"schema", "reuleaux/visibility-1"}, {"file", o.file}, {"ok", false}, {"error", message}}) << "\n";
     std::cerr << "reuleaux: " << message << "\n";
     return status;
@@ -82,23 +85,25 @@ int run_visibility(VisibilityCommandOptions& o) {
   } catch (const std::invalid_argument& e) {
     return fail(e.what(), 2);
   }
-  io::Part part;
+  pipeline::Part part;
   try {
-    part = io::load_part(o.file, o.pipeline.load);
+    part = pipeline::load_part(o.file, o.pipeline.load);
   } catch (const std::exception& e) {
     return fail(e.what(), 1);
   }
-  if (part.kind == io::PartKind::mesh && req.views.empty() && req.plan == 0)
+  if (part.kind == pipeline::PartKind::mesh && req.views.empty() && req.plan == 0)
     return fail(o.file + ": give --view EYE (or --plan N) to say where the camera is", 2);
-  if (part.kind == io::PartKind::points && req.plan > 0) return fail(o.file + ": --plan needs a mesh (a scan shows only what it shows)", 2);
-  io::VisibilityReport r;
+  if (part.kind == pipeline::PartKind::points && req.plan > 0) return fail(o.file + ": --plan needs a mesh (a scan shows only what it shows)", 2);
+  visibility::VisibilityReport r;
   try {
-    r = io::analyze_views(part, req);
+    r = visibility::analyze_views(part, req, o.pipeline.analysis);
   } catch (const std::exception& e) {
     return fail(o.file + ": " + e.what(), 1);
   }
-  if (o.json) std::cout << report::json_line(report::visibility_json(part, r, req)) << "\n";
-  else std::cout << report::visibility_text(part, r, req);
+  if (o.json)
+    std::cout << report::json_line(report::visibility_json(part, r, req)) << "\n";
+  else
+    std::cout << report::visibility_text(part, r, req);
   return 0;
 }
 

@@ -1,8 +1,8 @@
 // reuleaux visibility: what a camera or scanner at given poses cannot see move, and where to look from.
 #pragma once
 
-#include <reuleaux/io/pipeline.hpp>
-#include <reuleaux/io/visibility.hpp>
+#include <reuleaux/pipeline/pipeline.hpp>
+#include <reuleaux/visibility/visibility.hpp>
 
 #include <CLI/CLI.hpp>
 
@@ -17,8 +17,8 @@ struct VisibilityCommandOptions {
   std::string target;              ///< "x,y,z"; empty: the part's centroid
   double fov_deg = 0;
   bool json = false;
-  io::VisibilityRequest request;
-  io::PipelineOptions pipeline;
+  visibility::VisibilityRequest request;
+  pipeline::PipelineOptions pipeline;
 };
 
 void add_visibility(CLI::App& app, VisibilityCommandOptions& o);

@@ -1,6 +1,7 @@
 #include "workers.hpp"
+#include "args.hpp"
 
-#include <reuleaux/io/threads.hpp>
+#include <reuleaux/spatial/threads.hpp>
 #include <reuleaux/report/html.hpp>
 
 #include <reuleaux/io/sandbox.hpp>
@@ -74,8 +75,8 @@ bool write_all(int fd, const std::string& s) {
 /// The worker's whole life: take an index, analyse that file, answer one JSON line; at the end of
 /// its input exit without running the parent's destructors or flushing its buffers (they belong
 /// to the parent).
-[[noreturn]] void work(const std::vector<std::string>& files, int in, int out, const WorkerLimits& limits,
-                       const io::PipelineOptions& options, const std::string& page_dir) {
+[[noreturn]] void work(const std::vector<std::string>& files, int in, int out, const WorkerLimits& limits, const pipeline::PipelineOptions& options,
+                       const std::string& page_dir) {
   if (limits.max_memory_mib > 0) {
     const auto bytes = rlim_t(limits.max_memory_mib * 1024 * 1024);
     const rlimit lim{bytes, bytes};
@@ -97,13 +98,14 @@ bool write_all(int fd, const std::string& s) {
     std::string line;
     try {
       inject_fault(file);
-      io::Result r = io::run_pipeline(file, options);
+      pipeline::Result r = pipeline::run_pipeline(file, options);
+      r.error = with_flags(r.error);
       if (limits.max_memory_mib > 0 && r.error == file + ": out of memory")
         r.error = file + ": over the memory limit (--max-memory " + std::to_string(long(limits.max_memory_mib)) + " MiB)";
-      line = report::json_line(report::to_json(r, options)) + "\n";  // one line: JSON escapes every newline inside strings
+      line = report::json_line(report::to_json(r)) + "\n";  // one line: JSON escapes every newline inside strings
       if (!page_dir.empty() && r.part)
-        if (const std::string err = report::write_part_page((std::filesystem::path(page_dir) / report::page_name(file)).string(), r, options,
-                                                            nullptr, nullptr, report::kViewerScriptsName);
+        if (const std::string err = report::write_part_page((std::filesystem::path(page_dir) / report::page_name(file)).string(), r, nullptr, nullptr,
+                                                            report::kViewerScriptsName);
             !err.empty())
           std::fprintf(stderr, "reuleaux batch: %s\n", err.c_str());
     } catch (const std::bad_alloc&) {
@@ -117,11 +119,12 @@ bool write_all(int fd, const std::string& s) {
 
 /// The result of a worker that ended: its own line when it wrote one and exited cleanly, else an
 /// `ok: false` result that names how it ended.
-json failure(const std::string& file, const std::string& why, const io::PipelineOptions& options) {
-  io::Result r;
+json failure(const std::string& file, const std::string& why, const pipeline::PipelineOptions& options) {
+  pipeline::Result r;
   r.file = file;
+  r.options = options;
   r.error = file + ": " + why;
-  return report::to_json(r, options);
+  return report::to_json(r);
 }
 
 /// Why a worker ended before it answered.
@@ -144,7 +147,7 @@ std::string death(int status, bool timed_out, const WorkerLimits& limits) {
 
 }  // namespace
 
-void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerLimits& limits, const io::PipelineOptions& options,
+void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerLimits& limits, const pipeline::PipelineOptions& options,
                   const std::function<void(std::size_t, const json&)>& done, const std::string& page_dir) {
   std::signal(SIGPIPE, SIG_IGN);  // a worker that died must not take the parent with it
   const std::size_t n_workers = std::min<std::size_t>(std::size_t(std::max(1, jobs)), files.size());
@@ -168,7 +171,7 @@ void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerL
       for (const Worker& o : workers)
         if (o.pid > 0) close(o.to), close(o.from);
       // J workers share the cores: each gets cores / J threads (at least one), not one per core.
-      io::set_threads(std::max(1, int(std::thread::hardware_concurrency()) / int(n_workers)));
+      spatial::set_threads(std::max(1, int(std::thread::hardware_concurrency()) / int(n_workers)));
       work(files, to[0], from[1], limits, options, page_dir);
     }
     close(to[0]), close(from[1]);
@@ -209,8 +212,10 @@ void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerL
       if (p[k].revents & (POLLIN | POLLHUP | POLLERR)) {
         char buf[65536];
         const ssize_t n = read(w.from, buf, sizeof buf);
-        if (n > 0) w.output.append(buf, std::size_t(n));
-        else if (n == 0 || errno != EINTR) dead = true;
+        if (n > 0)
+          w.output.append(buf, std::size_t(n));
+        else if (n == 0 || errno != EINTR)
+          dead = true;
       }
       if (w.busy && !w.output.empty() && w.output.back() == '\n') {
         json j;

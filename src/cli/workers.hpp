@@ -2,7 +2,7 @@
 // abort inside a third-party library, a hang or runaway memory costs that file only.
 #pragma once
 
-#include <reuleaux/io/pipeline.hpp>
+#include <reuleaux/pipeline/pipeline.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -13,8 +13,8 @@
 namespace reuleaux::cli {
 
 struct WorkerLimits {
-  double timeout_s = 900;      ///< per file, wall clock; 0: none
-  double max_memory_mib = 0;   ///< per worker address space (RLIMIT_AS); 0: none
+  double timeout_s = 900;     ///< per file, wall clock; 0: none
+  double max_memory_mib = 0;  ///< per worker address space (RLIMIT_AS); 0: none
 };
 
 /// Analyses files[i] for every i in worker processes, at most `jobs` at once, and hands each
@@ -29,7 +29,7 @@ struct WorkerLimits {
 /// With `page_dir` set, each worker also writes the HTML page of each part it analysed there, as
 /// report::page_name(file), loading the viewer from report::kViewerScriptsName beside it (a page
 /// that cannot be written is named on standard error).
-void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerLimits& limits, const io::PipelineOptions& options,
+void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerLimits& limits, const pipeline::PipelineOptions& options,
                   const std::function<void(std::size_t, const nlohmann::json&)>& done, const std::string& page_dir = "");
 
 }  // namespace reuleaux::cli

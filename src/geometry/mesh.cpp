@@ -1,4 +1,5 @@
 #include <reuleaux/geometry/mesh.hpp>
+#include <reuleaux/lie/so3.hpp>
 
 #include <Eigen/Eigenvalues>
 
@@ -46,8 +47,7 @@ struct UnionFind {
 };
 
 Eigen::Vector3d face_cross(const TriangleMesh& m, Eigen::Index f) {
-  const Eigen::Vector3d a = m.vertices.col(m.faces(0, f)), b = m.vertices.col(m.faces(1, f)),
-                        c = m.vertices.col(m.faces(2, f));
+  const Eigen::Vector3d a = m.vertices.col(m.faces(0, f)), b = m.vertices.col(m.faces(1, f)), c = m.vertices.col(m.faces(2, f));
   return (b - a).cross(c - a);
 }
 
@@ -434,7 +434,8 @@ void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg) {
   auto extrapolated = [&](std::size_t w, const Eigen::Vector3d& v) -> Eigen::Vector3d {
     const Eigen::Vector3d a = wedge[w], xa = at[w] / weight[w];
     // A tangent basis at a.
-    const Eigen::Vector3d t1 = (std::abs(a.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).cross(a).normalized(), t2 = a.cross(t1);
+    const auto [e1, e2] = perpendicular_basis(a);
+    const Eigen::Vector3d t1 = -e1, t2 = -e2;
     Eigen::Matrix2d DD = Eigen::Matrix2d::Zero();
     Eigen::Matrix<double, 3, 2> ND = Eigen::Matrix<double, 3, 2>::Zero();
     for (const auto& [x, n] : inner[w]) {
@@ -475,9 +476,11 @@ void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg) {
       done[w] = 1;
     }
   };
-  gather(done, [&](std::size_t u) { return !open[u] && !wedge[u].isZero(); }, wedge);
+  gather(
+      done, [&](std::size_t u) { return !open[u] && !wedge[u].isZero(); }, wedge);
   extrapolate_gathered();
-  gather(done, [&](std::size_t u) { return done[u] != 0; }, result);
+  gather(
+      done, [&](std::size_t u) { return done[u] != 0; }, result);
   extrapolate_gathered();
   mesh.corner_normals.resize(3, 3 * nf);
   for (Eigen::Index c = 0; c < 3 * nf; ++c) {
@@ -542,8 +545,7 @@ bool is_closed(const TriangleMesh& mesh) {
   const std::vector<EdgeUse> edges = sorted_edges(mesh);
   if (edges.empty()) return false;
   for (std::size_t i = 0; i < edges.size(); i += 2)
-    if (i + 1 >= edges.size() || edges[i].key != edges[i + 1].key || (i + 2 < edges.size() && edges[i + 2].key == edges[i].key))
-      return false;
+    if (i + 1 >= edges.size() || edges[i].key != edges[i + 1].key || (i + 2 < edges.size() && edges[i + 2].key == edges[i].key)) return false;
   return true;
 }
 

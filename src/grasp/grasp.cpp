@@ -1,4 +1,5 @@
 #include <reuleaux/grasp/grasp.hpp>
+#include <reuleaux/lie/describe.hpp>
 
 #include <Eigen/LU>
 #include <Eigen/QR>
@@ -151,7 +152,8 @@ GraspQuality grasp_quality(const std::vector<Contact>& contacts, double L, const
   } else if (k > 7) {
     const std::vector<WrenchFacet> facets = wrench_hull_facets(W);
     if (!facets.empty()) {
-      const auto worst = std::min_element(facets.begin(), facets.end(), [](const WrenchFacet& a, const WrenchFacet& b) { return a.offset < b.offset; });
+      const auto worst =
+          std::min_element(facets.begin(), facets.end(), [](const WrenchFacet& a, const WrenchFacet& b) { return a.offset < b.offset; });
       q.epsilon = worst->offset;
       q.form_closure = q.epsilon > 0;
       // Every wrench has u·w ≤ offset ≤ 0 for the worst facet: the twist −u is allowed by all.
@@ -207,7 +209,8 @@ Grasp synthesise_grasp(const TriangleMesh& mesh, const Symmetry& symmetry, const
     return g;
   }
   if (symmetry.dof() > 0) {
-    g.reason = std::string("the part is ") + to_string(symmetry.pair) + ": " + describe(symmetry.twists[0], 4, symmetry.pair == LowerPair::spherical ? symmetry.center : symmetry.axis_point) +
+    g.reason = std::string("the part is ") + to_string(symmetry.pair) + ": " +
+               describe(symmetry.twists[0], 4, symmetry.pair == LowerPair::spherical ? symmetry.center : symmetry.axis_point) +
                " slides the surface along itself, so no frictionless fingers can stop it";
     return g;
   }
@@ -271,7 +274,7 @@ Grasp synthesise_grasp(const TriangleMesh& mesh, const Symmetry& symmetry, const
   g.quality = grasp_quality(g.contacts, L, g.torque_origin);
   g.searched_epsilon = g.quality.epsilon;
   g.found = g.quality.form_closure;
-  if (!g.found) g.reason = "no form-closure set among the candidates (try more --candidates)";
+  if (!g.found) g.reason = "no form-closure set among the candidates (try more: option candidates)";
   return g;
 }
 

@@ -15,9 +15,16 @@ using Ipopt::Number;
 
 class GraspProgram : public Ipopt::TNLP {
  public:
-  GraspProgram(const TriangleMesh& mesh, std::vector<SurfacePoint> start, std::vector<WrenchFacet> facets, double inward, double L, const Eigen::Vector3d& origin,
-               double min_distance, double t0)
-      : mesh_(mesh), points_(std::move(start)), facets_(std::move(facets)), inward_(inward), L_(L), origin_(origin), d2_(min_distance * min_distance), t0_(t0) {
+  GraspProgram(const TriangleMesh& mesh, std::vector<SurfacePoint> start, std::vector<WrenchFacet> facets, double inward, double L,
+               const Eigen::Vector3d& origin, double min_distance, double t0)
+      : mesh_(mesh),
+        points_(std::move(start)),
+        facets_(std::move(facets)),
+        inward_(inward),
+        L_(L),
+        origin_(origin),
+        d2_(min_distance * min_distance),
+        t0_(t0) {
     k_ = int(points_.size());
     if (min_distance > 0)
       for (int a = 0; a < k_; ++a)

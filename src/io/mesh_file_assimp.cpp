@@ -49,7 +49,7 @@ MeshFile read_mesh(const std::string& path, const LoadLimits& limits) {
     nf += scene->mMeshes[i]->mNumFaces;
   }
   if (nv > limits.max_elements || nf > limits.max_elements)
-    throw LoadError(path, "more than " + std::to_string(limits.max_elements) + " elements (see --max-elements)");
+    throw LoadError(path, "more than " + std::to_string(limits.max_elements) + " elements (option max_elements)");
 
   std::vector<Eigen::Vector3d> verts;
   std::vector<Eigen::Vector3i> faces;
@@ -92,9 +92,9 @@ MeshFile read_mesh(const std::string& path, const LoadLimits& limits) {
 void write_mesh(const std::string& path, const TriangleMesh& mesh, const std::string& format_id) {
   aiScene scene;
   scene.mRootNode = new aiNode();
-  scene.mMaterials = new aiMaterial*[1]{new aiMaterial()};
+  scene.mMaterials = new aiMaterial* [1] { new aiMaterial() };
   scene.mNumMaterials = 1;
-  scene.mMeshes = new aiMesh*[1]{new aiMesh()};
+  scene.mMeshes = new aiMesh* [1] { new aiMesh() };
   scene.mNumMeshes = 1;
   scene.mRootNode->mMeshes = new unsigned[1]{0};
   scene.mRootNode->mNumMeshes = 1;

@@ -7,6 +7,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <string_view>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -23,12 +24,16 @@ struct Writer {
     while (ok && n > 0) {
       const ssize_t w = write(fd, c, n);
       if (w < 0 && errno == EINTR) continue;
-      if (w <= 0) ok = false;
-      else c += w, n -= std::size_t(w);
+      if (w <= 0)
+        ok = false;
+      else
+        c += w, n -= std::size_t(w);
     }
   }
   template <class T>
-  void value(T x) { bytes(&x, sizeof x); }
+  void value(T x) {
+    bytes(&x, sizeof x);
+  }
 };
 
 [[noreturn]] void child(const std::string& path, const LoadLimits& limits, int fd) {
@@ -79,16 +84,26 @@ MeshFile read_mesh_isolated(const std::string& path, const LoadLimits& limits, d
   int fds[2];
   if (pipe(fds) != 0) throw LoadError(path, std::string("cannot create a pipe: ") + std::strerror(errno));
   std::fflush(nullptr);
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) {
     close(fds[0]), close(fds[1]);
     throw LoadError(path, std::string("cannot start the reader process: ") + std::strerror(errno));
   }
   if (pid == 0) {
+    // The reader dies with the process that started it, whatever ends that one (a batch's
+    // --timeout kills its worker with SIGKILL, which no handler sees): a reader looping on a
+    // damaged file must not go on holding a core, its memory and the batch's standard output.
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent) _exit(1);  // the parent died before the line above
     close(fds[0]);
-    // assimp's assertion messages would read as ours; the parent names the failure instead.
-    const int null = open("/dev/null", O_WRONLY);
-    if (null >= 0) dup2(null, STDERR_FILENO);
+    // It keeps only its pipe: no standard output or error of the program's (a reader left
+    // behind must not keep a `batch … | tail` waiting, and assimp's assertion messages would
+    // read as ours; the parent names the failure instead), no other descriptor of the parent's.
+    const int null = open("/dev/null", O_RDWR);
+    if (null >= 0) dup2(null, STDIN_FILENO), dup2(null, STDOUT_FILENO), dup2(null, STDERR_FILENO);
+    if (fds[1] > 3) close_range(3, unsigned(fds[1]) - 1, 0);
+    close_range(unsigned(fds[1]) + 1, ~0U, 0);
     child(path, limits, fds[1]);
   }
   close(fds[1]);
@@ -128,8 +143,7 @@ MeshFile read_mesh_isolated(const std::string& path, const LoadLimits& limits, d
   if (WIFSIGNALED(status))
     throw LoadError(path, reader_name(path) + " crashed on this file: signal " + std::to_string(WTERMSIG(status)) + " (" +
                               signal_name(WTERMSIG(status)) + "); the file is damaged or uses a feature the reader mishandles");
-  if (msg.empty() || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw LoadError(path, reader_name(path) + " ended without a result");
+  if (msg.empty() || !WIFEXITED(status) || WEXITSTATUS(status) != 0) throw LoadError(path, reader_name(path) + " ended without a result");
   if (msg[0] == 'E') throw LoadError(path, msg.substr(1));
   // 'M': the header, then exactly the arrays it announces.
   constexpr std::size_t head = 1 + 4 * sizeof(std::uint64_t) + sizeof(double);

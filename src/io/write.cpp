@@ -20,7 +20,10 @@ Eigen::Vector3d face_normal(const TriangleMesh& m, Eigen::Index f) {
   return (b - a).cross(c - a).normalized();
 }
 
-template <class T> void put(std::ofstream& out, T v) { out.write(reinterpret_cast<const char*>(&v), sizeof v); }
+template <class T>
+void put(std::ofstream& out, T v) {
+  out.write(reinterpret_cast<const char*>(&v), sizeof v);
+}
 
 }  // namespace
 
@@ -56,17 +59,14 @@ void write_stl_ascii(const std::string& path, const TriangleMesh& m) {
 void write_obj(const std::string& path, const TriangleMesh& m) {
   auto out = open(path);
   out << "# written by reuleaux\n";
-  for (Eigen::Index v = 0; v < m.vertices.cols(); ++v)
-    out << "v " << m.vertices(0, v) << ' ' << m.vertices(1, v) << ' ' << m.vertices(2, v) << '\n';
-  for (Eigen::Index f = 0; f < m.faces.cols(); ++f)
-    out << "f " << m.faces(0, f) + 1 << ' ' << m.faces(1, f) + 1 << ' ' << m.faces(2, f) + 1 << '\n';
+  for (Eigen::Index v = 0; v < m.vertices.cols(); ++v) out << "v " << m.vertices(0, v) << ' ' << m.vertices(1, v) << ' ' << m.vertices(2, v) << '\n';
+  for (Eigen::Index f = 0; f < m.faces.cols(); ++f) out << "f " << m.faces(0, f) + 1 << ' ' << m.faces(1, f) + 1 << ' ' << m.faces(2, f) + 1 << '\n';
 }
 
 void write_off(const std::string& path, const TriangleMesh& m) {
   auto out = open(path);
   out << "OFF\n" << m.vertices.cols() << ' ' << m.faces.cols() << " 0\n";
-  for (Eigen::Index v = 0; v < m.vertices.cols(); ++v)
-    out << m.vertices(0, v) << ' ' << m.vertices(1, v) << ' ' << m.vertices(2, v) << '\n';
+  for (Eigen::Index v = 0; v < m.vertices.cols(); ++v) out << m.vertices(0, v) << ' ' << m.vertices(1, v) << ' ' << m.vertices(2, v) << '\n';
   for (Eigen::Index f = 0; f < m.faces.cols(); ++f) out << "3 " << m.faces(0, f) << ' ' << m.faces(1, f) << ' ' << m.faces(2, f) << '\n';
 }
 
@@ -76,8 +76,10 @@ void write_ply_mesh(const std::string& path, const TriangleMesh& m, bool binary)
       << "\nproperty float x\nproperty float y\nproperty float z\nelement face " << m.faces.cols()
       << "\nproperty list uchar int vertex_indices\nend_header\n";
   for (Eigen::Index v = 0; v < m.vertices.cols(); ++v) {
-    if (binary) for (int i = 0; i < 3; ++i) put(out, float(m.vertices(i, v)));
-    else out << m.vertices(0, v) << ' ' << m.vertices(1, v) << ' ' << m.vertices(2, v) << '\n';
+    if (binary)
+      for (int i = 0; i < 3; ++i) put(out, float(m.vertices(i, v)));
+    else
+      out << m.vertices(0, v) << ' ' << m.vertices(1, v) << ' ' << m.vertices(2, v) << '\n';
   }
   for (Eigen::Index f = 0; f < m.faces.cols(); ++f) {
     if (binary) {
@@ -98,7 +100,8 @@ void write_ply_cloud(const std::string& path, const SurfaceSamples& s, bool with
   for (Eigen::Index i = 0; i < s.points.cols(); ++i) {
     if (binary) {
       for (int k = 0; k < 3; ++k) put(out, float(s.points(k, i)));
-      if (with_normals) for (int k = 0; k < 3; ++k) put(out, float(s.normals(k, i)));
+      if (with_normals)
+        for (int k = 0; k < 3; ++k) put(out, float(s.normals(k, i)));
     } else {
       out << s.points(0, i) << ' ' << s.points(1, i) << ' ' << s.points(2, i);
       if (with_normals) out << ' ' << s.normals(0, i) << ' ' << s.normals(1, i) << ' ' << s.normals(2, i);
@@ -118,10 +121,9 @@ void write_xyz(const std::string& path, const SurfaceSamples& s, bool with_norma
 
 void write_pcd_ascii(const std::string& path, const SurfaceSamples& s, bool with_normals) {
   auto out = open(path);
-  out << "# .PCD v0.7 - written by reuleaux\nVERSION 0.7\nFIELDS x y z" << (with_normals ? " normal_x normal_y normal_z" : "")
-      << "\nSIZE 4 4 4" << (with_normals ? " 4 4 4" : "") << "\nTYPE F F F" << (with_normals ? " F F F" : "")
-      << "\nCOUNT 1 1 1" << (with_normals ? " 1 1 1" : "") << "\nWIDTH " << s.points.cols() << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS "
-      << s.points.cols() << "\nDATA ascii\n";
+  out << "# .PCD v0.7 - written by reuleaux\nVERSION 0.7\nFIELDS x y z" << (with_normals ? " normal_x normal_y normal_z" : "") << "\nSIZE 4 4 4"
+      << (with_normals ? " 4 4 4" : "") << "\nTYPE F F F" << (with_normals ? " F F F" : "") << "\nCOUNT 1 1 1" << (with_normals ? " 1 1 1" : "")
+      << "\nWIDTH " << s.points.cols() << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << s.points.cols() << "\nDATA ascii\n";
   for (Eigen::Index i = 0; i < s.points.cols(); ++i) {
     out << s.points(0, i) << ' ' << s.points(1, i) << ' ' << s.points(2, i);
     if (with_normals) out << ' ' << s.normals(0, i) << ' ' << s.normals(1, i) << ' ' << s.normals(2, i);

@@ -72,8 +72,7 @@ void Chain::add_spherical(const std::string& name, const Eigen::Vector3d& center
 }
 void Chain::add_planar(const std::string& name, const Eigen::Vector3d& normal, const Eigen::Vector3d& point) {
   const Eigen::Vector3d n = normal.normalized();
-  const Eigen::Vector3d a = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d t1 = n.cross(a).normalized(), t2 = n.cross(t1);
+  const auto [t1, t2] = perpendicular_basis(n);
   joints.push_back(Joint::prismatic(name + "_u", t1));
   joints.push_back(Joint::prismatic(name + "_v", t2));
   joints.push_back(Joint::revolute(name + "_rotation", n, point));
@@ -114,9 +113,7 @@ ChainData::ChainData(const Chain& chain)
       trial(Eigen::Index(chain.dof())),
       trial_jacobian(6, Eigen::Index(chain.dof())) {}
 
-SE3<double> forward_kinematics(const Chain& chain, const Eigen::VectorXd& q, ChainData& data) {
-  return forward_kinematics(chain, q, data.jacobian);
-}
+SE3<double> forward_kinematics(const Chain& chain, const Eigen::VectorXd& q, ChainData& data) { return forward_kinematics(chain, q, data.jacobian); }
 
 Jac jacobian_space(const Chain& chain, const Eigen::VectorXd& q) {
   Jac J;
@@ -161,8 +158,8 @@ namespace {
 
 /// One Newton run from q; returns true on convergence. `deadline` bounds the time. Every buffer is
 /// in `d`, so that an iteration allocates nothing.
-bool newton_run(const Chain& chain, const SE3<double>& goal, Eigen::VectorXd& q, const IkOptions& opt, int& iterations,
-                double& residual, std::chrono::steady_clock::time_point deadline, bool timed, ChainData& d) {
+bool newton_run(const Chain& chain, const SE3<double>& goal, Eigen::VectorXd& q, const IkOptions& opt, int& iterations, double& residual,
+                std::chrono::steady_clock::time_point deadline, bool timed, ChainData& d) {
   SE3<double> T = forward_kinematics(chain, q, d.jacobian);
   Twist<double> e = pose_error(goal, T);
   residual = e.coeffs.norm();
@@ -250,7 +247,8 @@ std::vector<std::size_t> nearest_seeds(const IkSeedTable& table, const SE3<doubl
   std::vector<std::size_t> order(static_cast<std::size_t>(n));
   for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
   k = std::min(k, order.size());
-  std::partial_sort(order.begin(), order.begin() + long(k), order.end(), [&](std::size_t a, std::size_t b) { return d(Eigen::Index(a)) < d(Eigen::Index(b)); });
+  std::partial_sort(order.begin(), order.begin() + long(k), order.end(),
+                    [&](std::size_t a, std::size_t b) { return d(Eigen::Index(a)) < d(Eigen::Index(b)); });
   order.resize(k);
   return order;
 }

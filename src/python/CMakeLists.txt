@@ -10,7 +10,7 @@ endif()
 # NO_EXTRAS: no link-time optimisation (minutes on 2 cores for no measurable gain: the work is in
 # the static libraries, already optimised).
 pybind11_add_module(_reuleaux NO_EXTRAS module.cpp)
-target_link_libraries(_reuleaux PRIVATE reuleaux_report reuleaux_report_grasp reuleaux_io reuleaux_robot reuleaux_warnings)
+target_link_libraries(_reuleaux PRIVATE reuleaux_report reuleaux_report_grasp reuleaux_pipeline reuleaux_assembly reuleaux_visibility reuleaux_parsers reuleaux_warnings)
 set(package_dir ${PROJECT_BINARY_DIR}/python/reuleaux)
 set_target_properties(_reuleaux PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 add_custom_command(TARGET _reuleaux POST_BUILD

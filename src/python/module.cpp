@@ -2,9 +2,9 @@
 // numpy arrays in and out, the pipeline's results as the JSON text that `reuleaux analyze --json`
 // prints (the package parses it, so the dict is the CLI's object exactly). The GIL is released
 // while C++ works; errors are raised as Python exceptions carrying the CLI's messages.
-#include <reuleaux/io/joints.hpp>
-#include <reuleaux/io/pipeline.hpp>
-#include <reuleaux/io/robot.hpp>
+#include <reuleaux/assembly/joints.hpp>
+#include <reuleaux/pipeline/pipeline.hpp>
+#include <reuleaux/kinematics/parsers/robot.hpp>
 #include <reuleaux/kinematics/chain.hpp>
 #include <reuleaux/lie/dexp.hpp>
 #include <reuleaux/lie/se3.hpp>
@@ -12,6 +12,7 @@
 #include <reuleaux/report/grasp_report.hpp>
 #include <reuleaux/report/report.hpp>
 
+#include <cstring>
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -44,10 +45,13 @@ Eigen::Matrix3Xd columns(const Rows3& a, const char* what, bool allow_empty = fa
 }
 
 /// Validates a fixed-size array argument, so that a wrong shape says which argument.
-template <int R, int C> Eigen::Matrix<double, R, C> fixed(const py::array_t<double, py::array::c_style | py::array::forcecast>& a, const char* what) {
+template <int R, int C>
+Eigen::Matrix<double, R, C> fixed(const py::array_t<double, py::array::c_style | py::array::forcecast>& a, const char* what) {
   const bool vector = C == 1;
   const bool ok = vector ? (a.ndim() == 1 && a.shape(0) == R) : (a.ndim() == 2 && a.shape(0) == R && a.shape(1) == C);
-  if (!ok) throw py::value_error(std::string(what) + ": expected shape " + (vector ? "(" + std::to_string(R) + ",)" : "(" + std::to_string(R) + ", " + std::to_string(C) + ")"));
+  if (!ok)
+    throw py::value_error(std::string(what) + ": expected shape " +
+                          (vector ? "(" + std::to_string(R) + ",)" : "(" + std::to_string(R) + ", " + std::to_string(C) + ")"));
   Eigen::Matrix<double, R, C> m;
   for (int r = 0; r < R; ++r)
     for (int c = 0; c < C; ++c) m(r, c) = a.data()[r * C + c];
@@ -59,7 +63,8 @@ template <int R, int C> Eigen::Matrix<double, R, C> fixed(const py::array_t<doub
 TriangleMesh mesh_from(const Rows3& vertices, const py::array_t<long long, py::array::c_style | py::array::forcecast>& faces) {
   TriangleMesh mesh;
   mesh.vertices = columns(vertices, "vertices");
-  if (faces.ndim() != 2 || faces.shape(1) != 3 || faces.shape(0) == 0) throw py::value_error("faces: expected a non-empty integer array of shape (F, 3)");
+  if (faces.ndim() != 2 || faces.shape(1) != 3 || faces.shape(0) == 0)
+    throw py::value_error("faces: expected a non-empty integer array of shape (F, 3)");
   mesh.faces.resize(3, faces.shape(0));
   for (py::ssize_t f = 0; f < faces.shape(0); ++f)
     for (int k = 0; k < 3; ++k) {
@@ -74,14 +79,27 @@ TriangleMesh mesh_from(const Rows3& vertices, const py::array_t<long long, py::a
 
 /// Runs `work` (returning text) without the GIL; a C++ exception becomes RuntimeError with its
 /// message once the GIL is back.
-template <class Work> std::string without_gil(Work&& work) {
+///
+/// The library names an option by its field ("(option max_file_bytes)"); Python users read the
+/// keyword argument that sets it ("(argument max_bytes)").
+std::string python_words(std::string message) {
+  static const std::pair<const char*, const char*> words[] = {
+      {"option max_elements", "argument max_elements"},    {"option max_file_bytes", "argument max_bytes"}, {"option normals", "argument normals"},
+      {"option excluded_faces", "argument exclude_faces"}, {"option candidates", "argument candidates"},    {"option patches", "argument patches"}};
+  for (const auto& [field, word] : words)
+    for (std::size_t at; (at = message.find(field)) != std::string::npos;) message.replace(at, std::strlen(field), word);
+  return message;
+}
+
+template <class Work>
+std::string without_gil(Work&& work) {
   std::string out, error;
   {
     py::gil_scoped_release unlocked;
     try {
       out = work();
     } catch (const std::exception& e) {
-      error = e.what();
+      error = python_words(e.what());
     }
   }
   if (!error.empty()) throw std::runtime_error(error);
@@ -89,27 +107,36 @@ template <class Work> std::string without_gil(Work&& work) {
 }
 
 /// The CLI's options from keyword arguments with the CLI's names (--crease-angle → crease_angle).
-io::PipelineOptions options_from(const py::dict& kw) {
-  io::PipelineOptions o;
+pipeline::PipelineOptions options_from(const py::dict& kw) {
+  pipeline::PipelineOptions o;
   for (const auto& item : kw) {
     const std::string key = py::str(item.first);
     const py::handle v = item.second;
-    if (key == "tolerance") o.analysis.classify.tolerance = v.cast<double>();
-    else if (key == "crease_angle") o.load.crease_angle_deg = v.cast<double>();
-    else if (key == "neighbours") o.load.estimation.neighbours = v.cast<int>();
-    else if (key == "no_check") o.analysis.check.enabled = !v.cast<bool>();
-    else if (key == "patches") o.patches = v.cast<bool>();
-    else if (key == "min_patch_area") o.patch.min_area_fraction = v.cast<double>();
-    else if (key == "max_elements") o.load.limits.max_elements = v.cast<std::size_t>();
-    else if (key == "max_bytes") o.load.limits.max_file_bytes = v.cast<std::size_t>();
+    if (key == "tolerance")
+      o.analysis.classify.tolerance = v.cast<double>();
+    else if (key == "crease_angle")
+      o.load.crease_angle_deg = v.cast<double>();
+    else if (key == "neighbours")
+      o.load.estimation.neighbours = v.cast<int>();
+    else if (key == "no_check")
+      o.analysis.check.enabled = !v.cast<bool>();
+    else if (key == "patches")
+      o.patches = v.cast<bool>();
+    else if (key == "min_patch_area")
+      o.patch.min_area_fraction = v.cast<double>();
+    else if (key == "max_elements")
+      o.load.limits.max_elements = v.cast<std::size_t>();
+    else if (key == "max_bytes")
+      o.load.limits.max_file_bytes = v.cast<std::size_t>();
     else if (key == "normals") {
       const std::string m = v.cast<std::string>();
-      const auto& modes = io::normal_modes();
+      const auto& modes = pipeline::normal_modes();
       const auto it = std::find_if(modes.begin(), modes.end(), [&](const auto& named) { return named.first == m; });
       if (it == modes.end()) throw py::value_error("normals: expected 'auto', 'face', 'smooth', 'given' or 'estimate', got '" + m + "'");
       o.load.normals = it->second;
     } else {
-      throw py::type_error("unexpected option '" + key + "' (options: tolerance, normals, crease_angle, neighbours, no_check, patches, "
+      throw py::type_error("unexpected option '" + key +
+                           "' (options: tolerance, normals, crease_angle, neighbours, no_check, patches, "
                            "min_patch_area, max_elements, max_bytes)");
     }
   }
@@ -121,11 +148,12 @@ io::PipelineOptions options_from(const py::dict& kw) {
 
 /// The JSON line of the pipeline's result on the part `make` builds, without the GIL; a failure
 /// is RuntimeError with its message.
-template <class Make> std::string analysed(Make&& make, const io::PipelineOptions& o) {
+template <class Make>
+std::string analysed(Make&& make, const pipeline::PipelineOptions& o) {
   return without_gil([&] {
-    const io::Result r = make();
+    const pipeline::Result r = make();
     if (!r.ok()) throw std::runtime_error(r.error);
-    return report::json_line(report::to_json(r, o));
+    return report::json_line(report::to_json(r));
   });
 }
 
@@ -147,7 +175,8 @@ using Any = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 /// Joint values for `chain`: shape (dof,), finite.
 Eigen::VectorXd joint_values(const Chain& chain, const Any& q, const char* what) {
-  if (q.ndim() != 1 || q.shape(0) != py::ssize_t(chain.dof())) throw py::value_error(std::string(what) + ": expected shape (" + std::to_string(chain.dof()) + ",)");
+  if (q.ndim() != 1 || q.shape(0) != py::ssize_t(chain.dof()))
+    throw py::value_error(std::string(what) + ": expected shape (" + std::to_string(chain.dof()) + ",)");
   const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(q.data(), q.shape(0));
   if (!x.allFinite()) throw py::value_error(std::string(what) + ": not finite");
   return x;
@@ -159,118 +188,156 @@ PYBIND11_MODULE(_reuleaux, m) {
   m.doc() = "Compiled core of the reuleaux package; use `import reuleaux`.";
 
   // ---- Lie group core: twists are (ω, v), ω first ----
-  m.def("se3_exp", [](const Any& s) { return matrix_out(exp(Twist<double>(fixed<6, 1>(s, "s"))).matrix()); }, py::arg("s"));
-  m.def("se3_log", [](const Any& T) {
-    const Eigen::Matrix4d g = fixed<4, 4>(T, "T");
-    return vector_out(log(SE3<double>(g)).coeffs);
-  }, py::arg("T"));
-  m.def("so3_exp", [](const Any& w) { return matrix_out(exp(Eigen::Vector3d(fixed<3, 1>(w, "w"))).R); }, py::arg("w"));
-  m.def("so3_log", [](const Any& R) { return vector_out(log(SO3<double>(fixed<3, 3>(R, "R")))); }, py::arg("R"));
-  m.def("adjoint", [](const Any& T) { return matrix_out(Ad(SE3<double>(Eigen::Matrix4d(fixed<4, 4>(T, "T"))))); }, py::arg("T"));
-  m.def("dexp", [](const Any& s) { return matrix_out(dexp(Twist<double>(fixed<6, 1>(s, "s")))); }, py::arg("s"));
-  m.def("dexp_inverse", [](const Any& s) { return matrix_out(dexp_inverse(Twist<double>(fixed<6, 1>(s, "s")))); }, py::arg("s"));
+  m.def(
+      "se3_exp", [](const Any& s) { return matrix_out(exp(Twist<double>(fixed<6, 1>(s, "s"))).matrix()); }, py::arg("s"));
+  m.def(
+      "se3_log",
+      [](const Any& T) {
+        const Eigen::Matrix4d g = fixed<4, 4>(T, "T");
+        return vector_out(log(SE3<double>(g)).coeffs);
+      },
+      py::arg("T"));
+  m.def(
+      "so3_exp", [](const Any& w) { return matrix_out(exp(Eigen::Vector3d(fixed<3, 1>(w, "w"))).R); }, py::arg("w"));
+  m.def(
+      "so3_log", [](const Any& R) { return vector_out(log(SO3<double>(fixed<3, 3>(R, "R")))); }, py::arg("R"));
+  m.def(
+      "adjoint", [](const Any& T) { return matrix_out(Ad(SE3<double>(Eigen::Matrix4d(fixed<4, 4>(T, "T"))))); }, py::arg("T"));
+  m.def(
+      "dexp", [](const Any& s) { return matrix_out(dexp(Twist<double>(fixed<6, 1>(s, "s")))); }, py::arg("s"));
+  m.def(
+      "dexp_inverse", [](const Any& s) { return matrix_out(dexp_inverse(Twist<double>(fixed<6, 1>(s, "s")))); }, py::arg("s"));
 
   // ---- the pipeline: JSON text of schema reuleaux/analysis-1 ----
-  m.def("analyze_file", [](const std::string& path, const py::dict& kw) {
-    const io::PipelineOptions o = options_from(kw);
-    return analysed([&] { return io::run_pipeline(path, o); }, o);
-  }, py::arg("path"), py::arg("options"));
-  m.def("analyze_points", [](const Rows3& points, const py::object& normals, const py::dict& kw) {
-    const io::PipelineOptions o = options_from(kw);
-    Eigen::Matrix3Xd p = columns(points, "points"), n;
-    if (!normals.is_none()) {
-      n = columns(normals.cast<Rows3>(), "normals");
-      if (n.cols() != p.cols())
-        throw py::value_error("normals: " + std::to_string(n.cols()) + " rows for " + std::to_string(p.cols()) + " points");
-    }
-    return analysed([&] { return io::run_pipeline(io::cloud_part(std::move(p), std::move(n), o.load, "points"), o); }, o);
-  }, py::arg("points"), py::arg("normals"), py::arg("options"));
-  m.def("analyze_mesh", [](const Rows3& vertices, const py::array_t<long long, py::array::c_style | py::array::forcecast>& faces, const py::dict& kw) {
-    const io::PipelineOptions o = options_from(kw);
-    TriangleMesh mesh = mesh_from(vertices, faces);
-    return analysed([&] { return io::run_pipeline(io::mesh_part(std::move(mesh), o.load, "mesh"), o); }, o);
-  }, py::arg("vertices"), py::arg("faces"), py::arg("options"));
+  m.def(
+      "analyze_file",
+      [](const std::string& path, const py::dict& kw) {
+        const pipeline::PipelineOptions o = options_from(kw);
+        return analysed([&] { return pipeline::run_pipeline(path, o); }, o);
+      },
+      py::arg("path"), py::arg("options"));
+  m.def(
+      "analyze_points",
+      [](const Rows3& points, const py::object& normals, const py::dict& kw) {
+        const pipeline::PipelineOptions o = options_from(kw);
+        Eigen::Matrix3Xd p = columns(points, "points"), n;
+        if (!normals.is_none()) {
+          n = columns(normals.cast<Rows3>(), "normals");
+          if (n.cols() != p.cols())
+            throw py::value_error("normals: " + std::to_string(n.cols()) + " rows for " + std::to_string(p.cols()) + " points");
+        }
+        return analysed([&] { return pipeline::run_pipeline(pipeline::cloud_part(std::move(p), std::move(n), o.load, "points"), o); }, o);
+      },
+      py::arg("points"), py::arg("normals"), py::arg("options"));
+  m.def(
+      "analyze_mesh",
+      [](const Rows3& vertices, const py::array_t<long long, py::array::c_style | py::array::forcecast>& faces, const py::dict& kw) {
+        const pipeline::PipelineOptions o = options_from(kw);
+        TriangleMesh mesh = mesh_from(vertices, faces);
+        return analysed([&] { return pipeline::run_pipeline(pipeline::mesh_part(std::move(mesh), o.load, "mesh"), o); }, o);
+      },
+      py::arg("vertices"), py::arg("faces"), py::arg("options"));
 
   // ---- grasps and joints ----
-  m.def("grasp", [](const py::object& part, const py::dict& grasp_kw, const py::dict& kw) {
-    const io::PipelineOptions o = options_from(kw);
-    report::GraspRequest q;
-    for (const auto& item : grasp_kw) {
-      const std::string key = py::str(item.first);
-      if (key == "fingers") q.fingers = item.second.cast<int>();
-      else if (key == "candidates") q.candidates = item.second.cast<int>();
-      else if (key == "random_sets") q.random_sets = item.second.cast<int>();
-      else if (key == "seed") q.seed = item.second.cast<unsigned>();
-      else if (key == "min_distance") q.min_distance = item.second.cast<double>();
-      else if (key == "torque_length") q.torque_length = item.second.cast<double>();
-      else if (key == "refine") q.refine = item.second.cast<bool>();
-      else if (key == "exclude_faces") q.excluded_faces = item.second.cast<std::vector<int>>();
-      else throw py::type_error("unexpected grasp option '" + key + "'");
-    }
-    if (q.fingers < 7 || q.fingers > 12) throw py::value_error("fingers: expected 7 to 12 (7 is the least that holds a part without friction)");
-    if (q.candidates < 1 || q.random_sets < 1) throw py::value_error("candidates and random_sets: expected at least 1");
-    std::optional<TriangleMesh> mesh;
-    std::string path;
-    if (py::isinstance<py::tuple>(part) && py::len(part) == 2) {
-      const py::tuple t = part.cast<py::tuple>();
-      mesh = mesh_from(t[0].cast<Rows3>(), t[1].cast<py::array_t<long long, py::array::c_style | py::array::forcecast>>());
-    } else {
-      path = py::str(part);
-    }
-    return without_gil([&] {
-      const io::Result r = mesh ? io::run_pipeline(io::mesh_part(std::move(*mesh), o.load, "mesh"), o) : io::run_pipeline(path, o);
-      if (!r.ok()) throw std::runtime_error(r.error);
-      return report::json_line(report::grasp_part(r, q).json);
-    });
-  }, py::arg("part"), py::arg("grasp_options"), py::arg("options"));
-  m.def("joints", [](const std::vector<std::string>& paths, const py::dict& kw) {
-    const io::PipelineOptions o = options_from(kw);
-    return without_gil([&] {
-      const std::vector<io::Part> parts = io::load_assembly(paths, o.load);
-      return report::json_line(report::joints_json(parts, io::find_joints(parts)));
-    });
-  }, py::arg("paths"), py::arg("options"));
+  m.def(
+      "grasp",
+      [](const py::object& part, const py::dict& grasp_kw, const py::dict& kw) {
+        const pipeline::PipelineOptions o = options_from(kw);
+        pipeline::GraspRequest q;
+        for (const auto& item : grasp_kw) {
+          const std::string key = py::str(item.first);
+          if (key == "fingers")
+            q.fingers = item.second.cast<int>();
+          else if (key == "candidates")
+            q.candidates = item.second.cast<int>();
+          else if (key == "random_sets")
+            q.random_sets = item.second.cast<int>();
+          else if (key == "seed")
+            q.seed = item.second.cast<unsigned>();
+          else if (key == "min_distance")
+            q.min_distance = item.second.cast<double>();
+          else if (key == "torque_length")
+            q.torque_length = item.second.cast<double>();
+          else if (key == "refine")
+            q.refine = item.second.cast<bool>();
+          else if (key == "exclude_faces")
+            q.excluded_faces = item.second.cast<std::vector<int>>();
+          else
+            throw py::type_error("unexpected grasp option '" + key + "'");
+        }
+        if (q.fingers < 7 || q.fingers > 12) throw py::value_error("fingers: expected 7 to 12 (7 is the least that holds a part without friction)");
+        if (q.candidates < 1 || q.random_sets < 1) throw py::value_error("candidates and random_sets: expected at least 1");
+        std::optional<TriangleMesh> mesh;
+        std::string path;
+        if (py::isinstance<py::tuple>(part) && py::len(part) == 2) {
+          const py::tuple t = part.cast<py::tuple>();
+          mesh = mesh_from(t[0].cast<Rows3>(), t[1].cast<py::array_t<long long, py::array::c_style | py::array::forcecast>>());
+        } else {
+          path = py::str(part);
+        }
+        return without_gil([&] {
+          const pipeline::Result r =
+              mesh ? pipeline::run_pipeline(pipeline::mesh_part(std::move(*mesh), o.load, "mesh"), o) : pipeline::run_pipeline(path, o);
+          if (!r.ok()) throw std::runtime_error(r.error);
+          return report::json_line(report::grasp_report(r, q, pipeline::grasp_part(r, q)).json);
+        });
+      },
+      py::arg("part"), py::arg("grasp_options"), py::arg("options"));
+  m.def(
+      "joints",
+      [](const std::vector<std::string>& paths, const py::dict& kw) {
+        const pipeline::PipelineOptions o = options_from(kw);
+        return without_gil([&] {
+          const std::vector<pipeline::Part> parts = assembly::load_assembly(paths, o.load);
+          return report::json_line(report::joints_json(parts, assembly::find_joints(parts, o.analysis.classify)));
+        });
+      },
+      py::arg("paths"), py::arg("options"));
 
-  // For analysis/bench_python.py: the same analysis as analyze_points, timed inside C++ (points
+  // For analysis/bench/bench_python.py: the same analysis as analyze_points, timed inside C++ (points
   // already converted), so that the per-call overhead of the binding can be measured beside it.
   m.def("_seconds_in_cpp", [](const Rows3& points, const Rows3& normals, int reps) {
-    const io::PipelineOptions o;
+    const pipeline::PipelineOptions o;
     const Eigen::Matrix3Xd p = columns(points, "points"), n = columns(normals, "normals");
     py::gil_scoped_release unlocked;
     const auto t0 = std::chrono::steady_clock::now();
-    for (int r = 0; r < reps; ++r) report::json_line(report::to_json(io::run_pipeline(io::cloud_part(p, n, o.load, "points"), o), o));
+    for (int r = 0; r < reps; ++r) report::json_line(report::to_json(pipeline::run_pipeline(pipeline::cloud_part(p, n, o.load, "points"), o)));
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / reps;
   });
 
   // ---- serial chains ----
   py::class_<Chain>(m, "Chain")
-      .def_static("from_urdf", [](const std::string& path, const std::string& base, const std::string& tip) {
-        py::gil_scoped_release unlocked;
-        return io::read_robot(path, base, tip);
-      }, py::arg("path"), py::arg("base") = "", py::arg("tip") = "")
+      .def_static(
+          "from_urdf",
+          [](const std::string& path, const std::string& base, const std::string& tip) {
+            py::gil_scoped_release unlocked;
+            return parsers::read_robot(path, base, tip);
+          },
+          py::arg("path"), py::arg("base") = "", py::arg("tip") = "")
       .def_property_readonly("dof", [](const Chain& c) { return int(c.dof()); })
-      .def("fk", [](const Chain& c, const Any& q) {
-        return matrix_out(forward_kinematics(c, joint_values(c, q, "q")).matrix());
-      }, py::arg("q"))
-      .def("jacobian", [](const Chain& c, const Any& q) {
-        return matrix_out(jacobian_space(c, joint_values(c, q, "q")));
-      }, py::arg("q"))
-      .def("ik", [](const Chain& c, const Any& pose, const py::object& seed, double tolerance) {
-        const SE3<double> goal(Eigen::Matrix4d(fixed<4, 4>(pose, "pose")));
-        Eigen::VectorXd q0 = middle_of_limits(c);
-        if (!seed.is_none()) q0 = joint_values(c, seed.cast<Any>(), "seed");
-        IkOptions opt;
-        opt.max_residual = tolerance;
-        opt.table_on_failure = true;
-        IkResult r;
-        {
-          py::gil_scoped_release unlocked;
-          r = ik_newton(c, goal, q0, opt);
-        }
-        py::dict out;
-        out["q"] = vector_out(r.q), out["success"] = r.success, out["residual"] = r.residual;
-        return out;
-      }, py::arg("pose"), py::arg("seed") = py::none(), py::arg("tolerance") = 1e-5);
+      .def(
+          "fk", [](const Chain& c, const Any& q) { return matrix_out(forward_kinematics(c, joint_values(c, q, "q")).matrix()); }, py::arg("q"))
+      .def(
+          "jacobian", [](const Chain& c, const Any& q) { return matrix_out(jacobian_space(c, joint_values(c, q, "q"))); }, py::arg("q"))
+      .def(
+          "ik",
+          [](const Chain& c, const Any& pose, const py::object& seed, double tolerance) {
+            const SE3<double> goal(Eigen::Matrix4d(fixed<4, 4>(pose, "pose")));
+            Eigen::VectorXd q0 = middle_of_limits(c);
+            if (!seed.is_none()) q0 = joint_values(c, seed.cast<Any>(), "seed");
+            IkOptions opt;
+            opt.max_residual = tolerance;
+            opt.table_on_failure = true;
+            IkResult r;
+            {
+              py::gil_scoped_release unlocked;
+              r = ik_newton(c, goal, q0, opt);
+            }
+            py::dict out;
+            out["q"] = vector_out(r.q), out["success"] = r.success, out["residual"] = r.residual;
+            return out;
+          },
+          py::arg("pose"), py::arg("seed") = py::none(), py::arg("tolerance") = 1e-5);
 
   // The library's errors carry the CLI's messages; LoadError is a RuntimeError in Python.
   py::register_exception_translator([](std::exception_ptr p) {

@@ -14,13 +14,17 @@ add_custom_command(
   DEPENDS ${embedded_sources} ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   COMMENT "Embedding three.js and the viewer"
   VERBATIM)
+# The schema's one reader and the file fields of result objects: nlohmann-json and util only, so
+# that the store links it without the engine.
+add_library(reuleaux_schema STATIC schema.cpp)
+target_link_libraries(reuleaux_schema PUBLIC reuleaux_util nlohmann_json::nlohmann_json PRIVATE reuleaux_warnings)
+
 add_library(reuleaux_report STATIC format.cpp report.cpp html.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_scripts.cpp)
-target_link_libraries(reuleaux_report PUBLIC reuleaux_io nlohmann_json::nlohmann_json PRIVATE reuleaux_warnings)
+target_link_libraries(reuleaux_report PUBLIC reuleaux_schema reuleaux_pipeline reuleaux_assembly reuleaux_visibility nlohmann_json::nlohmann_json PRIVATE reuleaux_warnings)
 # One literal of 850 kB (three.js, concatenated from 16 kB pieces) is beyond what -Wpedantic
 # wants compilers to promise, and fine for GCC and Clang.
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/embedded_scripts.cpp PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
 
-# The grasp report (synthesis, refinement, certificate, JSON and text) for the program and the
-# Python package.
+# The grasp report (JSON and text of pipeline::grasp_part) for the program and the Python package.
 add_library(reuleaux_report_grasp STATIC grasp_report.cpp)
-target_link_libraries(reuleaux_report_grasp PUBLIC reuleaux_report reuleaux_grasp PRIVATE reuleaux_grasp_cgal reuleaux_grasp_ipopt reuleaux_warnings)
+target_link_libraries(reuleaux_report_grasp PUBLIC reuleaux_report reuleaux_pipeline_grasp PRIVATE reuleaux_warnings)

@@ -64,8 +64,10 @@ std::string script_json(const json& j) {
   std::string out;
   out.reserve(s.size());
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s[i] == '<' && i + 1 < s.size() && (s[i + 1] == '/' || s[i + 1] == '!')) out += "\\u003c";
-    else out += s[i];
+    if (s[i] == '<' && i + 1 < s.size() && (s[i + 1] == '/' || s[i + 1] == '!'))
+      out += "\\u003c";
+    else
+      out += s[i];
   }
   return out;
 }
@@ -90,7 +92,8 @@ DisplayGeometry cluster(const TriangleMesh& mesh, const std::vector<int>& labels
   for (std::size_t c = 0; c < sum.size(); ++c) g.positions.col(Eigen::Index(c)) = (sum[c] / count[c]).cast<float>();
   std::vector<Eigen::Vector3i> faces;
   for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f) {
-    const Eigen::Vector3i t(of_vertex[std::size_t(mesh.faces(0, f))], of_vertex[std::size_t(mesh.faces(1, f))], of_vertex[std::size_t(mesh.faces(2, f))]);
+    const Eigen::Vector3i t(of_vertex[std::size_t(mesh.faces(0, f))], of_vertex[std::size_t(mesh.faces(1, f))],
+                            of_vertex[std::size_t(mesh.faces(2, f))]);
     if (t(0) == t(1) || t(1) == t(2) || t(0) == t(2)) continue;
     faces.push_back(t);
     if (!labels.empty()) g.labels.push_back(labels[std::size_t(f)]);
@@ -102,11 +105,11 @@ DisplayGeometry cluster(const TriangleMesh& mesh, const std::vector<int>& labels
 
 }  // namespace
 
-DisplayGeometry display_geometry(const io::Part& part, const Segmentation* segmentation, std::size_t max_elements) {
+DisplayGeometry display_geometry(const pipeline::Part& part, const Segmentation* segmentation, std::size_t max_elements) {
   const std::vector<int> no_labels;
   const std::vector<int>& labels = segmentation ? segmentation->labels : no_labels;
   DisplayGeometry g;
-  if (part.kind == io::PartKind::mesh) {
+  if (part.kind == pipeline::PartKind::mesh) {
     const TriangleMesh& m = part.mesh;
     const std::size_t faces = std::size_t(m.faces.cols());
     const bool labelled = labels.size() == faces;
@@ -141,9 +144,7 @@ DisplayGeometry display_geometry(const io::Part& part, const Segmentation* segme
   return g;
 }
 
-std::string viewer_scripts() {
-  return std::string(kThreeJs) + "\n;\n" + kOrbitControlsJs + "\n;\n" + kViewerJs + "\n";
-}
+std::string viewer_scripts() { return std::string(kThreeJs) + "\n;\n" + kOrbitControlsJs + "\n;\n" + kViewerJs + "\n"; }
 
 std::string part_page(const json& analysis, const std::string& text, const DisplayGeometry& g, const json* grasp, const std::string& scripts) {
   json geometry = {{"kind", g.faces.cols() > 0 ? "mesh" : "points"},
@@ -178,7 +179,8 @@ pre { font-size: 12px; white-space: pre-wrap; background: #f7f7f9; padding: 6px;
 </style>
 )css";
   page += "</head><body>\n<div id=\"view\"><div id=\"legend\"></div><div id=\"status\" data-ready=\"0\">loading…</div></div>\n";
-  page += "<div id=\"side\"><h1>" + escaped(title) + "</h1>\n<table id=\"summary\"></table>\n<h2>Motions</h2><div id=\"motions\"></div>\n"
+  page += "<div id=\"side\"><h1>" + escaped(title) +
+          "</h1>\n<table id=\"summary\"></table>\n<h2>Motions</h2><div id=\"motions\"></div>\n"
           "<h2>Spectrum: sqrt(λ) of the six eigen-motions</h2><svg id=\"spectrum\" width=\"400\" height=\"150\"></svg>\n"
           "<h2>Grasp</h2><div id=\"grasp\">none in this report (reuleaux grasp FILE --html OUT)</div>\n"
           "<h2>Report</h2><pre id=\"report\">" +
@@ -196,21 +198,20 @@ pre { font-size: 12px; white-space: pre-wrap; background: #f7f7f9; padding: 6px;
 std::string index_page(const std::vector<json>& results, const std::vector<std::string>& pages) {
   json rows = json::array();
   for (std::size_t i = 0; i < results.size(); ++i) {
-    const json& r = results[i];
-    const json& s = r.value("symmetry", json::object());
-    const auto number = [&](const char* key) { return s.contains(key) && s[key].is_number() ? s[key] : json(nullptr); };
-    rows.push_back({{"file", r.value("file", std::string())},
+    const AnalysisSummary s = summary_of(results[i]);
+    const auto or_null = [](const auto& x) { return x ? json(*x) : json(nullptr); };
+    rows.push_back({{"file", s.file},
                     {"page", i < pages.size() ? pages[i] : std::string()},
-                    {"ok", r.value("ok", false)},
-                    {"class", s.value("class", std::string(r.value("ok", false) ? "" : "error"))},
-                    {"dof", number("dof")},
-                    {"grippable", r.contains("grippable") ? r["grippable"] : json(nullptr)},
-                    {"margin", number("margin")},
-                    {"pitch", number("pitch")},
-                    {"error", r.contains("error") ? r["error"] : json(nullptr)}});
+                    {"ok", s.ok},
+                    {"class", s.pair_class.empty() && !s.ok ? std::string("error") : s.pair_class},
+                    {"dof", or_null(s.dof)},
+                    {"grippable", or_null(s.grippable)},
+                    {"margin", or_null(s.margin)},
+                    {"pitch", or_null(s.pitch)},
+                    {"error", s.error.empty() && s.ok ? json(nullptr) : json(s.error)}});
   }
-  std::string page = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>Reuleaux batch: " +
-                     std::to_string(results.size()) + " files</title>\n";
+  std::string page = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>Reuleaux batch: " + std::to_string(results.size()) +
+                     " files</title>\n";
   page += R"css(<style>
 body { font: 14px/1.4 system-ui, sans-serif; margin: 16px; color: #222; }
 table { border-collapse: collapse; } th, td { padding: 3px 10px 3px 0; text-align: left; border-bottom: 1px solid #e4e4ea; }
@@ -220,15 +221,17 @@ td.num { font-variant-numeric: tabular-nums; } tr.error td { color: #a22; }
 </style>
 )css";
   page += "</head><body>\n<h1>Reuleaux batch: <span id=\"count\">" + std::to_string(results.size()) + "</span> files</h1>\n";
-  page += "<div id=\"filters\"><label>class <select id=\"class\"><option value=\"\">all</option></select></label>"
-          "<label>grippable <select id=\"grippable\"><option value=\"\">all</option><option>yes</option><option>no</option></select></label>"
-          "<label>margin below <input id=\"margin\" type=\"number\" step=\"any\" style=\"width:6em\"> rad</label>"
-          "<label>|pitch| from <input id=\"pitch-min\" type=\"number\" step=\"any\" style=\"width:6em\"> to "
-          "<input id=\"pitch-max\" type=\"number\" step=\"any\" style=\"width:6em\"></label>"
-          "<label>name <input id=\"name\" type=\"search\" placeholder=\"part of the path\"></label> <span id=\"shown\"></span></div>\n";
-  page += "<table id=\"results\"><thead><tr><th data-key=\"file\">file</th><th data-key=\"class\">class</th><th data-key=\"dof\">dof</th>"
-          "<th data-key=\"grippable\">grippable</th><th data-key=\"margin\">margin (rad)</th><th data-key=\"pitch\">pitch (per turn)</th>"
-          "<th data-key=\"error\">error</th></tr></thead><tbody></tbody></table>\n";
+  page +=
+      "<div id=\"filters\"><label>class <select id=\"class\"><option value=\"\">all</option></select></label>"
+      "<label>grippable <select id=\"grippable\"><option value=\"\">all</option><option>yes</option><option>no</option></select></label>"
+      "<label>margin below <input id=\"margin\" type=\"number\" step=\"any\" style=\"width:6em\"> rad</label>"
+      "<label>|pitch| from <input id=\"pitch-min\" type=\"number\" step=\"any\" style=\"width:6em\"> to "
+      "<input id=\"pitch-max\" type=\"number\" step=\"any\" style=\"width:6em\"></label>"
+      "<label>name <input id=\"name\" type=\"search\" placeholder=\"part of the path\"></label> <span id=\"shown\"></span></div>\n";
+  page +=
+      "<table id=\"results\"><thead><tr><th data-key=\"file\">file</th><th data-key=\"class\">class</th><th data-key=\"dof\">dof</th>"
+      "<th data-key=\"grippable\">grippable</th><th data-key=\"margin\">margin (rad)</th><th data-key=\"pitch\">pitch (per turn)</th>"
+      "<th data-key=\"error\">error</th></tr></thead><tbody></tbody></table>\n";
   page += "<script type=\"application/json\" id=\"reuleaux-rows\">" + script_json(rows) + "</script>\n";
   page += "<script>\n" + std::string(kIndexJs) + "\n</script>\n</body></html>\n";
   return page;
@@ -242,11 +245,11 @@ std::string write_file(const std::string& path, const std::string& content) {
   return out ? "" : path + ": writing the page failed";
 }
 
-std::string write_part_page(const std::string& path, const io::Result& r, const io::PipelineOptions& options, const json* grasp,
-                            const std::string* text, const std::string& scripts) {
+std::string write_part_page(const std::string& path, const pipeline::Result& r, const json* grasp, const std::string* text,
+                            const std::string& scripts) {
   if (!r.part) return path + ": no part to draw (" + r.error + ")";
   const DisplayGeometry g = display_geometry(*r.part, r.segmentation ? &*r.segmentation : nullptr);
-  return write_file(path, part_page(to_json(r, options), text ? *text : to_text(r), g, grasp, scripts));
+  return write_file(path, part_page(to_json(r), text ? *text : to_text(r), g, grasp, scripts));
 }
 
 std::string page_name(const std::string& file) {

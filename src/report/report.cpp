@@ -1,4 +1,5 @@
 #include <reuleaux/report/report.hpp>
+#include <reuleaux/lie/describe.hpp>
 
 #include <reuleaux/report/format.hpp>
 
@@ -35,7 +36,7 @@ const char* pair_in_words(LowerPair p) {
   return "?";
 }
 
-std::string unit_name(const io::Part& p) {
+std::string unit_name(const pipeline::Part& p) {
   if (!p.unit_in_metres) return "file units";
   const double u = *p.unit_in_metres;
   if (std::abs(u - 1e-3) < 1e-12) return "mm";
@@ -46,8 +47,13 @@ std::string unit_name(const io::Part& p) {
 }
 
 json patch_json(const Patch& p) {
-  json j = {{"id", p.id}, {"class", to_string(p.symmetry.pair)}, {"surface", to_string(p.surface)}, {"area", p.area},
-            {"area_fraction", p.area_fraction}, {"count", p.count}, {"rms_angle", p.rms_angle}};
+  json j = {{"id", p.id},
+            {"class", to_string(p.symmetry.pair)},
+            {"surface", to_string(p.surface)},
+            {"area", p.area},
+            {"area_fraction", p.area_fraction},
+            {"count", p.count},
+            {"rms_angle", p.rms_angle}};
   put_pair_parameters(j, p.symmetry.pair, p.symmetry);
   if (p.symmetry.pair == LowerPair::revolute) j["axis"] = {{"point", vec(p.symmetry.axis_point)}, {"direction", vec(p.symmetry.axis_direction)}};
   if (p.surface == SurfaceType::cone) j["half_angle"] = p.half_angle;
@@ -61,8 +67,7 @@ json feature_json(const Feature& f) {
   json j = {{"relation", f.relation}, {"class", to_string(f.symmetry.pair)}, {"patches", f.patches}};
   put_pair_parameters(j, f.symmetry.pair, f.symmetry);
   j["rotational_order"] = f.rotational_order;
-  if (f.rotational_order > 1)
-    j["rotation_axis"] = {{"point", vec(f.order_axis_point)}, {"direction", vec(f.order_axis_direction)}};
+  if (f.rotational_order > 1) j["rotation_axis"] = {{"point", vec(f.order_axis_point)}, {"direction", vec(f.order_axis_direction)}};
   return j;
 }
 
@@ -114,25 +119,32 @@ json analysis_json(const Analysis& a, double tolerance) {
   j["grippable"] = s.pair == LowerPair::insufficient ? json(nullptr) : json(a.grippable());
   json inv = json::array();
   for (std::size_t i = 0; i < s.twists.size(); ++i)
-    inv.push_back({{"kind", motion_kind(s.twists[i])}, {"twist", vec6(s.twists[i])}, {"rms_angle", s.twist_rms_angle[i]},
+    inv.push_back({{"kind", motion_kind(s.twists[i])},
+                   {"twist", vec6(s.twists[i])},
+                   {"rms_angle", s.twist_rms_angle[i]},
                    {"description", describe(s.twists[i], 4, a.moments.frame.centroid)}});
   j["invisible_motions"] = inv;
   json weak = json::array();
   for (std::size_t i = std::size_t(s.dof()); i < a.classification.weak_motions.size(); ++i) {
     const WeakMotion& w = a.classification.weak_motions[i];
-    weak.push_back({{"kind", motion_kind(w.twist)}, {"twist", vec6(w.twist)}, {"rms_angle", w.rms_angle},
-                    {"rms_angle_corrected", w.corrected}, {"description", describe(w.twist, 4, a.moments.frame.centroid)}});
+    weak.push_back({{"kind", motion_kind(w.twist)},
+                    {"twist", vec6(w.twist)},
+                    {"rms_angle", w.rms_angle},
+                    {"rms_angle_corrected", w.corrected},
+                    {"description", describe(w.twist, 4, a.moments.frame.centroid)}});
   }
   j["weak_motions"] = weak;
   json checks = json::array();
-  for (const auto& c : a.checks) checks.push_back({{"twist", vec6(c.twist)}, {"steps", c.steps}, {"distance", c.distance}, {"inside", c.inside}, {"passed", c.passed}});
+  for (const auto& c : a.checks)
+    checks.push_back({{"twist", vec6(c.twist)}, {"steps", c.steps}, {"distance", c.distance}, {"inside", c.inside}, {"passed", c.passed}});
   j["check"] = {{"ran", a.checked}, {"motions", checks}, {"demoted_from", a.demoted_from.empty() ? json(nullptr) : json(a.demoted_from)}};
   return j;
 }
 
 }  // namespace
 
-json to_json(const io::Result& r, const io::PipelineOptions& options) {
+json to_json(const pipeline::Result& r) {
+  const pipeline::PipelineOptions& options = r.options;
   json j;
   j["schema"] = "reuleaux/analysis-1";
   j["ok"] = r.ok();
@@ -140,14 +152,19 @@ json to_json(const io::Result& r, const io::PipelineOptions& options) {
   set_file_fields(j, r.file, file_identity(r.file));
   j["timing_ms"] = {{"load", r.timing.load}, {"normals", r.timing.normals}, {"analysis", r.timing.analysis}};
   if (!r.part || !r.analysis) return j;
-  const io::Part& p = *r.part;
+  const pipeline::Part& p = *r.part;
   const Analysis& a = *r.analysis;
-  j["input"] = {{"kind", io::to_string(p.kind)},         {"format", p.format},       {"vertices", p.vertices},
-                {"faces", p.faces},       {"points", p.points},       {"normals", io::to_string(p.normals)},
-                {"degenerate_faces", p.degenerate_faces}, {"dropped_points", p.dropped_points},
+  j["input"] = {{"kind", pipeline::to_string(p.kind)},
+                {"format", p.format},
+                {"vertices", p.vertices},
+                {"faces", p.faces},
+                {"points", p.points},
+                {"normals", pipeline::to_string(p.normals)},
+                {"degenerate_faces", p.degenerate_faces},
+                {"dropped_points", p.dropped_points},
                 {"repaired", {{"faces_flipped", p.faces_flipped}, {"t_junctions_split", p.t_junctions_split}}},
-                {"boundary_edges", p.kind == io::PartKind::mesh ? json(p.boundary_edges) : json(nullptr)},
-                {"closed", p.kind == io::PartKind::mesh ? json(p.closed) : json(nullptr)},
+                {"boundary_edges", p.kind == pipeline::PartKind::mesh ? json(p.boundary_edges) : json(nullptr)},
+                {"closed", p.kind == pipeline::PartKind::mesh ? json(p.closed) : json(nullptr)},
                 {"unit", p.unit_in_metres ? json(unit_name(p)) : json(nullptr)}};
   j.update(analysis_json(a, options.analysis.classify.tolerance));
   if (r.segmentation) {
@@ -174,7 +191,8 @@ void put_analysis_text(std::ostream& o, const Analysis& a, const std::string& u,
     case LowerPair::helical:
     case LowerPair::cylindrical:
       o << "  axis:      through " << format_vector(s.axis_point) << " along " << format_vector(s.axis_direction) << "\n";
-      if (s.pair == LowerPair::helical) o << "  pitch:     " << fmt("%.6g", s.pitch) << " " << u << " per turn, " << (s.pitch > 0 ? "right" : "left") << "-handed\n";
+      if (s.pair == LowerPair::helical)
+        o << "  pitch:     " << fmt("%.6g", s.pitch) << " " << u << " per turn, " << (s.pitch > 0 ? "right" : "left") << "-handed\n";
       if (s.pair == LowerPair::cylindrical) o << "  radius:    " << fmt("%.6g", s.radius) << " " << u << "\n";
       break;
     case LowerPair::prismatic: o << "  direction: " << format_vector(s.direction) << "\n"; break;
@@ -214,25 +232,28 @@ void put_analysis_text(std::ostream& o, const Analysis& a, const std::string& u,
 
 }  // namespace
 
-std::string to_text(const io::Result& r) {
+std::string to_text(const pipeline::Result& r) {
   std::ostringstream o;
   o << r.file << "\n";
   if (!r.ok()) {
     o << "  error: " << r.error << "\n";
     return o.str();
   }
-  const io::Part& p = *r.part;
+  const pipeline::Part& p = *r.part;
   const Analysis& a = *r.analysis;
   const std::string u = unit_name(p);
-  o << "  input:     " << io::to_string(p.kind) << " (" << p.format << "), ";
-  if (p.kind == io::PartKind::mesh) o << p.faces << " faces, " << p.vertices << " vertices" << (p.closed ? ", closed" : ", open");
-  else o << p.points << " points";
-  o << ", normals " << io::to_string(p.normals);
+  o << "  input:     " << pipeline::to_string(p.kind) << " (" << p.format << "), ";
+  if (p.kind == pipeline::PartKind::mesh)
+    o << p.faces << " faces, " << p.vertices << " vertices" << (p.closed ? ", closed" : ", open");
+  else
+    o << p.points << " points";
+  o << ", normals " << pipeline::to_string(p.normals);
   if (p.degenerate_faces) o << ", " << p.degenerate_faces << " degenerate faces dropped";
   if (p.dropped_points) o << ", " << p.dropped_points << " points dropped";
   if (p.faces_flipped) o << ", " << p.faces_flipped << " faces re-wound outward";
   if (p.t_junctions_split) o << ", " << p.t_junctions_split << " T-junctions closed";
-  o << "\n  frame:     centroid " << format_vector(a.moments.frame.centroid) << ", RMS radius " << fmt("%.6g", a.moments.frame.scale) << " " << u << "\n";
+  o << "\n  frame:     centroid " << format_vector(a.moments.frame.centroid) << ", RMS radius " << fmt("%.6g", a.moments.frame.scale) << " " << u
+    << "\n";
   put_analysis_text(o, a, u);
   if (r.segmentation) {
     const Segmentation& g = *r.segmentation;
@@ -242,7 +263,9 @@ std::string to_text(const io::Result& r) {
       for (std::size_t i = 0; i < f.patches.size(); ++i) o << (i ? ", " : "") << f.patches[i];
       o << ") — " << pair_in_words(f.symmetry.pair);
       if (f.symmetry.pair == LowerPair::helical) o << ", pitch " << fmt("%.5g", f.symmetry.pitch) << " " << u;
-      if (f.rotational_order > 1) o << "; repeats " << f.rotational_order << " times about the axis through " << format_vector(f.order_axis_point, 4) << " along " << format_vector(f.order_axis_direction, 4);
+      if (f.rotational_order > 1)
+        o << "; repeats " << f.rotational_order << " times about the axis through " << format_vector(f.order_axis_point, 4) << " along "
+          << format_vector(f.order_axis_direction, 4);
       o << "\n";
     }
     const std::size_t shown = std::min<std::size_t>(g.patches.size(), 12);
@@ -251,22 +274,22 @@ std::string to_text(const io::Result& r) {
       o << "  patch " << q.id << ":" << std::string(q.id < 10 ? 4 : 3, ' ') << fmt("%.1f", 100 * q.area_fraction) << " % of the area, "
         << patch_in_words(q, u) << "  [" << fmt("%.2g", q.rms_angle) << " rad]\n";
     }
-    if (shown < g.patches.size()) o << "  …          " << g.patches.size() - shown << " smaller patches in the JSON (--json)\n";
+    if (shown < g.patches.size()) o << "  …          " << g.patches.size() - shown << " smaller patches in the JSON output\n";
   }
-  o << "  time:      load " << fmt("%.1f", r.timing.load) << " ms, normals " << fmt("%.1f", r.timing.normals)
-    << " ms, analysis " << fmt("%.1f", r.timing.analysis) << " ms";
+  o << "  time:      load " << fmt("%.1f", r.timing.load) << " ms, normals " << fmt("%.1f", r.timing.normals) << " ms, analysis "
+    << fmt("%.1f", r.timing.analysis) << " ms";
   if (r.segmentation) o << ", patches " << fmt("%.1f", r.timing.patches) << " ms";
   o << "\n";
   return o.str();
 }
 
-std::string write_patch_labels(const std::string& path, const io::Result& r) {
-  if (!r.segmentation || !r.part) return path + ": no segmentation to write (run with --patches)";
+std::string write_patch_labels(const std::string& path, const pipeline::Result& r) {
+  if (!r.segmentation || !r.part) return path + ": no segmentation to write (option patches)";
   std::ofstream out(path);
   if (!out) return path + ": cannot write the patch labels";
   const auto& labels = r.segmentation->labels;
   out << "# reuleaux patch labels for " << r.file << ": " << r.segmentation->patches.size() << " patches (ids as in the JSON's patches[])\n";
-  if (r.part->kind == io::PartKind::mesh) {
+  if (r.part->kind == pipeline::PartKind::mesh) {
     out << "# one patch id per face, in the order of the faces as analysed (" << labels.size() << ")\n";
     for (int l : labels) out << l << "\n";
   } else {
@@ -287,13 +310,13 @@ std::string labels_path(const std::string& folder, const std::string& file) {
   return (std::filesystem::path(folder) / (std::filesystem::path(file).filename().string() + ".labels.txt")).string();
 }
 
-json joints_json(const std::vector<io::Part>& parts, const std::vector<io::JointFound>& joints) {
+json joints_json(const std::vector<pipeline::Part>& parts, const std::vector<assembly::JointFound>& joints) {
   json j = {{"schema", "reuleaux/joints-1"}, {"ok", true}};
   json ps = json::array();
-  for (const io::Part& p : parts) ps.push_back({{"file", p.path}, {"node", p.node.empty() ? json(nullptr) : json(p.node)}});
+  for (const pipeline::Part& p : parts) ps.push_back({{"file", p.path}, {"node", p.node.empty() ? json(nullptr) : json(p.node)}});
   j["parts"] = ps;
   json js = json::array();
-  for (const io::JointFound& f : joints) {
+  for (const assembly::JointFound& f : joints) {
     const Symmetry& s = f.symmetry;
     json e = {{"parts", {f.parent, f.child}}, {"class", f.joint_class()}, {"dof", s.dof()}, {"contact_area", f.contact_area}, {"margin", s.margin}};
     put_pair_parameters(e, s.pair, s);
@@ -308,12 +331,12 @@ json joints_json(const std::vector<io::Part>& parts, const std::vector<io::Joint
   return j;
 }
 
-std::string joints_text(const std::vector<io::Part>& parts, const std::vector<io::JointFound>& joints) {
+std::string joints_text(const std::vector<pipeline::Part>& parts, const std::vector<assembly::JointFound>& joints) {
   std::ostringstream o;
   for (std::size_t i = 0; i < parts.size(); ++i)
     o << "part " << i << ": " << parts[i].path << (parts[i].node.empty() ? "" : " (node '" + parts[i].node + "')") << "\n";
-  if (joints.empty()) o << "no two parts touch (see --contact-distance)\n";
-  for (const io::JointFound& f : joints) {
+  if (joints.empty()) o << "no two parts touch (option contact_distance)\n";
+  for (const assembly::JointFound& f : joints) {
     const Symmetry& s = f.symmetry;
     o << "joint " << f.parent << "–" << f.child << ": " << f.joint_class();
     switch (s.pair) {
@@ -341,8 +364,9 @@ std::string joints_text(const std::vector<io::Part>& parts, const std::vector<io
 
 namespace {
 
-json camera_json(const io::Camera& c) {
-  json j = {{"eye", vec(c.eye)}, {"target", c.orientation || !c.target ? json(nullptr) : vec(*c.target)},
+json camera_json(const visibility::Camera& c) {
+  json j = {{"eye", vec(c.eye)},
+            {"target", c.orientation || !c.target ? json(nullptr) : vec(*c.target)},
             {"fov_deg", c.fov_deg > 0 ? json(c.fov_deg) : json(nullptr)}};
   if (c.orientation) {
     const Eigen::Quaterniond q = c.orientation->normalized();
@@ -351,12 +375,14 @@ json camera_json(const io::Camera& c) {
   return j;
 }
 
-json view_json(const io::ViewAnalysis& v, double tolerance, double registration_threshold) {
+json view_json(const visibility::ViewAnalysis& v, double tolerance, double registration_threshold) {
   json j;
-  if (v.cameras.size() == 1) j = camera_json(v.cameras.front());
-  else if (v.cameras.empty()) j = {{"eye", nullptr}, {"target", nullptr}};
+  if (v.cameras.size() == 1)
+    j = camera_json(v.cameras.front());
+  else if (v.cameras.empty())
+    j = {{"eye", nullptr}, {"target", nullptr}};
   json eyes = json::array();
-  for (const io::Camera& c : v.cameras) eyes.push_back(camera_json(c));
+  for (const visibility::Camera& c : v.cameras) eyes.push_back(camera_json(c));
   j["eyes"] = eyes;
   j["visible_area"] = v.visible_area;
   j["visible_area_fraction"] = v.visible_area_fraction;
@@ -366,18 +392,23 @@ json view_json(const io::ViewAnalysis& v, double tolerance, double registration_
   json degenerate = json::array();
   const Eigen::Vector3d near = v.analysis.moments.frame.centroid;
   for (const WeakMotion& w : v.degenerate)
-    degenerate.push_back({{"kind", motion_kind(w.twist)}, {"twist", vec6(w.twist)}, {"rms_angle", w.rms_angle},
-                          {"rms_angle_corrected", w.corrected}, {"description", describe(w.twist, 4, near)}});
+    degenerate.push_back({{"kind", motion_kind(w.twist)},
+                          {"twist", vec6(w.twist)},
+                          {"rms_angle", w.rms_angle},
+                          {"rms_angle_corrected", w.corrected},
+                          {"description", describe(w.twist, 4, near)}});
   const bool decided = v.analysis.symmetry().pair != LowerPair::insufficient;
-  j["registration"] = {{"verdict", !decided ? "unknown" : v.degenerate_registration() ? "degenerate" : "well-conditioned"},
+  j["registration"] = {{"verdict", !decided                      ? "unknown"
+                                   : v.degenerate_registration() ? "degenerate"
+                                                                 : "well-conditioned"},
                        {"threshold", registration_threshold},
                        {"degenerate_motions", degenerate}};
   return j;
 }
 
-void put_view_text(std::ostream& o, const io::ViewAnalysis& v, const std::string& u, double registration_threshold) {
-  o << "  visible:   " << fmt("%.1f", 100 * v.visible_area_fraction) << " % of the surface (" << fmt("%.4g", v.visible_area) << " " << u
-    << "², " << v.visible_samples << " samples)\n";
+void put_view_text(std::ostream& o, const visibility::ViewAnalysis& v, const std::string& u, double registration_threshold) {
+  o << "  visible:   " << fmt("%.1f", 100 * v.visible_area_fraction) << " % of the surface (" << fmt("%.4g", v.visible_area) << " " << u << "², "
+    << v.visible_samples << " samples)\n";
   if (v.visible_samples == 0) {
     o << "  symmetry:  " << v.analysis.symmetry().reason << "\n";
     return;
@@ -394,35 +425,44 @@ void put_view_text(std::ostream& o, const io::ViewAnalysis& v, const std::string
     o << "    " << describe(w.twist, 4, v.analysis.moments.frame.centroid) << "  [" << fmt("%.3g", w.corrected) << " rad]\n";
 }
 
-std::string eye_in_words(const io::Camera& c) {
+std::string eye_in_words(const visibility::Camera& c) {
   std::string s = "eye " + format_vector(c.eye, 4);
-  if (c.orientation) s += ", optical axis " + format_vector(c.optical_axis(c.eye), 4);
-  else if (c.target) s += " looking at " + format_vector(*c.target, 4);
+  if (c.orientation)
+    s += ", optical axis " + format_vector(c.optical_axis(c.eye), 4);
+  else if (c.target)
+    s += " looking at " + format_vector(*c.target, 4);
   if (c.fov_deg > 0 && c.fov_deg < 360) s += ", field of view " + fmt("%.4g", c.fov_deg) + "°";
   return s;
 }
 
 }  // namespace
 
-json visibility_json(const io::Part& part, const io::VisibilityReport& v, const io::VisibilityRequest& request) {
-  const double tol = request.options.analysis.classify.tolerance, reg = request.options.registration_threshold;
+json visibility_json(const pipeline::Part& part, const visibility::VisibilityReport& v, const visibility::VisibilityRequest& request) {
+  const double tol = v.analysis.classify.tolerance, reg = request.options.registration_threshold;
   json j = {{"schema", "reuleaux/visibility-1"}, {"ok", true}, {"error", nullptr}};
   set_file_fields(j, part.path, FileIdentity{});  // names the part; no size or time
-  j["input"] = {{"kind", io::to_string(part.kind)}, {"format", part.format}, {"faces", part.faces}, {"points", part.points},
-                {"closed", part.kind == io::PartKind::mesh ? json(part.closed) : json(nullptr)},
+  j["input"] = {{"kind", pipeline::to_string(part.kind)},
+                {"format", part.format},
+                {"faces", part.faces},
+                {"points", part.points},
+                {"closed", part.kind == pipeline::PartKind::mesh ? json(part.closed) : json(nullptr)},
                 {"unit", part.unit_in_metres ? json(unit_name(part)) : json(nullptr)}};
   j["surface_area"] = v.total_area;
   json views = json::array();
-  for (const io::ViewAnalysis& w : v.views) views.push_back(view_json(w, tol, reg));
+  for (const visibility::ViewAnalysis& w : v.views) views.push_back(view_json(w, tol, reg));
   j["views"] = views;
   j["combined"] = v.views.empty() ? json(nullptr) : view_json(v.combined, tol, reg);
   if (v.plan) {
     json eyes = json::array();
-    for (const io::Camera& c : v.plan->cameras) eyes.push_back(camera_json(c));
+    for (const visibility::Camera& c : v.plan->cameras) eyes.push_back(camera_json(c));
     const Symmetry& un = v.plan->unrevealable;
     json motions = json::array();
-    for (const auto& t : un.twists) motions.push_back({{"kind", motion_kind(t)}, {"twist", vec6(t)}, {"description", describe(t, 4, v.planned->analysis.moments.frame.centroid)}});
-    json plan = {{"eyes", eyes}, {"candidates", request.candidates}, {"smallest", v.plan->smallest}, {"all_candidates", v.plan->all_candidates},
+    for (const auto& t : un.twists)
+      motions.push_back({{"kind", motion_kind(t)}, {"twist", vec6(t)}, {"description", describe(t, 4, v.planned->analysis.moments.frame.centroid)}});
+    json plan = {{"eyes", eyes},
+                 {"candidates", request.candidates},
+                 {"smallest", v.plan->smallest},
+                 {"all_candidates", v.plan->all_candidates},
                  {"whole_surface", v.plan->whole_surface},
                  {"unrevealable", {{"class", to_string(un.pair)}, {"dof", un.dof()}, {"motions", motions}}}};
     plan["combined"] = view_json(*v.planned, tol, reg);
@@ -434,13 +474,13 @@ json visibility_json(const io::Part& part, const io::VisibilityReport& v, const 
   return j;
 }
 
-std::string visibility_text(const io::Part& part, const io::VisibilityReport& v, const io::VisibilityRequest& request) {
+std::string visibility_text(const pipeline::Part& part, const visibility::VisibilityReport& v, const visibility::VisibilityRequest& request) {
   std::ostringstream o;
   const std::string u = unit_name(part);
   const double reg = request.options.registration_threshold;
   o << part.path << "\n";
   for (std::size_t i = 0; i < v.views.size(); ++i) {
-    const io::ViewAnalysis& w = v.views[i];
+    const visibility::ViewAnalysis& w = v.views[i];
     o << "view " << i + 1 << ": " << (w.cameras.empty() ? std::string("the scan as its points show it") : eye_in_words(w.cameras.front())) << "\n";
     put_view_text(o, w, u, reg);
   }
@@ -450,7 +490,7 @@ std::string visibility_text(const io::Part& part, const io::VisibilityReport& v,
   }
   if (v.plan) {
     o << "plan: " << v.plan->cameras.size() << " views of " << request.candidates << " candidates\n";
-    for (const io::Camera& c : v.plan->cameras) o << "  " << eye_in_words(c) << "\n";
+    for (const visibility::Camera& c : v.plan->cameras) o << "  " << eye_in_words(c) << "\n";
     const Symmetry& un = v.plan->unrevealable;
     o << "  weakest revealed motion: sqrt(λ) " << fmt("%.3g", v.plan->smallest) << " rad; all candidates together "
       << fmt("%.3g", v.plan->all_candidates) << ", the whole surface " << fmt("%.3g", v.plan->whole_surface) << "\n";

@@ -66,8 +66,12 @@ struct Builder {
     PatchTruth t;
     t.name = name;
     t.surface = SurfaceType::plane, t.truth.pair = LowerPair::planar, t.truth.point = Vec3(0, 0, z);
-    add([=](double s, double ph) { const double ri = polygon(r, n, ph), ro = polygon(R, n, ph); return cyl(ri + s * (ro - ri), ph, z); }, 0, 1,
-        std::max(2, int(std::ceil((R - r) * res.segments_per_unit))), 0, 2 * M_PI, around(), true, t);
+    add(
+        [=](double s, double ph) {
+          const double ri = polygon(r, n, ph), ro = polygon(R, n, ph);
+          return cyl(ri + s * (ro - ri), ph, z);
+        },
+        0, 1, std::max(2, int(std::ceil((R - r) * res.segments_per_unit))), 0, 2 * M_PI, around(), true, t);
   }
 
   /// The side planes of an n-gonal prism z0 … z1 on the revolved pieces' angles.
@@ -111,7 +115,8 @@ struct Builder {
       PatchTruth t;
       t.name = side == 0 ? "lower flank" : "upper flank";
       t.surface = SurfaceType::helical, t.truth.pair = LowerPair::helical, t.truth.pitch = P;
-      add([=](double s, double ph) {
+      add(
+          [=](double s, double ph) {
             // s ∈ [0, 1] across the flank: root to crest (lower), crest to root (upper).
             const double r = r_root + (side == 0 ? s : 1 - s) * depth;
             return cyl(r, ph, z0 + (side + s) * P / 2 + P * ph / (2 * M_PI));
@@ -161,11 +166,13 @@ Composite build(const std::string& name, const Resolution& res) {
         t.name = std::string(sign > 0 ? "+" : "-") + "xyz"[axis] + " face";
         t.surface = SurfaceType::plane, t.truth.pair = LowerPair::planar;
         t.truth.normal = Vec3::Unit(axis), t.truth.point = sign * h(axis) * Vec3::Unit(axis);
-        b.add([=](double x, double y) {
+        b.add(
+            [=](double x, double y) {
               Vec3 p;
               p(axis) = sign * h(axis), p(a1) = x, p(a2) = y;
               return p;
-            }, -h(a1), h(a1), std::max(2, int(std::ceil(2 * h(a1) * res.segments_per_unit))), -h(a2), h(a2),
+            },
+            -h(a1), h(a1), std::max(2, int(std::ceil(2 * h(a1) * res.segments_per_unit))), -h(a2), h(a2),
             std::max(2, int(std::ceil(2 * h(a2) * res.segments_per_unit))), false, t, sign < 0);
       }
     // Pins of radius 0.2 and length 0.4: one on the top face, one on the +x face.
@@ -180,8 +187,8 @@ Composite build(const std::string& name, const Resolution& res) {
       PatchTruth end;
       end.name = name_ + " end";
       end.surface = SurfaceType::plane, end.truth.pair = LowerPair::planar, end.truth.normal = axis, end.truth.point = base + 0.4 * axis;
-      b.add([=](double r, double ph) { return Vec3(base + 0.4 * axis + r * (std::cos(ph) * e1 + std::sin(ph) * e2)); }, 0, 0.2, 3, 0,
-            2 * M_PI, b.around(), true, end);
+      b.add([=](double r, double ph) { return Vec3(base + 0.4 * axis + r * (std::cos(ph) * e1 + std::sin(ph) * e2)); }, 0, 0.2, 3, 0, 2 * M_PI,
+            b.around(), true, end);
     };
     pin("top pin", Vec3(0.4, 0, 0.5), Vec3::UnitZ(), Vec3::UnitX());
     pin("side pin", Vec3(1, 0.2, 0), Vec3::UnitX(), Vec3::UnitY());
@@ -201,14 +208,24 @@ Composite build(const std::string& name, const Resolution& res) {
     side.name = "side";
     side.surface = SurfaceType::extrusion, side.truth.pair = LowerPair::prismatic, side.truth.direction = Vec3::UnitZ();
     const int n = int(std::ceil(1.5 * res.segments_per_turn));
-    b.add([](double z, double a) { Vec3 p = profile(a); p.z() = z; return p; }, -1.5, 1.5, int(std::ceil(3 * res.segments_per_unit)),
-          0, 2 * M_PI, n, true, side);
+    b.add(
+        [](double z, double a) {
+          Vec3 p = profile(a);
+          p.z() = z;
+          return p;
+        },
+        -1.5, 1.5, int(std::ceil(3 * res.segments_per_unit)), 0, 2 * M_PI, n, true, side);
     for (double z : {-1.5, 1.5}) {
       PatchTruth cap;
       cap.name = z < 0 ? "bottom cap" : "top cap";
       cap.surface = SurfaceType::plane, cap.truth.pair = LowerPair::planar, cap.truth.point = Vec3(0, 0, z);
-      b.add([z](double rho, double a) { Vec3 p = rho * profile(a); p.z() = z; return p; }, 0, 1, res.segments_per_unit, 0, 2 * M_PI,
-            n, true, cap, z < 0);
+      b.add(
+          [z](double rho, double a) {
+            Vec3 p = rho * profile(a);
+            p.z() = z;
+            return p;
+          },
+          0, 1, res.segments_per_unit, 0, 2 * M_PI, n, true, cap, z < 0);
     }
   } else if (name == "cone_on_cylinder") {
     b.revolve_line("base", 0, 0, 1, 0);
@@ -222,12 +239,10 @@ Composite build(const std::string& name, const Resolution& res) {
   return b.c;
 }
 
-
 /// A closed revolved part from a closed profile of straight pieces (r, z), pole to pole or loop.
 TriangleMesh revolved(const std::vector<std::array<double, 2>>& profile, const Resolution& res) {
   Builder b{{}, res};
-  for (std::size_t i = 0; i + 1 < profile.size(); ++i)
-    b.revolve_line("piece", profile[i][0], profile[i][1], profile[i + 1][0], profile[i + 1][1]);
+  for (std::size_t i = 0; i + 1 < profile.size(); ++i) b.revolve_line("piece", profile[i][0], profile[i][1], profile[i + 1][0], profile[i + 1][1]);
   return b.c.mesh;
 }
 
@@ -339,15 +354,16 @@ Assembly build_assembly(const std::string& name, double c, const Resolution& res
 }  // namespace
 
 const std::vector<std::string>& assembly_names() {
-  static const std::vector<std::string> all = {"hinge", "sleeve", "ball_in_cup", "screw_and_nut", "left_screw_and_nut", "block_on_plate",
-                                               "peg_in_hole", "cone_in_seat", "cube_in_pocket", "base_pin_arm", "apart"};
+  static const std::vector<std::string> all = {"hinge",          "sleeve",      "ball_in_cup",  "screw_and_nut",  "left_screw_and_nut",
+                                               "block_on_plate", "peg_in_hole", "cone_in_seat", "cube_in_pocket", "base_pin_arm",
+                                               "apart"};
   return all;
 }
 
 Assembly make_assembly(const std::string& name, double clearance, const Resolution& res) { return build_assembly(name, clearance, res); }
 
 const std::vector<std::string>& composite_names() {
-  static const std::vector<std::string> all = {"stepped_shaft", "hex_bolt", "nut", "flanged_bushing", "box_with_pins", "pulley",
+  static const std::vector<std::string> all = {"stepped_shaft",    "hex_bolt",        "nut", "flanged_bushing", "box_with_pins", "pulley",
                                                "capped_extrusion", "cone_on_cylinder"};
   return all;
 }

@@ -12,8 +12,7 @@
 namespace reuleaux::shapes {
 namespace detail {
 
-void add_patch(TriangleMesh& m, const Param& f, double u0, double u1, int nu, double v0, double v1, int nv,
-               bool periodic_v, bool flip) {
+void add_patch(TriangleMesh& m, const Param& f, double u0, double u1, int nu, double v0, double v1, int nv, bool periodic_v, bool flip) {
   const int cols = periodic_v ? nv : nv + 1;
   const Eigen::Index base = m.vertices.cols();
   Eigen::Matrix3Xd verts(3, (nu + 1) * cols), normals(3, (nu + 1) * cols);
@@ -63,8 +62,8 @@ int segl(double length, const Resolution& r) { return std::max(2, int(std::ceil(
 Vec3 cyl(double r, double phi, double z) { return {r * std::cos(phi), r * std::sin(phi), z}; }
 
 void add_disk(TriangleMesh& m, double r, double z, bool up, const Resolution& res) {
-  add_patch(m, [z](double rho, double phi) { return cyl(rho, phi, z); }, 0, r, segl(r, res), 0, 2 * M_PI,
-            segs(1, res), true, !up);
+  add_patch(
+      m, [z](double rho, double phi) { return cyl(rho, phi, z); }, 0, r, segl(r, res), 0, 2 * M_PI, segs(1, res), true, !up);
 }
 
 /// A closed non-circular profile (a rounded triangle-ish curve) at parameter t ∈ [0, 2π).
@@ -86,9 +85,7 @@ Truth revolute_z(double size) {
   return t;
 }
 
-double bbox_diag(const TriangleMesh& m) {
-  return (m.vertices.rowwise().maxCoeff() - m.vertices.rowwise().minCoeff()).norm();
-}
+double bbox_diag(const TriangleMesh& m) { return (m.vertices.rowwise().maxCoeff() - m.vertices.rowwise().minCoeff()).norm(); }
 
 Shape build(const std::string& name, const Resolution& res) {
   Shape s;
@@ -97,90 +94,126 @@ Shape build(const std::string& name, const Resolution& res) {
   Truth& t = s.truth;
   const double tau = 2 * M_PI;
   if (name == "plane") {
-    add_patch(m, [](double x, double y) { return Vec3(x, y, 0); }, -1, 1, segl(2, res), -1, 1, segl(2, res), false);
+    add_patch(
+        m, [](double x, double y) { return Vec3(x, y, 0); }, -1, 1, segl(2, res), -1, 1, segl(2, res), false);
     t.pair = LowerPair::planar;
   } else if (name == "sphere") {
-    add_patch(m, [](double th, double ph) { return Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)); },
-              0, M_PI, segs(0.5, res), 0, tau, segs(1, res), true);
+    add_patch(
+        m, [](double th, double ph) { return Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)); }, 0, M_PI, segs(0.5, res),
+        0, tau, segs(1, res), true);
     t.pair = LowerPair::spherical, t.radius = 1;
   } else if (name == "spherical_cap") {
-    add_patch(m, [](double th, double ph) { return Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)); },
-              0, M_PI / 3, segs(1.0 / 6, res), 0, tau, segs(1, res), true);
+    add_patch(
+        m, [](double th, double ph) { return Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)); }, 0, M_PI / 3,
+        segs(1.0 / 6, res), 0, tau, segs(1, res), true);
     t.pair = LowerPair::spherical, t.radius = 1;
   } else if (name == "tube") {
-    add_patch(m, [](double z, double ph) { return cyl(1, ph, z); }, -1.5, 1.5, segl(3, res), 0, tau, segs(1, res), true);
+    add_patch(
+        m, [](double z, double ph) { return cyl(1, ph, z); }, -1.5, 1.5, segl(3, res), 0, tau, segs(1, res), true);
     t.pair = LowerPair::cylindrical, t.radius = 1;
   } else if (name == "tube_patch") {
-    add_patch(m, [](double z, double ph) { return cyl(1, ph, z); }, -1, 1, segl(2, res), 0, tau / 3, segs(1.0 / 3, res), false);
+    add_patch(
+        m, [](double z, double ph) { return cyl(1, ph, z); }, -1, 1, segl(2, res), 0, tau / 3, segs(1.0 / 3, res), false);
     t.pair = LowerPair::cylindrical, t.radius = 1;
   } else if (name == "capped_cylinder") {
-    add_patch(m, [](double z, double ph) { return cyl(1, ph, z); }, -1, 1, segl(2, res), 0, tau, segs(1, res), true);
+    add_patch(
+        m, [](double z, double ph) { return cyl(1, ph, z); }, -1, 1, segl(2, res), 0, tau, segs(1, res), true);
     add_disk(m, 1, 1, true, res);
     add_disk(m, 1, -1, false, res);
     t = revolute_z(0);
   } else if (name == "cone") {
     // Apex at z = 1.5, base radius 1 at z = 0.
-    add_patch(m, [](double s_, double ph) { return cyl(s_, ph, 1.5 * (1 - s_)); }, 0, 1, segl(1.8, res), 0, tau, segs(1, res), true);
+    add_patch(
+        m, [](double s_, double ph) { return cyl(s_, ph, 1.5 * (1 - s_)); }, 0, 1, segl(1.8, res), 0, tau, segs(1, res), true);
     add_disk(m, 1, 0, false, res);
     t = revolute_z(0);
   } else if (name == "torus") {
-    add_patch(m, [](double a, double ph) { return cyl(2 + 0.6 * std::cos(a), ph, 0.6 * std::sin(a)); }, 0, tau,
-              segs(1, res), 0, tau, segs(1, res), true, true);
+    add_patch(
+        m, [](double a, double ph) { return cyl(2 + 0.6 * std::cos(a), ph, 0.6 * std::sin(a)); }, 0, tau, segs(1, res), 0, tau, segs(1, res), true,
+        true);
     t = revolute_z(0);
   } else if (name == "revolution") {
     // A vase: r(z) = 1 + 0.3 sin(2z) + 0.15 z, open at both ends.
-    add_patch(m, [](double z, double ph) { return cyl(1 + 0.3 * std::sin(2 * z) + 0.15 * z, ph, z); }, -1.5, 1.5,
-              segl(4, res), 0, tau, segs(1, res), true);
+    add_patch(
+        m, [](double z, double ph) { return cyl(1 + 0.3 * std::sin(2 * z) + 0.15 * z, ph, z); }, -1.5, 1.5, segl(4, res), 0, tau, segs(1, res), true);
     t = revolute_z(0);
   } else if (name == "extrusion") {
-    add_patch(m, [](double z, double a) { Vec3 p = profile(a); p.z() = z; return p; }, -1.5, 1.5, segl(3, res), 0, tau,
-              segs(1.5, res), true);
+    add_patch(
+        m,
+        [](double z, double a) {
+          Vec3 p = profile(a);
+          p.z() = z;
+          return p;
+        },
+        -1.5, 1.5, segl(3, res), 0, tau, segs(1.5, res), true);
     t.pair = LowerPair::prismatic;
   } else if (name == "capped_extrusion") {
-    add_patch(m, [](double z, double a) { Vec3 p = profile(a); p.z() = z; return p; }, -1.5, 1.5, segl(3, res), 0, tau,
-              segs(1.5, res), true);
+    add_patch(
+        m,
+        [](double z, double a) {
+          Vec3 p = profile(a);
+          p.z() = z;
+          return p;
+        },
+        -1.5, 1.5, segl(3, res), 0, tau, segs(1.5, res), true);
     for (double z : {-1.5, 1.5})
-      add_patch(m, [z](double rho, double a) { Vec3 p = rho * profile(a); p.z() = z; return p; }, 0, 1, segl(1, res), 0,
-                tau, segs(1.5, res), true, z < 0);
+      add_patch(
+          m,
+          [z](double rho, double a) {
+            Vec3 p = rho * profile(a);
+            p.z() = z;
+            return p;
+          },
+          0, 1, segl(1, res), 0, tau, segs(1.5, res), true, z < 0);
     t.pair = LowerPair::none;
   } else if (name == "helicoid") {
     const double h = 0.25;  // advance per radian
-    add_patch(m, [h](double r, double a) { return cyl(r, a, h * a); }, 0.3, 1.2, segl(1, res), 0, 2 * tau, segs(2, res), false);
+    add_patch(
+        m, [h](double r, double a) { return cyl(r, a, h * a); }, 0.3, 1.2, segl(1, res), 0, 2 * tau, segs(2, res), false);
     t.pair = LowerPair::helical, t.pitch = h * tau;
   } else if (name == "spring") {
     // A tube of radius 0.2 around the helix (cos a, sin a, 0.1 a), 2.5 turns.
     const double h = 0.1, rt = 0.2;
-    add_patch(m, [h, rt](double a, double b) {
+    add_patch(
+        m,
+        [h, rt](double a, double b) {
           const Vec3 c = cyl(1, a, h * a);
           const Vec3 T = Vec3(-std::sin(a), std::cos(a), h).normalized();
           const Vec3 N(-std::cos(a), -std::sin(a), 0);
           const Vec3 B = T.cross(N);
           return Vec3(c + rt * (std::cos(b) * N + std::sin(b) * B));
-        }, 0, 2.5 * tau, segs(2.5, res), 0, tau, segs(0.5, res), true, true);
+        },
+        0, 2.5 * tau, segs(2.5, res), 0, tau, segs(0.5, res), true, true);
     t.pair = LowerPair::helical, t.pitch = h * tau;
   } else if (name == "thread") {
     // A 60° V-thread band of pitch 0.3 on radius 1: the flanks rise 0.15·tan 60° over half a
     // pitch, with crest and root rounded over 10 % of the pitch so that normals are defined.
     const double P = 0.3, depth = 0.5 * P * std::tan(M_PI / 3) * 0.8;
-    add_patch(m, [P, depth](double z, double ph) {
+    add_patch(
+        m,
+        [P, depth](double z, double ph) {
           const double phase = z / P - ph / (2 * M_PI);
-          const double x = phase - std::floor(phase);       // 0..1 over a pitch
-          const double tri = 1 - 2 * std::abs(x - 0.5);      // 0 at the root, 1 at the crest
-          const double r0 = 0.1;                              // rounding, as a share of the wave
+          const double x = phase - std::floor(phase);    // 0..1 over a pitch
+          const double tri = 1 - 2 * std::abs(x - 0.5);  // 0 at the root, 1 at the crest
+          const double r0 = 0.1;                         // rounding, as a share of the wave
           // C¹ parabolic blends at root and crest.
           double sm = tri;
           if (tri < r0) sm = r0 / 2 + tri * tri / (2 * r0);
           if (tri > 1 - r0) sm = 1 - r0 / 2 - (1 - tri) * (1 - tri) / (2 * r0);
           return cyl(1 + depth * sm, ph, z);
-        }, -0.75, 0.75, segl(1.5, res) * 8, 0, tau, segs(1, res), true);
+        },
+        -0.75, 0.75, segl(1.5, res) * 8, 0, tau, segs(1, res), true);
     t.pair = LowerPair::helical, t.pitch = P;
   } else if (name == "twisted_extrusion") {
     const double k = 0.6;  // radians of twist per unit length → pitch 2π/k
-    add_patch(m, [k](double z, double a) {
+    add_patch(
+        m,
+        [k](double z, double a) {
           const Vec3 p = profile(a);
           const double c = std::cos(k * z), s_ = std::sin(k * z);
           return Vec3(c * p.x() - s_ * p.y(), s_ * p.x() + c * p.y(), z);
-        }, -1.5, 1.5, segl(3, res) * 2, 0, tau, segs(1.5, res), true);
+        },
+        -1.5, 1.5, segl(3, res) * 2, 0, tau, segs(1.5, res), true);
     t.pair = LowerPair::helical, t.pitch = tau / k;
   } else if (name == "box") {
     // Six faces of a 2 × 1.4 × 1 box.
@@ -188,16 +221,20 @@ Shape build(const std::string& name, const Resolution& res) {
     for (int axis = 0; axis < 3; ++axis)
       for (int sign : {-1, 1}) {
         const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
-        add_patch(m, [=](double x, double y) {
+        add_patch(
+            m,
+            [=](double x, double y) {
               Vec3 p;
               p(axis) = sign * h(axis), p(a1) = x, p(a2) = y;
               return p;
-            }, -h(a1), h(a1), segl(2 * h(a1), res), -h(a2), h(a2), segl(2 * h(a2), res), false, sign < 0);
+            },
+            -h(a1), h(a1), segl(2 * h(a1), res), -h(a2), h(a2), segl(2 * h(a2), res), false, sign < 0);
       }
     t.pair = LowerPair::none;
   } else if (name == "ellipsoid") {
-    add_patch(m, [](double th, double ph) { return Vec3(1.2 * std::sin(th) * std::cos(ph), 0.8 * std::sin(th) * std::sin(ph), 0.5 * std::cos(th)); },
-              0, M_PI, segs(0.5, res), 0, tau, segs(1, res), true);
+    add_patch(
+        m, [](double th, double ph) { return Vec3(1.2 * std::sin(th) * std::cos(ph), 0.8 * std::sin(th) * std::sin(ph), 0.5 * std::cos(th)); }, 0,
+        M_PI, segs(0.5, res), 0, tau, segs(1, res), true);
     t.pair = LowerPair::none;
   } else {
     throw std::invalid_argument("unknown shape '" + name + "'");
@@ -209,10 +246,9 @@ Shape build(const std::string& name, const Resolution& res) {
 }  // namespace
 
 const std::vector<std::string>& names() {
-  static const std::vector<std::string> all = {
-      "plane",      "sphere",    "spherical_cap",    "tube",     "tube_patch", "capped_cylinder",
-      "cone",       "torus",     "revolution",       "extrusion", "capped_extrusion", "helicoid",
-      "spring",     "thread",    "twisted_extrusion", "box",      "ellipsoid"};
+  static const std::vector<std::string> all = {"plane",  "sphere", "spherical_cap",     "tube",      "tube_patch",       "capped_cylinder",
+                                               "cone",   "torus",  "revolution",        "extrusion", "capped_extrusion", "helicoid",
+                                               "spring", "thread", "twisted_extrusion", "box",       "ellipsoid"};
   return all;
 }
 
@@ -322,9 +358,7 @@ Errors compare(const Truth& t, const Symmetry& s) {
   if (!e.class_ok) return e;
   // A field the truth does not know (NaN, as in a label that names only the axis) is not compared.
   auto known = [](const Vec3& v) { return v.allFinite(); };
-  auto angle = [&](const Vec3& a, const Vec3& b) {
-    return known(a) ? std::atan2(a.cross(b).norm(), std::abs(a.dot(b))) * 180 / M_PI : 0.0;
-  };
+  auto angle = [&](const Vec3& a, const Vec3& b) { return known(a) ? std::atan2(a.cross(b).norm(), std::abs(a.dot(b))) * 180 / M_PI : 0.0; };
   auto line_offset = [&](const Vec3& p0, const Vec3& d, const Vec3& q) {
     if (!known(p0) || !known(d)) return 0.0;
     const Vec3 r = q - p0;

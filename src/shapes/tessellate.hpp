@@ -13,8 +13,7 @@ using Param = std::function<Vec3(double, double)>;
 /// A grid-tessellated parametric patch over [u0,u1]×[v0,v1]. `periodic_v` shares the seam
 /// vertices. Normals are the exact cross product of the partial derivatives (central differences
 /// of the parametrisation, error ~1e-10 of the size), oriented by `flip`.
-void add_patch(TriangleMesh& m, const Param& f, double u0, double u1, int nu, double v0, double v1, int nv,
-               bool periodic_v, bool flip = false);
+void add_patch(TriangleMesh& m, const Param& f, double u0, double u1, int nu, double v0, double v1, int nv, bool periodic_v, bool flip = false);
 
 /// (r cos φ, r sin φ, z).
 Vec3 cyl(double r, double phi, double z);

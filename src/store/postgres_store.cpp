@@ -111,8 +111,7 @@ const Libpq& pq() {
 
 class PostgresStore final : public Store {
  public:
-  PostgresStore(const std::string& uri, Access access)
-      : name_(without_password(uri)), connection_(pq().connectdb(uri.c_str()), pq().finish) {
+  PostgresStore(const std::string& uri, Access access) : name_(without_password(uri)), connection_(pq().connectdb(uri.c_str()), pq().finish) {
     // The holder finishes the connection, also when a step below throws.
     if (!conn() || pq().status(conn()) != CONNECTION_OK)
       throw std::runtime_error(name_ + ": cannot connect (" + (conn() ? trimmed(pq().errorMessage(conn())) : std::string("out of memory")) + ")");
@@ -155,7 +154,8 @@ class PostgresStore final : public Store {
   void rows(const std::string& where, const std::vector<std::string>& params, bool with_json, Order order, std::size_t limit,
             const std::function<void(Row&&)>& fn) override {
     // COLLATE "C": byte order, as SQLite sorts, whatever the database's locale.
-    const std::string sql = select(where, with_json, order == Order::file ? "file COLLATE \"C\", file_bytes COLLATE \"C\"" : "ok DESC, analysed_at DESC", limit);
+    const std::string sql =
+        select(where, with_json, order == Order::file ? "file COLLATE \"C\", file_bytes COLLATE \"C\"" : "ok DESC, analysed_at DESC", limit);
     std::vector<const char*> p;
     for (const auto& s : params) p.push_back(s.c_str());
     if (!pq().sendQueryParams(conn(), sql.c_str(), int(p.size()), nullptr, p.data(), nullptr, nullptr, 0))

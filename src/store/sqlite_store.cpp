@@ -107,10 +107,14 @@ class SqliteStore final : public Store {
     for (std::size_t i = 0; i < v.size(); ++i) {
       const int k = int(i) + 1;
       int rc = SQLITE_OK;
-      if (const auto* x = std::get_if<std::int64_t>(&v[i])) rc = sqlite3_bind_int64(s.stmt, k, *x);
-      else if (const auto* d = std::get_if<double>(&v[i])) rc = sqlite3_bind_double(s.stmt, k, *d);
-      else if (const auto* t = std::get_if<std::string>(&v[i])) rc = sqlite3_bind_text(s.stmt, k, t->data(), int(t->size()), SQLITE_TRANSIENT);
-      else rc = sqlite3_bind_null(s.stmt, k);
+      if (const auto* x = std::get_if<std::int64_t>(&v[i]))
+        rc = sqlite3_bind_int64(s.stmt, k, *x);
+      else if (const auto* d = std::get_if<double>(&v[i]))
+        rc = sqlite3_bind_double(s.stmt, k, *d);
+      else if (const auto* t = std::get_if<std::string>(&v[i]))
+        rc = sqlite3_bind_text(s.stmt, k, t->data(), int(t->size()), SQLITE_TRANSIENT);
+      else
+        rc = sqlite3_bind_null(s.stmt, k);
       if (rc != SQLITE_OK) fail("cannot bind a value");
     }
   }

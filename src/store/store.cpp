@@ -1,7 +1,8 @@
 #include <reuleaux/store/sha256.hpp>
 #include <reuleaux/store/store.hpp>
 
-#include <reuleaux/report/format.hpp>
+#include <reuleaux/report/schema.hpp>
+#include <reuleaux/util/text.hpp>
 
 #include "backend.hpp"
 
@@ -42,9 +43,9 @@ std::vector<Value> values(const Row& r) {
   auto number = [](double x) { return std::isfinite(x) ? Value(x) : Value(); };
   auto flag = [](int x) { return x < 0 ? Value() : Value(std::int64_t(x)); };
   auto text_or_null = [](const std::string& s) { return s.empty() ? Value() : Value(s); };
-  return {r.file,          r.file_bytes,      r.sha256,          std::int64_t(r.size),     r.mtime,         std::int64_t(r.ok),
-          text_or_null(r.pair_class), flag(r.dof), number(r.margin), number(r.pitch),     number(r.radius), flag(r.grippable),
-          text_or_null(r.error), r.json,     r.schema,          r.analysed_at,            r.host};
+  return {r.file,      r.file_bytes,     r.sha256,        std::int64_t(r.size), r.mtime,           std::int64_t(r.ok),    text_or_null(r.pair_class),
+          flag(r.dof), number(r.margin), number(r.pitch), number(r.radius),     flag(r.grippable), text_or_null(r.error), r.json,
+          r.schema,    r.analysed_at,    r.host};
 }
 
 Row row_from_text(const std::vector<const char*>& c) {
@@ -72,8 +73,8 @@ std::string select(const std::string& where, bool with_json, const std::string& 
 
 std::pair<std::string, std::string> identity(const std::string& path) {
   using nlohmann::json;
-  const bool utf8 = report::valid_utf8(path);
-  return {utf8 ? path : json::parse(report::json_line(json(path))).get<std::string>(), utf8 ? std::string() : report::percent_encoded(path)};
+  const bool utf8 = util::valid_utf8(path);
+  return {utf8 ? path : json::parse(report::json_line(json(path))).get<std::string>(), utf8 ? std::string() : util::percent_encoded(path)};
 }
 
 std::string utc_now() {
@@ -88,16 +89,14 @@ std::string utc_now() {
 std::string host_name() {
   char buf[256] = {};
   if (gethostname(buf, sizeof buf - 1) != 0) return "";
-  return report::valid_utf8(buf) ? buf : report::percent_encoded(buf);
+  return util::valid_utf8(buf) ? buf : util::percent_encoded(buf);
 }
 
 }  // namespace detail
 
-std::string Row::path() const { return file_bytes.empty() ? file : report::percent_decoded(file_bytes); }
+std::string Row::path() const { return file_bytes.empty() ? file : util::percent_decoded(file_bytes); }
 
-void Store::each(const std::string& where, bool with_json, const std::function<void(Row&&)>& row) {
-  rows(where, {}, with_json, Order::file, 0, row);
-}
+void Store::each(const std::string& where, bool with_json, const std::function<void(Row&&)>& row) { rows(where, {}, with_json, Order::file, 0, row); }
 
 std::optional<Row> Store::by_hash(const std::string& sha256) {
   std::optional<Row> found;
@@ -112,14 +111,9 @@ std::optional<Row> Store::by_path(const std::string& path) {
   return found;
 }
 
-
 namespace {
 
 using nlohmann::json;
-
-double number_at(const json& j, const char* key) {
-  return j.contains(key) && j[key].is_number() ? j[key].get<double>() : std::nan("");
-}
 
 /// The identity fields of a result object and its row, for a path.
 void set_identity(json& j, Row& r, const std::string& path, std::uint64_t size, std::int64_t mtime, bool stat_ok) {
@@ -136,16 +130,15 @@ Row row_of(const json& j, const std::string& sha256) {
   json copy = j;
   set_identity(copy, r, path, j.value("file_size", std::uint64_t(0)), j.value("file_mtime", std::int64_t(0)), j.contains("file_size"));
   r.sha256 = sha256;
-  r.ok = j.value("ok", false);
-  r.schema = j.value("schema", std::string());
-  r.error = j.contains("error") && j["error"].is_string() ? j["error"].get<std::string>() : std::string();
-  if (j.contains("symmetry") && j["symmetry"].is_object()) {
-    const json& s = j["symmetry"];
-    r.pair_class = s.value("class", std::string());
-    r.dof = s.contains("dof") && s["dof"].is_number_integer() ? s["dof"].get<int>() : -1;
-    r.margin = number_at(s, "margin"), r.pitch = number_at(s, "pitch"), r.radius = number_at(s, "radius");
-  }
-  if (j.contains("grippable") && j["grippable"].is_boolean()) r.grippable = j["grippable"].get<bool>() ? 1 : 0;
+  const report::AnalysisSummary sum = report::summary_of(j);
+  r.ok = sum.ok;
+  r.schema = sum.schema;
+  r.error = sum.error;
+  r.pair_class = sum.pair_class;
+  r.dof = sum.dof.value_or(-1);
+  const double nan = std::nan("");
+  r.margin = sum.margin.value_or(nan), r.pitch = sum.pitch.value_or(nan), r.radius = sum.radius.value_or(nan);
+  if (sum.grippable) r.grippable = *sum.grippable ? 1 : 0;
   r.json = report::json_line(copy);
   r.analysed_at = detail::utc_now(), r.host = detail::host_name();
   return r;
@@ -174,10 +167,11 @@ std::pair<unsigned, unsigned> parse_shard(const std::string& spec) {
   const auto slash = spec.find('/');
   auto digits = [](const std::string& s) { return !s.empty() && s.size() < 10 && s.find_first_not_of("0123456789") == std::string::npos; };
   if (slash == std::string::npos || !digits(spec.substr(0, slash)) || !digits(spec.substr(slash + 1)))
-    throw std::invalid_argument("--shard takes I/N with whole numbers, as in 0/4 (got '" + spec + "')");
+    throw std::invalid_argument("a shard is I/N with whole numbers, as in 0/4 (got '" + spec + "')");
   const unsigned i = unsigned(std::stoul(spec.substr(0, slash))), n = unsigned(std::stoul(spec.substr(slash + 1)));
-  if (n == 0 || i >= n)
-    throw std::invalid_argument("--shard " + spec + ": I counts from 0 and must be below N (Slurm: --array=0-" + std::to_string(n ? n - 1 : 0) + ")");
+  if (n == 0) throw std::invalid_argument("shard " + spec + ": N, the number of shards, must be 1 or more");
+  if (i >= n)
+    throw std::invalid_argument("shard " + spec + ": I counts from 0 and must be below N (Slurm: --array=0-" + std::to_string(n - 1) + ")");
   return {i, n};
 }
 

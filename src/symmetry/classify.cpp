@@ -36,8 +36,8 @@ const char* to_string(LowerPair c) {
 }
 
 LowerPair lower_pair_named(const std::string& name) {
-  for (LowerPair p : {LowerPair::none, LowerPair::revolute, LowerPair::prismatic, LowerPair::helical, LowerPair::cylindrical,
-                      LowerPair::spherical, LowerPair::planar, LowerPair::insufficient})
+  for (LowerPair p : {LowerPair::none, LowerPair::revolute, LowerPair::prismatic, LowerPair::helical, LowerPair::cylindrical, LowerPair::spherical,
+                      LowerPair::planar, LowerPair::insufficient})
     if (name == to_string(p)) return p;
   return LowerPair::insufficient;
 }
@@ -72,18 +72,11 @@ using Vec6 = Vector6<double>;
 using Basis = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 3>;
 using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
 
-/// Two unit vectors completing d to a right-handed orthonormal frame.
-std::pair<Vec3, Vec3> complete_frame(const Vec3& d) {
-  const Vec3 a = std::abs(d.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
-  const Vec3 e1 = d.cross(a).normalized();
-  return {e1, d.cross(e1)};
-}
-
 /// A unit direction near d0, parametrised by its offset in the plane orthogonal to d0 (regular
 /// around the start, unlike spherical angles).
 struct DirectionChart {
   Vec3 d0, e1, e2;
-  explicit DirectionChart(const Vec3& d) : d0(d.normalized()) { std::tie(e1, e2) = complete_frame(d0); }
+  explicit DirectionChart(const Vec3& d) : d0(d.normalized()) { std::tie(e1, e2) = perpendicular_basis(d0); }
   Vec3 at(double a, double b) const { return (d0 + a * e1 + b * e2).normalized(); }
 };
 
@@ -97,15 +90,12 @@ Vec6 twist(const Vec3& w, const Vec3& v) {
 struct Model {
   LowerPair pair;
   DirectionChart chart;
-  Vec3 u0;              // a point of the axis, or the centre (normalised frame)
-  double h0 = 0;        // pitch / 2π, normalised units
+  Vec3 u0;        // a point of the axis, or the centre (normalised frame)
+  double h0 = 0;  // pitch / 2π, normalised units
   Eigen::VectorXd start;
 
   Model(LowerPair p, const Vec3& dir, const Vec3& point, double h = 0) : pair(p), chart(dir), u0(point), h0(h) {
-    const int n = p == LowerPair::prismatic || p == LowerPair::planar ? 2
-                  : p == LowerPair::spherical                         ? 3
-                  : p == LowerPair::helical                           ? 5
-                                                                      : 4;
+    const int n = p == LowerPair::prismatic || p == LowerPair::planar ? 2 : p == LowerPair::spherical ? 3 : p == LowerPair::helical ? 5 : 4;
     start = Eigen::VectorXd::Zero(n);
   }
 
@@ -138,7 +128,7 @@ struct Model {
       }
       case LowerPair::planar: {
         const Vec3 n = direction(x);
-        const auto [t1, t2] = complete_frame(n);
+        const auto [t1, t2] = perpendicular_basis(n);
         Basis b(6, 3);
         b << twist(n, Vec3::Zero()), twist(Vec3::Zero(), t1), twist(Vec3::Zero(), t2);
         return b;
@@ -217,9 +207,7 @@ std::vector<Model> candidates(int k, const Basis& X) {
   return out;
 }
 
-double corrected(double lambda, double sigma2) {
-  return std::max(0.0, (lambda - sigma2) / (1 - std::min(sigma2, 0.999)));
-}
+double corrected(double lambda, double sigma2) { return std::max(0.0, (lambda - sigma2) / (1 - std::min(sigma2, 0.999))); }
 
 /// Unit normalisation for reporting: rotations and screws get |ω| = 1, translations |v| = 1.
 Twist<double> unit_twist(const Twist<double>& s, double translation_share_threshold = 1e-6) {

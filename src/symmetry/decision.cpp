@@ -15,36 +15,9 @@ double quantile(Eigen::VectorXd v, double q) {
   return v(k);
 }
 
-
 }  // namespace
 
-std::string format_vector(const Eigen::Vector3d& x, int precision) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "(%.*g, %.*g, %.*g)", precision, x.x() == 0 ? 0.0 : x.x(), precision,
-                x.y() == 0 ? 0.0 : x.y(), precision, x.z() == 0 ? 0.0 : x.z());
-  return buf;
-}
-
-const char* motion_kind(const Twist<double>& s) {
-  const double w = s.omega().norm();
-  if (w == 0) return "translation";
-  const double h = s.omega().dot(s.v()) / (w * w);
-  return std::abs(h) * w <= 1e-9 * s.v().norm() + 1e-15 ? "rotation" : "screw";
-}
-
-std::string describe(const Twist<double>& s, int precision, const Eigen::Vector3d& near) {
-  const Screw<double> sc = screw_of_twist(s);
-  if (sc.translation) return "translation along " + format_vector(sc.direction, precision);
-  const Eigen::Vector3d point = sc.point + (near - sc.point).dot(sc.direction) * sc.direction;
-  const std::string axis = "the axis through " + format_vector(point, precision) + " along " + format_vector(sc.direction, precision);
-  if (std::string(motion_kind(s)) == "rotation") return "rotation about " + axis;
-  char buf[64];
-  std::snprintf(buf, sizeof buf, ", pitch %.*g per turn (%s-handed)", precision, sc.pitch, sc.pitch > 0 ? "right" : "left");
-  return "screw motion about " + axis + buf;
-}
-
-Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, const SurfaceDistance& distance,
-                 const AnalysisOptions& opt) {
+Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, const SurfaceDistance& distance, const AnalysisOptions& opt) {
   Analysis out;
   out.moments = moments;
   out.classification = classify(moments, opt.classify);

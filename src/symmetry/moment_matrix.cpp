@@ -86,8 +86,8 @@ REULEAUX_CPU_CLONES void accumulate_buffer(const Lanes* in, Lanes* acc) { accumu
 
 constexpr Eigen::Index kBlock = MomentAccumulator::kBlock;  // 9 rows of 256 doubles stay in L1
 
-using simd::Quad;
 using simd::load;
+using simd::Quad;
 using simd::store;
 
 /// The next block's points, normals and areas (null when there is none to fetch), fetched one
@@ -97,14 +97,12 @@ using simd::store;
 struct NextBlock {
   const double *p = nullptr, *n = nullptr, *a = nullptr;
   static constexpr int kPointLines = int(3 * kBlock / 8), kAreaLines = int(kBlock / 8);  // 8 doubles a line; n as p
-  static constexpr int kSlots = int(kBlock / 4);  // iterations of one pass
+  static constexpr int kSlots = int(kBlock / 4);                                         // iterations of one pass
   static_assert(2 * kPointLines + kAreaLines <= 4 * kSlots, "the four passes fetch every line");
   [[gnu::always_inline]] void fetch(int pass, Eigen::Index i) const {
     const int line = pass * kSlots + int(i / 4);
     if (!p || line >= 2 * kPointLines + kAreaLines) return;
-    __builtin_prefetch(line < kPointLines       ? p + 8 * line
-                       : line < 2 * kPointLines ? n + 8 * (line - kPointLines)
-                                                : a + 8 * (line - 2 * kPointLines));
+    __builtin_prefetch(line < kPointLines ? p + 8 * line : line < 2 * kPointLines ? n + 8 * (line - kPointLines) : a + 8 * (line - 2 * kPointLines));
   }
 };
 
@@ -112,7 +110,8 @@ struct NextBlock {
 /// four lanes per sum, all 11 − 2R sums held in registers for the whole block (one multiply-add
 /// per entry, no accumulator traffic). Two rows per pass share the loads of w_c: 7 + 5 + 3 loads
 /// per four samples for the whole of C instead of 27 row by row.
-template <int R> [[gnu::always_inline]] inline void rows_of_c(const double* const* w, const double* a, const NextBlock& next, Quad* out) {
+template <int R>
+[[gnu::always_inline]] inline void rows_of_c(const double* const* w, const double* a, const NextBlock& next, Quad* out) {
   constexpr int kFirst = 6 - R, kSecond = 5 - R;
   Quad s[kFirst + kSecond] = {};
   for (Eigen::Index i = 0; i < kBlock; i += 4) {
@@ -170,7 +169,7 @@ template <int R> [[gnu::always_inline]] inline void rows_of_c(const double* cons
   }
   const double* w[6] = {m[0], m[1], m[2], nn[0], nn[1], nn[2]};
   Quad sums[kSums];
-  rows_of_c<0>(w, a, next, sums);  // C's upper triangle row by row: rows 0–1 are entries 0–10,
+  rows_of_c<0>(w, a, next, sums);       // C's upper triangle row by row: rows 0–1 are entries 0–10,
   rows_of_c<2>(w, a, next, sums + 11);  // rows 2–3 entries 11–17,
   rows_of_c<4>(w, a, next, sums + 18);  // rows 4–5 entries 18–20
   // Σ a y yᵀ (upper triangle), Σ a y, Σ a: ten sums in one pass, and the smallest a.
@@ -323,12 +322,17 @@ namespace {
 constexpr double kD4a = 0.445948490915965, kD4b = 0.091576213509771;
 constexpr double kD4wa = 0.223381589678011, kD4wb = 0.109951743655322;
 const std::array<std::array<double, 4>, 6> kDunavant4 = {{
-    {1 - 2 * kD4a, kD4a, kD4a, kD4wa}, {kD4a, 1 - 2 * kD4a, kD4a, kD4wa}, {kD4a, kD4a, 1 - 2 * kD4a, kD4wa},
-    {1 - 2 * kD4b, kD4b, kD4b, kD4wb}, {kD4b, 1 - 2 * kD4b, kD4b, kD4wb}, {kD4b, kD4b, 1 - 2 * kD4b, kD4wb},
+    {1 - 2 * kD4a, kD4a, kD4a, kD4wa},
+    {kD4a, 1 - 2 * kD4a, kD4a, kD4wa},
+    {kD4a, kD4a, 1 - 2 * kD4a, kD4wa},
+    {1 - 2 * kD4b, kD4b, kD4b, kD4wb},
+    {kD4b, 1 - 2 * kD4b, kD4b, kD4wb},
+    {kD4b, kD4b, 1 - 2 * kD4b, kD4wb},
 }};
 
 /// Calls f(face, p, n, a) for the quadrature samples of every face with positive area.
-template <class F> [[gnu::always_inline]] inline void for_each_quadrature_sample(const TriangleMesh& mesh, F&& f) {
+template <class F>
+[[gnu::always_inline]] inline void for_each_quadrature_sample(const TriangleMesh& mesh, F&& f) {
   const bool smooth = mesh.smooth();
   for (Eigen::Index i = 0; i < mesh.faces.cols(); ++i) {
     const Eigen::Vector3d a = mesh.vertices.col(mesh.faces(0, i));
@@ -345,8 +349,7 @@ template <class F> [[gnu::always_inline]] inline void for_each_quadrature_sample
       f(i, 0.5 * (c + a), n, area / 3);
       continue;
     }
-    const Eigen::Vector3d na = mesh.corner_normals.col(3 * i), nb = mesh.corner_normals.col(3 * i + 1),
-                          nc = mesh.corner_normals.col(3 * i + 2);
+    const Eigen::Vector3d na = mesh.corner_normals.col(3 * i), nb = mesh.corner_normals.col(3 * i + 1), nc = mesh.corner_normals.col(3 * i + 2);
     for (const auto& q : kDunavant4) {
       Eigen::Vector3d n = q[0] * na + q[1] * nb + q[2] * nc;
       const double len = n.norm();
@@ -356,7 +359,6 @@ template <class F> [[gnu::always_inline]] inline void for_each_quadrature_sample
     }
   }
 }
-
 
 }  // namespace
 

@@ -36,13 +36,15 @@ Eigen::VectorXd nelder_mead(F&& f, Eigen::VectorXd x0, double step, int max_eval
         const Eigen::VectorXd xe = centroid + 2 * (centroid - x[worst]);
         const double fe = f(xe);
         ++evals;
-        if (fe < fr) x[worst] = xe, fx[worst] = fe;
-        else x[worst] = xr, fx[worst] = fr;
+        if (fe < fr)
+          x[worst] = xe, fx[worst] = fe;
+        else
+          x[worst] = xr, fx[worst] = fr;
       } else if (fr < fx[second]) {
         x[worst] = xr, fx[worst] = fr;
       } else {
-        const Eigen::VectorXd xc = fr < fx[worst] ? Eigen::VectorXd(centroid + 0.5 * (xr - centroid))
-                                                  : Eigen::VectorXd(centroid + 0.5 * (x[worst] - centroid));
+        const Eigen::VectorXd xc =
+            fr < fx[worst] ? Eigen::VectorXd(centroid + 0.5 * (xr - centroid)) : Eigen::VectorXd(centroid + 0.5 * (x[worst] - centroid));
         const double fc = f(xc);
         ++evals;
         if (fc < std::min(fr, fx[worst])) {

@@ -8,8 +8,7 @@ namespace reuleaux {
 
 std::string degenerate_reason(const MomentMatrix& m) {
   if (m.samples == 0 || !(m.frame.area > 0)) return "the surface has no area (no usable samples or faces)";
-  if (!m.C.allFinite() || !m.D.allFinite() || !std::isfinite(m.frame.scale))
-    return "non-finite coordinates or normals";
+  if (!m.C.allFinite() || !m.D.allFinite() || !std::isfinite(m.frame.scale)) return "non-finite coordinates or normals";
   if (m.samples < 6) return "too few samples (" + std::to_string(m.samples) + "; at least 6 are needed)";
   // The rotational block of D is ∫(|y|² I − y yᵀ): its smallest eigenvalue vanishes exactly when
   // all points lie on one line through the centroid (a rotation about it moves nothing).

@@ -1,12 +1,12 @@
 // The README's library snippet: the whole pipeline on a file, through the installed package.
-#include <reuleaux/io/pipeline.hpp>
+#include <reuleaux/pipeline/pipeline.hpp>
 
 #include <cstdio>
 #include <string>
 
 int main(int argc, char** argv) {
   if (argc != 3) return 2;
-  const reuleaux::io::Result r = reuleaux::io::run_pipeline(argv[1], reuleaux::io::PipelineOptions{});
+  const reuleaux::pipeline::Result r = reuleaux::pipeline::run_pipeline(argv[1], reuleaux::pipeline::PipelineOptions{});
   if (!r.ok()) {
     std::fprintf(stderr, "%s\n", r.error.c_str());
     return 1;

@@ -291,3 +291,36 @@ def test_three_shards_into_one_postgresql_database_one_killed_and_resumed(tmp_pa
     bad = subprocess.run([BIN, "query", postgres, "--where", "true; delete from results"], capture_output=True, text=True)
     assert bad.returncode == 2
     assert int(psql(postgres, "select count(*) from results")) == len(files)
+
+
+def test_batch_and_store_commands_say_what_they_left_out_and_refuse_what_cannot_work(tmp_path):
+    """Issue #32, item 6: each of these was silent or misleading."""
+    folder = tmp_path / "parts"
+    folder.mkdir()
+    shutil.copy(PARTS / "box.off", folder / "box.off")
+    (folder / "notes.txt").write_text("a readme, not points\n")
+    (folder / "more.txt").write_text("1 2 3\n4 5 6\n")
+    # .txt files in a folder are left out, and counted.
+    r = subprocess.run([BIN, "batch", str(folder)], capture_output=True, text=True)
+    assert r.returncode == 0 and "2 .txt files in the folders left out" in r.stderr, r.stderr
+    assert len(r.stdout.splitlines()) == 1
+    # --resume with nothing to resume from, and --retry-failed without --resume, are usage errors.
+    r = subprocess.run([BIN, "batch", str(folder), "--resume"], capture_output=True, text=True)
+    assert r.returncode == 2 and "--resume needs --out" in r.stderr, r.stderr
+    r = subprocess.run([BIN, "batch", str(folder), "--retry-failed", "--out", str(tmp_path / "o.jsonl")], capture_output=True, text=True)
+    assert r.returncode == 2 and "--resume" in r.stderr, r.stderr
+    # --shard 1/0 names N, and suggests no array of -1.
+    r = subprocess.run([BIN, "batch", str(folder), "--shard", "1/0"], capture_output=True, text=True)
+    assert r.returncode == 2 and "number of shards" in r.stderr and "--array" not in r.stderr, r.stderr
+    # merge of a file that holds no result: an error, not "0 rows" and success.
+    junk = tmp_path / "junk.jsonl"
+    junk.write_text("not json\n{\"a\": 1}\n")
+    r = subprocess.run([BIN, "merge", str(tmp_path / "m.sqlite"), str(junk)], capture_output=True, text=True)
+    assert r.returncode == 1 and "no result object" in r.stderr, r.stderr
+    # query with a condition the database refuses: the error alone, no header before it.
+    db = tmp_path / "q.sqlite"
+    subprocess.run([BIN, "batch", str(folder), "--db", str(db), "--quiet"], check=True, capture_output=True)
+    r = subprocess.run([BIN, "query", str(db), "--where", "clas = 'planar'"], capture_output=True, text=True)
+    assert r.returncode == 2 and r.stdout == "", (r.stdout, r.stderr)
+    r = subprocess.run([BIN, "query", str(db), "--where", "class = 'none'"], capture_output=True, text=True)
+    assert r.returncode == 0 and r.stdout.startswith("file "), r.stdout

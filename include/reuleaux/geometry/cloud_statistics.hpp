@@ -55,11 +55,9 @@ int neighbours_for_noise(double position_noise, double area_per_point, double rm
 /// empty space is made of other stray points, as thick as it is wide; surface variation alone
 /// misses those whose few neighbours happen to lie nearly in a plane. Points whose normal or
 /// variation is not finite are dropped.
-SurfaceSamples weigh_estimated_normals(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals,
-                                       const Eigen::VectorXd& surface_variation, const Eigen::VectorXd& normal_variance,
-                                       const Eigen::VectorXd& fit_residual, int k,
-                                       const Eigen::VectorXd& areas, const Eigen::VectorXd& spacing,
-                                       const Eigen::Matrix3Xd& neighbour_mean);
+SurfaceSamples weigh_estimated_normals(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals, const Eigen::VectorXd& surface_variation,
+                                       const Eigen::VectorXd& normal_variance, const Eigen::VectorXd& fit_residual, int k,
+                                       const Eigen::VectorXd& areas, const Eigen::VectorXd& spacing, const Eigen::Matrix3Xd& neighbour_mean);
 
 /// Samples from given normals: `angle` is each normal's median angle to its neighbours' (orientation
 /// ignored) and `offset` the median offset of the neighbours from its tangent plane. Normals that

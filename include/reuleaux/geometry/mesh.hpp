@@ -45,8 +45,8 @@ std::size_t split_t_junctions(TriangleMesh& mesh, double relative_tolerance = 1e
 
 /// What repair_mesh did.
 struct MeshRepairs {
-  std::size_t degenerate_faces = 0;   ///< dropped: zero area, or a non-finite or absurd corner
-  std::size_t unused_vertices = 0;    ///< dropped with them
+  std::size_t degenerate_faces = 0;  ///< dropped: zero area, or a non-finite or absurd corner
+  std::size_t unused_vertices = 0;   ///< dropped with them
   std::size_t t_junctions_split = 0;
   std::size_t faces_flipped = 0;
 };

@@ -20,7 +20,8 @@ struct ClosureCertificate {
   Twist<double> escape;
 };
 
-ClosureCertificate certify_form_closure(const std::vector<Contact>& contacts, double torque_scale, const Eigen::Vector3d& origin = Eigen::Vector3d::Zero());
+ClosureCertificate certify_form_closure(const std::vector<Contact>& contacts, double torque_scale,
+                                        const Eigen::Vector3d& origin = Eigen::Vector3d::Zero());
 
 /// Ferrari–Canny ε of the columns of W (any number) from CGAL's d-dimensional triangulation: its
 /// infinite cells are the hull's facets. Independent of wrench_hull_facets and of the simplex

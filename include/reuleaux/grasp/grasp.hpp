@@ -103,9 +103,9 @@ struct Grasp {
   GraspQuality quality;
   double torque_scale = 1;
   Eigen::Vector3d torque_origin = Eigen::Vector3d::Zero();  ///< the point torques are taken about
-  double best_random_epsilon = 0;   ///< the best of the random sets
-  double searched_epsilon = 0;      ///< after the discrete local search (before any refinement)
-  std::string reason;               ///< when not found
+  double best_random_epsilon = 0;                           ///< the best of the random sets
+  double searched_epsilon = 0;                              ///< after the discrete local search (before any refinement)
+  std::string reason;                                       ///< when not found
 };
 
 /// `mask[f]` true for the listed faces (indices outside the mesh are ignored).

@@ -49,6 +49,7 @@ bool cross_smooth_edge(const TriangleMesh& mesh, const Eigen::Matrix3Xi& neighbo
 /// Refines `grasp` (from synthesise_grasp on the same mesh; its torque origin and scale are kept)
 /// subject to the exclusion zones and finger distance of `options`. Returns the grasp unchanged
 /// when it has no contacts or a contact's face is not a face of `mesh`.
-Grasp refine_grasp(const TriangleMesh& mesh, const Grasp& grasp, const GraspOptions& options = {}, int max_rounds = 40, RefineReport* report = nullptr);
+Grasp refine_grasp(const TriangleMesh& mesh, const Grasp& grasp, const GraspOptions& options = {}, int max_rounds = 40,
+                   RefineReport* report = nullptr);
 
 }  // namespace reuleaux

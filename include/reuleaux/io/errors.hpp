@@ -17,7 +17,7 @@ struct LoadError : std::runtime_error {
 /// element counts a header declares).
 struct LoadLimits {
   std::uintmax_t max_file_bytes = std::uintmax_t(4) << 30;  ///< 4 GiB
-  std::uint64_t max_elements = 200'000'000;                  ///< vertices, faces or points
+  std::uint64_t max_elements = 200'000'000;                 ///< vertices, faces or points
   /// Coordinates beyond ±this are not a part's (a corrupt number, or 1e308 written for "none"):
   /// their points and faces are dropped and counted, as non-finite ones are, before any sum, grid
   /// or single-precision k-d tree sees them (squared distances of 1e19 already overflow a float).

@@ -11,10 +11,10 @@
 namespace reuleaux::io {
 
 struct MeshFile {
-  TriangleMesh mesh;             ///< all meshes of the scene, node transforms applied, positions only
-  std::string format;            ///< lower-case extension, e.g. "stl"
-  std::size_t meshes = 0;        ///< meshes merged
-  std::size_t non_triangles = 0; ///< point and line primitives skipped
+  TriangleMesh mesh;                     ///< all meshes of the scene, node transforms applied, positions only
+  std::string format;                    ///< lower-case extension, e.g. "stl"
+  std::size_t meshes = 0;                ///< meshes merged
+  std::size_t non_triangles = 0;         ///< point and line primitives skipped
   std::optional<double> unit_in_metres;  ///< when the file states its unit
   /// The scene nodes that hold meshes, in the order met, and the node of every face: the parts of
   /// an assembly stored in one file (glTF, COLLADA, 3MF objects).

@@ -105,13 +105,13 @@ IkSeedTable make_seed_table(const Chain& chain, std::size_t count = 4096, unsign
 std::vector<std::size_t> nearest_seeds(const IkSeedTable& table, const SE3<double>& goal, std::size_t k);
 
 struct IkOptions {
-  double max_residual = 1e-5;    ///< success when |log(T_goal T⁻¹)| is below this (rad and length units mixed, as TRAC-IK)
-  int max_iterations = 100;      ///< per start
-  int restarts = 50;             ///< random starts within the limits after the seed fails
-  double timeout_ms = 5;         ///< wall-clock budget over all starts; ≤ 0 for none
-  double damping = 1e-4;         ///< Levenberg–Marquardt damping of the least-squares step
-  unsigned seed = 1;             ///< random restarts
-  double seed_weight = 0;        ///< ipopt: weight of ½|q − seed|² in the objective
+  double max_residual = 1e-5;  ///< success when |log(T_goal T⁻¹)| is below this (rad and length units mixed, as TRAC-IK)
+  int max_iterations = 100;    ///< per start
+  int restarts = 50;           ///< random starts within the limits after the seed fails
+  double timeout_ms = 5;       ///< wall-clock budget over all starts; ≤ 0 for none
+  double damping = 1e-4;       ///< Levenberg–Marquardt damping of the least-squares step
+  unsigned seed = 1;           ///< random restarts
+  double seed_weight = 0;      ///< ipopt: weight of ½|q − seed|² in the objective
   /// newton: after the seed fails, start from the `table_starts` table entries nearest the goal
   /// before the random restarts (none without a table). Not owned.
   const IkSeedTable* table = nullptr;

@@ -9,21 +9,39 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace reuleaux {
 
-template <class S> using Vector3 = Eigen::Matrix<S, 3, 1>;
-template <class S> using Matrix3 = Eigen::Matrix<S, 3, 3>;
-template <class S> using Vector6 = Eigen::Matrix<S, 6, 1>;
-template <class S> using Matrix6 = Eigen::Matrix<S, 6, 6>;
-template <class S> using Matrix4 = Eigen::Matrix<S, 4, 4>;
+template <class S>
+using Vector3 = Eigen::Matrix<S, 3, 1>;
+template <class S>
+using Matrix3 = Eigen::Matrix<S, 3, 3>;
+template <class S>
+using Vector6 = Eigen::Matrix<S, 6, 1>;
+template <class S>
+using Matrix6 = Eigen::Matrix<S, 6, 6>;
+template <class S>
+using Matrix4 = Eigen::Matrix<S, 4, 4>;
+
+/// Two unit vectors (e₁, e₂) completing the unit vector d to a right-handed orthonormal frame
+/// (e₁, e₂, d): e₁ = d × a / |d × a| with a the x axis, or the y axis when d is within 26° of x
+/// (|dₓ| ≥ 0.9 keeps |d × a| ≥ 0.43), and e₂ = d × e₁. Precondition: |d| = 1.
+template <class S>
+inline std::pair<Vector3<S>, Vector3<S>> perpendicular_basis(const Vector3<S>& d) {
+  using std::abs;
+  const Vector3<S> a = abs(d.x()) < S(0.9) ? Vector3<S>::UnitX() : Vector3<S>::UnitY();
+  const Vector3<S> e1 = d.cross(a).normalized();
+  return {e1, d.cross(e1)};
+}
 
 namespace detail {
 
 // Below this angle the trigonometric coefficients are evaluated by their Taylor series kept to
 // θ⁴: the truncation error is then O(θ⁶) ≈ ε^{3/2}, and above it the closed forms lose at
 // most O(ε/θ²) relative accuracy on terms that are themselves O(θ²), i.e. O(ε) absolute.
-template <class S> inline S small_angle() {
+template <class S>
+inline S small_angle() {
   using std::sqrt;
   return sqrt(sqrt(std::numeric_limits<S>::epsilon()));
 }
@@ -32,8 +50,9 @@ template <class S> inline S small_angle() {
 /// (every joint angle), the argument is reduced by π/2 in three parts (Cody and Waite 1980; the
 /// first two parts have 33 bits, so k times them is exact for |k| < 2²⁰) and both are Taylor
 /// polynomials on |r| ≤ π/4 to r¹⁵ and r¹⁶, whose next terms are below 6e-17: within 1.2e-16 of
-/// the library (tests/test_lie.cpp), in half its time, and without a branch on the quadrant.
-template <class S> inline void sin_cos(S x, S& s, S& c) {
+/// the library (tests/lie/test_lie.cpp), in half its time, and without a branch on the quadrant.
+template <class S>
+inline void sin_cos(S x, S& s, S& c) {
   using std::cos;
   using std::sin;
   s = sin(x), c = cos(x);
@@ -52,9 +71,13 @@ inline void sin_cos(double x, double& s, double& c) {
   const double r = ((x - kd * pio2_1) - kd * pio2_2) - kd * pio2_3;
   const double r2 = r * r;
   const double sin_r =
-      r + r * r2 * (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 + r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800 + r2 * (-1.0 / 1307674368000)))))));
+      r + r * r2 *
+              (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 + r2 * (-1.0 / 39916800 +
+                                                                                           r2 * (1.0 / 6227020800 + r2 * (-1.0 / 1307674368000)))))));
   const double cos_r =
-      1 + r2 * (-0.5 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 + r2 * (-1.0 / 3628800 + r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200 + r2 / 20922789888000)))))));
+      1 + r2 * (-0.5 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 +
+                                              r2 * (1.0 / 40320 + r2 * (-1.0 / 3628800 +
+                                                                        r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200 + r2 / 20922789888000)))))));
   // x = kπ/2 + r: quadrant k mod 4 swaps and negates (sin, cos) = (s_r, c_r), (c_r, −s_r), (−s_r, −c_r), (−c_r, s_r).
   const bool odd = k & 1;
   const double a = odd ? cos_r : sin_r, b = odd ? sin_r : cos_r;
@@ -64,15 +87,16 @@ inline void sin_cos(double x, double& s, double& c) {
 
 // The three coefficients of the SO(3)/SE(3) exponential:
 //   a = sin θ / θ,  b = (1 − cos θ) / θ²,  c = (θ − sin θ) / θ³.
-template <class S> struct ExpCoefficients {
+template <class S>
+struct ExpCoefficients {
   S a, b, c;
 };
 
-template <class S> inline ExpCoefficients<S> exp_coefficients(S theta) {
+template <class S>
+inline ExpCoefficients<S> exp_coefficients(S theta) {
   const S t2 = theta * theta;
   if (theta < small_angle<S>()) {
-    return {S(1) - t2 / S(6) + t2 * t2 / S(120), S(0.5) - t2 / S(24) + t2 * t2 / S(720),
-            S(1) / S(6) - t2 / S(120) + t2 * t2 / S(5040)};
+    return {S(1) - t2 / S(6) + t2 * t2 / S(120), S(0.5) - t2 / S(24) + t2 * t2 / S(720), S(1) / S(6) - t2 / S(120) + t2 * t2 / S(5040)};
   }
   S s, c;
   sin_cos(theta, s, c);
@@ -99,7 +123,8 @@ inline Vector3<typename Derived::Scalar> vee3(const Eigen::MatrixBase<Derived>& 
 }
 
 /// A rotation, stored as its orthonormal matrix. Acts on vectors by R x.
-template <class S> struct SO3 {
+template <class S>
+struct SO3 {
   Matrix3<S> R = Matrix3<S>::Identity();
 
   SO3() = default;
@@ -111,14 +136,18 @@ template <class S> struct SO3 {
   Vector3<S> operator*(const Vector3<S>& x) const { return R * x; }
   SO3 inverse() const { return SO3(R.transpose()); }
   const Matrix3<S>& matrix() const { return R; }
-  template <class T> SO3<T> cast() const { return SO3<T>(R.template cast<T>()); }
+  template <class T>
+  SO3<T> cast() const {
+    return SO3<T>(R.template cast<T>());
+  }
 };
 
 namespace detail {
 
 /// Rodrigues' R = I + a[ω] + b[ω]², written with [ω]² = ω ωᵀ − θ² I as
 /// (1 − bθ²) I + a[ω] + b ωωᵀ: no 3×3 product. Shared by the SO(3) and SE(3) exponentials.
-template <class S> inline Matrix3<S> rodrigues(const Vector3<S>& w, S theta_squared, S a, S b) {
+template <class S>
+inline Matrix3<S> rodrigues(const Vector3<S>& w, S theta_squared, S a, S b) {
   Matrix3<S> R = (b * w) * w.transpose();
   R.diagonal().array() += S(1) - b * theta_squared;
   R(0, 1) -= a * w(2), R(1, 0) += a * w(2);
@@ -130,7 +159,8 @@ template <class S> inline Matrix3<S> rodrigues(const Vector3<S>& w, S theta_squa
 }  // namespace detail
 
 /// exp: so(3) → SO(3), Rodrigues' formula.
-template <class S> inline SO3<S> exp(const Vector3<S>& w) {
+template <class S>
+inline SO3<S> exp(const Vector3<S>& w) {
   using std::sqrt;
   const S t2 = w.squaredNorm();
   const auto k = detail::exp_coefficients(sqrt(t2));
@@ -141,7 +171,8 @@ template <class S> inline SO3<S> exp(const Vector3<S>& w) {
 /// largest of the four candidate squares is taken as the pivot, so no square root of a small
 /// number decides the result. This keeps the axis accurate as θ → π, where acos of the trace
 /// loses half the digits.
-template <class S> inline Eigen::Matrix<S, 4, 1> quaternion(const SO3<S>& rot) {
+template <class S>
+inline Eigen::Matrix<S, 4, 1> quaternion(const SO3<S>& rot) {
   using std::sqrt;
   const Matrix3<S>& R = rot.R;
   const S tr = R.trace();
@@ -178,12 +209,14 @@ namespace detail {
 /// from the symmetric part ½(R + Rᵀ) − cos θ I = (1 − cos θ) a aᵀ at its largest diagonal, and
 /// θ = π − 2 atan(sin θ / (1 − cos θ)) keeps π's digits. Both branches match the quaternion
 /// route (Shepperd's pivot) to 1e-15 over θ ∈ [0, π] and take about 0.6 of its time.
-template <class S> struct RotationLog {
+template <class S>
+struct RotationLog {
   Vector3<S> omega;
   S v_coefficient;
 };
 
-template <class S> inline RotationLog<S> rotation_log(const Matrix3<S>& R) {
+template <class S>
+inline RotationLog<S> rotation_log(const Matrix3<S>& R) {
   using std::atan;
   using std::sqrt;
   const S c = S(0.5) * (R.trace() - S(1));
@@ -219,8 +252,8 @@ template <class S> inline RotationLog<S> rotation_log(const Matrix3<S>& R) {
   const S t2 = theta * theta;
   // The closed form cancels to 12ε/θ² relative: below θ = 0.1 the series (from x cot x =
   // 1 − x²/3 − x⁴/45 − 2x⁶/945 − …, x = θ/2), whose next term is 2e-8 θ⁸.
-  out.v_coefficient = t2 < S(0.01) ? S(1) / S(12) + t2 * (S(1) / S(720) + t2 * (S(1) / S(30240) + t2 / S(1209600)))
-                                   : (S(1) - S(0.5) * scale * (S(1) + c)) / t2;
+  out.v_coefficient =
+      t2 < S(0.01) ? S(1) / S(12) + t2 * (S(1) / S(720) + t2 * (S(1) / S(30240) + t2 / S(1209600))) : (S(1) - S(0.5) * scale * (S(1) + c)) / t2;
   return out;
 }
 
@@ -228,6 +261,9 @@ template <class S> inline RotationLog<S> rotation_log(const Matrix3<S>& R) {
 
 /// log: SO(3) → so(3), the rotation vector with angle in [0, π]. At exactly θ = π the sign of
 /// the axis is arbitrary (both are logarithms).
-template <class S> inline Vector3<S> log(const SO3<S>& rot) { return detail::rotation_log(rot.R).omega; }
+template <class S>
+inline Vector3<S> log(const SO3<S>& rot) {
+  return detail::rotation_log(rot.R).omega;
+}
 
 }  // namespace reuleaux

@@ -1,28 +1,14 @@
-// The grasp of a part, as `reuleaux grasp` and the Python package report it: synthesis (or the
-// rating of given contacts), continuous refinement, the exact form-closure certificate, and the
-// JSON object and text of the result.
+// The grasp of a part as `reuleaux grasp` and the Python package report it: the JSON object and
+// the text of pipeline::grasp_part's result.
 #pragma once
 
-#include <reuleaux/grasp/grasp.hpp>
-#include <reuleaux/io/pipeline.hpp>
+#include <reuleaux/pipeline/grasp_part.hpp>
 
 #include <nlohmann/json.hpp>
 
 #include <string>
-#include <vector>
 
 namespace reuleaux::report {
-
-struct GraspRequest {
-  int fingers = 7, candidates = 2000, random_sets = 1000;
-  unsigned seed = 1;
-  double min_distance = 0;
-  double torque_length = 0;  ///< 0: the part's RMS radius
-  std::vector<int> excluded_faces;
-  std::vector<Eigen::AlignedBox3d> excluded_boxes;  ///< no finger on faces whose centroid is inside
-  std::vector<Contact> contacts;  ///< rate these instead of synthesising (empty: synthesise)
-  bool refine = true;
-};
 
 struct GraspOutcome {
   bool found = false;
@@ -30,9 +16,7 @@ struct GraspOutcome {
   std::string text;     ///< as `reuleaux grasp` prints it
 };
 
-/// The grasp of an analysed part (r.ok(), precondition). Throws std::runtime_error for a part that
-/// cannot be grasped by synthesis (a cloud, an open mesh: the message says why and what to do)
-/// and std::invalid_argument for excluded faces the mesh does not have.
-GraspOutcome grasp_part(const io::Result& r, const GraspRequest& request);
+/// The grasp of an analysed part in words: `run` is pipeline::grasp_part(r, request).
+GraspOutcome grasp_report(const pipeline::Result& r, const pipeline::GraspRequest& request, const pipeline::GraspRun& run);
 
 }  // namespace reuleaux::report

@@ -4,7 +4,7 @@
 // from a file, offline, and fetch nothing.
 #pragma once
 
-#include <reuleaux/io/pipeline.hpp>
+#include <reuleaux/pipeline/pipeline.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -26,14 +26,14 @@ struct DisplayGeometry {
 /// The part's surface for display, at most `max_elements` faces (meshes: vertex clustering on a
 /// grid, whose cell doubles until the count fits, labels by the surviving faces) or points (clouds:
 /// every k-th). Patch labels come from `segmentation` when given.
-DisplayGeometry display_geometry(const io::Part& part, const Segmentation* segmentation, std::size_t max_elements = 500000);
+DisplayGeometry display_geometry(const pipeline::Part& part, const Segmentation* segmentation, std::size_t max_elements = 500000);
 
 /// The page of one part. `analysis` is the object `analyze --json` prints (reuleaux/analysis-1),
 /// `text` the readable report; `grasp` (optional) the object `grasp --json` prints. The scripts
 /// (three.js and the viewer, about 0.9 MB) are inlined, or, when `scripts` names a file (a path
 /// relative to the page, as written by viewer_scripts()), loaded from it: a batch's pages share one.
-std::string part_page(const nlohmann::json& analysis, const std::string& text, const DisplayGeometry& geometry,
-                      const nlohmann::json* grasp = nullptr, const std::string& scripts = "");
+std::string part_page(const nlohmann::json& analysis, const std::string& text, const DisplayGeometry& geometry, const nlohmann::json* grasp = nullptr,
+                      const std::string& scripts = "");
 
 /// three.js, its orbit controls and the viewer in one script, for part_page's `scripts`.
 std::string viewer_scripts();
@@ -50,8 +50,8 @@ std::string write_file(const std::string& path, const std::string& content);
 
 /// The page of a pipeline result, as `analyze --html` writes it (display geometry from the part,
 /// patches when they ran). Returns an error line, empty on success.
-std::string write_part_page(const std::string& path, const io::Result& r, const io::PipelineOptions& options,
-                            const nlohmann::json* grasp = nullptr, const std::string* text = nullptr, const std::string& scripts = "");
+std::string write_part_page(const std::string& path, const pipeline::Result& r, const nlohmann::json* grasp = nullptr,
+                            const std::string* text = nullptr, const std::string& scripts = "");
 
 /// The page name for `file` in a batch's index folder: its path with separators and unsafe
 /// characters as '_', plus ".html" (distinct files give distinct names).

@@ -2,9 +2,9 @@
 // readable text of `reuleaux analyze`, from a pipeline result.
 #pragma once
 
-#include <reuleaux/io/joints.hpp>
-#include <reuleaux/io/pipeline.hpp>
-#include <reuleaux/io/visibility.hpp>
+#include <reuleaux/assembly/joints.hpp>
+#include <reuleaux/pipeline/pipeline.hpp>
+#include <reuleaux/visibility/visibility.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -12,28 +12,29 @@
 
 namespace reuleaux::report {
 
-/// The result as one JSON object (schema reuleaux/analysis-1); `options` are those it ran with.
-nlohmann::json to_json(const io::Result& r, const io::PipelineOptions& options);
-std::string to_text(const io::Result& r);
+/// The result as one JSON object (schema reuleaux/analysis-1), with the options it ran with
+/// (r.options).
+nlohmann::json to_json(const pipeline::Result& r);
+std::string to_text(const pipeline::Result& r);
 
 /// Writes the patch id of every element of a segmented result: one id per line for a mesh (its
 /// faces in the order analysed), "x y z id" per line for a cloud (its points as analysed), after
 /// '#' comment lines that say which. Returns an error line, empty on success.
-std::string write_patch_labels(const std::string& path, const io::Result& r);
+std::string write_patch_labels(const std::string& path, const pipeline::Result& r);
 /// The joints between parts (schema reuleaux/joints-1): `parts` [{file, node}], `joints`
 /// [{parts: [parent, child], class (a lower pair or "rigid"), dof, the pair's parameters under the
 /// analysis names, twists, contact_area, range {min, max} (null ends unbounded; absent for
 /// multi-dof joints and open parts), margin}].
-nlohmann::json joints_json(const std::vector<io::Part>& parts, const std::vector<io::JointFound>& joints);
-std::string joints_text(const std::vector<io::Part>& parts, const std::vector<io::JointFound>& joints);
+nlohmann::json joints_json(const std::vector<pipeline::Part>& parts, const std::vector<assembly::JointFound>& joints);
+std::string joints_text(const std::vector<pipeline::Part>& parts, const std::vector<assembly::JointFound>& joints);
 
 /// What views of a part show (schema reuleaux/visibility-1): `views` [{`eye`, `target`, `fov_deg`,
 /// `visible_area`, `visible_area_fraction`, the analysis fields of reuleaux/analysis-1 for the visible
 /// surface (`spectrum`, `symmetry`, `invisible_motions`, `weak_motions`, `check`, …), and `registration`
 /// {`verdict`, `threshold`, `degenerate_motions`}}], `combined` (the same fields, with `eyes`), and
 /// `plan` {`eyes`, `smallest`, `all_candidates`, `whole_surface`, `unrevealable`, `combined`} when asked.
-nlohmann::json visibility_json(const io::Part& part, const io::VisibilityReport& v, const io::VisibilityRequest& request);
-std::string visibility_text(const io::Part& part, const io::VisibilityReport& v, const io::VisibilityRequest& request);
+nlohmann::json visibility_json(const pipeline::Part& part, const visibility::VisibilityReport& v, const visibility::VisibilityRequest& request);
+std::string visibility_text(const pipeline::Part& part, const visibility::VisibilityReport& v, const visibility::VisibilityRequest& request);
 
 /// `folder`/<file name>.labels.txt.
 std::string labels_path(const std::string& folder, const std::string& file);

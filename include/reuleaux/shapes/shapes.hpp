@@ -6,7 +6,7 @@
 #include <reuleaux/lie/se3.hpp>
 #include <reuleaux/geometry/surface.hpp>
 #include <reuleaux/symmetry/classify.hpp>
-#include <reuleaux/symmetry/patches.hpp>
+#include <reuleaux/segmentation.hpp>
 
 #include <random>
 #include <string>
@@ -18,7 +18,7 @@ namespace reuleaux::shapes {
 struct Truth {
   LowerPair pair = LowerPair::none;
   Eigen::Vector3d axis_point = Eigen::Vector3d::Zero(), axis_direction = Eigen::Vector3d::UnitZ();
-  double pitch = 0;  ///< helical: per full turn, signed
+  double pitch = 0;                                      ///< helical: per full turn, signed
   Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();  ///< prismatic
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
   double radius = 0;
@@ -58,8 +58,7 @@ Shape place(const Shape& s, const SE3<double>& g, double scale);
 /// `count` points drawn uniformly by area with their exact (interpolated) normals and equal
 /// area weights; `position_noise` (input units, per coordinate, Gaussian) is added to the points.
 /// `faces`, when given, receives the face each point was drawn on.
-SurfaceSamples sample(const Shape& s, std::size_t count, double position_noise, std::mt19937_64& rng,
-                      std::vector<Eigen::Index>* faces = nullptr);
+SurfaceSamples sample(const Shape& s, std::size_t count, double position_noise, std::mt19937_64& rng, std::vector<Eigen::Index>* faces = nullptr);
 
 /// The truth of a shape with respect to a classified Symmetry: angle between axes (deg, for
 /// revolute/helical/cylindrical/prismatic/planar), offset of the axis, centre or plane relative to
@@ -76,7 +75,7 @@ Errors compare(const Truth& truth, const Symmetry& found);
 struct PatchTruth {
   std::string name;  ///< e.g. "shank", "upper flank"
   SurfaceType surface = SurfaceType::free;
-  Truth truth;       ///< its own lower pair and parameters; size = the part's diagonal
+  Truth truth;                              ///< its own lower pair and parameters; size = the part's diagonal
   double half_angle = 0, minor_radius = 0;  ///< cone, torus
 };
 
@@ -88,7 +87,7 @@ struct Composite {
   TriangleMesh mesh;
   std::vector<int> face_piece;  ///< index into `pieces` of every face
   std::vector<PatchTruth> pieces;
-  double size = 0;              ///< bounding-box diagonal
+  double size = 0;  ///< bounding-box diagonal
 };
 
 /// stepped_shaft (with a chamfer), hex_bolt (a V-thread of pitch 0.2 below a hex head), nut (an

@@ -38,8 +38,8 @@ struct Row {
   double radius = std::numeric_limits<double>::quiet_NaN();
   int grippable = -1;  ///< 1, 0, or -1 when not decided
   std::string error;
-  std::string json;    ///< the result object, one line of JSON
-  std::string schema;  ///< the object's own schema field
+  std::string json;         ///< the result object, one line of JSON
+  std::string schema;       ///< the object's own schema field
   std::string analysed_at;  ///< ISO 8601 UTC, when the row was written
   std::string host;         ///< the machine that wrote it
 
@@ -77,8 +77,8 @@ class Store {
   enum class Order { file, best_first };
   /// The backend's one query: rows where `where` holds, with $1, $2, … bound to `params` (text),
   /// in the given order, at most `limit` of them (0: all).
-  virtual void rows(const std::string& where, const std::vector<std::string>& params, bool with_json, Order order,
-                    std::size_t limit, const std::function<void(Row&&)>& row) = 0;
+  virtual void rows(const std::string& where, const std::vector<std::string>& params, bool with_json, Order order, std::size_t limit,
+                    const std::function<void(Row&&)>& row) = 0;
 };
 
 /// Opens a store: `postgresql://…` or `postgres://…` (a libpq connection URI) is a PostgreSQL

@@ -79,9 +79,9 @@ struct Symmetry {
 
 /// A motion ranked by how weakly the surface resists it.
 struct WeakMotion {
-  Twist<double> twist;     ///< input coordinates, unit as in Symmetry::twists
-  double rms_angle = 0;    ///< observed sqrt(λ), rad
-  double corrected = 0;    ///< noise-corrected sqrt(λ), rad
+  Twist<double> twist;   ///< input coordinates, unit as in Symmetry::twists
+  double rms_angle = 0;  ///< observed sqrt(λ), rad
+  double corrected = 0;  ///< noise-corrected sqrt(λ), rad
 };
 
 /// The outcome of the decision on one surface.
@@ -89,9 +89,9 @@ struct Classification {
   Symmetry symmetry;
   Spectrum spectrum;
   Vector6<double> corrected_rms_angle = Vector6<double>::Zero();  ///< ascending, noise-corrected sqrt(λ)
-  double noise_rms_angle = 0;  ///< the σ that was subtracted, rad
-  double tolerance = 0;        ///< the tolerance used: sqrt(τ² + u σ²), rad
-  std::vector<WeakMotion> weak_motions;  ///< the six eigen-motions, weakest first
+  double noise_rms_angle = 0;                                     ///< the σ that was subtracted, rad
+  double tolerance = 0;                                           ///< the tolerance used: sqrt(τ² + u σ²), rad
+  std::vector<WeakMotion> weak_motions;                           ///< the six eigen-motions, weakest first
 };
 
 /// The whole decision: spectrum, rank with tolerance and margin, the subalgebra's structure, and

@@ -2,25 +2,19 @@
 // check, and what users are told (grippable, invisible motions, weak motions).
 #pragma once
 
+#include <reuleaux/geometry/surface_distance.hpp>
 #include <reuleaux/symmetry/classify.hpp>
 
-#include <functional>
 #include <string>
 #include <vector>
 
 namespace reuleaux {
 
-/// Distance from each query point to the surface (input units). Implementations: an AABB tree
-/// over a mesh's faces (CGAL adapter), point-to-plane distance to the nearest sample (k-d tree
-/// adapter), or an analytic surface in tests. NaN means the query landed outside the sampled support
-/// (beside an open scan's edge), where the surface is unknown: the check does not count it.
-using SurfaceDistance = std::function<Eigen::VectorXd(const Eigen::Matrix3Xd& queries)>;
-
 /// The result of moving the surface by e^{θS} along one claimed symmetry twist.
 struct MotionCheck {
-  Twist<double> twist;            ///< input coordinates
-  std::vector<double> steps;      ///< θ judged (rad, or input units for translations)
-  double distance = 0;            ///< worst over θ of the 90th-percentile distance back to the surface / scale
+  Twist<double> twist;        ///< input coordinates
+  std::vector<double> steps;  ///< θ judged (rad, or input units for translations)
+  double distance = 0;        ///< worst over θ of the 90th-percentile distance back to the surface / scale
   /// Smallest share, over the steps judged, of the moved samples that landed inside the support (1 for
   /// a closed surface). A step where fewer than a quarter do is not judged; with no step judged at any
   /// size (steps empty, inside 0) the motion passes unrefuted.
@@ -58,7 +52,7 @@ struct Analysis {
   Classification classification;
   std::vector<MotionCheck> checks;  ///< one per symmetry twist, when the check ran
   bool checked = false;
-  std::string demoted_from;         ///< the class claimed before a failed check demoted it, if any
+  std::string demoted_from;  ///< the class claimed before a failed check demoted it, if any
 
   const Symmetry& symmetry() const { return classification.symmetry; }
   /// First-order grippability by frictionless fingers: no symmetry. (For a closed surface this
@@ -74,19 +68,6 @@ struct Analysis {
 /// (input coordinates) and measuring the distance back with `distance`. A claim whose check fails
 /// is demoted: a cylinder whose slide fails but whose rotation holds becomes revolute, anything
 /// else becomes none, and `demoted_from` says what was claimed.
-Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, const SurfaceDistance& distance,
-                 const AnalysisOptions& options = {});
-
-/// Plain-language description of a twist in input coordinates, e.g. "rotation about the axis
-/// through (1, 2, 3) along (0, 0, 1)". The axis point named is the one nearest `near` (the
-/// part's centroid in reports, so that it matches the reported axis), the origin by default.
-std::string describe(const Twist<double>& s, int precision = 4, const Eigen::Vector3d& near = Eigen::Vector3d::Zero());
-
-/// "(x, y, z)" with `precision` significant digits (and no "-0"): the one vector format of every
-/// message and report.
-std::string format_vector(const Eigen::Vector3d& v, int precision = 6);
-
-/// "rotation", "translation" or "screw".
-const char* motion_kind(const Twist<double>& s);
+Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, const SurfaceDistance& distance, const AnalysisOptions& options = {});
 
 }  // namespace reuleaux

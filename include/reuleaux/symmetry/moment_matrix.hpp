@@ -34,18 +34,18 @@ struct Frame {
 /// Everything the engine needs to know about a surface, in normalised coordinates, per unit area.
 struct MomentMatrix {
   Frame frame;
-  Matrix6<double> C = Matrix6<double>::Zero();  ///< ∫ w wᵀ / A
-  Matrix6<double> D = Matrix6<double>::Zero();  ///< ∫ Jᵀ J / A
+  Matrix6<double> C = Matrix6<double>::Zero();       ///< ∫ w wᵀ / A
+  Matrix6<double> D = Matrix6<double>::Zero();       ///< ∫ Jᵀ J / A
   Eigen::Vector3d first = Eigen::Vector3d::Zero();   ///< ∫ y / A (0: the frame is centred)
   Eigen::Matrix3d second = Eigen::Matrix3d::Zero();  ///< ∫ y yᵀ / A (trace 1)
-  double normal_variance = 0;  ///< area-weighted mean normal variance σ̄², rad² (0 when unknown)
+  double normal_variance = 0;                        ///< area-weighted mean normal variance σ̄², rad² (0 when unknown)
   /// ∫ σ² Jᵀ J / A, σ² each sample's normal variance: what the normals' noise adds to C
   /// (docs/maths.md §3). It is σ̄² D when every sample has the same variance; it differs where the
   /// noise is uneven (the rim of a scan, the tip of a wedge), and a motion that moves the noisy
   /// samples most is then corrected by their noise, not by the mean. Zero when unknown.
   Matrix6<double> noise = Matrix6<double>::Zero();
   double position_variance = 0;  ///< variance of the points' position noise, normalised units² (0 when unknown)
-  std::size_t samples = 0;     ///< samples that contributed (for meshes, quadrature points)
+  std::size_t samples = 0;       ///< samples that contributed (for meshes, quadrature points)
 
   /// λ(s) = sᵀCs / sᵀDs of a twist in normalised coordinates.
   double rayleigh(const Vector6<double>& s) const { return s.dot(C * s) / s.dot(D * s); }
@@ -62,7 +62,7 @@ struct MomentSums {
   Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
   Eigen::Vector3d first = Eigen::Vector3d::Zero();
   double area = 0;
-  double variance = 0;  ///< Σ a σ², rad²
+  double variance = 0;                                        ///< Σ a σ², rad²
   Eigen::Vector3d variance_first = Eigen::Vector3d::Zero();   ///< Σ a σ² y
   Eigen::Matrix3d variance_second = Eigen::Matrix3d::Zero();  ///< Σ a σ² y yᵀ
   std::size_t samples = 0;
@@ -96,9 +96,9 @@ class MomentAccumulator {
   /// The sums so far (the accumulator can go on adding).
   MomentSums sums() const;
 
-  static constexpr int kLanes = 8;             // the kernels' lanes (moment_matrix.cpp)
+  static constexpr int kLanes = 8;              // the kernels' lanes (moment_matrix.cpp)
   static constexpr int kSums = 21 + 6 + 3 + 1;  // C's upper triangle, Σ y yᵀ, Σ y, Σ a
-  static constexpr Eigen::Index kBlock = 256;    // samples per block of the block kernel
+  static constexpr Eigen::Index kBlock = 256;   // samples per block of the block kernel
 
   /// The point the sums are taken about.
   const Eigen::Vector3d& origin() const { return origin_; }

@@ -10,8 +10,8 @@ namespace reuleaux {
 
 /// The generalised eigen-decomposition C x = λ D x: how strongly each motion is resisted.
 struct Spectrum {
-  Vector6<double> lambda = Vector6<double>::Zero();         ///< ascending, in [0, 1]
-  Matrix6<double> twists = Matrix6<double>::Identity();     ///< columns, D-orthonormal, normalised frame
+  Vector6<double> lambda = Vector6<double>::Zero();      ///< ascending, in [0, 1]
+  Matrix6<double> twists = Matrix6<double>::Identity();  ///< columns, D-orthonormal, normalised frame
   /// sqrt(λ): the RMS sine of the angle between each motion's velocity and the tangent planes.
   Vector6<double> rms_angle() const { return lambda.cwiseMax(0).cwiseSqrt(); }
 };

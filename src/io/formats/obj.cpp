@@ -16,7 +16,7 @@ RawGeometry read_obj(std::string_view b, const LoadLimits& limits) {
       for (double& c : x)
         if (!scan::parse(t.token_on_line(), c)) throw FormatError("line " + std::to_string(line) + ": a vertex needs three numbers");
       if (out.vertices() >= limits.max_elements)
-        throw FormatError("more than " + std::to_string(limits.max_elements) + " vertices (see --max-elements)");
+        throw FormatError("more than " + std::to_string(limits.max_elements) + " vertices (option max_elements)");
       out.vertex(x[0], x[1], x[2]);
     } else if (key == "f") {
       face.clear();
@@ -31,7 +31,7 @@ RawGeometry read_obj(std::string_view b, const LoadLimits& limits) {
         face.push_back(i > 0 ? i - 1 : std::int64_t(out.vertices()) + i);
       }
       if (out.tri.size() / 3 + face.size() > limits.max_elements)
-        throw FormatError("more than " + std::to_string(limits.max_elements) + " faces (see --max-elements)");
+        throw FormatError("more than " + std::to_string(limits.max_elements) + " faces (option max_elements)");
       out.polygon(face.data(), face.size(), "line " + std::to_string(line));
     }
     t.rest_of_line();

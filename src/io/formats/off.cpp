@@ -52,11 +52,10 @@ RawGeometry read_off(std::string_view b, const LoadLimits& limits) {
   std::vector<std::int64_t> counts;
   if (!numbers(rest, counts)) throw FormatError(t.where() + ": unexpected text after 'OFF'");
   if (counts.empty() && !numbers(content_line(t), counts)) throw FormatError(t.where() + ": the counts are not numbers");
-  if (counts.size() < 2 || counts[0] < 0 || counts[1] < 0)
-    throw FormatError(t.where() + ": expected the vertex, face and edge counts");
+  if (counts.size() < 2 || counts[0] < 0 || counts[1] < 0) throw FormatError(t.where() + ": expected the vertex, face and edge counts");
   const std::uint64_t nv = std::uint64_t(counts[0]), nf = std::uint64_t(counts[1]);
   const std::uint64_t left = b.size() - t.pos;
-  scan::check_count(nv, 6, left, "vertices", limits);  // "0 0 0\n"
+  scan::check_count(nv, 6, left, "vertices", limits);                        // "0 0 0\n"
   scan::check_count(nf, 8, left - std::min(left, 6 * nv), "faces", limits);  // "3 0 1 2\n"
 
   scan::Builder out;

@@ -84,14 +84,22 @@ RawGeometry read_pcd(std::string_view b, const LoadLimits& limits) {
   while (data.empty()) {
     if (t.at_end()) throw FormatError("the PCD header has no DATA line");
     const std::string_view key = t.token_on_line();
-    if (key == "FIELDS" || key == "COLUMNS") list([&](std::string_view n) { fields.push_back({std::string(n)}); });
-    else if (key == "SIZE") list([&](std::string_view s) { sizes.push_back(std::size_t(whole(s, "SIZE"))); });
-    else if (key == "TYPE") list([&](std::string_view s) { types += s.size() == 1 ? s[0] : '?'; });
-    else if (key == "COUNT") list([&](std::string_view s) { counts.push_back(std::size_t(whole(s, "COUNT"))); });
-    else if (key == "WIDTH") width = whole(t.token_on_line(), "WIDTH");
-    else if (key == "HEIGHT") height = whole(t.token_on_line(), "HEIGHT");
-    else if (key == "POINTS") points = whole(t.token_on_line(), "POINTS");
-    else if (key == "DATA") data = std::string(t.token_on_line());
+    if (key == "FIELDS" || key == "COLUMNS")
+      list([&](std::string_view n) { fields.push_back({std::string(n)}); });
+    else if (key == "SIZE")
+      list([&](std::string_view s) { sizes.push_back(std::size_t(whole(s, "SIZE"))); });
+    else if (key == "TYPE")
+      list([&](std::string_view s) { types += s.size() == 1 ? s[0] : '?'; });
+    else if (key == "COUNT")
+      list([&](std::string_view s) { counts.push_back(std::size_t(whole(s, "COUNT"))); });
+    else if (key == "WIDTH")
+      width = whole(t.token_on_line(), "WIDTH");
+    else if (key == "HEIGHT")
+      height = whole(t.token_on_line(), "HEIGHT");
+    else if (key == "POINTS")
+      points = whole(t.token_on_line(), "POINTS");
+    else if (key == "DATA")
+      data = std::string(t.token_on_line());
     else if (!key.empty() && key != "VERSION" && key != "VIEWPOINT" && key[0] != '#')
       throw FormatError(t.where() + ": unexpected '" + printable(key) + "' in the PCD header");
     t.rest_of_line();
@@ -116,8 +124,8 @@ RawGeometry read_pcd(std::string_view b, const LoadLimits& limits) {
   if (width < 0) throw FormatError("the PCD header has no WIDTH");
   if (height == 0) throw FormatError("HEIGHT is 0 (an unorganised cloud has HEIGHT 1)");
   if (width > 0 && std::uint64_t(height) > limits.max_elements / std::uint64_t(width))
-    throw FormatError("the header declares " + std::to_string(width) + " × " + std::to_string(height) +
-                      " points, over the limit of " + std::to_string(limits.max_elements) + " (see --max-elements)");
+    throw FormatError("the header declares " + std::to_string(width) + " × " + std::to_string(height) + " points, over the limit of " +
+                      std::to_string(limits.max_elements) + " (option max_elements)");
   const std::uint64_t n = std::uint64_t(width) * std::uint64_t(height);
   if (points >= 0 && std::uint64_t(points) != n) throw FormatError("POINTS differs from WIDTH × HEIGHT");
   auto find = [&](const char* name) -> const Field* {
@@ -154,7 +162,8 @@ RawGeometry read_pcd(std::string_view b, const LoadLimits& limits) {
         --i;
         continue;
       }
-      if (row.size() != columns) throw FormatError(t.where() + ": " + std::to_string(row.size()) + " values where the fields make " + std::to_string(columns));
+      if (row.size() != columns)
+        throw FormatError(t.where() + ": " + std::to_string(row.size()) + " values where the fields make " + std::to_string(columns));
       g.vertices.col(Eigen::Index(i)) << row[x->column], row[y->column], row[z->column];
       if (has_normals) g.normals.col(Eigen::Index(i)) << row[nx->column], row[ny->column], row[nz->column];
       if (label) g.labels(Eigen::Index(i)) = row[label->column];
@@ -168,14 +177,18 @@ RawGeometry read_pcd(std::string_view b, const LoadLimits& limits) {
     for (std::uint64_t i = 0; i < n; ++i) {
       const char* r = b.data() + body + i * record;
       g.vertices.col(Eigen::Index(i)) << field_value(*x, r + x->offset), field_value(*y, r + y->offset), field_value(*z, r + z->offset);
-      if (has_normals) g.normals.col(Eigen::Index(i)) << field_value(*nx, r + nx->offset), field_value(*ny, r + ny->offset), field_value(*nz, r + nz->offset);
+      if (has_normals)
+        g.normals.col(Eigen::Index(i)) << field_value(*nx, r + nx->offset), field_value(*ny, r + ny->offset), field_value(*nz, r + nz->offset);
       if (label) g.labels(Eigen::Index(i)) = field_value(*label, r + label->offset);
     }
   } else if (data == "binary_compressed") {
     if (left < 8) throw FormatError("truncated compressed PCD: no size words");
     const auto packed = scan::load<std::uint32_t>(b.data() + body, false), unpacked = scan::load<std::uint32_t>(b.data() + body + 8 - 4, false);
-    if (packed > left - 8) throw FormatError("truncated compressed PCD: " + std::to_string(packed) + " compressed bytes declared, " + std::to_string(left - 8) + " present");
-    if (std::uint64_t(unpacked) != n * record) throw FormatError("corrupt compressed PCD: its uncompressed size does not match the fields and point count");
+    if (packed > left - 8)
+      throw FormatError("truncated compressed PCD: " + std::to_string(packed) + " compressed bytes declared, " + std::to_string(left - 8) +
+                        " present");
+    if (std::uint64_t(unpacked) != n * record)
+      throw FormatError("corrupt compressed PCD: its uncompressed size does not match the fields and point count");
     // LZF turns 3 bytes into at most 264: a larger declared size is corrupt, and would allocate.
     if (unpacked > 88ull * packed + 64) throw FormatError("corrupt compressed PCD: an uncompressed size no LZF block of this length can give");
     const std::string raw = lzf_decompress(b.substr(body + 8, packed), unpacked);

@@ -22,9 +22,13 @@ std::optional<Scalar> scalar_type(std::string_view t) {
 }
 std::size_t size_of(Scalar s) {
   switch (s) {
-    case Scalar::i8: case Scalar::u8: return 1;
-    case Scalar::i16: case Scalar::u16: return 2;
-    case Scalar::i32: case Scalar::u32: case Scalar::f32: return 4;
+    case Scalar::i8:
+    case Scalar::u8: return 1;
+    case Scalar::i16:
+    case Scalar::u16: return 2;
+    case Scalar::i32:
+    case Scalar::u32:
+    case Scalar::f32: return 4;
     case Scalar::f64: return 8;
   }
   return 1;
@@ -92,10 +96,14 @@ Header read_header(std::string_view b) {
     }
     if (key == "format") {
       const std::string_view enc = t.token_on_line(), version = t.token_on_line();
-      if (enc == "ascii") h.encoding = Encoding::ascii;
-      else if (enc == "binary_little_endian") h.encoding = Encoding::little;
-      else if (enc == "binary_big_endian") h.encoding = Encoding::big;
-      else throw FormatError(t.where() + ": unknown PLY format '" + printable(enc) + "'");
+      if (enc == "ascii")
+        h.encoding = Encoding::ascii;
+      else if (enc == "binary_little_endian")
+        h.encoding = Encoding::little;
+      else if (enc == "binary_big_endian")
+        h.encoding = Encoding::big;
+      else
+        throw FormatError(t.where() + ": unknown PLY format '" + printable(enc) + "'");
       if (version != "1.0" && version != "1") throw FormatError(t.where() + ": unsupported PLY version '" + printable(version) + "'");
       have_format = true;
     } else if (key == "element") {
@@ -196,8 +204,7 @@ RawGeometry read_ply(std::string_view b, const LoadLimits& limits) {
     if (is_face) {
       if (!seen_vertex) throw FormatError("the face element comes before the vertex element");
       ilist = e.find({"vertex_indices", "vertex_index"});
-      if (ilist < 0 || !e.properties[std::size_t(ilist)].list_count)
-        throw FormatError("the face element has no 'vertex_indices' list");
+      if (ilist < 0 || !e.properties[std::size_t(ilist)].list_count) throw FormatError("the face element has no 'vertex_indices' list");
     }
     double v[6] = {0, 0, 0, 0, 0, 0};
     for (std::uint64_t r = 0; r < e.count; ++r) {
@@ -221,12 +228,18 @@ RawGeometry read_ply(std::string_view b, const LoadLimits& limits) {
         } else {
           const double x = body.scalar(prop.type, false);
           const int ip = int(p);
-          if (ip == ix) v[0] = x;
-          else if (ip == iy) v[1] = x;
-          else if (ip == iz) v[2] = x;
-          else if (ip == inx) v[3] = x;
-          else if (ip == iny) v[4] = x;
-          else if (ip == inz) v[5] = x;
+          if (ip == ix)
+            v[0] = x;
+          else if (ip == iy)
+            v[1] = x;
+          else if (ip == iz)
+            v[2] = x;
+          else if (ip == inx)
+            v[3] = x;
+          else if (ip == iny)
+            v[4] = x;
+          else if (ip == inz)
+            v[5] = x;
         }
       }
       if (is_vertex) {

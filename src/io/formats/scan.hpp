@@ -75,14 +75,13 @@ inline bool parse(std::string_view t, std::int64_t& x) {
 
 /// A declared count of elements, each taking at least `min_bytes` of the `available` bytes,
 /// refused before anything is allocated for it.
-inline void check_count(std::uint64_t n, std::uint64_t min_bytes, std::uint64_t available, const std::string& what,
-                        const LoadLimits& limits) {
+inline void check_count(std::uint64_t n, std::uint64_t min_bytes, std::uint64_t available, const std::string& what, const LoadLimits& limits) {
   if (n > limits.max_elements)
-    throw FormatError("the header declares " + std::to_string(n) + " " + what + ", over the limit of " +
-                      std::to_string(limits.max_elements) + " (see --max-elements)");
+    throw FormatError("the header declares " + std::to_string(n) + " " + what + ", over the limit of " + std::to_string(limits.max_elements) +
+                      " (option max_elements)");
   if (min_bytes > 0 && n > available / min_bytes)
-    throw FormatError("truncated or corrupt: the header declares " + std::to_string(n) + " " + what +
-                      ", more than the " + std::to_string(available) + " bytes left can hold");
+    throw FormatError("truncated or corrupt: the header declares " + std::to_string(n) + " " + what + ", more than the " + std::to_string(available) +
+                      " bytes left can hold");
 }
 
 /// Collects vertices and triangles; polygons become fans, out-of-range indices are an error.
@@ -99,8 +98,8 @@ struct Builder {
     const auto nv = std::int64_t(vertices());
     for (std::size_t i = 0; i < n; ++i)
       if (corners[i] < 0 || corners[i] >= nv)
-        throw FormatError(where + ": vertex index " + std::to_string(corners[i]) + " out of range (the file has " +
-                          std::to_string(nv) + " vertices)");
+        throw FormatError(where + ": vertex index " + std::to_string(corners[i]) + " out of range (the file has " + std::to_string(nv) +
+                          " vertices)");
     if (n < 3) {
       ++faces_skipped;
       return;
@@ -111,8 +110,7 @@ struct Builder {
   RawGeometry finish() {
     RawGeometry g;
     g.vertices = Eigen::Map<const Eigen::Matrix3Xd>(xyz.data(), 3, Eigen::Index(xyz.size() / 3));
-    if (!nxyz.empty() && nxyz.size() == xyz.size())
-      g.normals = Eigen::Map<const Eigen::Matrix3Xd>(nxyz.data(), 3, Eigen::Index(nxyz.size() / 3));
+    if (!nxyz.empty() && nxyz.size() == xyz.size()) g.normals = Eigen::Map<const Eigen::Matrix3Xd>(nxyz.data(), 3, Eigen::Index(nxyz.size() / 3));
     g.faces = Eigen::Map<const Eigen::Matrix3Xi>(tri.data(), 3, Eigen::Index(tri.size() / 3));
     g.polygons_split = polygons_split;
     g.faces_skipped = faces_skipped;

@@ -15,8 +15,8 @@ RawGeometry read_binary(std::string_view b, const LoadLimits& limits) {
   const auto n = scan::load<std::uint32_t>(b.data() + 80, false);
   scan::check_count(n, 0, 0, "triangles", limits);
   if (b.size() < 84 + 50 * std::uint64_t(n))
-    throw FormatError("truncated binary STL: the header declares " + std::to_string(n) + " triangles (" +
-                      std::to_string(84 + 50 * std::uint64_t(n)) + " bytes) but the file has " + std::to_string(b.size()));
+    throw FormatError("truncated binary STL: the header declares " + std::to_string(n) + " triangles (" + std::to_string(84 + 50 * std::uint64_t(n)) +
+                      " bytes) but the file has " + std::to_string(b.size()));
   RawGeometry g;
   g.vertices.resize(3, Eigen::Index(3) * n);
   g.faces.resize(3, Eigen::Index(n));
@@ -45,7 +45,7 @@ RawGeometry read_ascii(std::string_view b, const LoadLimits& limits) {
       for (double& v : x)
         if (!scan::parse(t.token_on_line(), v)) throw FormatError(t.where() + ": a vertex needs three numbers");
       if (out.vertices() >= limits.max_elements)
-        throw FormatError("more than " + std::to_string(limits.max_elements) + " vertices (see --max-elements)");
+        throw FormatError("more than " + std::to_string(limits.max_elements) + " vertices (option max_elements)");
       loop.push_back(std::int64_t(out.vertices()));
       out.vertex(x[0], x[1], x[2]);
     } else if (key == "outer") {
@@ -73,8 +73,7 @@ RawGeometry read_ascii(std::string_view b, const LoadLimits& limits) {
 RawGeometry read_stl(std::string_view b, const LoadLimits& limits) {
   if (starts_with_solid(b)) {
     // Binary despite "solid" when the size is exactly what the count at byte 80 says.
-    if (b.size() >= 84 && b.size() == 84 + 50 * std::uint64_t(scan::load<std::uint32_t>(b.data() + 80, false)))
-      return read_binary(b, limits);
+    if (b.size() >= 84 && b.size() == 84 + 50 * std::uint64_t(scan::load<std::uint32_t>(b.data() + 80, false))) return read_binary(b, limits);
     return read_ascii(b, limits);
   }
   return read_binary(b, limits);

@@ -25,7 +25,7 @@ RawGeometry read_text_points(std::string_view b, const LoadLimits& limits) {
     if (columns == 0) columns = k;
     if (k != columns)
       throw FormatError("line " + std::to_string(line) + ": " + std::to_string(k) + " numbers where earlier lines had " + std::to_string(columns));
-    if (out.vertices() >= limits.max_elements) throw FormatError("more points than the limit (see --max-elements)");
+    if (out.vertices() >= limits.max_elements) throw FormatError("more points than the limit (option max_elements)");
     out.vertex(row[0], row[1], row[2]);
     if (k == 6) out.normal(row[3], row[4], row[5]);
   }

@@ -1,0 +1,396 @@
+// Evaluation of the segmentation (issue #15) on composite parts with ground-truth pieces, as
+// meshes and as noisy clouds, side by side with CGAL's Shape Detection (Efficient RANSAC and
+// region growing) on the same clouds.
+//
+//   reuleaux_evaluate_patches [--trials N] [--seed S] [--noise F] [--points N] [--no-peers] [--json OUT]
+//
+// Scores, per part: area-weighted recall (the share of the area of pieces above 3 % that lies in
+// the patch covering most of its piece, when that patch has the piece's class), spurious patches
+// (found patches above 0.5 % of the area that cover no piece's majority), and for recalled pieces
+// the axis angle, offset, pitch and radius errors against the truth.
+#include "../peers/peers.hpp"
+
+#include <reuleaux/geometry/mesh.hpp>
+#include <reuleaux/io/formats.hpp>
+#include <reuleaux/pipeline/part.hpp>
+#include <reuleaux/io/write.hpp>
+#include <reuleaux/shapes/shapes.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <random>
+#include <unistd.h>
+
+using namespace reuleaux;
+namespace fs = std::filesystem;
+
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+SE3<double> random_motion(std::mt19937_64& rng) {
+  std::normal_distribution<double> N(0, 1);
+  Eigen::Quaterniond q(N(rng), N(rng), N(rng), N(rng));
+  q.normalize();
+  return SE3<double>(q.toRotationMatrix(), Eigen::Vector3d(N(rng), N(rng), N(rng)) * 30);
+}
+
+struct Score {
+  double recall = 0;
+  int spurious = 0, pieces = 0, recalled = 0;
+  double worst_axis_deg = 0, worst_offset = 0, worst_pitch = 0, worst_radius = 0;
+  std::vector<std::pair<std::string, std::string>> confusions;  // truth class → found class of missed pieces
+};
+
+/// `truth[e]` is the piece of element e, `found[e]` its patch; `area[e]` its area; `found_class[p]`
+/// the class of patch p and `symmetry(p)` its parameters.
+template <class SymmetryOf>
+Score score(const shapes::Composite& c, const std::vector<int>& truth, const std::vector<int>& found, const std::vector<double>& area,
+            const std::vector<LowerPair>& found_class, SymmetryOf symmetry) {
+  Score s;
+  const std::size_t P = c.pieces.size(), F = found_class.size();
+  std::vector<std::vector<double>> overlap(P, std::vector<double>(F + 1, 0.0));
+  std::vector<double> piece_area(P, 0.0), found_area(F, 0.0);
+  double total = 0;
+  for (std::size_t e = 0; e < truth.size(); ++e) {
+    total += area[e];
+    piece_area[std::size_t(truth[e])] += area[e];
+    const std::size_t f = found[e] >= 0 ? std::size_t(found[e]) : F;
+    overlap[std::size_t(truth[e])][f] += area[e];
+    if (f < F) found_area[f] += area[e];
+  }
+  std::vector<bool> matched(F, false);
+  double considered = 0, hit = 0;
+  for (std::size_t p = 0; p < P; ++p) {
+    std::size_t best = F;
+    for (std::size_t f = 0; f < F; ++f)
+      if (best == F || overlap[p][f] > overlap[p][best]) best = f;
+    if (best < F) matched[best] = true;  // a patch holding most of any piece is not spurious
+    if (piece_area[p] < 0.03 * total) continue;
+    ++s.pieces;
+    considered += piece_area[p];
+    if (best == F) continue;
+    const LowerPair want = c.pieces[p].truth.pair;
+    if (found_class[best] != want) {
+      s.confusions.emplace_back(to_string(want), to_string(found_class[best]));
+      continue;
+    }
+    ++s.recalled;
+    hit += overlap[p][best];
+    const shapes::Errors e = shapes::compare(c.pieces[p].truth, symmetry(best));
+    s.worst_axis_deg = std::max(s.worst_axis_deg, e.axis_deg);
+    s.worst_offset = std::max(s.worst_offset, e.offset);
+    s.worst_pitch = std::max(s.worst_pitch, e.pitch);
+    s.worst_radius = std::max(s.worst_radius, e.radius);
+  }
+  for (std::size_t f = 0; f < F; ++f)
+    if (!matched[f] && found_area[f] >= 0.005 * total) ++s.spurious;
+  s.recall = considered > 0 ? hit / considered : 1;
+  return s;
+}
+
+/// Points drawn by area with the piece of each, and σ of Gaussian noise.
+SurfaceSamples sample_pieces(const shapes::Composite& c, std::size_t n, double sigma, std::mt19937_64& rng, std::vector<int>& piece) {
+  shapes::Shape whole;
+  whole.mesh = c.mesh;
+  std::vector<Eigen::Index> faces;
+  SurfaceSamples s = shapes::sample(whole, n, sigma, rng, &faces);
+  piece.clear();
+  for (Eigen::Index f : faces) piece.push_back(c.face_piece[std::size_t(f)]);
+  return s;
+}
+
+/// A peer's shapes as a segmentation: each point labelled with the shape it was assigned to.
+Score score_peer(const shapes::Composite& c, const std::vector<int>& truth, const std::vector<double>& area,
+                 const std::vector<peers::Primitive>& shapes, const std::vector<int>& labels) {
+  std::vector<LowerPair> cls;
+  for (const auto& p : shapes)
+    cls.push_back(p.type == "plane"                       ? LowerPair::planar
+                  : p.type == "sphere"                    ? LowerPair::spherical
+                  : p.type == "cylinder"                  ? LowerPair::cylindrical
+                  : p.type == "cone" || p.type == "torus" ? LowerPair::revolute
+                                                          : LowerPair::none);
+  return score(c, truth, labels, area, cls, [&](std::size_t f) {
+    Symmetry s;
+    const peers::Primitive& p = shapes[f];
+    s.pair = cls[f];
+    s.axis_direction = p.axis, s.axis_point = p.point, s.radius = p.radius;
+    s.normal = p.axis, s.point = p.point, s.center = p.point;
+    return s;
+  });
+}
+
+struct Tally {
+  double recall = 0;
+  int spurious = 0, parts = 0, pieces = 0, recalled = 0;
+  double axis = 0, offset = 0, pitch = 0, radius = 0, ms = 0, whole_ms = 0;
+  std::map<std::string, int> confusion;
+  void add(const Score& s, double t_ms, double whole) {
+    recall += s.recall, spurious += s.spurious, ++parts, pieces += s.pieces, recalled += s.recalled;
+    axis = std::max(axis, s.worst_axis_deg), offset = std::max(offset, s.worst_offset);
+    pitch = std::max(pitch, s.worst_pitch), radius = std::max(radius, s.worst_radius);
+    ms += t_ms, whole_ms += whole;
+    for (const auto& [a, b] : s.confusions) ++confusion[a + " → " + b];
+  }
+  nlohmann::json json() const {
+    nlohmann::json j = {{"parts", parts},
+                        {"recall", parts ? recall / parts : 0},
+                        {"spurious_per_part", parts ? double(spurious) / parts : 0},
+                        {"pieces", pieces},
+                        {"pieces_recalled", recalled},
+                        {"worst_axis_deg", axis},
+                        {"worst_offset", offset},
+                        {"worst_pitch", pitch},
+                        {"worst_radius", radius},
+                        {"mean_ms", parts ? ms / parts : 0},
+                        {"mean_whole_part_ms", parts ? whole_ms / parts : 0}};
+    j["confusion"] = confusion;
+    return j;
+  }
+  void print(const std::string& what) const {
+    std::printf("%-32s recall %5.1f %%  spurious/part %.2f  pieces %d/%d  axis ≤ %.2f°  offset ≤ %.3f  pitch ≤ %.2f %%  radius ≤ %.2f %%  %7.1f ms",
+                what.c_str(), parts ? 100 * recall / parts : 0.0, parts ? double(spurious) / parts : 0.0, recalled, pieces, axis, offset, 100 * pitch,
+                100 * radius, parts ? ms / parts : 0.0);
+    if (whole_ms > 0) std::printf(" (%.2f× the whole-part analysis)", ms / whole_ms);
+    std::printf("\n");
+    for (const auto& [k, n] : confusion) std::printf("    missed: %s ×%d\n", k.c_str(), n);
+  }
+};
+
+/// One real Kinect scene of mOSD: the patches of the table (labels 1–9) and of each object
+/// (labels 10 k … 10 k + 9), and for the objects' largest patches the angle of their axis or
+/// normal to the table's normal.
+nlohmann::json evaluate_scene(const fs::path& file, const PatchOptions& po) {
+  std::ifstream in(file, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  io::LoadLimits limits;
+  const io::RawGeometry raw = io::read_pcd(bytes, limits);
+  std::vector<Eigen::Index> keep;
+  for (Eigen::Index i = 0; i < raw.vertices.cols(); ++i)
+    if (raw.vertices.col(i).allFinite() && raw.labels.size() == raw.vertices.cols() && raw.labels(i) > 0) keep.push_back(i);
+  Eigen::Matrix3Xd points(3, Eigen::Index(keep.size()));
+  std::vector<int> object(keep.size());
+  for (std::size_t k = 0; k < keep.size(); ++k) {
+    points.col(Eigen::Index(k)) = raw.vertices.col(keep[k]);
+    const int l = int(raw.labels(keep[k]));
+    object[k] = l < 10 ? 0 : l / 10 - 1;  // 0: the table, 1…: the objects
+  }
+  pipeline::Part cloud;
+  cloud.kind = pipeline::PartKind::points;
+  const auto t0 = std::chrono::steady_clock::now();
+  cloud.samples = spatial::estimate_normals(points);
+  const double normals_ms = ms_since(t0);
+  nlohmann::json j = {{"file", file.filename().string()}, {"points", keep.size()}};
+  if (cloud.samples.size() != keep.size()) {
+    j["error"] = "normal estimation dropped points";
+    return j;
+  }
+  double seg_ms = 0;
+  const Segmentation s = pipeline::segment_part(cloud, po, 40, &seg_ms);
+  j["normals_ms"] = normals_ms, j["segment_ms"] = seg_ms, j["patches"] = s.patches.size();
+  const int objects = *std::max_element(object.begin(), object.end()) + 1;
+  // Per object: the share of its points in each patch.
+  std::vector<std::map<int, double>> share(static_cast<std::size_t>(objects));
+  std::vector<double> count(static_cast<std::size_t>(objects), 0.0);
+  for (std::size_t k = 0; k < keep.size(); ++k) ++count[std::size_t(object[k])], share[std::size_t(object[k])][s.labels[k]] += 1;
+  Eigen::Vector3d table_normal = Eigen::Vector3d::Zero();
+  nlohmann::json objs = nlohmann::json::array();
+  for (int o = 0; o < objects; ++o) {
+    nlohmann::json parts = nlohmann::json::array();
+    std::vector<std::pair<double, int>> order;
+    for (const auto& [patch, n] : share[std::size_t(o)]) order.push_back({n / count[std::size_t(o)], patch});
+    std::sort(order.rbegin(), order.rend());
+    for (const auto& [frac, patch] : order) {
+      if (frac < 0.15 || patch < 0) continue;
+      const Patch& p = s.patches[std::size_t(patch)];
+      nlohmann::json e = {{"patch", patch}, {"share", frac}, {"class", to_string(p.symmetry.pair)}, {"surface", to_string(p.surface)}};
+      const Eigen::Vector3d dir = p.symmetry.pair == LowerPair::planar ? p.symmetry.normal : p.symmetry.axis_direction;
+      if (o == 0 && parts.empty() && p.symmetry.pair == LowerPair::planar) table_normal = p.symmetry.normal.normalized();
+      if (o > 0 && table_normal.norm() > 0 && dir.norm() > 0)
+        e["angle_to_table_normal_deg"] = std::acos(std::min(1.0, std::abs(dir.normalized().dot(table_normal)))) * 180 / M_PI;
+      parts.push_back(e);
+    }
+    objs.push_back({{"object", o == 0 ? "table" : "object " + std::to_string(o)}, {"points", count[std::size_t(o)]}, {"patches", parts}});
+  }
+  j["objects"] = objs;
+  return j;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int trials = 2;
+  std::uint64_t seed = 7;
+  double noise = 0.002;
+  std::size_t points = 40000;
+  bool with_peers = true;
+  double tolerance = ClassifyOptions{}.tolerance;
+  std::string json_out, only, dump, mosd;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&] { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
+    if (a == "--trials")
+      trials = std::stoi(next());
+    else if (a == "--seed")
+      seed = std::stoull(next());
+    else if (a == "--noise")
+      noise = std::stod(next());
+    else if (a == "--points")
+      points = std::stoul(next());
+    else if (a == "--no-peers")
+      with_peers = false;
+    else if (a == "--json")
+      json_out = next();
+    else if (a == "--only")
+      only = next();
+    else if (a == "--dump")
+      dump = next();
+    else if (a == "--mosd")
+      mosd = next();
+    else if (a == "--tolerance")
+      tolerance = std::stod(next());
+    else {
+      std::cerr << "usage: reuleaux_evaluate_patches [--trials N] [--seed S] [--noise F] [--points N] [--no-peers] [--only NAME] [--json OUT]\n";
+      return 2;
+    }
+  }
+  if (!mosd.empty()) {
+    nlohmann::json scenes = nlohmann::json::array();
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(mosd))
+      if (e.path().extension() == ".pcd") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      PatchOptions po_scene;
+      po_scene.classify.tolerance = tolerance;
+      scenes.push_back(evaluate_scene(f, po_scene));
+      std::printf("%s\n", scenes.back().dump(1).c_str());
+    }
+    if (!json_out.empty()) std::ofstream(json_out) << scenes.dump(1) << "\n";
+    return 0;
+  }
+  std::mt19937_64 rng(seed);
+  const fs::path dir = fs::temp_directory_path() / ("reuleaux_patches_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  Tally mesh_all, cloud_all, ransac_all, growing_all;
+  nlohmann::json per_part = nlohmann::json::array();
+  PatchOptions po;
+  for (const std::string& name : shapes::composite_names()) {
+    if (!only.empty() && name != only) continue;
+    for (int t = 0; t < trials; ++t) {
+      const double scale = std::exp(std::uniform_real_distribution<double>(std::log(0.5), std::log(20))(rng));
+      const shapes::Composite c = shapes::place(shapes::make_composite(name), random_motion(rng), scale);
+      // As a mesh, through a file and the loader (welding, repair, crease normals).
+      const fs::path file = dir / (name + ".obj");
+      io::write_obj(file.string(), c.mesh);
+      const pipeline::Part part = pipeline::load_part(file.string());
+      double whole_ms = 0, seg_ms = 0;
+      pipeline::analyze_part(part, {}, &whole_ms);
+      const Segmentation seg = pipeline::segment_part(part, po, 40, &seg_ms);
+      std::vector<double> area(part.mesh.faces.cols());
+      for (Eigen::Index f = 0; f < part.mesh.faces.cols(); ++f) {
+        const auto a = part.mesh.vertices.col(part.mesh.faces(0, f)), b = part.mesh.vertices.col(part.mesh.faces(1, f)),
+                   cc = part.mesh.vertices.col(part.mesh.faces(2, f));
+        area[std::size_t(f)] = 0.5 * (b - a).cross(cc - a).norm();
+      }
+      std::vector<LowerPair> cls;
+      for (const Patch& p : seg.patches) cls.push_back(p.symmetry.pair);
+      if (part.mesh.faces.cols() != Eigen::Index(c.face_piece.size())) {
+        std::printf("%s: the loader changed the face count (%ld → %ld); skipped\n", name.c_str(), long(c.face_piece.size()),
+                    long(part.mesh.faces.cols()));
+        continue;
+      }
+      const Score ms = score(c, c.face_piece, seg.labels, area, cls, [&](std::size_t f) { return seg.patches[f].symmetry; });
+      mesh_all.add(ms, seg_ms, whole_ms);
+      // As a noisy cloud without normals.
+      std::vector<int> truth;
+      const SurfaceSamples raw = sample_pieces(c, points, noise * c.size, rng, truth);
+      if (!dump.empty()) {
+        fs::create_directories(dump);
+        io::write_obj((fs::path(dump) / (name + ".obj")).string(), c.mesh);
+        io::write_xyz((fs::path(dump) / (name + ".xyz")).string(), raw, false);
+      }
+      pipeline::Part cloud;
+      cloud.kind = pipeline::PartKind::points;
+      cloud.samples = spatial::estimate_normals(raw.points);
+      double cloud_whole = 0, cloud_ms = 0;
+      pipeline::analyze_part(cloud, {}, &cloud_whole);
+      const Segmentation cseg = pipeline::segment_part(cloud, po, 40, &cloud_ms);
+      std::vector<LowerPair> ccls;
+      for (const Patch& p : cseg.patches) ccls.push_back(p.symmetry.pair);
+      std::vector<double> carea(cloud.samples.size());
+      for (std::size_t i = 0; i < carea.size(); ++i) carea[i] = raw.areas(Eigen::Index(i));
+      if (cloud.samples.size() != truth.size()) {
+        std::printf("%s: normal estimation dropped points; cloud skipped\n", name.c_str());
+        continue;
+      }
+      const Score cs = score(c, truth, cseg.labels, carea, ccls, [&](std::size_t f) { return cseg.patches[f].symmetry; });
+      cloud_all.add(cs, cloud_ms, cloud_whole);
+      nlohmann::json row = {{"part", name},
+                            {"trial", t},
+                            {"scale", scale},
+                            {"mesh_recall", ms.recall},
+                            {"mesh_spurious", ms.spurious},
+                            {"mesh_patches", seg.patches.size()},
+                            {"cloud_recall", cs.recall},
+                            {"cloud_spurious", cs.spurious},
+                            {"cloud_patches", cseg.patches.size()},
+                            {"mesh_ms", seg_ms},
+                            {"cloud_ms", cloud_ms}};
+      if (with_peers) {
+        // The peers get the same cloud with the same estimated normals.
+        const auto t0 = std::chrono::steady_clock::now();
+        std::vector<int> labels;
+        const auto ransac = peers::cgal_ransac_segments(cloud.samples, labels);
+        const double r_ms = ms_since(t0);
+        const Score rs = score_peer(c, truth, carea, ransac, labels);
+        ransac_all.add(rs, r_ms, 0);
+        const auto t1 = std::chrono::steady_clock::now();
+        std::vector<int> glabels;
+        const auto grown = peers::cgal_region_growing_segments(cloud.samples, glabels);
+        const double g_ms = ms_since(t1);
+        const Score gs = score_peer(c, truth, carea, grown, glabels);
+        growing_all.add(gs, g_ms, 0);
+        row["cgal_ransac_recall"] = rs.recall, row["cgal_ransac_spurious"] = rs.spurious;
+        row["cgal_growing_recall"] = gs.recall, row["cgal_growing_spurious"] = gs.spurious;
+      }
+      per_part.push_back(row);
+      std::printf("%-18s trial %d: mesh recall %5.1f %% (%zu patches, %d spurious), cloud recall %5.1f %% (%zu patches, %d spurious)%s\n",
+                  name.c_str(), t, 100 * ms.recall, seg.patches.size(), ms.spurious, 100 * cs.recall, cseg.patches.size(), cs.spurious,
+                  with_peers ? (", CGAL RANSAC " + std::to_string(int(std::round(100 * per_part.back()["cgal_ransac_recall"].get<double>()))) +
+                                " %, CGAL region growing " +
+                                std::to_string(int(std::round(100 * per_part.back()["cgal_growing_recall"].get<double>()))) + " %")
+                                   .c_str()
+                             : "");
+      std::fflush(stdout);
+    }
+  }
+  std::printf("\n");
+  mesh_all.print("reuleaux, meshes");
+  cloud_all.print("reuleaux, noisy clouds");
+  if (with_peers) {
+    ransac_all.print("CGAL Efficient RANSAC, clouds");
+    growing_all.print("CGAL region growing, clouds");
+  }
+  fs::remove_all(dir);
+  if (!json_out.empty()) {
+    nlohmann::json j = {{"noise", noise},
+                        {"points", points},
+                        {"trials", trials},
+                        {"seed", seed},
+                        {"reuleaux_mesh", mesh_all.json()},
+                        {"reuleaux_cloud", cloud_all.json()},
+                        {"parts", per_part}};
+    if (with_peers) j["cgal_ransac"] = ransac_all.json(), j["cgal_region_growing"] = growing_all.json();
+    std::ofstream(json_out) << j.dump(1) << "\n";
+  }
+  return 0;
+}

@@ -1,0 +1,17 @@
+// The distance from points to a surface, as the finite-motion check and contact queries consume
+// it; implemented in spatial/ (mesh_distance: CGAL's AABB tree; sample_distance: the k-d tree)
+// and by analytic surfaces in tests.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <functional>
+
+namespace reuleaux {
+
+/// Distance from each query point to the surface (input units). NaN means the query landed
+/// outside the sampled support (beside an open scan's edge), where the surface is unknown: the
+/// check does not count it.
+using SurfaceDistance = std::function<Eigen::VectorXd(const Eigen::Matrix3Xd& queries)>;
+
+}  // namespace reuleaux

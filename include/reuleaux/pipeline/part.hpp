@@ -1,0 +1,94 @@
+// Loading a part from any supported file into what the engine analyses, and running the engine
+// with the right distance for the finite-motion check: the glue of the pipeline
+// load → sample with normals → moment matrix → spectrum → classify → check.
+#pragma once
+
+#include <reuleaux/io/errors.hpp>
+#include <reuleaux/segmentation.hpp>
+#include <reuleaux/spatial/cloud_normals.hpp>
+#include <reuleaux/symmetry/decision.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace reuleaux::pipeline {
+
+enum class NormalMode { automatic, face, smooth, given, estimate };
+/// The modes by the names of `--normals` ("auto", "face", "smooth", "given", "estimate"), for the
+/// command line and the Python package alike.
+const std::vector<std::pair<std::string, NormalMode>>& normal_modes();
+
+struct PartOptions {
+  /// auto: crease-aware smooth normals for meshes; the file's normals for clouds that have them,
+  /// estimated ones otherwise.
+  NormalMode normals = NormalMode::automatic;
+  double crease_angle_deg = 40;  ///< smooth mesh normals are not averaged across sharper edges
+  spatial::NormalOptions estimation;
+  io::LoadLimits limits;
+};
+
+enum class PartKind { mesh, points };
+/// Where the normals the engine uses came from.
+enum class NormalSource { face, smooth, given, estimated };
+/// "mesh", "points"; "face", "smooth", "given", "estimated": the JSON schema's words.
+const char* to_string(PartKind k);
+const char* to_string(NormalSource n);
+
+struct Part {
+  std::string path;
+  std::string node;  ///< the scene node, for a part read by load_parts from a file of several
+  PartKind kind = PartKind::mesh;
+  std::string format;      ///< lower-case extension
+  TriangleMesh mesh;       ///< meshes: welded, cleaned, with normals for the chosen mode
+  SurfaceSamples samples;  ///< clouds: the weighted samples; meshes: empty
+  std::size_t vertices = 0, faces = 0, points = 0;
+  std::size_t degenerate_faces = 0;   ///< dropped at load: zero area, or a non-finite or absurd corner
+  std::size_t dropped_vertices = 0;   ///< used by no usable face
+  std::size_t dropped_points = 0;     ///< non-finite or absurd coordinates, or unusable normals
+  std::size_t faces_flipped = 0;      ///< re-wound to agree with their neighbours and face outward
+  std::size_t t_junctions_split = 0;  ///< cracks at T-junctions closed
+  std::size_t boundary_edges = 0;     ///< edges with one face (0 for a closed mesh)
+  std::string largest_gap;            ///< where the longest open edge is, when there is one
+  NormalSource normals = NormalSource::smooth;
+  std::optional<double> unit_in_metres;
+  bool closed = false;  ///< meshes: every edge has two faces
+  double load_ms = 0, normals_ms = 0;
+};
+
+/// Whether `load_part` takes the file, by its extension (io/file_types.hpp).
+bool is_supported(const std::string& path);
+
+/// Reads and prepares a part. Throws io::LoadError (one line, naming the file) for anything unusable:
+/// missing or unreadable file, unknown extension, over the limits, a header that declares more
+/// data than the file holds, truncated data, no triangles or points, all points identical.
+Part load_part(const std::string& path, const PartOptions& options = {});
+
+/// A part from geometry already in memory, prepared exactly as load_part prepares a file's: a mesh
+/// repaired, wound outward and given normals by `options`; points cleaned and given normals (the
+/// `normals` given, one per point, or estimated when empty). `name` stands for the path in messages.
+/// Throws LoadError as load_part does.
+Part mesh_part(TriangleMesh mesh, const PartOptions& options = {}, const std::string& name = "mesh");
+Part cloud_part(Eigen::Matrix3Xd points, Eigen::Matrix3Xd normals = {}, const PartOptions& options = {}, const std::string& name = "points");
+
+/// The parts of an assembly stored in one file: every scene node that holds meshes (glTF, COLLADA,
+/// 3MF objects, … with node transforms applied) as a part of its own; any other file is one part.
+/// Throws LoadError as load_part does.
+std::vector<Part> load_parts(const std::string& path, const PartOptions& options = {});
+
+/// The engine on a loaded part; the finite-motion check measures distances with CGAL's AABB tree
+/// (meshes) or the k-d tree of the samples (clouds). `analysis_ms` receives the time taken.
+Analysis analyze_part(const Part& part, const AnalysisOptions& options = {}, double* analysis_ms = nullptr);
+
+/// The part as a graph for segmentation: mesh faces joined across edges whose dihedral angle is
+/// under `crease_angle_deg` (the same angle that splits the smooth normals) and to nearby faces across
+/// gaps and steps whose normals agree within it, cloud points joined to
+/// their 8 nearest neighbours (both ways) whose normals agree within `neighbour_angle_deg` (or the
+/// crease angle if smaller). Elements are the mesh's faces in order, or the part's samples in order.
+SurfaceGraph surface_graph(const Part& part, double crease_angle_deg, double neighbour_angle_deg);
+
+/// Segments a loaded part into patches and features (symmetry/patches.hpp); `segment_ms`
+/// receives the time taken.
+Segmentation segment_part(const Part& part, const PatchOptions& options, double crease_angle_deg, double* segment_ms = nullptr);
+
+}  // namespace reuleaux::pipeline

@@ -1,0 +1,22 @@
+// A patch's surface beyond its lower pair: the profile of a surface of revolution (cone, torus),
+// a vast sphere taken as a plane, and a helix found from positions (faceted threads).
+#pragma once
+
+#include <reuleaux/segmentation/patch.hpp>
+
+#include <vector>
+
+namespace reuleaux {
+
+/// The surface type of a lower pair alone (planar: plane, revolute: revolution, …).
+SurfaceType surface_of(LowerPair pair);
+
+/// Sets p.surface and refines p.symmetry from the patch's `samples` (indices into `s`): a sphere
+/// of radius over ten times `patch_radius` (the patch's RMS radius) becomes a plane; a surface
+/// of revolution whose positions advance along the axis as they turn becomes helical; a
+/// remaining one is a cone when its distance from the axis is affine in the height, a torus when
+/// (height, distance) lie on a circle, within 1 % of the patch's size or `allowance` (length
+/// units, the tessellation error), whichever is larger.
+void fit_surface(Patch& p, const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, double patch_radius, double allowance);
+
+}  // namespace reuleaux

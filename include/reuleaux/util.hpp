@@ -1,0 +1,4 @@
+// Umbrella header of the util room: bytes and text.
+#pragma once
+
+#include <reuleaux/util/text.hpp>

@@ -1,0 +1,10 @@
+# Parts in contact and the joints they form; the contact queries in CGAL.
+find_package(CGAL REQUIRED)
+add_library(reuleaux_assembly_cgal STATIC contact_cgal.cpp)
+target_include_directories(reuleaux_assembly_cgal PRIVATE ${REULEAUX_CGAL_TREE_DIR})
+target_link_libraries(reuleaux_assembly_cgal PUBLIC reuleaux_geometry PRIVATE reuleaux_symmetry CGAL::CGAL reuleaux_warnings)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(reuleaux_assembly_cgal PRIVATE OpenMP::OpenMP_CXX)
+endif()
+add_library(reuleaux_assembly STATIC joints.cpp)
+target_link_libraries(reuleaux_assembly PUBLIC reuleaux_pipeline PRIVATE reuleaux_assembly_cgal reuleaux_parsers reuleaux_warnings)

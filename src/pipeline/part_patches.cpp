@@ -1,0 +1,120 @@
+// The part as a graph of elements for the segmentation (symmetry/patches.hpp).
+#include <reuleaux/pipeline/part.hpp>
+#include <reuleaux/geometry/mesh.hpp>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+
+namespace reuleaux::pipeline {
+
+using io::LoadError;
+using spatial::nearest_neighbours;
+namespace {
+
+/// CSR adjacency from a list of neighbour candidates per element: `adjacency` where `joined`
+/// says, `touching` where `touches` says (a superset).
+template <class Candidates, class Touches, class Joined>
+void build_adjacency(SurfaceGraph& g, Eigen::Index n, Candidates candidates, Touches touches, Joined joined) {
+  std::vector<std::vector<Eigen::Index>> adj(static_cast<std::size_t>(n)), touch(static_cast<std::size_t>(n));
+  for (Eigen::Index e = 0; e < n; ++e)
+    for (Eigen::Index f : candidates(e)) {
+      if (f < 0 || f == e || !touches(e, f)) continue;
+      touch[std::size_t(e)].push_back(f), touch[std::size_t(f)].push_back(e);
+      if (joined(e, f)) adj[std::size_t(e)].push_back(f), adj[std::size_t(f)].push_back(e);
+    }
+  auto pack = [](std::vector<std::vector<Eigen::Index>>& lists, std::vector<Eigen::Index>& offsets, std::vector<Eigen::Index>& flat) {
+    offsets.assign(1, 0);
+    for (auto& a : lists) {
+      std::sort(a.begin(), a.end());
+      a.erase(std::unique(a.begin(), a.end()), a.end());
+      flat.insert(flat.end(), a.begin(), a.end());
+      offsets.push_back(Eigen::Index(flat.size()));
+    }
+  };
+  pack(adj, g.adjacency_offsets, g.adjacency);
+  pack(touch, g.touching_offsets, g.touching);
+}
+
+}  // namespace
+
+SurfaceGraph surface_graph(const Part& part, double crease_angle_deg, double neighbour_angle_deg) {
+  SurfaceGraph g;
+  const double cos_crease = std::cos(crease_angle_deg * M_PI / 180);
+  if (part.kind == PartKind::mesh) {
+    const TriangleMesh& m = part.mesh;
+    const Eigen::Index n = m.faces.cols();
+    std::vector<Eigen::Index> face_of;
+    g.samples = quadrature_samples(m, &face_of);
+    g.samples.position_noise = tessellation_deviation(m);
+    g.first_sample.assign(std::size_t(n) + 1, 0);
+    for (Eigen::Index f : face_of) ++g.first_sample[std::size_t(f) + 1];
+    for (std::size_t i = 1; i < g.first_sample.size(); ++i) g.first_sample[i] += g.first_sample[i - 1];
+    Eigen::Matrix3Xd normal(3, n);
+    for (Eigen::Index f = 0; f < n; ++f) {
+      const Eigen::Vector3d a = m.vertices.col(m.faces(0, f)), b = m.vertices.col(m.faces(1, f)), c = m.vertices.col(m.faces(2, f));
+      normal.col(f) = (b - a).cross(c - a).normalized();
+    }
+    // Faces are joined across their edges, and also to nearby faces that share no edge: real
+    // exports leave gaps, T-junctions and little steps (a thread made of one solid per segment
+    // has a step face between consecutive flank facets). A face and its k = 6 nearest by centroid
+    // are joined when their centroids are within 1.5 × the sum of their circumradii; either way
+    // only when their outward normals agree within the crease angle (opposite walls of a thin
+    // plate face away from each other, and stay apart).
+    Eigen::Matrix3Xd centroid(3, n);
+    Eigen::VectorXd reach(n);
+    for (Eigen::Index f = 0; f < n; ++f) {
+      centroid.col(f) = (m.vertices.col(m.faces(0, f)) + m.vertices.col(m.faces(1, f)) + m.vertices.col(m.faces(2, f))) / 3;
+      reach(f) = 0;
+      for (int c = 0; c < 3; ++c) reach(f) = std::max(reach(f), (m.vertices.col(m.faces(c, f)) - centroid.col(f)).norm());
+    }
+    const Eigen::Matrix3Xi across = face_neighbours(m);
+    constexpr int kNear = 6;
+    const Eigen::MatrixXi near = nearest_neighbours(centroid, kNear);
+    auto edge_adjacent = [&](Eigen::Index e, Eigen::Index f) { return across(0, e) == f || across(1, e) == f || across(2, e) == f; };
+    // Only pairs with e < f are offered; build_adjacency adds both directions.
+    build_adjacency(
+        g, n,
+        [&](Eigen::Index e) {
+          std::array<Eigen::Index, 3 + kNear> out;
+          for (int s = 0; s < 3; ++s) out[std::size_t(s)] = across(s, e) > e ? across(s, e) : -1;
+          for (int j = 0; j < kNear; ++j) out[std::size_t(3 + j)] = near(j, e) > e ? near(j, e) : -1;
+          return out;
+        },
+        [&](Eigen::Index e, Eigen::Index f) {
+          return edge_adjacent(e, f) || (centroid.col(e) - centroid.col(f)).norm() <= 1.5 * (reach(e) + reach(f));
+        },
+        [&](Eigen::Index e, Eigen::Index f) { return normal.col(e).dot(normal.col(f)) >= cos_crease; });
+    return g;
+  }
+  g.samples = part.samples;
+  const Eigen::Index n = g.samples.points.cols();
+  g.first_sample.resize(std::size_t(n) + 1);
+  for (Eigen::Index i = 0; i <= n; ++i) g.first_sample[std::size_t(i)] = i;
+  // A cloud's estimated normals turn gradually across a crease (each is fitted over a
+  // neighbourhood that straddles it), so neighbours are cut at a much smaller angle than mesh
+  // faces: a crease of 60° blurred over 5 spacings still turns 12° from point to point, while a
+  // smooth surface turns by spacing / radius.
+  const double cos_neighbour = std::cos(std::min(crease_angle_deg, neighbour_angle_deg) * M_PI / 180);
+  const Eigen::MatrixXi knn = nearest_neighbours(g.samples.points, 8);
+  build_adjacency(
+      g, n,
+      [&](Eigen::Index e) {
+        std::array<Eigen::Index, 8> out;
+        for (int j = 0; j < 8; ++j) out[std::size_t(j)] = knn(j, e);
+        return out;
+      },
+      [](Eigen::Index, Eigen::Index) { return true; },
+      [&](Eigen::Index e, Eigen::Index f) { return std::abs(g.samples.normals.col(e).dot(g.samples.normals.col(f))) >= cos_neighbour; });
+  return g;
+}
+
+Segmentation segment_part(const Part& part, const PatchOptions& options, double crease_angle_deg, double* segment_ms) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Segmentation s = segment(surface_graph(part, crease_angle_deg, options.cloud_neighbour_angle_deg), options);
+  if (segment_ms) *segment_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return s;
+}
+
+}  // namespace reuleaux::pipeline

@@ -1,0 +1,60 @@
+#include <reuleaux/pipeline/pipeline.hpp>
+
+#include <new>
+
+namespace reuleaux::pipeline {
+
+using io::LoadError;
+using spatial::nearest_neighbours;
+
+namespace {
+
+/// Runs `stages` into r, turning every failure into r.error (one line naming r.file).
+template <class F>
+void guarded(Result& r, F&& stages) {
+  try {
+    stages();
+  } catch (const LoadError& e) {
+    r.error = e.what();
+  } catch (const std::bad_alloc&) {
+    r.error = r.file + ": out of memory";  // batch workers name their --max-memory instead
+  } catch (const std::exception& e) {
+    r.error = r.file + ": " + e.what();
+  }
+}
+
+void analyse(Result& r) {
+  const PipelineOptions& options = r.options;
+  r.timing.load = r.part->load_ms;
+  r.timing.normals = r.part->normals_ms;
+  r.analysis = analyze_part(*r.part, options.analysis, &r.timing.analysis);
+  if (options.patches) {
+    PatchOptions po = options.patch;
+    po.classify = options.analysis.classify;
+    r.segmentation = segment_part(*r.part, po, options.load.crease_angle_deg, &r.timing.patches);
+  }
+}
+
+}  // namespace
+
+Result run_pipeline(const std::string& file, const PipelineOptions& options) {
+  Result r;
+  r.file = file;
+  r.options = options;
+  guarded(r, [&] {
+    r.part = load_part(file, options.load);
+    analyse(r);
+  });
+  return r;
+}
+
+Result run_pipeline(Part part, const PipelineOptions& options) {
+  Result r;
+  r.file = part.path;
+  r.options = options;
+  r.part = std::move(part);
+  guarded(r, [&] { analyse(r); });
+  return r;
+}
+
+}  // namespace reuleaux::pipeline

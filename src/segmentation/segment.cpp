@@ -1,0 +1,562 @@
+// Segmentation by local slippage (docs/maths.md §6).
+//
+// 1. Seeds in order of smoothness (the largest normal turn to a neighbour, smallest first).
+// 2. A seed's region starts as its nearest `seed_samples` samples and is classified by the
+//    whole-part engine. It then grows best-fitting element first: an element joins when every
+//    sample's normal line is nearly annihilated by the region's motions, |n·(ω×p + v)| / |ω×p + v|
+//    ≤ growth × tolerance. Every 30 % of growth the region is reclassified; a small region of a
+//    curved surface looks planar, so the class may change (planar → cylindrical → revolute …);
+//    when the grown region has no symmetry left it goes back to the last checkpoint and stops. (The
+//    element test stops it at creases and tangent junctions well before that.)
+// 3. Regions that never got established and stay small are dissolved; what no region claims
+//    becomes `none` patches by connectivity. Adjacent patches whose union keeps the class merge;
+//    patches under the minimum area fold into the neighbour they fit best.
+#include <reuleaux/segmentation/features.hpp>
+#include <reuleaux/segmentation/segment.hpp>
+#include <reuleaux/segmentation/surface_fit.hpp>
+
+#include "graph.hpp"
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <array>
+#include <complex>
+#include <cmath>
+#include <numeric>
+#include <queue>
+
+namespace reuleaux {
+
+const char* to_string(SurfaceType s) {
+  switch (s) {
+    case SurfaceType::plane: return "plane";
+    case SurfaceType::sphere: return "sphere";
+    case SurfaceType::cylinder: return "cylinder";
+    case SurfaceType::cone: return "cone";
+    case SurfaceType::torus: return "torus";
+    case SurfaceType::revolution: return "revolution";
+    case SurfaceType::extrusion: return "extrusion";
+    case SurfaceType::helical: return "helical";
+    case SurfaceType::free: return "free";
+  }
+  return "?";
+}
+
+namespace {
+
+using namespace detail;
+
+struct Region {
+  std::vector<Index> elements;
+  MomentAccumulator acc;
+  double area = 0;
+  explicit Region(const Vec3& origin) : acc(origin) {}
+};
+
+class Segmenter {
+ public:
+  Segmenter(const SurfaceGraph& g, const PatchOptions& o) : g_(g), o_(o), label_(g.size(), -1), tried_(g.size(), false), tiny_(g.size(), false) {
+    const Index n = Index(g.size());
+    area_.resize(std::size_t(n));
+    for (Index e = 0; e < n; ++e) area_[std::size_t(e)] = element_area(g, e), total_area_ += area_[std::size_t(e)];
+    origin_ = g.samples.points.cols() ? Vec3(g.samples.points.col(0)) : Vec3::Zero();
+    MomentAccumulator all(origin_);
+    for (Index e = 0; e < n; ++e) add_element(all, g, e);
+    const MomentMatrix m = moment_matrix(all.sums());
+    scale_ = m.frame.scale;
+  }
+
+  Segmentation run() {
+    grow_all();
+    leftovers_as_free_patches();
+    merge_compatible();
+    fold_small();
+    absorb_unlabelled();
+    return finish();
+  }
+
+ private:
+  struct Grown {
+    std::vector<Index> elements;
+    MomentSums sums;
+    Classification fit;
+    bool established = false;
+  };
+
+  /// Seeds, smoothest first: the largest angle between an element's mean normal and a
+  /// neighbour's.
+  std::vector<Index> seed_order() const {
+    const Index n = Index(g_.size());
+    std::vector<Vec3> mean(std::size_t(n), Vec3::Zero());
+    for (Index e = 0; e < n; ++e)
+      for (Index j = g_.first_sample[std::size_t(e)]; j < g_.first_sample[std::size_t(e) + 1]; ++j)
+        if (g_.samples.usable(j)) mean[std::size_t(e)] += g_.samples.areas(j) * g_.samples.normals.col(j);
+    std::vector<double> turn(std::size_t(n), 0.0);
+    for (Index e = 0; e < n; ++e) {
+      const Vec3 a = mean[std::size_t(e)].normalized();
+      double worst = area_[std::size_t(e)] > 0 ? 0.0 : 10.0;  // elements without weight seed last
+      for (Index f : neighbours(g_, e)) worst = std::max(worst, 1 - std::abs(a.dot(mean[std::size_t(f)].normalized())));
+      turn[std::size_t(e)] = worst;
+    }
+    std::vector<Index> order(static_cast<std::size_t>(n));
+    std::iota(order.begin(), order.end(), Index(0));
+    std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) { return turn[std::size_t(a)] < turn[std::size_t(b)]; });
+    return order;
+  }
+
+  /// Breadth-first from the seed through unclaimed elements, until they hold `samples` samples
+  /// and are at least 8.
+  std::vector<Index> seed_region(Index seed, std::size_t samples) const {
+    std::vector<Index> out{seed};
+    std::size_t held = std::size_t(g_.first_sample[std::size_t(seed) + 1] - g_.first_sample[std::size_t(seed)]);
+    auto enough = [&] { return held >= samples && out.size() >= 8; };
+    mark_[std::size_t(seed)] = stamp_;
+    for (std::size_t i = 0; i < out.size() && !enough(); ++i)
+      for (Index f : neighbours(g_, out[i])) {
+        if (label_[std::size_t(f)] != -1 || mark_[std::size_t(f)] == stamp_) continue;
+        mark_[std::size_t(f)] = stamp_;
+        out.push_back(f);
+        held += std::size_t(g_.first_sample[std::size_t(f) + 1] - g_.first_sample[std::size_t(f)]);
+        if (enough()) break;
+      }
+    ++stamp_;
+    return out;
+  }
+
+  /// Grows a region from `seed`; with `min_dof` 2, only a plane, sphere or cylinder may result
+  /// (a region whose class drops below that is undone).
+  Grown grow(Index seed, int id, int min_dof) {
+    Grown best;
+    Region r(origin_);
+    for (Index e : seed_region(seed, std::size_t(std::max(1, o_.seed_samples)))) {
+      r.elements.push_back(e), add_element(r.acc, g_, e), r.area += area_[std::size_t(e)];
+    }
+    Classification fit = classify_sums(r.acc.sums(), g_, o_.classify);
+    // No seed to grow from here; its neighbourhood would answer alike, so it is not tried again
+    // in this pass.
+    if (!symmetric(fit) || fit.symmetry.dof() < min_dof) return undo(r.elements);
+    for (Index e : r.elements) label_[std::size_t(e)] = id;
+    best = {r.elements, r.acc.sums(), fit, false};
+    int stable = 0;
+    std::vector<Twist<double>> motions = fit.symmetry.twists;
+    double limit = o_.growth * fit.tolerance;
+    const double near = 1e-3 * scale_;
+
+    using Item = std::pair<double, Index>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> frontier;
+    std::vector<Index> rejected;
+    auto offer = [&](Index f) {
+      if (label_[std::size_t(f)] != -1 || mark_[std::size_t(f)] == stamp_) return;
+      mark_[std::size_t(f)] = stamp_;
+      frontier.push({deviation(g_, f, motions, near), f});
+    };
+    auto restart_frontier = [&] {
+      ++stamp_;
+      frontier = {};
+      rejected.clear();
+      for (Index e : r.elements)
+        for (Index f : neighbours(g_, e)) offer(f);
+    };
+    restart_frontier();
+    double classified_area = r.area;
+    bool refit_pending = false;
+    for (int rounds = 0; rounds < 10000; ++rounds) {
+      bool grew = false;
+      while (!frontier.empty()) {
+        const auto [d, e] = frontier.top();
+        frontier.pop();
+        if (label_[std::size_t(e)] != -1) continue;
+        if (d > limit + element_noise(g_, e)) {
+          rejected.push_back(e);
+          continue;
+        }
+        label_[std::size_t(e)] = id;
+        r.elements.push_back(e), add_element(r.acc, g_, e), r.area += area_[std::size_t(e)];
+        grew = true;
+        for (Index f : neighbours(g_, e)) offer(f);
+        if (r.area > 1.3 * classified_area) break;
+      }
+      if (!grew) break;
+      // Reclassify the grown region; while its motions still fit and no other motion has come
+      // under the tolerance, the refit can wait until growth ends.
+      classified_area = r.area;
+      const MomentSums sums = r.acc.sums();
+      if (still_fits(sums, best.fit)) {
+        best.elements = r.elements, best.sums = sums, refit_pending = true;
+        continue;
+      }
+      refit_pending = false;
+      Classification next = classify_sums(sums, g_, o_.classify);
+      const bool same = symmetric(next) && same_motions(next.symmetry, best.fit.symmetry, scale_);
+      if (!symmetric(next)) {
+        // The region has run onto another surface: back to the checkpoint.
+        for (std::size_t i = best.elements.size(); i < r.elements.size(); ++i) label_[std::size_t(r.elements[i])] = -1;
+        break;
+      }
+      if (next.symmetry.dof() < min_dof) return undo(r.elements);
+      stable = same ? stable + 1 : 0;
+      best = {r.elements, sums, next, best.established || (stable >= 2 && next.symmetry.residual < 0.5 * next.tolerance)};
+      motions = next.symmetry.twists;
+      limit = o_.growth * next.tolerance;
+      if (!same)
+        restart_frontier();
+      else {
+        // The same motions, refitted: the rejected may fit now (unmarked, they can be offered).
+        for (Index e : rejected) mark_[std::size_t(e)] = 0;
+        for (Index e : rejected) offer(e);
+        rejected.clear();
+      }
+    }
+    ++stamp_;
+    if (refit_pending) {
+      Classification fit = classify_sums(best.sums, g_, o_.classify);
+      if (symmetric(fit)) best.fit = fit;
+    }
+    // A region that stopped where its surface goes on smoothly (the elements it turned away barely
+    // fail: their median deviation is under twice the limit) is a piece of a surface with fewer
+    // motions, e.g. an extrusion that looks like a cylinder locally; in the first pass it is undone
+    // for the second to grow whole. At a crease the elements turned away fail by far.
+    if (min_dof > 1 && !rejected.empty()) {
+      std::vector<double> d;
+      for (Index e : rejected)
+        if (label_[std::size_t(e)] == -1) d.push_back(deviation(g_, e, motions, near));
+      if (!d.empty()) {
+        std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.end());
+        if (d[d.size() / 2] < 2 * limit) return undo(best.elements);
+      }
+    }
+    return best;
+  }
+
+  /// Whether the motions of `fit` still pass on the region of `sums`, and no further motion
+  /// does: one 6 × 6 eigenproblem instead of the decision's refits.
+  bool still_fits(const MomentSums& sums, const Classification& fit) const {
+    const MomentMatrix m = position_corrected(moment_matrix(sums, g_.samples.position_noise), o_.classify);
+    const int dof = fit.symmetry.dof();
+    if (dof == 0 || std::size_t(dof) != fit.symmetry.twists.size()) return false;
+    Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 3> B(6, dof);
+    for (int i = 0; i < dof; ++i) B.col(i) = m.frame.to_normalised(fit.symmetry.twists[std::size_t(i)]).coeffs;
+    const double tol = effective_tolerance(m, o_.classify);
+    if (corrected_rms_angle(subspace_energy(m, B).maxCoeff(), m, o_.classify) >= 0.7 * tol) return false;
+    const Spectrum sp = spectrum(m);
+    return dof >= 6 || corrected_rms_angle(sp.lambda(dof), m, o_.classify) >= tol;
+  }
+
+  /// Gives a region's elements back, marked as tried for this pass.
+  Grown undo(const std::vector<Index>& elements) {
+    for (Index e : elements) label_[std::size_t(e)] = -1, tried_[std::size_t(e)] = true;
+    ++stamp_;
+    return {};
+  }
+
+  /// Two passes: planes, spheres and cylinders first, then every class. A cone grown first would
+  /// take in the cylinder it sits on (their union is still a surface of revolution, and the
+  /// cylinder's faces slip along the cone's rotation); grown first, the cylinder stops at the cone.
+  void grow_all() {
+    mark_.assign(g_.size(), 0);
+    // Components of the graph too small to hold a patch are not seeded (a faceted thread's step
+    // faces, slivers between creases): they are left for the neighbours to absorb.
+    {
+      std::vector<int> component(g_.size(), -1);
+      std::vector<double> component_area;
+      for (Index s = 0; s < Index(g_.size()); ++s) {
+        if (component[std::size_t(s)] >= 0) continue;
+        const int c = int(component_area.size());
+        component_area.push_back(0);
+        std::vector<Index> stack{s};
+        component[std::size_t(s)] = c;
+        while (!stack.empty()) {
+          const Index e = stack.back();
+          stack.pop_back();
+          component_area.back() += area_[std::size_t(e)];
+          for (Index f : neighbours(g_, e))
+            if (component[std::size_t(f)] < 0) component[std::size_t(f)] = c, stack.push_back(f);
+        }
+      }
+      for (Index e = 0; e < Index(g_.size()); ++e)
+        if (component_area[std::size_t(component[std::size_t(e)])] < o_.min_area_fraction * total_area_) tiny_[std::size_t(e)] = true;
+    }
+    const std::vector<Index> order = seed_order();
+    for (int min_dof : {2, 1}) {
+      std::fill(tried_.begin(), tried_.end(), false);
+      for (Index seed : order) grow_from(seed, min_dof);
+    }
+  }
+
+  void grow_from(Index seed, int min_dof) {
+    {
+      if (label_[std::size_t(seed)] != -1 || tried_[std::size_t(seed)] || tiny_[std::size_t(seed)]) return;
+      const int id = int(grown_.size());
+      Grown r = grow(seed, id, min_dof);
+      if (r.elements.empty()) {
+        // Elements near a failed seed would fail alike: they are not tried again in this pass.
+        tried_[std::size_t(seed)] = true;
+        return;
+      }
+      // A region that never settled and stayed small is a piece of a surface with no symmetry
+      // that happened to look like one locally: dissolve it.
+      double area = 0;
+      for (Index e : r.elements) area += area_[std::size_t(e)];
+      if (!r.established && area < 4 * o_.min_area_fraction * total_area_) {
+        for (Index e : r.elements) label_[std::size_t(e)] = -1, tried_[std::size_t(e)] = true;
+        return;
+      }
+      grown_.push_back(std::move(r));
+    }
+  }
+
+  /// What no symmetric region claimed, as `none` patches by connectivity (weightless elements,
+  /// stray points, are left for absorb_unlabelled).
+  /// Connected leftovers smaller than that (the bands along creases that a cloud's normals blur,
+  /// stray points) are left for absorb_unlabelled.
+  void leftovers_as_free_patches() {
+    constexpr int kLeftover = -2;
+    for (Index s = 0; s < Index(g_.size()); ++s) {
+      if (label_[std::size_t(s)] != -1 || area_[std::size_t(s)] <= 0) continue;
+      Grown r;
+      MomentAccumulator acc(origin_);
+      std::vector<Index> stack{s};
+      label_[std::size_t(s)] = kLeftover;
+      double area = 0;
+      while (!stack.empty()) {
+        const Index e = stack.back();
+        stack.pop_back();
+        r.elements.push_back(e), add_element(acc, g_, e), area += area_[std::size_t(e)];
+        for (Index f : neighbours(g_, e))
+          if (label_[std::size_t(f)] == -1 && area_[std::size_t(f)] > 0) label_[std::size_t(f)] = kLeftover, stack.push_back(f);
+      }
+      if (area < 4 * o_.min_area_fraction * total_area_) continue;
+      const int id = int(grown_.size());
+      for (Index e : r.elements) label_[std::size_t(e)] = id;
+      r.sums = acc.sums();
+      r.fit = classify_sums(r.sums, g_, o_.classify);
+      grown_.push_back(std::move(r));
+    }
+    for (int& l : label_)
+      if (l == kLeftover) l = -1;
+  }
+
+  std::vector<std::vector<int>> patch_adjacency() const {
+    std::vector<std::vector<int>> adj(grown_.size());
+    for (Index e = 0; e < Index(g_.size()); ++e) {
+      const int a = label_[std::size_t(e)];
+      if (a < 0) continue;
+      for (Index f : neighbours(g_, e)) {
+        const int b = label_[std::size_t(f)];
+        if (b >= 0 && b != a && std::find(adj[std::size_t(a)].begin(), adj[std::size_t(a)].end(), b) == adj[std::size_t(a)].end())
+          adj[std::size_t(a)].push_back(b);
+      }
+    }
+    return adj;
+  }
+
+  void relabel(int from, int to) {
+    for (Index e : grown_[std::size_t(from)].elements) label_[std::size_t(e)] = to;
+    auto& dst = grown_[std::size_t(to)].elements;
+    dst.insert(dst.end(), grown_[std::size_t(from)].elements.begin(), grown_[std::size_t(from)].elements.end());
+    grown_[std::size_t(from)].elements.clear();
+  }
+
+  /// Adjacent patches of one class whose union keeps it (a surface split by noise or by the order
+  /// of growth) become one; so do adjacent free patches.
+  void merge_compatible() {
+    for (bool merged = true; merged;) {
+      merged = false;
+      const auto adj = patch_adjacency();
+      for (std::size_t a = 0; a < grown_.size() && !merged; ++a) {
+        if (grown_[a].elements.empty()) continue;
+        for (int b : adj[a]) {
+          Grown& A = grown_[a];
+          Grown& B = grown_[std::size_t(b)];
+          if (B.elements.empty() || A.fit.symmetry.pair != B.fit.symmetry.pair) continue;
+          MomentSums u = A.sums;
+          u += B.sums;
+          Classification fit = classify_sums(u, g_, o_.classify);
+          if (fit.symmetry.pair != A.fit.symmetry.pair) continue;
+          if (symmetric(fit) && !same_motions(fit.symmetry, A.fit.symmetry, scale_)) continue;
+          A.sums = u, A.fit = fit, A.established = A.established || B.established;
+          relabel(b, int(a));
+          merged = true;
+          break;
+        }
+      }
+    }
+  }
+
+  /// Patches under the minimum area join the adjacent patch whose union fits best (their elements
+  /// are labelled, their samples left out of its fit).
+  void fold_small() {
+    const auto adj = patch_adjacency();
+    std::vector<std::size_t> order(grown_.size());
+    std::iota(order.begin(), order.end(), std::size_t(0));
+    auto area_of = [&](std::size_t p) {
+      double a = 0;
+      for (Index e : grown_[p].elements) a += area_[std::size_t(e)];
+      return a;
+    };
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return area_of(a) < area_of(b); });
+    for (std::size_t p : order) {
+      if (grown_[p].elements.empty() || area_of(p) >= o_.min_area_fraction * total_area_) continue;
+      int best = -1;
+      double best_rms = 1e300;
+      for (int q : adj[p]) {
+        if (grown_[std::size_t(q)].elements.empty() || area_of(std::size_t(q)) < area_of(p)) continue;
+        MomentSums u = grown_[std::size_t(q)].sums;
+        u += grown_[p].sums;
+        const Classification fit = classify_sums(u, g_, o_.classify);
+        const double rms = fit.corrected_rms_angle(std::max(0, grown_[std::size_t(q)].fit.symmetry.dof() - 1));
+        if (rms < best_rms) best_rms = rms, best = q;
+      }
+      if (best >= 0) relabel(int(p), best);
+    }
+  }
+
+  /// Elements no patch holds (weightless or stray) take the label of a labelled neighbour,
+  /// breadth first.
+  void absorb_unlabelled() {
+    std::vector<Index> queue;
+    for (Index e = 0; e < Index(g_.size()); ++e)
+      if (label_[std::size_t(e)] >= 0) queue.push_back(e);
+    // Through smooth neighbours first, then across creases for what is still left (the step
+    // faces of a faceted thread, a sliver between two creases).
+    for (auto next : {neighbours, touching}) {
+      for (std::size_t i = 0; i < queue.size(); ++i)
+        for (Index f : next(g_, queue[i]))
+          if (label_[std::size_t(f)] == -1) label_[std::size_t(f)] = label_[std::size_t(queue[i])], queue.push_back(f);
+      queue.clear();
+      for (Index e = 0; e < Index(g_.size()); ++e)
+        if (label_[std::size_t(e)] >= 0) queue.push_back(e);
+    }
+  }
+
+  Segmentation finish();
+
+  /// The final fit from the elements that agree with the patch's motions to within 1.5 × the
+  /// tolerance (plus twice their own noise), twice over: a cloud's normals are biased where the
+  /// neighbourhood straddles a crease, and those elements would bend a cylinder into a cone or a
+  /// plane into a vast sphere. The others keep their label.
+  /// For a cloud, only the patch's interior takes part: the elements at least three rings of
+  /// neighbours from any other patch (a cloud's normals are fitted over neighbourhoods a few
+  /// spacings wide, which straddle the patch's border), when they are at least a quarter of it.
+  void refit_inliers(Grown& r, int id) const {
+    const double near = 1e-3 * scale_;
+    std::vector<Index> fitted = r.elements;
+    if (g_.samples.size() == g_.size()) {
+      const std::vector<Index> inner = interior(r.elements, id, 3);
+      if (inner.size() * 4 >= r.elements.size()) fitted = inner;
+    }
+    for (int pass = 0; pass < 2 && symmetric(r.fit); ++pass) {
+      MomentAccumulator acc(origin_);
+      std::size_t kept = 0;
+      for (Index e : fitted)
+        if (deviation(g_, e, r.fit.symmetry.twists, near) <= 1.5 * r.fit.tolerance + element_noise(g_, e)) add_element(acc, g_, e), ++kept;
+      if (kept < fitted.size() / 2) return;  // the fit is not worth trimming to
+      const MomentSums sums = acc.sums();
+      Classification fit = classify_sums(sums, g_, o_.classify);
+      if (!symmetric(fit)) return;
+      r.sums = sums, r.fit = fit;
+    }
+  }
+
+  /// The elements of a patch at least `rings` steps (through touching elements) from an element
+  /// of another label.
+  std::vector<Index> interior(const std::vector<Index>& elements, int id, int rings) const {
+    depth_.assign(g_.size(), -1);
+    std::vector<Index> queue;
+    for (Index e : elements)
+      for (Index f : touching(g_, e))
+        if (label_[std::size_t(f)] != id) {
+          depth_[std::size_t(e)] = 0, queue.push_back(e);
+          break;
+        }
+    for (std::size_t i = 0; i < queue.size(); ++i) {
+      const int d = depth_[std::size_t(queue[i])];
+      if (d + 1 >= rings) continue;
+      for (Index f : touching(g_, queue[i]))
+        if (label_[std::size_t(f)] == id && depth_[std::size_t(f)] < 0) depth_[std::size_t(f)] = d + 1, queue.push_back(f);
+    }
+    std::vector<Index> out;
+    for (Index e : elements)
+      if (depth_[std::size_t(e)] < 0) out.push_back(e);
+    return out;
+  }
+  mutable std::vector<int> depth_;
+
+  const SurfaceGraph& g_;
+  const PatchOptions& o_;
+  std::vector<int> label_;
+  std::vector<bool> tried_;
+  std::vector<bool> tiny_;  ///< in a component of the graph below the minimum patch area
+  std::vector<double> area_;
+  double total_area_ = 0;
+  Vec3 origin_ = Vec3::Zero();
+  double scale_ = 1;
+  std::vector<Grown> grown_;
+  mutable std::vector<unsigned> mark_;
+  mutable unsigned stamp_ = 1;
+};
+
+Segmentation Segmenter::finish() {
+  Segmentation out;
+  // Patch ids by decreasing area.
+  std::vector<double> area(grown_.size(), 0.0);
+  std::vector<std::size_t> count(grown_.size(), 0);
+  for (Index e = 0; e < Index(g_.size()); ++e)
+    if (label_[std::size_t(e)] >= 0) area[std::size_t(label_[std::size_t(e)])] += area_[std::size_t(e)], ++count[std::size_t(label_[std::size_t(e)])];
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < grown_.size(); ++i)
+    if (!grown_[i].elements.empty() && count[i] > 0) order.push_back(i);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return area[a] > area[b]; });
+  std::vector<int> id_of(grown_.size(), -1);
+  for (std::size_t k = 0; k < order.size(); ++k) id_of[order[k]] = int(k);
+  out.labels.resize(g_.size());
+  for (std::size_t e = 0; e < g_.size(); ++e) out.labels[e] = label_[e] >= 0 ? id_of[std::size_t(label_[e])] : -1;
+
+  std::vector<std::vector<Index>> samples_of(order.size());
+  for (Index e = 0; e < Index(g_.size()); ++e) {
+    const int p = out.labels[std::size_t(e)];
+    if (p < 0) continue;
+    for (Index j = g_.first_sample[std::size_t(e)]; j < g_.first_sample[std::size_t(e) + 1]; ++j)
+      if (g_.samples.usable(j)) samples_of[std::size_t(p)].push_back(j);
+  }
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    Grown& r = grown_[order[k]];
+    refit_inliers(r, int(order[k]));
+    Patch p;
+    p.id = int(k);
+    p.symmetry = r.fit.symmetry;
+    if (p.symmetry.pair == LowerPair::insufficient) p.symmetry.pair = LowerPair::none;
+    p.area = area[order[k]];
+    p.area_fraction = total_area_ > 0 ? p.area / total_area_ : 0;
+    p.count = count[order[k]];
+    p.rms_angle = p.symmetry.dof() > 0 ? p.symmetry.residual : r.fit.corrected_rms_angle(0);
+    p.sums = r.sums;
+    if (r.sums.area > 0) p.centroid = r.sums.origin + r.sums.first / r.sums.area;
+    const double patch_radius = p.symmetry.pair == LowerPair::spherical ? moment_matrix(r.sums).frame.scale : 0;
+    fit_surface(p, g_.samples, samples_of[k], patch_radius, 2 * g_.samples.position_noise);
+    out.patches.push_back(std::move(p));
+  }
+  for (Index e = 0; e < Index(g_.size()); ++e) {
+    const int a = out.labels[std::size_t(e)];
+    if (a < 0) continue;
+    for (Index f : touching(g_, e)) {
+      const int b = out.labels[std::size_t(f)];
+      auto& nb = out.patches[std::size_t(a)].neighbors;
+      if (b >= 0 && b != a && std::find(nb.begin(), nb.end(), b) == nb.end()) nb.push_back(b);
+    }
+  }
+  for (Patch& p : out.patches) std::sort(p.neighbors.begin(), p.neighbors.end());
+  out.features = find_features({out.patches, g_, o_, scale_});
+  return out;
+}
+
+}  // namespace
+
+Segmentation segment(const SurfaceGraph& graph, const PatchOptions& options) {
+  if (graph.size() == 0) return {};
+  PatchOptions o = options;
+  o.classify.cylinder_over_narrow_sphere = true;
+  return Segmenter(graph, o).run();
+}
+
+}  // namespace reuleaux

@@ -1,0 +1,193 @@
+// What surface a patch is, beyond its lower pair: the profile of a surface of revolution (cone,
+// torus), a vast sphere taken as the plane it is, and the pitch of a helical arrangement from
+// positions where the normals allow only the rotation (docs/maths.md §6).
+#include <reuleaux/segmentation/surface_fit.hpp>
+
+#include "graph.hpp"
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <array>
+#include <complex>
+#include <cmath>
+#include <numeric>
+#include <queue>
+
+namespace reuleaux {
+namespace {
+
+using namespace detail;
+
+/// The profile of a surface of revolution about (u, d): a cone when its distance from the axis is
+/// affine in the height, a torus when (height, distance) lie on a circle, within 1 % of the
+/// patch's RMS radius (or its tessellation error, whichever is larger).
+void classify_profile(Patch& p, const SurfaceSamples& s, const std::vector<Index>& samples, double allowance) {
+  const Vec3 u = p.symmetry.axis_point, d = p.symmetry.axis_direction.normalized();
+  const Index n = Index(samples.size());
+  Eigen::VectorXd z(n), r(n), w(n);
+  for (Index i = 0; i < n; ++i) {
+    const Vec3 q = s.points.col(samples[std::size_t(i)]) - u;
+    z(i) = q.dot(d), r(i) = (q - z(i) * d).norm(), w(i) = s.areas(samples[std::size_t(i)]);
+  }
+  const double W = w.sum();
+  if (!(W > 0) || n < 6) return;
+  const double zm = w.dot(z) / W, rm = w.dot(r) / W;
+  const double L = std::sqrt((w.array() * ((z.array() - zm).square() + (r.array() - rm).square())).sum() / W);
+  const double tol = std::max(0.01 * L, allowance);
+  // Cone: r = a + b z, weighted least squares.
+  const double szz = (w.array() * (z.array() - zm).square()).sum(), szr = (w.array() * (z.array() - zm) * (r.array() - rm)).sum();
+  if (szz > 0) {
+    const double b = szr / szz, a = rm - b * zm;
+    const double rms = std::sqrt((w.array() * (r.array() - a - b * z.array()).square()).sum() / W);
+    // Along the profile, the distance to the line is the r-residual times cos(atan b).
+    if (rms / std::sqrt(1 + b * b) <= tol) {
+      p.surface = SurfaceType::cone;
+      p.half_angle = std::atan(std::abs(b));
+      return;
+    }
+  }
+  // Torus: the circle (z − z0)² + (r − r0)² = ρ² by the algebraic fit of Kåsa (1976), then the
+  // RMS geometric residual.
+  Eigen::MatrixXd A(n, 3);
+  Eigen::VectorXd rhs(n);
+  for (Index i = 0; i < n; ++i) {
+    const double sw = std::sqrt(w(i));
+    const double zi = z(i) - zm, ri = r(i) - rm;
+    A.row(i) << sw * zi, sw * ri, sw;
+    rhs(i) = -sw * (zi * zi + ri * ri);
+  }
+  const Eigen::Vector3d c = A.colPivHouseholderQr().solve(rhs);
+  const double z0 = -c(0) / 2, r0 = -c(1) / 2, rho2 = z0 * z0 + r0 * r0 - c(2);
+  if (rho2 > 0) {
+    const double rho = std::sqrt(rho2);
+    double e = 0;
+    for (Index i = 0; i < n; ++i) e += w(i) * std::pow(std::hypot(z(i) - zm - z0, r(i) - rm - r0) - rho, 2);
+    if (std::sqrt(e / W) <= tol) {
+      p.surface = SurfaceType::torus;
+      p.minor_radius = rho;
+      p.major_radius = r0 + rm;
+      return;
+    }
+  }
+  p.surface = SurfaceType::revolution;
+}
+
+/// A sphere ten times wider than its patch is a plane bent by noise: within the tolerance the
+/// two are alike there, and the plane is the simpler model (its motions are reported).
+void flatten_vast_sphere(Patch& p, double patch_radius) {
+  Symmetry& s = p.symmetry;
+  if (!(s.radius > 10 * patch_radius)) return;
+  const Vec3 n = (p.centroid - s.center).normalized();
+  const auto [t1, t2] = perpendicular_basis(n);
+  s.pair = LowerPair::planar;
+  s.normal = n, s.point = p.centroid;
+  s.center.setZero(), s.radius = 0;
+  s.twists = {Twist<double>::rotation(n, p.centroid), Twist<double>::translation(t1), Twist<double>::translation(t2)};
+  s.twist_rms_angle.assign(3, s.residual);
+  s.reason = "a sphere of radius " + std::to_string(p.symmetry.radius) + " fitted as well: taken as a plane";
+}
+
+/// The pitch of a helical arrangement from positions alone: for a helical surface of pitch P about
+/// (u, d), z − P φ / 2π depends on the distance r from the axis only, so within a band of r the
+/// angle θ = 2π z / P − φ is constant, while for a surface of revolution it runs all the way
+/// round (it needs a full turn of the surface, which is checked). The score is the area-weighted
+/// mean resultant length of θ over 16 bands of r; P is searched over ±[L/500, 2 L] on a
+/// log grid and refined by golden section. Returns 0 when no P reaches a resultant length of 0.9.
+/// This finds the thread of a faceted model whose facets are conical and whose advance is in the
+/// steps between them (normals alone then allow only the rotation).
+double positional_pitch(const SurfaceSamples& s, const std::vector<Index>& samples, const Vec3& u, const Vec3& axis) {
+  const Vec3 d = axis.normalized();
+  const auto [e1, e2] = perpendicular_basis(d);
+  // At most 1500 samples, evenly strided.
+  const std::size_t stride = std::max<std::size_t>(1, samples.size() / 1500);
+  std::vector<double> z, phi, w;
+  std::vector<int> band;
+  double rmin = 1e300, rmax = 0;
+  std::vector<double> r;
+  for (std::size_t i = 0; i < samples.size(); i += stride) {
+    const Vec3 q = s.points.col(samples[i]) - u;
+    const double x = q.dot(e1), y = q.dot(e2);
+    z.push_back(q.dot(d)), phi.push_back(std::atan2(y, x)), w.push_back(s.areas(samples[i])), r.push_back(std::hypot(x, y));
+    rmin = std::min(rmin, r.back()), rmax = std::max(rmax, r.back());
+  }
+  if (z.size() < 50) return 0;
+  // A full turn: every twelfth of the circle holds samples.
+  std::array<bool, 12> sector{};
+  for (double f : phi) sector[std::size_t(std::min(11.0, std::floor((f + M_PI) / (2 * M_PI) * 12)))] = true;
+  if (!std::all_of(sector.begin(), sector.end(), [](bool b) { return b; })) return 0;
+  constexpr int kBands = 16;
+  for (double x : r) band.push_back(std::min(kBands - 1, int((x - rmin) / std::max(rmax - rmin, 1e-300) * kBands)));
+  const double zmin = *std::min_element(z.begin(), z.end()), zmax = *std::max_element(z.begin(), z.end());
+  const double L = std::max(zmax - zmin, rmax);
+  if (!(L > 0)) return 0;
+  // e^{iθ} = e^{2πi (z − z_min) / P} · w e^{−iφ}; the second factor once per sample.
+  std::vector<std::complex<double>> turn(z.size());
+  std::array<double, kBands> weight{};
+  for (std::size_t i = 0; i < z.size(); ++i) turn[i] = w[i] * std::polar(1.0, -phi[i]), weight[std::size_t(band[i])] += w[i];
+  auto score = [&](double P) {
+    std::array<std::complex<double>, kBands> sum{};
+    for (std::size_t i = 0; i < z.size(); ++i) sum[std::size_t(band[i])] += std::polar(1.0, 2 * M_PI * (z[i] - zmin) / P) * turn[i];
+    double R = 0, W = 0;
+    for (int b = 0; b < kBands; ++b) R += std::abs(sum[std::size_t(b)]), W += weight[std::size_t(b)];
+    return W > 0 ? R / W : 0.0;
+  };
+  double best = 0, bestP = 0;
+  constexpr int kGrid = 700;  // steps of 1 %: the peak is ~P / (2π z-extent) wide
+  for (int sign : {1, -1})
+    for (int k = 0; k < kGrid; ++k) {
+      const double P = sign * L / 500 * std::pow(1000.0, double(k) / (kGrid - 1));
+      const double sc = score(P);
+      if (sc > best) best = sc, bestP = P;
+    }
+  if (best < 0.5) return 0;
+  // Golden section on the grid cell around the best.
+  const double ratio = std::pow(1000.0, 1.0 / (kGrid - 1));
+  double lo = bestP / ratio, hi = bestP * ratio;
+  if (lo > hi) std::swap(lo, hi);
+  const double g = (std::sqrt(5.0) - 1) / 2;
+  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = score(x1), f2 = score(x2);
+  for (int it = 0; it < 60; ++it) {
+    if (f1 > f2)
+      hi = x2, x2 = x1, f2 = f1, x1 = hi - g * (hi - lo), f1 = score(x1);
+    else
+      lo = x1, x1 = x2, f1 = f2, x2 = lo + g * (hi - lo), f2 = score(x2);
+  }
+  const double P = (lo + hi) / 2;
+  return score(P) >= 0.9 ? P : 0.0;
+}
+
+/// A surface of revolution by its normals whose positions are helical (positional_pitch): a
+/// faceted thread flank. Reported as helical with that pitch, and why.
+void helical_from_positions(Patch& p, const SurfaceSamples& s, const std::vector<Index>& samples) {
+  const double P = positional_pitch(s, samples, p.symmetry.axis_point, p.symmetry.axis_direction);
+  if (P == 0) return;
+  Symmetry& sym = p.symmetry;
+  sym.pair = LowerPair::helical;
+  sym.pitch = P;  // z along d and φ right-handed about d: P > 0 is a right-handed thread either way d points
+  sym.twists = {Twist<double>::screw(sym.axis_direction, sym.axis_point, sym.pitch)};
+  sym.twist_rms_angle = {sym.residual};
+  sym.reason = "pitch from the positions: the faces allow the rotation alone (a faceted thread whose advance is in the steps between facets)";
+}
+
+}  // namespace
+
+SurfaceType surface_of(LowerPair pair) {
+  switch (pair) {
+    case LowerPair::planar: return SurfaceType::plane;
+    case LowerPair::spherical: return SurfaceType::sphere;
+    case LowerPair::cylindrical: return SurfaceType::cylinder;
+    case LowerPair::prismatic: return SurfaceType::extrusion;
+    case LowerPair::helical: return SurfaceType::helical;
+    case LowerPair::revolute: return SurfaceType::revolution;
+    default: return SurfaceType::free;
+  }
+}
+
+void fit_surface(Patch& p, const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, double patch_radius, double allowance) {
+  if (p.symmetry.pair == LowerPair::spherical) flatten_vast_sphere(p, patch_radius);
+  if (p.symmetry.pair == LowerPair::revolute) helical_from_positions(p, s, samples);
+  p.surface = surface_of(p.symmetry.pair);
+  if (p.symmetry.pair == LowerPair::revolute) classify_profile(p, s, samples, allowance);
+}
+
+}  // namespace reuleaux

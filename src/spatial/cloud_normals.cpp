@@ -1,0 +1,432 @@
+// Stage 2 for point clouds: normals by PCA of k nearest neighbours, area weights from spacing,
+// and the noise of given normals. The neighbourhoods come from a grid of cubes visited cube by
+// cube (cell_grid.hpp), with the k-d tree of spatial/point_tree.hpp for the points the grid's blocks
+// cannot answer exactly; both give the same neighbours and the same sums.
+#include <reuleaux/spatial/cloud_normals.hpp>
+#include <reuleaux/spatial/point_tree.hpp>
+#include <reuleaux/spatial/threads.hpp>
+
+#include "cell_grid.hpp"
+
+#include <reuleaux/geometry/cloud_statistics.hpp>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+namespace reuleaux::spatial {
+namespace {
+
+/// A non-negative float's bits, which order as the floats do.
+std::uint32_t float_bits(float x) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  return bits;
+}
+
+/// Every point's k nearest neighbours (itself first), found once and shared by the spacing, the
+/// first PCA fit and the given normals' agreement. Columns are points; −1 past the cloud's size.
+/// Of the distances only two are kept (a table of them all would be most of the memory the normals
+/// touch): the spacing's neighbour's and the last one's.
+struct Neighbourhoods {
+  static constexpr int kSpacing = 9;  ///< the point itself and 8 neighbours measure the spacing
+  Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic> index;
+  Eigen::VectorXf spacing_d2;  ///< squared distance of the min(kSpacing, found)-th nearest
+  Eigen::VectorXf last_d2;     ///< squared distance of the last nearest found
+  int k = 0;
+
+  /// Records point i's `found` nearest, nearest first: neighbour(j) its column, d2(j) its squared distance.
+  template <class Neighbour, class Distance>
+  void set(Eigen::Index i, int found, Neighbour&& neighbour, Distance&& d2) {
+    for (int j = 0; j < found; ++j) index(j, i) = int(neighbour(j));
+    if (found > 0) spacing_d2(i) = float(d2(std::min(kSpacing, found) - 1)), last_d2(i) = float(d2(found - 1));
+  }
+
+  /// How many of point i's first `upto` neighbours exist.
+  int found(Eigen::Index i, int upto) const {
+    int n = 0;
+    while (n < std::min(upto, k) && index(n, i) >= 0) ++n;
+    return n;
+  }
+};
+
+/// The distance within which a typical point has k neighbours: the median of the k-th neighbour's
+/// distance over up to 256 points spread through the cloud (its spatial order), from the tree.
+double typical_kth_distance(const PointTree& tree, int k) {
+  const Eigen::Matrix3Xd& p = tree.points();
+  const Eigen::Index step = std::max<Eigen::Index>(1, p.cols() / 256);
+  std::vector<Eigen::Index> idx;
+  std::vector<double> d2, kth;
+  for (Eigen::Index i = step / 2; i < p.cols(); i += step)
+    if (tree.neighbours(p.col(i), k, idx, d2) == k) kth.push_back(std::sqrt(d2[std::size_t(k - 1)]));
+  return median(kth);
+}
+
+/// The grid's cube side per typical reach of a query (the k-th neighbour's distance, the ball's
+/// radius): with h = 1.2 r a block reaches 1.2 r or more from every point of its cube
+/// (cell_grid.hpp), so that about 1 % of the points are left to the tree, while it gathers about
+/// 3.4 (h / r)² ≈ 5 times the points the query needs on a surface. Measured on the 200 000-point
+/// scans of analysis/bench/bench_scan.cpp: 1.0 leaves 20 % to the tree and is slower, 1.4 gathers more
+/// for no gain.
+constexpr double kCellPerReach = 1.2;
+/// A block denser than this (thousands of copies of a point, a cluster far denser than the rest)
+/// is left to the tree: its members would each scan all of it.
+constexpr std::size_t kLargestBlock = 8192;
+/// Points whose first fit measures a large cloud's noise (a median; its relative standard error
+/// is then about 1 %, well inside the third by which the second fit's size must differ).
+constexpr Eigen::Index kNoiseSample = 25000;
+
+Neighbourhoods neighbourhoods(const PointTree& tree, int k, int threads) {
+  const Eigen::Matrix3Xd& p = tree.points();
+  const Eigen::Index n = p.cols();
+  Neighbourhoods nb;
+  nb.k = int(std::min<Eigen::Index>(k, n));
+  nb.index.setConstant(nb.k, n, -1);
+  nb.spacing_d2.setZero(n), nb.last_d2.setZero(n);
+  const auto from_tree = [&](Eigen::Index i, std::vector<Eigen::Index>& idx, std::vector<double>& d2) {
+    const int found = tree.neighbours(p.col(i), nb.k, idx, d2);
+    nb.set(
+        i, found, [&](int j) { return idx[std::size_t(j)]; }, [&](int j) { return d2[std::size_t(j)]; });
+  };
+  // Cube by cube: a point's k nearest in its block are its k nearest in the cloud when the k-th
+  // lies within the block's reach; else the tree is asked. Only the block's points within a
+  // threshold are ranked: the previous point's k-th distance grown by a third (points of a cube
+  // are close, and so are their k-th distances), widened to the reach when fewer than k fall within.
+  struct Scratch {
+    std::vector<double> d2;
+    std::vector<std::uint64_t> ranked;  // (float d², position in block): integer order = distance order
+    std::vector<Eigen::Index> idx;
+    std::vector<double> tree_d2;
+    double previous_kth = 0;  // squared; the blocks come in space-filling order, so it carries over
+  };
+  std::vector<Scratch> scratch(std::size_t(std::max(threads, 1)));
+  const auto by_block = [&](const CellBlock& b, int thread) {
+    Scratch& s = scratch[std::size_t(thread)];
+    double& previous_kth = s.previous_kth;
+    for (const Eigen::Index i : b.members) {
+      if (b.index.size() > kLargestBlock) {
+        from_tree(i, s.idx, s.tree_d2);
+        continue;
+      }
+      const Eigen::Vector3d q = p.col(i) - b.centre;
+      const double reach2 = std::pow(std::max(b.reach(q), 0.0), 2);
+      b.squared_distances(q, s.d2);
+      const auto rank_within = [&](double t2) {
+        s.ranked.resize(s.d2.size());
+        std::size_t c = 0;
+        for (std::size_t m = 0; m < s.d2.size(); ++m) {  // branch-free: every point written, the kept ones advance
+          s.ranked[c] = std::uint64_t(float_bits(float(s.d2[m]))) << 32 | m;
+          c += s.d2[m] < t2;
+        }
+        s.ranked.resize(c);
+        return c >= std::size_t(nb.k);
+      };
+      const double guess = previous_kth * (4.0 / 3.0);
+      if ((guess > 0 && guess < reach2 && rank_within(guess)) || rank_within(reach2)) {
+        std::sort(s.ranked.begin(), s.ranked.end());
+        // Distances equal as floats (rare) are ordered by their exact values, as the tree orders them.
+        for (auto run = s.ranked.begin(); run < s.ranked.begin() + nb.k;) {
+          const auto end = std::find_if(run, s.ranked.end(), [&](std::uint64_t r) { return r >> 32 != *run >> 32; });
+          if (end - run > 1) std::sort(run, end, [&](std::uint64_t a, std::uint64_t b) { return s.d2[a & 0xffffffff] < s.d2[b & 0xffffffff]; });
+          run = end;
+        }
+        const auto at = [&](int j) { return s.ranked[std::size_t(j)] & 0xffffffff; };
+        nb.set(
+            i, nb.k, [&](int j) { return b.index[at(j)]; }, [&](int j) { return s.d2[at(j)]; });
+        previous_kth = s.d2[s.ranked[std::size_t(nb.k - 1)] & 0xffffffff];
+        continue;
+      }
+      from_tree(i, s.idx, s.tree_d2);
+    }
+  };
+  if (nb.k > 0 && for_each_cell(p, kCellPerReach * typical_kth_distance(tree, nb.k), threads, by_block)) return nb;
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<Eigen::Index> idx;
+    std::vector<double> d2;
+#pragma omp for schedule(static)
+    for (Eigen::Index i = 0; i < n; ++i) from_tree(i, idx, d2);
+  }
+  return nb;
+}
+
+/// Area per point from the distance to the 8th neighbour, that distance, and the mean of the 8
+/// neighbours (the point itself excluded).
+void spacing_areas(const Eigen::Matrix3Xd& p, const Neighbourhoods& nb, Eigen::VectorXd& areas, Eigen::VectorXd& spacing,
+                   Eigen::Matrix3Xd& neighbour_mean) {
+  const Eigen::Index n = p.cols();
+  const int k = std::min(Neighbourhoods::kSpacing, nb.k);
+  Eigen::VectorXd r2(n);
+  neighbour_mean.resize(3, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const int found = nb.found(i, k);
+    // Scaled so that r2 / (k − 1) is the squared distance per neighbour found.
+    r2(i) = found > 1 ? double(nb.spacing_d2(i)) * (k - 1) / (found - 1) : 0.0;
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (int j = 1; j < found; ++j) c += p.col(nb.index(j, i));
+    neighbour_mean.col(i) = found > 1 ? Eigen::Vector3d(c / (found - 1)) : Eigen::Vector3d(p.col(i));
+  }
+  areas_from_spacing(r2, k - 1, areas, spacing);
+}
+
+/// PCA of every point's k nearest neighbours (itself included, as PCL counts them).
+struct Fits {
+  Eigen::Matrix3Xd normals;
+  Eigen::VectorXd variation;  ///< λ₀ / (λ₀ + λ₁ + λ₂)
+  Eigen::VectorXd variance;   ///< the normal's predicted variance per tangent direction, rad²
+  Eigen::VectorXd residual;   ///< RMS distance of the neighbours from the fitted plane, input units
+};
+
+Fits sized(Eigen::Index n) {
+  Fits f;
+  f.normals.resize(3, n), f.variation.resize(n), f.variance.resize(n), f.residual.resize(n);
+  return f;
+}
+
+/// The PCA of one neighbourhood, from its moments about point i, into column i of f. The offsets
+/// are at most the neighbourhood's radius, so forming the covariance from moments about the point
+/// (one pass) loses nothing that matters.
+void fit_point(const PointTree::Moments& m, Eigen::Index i, Fits& f) {
+  const int found = m.count;
+  const Eigen::Matrix3d cov = m.outer - m.sum * m.sum.transpose() / std::max(found, 1);
+  const double trace = cov.trace();
+  if (found < 3 || !(trace > 0)) {
+    f.normals.col(i).setConstant(std::numeric_limits<double>::quiet_NaN());
+    f.variation(i) = f.variance(i) = f.residual(i) = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+  es.computeDirect(cov / trace);  // scaled to unit trace: the closed form stays accurate
+  const Eigen::Vector3d l = es.eigenvalues().cwiseMax(0);
+  f.normals.col(i) = es.eigenvectors().col(0);
+  f.variation(i) = l(0) / l.sum();
+  f.variance(i) = pca_normal_variance(l, found);
+  f.residual(i) = std::sqrt(l(0) * trace / found);
+}
+
+/// The moments of point i's first `upto` neighbours in the table, about the point.
+PointTree::Moments table_moments(const Eigen::Matrix3Xd& p, const Neighbourhoods& table, Eigen::Index i, int upto) {
+  PointTree::Moments m;
+  for (int j = 0, found = table.found(i, upto); j < found; ++j) m.add(p.col(table.index(j, i)) - p.col(i));
+  return m;
+}
+
+/// PCA of the first k neighbours in the table (itself included, as PCL counts them) of every
+/// `stride`-th point: column j of the result is point j · stride's.
+Fits fit_neighbours(const Eigen::Matrix3Xd& p, const Neighbourhoods& table, int k, int threads, Eigen::Index stride = 1) {
+  Fits f = sized((p.cols() + stride - 1) / stride);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (Eigen::Index j = 0; j < f.variation.size(); ++j) fit_point(table_moments(p, table, j * stride, k), j, f);
+  return f;
+}
+
+/// PCA of the points within radii(i) of every point i, cube by cube (cell_grid.hpp), the tree
+/// summing the balls that reach past their block. A ball of fewer than 3 points (copies of the
+/// point, radius 0) takes the table's neighbours instead.
+Fits fit_balls(const PointTree& tree, const Neighbourhoods& table, const Eigen::VectorXd& radii, int threads) {
+  const Eigen::Matrix3Xd& p = tree.points();
+  Fits f = sized(p.cols());
+  const auto finish = [&](PointTree::Moments m, Eigen::Index i) { fit_point(m.count < 3 ? table_moments(p, table, i, table.k) : m, i, f); };
+  const auto by_block = [&](const CellBlock& b, int) {
+    for (const Eigen::Index i : b.members) {
+      const Eigen::Vector3d q = p.col(i) - b.centre;
+      const double r = radii(i), reach = b.reach(q);
+      finish(r <= reach && b.index.size() <= kLargestBlock ? b.moments_within(q, r * r) : tree.ball_moments(p.col(i), r), i);
+    }
+  };
+  // Non-finite points are in no cube; their fits are NaN.
+  for (Eigen::Index i = 0; i < p.cols(); ++i)
+    if (!p.col(i).allFinite()) fit_point({}, i, f);
+  const std::vector<double> r(radii.data(), radii.data() + radii.size());
+  if (for_each_cell(p, kCellPerReach * median(r), threads, by_block)) return f;
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (Eigen::Index i = 0; i < p.cols(); ++i) finish(tree.ball_moments(p.col(i), radii(i)), i);
+  return f;
+}
+
+/// The columns of m in the given order. The clouds are processed in spatial_order: neighbours in
+/// space are then neighbours in memory, which roughly halves the time of the neighbour searches
+/// and fits on clouds stored in scan or random order.
+Eigen::Matrix3Xd in_order(const Eigen::Matrix3Xd& m, const std::vector<Eigen::Index>& order) {
+  Eigen::Matrix3Xd out(3, Eigen::Index(order.size()));
+  for (Eigen::Index j = 0; j < out.cols(); ++j) out.col(j) = m.col(order[std::size_t(j)]);
+  return out;
+}
+
+/// Undoes in_order: element order[j] of the result is element j of x (columns of a matrix).
+Eigen::Matrix3Xd to_input_order(const Eigen::Matrix3Xd& x, const std::vector<Eigen::Index>& order) {
+  Eigen::Matrix3Xd out(3, x.cols());
+  for (Eigen::Index j = 0; j < x.cols(); ++j) out.col(order[std::size_t(j)]) = x.col(j);
+  return out;
+}
+Eigen::VectorXd to_input_order(const Eigen::VectorXd& x, const std::vector<Eigen::Index>& order) {
+  Eigen::VectorXd out(x.size());
+  for (Eigen::Index j = 0; j < x.size(); ++j) out(order[std::size_t(j)]) = x(j);
+  return out;
+}
+template <class T>
+std::vector<T> to_input_order(const std::vector<T>& x, const std::vector<Eigen::Index>& order) {
+  std::vector<T> out(x.size());
+  for (std::size_t j = 0; j < x.size(); ++j) out[std::size_t(order[j])] = x[j];
+  return out;
+}
+
+/// The fits with k chosen as estimate_normals documents (24, then sized to the noise).
+Fits sized_fits(const PointTree& tree, const NormalOptions& opt, const Eigen::VectorXd& areas, int threads, int& k, const Neighbourhoods& table) {
+  const Eigen::Matrix3Xd& points = tree.points();
+  const int n = int(points.cols());
+  k = std::min(opt.neighbours > 0 ? opt.neighbours : 24, n);
+  if (opt.neighbours > 0) return fit_neighbours(points, table, k, threads);
+  // A first fit of 24 neighbours measures the noise; a second one sized to it follows when it
+  // differs by more than a third. The noise is a median over the points, so on large clouds the
+  // first fit of every stride-th point (about kNoiseSample of them, spread over the whole surface
+  // by the spatial order) measures it, and the whole first fit is made only when it is the answer.
+  // (The mean and RMS radius are over the finite points: a NaN must not make the cap NaN.)
+  const Eigen::Index stride = std::max<Eigen::Index>(1, n / kNoiseSample);
+  Fits f = fit_neighbours(points, table, k, threads, stride);
+  Eigen::VectorXd sampled_areas(f.variation.size());
+  for (Eigen::Index j = 0; j < sampled_areas.size(); ++j) sampled_areas(j) = areas(j * stride);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  double count = 0, squares = 0;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (points.col(i).allFinite()) mean += points.col(i), ++count;
+  mean /= std::max(count, 1.0);
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (points.col(i).allFinite()) squares += (points.col(i) - mean).squaredNorm();
+  const double rms = std::sqrt(squares / std::max(count, 1.0));
+  const double area_per_point = median(std::vector<double>(areas.data(), areas.data() + areas.size()));
+  const int k2 = std::min(neighbours_for_noise(position_noise_from_fits(f.variation, k, sampled_areas), area_per_point, rms, 0.03), n);
+  if (k2 <= k + k / 3) return stride == 1 ? f : fit_neighbours(points, table, k, threads);
+  // A ball holding about k2 points: the first pass's 24th-neighbour distance grown by
+  // sqrt(k2 / 24) (points on a surface), searched by radius, which is far cheaper than keeping
+  // hundreds of neighbours sorted; the fits use the count found.
+  Eigen::VectorXd radii(n);
+  std::vector<double> positive;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const int found = std::max(table.found(i, table.k), 1);
+    radii(i) = std::sqrt(double(table.last_d2(i)) * double(k2) / double(found));
+    if (radii(i) > 0) positive.push_back(radii(i));
+  }
+  // A point with k copies of itself has a ball of radius 0; it takes the cloud's median ball,
+  // which holds the surface around the copies.
+  const double typical = median(positive);
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (!(radii(i) > 0)) radii(i) = typical;
+  k = k2;
+  return fit_balls(tree, table, radii, threads);
+}
+
+}  // namespace
+
+SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& input, const NormalOptions& opt) {
+  if (input.cols() < 3) return {};
+  // Processed in spatial order (in_order); the per-point results go back to the input's order.
+  const std::vector<Eigen::Index> order = spatial_order(input);
+  const Eigen::Matrix3Xd points = in_order(input, order);
+  const int threads = spatial::threads();
+  const PointTree tree(points);
+  // One search of 24 neighbours (or the fixed k) serves the spacing and the first fit.
+  const Neighbourhoods table = neighbourhoods(tree, std::max(9, opt.neighbours > 0 ? opt.neighbours : 24), threads);
+  Eigen::VectorXd areas, spacing;
+  Eigen::Matrix3Xd neighbour_mean;
+  spacing_areas(points, table, areas, spacing, neighbour_mean);
+  int k = 0;
+  const Fits f = sized_fits(tree, opt, areas, threads, k, table);
+  const auto back = [&](const auto& x) { return to_input_order(x, order); };
+  return weigh_estimated_normals(input, back(f.normals), back(f.variation), back(f.variance), back(f.residual), k, back(areas), back(spacing),
+                                 back(neighbour_mean));
+}
+
+SurfaceSamples with_given_normals(const Eigen::Matrix3Xd& input, const Eigen::Matrix3Xd& given) {
+  const Eigen::Index n = input.cols();
+  if (n == 0) return {};
+  const std::vector<Eigen::Index> order = spatial_order(input);
+  const Eigen::Matrix3Xd points = in_order(input, order), normals = in_order(given, order);
+  const int threads = spatial::threads();
+  const PointTree tree(points);
+  const Neighbourhoods table = neighbourhoods(tree, 24, threads);
+  Eigen::VectorXd areas, spacing;
+  Eigen::Matrix3Xd neighbour_mean;
+  spacing_areas(points, table, areas, spacing, neighbour_mean);
+  Eigen::Matrix3Xd unit(3, n);
+  std::vector<bool> valid(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double len = normals.col(i).norm();
+    valid[std::size_t(i)] = std::isfinite(len) && len > 1e-12;
+    unit.col(i) = valid[std::size_t(i)] ? Eigen::Vector3d(normals.col(i) / len) : Eigen::Vector3d::Zero();
+  }
+  // Angle of each normal to its neighbours' (orientation ignored), median over 10 neighbours, and
+  // the neighbours' median offset from its tangent plane.
+  const int k = std::min(11, table.k);
+  std::vector<double> angle(static_cast<std::size_t>(n), 0.0), offset(static_cast<std::size_t>(n), 0.0);
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<double> a, off;
+#pragma omp for schedule(static)
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (!valid[std::size_t(i)]) continue;
+      a.clear(), off.clear();
+      const int found = table.found(i, k);
+      for (int j = 1; j < found; ++j) {
+        const Eigen::Index nb = table.index(j, i);
+        off.push_back(std::abs(unit.col(i).dot(points.col(nb) - points.col(i))));
+        if (valid[std::size_t(nb)]) a.push_back(std::acos(std::min(1.0, std::abs(unit.col(i).dot(unit.col(nb))))));
+      }
+      angle[std::size_t(i)] = median(a);
+      offset[std::size_t(i)] = median(off);
+    }
+  }
+  int kp = 0;
+  Fits f = sized_fits(tree, NormalOptions{}, areas, threads, kp, table);
+  // Back to the input's order (the work above ran in spatial order, as in estimate_normals).
+  unit = to_input_order(unit, order), valid = to_input_order(valid, order), angle = to_input_order(angle, order);
+  offset = to_input_order(offset, order), areas = to_input_order(areas, order);
+  f.normals = to_input_order(f.normals, order), f.variance = to_input_order(f.variance, order);
+  SurfaceSamples out = weigh_given_normals(input, unit, valid, angle, offset, areas);
+  // Neighbours' normals share the errors of whatever smoothed them (a scanner's or an exporter's own
+  // PCA), so their agreement understates the noise. Our PCA of the positions is a second opinion with
+  // a known variance σ²_pca: the given normals' difference from it has per-direction variance
+  // σ²_diff = E[θ²] / 2, which is σ²_given + σ²_pca when the two errors are independent and
+  // σ²_pca − σ²_given when the given normals come from a wider fit of the same points; so
+  // |σ²_diff − σ²_pca| is right in both cases, and 0 for exact normals. Both are means under the
+  // weights the analysis gives the samples (stray points and flipped normals weigh little there),
+  // and the noise is the larger of this and the neighbours' estimate.
+  double diff = 0, pca = 0, w = 0;
+  for (Eigen::Index i = 0, m = 0; i < n; ++i) {
+    if (!valid[std::size_t(i)]) continue;
+    const double a = out.areas(m++);
+    if (!f.normals.col(i).allFinite() || !std::isfinite(f.variance(i))) continue;
+    const double th = std::acos(std::min(1.0, std::abs(unit.col(i).dot(f.normals.col(i)))));
+    diff += a * th * th / 2, pca += a * f.variance(i), w += a;
+  }
+  if (w > 0) {
+    const double consistency = std::abs(diff - pca) / w;
+    for (Eigen::Index i = 0; i < out.normal_variance.size(); ++i) out.normal_variance(i) = std::max(out.normal_variance(i), consistency);
+  }
+  return out;
+}
+
+Eigen::MatrixXi nearest_neighbours(const Eigen::Matrix3Xd& points, int k) {
+  const Eigen::Index n = points.cols();
+  Eigen::MatrixXi out = Eigen::MatrixXi::Constant(k, n, -1);
+  if (n < 2 || k < 1) return out;
+  const PointTree tree(points);
+#pragma omp parallel
+  {
+    std::vector<Eigen::Index> idx;
+    std::vector<double> d2;
+#pragma omp for schedule(static)
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const int found = tree.neighbours(points.col(i), k + 1, idx, d2);
+      int c = 0;
+      for (int j = 0; j < found && c < k; ++j)
+        if (idx[std::size_t(j)] != i) out(c++, i) = int(idx[std::size_t(j)]);
+    }
+  }
+  return out;
+}
+
+}  // namespace reuleaux::spatial

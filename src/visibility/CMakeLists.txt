@@ -1,0 +1,10 @@
+# What cameras see of a part and which motions they cannot see; the ray casting in CGAL.
+find_package(CGAL REQUIRED)
+add_library(reuleaux_visibility_cgal STATIC visibility_cgal.cpp)
+target_include_directories(reuleaux_visibility_cgal PRIVATE ${REULEAUX_CGAL_TREE_DIR})
+target_link_libraries(reuleaux_visibility_cgal PUBLIC reuleaux_geometry PRIVATE CGAL::CGAL reuleaux_warnings)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(reuleaux_visibility_cgal PRIVATE OpenMP::OpenMP_CXX)
+endif()
+add_library(reuleaux_visibility STATIC visibility.cpp)
+target_link_libraries(reuleaux_visibility PUBLIC reuleaux_pipeline PRIVATE reuleaux_visibility_cgal reuleaux_warnings)

@@ -1,0 +1,664 @@
+// The reuleaux program end to end: exit codes, JSON validity and fields, a failing file inside
+// a batch, and resuming an interrupted batch.
+#include <catch2/catch.hpp>
+
+#include <reuleaux/pipeline/part.hpp>
+#include <reuleaux/pipeline/pipeline.hpp>
+#include <reuleaux/visibility/visibility.hpp>
+#include <reuleaux/io/write.hpp>
+#include <reuleaux/shapes/shapes.hpp>
+
+#include "support.hpp"
+#include "../../src/cli/huge_pages.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <iterator>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+#include <set>
+#include <sys/time.h>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using reuleaux::test::slurp;
+
+namespace {
+
+const std::string kProgram = std::string(REULEAUX_BINARY_DIR) + "/bin/reuleaux";
+
+struct Run {
+  int status;
+  std::string out;
+};
+
+Run run(const std::string& args) {
+  const std::string cmd = kProgram + " " + args + " 2>/dev/null";
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p != nullptr);
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int rc = pclose(p);
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, out};
+}
+
+std::vector<json> json_lines(const std::string& text) {
+  std::vector<json> out;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = text.find('\n', start);
+    out.push_back(json::parse(text.substr(start, end - start)));  // throws on a torn line
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return out;
+}
+
+fs::path sample_folder(const std::string& name) {
+  const fs::path d = reuleaux::test::temp_dir("cli_" + name);
+  fs::create_directories(d / "sub");
+  using namespace reuleaux;
+  io::write_stl_binary((d / "torus.stl").string(), shapes::make("torus", {32, 4}).mesh);
+  io::write_obj((d / "box.obj").string(), shapes::make("box", {8, 2}).mesh);
+  io::write_off((d / "sub" / "tube.off").string(), shapes::make("tube", {32, 4}).mesh);
+  std::ofstream(d / "sub" / "broken.stl") << "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0";
+  std::ofstream(d / "notes.md") << "not a part";
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("cli: --help, --version and usage errors", "[cli]") {
+  CHECK(run("--help").status == 0);
+  CHECK(run("--help").out.find("analyze") != std::string::npos);
+  CHECK(run("analyze --help").out.find("Examples") != std::string::npos);
+  CHECK(run("batch --help").out.find("--resume") != std::string::npos);
+  CHECK(run("--version").out.find("reuleaux 0.") == 0);
+  CHECK(run("").status == 2);
+  CHECK(run("frobnicate").status == 2);
+  CHECK(run("analyze").status == 2);
+  CHECK(run("analyze x.stl --tolerance -1").status == 2);
+  CHECK(run("analyze x.stl --normals sideways").status == 2);
+}
+
+TEST_CASE("cli: analyze --json prints the schema's fields, and failures still print an object", "[cli]") {
+  const fs::path d = sample_folder("analyze");
+  const Run r = run("analyze --json " + (d / "torus.stl").string() + " " + (d / "missing.stl").string());
+  CHECK(r.status == 1);
+  const auto lines = json_lines(r.out);
+  REQUIRE(lines.size() == 2);
+  const json& ok = lines[0];
+  CHECK(ok["schema"] == "reuleaux/analysis-1");
+  CHECK(ok["ok"] == true);
+  CHECK(ok["error"].is_null());
+  CHECK(ok["input"]["kind"] == "mesh");
+  CHECK(ok["input"]["format"] == "stl");
+  CHECK(ok["input"]["normals"] == "smooth");
+  CHECK(ok["frame"]["centroid"].size() == 3);
+  CHECK(ok["spectrum"].size() == 6);
+  CHECK(ok["symmetry"]["class"] == "revolute");
+  CHECK(ok["symmetry"]["dof"] == 1);
+  CHECK(std::abs(std::abs(ok["symmetry"]["axis"]["direction"][2].get<double>()) - 1) < 1e-6);
+  CHECK(ok["grippable"] == false);
+  CHECK(ok["invisible_motions"].size() == 1);
+  CHECK(ok["invisible_motions"][0]["kind"] == "rotation");
+  CHECK(ok["weak_motions"].size() == 5);
+  CHECK(ok["check"]["ran"] == true);
+  for (const char* k : {"load", "normals", "analysis"}) CHECK(ok["timing_ms"][k].is_number());
+  const json& bad = lines[1];
+  CHECK(bad["ok"] == false);
+  CHECK(bad["error"].get<std::string>().find("no such file") != std::string::npos);
+  // The readable report says the class in words and the motion in plain language.
+  const Run text = run("analyze " + (d / "torus.stl").string());
+  CHECK(text.status == 0);
+  CHECK(text.out.find("surface of revolution") != std::string::npos);
+  CHECK(text.out.find("rotation about the axis through") != std::string::npos);
+  fs::remove_all(d);
+}
+
+TEST_CASE("cli: batch records a failing file and goes on, with --csv and the summary", "[cli]") {
+  const fs::path d = sample_folder("batch");
+  const fs::path out = d / "results.jsonl", csv = d / "summary.csv";
+  const Run r = run("batch " + d.string() + " --out " + out.string() + " --csv " + csv.string() + " --jobs 2");
+  CHECK(r.status == 1);  // one file failed
+  const auto lines = json_lines(slurp(out));
+  REQUIRE(lines.size() == 4);  // notes.md is not a part
+  std::map<std::string, json> by_name;
+  for (const auto& j : lines) by_name[fs::path(j["file"].get<std::string>()).filename().string()] = j;
+  CHECK(by_name["torus.stl"]["symmetry"]["class"] == "revolute");
+  CHECK(by_name["box.obj"]["symmetry"]["class"] == "none");
+  CHECK(by_name["tube.off"]["symmetry"]["class"] == "cylindrical");
+  CHECK(by_name["broken.stl"]["ok"] == false);
+  const std::string table = slurp(csv);
+  CHECK(std::count(table.begin(), table.end(), '\n') == 5);
+  // All good files: exit 0.
+  fs::remove(d / "sub" / "broken.stl");
+  CHECK(run("batch " + d.string() + " --out " + out.string() + " --quiet").status == 0);
+  fs::remove_all(d);
+}
+
+TEST_CASE("cli: resume after an interrupted batch gives every file exactly once", "[cli]") {
+  const fs::path d = sample_folder("resume");
+  const fs::path out = d / "results.jsonl";
+  REQUIRE(run("batch " + d.string() + " --out " + out.string() + " --jobs 1 --quiet").status == 1);
+  // Simulate an interruption: keep the first line whole and half of the second.
+  const std::string full = slurp(out);
+  const std::size_t first = full.find('\n') + 1;
+  const std::size_t second = full.find('\n', first);
+  std::ofstream(out, std::ios::binary | std::ios::trunc) << full.substr(0, first + (second - first) / 2);
+  const Run r = run("batch " + d.string() + " --out " + out.string() + " --resume --quiet");
+  CHECK(r.status == 1);  // the broken file is still broken
+  const auto lines = json_lines(slurp(out));
+  std::multiset<std::string> files;
+  for (const auto& j : lines) files.insert(j["file"].get<std::string>());
+  CHECK(lines.size() == 4);
+  for (const auto& f : files) CHECK(files.count(f) == 1);
+  // A second resume with nothing to do leaves the file as it is.
+  const std::string before = slurp(out);
+  run("batch " + d.string() + " --out " + out.string() + " --resume --quiet");
+  CHECK(slurp(out) == before);
+  fs::remove_all(d);
+}
+
+TEST_CASE("cli: fk and ik on the UR5 and the helical press", "[cli][kinematics]") {
+  const std::string data = std::string(REULEAUX_SOURCE_DIR) + "/tests/data/";
+  const Run fk = run("fk " + data + "ur5.urdf --q 0,0,0,0,0,0 --json");
+  REQUIRE(fk.status == 0);
+  const json j = json::parse(fk.out);
+  REQUIRE(j["pose"].size() == 4);
+  REQUIRE(j["jacobian_space"].size() == 6);
+  // UR5 at zero (standard DH): the tool at x = a2 + a3, y = −(d4 + d6), z = d1 − d5.
+  CHECK(j["pose"][0][3].get<double>() == Approx(-0.425 - 0.39225));
+  CHECK(j["pose"][1][3].get<double>() == Approx(-(0.10915 + 0.0823)));
+  CHECK(j["pose"][2][3].get<double>() == Approx(0.089159 - 0.09465));
+  // ik back to the pose of a known configuration.
+  const Run fk2 = run("fk " + data + "ur5.urdf --q 0.3,-1.2,1.1,-0.4,0.9,0.2 --json");
+  const json p = json::parse(fk2.out)["pose"];
+  std::string pose;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) pose += (pose.empty() ? "" : ",") + std::to_string(p[r][c].get<double>());
+  const Run ik = run("ik " + data + "ur5.urdf --pose " + pose + " --json");
+  CHECK(ik.status == 0);
+  const json r = json::parse(ik.out);
+  CHECK(r["success"] == true);
+  CHECK(r["residual"].get<double>() < 1e-4);  // the pose was printed with 6 decimals
+  CHECK(r["method"] == "newton");
+  CHECK(r["q"].size() == 6);
+  // Unreachable: exit 1 with success false; malformed: exit 2.
+  const Run far = run("ik " + data + "ur5.urdf --pose 3,0,0,1,0,0,0 --json --timeout 20");
+  CHECK(far.status == 1);
+  CHECK(json::parse(far.out)["success"] == false);
+  CHECK(run("ik " + data + "ur5.urdf --pose 1,2,3").status == 2);
+  CHECK(run("fk " + data + "ur5.urdf --q 1,2").status == 2);
+  // The helical spindle must turn twice (4π) to advance 0.01 at 0.005 per turn.
+  const Run hel = run("ik " + data + "helical_press.json --pose 0.49,0,0.2,1,0,0,0 --json");
+  CHECK(hel.status == 0);
+  CHECK(std::abs(json::parse(hel.out)["q"][1].get<double>()) == Approx(4 * M_PI).epsilon(1e-6));
+}
+
+TEST_CASE("cli: grasp certifies a box, rates given contacts and names the symmetry that defeats a torus", "[cli][grasp]") {
+  const fs::path d = sample_folder("grasp");
+  const Run box = run("grasp " + (d / "box.obj").string() + " --json");
+  CHECK(box.status == 0);
+  const json b = json::parse(box.out);
+  CHECK(b["found"] == true);
+  CHECK(b["certificate"]["form_closure"] == true);
+  CHECK(b["certificate"]["rank"] == 6);
+  CHECK(b["contacts"].size() == 7);
+  CHECK(b["epsilon"].get<double>() > 0);
+  CHECK(b["epsilon"].get<double>() >= b["searched_epsilon"].get<double>());
+  CHECK(b["refined"] == true);
+  REQUIRE(b["certificate"]["multipliers"].size() == 7);
+  for (const auto& m : b["certificate"]["multipliers"]) CHECK(m.get<double>() >= 1 - 1e-12);
+  // The printed grasp, fed back as given contacts, rates the same.
+  std::ofstream(d / "grasp.json") << box.out;
+  const Run again = run("grasp " + (d / "box.obj").string() + " --contacts " + (d / "grasp.json").string() + " --json");
+  CHECK(again.status == 0);
+  CHECK(json::parse(again.out)["epsilon"].get<double>() == Approx(b["epsilon"].get<double>()).epsilon(1e-9));
+  // Seven fingers around a vertical axis (normals through it) cannot stop the spin about it.
+  {
+    std::ofstream t(d / "ring.txt");
+    t << "# x y z nx ny nz\n";
+    for (int i = 0; i < 7; ++i) {
+      const double a = 2 * M_PI * i / 7;
+      t << std::cos(a) << " " << std::sin(a) << " " << 0.1 * i << " " << -std::cos(a) << " " << -std::sin(a) << " 0\n";
+    }
+  }
+  const Run ring = run("grasp " + (d / "box.obj").string() + " --contacts " + (d / "ring.txt").string() + " --json");
+  CHECK(ring.status == 1);
+  CHECK(json::parse(ring.out)["certificate"]["form_closure"] == false);
+  CHECK(json::parse(ring.out)["certificate"]["rank"].get<int>() < 6);
+  // Exclusion zones: no finger on a face whose centroid is in the quadrant x, y > 0 (faces of the
+  // mesh as loaded, which the reported face indices refer to). Every side of the box keeps an
+  // allowed part, as closure needs.
+  const Run ex = run("grasp " + (d / "box.obj").string() + " --exclude-box 0,0,-10,10,10,10 --json");
+  CHECK(ex.status == 0);
+  const json excluded = json::parse(ex.out);
+  const reuleaux::pipeline::Part loaded = reuleaux::pipeline::load_part((d / "box.obj").string());
+  REQUIRE(excluded["contacts"].size() == 7);
+  for (const auto& c : excluded["contacts"]) {
+    const int f = c["face"].get<int>();
+    REQUIRE((f >= 0 && f < loaded.mesh.faces.cols()));
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k) centroid += loaded.mesh.vertices.col(loaded.mesh.faces(k, f)) / 3;
+    CHECK((centroid.x() < 0 || centroid.y() < 0));
+  }
+  const Run torus = run("grasp " + (d / "torus.stl").string() + " --json");
+  CHECK(torus.status == 1);
+  CHECK(json::parse(torus.out)["reason"].get<std::string>().find("rotation about the axis") != std::string::npos);
+  CHECK(json::parse(torus.out).contains("defeating_twist"));
+  CHECK(run("grasp " + (d / "missing.stl").string()).status == 2);
+  CHECK(run("grasp " + (d / "box.obj").string() + " --fingers 6").status == 2);
+  // grasp takes the pipeline's options as analyze does: a tolerance just above the box's weakest
+  // sqrt(λ) (about 0.44), unchecked, makes that motion a symmetry, which no grasp resists.
+  const Run loose = run("grasp " + (d / "box.obj").string() + " --json --no-refine --tolerance 0.45 --no-check");
+  CHECK(loose.status == 1);
+  CHECK(json::parse(loose.out).contains("defeating_twist"));
+  CHECK(run("grasp " + (d / "box.obj").string() + " --normals given").status == 2);  // a mesh has no given normals
+  CHECK(run("grasp " + (d / "box.obj").string() + " --contacts " + (d / "missing.txt").string()).status == 2);
+  fs::remove_all(d);
+}
+
+TEST_CASE("cli: batch isolates crashes, aborts, hangs and runaway memory, and --resume finishes", "[cli][isolation]") {
+  const fs::path d = sample_folder("isolation");
+  for (const char* name : {"crash-me.obj", "abort-me.obj", "hang-me.obj", "alloc-me.obj"}) fs::copy_file(d / "box.obj", d / name);
+  const fs::path out = d / "results.jsonl";
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer's shadow memory rules out an address-space limit, so the memory case is
+  // skipped, and its own handler turns the SIGSEGV into an exit.
+  const bool memory_limit = false;
+#else
+  const bool memory_limit = true;
+#endif
+  // The workers' test hook (src/cli/workers.hpp): these names fault on purpose.
+  setenv("REULEAUX_FAULT_INJECTION",
+         memory_limit ? "segv:crash-me,abort:abort-me,hang:hang-me,alloc:alloc-me" : "segv:crash-me,abort:abort-me,hang:hang-me", 1);
+  const std::string args =
+      "batch " + d.string() + " --out " + out.string() + " --timeout 5 --jobs 2 --quiet" + (memory_limit ? " --max-memory 400" : " --max-memory 0");
+  const Run r = run(args);
+  CHECK(r.status == 1);
+  const auto lines = json_lines(slurp(out));
+  REQUIRE(lines.size() == 8);  // the four good files (one broken) and the four faulty ones
+  std::map<std::string, json> by_name;
+  for (const auto& j : lines) by_name[fs::path(j["file"].get<std::string>()).filename().string()] = j;
+  auto error = [&](const char* name) { return by_name[name].value("error", std::string()); };
+  if (memory_limit) {
+    CHECK(error("crash-me.obj").find("crashed: signal 11 (SIGSEGV)") != std::string::npos);
+  } else {  // AddressSanitizer catches the SIGSEGV itself, reports it and exits
+    CHECK(error("crash-me.obj").find("the worker ended without a result") != std::string::npos);
+  }
+  CHECK(error("abort-me.obj").find("crashed: signal 6 (SIGABRT)") != std::string::npos);
+  CHECK(error("hang-me.obj").find("timed out after 5 s") != std::string::npos);
+  if (memory_limit) CHECK(error("alloc-me.obj").find("over the memory limit") != std::string::npos);
+  CHECK(by_name["box.obj"]["ok"] == true);  // its twin in a crashing worker changed nothing
+  CHECK(by_name["torus.stl"]["symmetry"]["class"] == "revolute");
+  for (const char* name : {"crash-me.obj", "abort-me.obj", "hang-me.obj", "alloc-me.obj"}) {
+    if (!memory_limit && std::string(name) == "alloc-me.obj") continue;
+    CHECK(by_name[name].contains("file_size"));  // so that --resume recognises the file
+    CHECK(by_name[name]["ok"] == false);
+  }
+  // Resume: nothing is retried, nothing added, and it finishes.
+  const std::string before = slurp(out);
+  CHECK(run(args + " --resume").status == 1);
+  CHECK(slurp(out) == before);
+  // --retry-failed takes the failed ones again: with the hook gone they succeed (the broken file
+  // stays broken), and the summary counts each file once.
+  unsetenv("REULEAUX_FAULT_INJECTION");
+  CHECK(run(args + " --resume --retry-failed").status == 1);
+  const auto after = json_lines(slurp(out));
+  CHECK(after.size() == 8 + (memory_limit ? 5 : 4));
+  std::map<std::string, json> last;
+  for (const auto& j : after) last[fs::path(j["file"].get<std::string>()).filename().string()] = j;
+  for (const char* name : {"crash-me.obj", "abort-me.obj", "hang-me.obj", "alloc-me.obj"}) CHECK(last[name]["ok"] == true);
+  fs::remove_all(d);
+}
+
+TEST_CASE("cli: non-UTF-8 file names and content give valid JSON, and the name survives in file_bytes", "[cli]") {
+  const fs::path d = sample_folder("utf8");
+  const std::string latin1 = (d / "caf\xe9.obj").string(), bad = (d / "bad\xff.xyz").string();
+  fs::copy_file(d / "box.obj", latin1);
+  std::ofstream(bad, std::ios::binary) << "1 2 3\n4 5 caf\xe9\n";
+  const Run r = run("analyze --json " + latin1 + " " + bad);
+  CHECK(r.status == 1);
+  const auto lines = json_lines(r.out);  // throws if any line is not valid JSON
+  REQUIRE(lines.size() == 2);
+  CHECK(lines[0]["ok"] == true);
+  CHECK(lines[0]["file_bytes"] == (d.string() + "/caf%E9.obj"));
+  CHECK(lines[1]["ok"] == false);
+  CHECK(lines[1]["error"].get<std::string>().find("line 2: not a number") != std::string::npos);
+  // batch resumes by the exact bytes of the name.
+  const fs::path out = d / "r.jsonl";
+  run("batch " + d.string() + " --out " + out.string() + " --quiet");
+  const std::string before = slurp(out);
+  run("batch " + d.string() + " --out " + out.string() + " --quiet --resume");
+  CHECK(slurp(out) == before);
+  fs::remove_all(d);
+}
+
+TEST_CASE("cli: file_mtime is the file's modification time in Unix seconds", "[cli]") {
+  const fs::path d = sample_folder("mtime");
+  const std::string f = (d / "box.obj").string();
+  const timeval times[2] = {{1700000000, 0}, {1700000123, 0}};  // access, modification
+  REQUIRE(utimes(f.c_str(), times) == 0);
+  const json j = json::parse(run("analyze --json " + f).out);
+  CHECK(j["file_mtime"] == 1700000123);
+  CHECK(j["file_size"] == fs::file_size(f));
+  fs::remove_all(d);
+}
+
+TEST_CASE("cli: a box wound half inward still gets a certified grasp, and an open one says where its gap is", "[cli][grasp]") {
+  const fs::path d = sample_folder("inward");
+  reuleaux::TriangleMesh box = reuleaux::shapes::make("box").mesh;
+  for (Eigen::Index f = 0; f < box.faces.cols(); f += 2) std::swap(box.faces(1, f), box.faces(2, f));
+  reuleaux::io::write_stl_binary((d / "inward.stl").string(), box);
+  const Run g = run("grasp " + (d / "inward.stl").string() + " --json --no-refine");
+  CHECK(g.status == 0);
+  CHECK(json::parse(g.out)["certificate"]["form_closure"] == true);
+  CHECK(json::parse(run("analyze --json " + (d / "inward.stl").string()).out)["input"]["repaired"]["faces_flipped"] == (box.faces.cols() + 1) / 2);
+  box.faces.conservativeResize(3, box.faces.cols() - 1);  // a missing triangle
+  reuleaux::io::write_stl_binary((d / "open.stl").string(), box);
+  const Run open = run("grasp " + (d / "open.stl").string());
+  CHECK(open.status == 2);
+  const reuleaux::pipeline::Part part = reuleaux::pipeline::load_part((d / "open.stl").string());
+  CHECK(part.boundary_edges == 3);
+  CHECK(part.largest_gap.find("open edge from (") != std::string::npos);
+  fs::remove_all(d);
+}
+
+TEST_CASE("cli: the crash corpus gets one clean line per file, in analyze and in batch", "[cli][corpus]") {
+  const fs::path corpus = fs::path(REULEAUX_SOURCE_DIR) / "tests" / "data" / "crashers";
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(corpus)) {
+    if (e.path().extension() == ".md") continue;
+    ++files;
+    INFO(e.path());
+    const Run r = run("analyze --json " + e.path().string());
+    CHECK((r.status == 0 || r.status == 1));
+    const auto lines = json_lines(r.out);
+    REQUIRE(lines.size() == 1);
+    if (r.status == 1) {
+      const std::string error = lines[0]["error"].get<std::string>();
+      CHECK(error.rfind(e.path().string() + ": ", 0) == 0);
+      CHECK(error.find('\n') == std::string::npos);
+    }
+  }
+  CHECK(files >= 8);
+  const fs::path out = fs::temp_directory_path() / ("reuleaux_corpus_" + std::to_string(::getpid()) + ".jsonl");
+  const Run b = run("batch " + corpus.string() + " --out " + out.string() + " --quiet");
+  CHECK((b.status == 0 || b.status == 1));
+  CHECK(json_lines(slurp(out)).size() == files);
+  const std::string before = slurp(out);
+  run("batch " + corpus.string() + " --out " + out.string() + " --quiet --resume");
+  CHECK(slurp(out) == before);
+  fs::remove(out);
+}
+
+TEST_CASE("analyze --patches: JSON patches and features, --patch-labels one id per face", "[cli][patches]") {
+  const fs::path dir = reuleaux::test::temp_dir("cli_patches");
+  const reuleaux::shapes::Composite c = reuleaux::shapes::make_composite("stepped_shaft");
+  const std::string file = (dir / "shaft.obj").string(), labels = (dir / "shaft.labels.txt").string();
+  reuleaux::io::write_obj(file, c.mesh);
+  const Run r = run("analyze --json --patch-labels " + labels + " " + file);
+  REQUIRE(r.status == 0);
+  const json j = json::parse(r.out);
+  REQUIRE(j.contains("patches"));
+  REQUIRE(j["patches"].size() == c.pieces.size());  // six pieces, six patches
+  std::set<std::string> surfaces;
+  double fractions = 0;
+  for (const json& p : j["patches"]) {
+    for (const char* key : {"id", "class", "surface", "area", "area_fraction", "count", "rms_angle", "neighbors", "centroid"}) CHECK(p.contains(key));
+    surfaces.insert(p["surface"].get<std::string>());
+    fractions += p["area_fraction"].get<double>();
+    if (p["surface"] == "cone") CHECK(std::abs(p["half_angle"].get<double>() - std::atan(1.0)) < 0.01);  // the chamfer: 0.2 in, 0.2 up
+    if (p["class"] == "cylindrical") CHECK(p.contains("radius"));
+  }
+  CHECK(surfaces == std::set<std::string>{"plane", "cylinder", "cone"});
+  CHECK(std::abs(fractions - 1) < 1e-6);
+  REQUIRE(j["features"].is_array());
+  bool coaxial = false;
+  for (const json& f : j["features"]) {
+    if (f["relation"] != "coaxial") continue;
+    coaxial = true;
+    CHECK(f["class"] == "revolute");  // two cylinders and a cone share the rotation only
+  }
+  CHECK(coaxial);
+  // One id per face after two comment lines.
+  std::ifstream in(labels);
+  std::string line;
+  std::size_t faces = 0, comments = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("#", 0) == 0) {
+      ++comments;
+      continue;
+    }
+    const int id = std::stoi(line);
+    CHECK(id >= 0);
+    CHECK(id < int(j["patches"].size()));
+    ++faces;
+  }
+  CHECK(comments == 2);
+  CHECK(faces == std::size_t(c.mesh.faces.cols()));
+  // batch --patches carries the same arrays.
+  const Run b = run("batch --quiet --patches " + file);
+  REQUIRE(b.status == 0);
+  CHECK(json_lines(b.out).at(0)["patches"].size() == j["patches"].size());
+  fs::remove_all(dir);
+}
+
+TEST_CASE("joints: JSON of schema reuleaux/joints-1, a chain that fk reads, a URDF, and no joint for parts apart", "[cli][joints]") {
+  const fs::path dir = reuleaux::test::temp_dir("cli_joints");
+  const reuleaux::shapes::Assembly hinge = reuleaux::shapes::make_assembly("hinge");
+  std::vector<std::string> files;
+  for (std::size_t i = 0; i < hinge.parts.size(); ++i) {
+    files.push_back((dir / ("hinge" + std::to_string(i) + ".stl")).string());
+    reuleaux::io::write_stl_binary(files.back(), hinge.parts[i]);
+  }
+  const std::string chain = (dir / "hinge.json").string(), urdf = (dir / "hinge.urdf").string();
+  const Run r = run("joints --json --chain " + chain + " --urdf " + urdf + " " + files[0] + " " + files[1]);
+  REQUIRE(r.status == 0);
+  const json j = json::parse(r.out);
+  CHECK(j["schema"] == "reuleaux/joints-1");
+  CHECK(j["ok"] == true);
+  REQUIRE(j["parts"].size() == 2);
+  REQUIRE(j["joints"].size() == 1);
+  const json& joint = j["joints"][0];
+  CHECK(joint["parts"] == json::array({0, 1}));
+  CHECK(joint["class"] == "revolute");
+  CHECK(joint["dof"] == 1);
+  CHECK(std::abs(std::abs(joint["axis"]["direction"][2].get<double>()) - 1) < 1e-6);
+  CHECK(joint["range"]["min"].is_null());  // a hinge turns all the way round
+  CHECK(joint["contact_area"].get<double>() > 0);
+  // fk on the written chain: the pin's centroid stays on the axis as it turns.
+  const Run fk = run("fk " + chain + " --q 0.7 --json");
+  REQUIRE(fk.status == 0);
+  CHECK(json::parse(fk.out).contains("pose"));
+  CHECK(reuleaux::test::slurp(urdf).find("type=\"continuous\"") != std::string::npos);
+  // Two spheres apart: no joint, and the text says why.
+  const reuleaux::shapes::Assembly apart = reuleaux::shapes::make_assembly("apart");
+  for (std::size_t i = 0; i < 2; ++i) reuleaux::io::write_obj((dir / ("apart" + std::to_string(i) + ".obj")).string(), apart.parts[i]);
+  const Run none = run("joints " + (dir / "apart0.obj").string() + " " + (dir / "apart1.obj").string());
+  CHECK(none.status == 0);
+  CHECK(none.out.find("no two parts touch") != std::string::npos);
+  // One part is not a joint; a missing file is an error with status 1.
+  CHECK(run("joints " + files[0]).status == 2);
+  // A 3MF of two objects (tests/data/make_stacked_3mf.py): each a part, a planar joint.
+  const Run scene = run("joints --json " + std::string(REULEAUX_SOURCE_DIR) + "/tests/data/stacked_boxes.3mf");
+  REQUIRE(scene.status == 0);
+  const json sj = json::parse(scene.out);
+  REQUIRE(sj["parts"].size() == 2);
+  CHECK(sj["parts"][0]["node"].is_string());
+  REQUIRE(sj["joints"].size() == 1);
+  CHECK(sj["joints"][0]["class"] == "planar");
+  CHECK(std::abs(sj["joints"][0]["contact_area"].get<double>() - 100) < 1);  // the block's 10 × 10 mm bottom
+  CHECK(run("joints " + files[0] + " " + (dir / "missing.stl").string()).status == 1);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("visibility: JSON of schema reuleaux/visibility-1 matching the library, plans, scans, and clean usage errors", "[cli][visibility]") {
+  const fs::path dir = reuleaux::test::temp_dir("cli_visibility");
+  const std::string box = (dir / "box.obj").string();
+  reuleaux::io::write_obj(box, reuleaux::shapes::make("box").mesh);  // 2 × 1.4 × 1, centred
+  const Run r = run("visibility --json " + box + " --view 0,0,6 --view 4,3,5");
+  REQUIRE(r.status == 0);
+  const json j = json::parse(r.out);
+  CHECK(j["schema"] == "reuleaux/visibility-1");
+  CHECK(j["ok"] == true);
+  REQUIRE(j["views"].size() == 2);
+  const json& face = j["views"][0];
+  CHECK(face["symmetry"]["class"] == "planar");
+  CHECK(face["invisible_motions"].size() == 3);
+  CHECK(face["registration"]["verdict"] == "degenerate");
+  CHECK(face["registration"]["degenerate_motions"].size() == 3);
+  CHECK(std::abs(face["visible_area_fraction"].get<double>() - 2.8 / 12.4) < 1e-9);
+  CHECK(face["spectrum"].size() == 6);
+  CHECK(face["eye"] == json::array({0.0, 0.0, 6.0}));
+  // The target defaults to the centroid of the (centred) box.
+  CHECK(std::abs(face["target"][2].get<double>()) < 1e-9);
+  CHECK(j["views"][1]["symmetry"]["class"] == "none");
+  CHECK(j["views"][1]["registration"]["verdict"] == "well-conditioned");
+  CHECK(j["combined"]["eyes"].size() == 2);
+  CHECK(j["combined"]["symmetry"]["class"] == "none");
+  CHECK(j["plan"].is_null());
+  // The same numbers as the library on the loaded file.
+  reuleaux::visibility::VisibilityRequest req;
+  reuleaux::visibility::Camera c;
+  c.eye = Eigen::Vector3d(4, 3, 5);
+  req.views = {c};
+  const reuleaux::visibility::VisibilityReport lib = reuleaux::visibility::analyze_views(reuleaux::pipeline::load_part(box), req);
+  for (int i = 0; i < 6; ++i)
+    CHECK(j["views"][1]["spectrum"][std::size_t(i)].get<double>() ==
+          Approx(lib.views[0].analysis.classification.spectrum.rms_angle()(i)).margin(1e-9));
+
+  const Run plan = run("visibility --json " + box + " --plan 2 --candidates 30");
+  REQUIRE(plan.status == 0);
+  const json p = json::parse(plan.out);
+  CHECK(p["plan"]["eyes"].size() == 2);
+  CHECK(p["plan"]["unrevealable"]["class"] == "none");
+  CHECK(p["plan"]["combined"]["symmetry"]["class"] == "none");
+  CHECK(p["plan"]["smallest"].get<double>() <= p["plan"]["all_candidates"].get<double>() + 1e-12);
+  CHECK(run("visibility " + box + " --view 0,0,6").out.find("registration: degenerate") != std::string::npos);
+
+  // A scan is one view: the points as seen (the upper half of a sphere: still spherical).
+  reuleaux::shapes::Shape sphere = reuleaux::shapes::make("sphere");
+  std::mt19937_64 rng(5);
+  reuleaux::SurfaceSamples s = reuleaux::shapes::sample(sphere, 6000, 0, rng);
+  std::vector<Eigen::Index> upper;
+  for (Eigen::Index i = 0; i < s.points.cols(); ++i)
+    if (s.points(2, i) > 0.3) upper.push_back(i);
+  const std::string cap = (dir / "cap.xyz").string();
+  reuleaux::io::write_xyz(cap, s.select(upper), true);
+  const Run scan = run("visibility --json " + cap);
+  REQUIRE(scan.status == 0);
+  const json sj = json::parse(scan.out);
+  CHECK(sj["views"][0]["symmetry"]["class"] == "spherical");
+  CHECK(sj["views"][0]["eye"].is_null());
+  CHECK(sj["views"][0]["check"]["ran"] == true);
+  CHECK(run("visibility " + cap + " --plan 2").status == 2);
+
+  // From inside the box nothing is seen: a clean answer, not an error.
+  const Run inside = run("visibility --json " + box + " --view 0,0,0");
+  REQUIRE(inside.status == 0);
+  const json ij = json::parse(inside.out);
+  CHECK(ij["views"][0]["visible_area_fraction"] == 0.0);
+  CHECK(ij["views"][0]["symmetry"]["class"] == "insufficient");
+  CHECK(ij["views"][0]["registration"]["verdict"] == "unknown");
+
+  CHECK(run("visibility " + box).status == 2);                            // no view
+  CHECK(run("visibility " + box + " --view nan,0,1").status == 2);        // not finite
+  CHECK(run("visibility " + box + " --view 1,2").status == 2);            // not a point
+  CHECK(run("visibility " + box + " --view 1,2,x").status == 2);          // not a number
+  CHECK(run("visibility " + box + " --view 0,0,6,0,0,0,0").status == 2);  // zero quaternion
+  const Run missing = run("visibility --json " + (dir / "missing.stl").string() + " --view 0,0,6");
+  CHECK(missing.status == 1);
+  CHECK(json::parse(missing.out)["ok"] == false);
+  CHECK(run("visibility --help").out.find("--plan") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("the program executes itself again for huge pages only for a folder or 1 MiB of files", "[cli]") {
+  // The second start costs more than a small input's whole analysis (cli/huge_pages.hpp).
+  const fs::path dir = fs::temp_directory_path() / ("reuleaux_huge_pages_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const auto file_of = [&](const char* name, std::size_t bytes) {
+    const fs::path p = dir / name;
+    std::ofstream(p, std::ios::binary) << std::string(bytes, 'x');
+    return p.string();
+  };
+  const std::string small = file_of("small.xyz", 1000), half = file_of("half.xyz", reuleaux::cli::kHugePagesMinBytes / 2),
+                    whole = file_of("whole.xyz", reuleaux::cli::kHugePagesMinBytes), folder = dir.string();
+  const auto worth = [](std::vector<std::string> args) {
+    std::vector<char*> argv{const_cast<char*>("reuleaux")};
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    return reuleaux::cli::worth_huge_pages(argv.data());
+  };
+  CHECK_FALSE(worth({"analyze", small}));
+  CHECK_FALSE(worth({"analyze", "--json", half, "no-such-file.stl"}));
+  CHECK(worth({"analyze", half, half}));  // the sizes add up
+  CHECK(worth({"analyze", whole}));
+  CHECK(worth({"batch", folder, "--jobs", "2"}));
+  CHECK_FALSE(worth({"--version"}));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("the library's messages name option fields, and the program says them as its flags", "[cli]") {
+  const std::string thread = std::string(REULEAUX_SOURCE_DIR) + "/meshes/generated/thread.obj";
+  // The library itself names the field ...
+  reuleaux::pipeline::PipelineOptions o;
+  o.load.limits.max_elements = 10;
+  const reuleaux::pipeline::Result lib = reuleaux::pipeline::run_pipeline(thread, o);
+  CHECK_THAT(lib.error, Catch::Contains("(option max_elements)"));
+  // ... and the program the flag that sets it, in its JSON and on the terminal alike.
+  const Run json_run = run("analyze --json --max-elements 10 " + thread);
+  CHECK(json_run.status == 1);
+  CHECK_THAT(json_run.out, Catch::Contains("(--max-elements)"));
+  CHECK_THAT(json_run.out, !Catch::Contains("option max_elements"));
+  const Run batch = run("batch --max-elements 10 " + thread);
+  CHECK_THAT(batch.out, Catch::Contains("(--max-elements)"));
+}
+
+namespace {
+
+/// Processes whose command line mentions `needle` (the program's workers and readers are forks:
+/// they carry the batch's command line).
+int processes_mentioning(const std::string& needle) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+    const std::string pid = e.path().filename().string();
+    if (pid.find_first_not_of("0123456789") != std::string::npos || pid == std::to_string(getpid())) continue;
+    std::ifstream in(e.path() / "cmdline", std::ios::binary);
+    const std::string cmd((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (cmd.find(needle) != std::string::npos && cmd.find("/bin/reuleaux") != std::string::npos) ++n;
+  }
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("batch --timeout: a scene reader that hangs dies with its worker, and the output closes", "[cli][batch]") {
+  // A file whose COLLADA reader loops; batch kills the worker after 2 s. Its reader must go too:
+  // left running it held a core, grew without bound and kept `batch … | cat` open for minutes.
+  // A copy under a name of its own: other tests may be reading the corpus's file at the same time.
+  const std::filesystem::path dir = reuleaux::test::temp_dir("hang");
+  const std::string name = "hang-" + std::to_string(getpid()) + ".dae";
+  std::filesystem::copy_file(std::string(REULEAUX_SOURCE_DIR) + "/tests/data/crashers/assimp-hang.dae", dir / name,
+                             std::filesystem::copy_options::overwrite_existing);
+  const std::string hang = (dir / name).string();
+  const auto t0 = std::chrono::steady_clock::now();
+  FILE* p = popen((kProgram + " batch --timeout 2 --quiet " + hang + " 2>/dev/null | cat").c_str(), "r");
+  REQUIRE(p != nullptr);
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  pclose(p);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  CHECK(seconds < 8);  // the pipe closed when the batch ended, not when an orphan did
+  CHECK_THAT(out, Catch::Contains("timed out"));
+  usleep(200000);
+  CHECK(processes_mentioning(name) == 0);
+}

@@ -1,0 +1,298 @@
+// The segmentation into patches and features, against composite parts whose pieces are known
+// analytically, the printed bolt and nut (pitch from their names), and algebraic identities.
+#include <catch2/catch.hpp>
+
+#include <reuleaux/geometry/mesh.hpp>
+#include <reuleaux/io/formats.hpp>
+#include <reuleaux/pipeline/part.hpp>
+#include <reuleaux/io/write.hpp>
+#include <reuleaux/shapes/shapes.hpp>
+
+#include "support.hpp"
+
+#include <map>
+
+using namespace reuleaux;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// A generated mesh as the loader prepares one: repaired, with crease-aware normals.
+pipeline::Part prepared(const TriangleMesh& m) {
+  pipeline::Part part;
+  part.mesh = m;
+  repair_mesh(part.mesh);
+  compute_crease_normals(part.mesh);
+  return part;
+}
+
+double face_area(const TriangleMesh& m, Eigen::Index f) {
+  const Eigen::Vector3d a = m.vertices.col(m.faces(0, f)), b = m.vertices.col(m.faces(1, f)), c = m.vertices.col(m.faces(2, f));
+  return 0.5 * (b - a).cross(c - a).norm();
+}
+
+/// For each piece, the patch holding most of its area; recall is the area-weighted share of the
+/// pieces above `min_share` of the area held by a patch of their class; a spurious patch holds
+/// more than 0.5 % of the area but most of no piece.
+struct Match {
+  std::vector<int> patch_of_piece;  // −1: piece below min_share
+  std::vector<double> piece_share;  // of the part's area
+  double recall = 0;
+  int spurious = 0;  // patches above 0.5 % of the area that hold no piece's majority
+};
+
+Match match(const shapes::Composite& c, const std::vector<int>& truth, const std::vector<double>& area, const Segmentation& s, double min_share) {
+  const std::size_t P = c.pieces.size(), F = s.patches.size();
+  std::vector<std::vector<double>> overlap(P, std::vector<double>(F, 0.0));
+  std::vector<double> piece(P, 0.0), patch(F, 0.0);
+  double total = 0;
+  for (std::size_t e = 0; e < truth.size(); ++e) {
+    total += area[e];
+    piece[std::size_t(truth[e])] += area[e];
+    if (s.labels[e] >= 0) overlap[std::size_t(truth[e])][std::size_t(s.labels[e])] += area[e], patch[std::size_t(s.labels[e])] += area[e];
+  }
+  Match m;
+  m.patch_of_piece.assign(P, -1);
+  std::vector<bool> majority(F, false);
+  double considered = 0, held = 0;
+  for (std::size_t p = 0; p < P; ++p) {
+    m.piece_share.push_back(piece[p] / total);
+    if (F == 0) break;
+    const auto best = std::size_t(std::max_element(overlap[p].begin(), overlap[p].end()) - overlap[p].begin());
+    majority[best] = true;  // a patch that holds most of any piece is not spurious
+    if (piece[p] < min_share * total) continue;
+    m.patch_of_piece[p] = int(best);
+    considered += piece[p];
+    if (s.patches[best].symmetry.pair == c.pieces[p].truth.pair) held += overlap[p][best];
+  }
+  for (std::size_t f = 0; f < F; ++f)
+    if (!majority[f] && patch[f] > 0.005 * total) ++m.spurious;
+  m.recall = held / considered;
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("moment sums of pieces add up to the moment matrix of their union, about any origins", "[patches][moments]") {
+  test::Rng rng(3);
+  const shapes::Shape s = shapes::place(shapes::make("torus"), test::random_motion(rng), 3.0);
+  const SurfaceSamples all = quadrature_samples(s.mesh);
+  const Eigen::Index half = all.points.cols() / 2;
+  // Two halves accumulated about different origins, far from each other and from the part.
+  MomentAccumulator a(Eigen::Vector3d(100, -50, 7)), b(Eigen::Vector3d(-3, 40, 1e3));
+  for (Eigen::Index i = 0; i < all.points.cols(); ++i) (i < half ? a : b).add(all.points.col(i), all.normals.col(i), all.areas(i));
+  MomentSums sum = a.sums();
+  sum += b.sums();
+  const MomentMatrix whole = moment_matrix(all), parts = moment_matrix(sum);
+  CHECK((whole.frame.centroid - parts.frame.centroid).norm() < 1e-9 * (1 + whole.frame.centroid.norm()));
+  CHECK(std::abs(whole.frame.scale - parts.frame.scale) < 1e-10 * whole.frame.scale);
+  CHECK((whole.C - parts.C).cwiseAbs().maxCoeff() < 1e-9);
+  CHECK((whole.D - parts.D).cwiseAbs().maxCoeff() < 1e-9);
+}
+
+TEST_CASE("composite meshes: every piece above 3 % found with its class and parameters", "[patches]") {
+  test::Rng rng(21);
+  const fs::path dir = test::temp_dir("patches_meshes");
+  for (const std::string& name : shapes::composite_names()) {
+    for (int trial = 0; trial < 2; ++trial) {
+      const double scale = std::exp(rng.uniform(std::log(0.5), std::log(20.0)));
+      const shapes::Composite c = shapes::place(shapes::make_composite(name), test::random_motion(rng), scale);
+      const std::string file = (dir / (name + ".obj")).string();
+      io::write_obj(file, c.mesh);
+      const pipeline::Part part = pipeline::load_part(file);
+      REQUIRE(part.mesh.faces.cols() == Eigen::Index(c.face_piece.size()));  // the loader keeps the faces in order
+      const Segmentation s = pipeline::segment_part(part, {}, 40);
+      std::vector<double> area(c.face_piece.size());
+      for (std::size_t f = 0; f < area.size(); ++f) area[f] = face_area(part.mesh, Eigen::Index(f));
+      const Match m = match(c, c.face_piece, area, s, 0.03);
+      INFO(name << " trial " << trial << ", scale " << scale << ": " << s.patches.size() << " patches");
+      CHECK(m.recall >= 0.95);
+      CHECK(m.spurious <= 1);
+      for (std::size_t p = 0; p < c.pieces.size(); ++p) {
+        if (m.patch_of_piece[p] < 0) continue;
+        const Patch& found = s.patches[std::size_t(m.patch_of_piece[p])];
+        const shapes::PatchTruth& t = c.pieces[p];
+        INFO(t.name << " (" << to_string(t.truth.pair) << ", " << 100 * m.piece_share[p] << " % of the area) as patch " << found.id << " "
+                    << to_string(found.symmetry.pair) << " " << to_string(found.surface));
+        REQUIRE(found.symmetry.pair == t.truth.pair);
+        const shapes::Errors e = shapes::compare(t.truth, found.symmetry);
+        CHECK(e.axis_deg <= 1.0);
+        CHECK(e.offset <= 0.01);
+        CHECK(e.pitch <= 0.02);
+        CHECK(e.radius <= 0.02);
+        CHECK(found.surface == t.surface);
+        if (t.surface == SurfaceType::cone) CHECK(std::abs(found.half_angle - t.half_angle) < 1.0 * M_PI / 180);
+        if (t.surface == SurfaceType::torus) CHECK(std::abs(found.minor_radius - t.minor_radius * scale) < 0.02 * t.minor_radius * scale);
+      }
+    }
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("composite parts as noisy clouds, estimated normals: the large pieces found", "[patches][cloud]") {
+  // Short of the mesh results, as the closing note of #15 says: bands narrower than the normal
+  // estimate's neighbourhood (a pulley's rims, a flange's edge) blur into their neighbours.
+  test::Rng rng(5);
+  std::mt19937_64 gen(5);
+  for (const char* name : {"stepped_shaft", "nut", "box_with_pins", "capped_extrusion", "cone_on_cylinder"}) {
+    const shapes::Composite c = shapes::place(shapes::make_composite(name), test::random_motion(rng), 5.0);
+    const std::size_t n = 40000;
+    shapes::Shape whole;
+    whole.mesh = c.mesh;
+    std::vector<Eigen::Index> faces;
+    const SurfaceSamples raw = shapes::sample(whole, n, 0.002 * c.size, gen, &faces);
+    std::vector<int> truth;
+    for (Eigen::Index f : faces) truth.push_back(c.face_piece[std::size_t(f)]);
+    pipeline::Part cloud;
+    cloud.kind = pipeline::PartKind::points;
+    cloud.samples = spatial::estimate_normals(raw.points);
+    REQUIRE(cloud.samples.size() == n);
+    const Segmentation s = pipeline::segment_part(cloud, {}, 40);
+    const std::vector<double> area(n, 1.0);
+    const Match m = match(c, truth, area, s, 0.10);
+    INFO(name << ": " << s.patches.size() << " patches, recall " << m.recall);
+    CHECK(m.recall >= 0.85);
+    CHECK(m.spurious <= 1);
+    for (std::size_t p = 0; p < c.pieces.size(); ++p) {
+      if (m.patch_of_piece[p] < 0) continue;
+      const Patch& found = s.patches[std::size_t(m.patch_of_piece[p])];
+      INFO(c.pieces[p].name << " found as " << to_string(found.symmetry.pair));
+      CHECK(found.symmetry.pair == c.pieces[p].truth.pair);
+      const shapes::Errors e = shapes::compare(c.pieces[p].truth, found.symmetry);
+      CHECK(e.axis_deg <= 1.0);
+      CHECK(e.offset <= 0.01);
+      CHECK(e.radius <= 0.02);
+    }
+  }
+}
+
+TEST_CASE("the whole part's symmetry is the intersection of its patches' algebras", "[patches][algebra]") {
+  // Independent of the segmentation's own grouping: the whole part is classified by the engine,
+  // the intersection is linear algebra over the patches' fitted twists.
+  test::Rng rng(8);
+  for (const std::string& name : shapes::composite_names()) {
+    const shapes::Composite c = shapes::place(shapes::make_composite(name), test::random_motion(rng), 2.0);
+    const pipeline::Part part = prepared(c.mesh);
+    const TriangleMesh& mesh = part.mesh;
+    const Segmentation s = pipeline::segment_part(part, {}, 40);
+    const MomentMatrix whole = moment_matrix(quadrature_samples(mesh));
+    const Classification wc = classify(whole);
+    std::vector<const Symmetry*> all;
+    for (const Patch& p : s.patches) all.push_back(&p.symmetry);
+    const auto common = common_motions(all, whole.frame, 0.02);
+    INFO(name << ": whole part " << to_string(wc.symmetry.pair) << ", intersection of " << s.patches.size() << " patches has dimension "
+              << common.size());
+    CHECK(int(common.size()) == wc.symmetry.dof());
+    // Every common motion is one of the whole part's: it lies in the span of its twists.
+    for (const auto& t : common) {
+      const Vector6<double> x = whole.frame.to_normalised(t).coeffs.normalized();
+      Eigen::MatrixXd B(6, Eigen::Index(wc.symmetry.twists.size()));
+      for (std::size_t k = 0; k < wc.symmetry.twists.size(); ++k) B.col(Eigen::Index(k)) = whole.frame.to_normalised(wc.symmetry.twists[k]).coeffs;
+      const Vector6<double> residual = x - B * B.colPivHouseholderQr().solve(x);
+      CHECK(residual.norm() < 0.02);
+    }
+  }
+}
+
+TEST_CASE("features: a hex head's six faces repeat six times about the axis, a thread's flanks share the pitch", "[patches][features]") {
+  test::Rng rng(13);
+  const shapes::Composite c = shapes::place(shapes::make_composite("hex_bolt"), test::random_motion(rng), 4.0);
+  const Segmentation s = pipeline::segment_part(prepared(c.mesh), {}, 40);
+  const auto shank = std::find_if(c.pieces.begin(), c.pieces.end(), [](const shapes::PatchTruth& t) { return t.name == "shank"; });
+  REQUIRE(shank != c.pieces.end());
+  const Eigen::Vector3d axis = shank->truth.axis_direction.normalized();
+  const Feature* pattern = nullptr;
+  const Feature* thread = nullptr;
+  for (const Feature& f : s.features) {
+    if (f.relation == "pattern") pattern = &f;
+    if (f.relation == "thread") thread = &f;
+  }
+  REQUIRE(pattern != nullptr);
+  CHECK(pattern->rotational_order == 6);
+  CHECK(std::abs(std::abs(pattern->order_axis_direction.normalized().dot(axis)) - 1) < 1e-4);
+  REQUIRE(thread != nullptr);
+  CHECK(thread->symmetry.pair == LowerPair::helical);
+  CHECK(std::abs(thread->symmetry.pitch - 0.2 * 4.0) < 0.01 * 0.2 * 4.0);
+  // The hexagon's faces are one prism along the axis.
+  const auto prism = std::find_if(s.features.begin(), s.features.end(), [](const Feature& f) { return f.relation == "prism"; });
+  REQUIRE(prism != s.features.end());
+  CHECK(prism->patches.size() == 6);
+  CHECK(std::abs(std::abs(prism->symmetry.direction.dot(axis)) - 1) < 1e-4);
+}
+
+TEST_CASE("the printed M5 bolt and nut (david-3dprinting, P1 in their names) give a thread of pitch 1.0", "[patches][third_party]") {
+  const fs::path dir = fs::path(REULEAUX_SOURCE_DIR) / "tests/data/third_party/david-3dprinting";
+  for (const char* file : {"Sqr4H8L10D5P1.stl", "RNutO8T5P1.stl"}) {
+    const pipeline::Part part = pipeline::load_part((dir / file).string());
+    const Segmentation s = pipeline::segment_part(part, {}, 40);
+    const auto thread = std::find_if(s.features.begin(), s.features.end(), [](const Feature& f) { return f.relation == "thread"; });
+    INFO(file);
+    REQUIRE(thread != s.features.end());
+    CHECK(std::abs(std::abs(thread->symmetry.pitch) - 1.0) < 0.01);
+    CHECK(std::abs(thread->symmetry.axis_direction.normalized().z()) > 0.9999);  // the models stand on z
+    // Its flanks are the part's two largest helical patches, together over a quarter of the area.
+    double flank_area = 0;
+    for (int id : thread->patches)
+      if (s.patches[std::size_t(id)].symmetry.pair == LowerPair::helical) flank_area += s.patches[std::size_t(id)].area_fraction;
+    CHECK(flank_area > 0.25);
+  }
+}
+
+TEST_CASE("every element is labelled, ids are the patches', areas add up", "[patches]") {
+  const shapes::Composite c = shapes::make_composite("flanged_bushing");
+  const pipeline::Part part = prepared(c.mesh);
+  const TriangleMesh& mesh = part.mesh;
+  const Segmentation s = pipeline::segment_part(part, {}, 40);
+  REQUIRE(s.labels.size() == std::size_t(mesh.faces.cols()));
+  double fractions = 0;
+  std::map<int, std::size_t> count;
+  for (int l : s.labels) {
+    CHECK(l >= 0);
+    CHECK(l < int(s.patches.size()));
+    ++count[l];
+  }
+  for (const Patch& p : s.patches) {
+    fractions += p.area_fraction;
+    CHECK(count[p.id] == p.count);
+    for (int nb : p.neighbors) {
+      const auto& back = s.patches[std::size_t(nb)].neighbors;
+      CHECK(std::find(back.begin(), back.end(), p.id) != back.end());  // neighbourhood is symmetric
+    }
+  }
+  CHECK(std::abs(fractions - 1) < 1e-9);
+  for (std::size_t i = 1; i < s.patches.size(); ++i) CHECK(s.patches[i - 1].area >= s.patches[i].area);
+}
+
+TEST_CASE("real Kinect scenes (mOSD, per-point labels): the table is one plane", "[patches][third_party][cloud]") {
+  // The Kinect's depth error is structured (quantisation stripes, a radial bowl): the tables
+  // scatter their normals by about 0.1 rad even with 200-neighbour fits, three times what the
+  // PCA noise model predicts, so these scenes need a tolerance to match (the closing note of #15
+  // gives the objects' results, which are not yet what the issue asks).
+  const fs::path dir = fs::path(REULEAUX_SOURCE_DIR) / "tests/data/third_party/pcl-data/mOSD";
+  for (const char* scene : {"learn0.pcd", "learn34.pcd"}) {
+    const std::string bytes = test::slurp(dir / scene);
+    const io::RawGeometry raw = io::read_pcd(bytes);
+    REQUIRE(raw.labels.size() == raw.vertices.cols());
+    std::vector<Eigen::Index> keep;
+    for (Eigen::Index i = 0; i < raw.vertices.cols(); ++i)
+      if (raw.vertices.col(i).allFinite() && raw.labels(i) > 0) keep.push_back(i);
+    Eigen::Matrix3Xd points(3, Eigen::Index(keep.size()));
+    for (std::size_t k = 0; k < keep.size(); ++k) points.col(Eigen::Index(k)) = raw.vertices.col(keep[k]);
+    pipeline::Part cloud;
+    cloud.kind = pipeline::PartKind::points;
+    cloud.samples = spatial::estimate_normals(points);
+    REQUIRE(cloud.samples.size() == keep.size());
+    PatchOptions po;
+    po.classify.tolerance = 0.12;
+    const Segmentation s = pipeline::segment_part(cloud, po, 40);
+    std::map<int, double> table;
+    double table_points = 0;
+    for (std::size_t k = 0; k < keep.size(); ++k)
+      if (raw.labels(keep[k]) < 10) ++table[s.labels[k]], ++table_points;
+    const auto best = std::max_element(table.begin(), table.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    INFO(scene << ": " << s.patches.size() << " patches; the table's largest patch holds " << best->second / table_points);
+    REQUIRE(best->first >= 0);
+    CHECK(best->second / table_points > 0.95);
+    CHECK(s.patches[std::size_t(best->first)].symmetry.pair == LowerPair::planar);
+  }
+}
