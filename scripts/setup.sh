@@ -3,7 +3,7 @@
 # without questions. Runs `apt-get update` at most once, and only when something is missing.
 # Uses sudo when not root. `--test` adds what only the tests use (chromium, to open the HTML
 # reports in a real browser; pytest and scipy for the Python package; a PostgreSQL server for the
-# store's tests); `--cluster` what scripts/slurm_smoke.sh runs (Slurm, munge, PostgreSQL); `--bench` adds the peers that only the benchmarks use (DART);
+# store's tests; clang-format, which checks that the code keeps the root .clang-format); `--cluster` what scripts/slurm_smoke.sh runs (Slurm, munge, PostgreSQL); `--bench` adds the peers that only the benchmarks use (DART);
 # `--fuzz` adds clang and its libFuzzer runtime for scripts/fuzz.sh.
 set -euo pipefail
 
@@ -11,11 +11,10 @@ packages=(
   g++ cmake make ninja-build git pkg-config python3
   libeigen3-dev libcgal-dev libassimp-dev libpcl-dev coinor-libipopt-dev catch2
   nlohmann-json3-dev libcli11-dev libnanoflann-dev pybind11-dev python3-dev python3-numpy libsqlite3-dev libpq-dev
-  liborocos-kdl-dev liburdfdom-dev clang-format
-  libocct-data-exchange-dev libocct-modeling-algorithms-dev libocct-modeling-data-dev libocct-foundation-dev
+  liborocos-kdl-dev liburdfdom-dev
 )
 case "${1:-}" in
-  --test) packages+=(chromium python3-pytest python3-scipy postgresql) ;;
+  --test) packages+=(chromium python3-pytest python3-scipy postgresql clang-format) ;;
   --bench) packages+=(libdart-dev libdart-external-ikfast-dev) ;;
   --fuzz) packages+=(clang libclang-rt-14-dev) ;;  # libFuzzer and the sanitizers' runtimes
   --cluster) packages+=(slurm-wlm munge postgresql) ;;  # scripts/slurm_smoke.sh: a one-node Slurm and a PostgreSQL server

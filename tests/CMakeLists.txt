@@ -17,6 +17,7 @@ add_executable(reuleaux_tests
   kinematics/test_kinematics.cpp
   kinematics/test_allocation.cpp
   grasp/test_grasp.cpp
+  grasp/test_grasp_request.cpp
   io/test_io.cpp
   io/test_formats.cpp
   spatial/test_neighbourhoods.cpp
@@ -32,7 +33,7 @@ add_executable(reuleaux_tests
 find_package(nlohmann_json 3 REQUIRED)
 find_package(orocos_kdl REQUIRED)  # the independent implementation the kinematics are checked against
 target_include_directories(reuleaux_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(reuleaux_tests PRIVATE reuleaux_pipeline reuleaux_assembly reuleaux_visibility reuleaux_report reuleaux_shapes reuleaux_parsers reuleaux_kinematics_ipopt reuleaux_grasp_cgal reuleaux_grasp_ipopt reuleaux_store ${orocos_kdl_LIBRARIES} nlohmann_json::nlohmann_json Catch2::Catch2 reuleaux_warnings
+target_link_libraries(reuleaux_tests PRIVATE reuleaux_pipeline reuleaux_pipeline_grasp reuleaux_assembly reuleaux_visibility reuleaux_report reuleaux_report_grasp reuleaux_shapes reuleaux_parsers reuleaux_kinematics_ipopt reuleaux_grasp_cgal reuleaux_grasp_ipopt reuleaux_store ${orocos_kdl_LIBRARIES} nlohmann_json::nlohmann_json Catch2::Catch2 reuleaux_warnings
                       reuleaux_peer_covariance)
 add_dependencies(reuleaux_tests reuleaux)  # the end-to-end tests run the program
 target_include_directories(reuleaux_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -87,3 +88,17 @@ endif()
 add_test(NAME "installed package builds a separate project with find_package and pkg-config"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties("installed package builds a separate project with find_package and pkg-config" PROPERTIES TIMEOUT 900)
+
+# The code keeps the house style of the root .clang-format (clang-format -i on a file fixes it).
+find_program(REULEAUX_CLANG_FORMAT NAMES clang-format clang-format-14)
+if(REULEAUX_CLANG_FORMAT)
+  file(GLOB_RECURSE formatted_sources CONFIGURE_DEPENDS
+       ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/*.hpp ${PROJECT_SOURCE_DIR}/include/*.hpp
+       ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp ${PROJECT_SOURCE_DIR}/examples/*.cpp
+       ${PROJECT_SOURCE_DIR}/analysis/*.cpp ${PROJECT_SOURCE_DIR}/analysis/*.hpp)
+  list(FILTER formatted_sources EXCLUDE REGEX "/tests/data/|/third_party/|/three/")
+  add_test(NAME "the code is formatted to the root .clang-format"
+           COMMAND ${REULEAUX_CLANG_FORMAT} --dry-run --Werror ${formatted_sources})
+else()
+  message(STATUS "clang-format not found: the code's formatting is not checked (bash scripts/setup.sh --test installs it)")
+endif()

@@ -94,7 +94,8 @@ void against_pcl(int eyes) {
       const double cond = peers::pcl_condition_number(sampler.samples().select(idx));
       AnalysisOptions unchecked;
       unchecked.check.enabled = false;
-      const visibility::ViewAnalysis a = visibility::analyze_visible(sampler.samples(), seen, sampler.area(), unchecked, visibility::VisibilityOptions{});
+      const visibility::ViewAnalysis a =
+          visibility::analyze_visible(sampler.samples(), seen, sampler.area(), unchecked, visibility::VisibilityOptions{});
       const double weakest = a.analysis.classification.spectrum.rms_angle()(0);
       const std::string verdict = a.analysis.symmetry().dof() > 0 ? "invisible motion (sqrt λ < 0.03)"
                                   : a.degenerate_registration()   ? "weak (0.03 ≤ sqrt λ < 0.1)"

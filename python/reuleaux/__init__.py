@@ -37,7 +37,7 @@ from ._reuleaux import Chain
 __all__ = ["se3_exp", "se3_log", "so3_exp", "so3_log", "adjoint", "dexp", "dexp_inverse",
            "analyze", "analyze_points", "analyze_mesh", "grasp", "joints", "Chain"]
 
-_GRASP_OPTIONS = ("candidates", "random_sets", "seed", "min_distance", "torque_length", "refine", "exclude_faces")
+_GRASP_OPTIONS = ("candidates", "random_sets", "seed", "min_distance", "edge_clearance", "torque_length", "refine", "exclude_faces")
 
 
 def se3_exp(s):
@@ -100,7 +100,7 @@ def grasp(part, fingers=7, **options):
     ``reuleaux grasp --json`` prints (found, contacts with point and pushing normal, epsilon, the
     exact certificate, ...). ``part`` is a path or a (vertices (V, 3), faces (F, 3)) pair.
     Grasp options: ``fingers`` (7–12), ``candidates``, ``random_sets``, ``seed``,
-    ``min_distance``, ``torque_length``, ``refine`` (bool), ``exclude_faces`` (list of face
+    ``min_distance``, ``edge_clearance`` (fraction of the RMS radius, 0.03), ``torque_length``, ``refine`` (bool), ``exclude_faces`` (list of face
     indices); the others are the analysis options. A part with a continuous symmetry has no
     grasp: ``found`` is False and ``defeating_twist`` the motion that escapes."""
     grasp_options = {k: options.pop(k) for k in list(options) if k in _GRASP_OPTIONS}

@@ -18,7 +18,8 @@ std::string with_flags(std::string message) {
                                                               {"option contact_distance", "--contact-distance"},
                                                               {"option patches", "--patches"},
                                                               {"option candidates", "--candidates"},
-                                                              {"option plan", "--plan"}};
+                                                              {"option plan", "--plan"},
+                                                              {"option edge_clearance", "--edge-clearance"}};
   for (const auto& [field, flag] : flags)
     for (std::size_t at; (at = message.find(field)) != std::string::npos;) message.replace(at, std::strlen(field), flag);
   return message;

@@ -1,6 +1,7 @@
 #include "grasp_command.hpp"
 
 #include "args.hpp"
+#include "progress.hpp"
 
 #include <reuleaux/report/format.hpp>
 #include <reuleaux/report/grasp_report.hpp>
@@ -106,6 +107,10 @@ void add_grasp(CLI::App& app, GraspCommandOptions& o) {
   c->add_option("--torque-length", o.torque_length, "Length the torques are divided by in ε, file units (default: the part's RMS radius)")
       ->check(CLI::PositiveNumber);
   c->add_option("--min-distance", o.min_distance, "Least distance between fingers, file units")->capture_default_str()->check(CLI::NonNegativeNumber);
+  c->add_option("--edge-clearance", o.edge_clearance,
+                "No finger nearer a sharp (over 30°) or open edge than this fraction of the part's RMS radius (0: anywhere)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   c->add_option("--exclude-faces", o.excluded_faces, "Faces no finger may touch (0-based indices, comma-separated)")->delimiter(',');
   c->add_option("--exclude-box", o.exclude_boxes, "No finger on faces whose centroid is in the box x0,y0,z0,x1,y1,z1 (file units; repeatable)");
   c->add_flag("--no-refine", o.no_refine, "Skip the continuous refinement (Ipopt) after the discrete search");
@@ -131,15 +136,22 @@ void add_grasp(CLI::App& app, GraspCommandOptions& o) {
 int run_grasp(const GraspCommandOptions& o) {
   try {
     // The same pipeline as `analyze`, with the same options (--tolerance, --normals, …).
-    pipeline::Result r = pipeline::run_pipeline(o.file, o.pipeline);
+    TerminalProgress progress(!o.json, o.file);
+    pipeline::PipelineOptions with_progress = o.pipeline;
+    with_progress.progress = progress.callback();
+    pipeline::Result r = pipeline::run_pipeline(o.file, with_progress);
+    r.options.progress = nullptr;
     if (!r.ok()) throw std::runtime_error(r.error);
     pipeline::GraspRequest q;
     q.fingers = o.fingers, q.candidates = o.candidates, q.random_sets = o.random_sets, q.seed = o.seed;
-    q.min_distance = o.min_distance, q.torque_length = o.torque_length, q.refine = !o.no_refine;
+    q.min_distance = o.min_distance, q.torque_length = o.torque_length, q.refine = !o.no_refine, q.edge_clearance = o.edge_clearance;
     q.excluded_faces = o.excluded_faces;
     for (const std::string& b : o.exclude_boxes) q.excluded_boxes.push_back(box(b));
     if (!o.contacts_file.empty()) q.contacts = read_contacts(o.contacts_file);
-    const GraspOutcome g = report::grasp_report(r, q, pipeline::grasp_part(r, q));
+    q.progress = progress.callback();
+    const pipeline::GraspRun run = pipeline::grasp_part(r, q);
+    progress.clear();
+    const GraspOutcome g = report::grasp_report(r, q, run);
     std::cout << (o.json ? json_line(g.json) + "\n" : with_flags(g.text));
     if (!o.html.empty()) {
       const std::string page_text = g.text + "\n" + report::to_text(r);

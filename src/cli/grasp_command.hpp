@@ -15,6 +15,7 @@ struct GraspCommandOptions {
   int fingers = 7, candidates = 2000, random_sets = 1000;
   unsigned seed = 1;
   double min_distance = 0;
+  double edge_clearance = 0.03;
   double torque_length = 0;  ///< 0: the part's RMS radius
   std::vector<int> excluded_faces;
   std::vector<std::string> exclude_boxes;

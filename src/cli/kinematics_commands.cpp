@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -30,8 +32,16 @@ SE3<double> parse_pose(const std::string& s) {
     Matrix4<double> m;
     for (int i = 0; i < 16; ++i) m(i / 4, i % 4) = v[std::size_t(i)];
     const Matrix3<double> R = m.topLeftCorner<3, 3>();
+    if (!m.allFinite()) throw std::invalid_argument("--pose: not finite");
     if ((R.transpose() * R - Matrix3<double>::Identity()).cwiseAbs().maxCoeff() > 1e-6 || R.determinant() < 0)
       throw std::invalid_argument("--pose: the 3×3 block is not a rotation");
+    // A rigid motion's last row is (0, 0, 0, 1); (0, 0, 0, 2) would be a scaling in homogeneous form.
+    if ((m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-9)
+      throw std::invalid_argument("--pose: the last row of a rigid motion is 0,0,0,1 (got " + [&] {
+        std::ostringstream t;
+        t << m(3, 0) << "," << m(3, 1) << "," << m(3, 2) << "," << m(3, 3);
+        return t.str();
+      }() + ")");
     return SE3<double>(m);
   }
   if (v.size() == 7) {
@@ -73,14 +83,20 @@ void add_fk(CLI::App& app, RobotOptions& o) {
 void add_ik(CLI::App& app, RobotOptions& o) {
   auto* c = app.add_subcommand("ik", "Inverse kinematics: joint values that put the tool at a pose, within the joint limits");
   add_robot(c, o);
-  c->add_option("--pose", o.pose, "Goal: 16 numbers (row-major 4×4) or x,y,z,qw,qx,qy,qz")->required();
+  auto* pose = c->add_option("--pose", o.pose, "Goal: 16 numbers (row-major 4×4) or x,y,z,qw,qx,qy,qz");
+  auto* position = c->add_option("--position", o.position, "Goal for the tool point alone, x,y,z: any orientation will do");
+  pose->excludes(position);
+  c->add_option("--weights", o.weights,
+                "Six weights of the pose error's components, rotation (ω) first: wx,wy,wz,vx,vy,vz (0 frees a component; default all 1)")
+      ->excludes(position);
   c->add_option("--seed", o.seed, "Start configuration (default: the middle of the limits)");
   c->add_option("--method", o.method,
                 "newton (damped least squares, random restarts), ode (integrate J q' = s along the screw path) or "
-                "ipopt (bound-constrained NLP; --seed-weight prefers solutions near the seed)")
+                "ipopt (an exact solution, then Ipopt moves it along the solutions to the one nearest the seed, with --seed-weight > 0)")
       ->capture_default_str()
       ->check(CLI::IsMember({"newton", "ode", "ipopt"}));
-  c->add_option("--seed-weight", o.seed_weight, "ipopt: weight of ½|q − seed|² in the objective")->capture_default_str();
+  c->add_option("--seed-weight", o.seed_weight, "ipopt: weight of ½|q − seed|² among the exact solutions (it never costs accuracy)")
+      ->capture_default_str();
   c->add_option("--max-residual", o.max_residual,
                 "Success when the twist error |log(T_goal T(q)^-1)| is below this (radians and robot length units, mixed as TRAC-IK does)")
       ->capture_default_str();
@@ -94,6 +110,15 @@ int run_fk(const RobotOptions& o) {
   try {
     const Chain chain = parsers::read_robot(o.robot, o.base, o.tip);
     const Eigen::VectorXd q = joint_vector(o.q, chain, "--q");
+    // A configuration outside the joint limits is computed, as asked, and said.
+    json outside = json::array();
+    for (std::size_t k = 0; k < chain.joints.size(); ++k) {
+      const Joint& j = chain.joints[k];
+      const double x = q(Eigen::Index(k));
+      if (j.continuous || !(x < j.lower || x > j.upper)) continue;
+      outside.push_back({{"joint", j.name}, {"value", x}, {"lower", j.lower}, {"upper", j.upper}});
+      std::cerr << "reuleaux fk: warning: joint " << j.name << " at " << x << " is outside its limits [" << j.lower << ", " << j.upper << "]\n";
+    }
     Eigen::Matrix<double, 6, Eigen::Dynamic> J;
     const SE3<double> T = forward_kinematics(chain, q, J);
     const Dexterity d = dexterity(chain, q);
@@ -101,7 +126,8 @@ int run_fk(const RobotOptions& o) {
       std::cout << json{{"pose", matrix_json(T.matrix())},
                         {"jacobian_space", matrix_json(J)},
                         {"manipulability", d.manipulability},
-                        {"min_singular_value", d.min_singular_value}}
+                        {"min_singular_value", d.min_singular_value},
+                        {"outside_limits", outside}}
                        .dump()
                 << "\n";
     } else {
@@ -119,10 +145,26 @@ int run_fk(const RobotOptions& o) {
 int run_ik(const RobotOptions& o) {
   try {
     const Chain chain = parsers::read_robot(o.robot, o.base, o.tip);
-    const SE3<double> goal = parse_pose(o.pose);
+    if (o.pose.empty() == o.position.empty()) throw std::invalid_argument("give the goal as --pose or as --position");
+    IkOptions opt;
+    SE3<double> goal;
+    if (!o.position.empty()) {
+      const auto p = numbers(o.position, "--position");
+      if (p.size() != 3 || !std::isfinite(p[0] + p[1] + p[2])) throw std::invalid_argument("--position: give x,y,z");
+      goal = SE3<double>(Matrix3<double>::Identity(), Eigen::Vector3d(p[0], p[1], p[2]));
+      opt.position_only = true;
+    } else {
+      goal = parse_pose(o.pose);
+    }
+    if (!o.weights.empty()) {
+      const auto w = numbers(o.weights, "--weights");
+      if (w.size() != 6 || std::any_of(w.begin(), w.end(), [](double x) { return !(x >= 0) || !std::isfinite(x); }) ||
+          std::all_of(w.begin(), w.end(), [](double x) { return x == 0; }))
+        throw std::invalid_argument("--weights: give six weights ≥ 0, not all 0 (wx,wy,wz,vx,vy,vz)");
+      opt.weights = Eigen::Map<const Vector6<double>>(w.data());
+    }
     Eigen::VectorXd seed = middle_of_limits(chain);
     if (!o.seed.empty()) seed = joint_vector(o.seed, chain, "--seed");
-    IkOptions opt;
     opt.max_residual = o.max_residual;
     opt.timeout_ms = o.timeout_ms;
     opt.seed_weight = o.seed_weight;
@@ -131,17 +173,17 @@ int run_ik(const RobotOptions& o) {
                        : o.method == "ipopt" ? ik_ipopt(chain, goal, seed, opt)
                                              : ik_newton(chain, goal, seed, opt);
     if (o.json) {
-      std::cout << json{{"success", r.success},
-                        {"q", std::vector<double>(r.q.data(), r.q.data() + r.q.size())},
-                        {"residual", r.residual},
-                        {"iterations", r.iterations},
-                        {"method", r.method}}
+      std::cout << json{{"success", r.success},   {"q", std::vector<double>(r.q.data(), r.q.data() + r.q.size())},
+                        {"residual", r.residual}, {"iterations", r.iterations},
+                        {"method", r.method},     {"timed_out", r.timed_out}}
                        .dump()
                 << "\n";
     } else {
       std::cout << (r.success ? "solved" : "no solution found") << " (" << r.method << ", " << r.iterations << " iterations, residual " << r.residual
                 << ")\nq = " << r.q.transpose() << "\n";
     }
+    if (r.timed_out)
+      std::cerr << "reuleaux ik: the time budget of " << o.timeout_ms << " ms ran out before a solution was found (--timeout; 0: none)\n";
     return r.success ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "reuleaux ik: " << with_flags(e.what()) << "\n";

@@ -8,7 +8,7 @@
 namespace reuleaux::cli {
 
 struct RobotOptions {
-  std::string robot, base, tip, q, pose, seed, method = "newton";
+  std::string robot, base, tip, q, pose, position, weights, seed, method = "newton";
   bool json = false;
   double max_residual = 1e-5, timeout_ms = 50, seed_weight = 0;
 };

@@ -5,11 +5,13 @@
 #include "huge_pages.hpp"
 #include "joints_command.hpp"
 #include "kinematics_commands.hpp"
+#include "progress.hpp"
 #include "store_commands.hpp"
 #include "visibility_command.hpp"
 
 #include <reuleaux/spatial/threads.hpp>
 #include <reuleaux/report/format.hpp>
+#include <reuleaux/io/file_types.hpp>
 #include <reuleaux/report/html.hpp>
 #include <reuleaux/report/report.hpp>
 #include <reuleaux/store/store.hpp>
@@ -58,9 +60,11 @@ int main(int argc, char** argv) {
                       "as analysed) or point (x y z id per line) here; with several files, OUT is a folder and gets <name>.labels.txt "
                       "per file");
   std::string html_out;
-  analyze->add_option("--html", html_out,
-                      "Also write an HTML page of the part (a 3D view with its axes, motions and spectrum; opens offline in a "
-                      "browser) here; with several files, OUT is a folder and gets one page per file");
+  analyze->add_option(
+      "--html", html_out,
+      "Also write an HTML page of the part (a 3D view with its axes, motions and spectrum; opens offline in a "
+      "browser) here; with several files, OUT is their index (an .html name; otherwise a folder that gets index.html) with one page per "
+      "file beside it");
   analyze->footer(
       "Examples:\n  reuleaux analyze bolt.stl\n  reuleaux analyze bolt.stl --html bolt.html\n  reuleaux analyze --patches --patch-labels "
       "bolt.labels.txt bolt.stl\n  reuleaux analyze --json --tolerance 0.05 scan.xyz\n"
@@ -152,8 +156,32 @@ int main(int argc, char** argv) {
     spatial::set_threads(analyze_threads);
     int status = 0;
     if (!patch_labels.empty()) analyze_options.patches = true;
+    // With several files, --html OUT is their index with a page per file beside it, as batch
+    // writes them: OUT itself when it names an .html file, else OUT/index.html.
+    std::string index_path, page_dir;
+    std::vector<nlohmann::json> index_rows;
+    std::vector<std::string> index_pages;
+    if (!html_out.empty() && files.size() > 1) {
+      const std::string ext = io::extension_of(html_out);
+      index_path = ext == "html" || ext == "htm" ? html_out : (std::filesystem::path(html_out) / "index.html").string();
+      page_dir = std::filesystem::path(index_path).parent_path().string();
+      if (page_dir.empty()) page_dir = ".";
+      std::error_code ec;
+      std::filesystem::create_directories(page_dir, ec);
+      if (ec) {
+        std::cerr << "reuleaux: " << page_dir << ": " << ec.message() << "\n";
+        return 1;
+      }
+    }
     for (const auto& f : files) {
-      pipeline::Result r = pipeline::run_pipeline(f, analyze_options);
+      pipeline::Result r;
+      {
+        cli::TerminalProgress progress(!json_out, f);
+        pipeline::PipelineOptions with_progress = analyze_options;
+        with_progress.progress = progress.callback();
+        r = pipeline::run_pipeline(f, with_progress);
+        r.options.progress = nullptr;  // it referred to `progress`
+      }
       r.error = cli::with_flags(r.error);
       if (!patch_labels.empty() && r.ok()) {
         const std::string out = files.size() == 1 ? patch_labels : report::labels_path(patch_labels, f);
@@ -162,13 +190,16 @@ int main(int argc, char** argv) {
           status = 1;
         }
       }
-      if (!html_out.empty() && r.part) {
-        std::string out = html_out;
-        if (files.size() > 1) std::filesystem::create_directories(html_out), out = (std::filesystem::path(html_out) / report::page_name(f)).string();
-        if (const std::string err = report::write_part_page(out, r); !err.empty()) {
+      if (!html_out.empty()) {
+        const std::string page = files.size() > 1 ? report::page_name(f) : std::string();
+        const std::string out = files.size() > 1 ? (std::filesystem::path(page_dir) / page).string() : html_out;
+        std::string err;
+        if (r.part) err = report::write_part_page(out, r);
+        if (!err.empty()) {
           std::cerr << "reuleaux: " << err << "\n";
           status = 1;
         }
+        if (files.size() > 1) index_rows.push_back(report::to_json(r)), index_pages.push_back(r.part && err.empty() ? page : std::string());
       }
       if (json_out)
         std::cout << report::json_line(report::to_json(r)) << "\n";
@@ -179,6 +210,11 @@ int main(int argc, char** argv) {
         status = 1;
       }
     }
+    if (!index_path.empty())
+      if (const std::string err = report::write_file(index_path, report::index_page(index_rows, index_pages)); !err.empty()) {
+        std::cerr << "reuleaux: " << err << "\n";
+        status = 1;
+      }
     return status;
   }
   if (bopt.resume && bopt.out.empty() && bopt.db.empty()) {

@@ -1,6 +1,7 @@
 #include "visibility_command.hpp"
 
 #include "args.hpp"
+#include "progress.hpp"
 
 #include <reuleaux/report/format.hpp>
 #include <reuleaux/report/report.hpp>
@@ -18,7 +19,9 @@ void add_visibility(CLI::App& app, VisibilityCommandOptions& o) {
                 "optical axis is the camera's +z). Repeat for several views; they are also analysed together")
       ->take_all();
   c->add_option("--target", o.target, "x,y,z the cameras of the x,y,z form look at (default: the part's centroid)");
-  c->add_option("--fov", o.fov_deg, "Full apex angle of each camera's cone of view, degrees (default: no limit)")->check(CLI::Range(0.0, 360.0));
+  c->add_option("--fov", o.fov_deg,
+                "Full apex angle of each camera's cone of view, degrees (default 180: what is in front of the camera; 360: every direction)")
+      ->check(CLI::Range(0.0, 360.0));
   c->add_flag("--json", o.json, "JSON (schema reuleaux/visibility-1)");
   c->add_option("--plan", o.request.plan,
                 "Choose this many views from a sphere of candidate eyes that together leave the weakest motion "
@@ -68,7 +71,9 @@ visibility::Camera parse_view(const std::string& text, const std::optional<Eigen
 
 int run_visibility(VisibilityCommandOptions& o) {
   visibility::VisibilityRequest& req = o.request;
+  TerminalProgress* shown = nullptr;  // cleared before a failure is said
   auto fail = [&](const std::string& what, int status) {
+    if (shown) shown->clear();
     const std::string message = with_flags(what);
     if (o.json) std::cout << report::json_line({{"schema", "reuleaux/visibility-1"}, {"file", o.file}, {"ok", false}, {"error", message}}) << "\n";
     std::cerr << "reuleaux: " << message << "\n";
@@ -85,8 +90,12 @@ int run_visibility(VisibilityCommandOptions& o) {
   } catch (const std::invalid_argument& e) {
     return fail(e.what(), 2);
   }
+  TerminalProgress progress(!o.json, o.file);
+  shown = &progress;
+  req.options.progress = progress.callback();
   pipeline::Part part;
   try {
+    util::report(req.options.progress, "reading the file and preparing its surface");
     part = pipeline::load_part(o.file, o.pipeline.load);
   } catch (const std::exception& e) {
     return fail(e.what(), 1);
@@ -94,9 +103,15 @@ int run_visibility(VisibilityCommandOptions& o) {
   if (part.kind == pipeline::PartKind::mesh && req.views.empty() && req.plan == 0)
     return fail(o.file + ": give --view EYE (or --plan N) to say where the camera is", 2);
   if (part.kind == pipeline::PartKind::points && req.plan > 0) return fail(o.file + ": --plan needs a mesh (a scan shows only what it shows)", 2);
+  if (part.kind == pipeline::PartKind::points && !req.views.empty())
+    return fail(o.file + ": a point cloud is already one view, its points what the scanner saw; --view and --fov apply to meshes", 2);
   visibility::VisibilityReport r;
   try {
+    util::report(req.options.progress, "ray casting and analysing the views");
     r = visibility::analyze_views(part, req, o.pipeline.analysis);
+    progress.clear();
+  } catch (const std::invalid_argument& e) {
+    return fail(o.file + ": " + e.what(), 2);
   } catch (const std::exception& e) {
     return fail(o.file + ": " + e.what(), 1);
   }

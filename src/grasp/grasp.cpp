@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <map>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -194,6 +195,52 @@ Contact contact_at(const TriangleMesh& mesh, const SurfacePoint& s, double inwar
   return {point_at(mesh, s), inward * normal_at(mesh, s), int(s.face)};
 }
 
+std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> sharp_edges(const TriangleMesh& mesh, double angle_deg) {
+  // Every edge once, keyed by its two vertices, with the faces on it.
+  std::map<std::pair<int, int>, std::vector<Eigen::Index>> faces_of;
+  for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f)
+    for (int c = 0; c < 3; ++c) {
+      const int a = mesh.faces(c, f), b = mesh.faces((c + 1) % 3, f);
+      faces_of[{std::min(a, b), std::max(a, b)}].push_back(f);
+    }
+  auto normal = [&](Eigen::Index f) {
+    const Eigen::Vector3d a = mesh.vertices.col(mesh.faces(0, f)), b = mesh.vertices.col(mesh.faces(1, f)), c = mesh.vertices.col(mesh.faces(2, f));
+    return Eigen::Vector3d((b - a).cross(c - a).normalized());
+  };
+  const double cos_sharp = std::cos(angle_deg * M_PI / 180);
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> out;
+  for (const auto& [e, fs] : faces_of) {
+    // Open (one face), non-manifold (three or more), or two faces turning by more than the angle.
+    // |n₁·n₂| and not n₁·n₂: a face wound against its neighbour is not an edge of the shape.
+    const bool sharp = fs.size() != 2 || std::abs(normal(fs[0]).dot(normal(fs[1]))) < cos_sharp;
+    if (sharp) out.emplace_back(mesh.vertices.col(e.first), mesh.vertices.col(e.second));
+  }
+  return out;
+}
+
+namespace {
+
+/// The same surface point with its barycentric coordinates taken over the face's corners in the
+/// order of their vertex indices: a draw lands on the same point however the face is wound (a
+/// mesh re-wound outward by the loader gave another grasp).
+SurfacePoint winding_free(const TriangleMesh& mesh, const SurfacePoint& s) {
+  const int v[3] = {mesh.faces(0, s.face), mesh.faces(1, s.face), mesh.faces(2, s.face)};
+  int order[3] = {0, 1, 2};
+  std::sort(order, order + 3, [&](int a, int b) { return v[a] < v[b]; });
+  const double drawn[3] = {1 - s.b1 - s.b2, s.b1, s.b2};  // weights of the sorted corners
+  double w[3] = {0, 0, 0};
+  for (int r = 0; r < 3; ++r) w[order[r]] = drawn[r];
+  return {s.face, w[1], w[2]};
+}
+
+double segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d d = b - a;
+  const double t = d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+  return (p - (a + t * d)).norm();
+}
+
+}  // namespace
+
 Grasp synthesise_grasp(const TriangleMesh& mesh, const Symmetry& symmetry, const Frame& torques, const GraspOptions& opt) {
   Grasp g;
   const double L = torques.scale;
@@ -222,7 +269,27 @@ Grasp synthesise_grasp(const TriangleMesh& mesh, const Symmetry& symmetry, const
   const double inward = inward_sign(mesh);
   std::mt19937_64 rng(opt.seed);
   std::vector<Contact> cand;
-  for (int i = 0; i < opt.candidates; ++i) cand.push_back(contact_at(mesh, sampler.draw(rng), inward));
+  const auto edges = opt.edge_clearance > 0 ? sharp_edges(mesh, opt.sharp_edge_deg) : std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>();
+  auto clear_of_edges = [&](const Eigen::Vector3d& p) {
+    for (const auto& [a, b] : edges)
+      if (segment_distance(p, a, b) < opt.edge_clearance) return false;
+    return true;
+  };
+  // Candidates by area over the allowed faces, away from edges; the share kept estimates the
+  // allowed surface. Drawing stops after 20 draws per candidate wanted.
+  std::size_t drawn = 0;
+  while (int(cand.size()) < opt.candidates && drawn < 20 * std::size_t(opt.candidates)) {
+    ++drawn;
+    const Contact c = contact_at(mesh, winding_free(mesh, sampler.draw(rng)), inward);
+    if (clear_of_edges(c.point)) cand.push_back(c);
+  }
+  const double whole = surface_area(mesh);
+  g.allowed_area_fraction = whole > 0 ? sampler.area() / whole * double(cand.size()) / double(std::max<std::size_t>(drawn, 1)) : 0;
+  if (int(cand.size()) < k) {
+    g.reason = "no room for " + std::to_string(k) + " fingers: the surface clear of the excluded faces and of the edges (option edge_clearance) is " +
+               std::to_string(100 * g.allowed_area_fraction) + " % of the part";
+    return g;
+  }
   auto quality = [&](const std::vector<int>& idx) {
     std::vector<Contact> cs;
     for (int i : idx) cs.push_back(cand[std::size_t(i)]);
@@ -274,7 +341,19 @@ Grasp synthesise_grasp(const TriangleMesh& mesh, const Symmetry& symmetry, const
   g.quality = grasp_quality(g.contacts, L, g.torque_origin);
   g.searched_epsilon = g.quality.epsilon;
   g.found = g.quality.form_closure;
-  if (!g.found) g.reason = "no form-closure set among the candidates (try more: option candidates)";
+  if (!g.found) {
+    // Do the places fingers may go hold the part at all? All candidates together leave a motion
+    // free when their wrenches do not span R⁶; then no choice among them can, and that motion is
+    // the escape.
+    const WrenchMatrix all = contact_wrenches(cand, L, g.torque_origin);
+    if (wrench_rank(all) < 6)
+      g.reason = "the surface fingers may touch (" + std::to_string(int(100 * g.allowed_area_fraction + 0.5)) +
+                 " % of the part: outside the excluded faces and the edge clearance) cannot hold it: " +
+                 describe(null_twist(all, L, g.torque_origin), 4, g.torque_origin) + " stays free";
+    else
+      g.reason = "no form-closure set found among the " + std::to_string(cand.size()) +
+                 " candidates (more candidates or random sets may find one: option candidates)";
+  }
   return g;
 }
 

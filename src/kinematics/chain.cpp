@@ -154,6 +154,29 @@ Eigen::VectorXd clamp_to_limits(const Chain& chain, Eigen::VectorXd q) {
 
 Twist<double> pose_error(const SE3<double>& goal, const SE3<double>& current) { return log(goal * current.inverse()); }
 
+Vector6<double> task_error(const SE3<double>& goal, const SE3<double>& T, const IkOptions& opt) {
+  if (opt.position_only) {
+    Vector6<double> e;
+    e << 0, 0, 0, goal.t - T.t;
+    return e;
+  }
+  const Vector6<double> e = pose_error(goal, T).coeffs;
+  return (opt.weights.array() == 1).all() ? e : Vector6<double>(opt.weights.cwiseProduct(e));
+}
+
+void task_jacobian(const SE3<double>& goal, const SE3<double>& T, const Eigen::Matrix<double, 6, Eigen::Dynamic>& J, const IkOptions& opt,
+                   Eigen::Matrix<double, 6, Eigen::Dynamic>& A) {
+  if (opt.position_only) {
+    // ṗ = v + ω × p = (J_v − [p]× J_ω) q̇ for the tool point p; the rotation rows are free.
+    A.resize(6, J.cols());
+    A.topRows<3>().setZero();
+    A.bottomRows<3>().noalias() = J.bottomRows<3>() - hat(T.t) * J.topRows<3>();
+    return;
+  }
+  A.noalias() = dexp_right_inverse(pose_error(goal, T)) * J;
+  if (!(opt.weights.array() == 1).all()) A = opt.weights.asDiagonal() * A;
+}
+
 namespace {
 
 /// One Newton run from q; returns true on convergence. `deadline` bounds the time. Every buffer is
@@ -161,8 +184,8 @@ namespace {
 bool newton_run(const Chain& chain, const SE3<double>& goal, Eigen::VectorXd& q, const IkOptions& opt, int& iterations, double& residual,
                 std::chrono::steady_clock::time_point deadline, bool timed, ChainData& d) {
   SE3<double> T = forward_kinematics(chain, q, d.jacobian);
-  Twist<double> e = pose_error(goal, T);
-  residual = e.coeffs.norm();
+  Vector6<double> e = task_error(goal, T, opt);
+  residual = e.norm();
   double lambda = opt.damping;
   double residual_10_ago = residual;
   for (int it = 0; it < opt.max_iterations; ++it) {
@@ -175,23 +198,23 @@ bool newton_run(const Chain& chain, const SE3<double>& goal, Eigen::VectorXd& q,
       residual_10_ago = residual;
     }
     ++iterations;
-    // de/dq = −dexp(−e)⁻¹ J: the exact derivative of the logarithmic error.
-    d.error_jacobian.noalias() = dexp_right_inverse(e) * d.jacobian;
+    // A = −de/dq (for the pose, dexp(−e)⁻¹ J: the exact derivative of the logarithmic error).
+    task_jacobian(goal, T, d.jacobian, opt, d.error_jacobian);
     bool improved = false;
     for (int tries = 0; tries < 6 && !improved; ++tries) {
       // The damped least-squares step: (AᵀA + λI) dq = Aᵀe.
       d.normal_matrix.noalias() = d.error_jacobian.transpose() * d.error_jacobian;
       d.normal_matrix.diagonal().array() += lambda;
       d.solver.compute(d.normal_matrix);
-      d.step.noalias() = d.error_jacobian.transpose() * e.coeffs;
+      d.step.noalias() = d.error_jacobian.transpose() * e;
       d.solver.solveInPlace(d.step);
       d.trial = q + d.step;
       clamp_in_place(chain, d.trial);
       const SE3<double> Tn = forward_kinematics(chain, d.trial, d.trial_jacobian);
-      const Twist<double> en = pose_error(goal, Tn);
-      const double rn = en.coeffs.norm();
+      const Vector6<double> en = task_error(goal, Tn, opt);
+      const double rn = en.norm();
       if (rn < residual) {
-        q.swap(d.trial), d.jacobian.swap(d.trial_jacobian), e = en, residual = rn, improved = true;
+        q.swap(d.trial), d.jacobian.swap(d.trial_jacobian), T = Tn, e = en, residual = rn, improved = true;
         lambda = std::max(lambda * 0.3, 1e-12);
       } else {
         lambda *= 10;
@@ -280,6 +303,7 @@ IkResult ik_newton(const Chain& chain, const SE3<double>& goal, const Eigen::Vec
   r.q = best;
   r.residual = best_res;
   r.success = best_res < opt.max_residual;
+  r.timed_out = !r.success && timed && std::chrono::steady_clock::now() > deadline;
   if (!r.success && !opt.table && opt.table_on_failure && opt.table_starts > 0) {
     const IkSeedTable table = make_seed_table(chain);
     IkOptions again = opt;
@@ -287,6 +311,7 @@ IkResult ik_newton(const Chain& chain, const SE3<double>& goal, const Eigen::Vec
     again.restarts = 0;
     const IkResult t = ik_newton(chain, goal, best, again);
     if (t.residual < r.residual) r.q = t.q, r.residual = t.residual, r.success = t.success;
+    r.timed_out = !r.success && (r.timed_out || t.timed_out);
     r.iterations += t.iterations;
   }
   return r;

@@ -4,4 +4,4 @@ add_library(reuleaux_pipeline STATIC part.cpp part_patches.cpp pipeline.cpp)
 target_link_libraries(reuleaux_pipeline PUBLIC reuleaux_core reuleaux_io reuleaux_spatial PRIVATE reuleaux_spatial_cgal reuleaux_warnings)
 
 add_library(reuleaux_pipeline_grasp STATIC grasp_part.cpp)
-target_link_libraries(reuleaux_pipeline_grasp PUBLIC reuleaux_pipeline reuleaux_grasp PRIVATE reuleaux_grasp_cgal reuleaux_grasp_ipopt reuleaux_warnings)
+target_link_libraries(reuleaux_pipeline_grasp PUBLIC reuleaux_pipeline reuleaux_grasp PRIVATE reuleaux_spatial_cgal reuleaux_grasp_cgal reuleaux_grasp_ipopt reuleaux_warnings)

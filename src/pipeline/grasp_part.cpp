@@ -1,5 +1,12 @@
 #include <reuleaux/pipeline/grasp_part.hpp>
 
+#include <reuleaux/geometry/mesh.hpp>
+#include <reuleaux/lie/describe.hpp>
+#include <reuleaux/spatial/mesh_distance.hpp>
+#include <reuleaux/spatial/sample_distance.hpp>
+
+#include <cmath>
+
 #include <stdexcept>
 #include <string>
 
@@ -28,6 +35,18 @@ GraspRun grasp_part(const Result& r, const GraspRequest& q) {
   Grasp& g = run.grasp;
   ClosureCertificate& cert = run.certificate;
   if (!q.contacts.empty()) {
+    // Contacts must touch the part: rated anywhere else they say nothing about it.
+    Eigen::Matrix3Xd points(3, Eigen::Index(q.contacts.size()));
+    for (std::size_t i = 0; i < q.contacts.size(); ++i) points.col(Eigen::Index(i)) = q.contacts[i].point;
+    const bool mesh = part.kind == PartKind::mesh;
+    const Eigen::VectorXd off = mesh ? spatial::mesh_distance(part.mesh)(points) : spatial::sample_distance(part.samples)(points);
+    const double slack = 0.005 * a.moments.frame.scale + 3 * (mesh ? tessellation_deviation(part.mesh) : part.samples.position_noise);
+    for (std::size_t i = 0; i < q.contacts.size(); ++i)
+      if (!(off(Eigen::Index(i)) <= slack))
+        throw std::invalid_argument("contact " + std::to_string(i) + " at " + format_vector(q.contacts[i].point) + " is not on the part: " +
+                                    (std::isfinite(off(Eigen::Index(i))) ? std::to_string(off(Eigen::Index(i))) + " from its surface"
+                                                                         : std::string("beyond the scanned surface")) +
+                                    " (at most " + std::to_string(slack) + ", file units)");
     g.contacts = q.contacts;
     g.torque_scale = torques.scale, g.torque_origin = torques.centroid;
     g.quality = grasp_quality(g.contacts, g.torque_scale, g.torque_origin);
@@ -47,16 +66,20 @@ GraspRun grasp_part(const Result& r, const GraspRequest& q) {
     opt.fingers = q.fingers, opt.candidates = q.candidates, opt.random_sets = q.random_sets, opt.seed = q.seed;
     opt.min_distance = q.min_distance;
     opt.excluded_faces = q.excluded_faces;
+    opt.edge_clearance = q.edge_clearance * a.moments.frame.scale;
     for (int f : q.excluded_faces)
       if (f < 0 || f >= part.mesh.faces.cols())
         throw std::invalid_argument("no face " + std::to_string(f) + " to exclude (option excluded_faces): the mesh has " +
                                     std::to_string(part.mesh.faces.cols()));
     for (int f : faces_in_boxes(part.mesh, q.excluded_boxes)) opt.excluded_faces.push_back(f);
+    util::report(q.progress, "synthesising " + std::to_string(q.fingers) + " fingers from " + std::to_string(q.candidates) + " candidates");
     g = synthesise_grasp(part.mesh, a.symmetry(), torques, opt);
+    if (g.found && q.refine) util::report(q.progress, "refining the contacts on the surface");
     if (g.found && q.refine) g = refine_grasp(part.mesh, g, opt, 40, &run.refine), run.refined = true;
   }
   if (!g.contacts.empty()) {
     // The exact LP has the last word on closure (ε > 0 is computed in floating point).
+    util::report(q.progress, "certifying form closure (exact LP)");
     cert = certify_form_closure(g.contacts, g.torque_scale, g.torque_origin);
     if (cert.form_closure)
       g.reason.clear();

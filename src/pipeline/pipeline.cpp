@@ -5,7 +5,6 @@
 namespace reuleaux::pipeline {
 
 using io::LoadError;
-using spatial::nearest_neighbours;
 
 namespace {
 
@@ -27,8 +26,10 @@ void analyse(Result& r) {
   const PipelineOptions& options = r.options;
   r.timing.load = r.part->load_ms;
   r.timing.normals = r.part->normals_ms;
+  util::report(options.progress, "analysing the surface");
   r.analysis = analyze_part(*r.part, options.analysis, &r.timing.analysis);
   if (options.patches) {
+    util::report(options.progress, "segmenting into patches");
     PatchOptions po = options.patch;
     po.classify = options.analysis.classify;
     r.segmentation = segment_part(*r.part, po, options.load.crease_angle_deg, &r.timing.patches);
@@ -42,6 +43,7 @@ Result run_pipeline(const std::string& file, const PipelineOptions& options) {
   r.file = file;
   r.options = options;
   guarded(r, [&] {
+    util::report(options.progress, "reading the file and preparing its surface");
     r.part = load_part(file, options.load);
     analyse(r);
   });

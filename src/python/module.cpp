@@ -256,6 +256,8 @@ PYBIND11_MODULE(_reuleaux, m) {
             q.seed = item.second.cast<unsigned>();
           else if (key == "min_distance")
             q.min_distance = item.second.cast<double>();
+          else if (key == "edge_clearance")
+            q.edge_clearance = item.second.cast<double>();
           else if (key == "torque_length")
             q.torque_length = item.second.cast<double>();
           else if (key == "refine")

@@ -3,6 +3,7 @@
 
 #include <reuleaux/report/format.hpp>
 
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
@@ -10,6 +11,12 @@ namespace reuleaux::report {
 namespace {
 
 using nlohmann::json;
+
+std::string fmt_percent(double fraction) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f %%", 100 * fraction);
+  return buf;
+}
 
 json certificate_json(const ClosureCertificate& c) {
   json j = {{"form_closure", c.form_closure}, {"rank", c.rank}, {"method", "exact LP: rank 6 and k >= 1 with W k = 0 (CGAL, Gmpzf)"}};
@@ -41,6 +48,10 @@ GraspOutcome grasp_report(const pipeline::Result& r, const pipeline::GraspReques
             {"torque_origin", vec(g.torque_origin)}};
   if (!g.contacts.empty()) j["certificate"] = certificate_json(cert);
   if (sym.dof() > 0) j["defeating_twist"] = vec6(sym.twists[0]);
+  if (q.contacts.empty()) {
+    j["allowed_area_fraction"] = g.allowed_area_fraction;
+    j["edge_clearance"] = q.edge_clearance * a.moments.frame.scale;
+  }
   if (q.contacts.empty() && !g.contacts.empty()) {
     j["best_random_epsilon"] = g.best_random_epsilon;
     j["searched_epsilon"] = g.searched_epsilon;
@@ -53,6 +64,10 @@ GraspOutcome grasp_report(const pipeline::Result& r, const pipeline::GraspReques
          << "  torques about " << format_vector(g.torque_origin) << " (the part's area centroid) divided by " << g.torque_scale
          << (q.torque_length > 0 ? " (the torque length given)" : " (its RMS radius)") << "\n";
     if (q.contacts.empty())
+      text << "  fingers may go on " << fmt_percent(g.allowed_area_fraction) << " of the surface: at least "
+           << q.edge_clearance * a.moments.frame.scale << " file units from every sharp or open edge"
+           << (q.excluded_faces.empty() && q.excluded_boxes.empty() ? "" : ", outside the excluded faces") << "\n";
+    if (q.contacts.empty())
       text << "  ε: best of " << q.random_sets << " random sets " << g.best_random_epsilon << ", after local search " << g.searched_epsilon
            << (refined ? ", refined on the surface (" + std::to_string(refine.rounds) + " Ipopt rounds)" : std::string()) << "\n";
     for (const Contact& c : g.contacts)
@@ -61,7 +76,10 @@ GraspOutcome grasp_report(const pipeline::Result& r, const pipeline::GraspReques
     text << "  certificate (exact LP): the wrenches balance with multipliers " << cert.multipliers.transpose() << " (all ≥ 1), rank 6\n";
   } else {
     text << r.file << ": no grasp — " << g.reason << "\n";
-    if (!g.contacts.empty() && !q.contacts.empty()) {
+    if (q.contacts.empty() && sym.dof() == 0)
+      text << "  fingers may go on " << fmt_percent(g.allowed_area_fraction) << " of the surface (edge clearance "
+           << q.edge_clearance * a.moments.frame.scale << " file units)\n";
+    if (!g.contacts.empty()) {
       const Twist<double>& e = cert.escape;
       text << "  every contact lets the part move with the twist ω = " << format_vector(e.omega()) << ", v = " << format_vector(e.v()) << "\n";
     }

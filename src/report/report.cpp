@@ -131,7 +131,7 @@ json analysis_json(const Analysis& a, double tolerance) {
                     {"twist", vec6(w.twist)},
                     {"rms_angle", w.rms_angle},
                     {"rms_angle_corrected", w.corrected},
-                    {"description", describe(w.twist, 4, a.moments.frame.centroid)}});
+                    {"description", describe(w.twist, 4, a.moments.frame.centroid, a.moments.frame.scale)}});
   }
   j["weak_motions"] = weak;
   json checks = json::array();
@@ -181,7 +181,8 @@ json to_json(const pipeline::Result& r) {
 namespace {
 
 /// The analysis lines of the text report, from the symmetry to the check.
-void put_analysis_text(std::ostream& o, const Analysis& a, const std::string& u, bool whole_part = true) {
+/// `tolerance`: the one asked for (the options'), said when no decision was made.
+void put_analysis_text(std::ostream& o, const Analysis& a, const std::string& u, double tolerance, bool whole_part = true) {
   const Symmetry& s = a.symmetry();
   o << "  symmetry:  " << pair_in_words(s.pair);
   if (!s.reason.empty()) o << " — " << s.reason;
@@ -212,21 +213,34 @@ void put_analysis_text(std::ostream& o, const Analysis& a, const std::string& u,
   }
   for (std::size_t i = 0; i < s.twists.size(); ++i)
     o << "  invisible: " << describe(s.twists[i], 4, a.moments.frame.centroid) << "  [" << fmt("%.2g", s.twist_rms_angle[i]) << " rad]\n";
+  // The values the decision compares with the tolerance, as the JSON's spectrum_corrected and
+  // the HTML page show them; the measured ones beside when noise was subtracted.
+  const Classification& k = a.classification;
+  const bool corrected = k.noise_rms_angle > 0;
   o << "  spectrum:  sqrt(λ) =";
-  for (int i = 0; i < 6; ++i) o << " " << fmt("%.3g", a.classification.spectrum.rms_angle()(i));
-  o << " rad (tolerance " << fmt("%.3g", a.classification.tolerance) << ", margin " << fmt("%.3g", s.margin);
-  if (a.classification.noise_rms_angle > 0) o << ", normal noise " << fmt("%.3g", a.classification.noise_rms_angle) << " rad subtracted";
-  o << ")\n";
+  for (int i = 0; i < 6; ++i) o << " " << fmt("%.3g", corrected ? k.corrected_rms_angle(i) : k.spectrum.rms_angle()(i));
+  o << " rad";
+  if (corrected) {
+    o << " after subtracting the normal noise " << fmt("%.3g", k.noise_rms_angle) << " rad (measured:";
+    for (int i = 0; i < 6; ++i) o << " " << fmt("%.3g", k.spectrum.rms_angle()(i));
+    o << ")";
+  }
+  if (s.pair == LowerPair::insufficient)
+    o << "\n             (tolerance " << fmt("%.3g", tolerance) << "; no decision, so no margin: " << s.reason << ")\n";
+  else
+    o << "\n             (tolerance " << fmt("%.3g", k.tolerance) << ", margin " << fmt("%.3g", s.margin) << ")\n";
   const auto& weak = a.classification.weak_motions;
   if (std::size_t(s.dof()) < weak.size()) {
     const WeakMotion& w = weak[std::size_t(s.dof())];
-    o << "  weakest constrained: " << describe(w.twist, 4, a.moments.frame.centroid) << "  [" << fmt("%.3g", w.corrected) << " rad]\n";
+    o << "  weakest constrained: " << describe(w.twist, 4, a.moments.frame.centroid, a.moments.frame.scale) << "  [" << fmt("%.3g", w.corrected)
+      << " rad]\n";
   }
   if (a.checked) {
-    o << "  check:     ";
-    for (const auto& c : a.checks) o << (c.passed ? "pass" : "FAIL") << " (" << fmt("%.2g", c.distance) << " of the RMS radius) ";
-    if (!a.demoted_from.empty()) o << "— demoted from " << a.demoted_from;
-    o << "\n";
+    // One line per motion moved, named as the invisible motions are.
+    for (const auto& c : a.checks)
+      o << "  check:     " << (c.passed ? "pass" : "FAIL") << ", " << describe(c.twist, 4, a.moments.frame.centroid) << " moves the surface "
+        << fmt("%.2g", c.distance) << " of the RMS radius off itself\n";
+    if (!a.demoted_from.empty()) o << "  check:     demoted from " << a.demoted_from << "\n";
   }
 }
 
@@ -254,7 +268,7 @@ std::string to_text(const pipeline::Result& r) {
   if (p.t_junctions_split) o << ", " << p.t_junctions_split << " T-junctions closed";
   o << "\n  frame:     centroid " << format_vector(a.moments.frame.centroid) << ", RMS radius " << fmt("%.6g", a.moments.frame.scale) << " " << u
     << "\n";
-  put_analysis_text(o, a, u);
+  put_analysis_text(o, a, u, r.options.analysis.classify.tolerance);
   if (r.segmentation) {
     const Segmentation& g = *r.segmentation;
     o << "  patches:   " << g.patches.size() << ", " << g.features.size() << " features\n";
@@ -396,7 +410,7 @@ json view_json(const visibility::ViewAnalysis& v, double tolerance, double regis
                           {"twist", vec6(w.twist)},
                           {"rms_angle", w.rms_angle},
                           {"rms_angle_corrected", w.corrected},
-                          {"description", describe(w.twist, 4, near)}});
+                          {"description", describe(w.twist, 4, near, v.analysis.moments.frame.scale)}});
   const bool decided = v.analysis.symmetry().pair != LowerPair::insufficient;
   j["registration"] = {{"verdict", !decided                      ? "unknown"
                                    : v.degenerate_registration() ? "degenerate"
@@ -406,14 +420,14 @@ json view_json(const visibility::ViewAnalysis& v, double tolerance, double regis
   return j;
 }
 
-void put_view_text(std::ostream& o, const visibility::ViewAnalysis& v, const std::string& u, double registration_threshold) {
+void put_view_text(std::ostream& o, const visibility::ViewAnalysis& v, const std::string& u, double tolerance, double registration_threshold) {
   o << "  visible:   " << fmt("%.1f", 100 * v.visible_area_fraction) << " % of the surface (" << fmt("%.4g", v.visible_area) << " " << u << "², "
     << v.visible_samples << " samples)\n";
   if (v.visible_samples == 0) {
     o << "  symmetry:  " << v.analysis.symmetry().reason << "\n";
     return;
   }
-  put_analysis_text(o, v.analysis, u, /*whole_part=*/false);
+  put_analysis_text(o, v.analysis, u, tolerance, /*whole_part=*/false);
   if (v.analysis.symmetry().pair == LowerPair::insufficient) return;
   if (!v.degenerate_registration()) {
     o << "  registration: well-conditioned (every motion's sqrt(λ) ≥ " << fmt("%.3g", registration_threshold) << " rad)\n";
@@ -422,7 +436,8 @@ void put_view_text(std::ostream& o, const visibility::ViewAnalysis& v, const std
   o << "  registration: degenerate along " << v.degenerate.size() << " motion" << (v.degenerate.size() > 1 ? "s" : "") << " (sqrt(λ) < "
     << fmt("%.3g", registration_threshold) << " rad):\n";
   for (const WeakMotion& w : v.degenerate)
-    o << "    " << describe(w.twist, 4, v.analysis.moments.frame.centroid) << "  [" << fmt("%.3g", w.corrected) << " rad]\n";
+    o << "    " << describe(w.twist, 4, v.analysis.moments.frame.centroid, v.analysis.moments.frame.scale) << "  [" << fmt("%.3g", w.corrected)
+      << " rad]\n";
 }
 
 std::string eye_in_words(const visibility::Camera& c) {
@@ -482,11 +497,11 @@ std::string visibility_text(const pipeline::Part& part, const visibility::Visibi
   for (std::size_t i = 0; i < v.views.size(); ++i) {
     const visibility::ViewAnalysis& w = v.views[i];
     o << "view " << i + 1 << ": " << (w.cameras.empty() ? std::string("the scan as its points show it") : eye_in_words(w.cameras.front())) << "\n";
-    put_view_text(o, w, u, reg);
+    put_view_text(o, w, u, v.analysis.classify.tolerance, reg);
   }
   if (v.views.size() > 1) {
     o << "all " << v.views.size() << " views together:\n";
-    put_view_text(o, v.combined, u, reg);
+    put_view_text(o, v.combined, u, v.analysis.classify.tolerance, reg);
   }
   if (v.plan) {
     o << "plan: " << v.plan->cameras.size() << " views of " << request.candidates << " candidates\n";
@@ -499,7 +514,7 @@ std::string visibility_text(const pipeline::Part& part, const visibility::Visibi
       for (const auto& t : un.twists) o << "    " << describe(t, 4, v.planned->analysis.moments.frame.centroid) << "\n";
     }
     o << "the planned views together:\n";
-    put_view_text(o, *v.planned, u, reg);
+    put_view_text(o, *v.planned, u, v.analysis.classify.tolerance, reg);
   }
   o << "time: " << fmt("%.1f", v.ms) << " ms\n";
   return o.str();

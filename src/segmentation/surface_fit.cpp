@@ -185,6 +185,13 @@ SurfaceType surface_of(LowerPair pair) {
 
 void fit_surface(Patch& p, const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, double patch_radius, double allowance) {
   if (p.symmetry.pair == LowerPair::spherical) flatten_vast_sphere(p, patch_radius);
+  if (p.symmetry.pair == LowerPair::planar) {
+    // The moment matrix knows a plane's normal only up to sign; its samples' normals say which
+    // side is out (a mesh wound outward; a cloud as its normals are oriented).
+    Vec3 mean = Vec3::Zero();
+    for (Eigen::Index i : samples) mean += s.areas(i) * s.normals.col(i);
+    if (mean.dot(p.symmetry.normal) < 0) p.symmetry.normal = -p.symmetry.normal;
+  }
   if (p.symmetry.pair == LowerPair::revolute) helical_from_positions(p, s, samples);
   p.surface = surface_of(p.symmetry.pair);
   if (p.symmetry.pair == LowerPair::revolute) classify_profile(p, s, samples, allowance);

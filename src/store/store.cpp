@@ -170,8 +170,7 @@ std::pair<unsigned, unsigned> parse_shard(const std::string& spec) {
     throw std::invalid_argument("a shard is I/N with whole numbers, as in 0/4 (got '" + spec + "')");
   const unsigned i = unsigned(std::stoul(spec.substr(0, slash))), n = unsigned(std::stoul(spec.substr(slash + 1)));
   if (n == 0) throw std::invalid_argument("shard " + spec + ": N, the number of shards, must be 1 or more");
-  if (i >= n)
-    throw std::invalid_argument("shard " + spec + ": I counts from 0 and must be below N (Slurm: --array=0-" + std::to_string(n - 1) + ")");
+  if (i >= n) throw std::invalid_argument("shard " + spec + ": I counts from 0 and must be below N (Slurm: --array=0-" + std::to_string(n - 1) + ")");
   return {i, n};
 }
 

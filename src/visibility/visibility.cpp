@@ -2,6 +2,7 @@
 #include <reuleaux/visibility/visibility.hpp>
 
 #include <reuleaux/geometry/mesh.hpp>
+#include <reuleaux/lie/describe.hpp>
 #include <reuleaux/spatial/sample_distance.hpp>
 #include <reuleaux/symmetry/spectrum.hpp>
 
@@ -115,7 +116,10 @@ ViewPlan plan_views(const ViewSampler& sampler, const std::vector<Camera>& candi
   const int K = int(candidates.size());
   std::vector<std::vector<char>> masks;
   masks.reserve(candidates.size());
-  for (const Camera& c : candidates) masks.push_back(sampler.visible(c));
+  for (const Camera& c : candidates) {
+    util::report(options.progress, "ray casting the candidate views", double(masks.size()) / double(std::max(K, 1)));
+    masks.push_back(sampler.visible(c));
+  }
   std::vector<int> everyone(static_cast<std::size_t>(K));
   for (int c = 0; c < K; ++c) everyone[std::size_t(c)] = c;
 
@@ -134,6 +138,8 @@ ViewPlan plan_views(const ViewSampler& sampler, const std::vector<Camera>& candi
   // Greedy: each pick the candidate that most raises the objective with those already chosen.
   std::vector<int> chosen;
   for (int pick = 0; pick < std::min(n, K); ++pick) {
+    util::report(options.progress, "choosing view " + std::to_string(pick + 1) + " of " + std::to_string(std::min(n, K)),
+                 double(pick) / double(std::min(n, K)));
     int best = -1;
     double best_value = -1;
     for (int c = 0; c < K; ++c) {
@@ -145,6 +151,7 @@ ViewPlan plan_views(const ViewSampler& sampler, const std::vector<Camera>& candi
     }
     chosen.push_back(best);
   }
+  util::report(options.progress, "improving the plan by swaps");
   // Swaps: replace a chosen view by another candidate while that helps (first improvement, a few passes).
   double value = chosen.empty() ? 0 : objective(chosen);
   for (int pass = 0; pass < 3; ++pass) {
@@ -197,6 +204,9 @@ VisibilityReport analyze_views(const Part& part, const VisibilityRequest& reques
     for (const Camera& c : cams) v.cameras.push_back(aimed(c, sampler.centroid()));
     return v;
   };
+  for (const Camera& c : request.views)
+    if (sampler.inside(c.eye))
+      throw std::invalid_argument("the eye " + format_vector(c.eye) + " is inside the part: a camera there sees none of its surface");
   std::vector<std::vector<char>> masks;
   for (const Camera& c : request.views) {
     masks.push_back(sampler.visible(c));

@@ -100,8 +100,10 @@ std::vector<char> ViewSampler::visible(const Camera& camera) const {
   std::vector<char> seen(s.size(), 0);
   if (!m.tree || !camera.eye.allFinite()) return seen;
   const Eigen::Vector3d axis = camera.optical_axis(m.centroid);
-  const bool limited = camera.fov_deg > 0 && camera.fov_deg < 360;
-  const double cos_half = std::cos(camera.fov_deg * M_PI / 360);
+  // No field of view given: a camera's, the half-space in front of it (a cone of 180°).
+  const double fov = camera.fov_deg > 0 ? camera.fov_deg : 180;
+  const bool limited = fov < 360;
+  const double cos_half = std::cos(fov * M_PI / 360);
   const K::Point_3 eye(camera.eye.x(), camera.eye.y(), camera.eye.z());
 #pragma omp parallel for schedule(dynamic, 512)
   for (Eigen::Index i = 0; i < s.points.cols(); ++i) {
@@ -120,6 +122,22 @@ std::vector<char> ViewSampler::visible(const Camera& camera) const {
     seen[std::size_t(i)] = !m.tree->tree.do_intersect(ray);
   }
   return seen;
+}
+
+bool ViewSampler::inside(const Eigen::Vector3d& p) const {
+  const Impl& m = *impl_;
+  if (!m.tree || !m.closed || !p.allFinite()) return false;
+  // Directions with no simple ratio between their components, so that a ray from a point of a
+  // grid-aligned part does not run along an edge or through a vertex; three rays vote.
+  const Eigen::Vector3d dirs[3] = {Eigen::Vector3d(0.5773, 0.6512, 0.4925), Eigen::Vector3d(-0.3183, 0.1427, -0.9373),
+                                   Eigen::Vector3d(0.7071, -0.6803, 0.1927)};
+  int odd = 0;
+  const K::Point_3 from(p.x(), p.y(), p.z());
+  for (const Eigen::Vector3d& d : dirs) {
+    const K::Ray_3 ray(from, K::Vector_3(d.x(), d.y(), d.z()));
+    odd += int(m.tree->tree.number_of_intersected_primitives(ray) % 2);
+  }
+  return odd >= 2;
 }
 
 }  // namespace reuleaux::visibility

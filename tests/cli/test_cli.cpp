@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
+#include <random>
 #include <set>
 #include <sys/time.h>
 #include <sys/wait.h>
@@ -220,14 +221,13 @@ TEST_CASE("cli: grasp certifies a box, rates given contacts and names the symmet
   const Run again = run("grasp " + (d / "box.obj").string() + " --contacts " + (d / "grasp.json").string() + " --json");
   CHECK(again.status == 0);
   CHECK(json::parse(again.out)["epsilon"].get<double>() == Approx(b["epsilon"].get<double>()).epsilon(1e-9));
-  // Seven fingers around a vertical axis (normals through it) cannot stop the spin about it.
+  // Seven fingers on the box's sides whose normals all meet the vertical axis cannot stop the
+  // spin about it (the box is 2 × 1.4 × 1, centred: its sides are x = ±1 and y = ±0.7).
   {
     std::ofstream t(d / "ring.txt");
     t << "# x y z nx ny nz\n";
-    for (int i = 0; i < 7; ++i) {
-      const double a = 2 * M_PI * i / 7;
-      t << std::cos(a) << " " << std::sin(a) << " " << 0.1 * i << " " << -std::cos(a) << " " << -std::sin(a) << " 0\n";
-    }
+    const double side[7][4] = {{1, 0, -1, 0}, {-1, 0, 1, 0}, {0, 0.7, 0, -1}, {0, -0.7, 0, 1}, {1, 0, -1, 0}, {-1, 0, 1, 0}, {0, 0.7, 0, -1}};
+    for (int i = 0; i < 7; ++i) t << side[i][0] << " " << side[i][1] << " " << -0.4 + 0.13 * i << " " << side[i][2] << " " << side[i][3] << " 0\n";
   }
   const Run ring = run("grasp " + (d / "box.obj").string() + " --contacts " + (d / "ring.txt").string() + " --json");
   CHECK(ring.status == 1);
@@ -560,13 +560,22 @@ TEST_CASE("visibility: JSON of schema reuleaux/visibility-1 matching the library
   CHECK(sj["views"][0]["check"]["ran"] == true);
   CHECK(run("visibility " + cap + " --plan 2").status == 2);
 
-  // From inside the box nothing is seen: a clean answer, not an error.
+  // A view of a scan is the scan: --view on a cloud is refused, not echoed and ignored.
+  CHECK(run("visibility " + cap + " --view 0,0,5").status == 2);
+  // An eye inside the closed box sees none of its surface: a usage error that says so (it was
+  // 0 % with exit 0 and no reason).
   const Run inside = run("visibility --json " + box + " --view 0,0,0");
-  REQUIRE(inside.status == 0);
+  CHECK(inside.status == 2);
   const json ij = json::parse(inside.out);
-  CHECK(ij["views"][0]["visible_area_fraction"] == 0.0);
-  CHECK(ij["views"][0]["symmetry"]["class"] == "insufficient");
-  CHECK(ij["views"][0]["registration"]["verdict"] == "unknown");
+  CHECK(ij["ok"] == false);
+  CHECK_THAT(ij["error"].get<std::string>(), Catch::Contains("inside the part"));
+  // A camera that looks away from the box sees nothing of it (it saw 28.6 % without --fov).
+  const Run away = run("visibility --json " + box + " --view 0,0,6,1,0,0,0");
+  REQUIRE(away.status == 0);
+  const json aj = json::parse(away.out);
+  CHECK(aj["views"][0]["visible_area_fraction"] == 0.0);
+  CHECK(aj["views"][0]["symmetry"]["class"] == "insufficient");
+  CHECK(aj["views"][0]["registration"]["verdict"] == "unknown");
 
   CHECK(run("visibility " + box).status == 2);                            // no view
   CHECK(run("visibility " + box + " --view nan,0,1").status == 2);        // not finite
@@ -661,4 +670,108 @@ TEST_CASE("batch --timeout: a scene reader that hangs dies with its worker, and 
   CHECK_THAT(out, Catch::Contains("timed out"));
   usleep(200000);
   CHECK(processes_mentioning(name) == 0);
+}
+
+namespace {
+
+/// Standard output and error together.
+Run run_all(const std::string& args) {
+  const std::string cmd = kProgram + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p != nullptr);
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int rc = pclose(p);
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, out};
+}
+
+}  // namespace
+
+TEST_CASE("reports say what they computed: corrected spectrum, the tolerance asked, each check's motion", "[cli][report]") {
+  const fs::path dir = reuleaux::test::temp_dir("cli_reports");
+  // A noisy sphere: the text's spectrum is the corrected one the JSON calls spectrum_corrected.
+  const std::string sphere = std::string(REULEAUX_SOURCE_DIR) + "/meshes/generated/sphere_noisy.pcd";
+  const json j = json::parse(run("analyze --json " + sphere).out);
+  const Run text = run("analyze " + sphere);
+  char first[32];
+  std::snprintf(first, sizeof first, "sqrt(λ) = %.3g ", j["spectrum_corrected"][0].get<double>());
+  CHECK_THAT(text.out, Catch::Contains(first));
+  CHECK_THAT(text.out, Catch::Contains("(measured:"));
+  // One check line per motion moved, naming it.
+  std::size_t checks = 0;
+  for (std::size_t at = 0; (at = text.out.find("  check:     pass, rotation about", at)) != std::string::npos; ++at) ++checks;
+  CHECK(checks == j["check"]["motions"].size());
+  // Points strewn through a cube: insufficient, and the text says the tolerance asked for, not 0.
+  {
+    std::ofstream cube(dir / "cube.xyz");
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int i = 0; i < 1000; ++i) cube << u(rng) << " " << u(rng) << " " << u(rng) << "\n";
+  }
+  const Run blob = run("analyze --tolerance 0.04 " + (dir / "cube.xyz").string());
+  CHECK_THAT(blob.out, Catch::Contains("insufficient"));
+  CHECK_THAT(blob.out, Catch::Contains("(tolerance 0.04; no decision, so no margin:"));
+  CHECK_THAT(blob.out, !Catch::Contains("tolerance 0,"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("kinematics tells the truth: URDF errors in our words, limits warned, rigid poses only", "[cli][kinematics]") {
+  const fs::path dir = reuleaux::test::temp_dir("cli_kinematics");
+  const std::string bad = (dir / "bad.urdf").string();
+  std::ofstream(bad) << "<robot name=\"x\"><link name=\"a\"/><link name=\"b\"/><joint name=\"j\" type=\"revolute\"><parent link=\"a\"/>"
+                        "<child link=\"b\"/></joint></robot>\n";
+  const Run r = run_all("fk " + bad + " --q 0");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.out, Catch::Contains("urdfdom: Joint [j] is of type REVOLUTE but it does not specify limits"));
+  CHECK_THAT(r.out, !Catch::Contains("at line"));  // urdfdom's own report went to the terminal before
+  const std::string ur5 = std::string(REULEAUX_SOURCE_DIR) + "/tests/data/ur5.urdf";
+  const Run inside = run_all("fk " + ur5 + " --q 0,0,0,0,0,0 --json");
+  CHECK(inside.status == 0);
+  CHECK_THAT(inside.out, !Catch::Contains("warning"));
+  const Run outside = run_all("fk " + ur5 + " --q 0,0,0,0,0,100 --json");
+  CHECK(outside.status == 0);
+  CHECK_THAT(outside.out, Catch::Contains("outside its limits"));
+  CHECK_THAT(outside.out, Catch::Contains("\"outside_limits\":[{"));
+  // A 4×4 whose last row is not (0, 0, 0, 1) is not a rigid motion.
+  CHECK(run("ik " + ur5 + " --pose 1,0,0,0.4,0,1,0,0.1,0,0,1,0.3,0,0,0,2").status == 2);
+  CHECK(run("ik " + ur5 + " --pose 1,0,0,0.4,0,1,0,0.1,0,0,1,0.3,0,0,0,1 --timeout 200").status <= 1);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("analyze --html with several files writes an index beside a page per file", "[cli][html]") {
+  const fs::path dir = reuleaux::test::temp_dir("cli_html_index");
+  const std::string a = std::string(REULEAUX_SOURCE_DIR) + "/meshes/generated/box.off";
+  const std::string b = std::string(REULEAUX_SOURCE_DIR) + "/meshes/generated/thread.obj";
+  const std::string index = (dir / "parts.html").string();
+  CHECK(run("analyze " + a + " " + b + " --html " + index).status == 0);
+  REQUIRE(fs::is_regular_file(index));
+  const std::string page = slurp(index);
+  CHECK_THAT(page, Catch::Contains("box.off"));
+  CHECK_THAT(page, Catch::Contains("thread.obj"));
+  int pages = 0;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename() != "parts.html" && e.path().extension() == ".html") ++pages;
+  CHECK(pages == 2);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("ik: the README's pose through ipopt within the default budget, seed weights exact, points, budgets said", "[cli][kinematics]") {
+  const std::string ur5 = std::string(REULEAUX_SOURCE_DIR) + "/tests/data/ur5.urdf";
+  for (const char* extra : {"", " --seed-weight 1", " --seed-weight 10 --seed 0.3,-1,1,0,0.5,0"}) {
+    const Run r = run("ik " + ur5 + " --pose 0.4,0.1,0.3,0,1,0,0 --method ipopt --json" + extra);
+    INFO(extra);
+    CHECK(r.status == 0);
+    const json j = json::parse(r.out);
+    CHECK(j["success"] == true);
+    CHECK(j["residual"].get<double>() < 1e-5);
+  }
+  const Run point = run("ik " + ur5 + " --position 0.4,0.1,0.3 --json");
+  CHECK(point.status == 0);
+  CHECK(run("ik " + ur5 + " --position 0.4,0.1 --json").status == 2);
+  CHECK(run("ik " + ur5 + " --position 0.4,0.1,0.3 --pose 0.4,0.1,0.3,1,0,0,0").status == 2);
+  CHECK(run("ik " + ur5 + " --pose 0.4,0.1,0.3,0,1,0,0 --weights 1,1,1").status == 2);
+  const Run late = run_all("ik " + ur5 + " --pose 100,0,0,1,0,0,0 --timeout 0.01");
+  CHECK(late.status == 1);
+  CHECK_THAT(late.out, Catch::Contains("time budget of 0.01 ms ran out"));
 }

@@ -275,3 +275,81 @@ TEST_CASE("IK through Ipopt with joint limits reaches random poses", "[kinematic
   }
   CHECK(solved >= trials * 9 / 10);
 }
+
+TEST_CASE("a seed weight chooses among exact solutions: the residual stays under the tolerance, nearer the seed", "[kinematics][ik]") {
+  // The iiwa14 is redundant (7 joints for 6 constraints): its solutions for a pose form a curve,
+  // and the weight picks the one nearest the seed without leaving it (it used to trade accuracy:
+  // residuals of 5e-4 to 1.5e-2 for any weight > 0).
+  Rng rng(57);
+  const Chain chain = parsers::read_urdf(kData + "iiwa14.urdf");
+  IkOptions plain;
+  plain.timeout_ms = 0;
+  IkOptions weighted = plain;
+  weighted.seed_weight = 1;
+  int nearer = 0;
+  const int trials = 20;
+  for (int t = 0; t < trials; ++t) {
+    const Eigen::VectorXd q_goal = random_q(chain, rng), seed = random_q(chain, rng);
+    const SE3<double> goal = forward_kinematics(chain, q_goal);
+    const IkResult a = ik_ipopt(chain, goal, seed, plain), b = ik_ipopt(chain, goal, seed, weighted);
+    REQUIRE(b.success);
+    CHECK(pose_error(goal, forward_kinematics(chain, b.q)).coeffs.norm() < plain.max_residual);  // recomputed, not reported
+    CHECK((b.q - seed).norm() <= (a.q - seed).norm() + 1e-9);
+    if ((b.q - seed).norm() < (a.q - seed).norm() - 1e-3) ++nearer;
+  }
+  CHECK(nearer >= trials / 2);  // on a redundant arm the weight moves most solutions measurably
+}
+
+TEST_CASE("position-only IK: a planar two-link arm reaches a point, as the law of cosines says", "[kinematics][ik]") {
+  // Links of 1 and 0.7 along x, both joints about z; the tool at the end of the second.
+  Chain arm;
+  arm.joints.push_back(Joint::revolute("shoulder", Eigen::Vector3d::UnitZ(), Eigen::Vector3d::Zero()));
+  arm.joints.push_back(Joint::revolute("elbow", Eigen::Vector3d::UnitZ(), Eigen::Vector3d(1, 0, 0)));
+  arm.home = SE3<double>(Matrix3<double>::Identity(), Eigen::Vector3d(1.7, 0, 0));
+  IkOptions opt;
+  opt.position_only = true;
+  opt.timeout_ms = 0;
+  Rng rng(58);
+  for (int t = 0; t < 50; ++t) {
+    // A reachable point: radius in (0.3, 1.7), any direction.
+    const double rho = 0.31 + 1.38 * rng.uniform(0, 1), phi = rng.uniform(-M_PI, M_PI);
+    const Eigen::Vector3d p(rho * std::cos(phi), rho * std::sin(phi), 0);
+    const SE3<double> goal(Matrix3<double>::Identity(), p);
+    const IkResult r = ik_newton(arm, goal, Eigen::Vector2d(0.1, 0.2), opt);
+    REQUIRE(r.success);
+    CHECK((forward_kinematics(arm, r.q).t - p).norm() < 1e-5);
+    // The elbow angle of the law of cosines, up to its sign (elbow up or down).
+    const double c2 = (rho * rho - 1 - 0.49) / (2 * 0.7);
+    CHECK(std::abs(std::cos(r.q(1)) - c2) < 1e-5);
+  }
+  // The full pose of that arm is over-constrained: an orientation it cannot take is not "solved".
+  IkOptions pose;
+  pose.timeout_ms = 0;
+  const SE3<double> tilted(Matrix3<double>(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitX())), Eigen::Vector3d(1, 0.5, 0));
+  CHECK_FALSE(ik_newton(arm, tilted, Eigen::Vector2d(0.1, 0.2), pose).success);
+}
+
+TEST_CASE("weighted IK reports the weighted residual, and an exhausted budget says so", "[kinematics][ik]") {
+  Rng rng(59);
+  const Chain ur5 = parsers::read_urdf(kData + "ur5.urdf");
+  IkOptions opt;
+  opt.timeout_ms = 0;
+  opt.weights << 2, 2, 2, 0.5, 0.5, 0.5;
+  const SE3<double> goal = forward_kinematics(ur5, random_q(ur5, rng));
+  const IkResult r = ik_newton(ur5, goal, Eigen::VectorXd::Zero(6), opt);
+  REQUIRE(r.success);
+  CHECK(r.residual == Approx(opt.weights.cwiseProduct(pose_error(goal, forward_kinematics(ur5, r.q)).coeffs).norm()).margin(1e-15));
+  // A pose 100 m away within 0.01 ms: no solution, and timed out.
+  IkOptions hurry;
+  hurry.timeout_ms = 0.01;
+  const SE3<double> far(Matrix3<double>::Identity(), Eigen::Vector3d(100, 0, 0));
+  const IkResult f = ik_newton(ur5, far, Eigen::VectorXd::Zero(6), hurry);
+  CHECK_FALSE(f.success);
+  CHECK(f.timed_out);
+  IkOptions patient;
+  patient.timeout_ms = 0;
+  patient.restarts = 2;
+  const IkResult g = ik_newton(ur5, far, Eigen::VectorXd::Zero(6), patient);
+  CHECK_FALSE(g.success);
+  CHECK_FALSE(g.timed_out);  // it failed for want of a solution, not of time
+}

@@ -2,6 +2,7 @@
 // truncated matrix power series, central finite differences, group axioms and hand-derived cases.
 #include <catch2/catch.hpp>
 
+#include <reuleaux/lie/describe.hpp>
 #include <reuleaux/lie/dexp.hpp>
 #include <reuleaux/lie/screw.hpp>
 
@@ -420,4 +421,16 @@ TEST_CASE("perpendicular_basis completes any unit vector to a right-handed ortho
     CHECK(std::abs(e1.dot(e2)) < 1e-15);
     CHECK((e1.cross(e2) - d).norm() < 1e-15);  // right-handed: (e1, e2, d)
   }
+}
+
+TEST_CASE("describe tells a screw with a far axis as the translation it nearly is, when it knows the part's size", "[lie]") {
+  // ω tiny beside v: over a part of size 1 the rotation moves points by 1e-4 of the translation.
+  const Twist<double> s(Eigen::Vector3d(0, 1e-4, 0), Eigen::Vector3d(1, 0, 0.2));
+  CHECK_THAT(describe(s), Catch::StartsWith("rotation about the axis through (2000, 0, -1e+04)"));  // no size: the exact words
+  const std::string nearly = describe(s, 4, Eigen::Vector3d::Zero(), 1.0);
+  CHECK_THAT(nearly, Catch::StartsWith("translation along (0.9806, 0, 0.1961)"));
+  CHECK_THAT(nearly, Catch::Contains("part sizes away"));
+  // A real screw of the part's own size keeps its axis and pitch.
+  CHECK_THAT(describe(Twist<double>::screw(Eigen::Vector3d::UnitZ(), Eigen::Vector3d(1, 0, 0), 0.5), 4, Eigen::Vector3d::Zero(), 1.0),
+             Catch::StartsWith("screw motion about the axis through (1, 0, 0)"));
 }

@@ -11,6 +11,7 @@
 #include "support.hpp"
 
 #include <map>
+#include <random>
 
 using namespace reuleaux;
 namespace fs = std::filesystem;
@@ -294,5 +295,29 @@ TEST_CASE("real Kinect scenes (mOSD, per-point labels): the table is one plane",
     REQUIRE(best->first >= 0);
     CHECK(best->second / table_points > 0.95);
     CHECK(s.patches[std::size_t(best->first)].symmetry.pair == LowerPair::planar);
+  }
+}
+
+TEST_CASE("the planes of a closed part's patches have outward normals", "[patches]") {
+  // A box and a stepped shaft, in random poses: each plane patch's normal points from the part's
+  // centroid through its own (a convex part) or along its samples' outward normals (any part).
+  std::mt19937 rng(5);
+  std::normal_distribution<double> g;
+  for (const char* name : {"box", "capped_cylinder"}) {
+    for (int trial = 0; trial < 3; ++trial) {
+      const Twist<double> pose(Eigen::Vector3d(g(rng), g(rng), g(rng)), Eigen::Vector3d(g(rng), g(rng), g(rng)) * 10);
+      const shapes::Shape s = shapes::place(shapes::make(name), exp(pose), 2);
+      const pipeline::Part part = pipeline::mesh_part(s.mesh);
+      const Segmentation seg = pipeline::segment_part(part, {}, 40);
+      const Eigen::Vector3d c = part.mesh.vertices.rowwise().mean();
+      int planes = 0;
+      for (const Patch& p : seg.patches) {
+        if (p.surface != SurfaceType::plane) continue;
+        ++planes;
+        INFO(name << " patch " << p.id);
+        CHECK(p.symmetry.normal.dot(p.centroid - c) > 0);
+      }
+      CHECK(planes >= 2);
+    }
   }
 }

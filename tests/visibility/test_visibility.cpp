@@ -199,7 +199,8 @@ TEST_CASE("the registration verdict agrees with PCL's covariance-sampling condit
       const double cond = peers::pcl_condition_number(v);
       AnalysisOptions unchecked;
       unchecked.check.enabled = false;
-      const visibility::ViewAnalysis a = visibility::analyze_visible(sampler.samples(), seen, sampler.area(), unchecked, visibility::VisibilityOptions{});
+      const visibility::ViewAnalysis a =
+          visibility::analyze_visible(sampler.samples(), seen, sampler.area(), unchecked, visibility::VisibilityOptions{});
       const Vector6<double> r = a.analysis.classification.spectrum.rms_angle();
       INFO(shape << " eye " << c.eye.transpose() << ": ours " << r.transpose() << ", PCL condition " << cond);
       if (a.analysis.symmetry().dof() > 0) {
@@ -259,4 +260,38 @@ TEST_CASE("real Kinect scenes (mOSD): a can on the table, seen from one side, hi
     CHECK(angle_to(v.degenerate.front().twist.omega(), table) < 5);
     CHECK(v.visible_area_fraction == 1);
   }
+}
+
+TEST_CASE("a camera sees only what is in front of it, and an eye inside the part is refused", "[visibility]") {
+  // The unit box's top face, from 5 units above: a camera looking down sees that face (1/6 of the
+  // area), one at the same eye looking up sees nothing, whatever the faces' orientation allows.
+  const shapes::Shape box = shapes::make("box");
+  const pipeline::Part part = part_of(box.mesh);
+  const Eigen::Vector3d c = part.mesh.vertices.rowwise().mean();
+  const Eigen::Vector3d top = c + Eigen::Vector3d(0, 0, 5 * (part.mesh.vertices.row(2).maxCoeff() - c.z()) + 1);
+  visibility::Camera down, up;
+  down.eye = up.eye = top;
+  down.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));  // camera +z → world −z
+  up.orientation = Eigen::Quaterniond::Identity();                                           // camera +z → world +z
+  const double total = part.mesh.faces.cols() > 0 ? visibility::ViewSampler(part.mesh, true).area() : 0;
+  const visibility::ViewAnalysis seen = one_view(part, down), away = one_view(part, up);
+  // The top face's share of the box's area, from its vertices.
+  const double zmax = part.mesh.vertices.row(2).maxCoeff();
+  double top_area = 0;
+  for (Eigen::Index f = 0; f < part.mesh.faces.cols(); ++f) {
+    const Eigen::Vector3d a = part.mesh.vertices.col(part.mesh.faces(0, f)), b = part.mesh.vertices.col(part.mesh.faces(1, f)),
+                          d = part.mesh.vertices.col(part.mesh.faces(2, f));
+    if (std::abs(a.z() - zmax) + std::abs(b.z() - zmax) + std::abs(d.z() - zmax) < 1e-9) top_area += (b - a).cross(d - a).norm() / 2;
+  }
+  CHECK(seen.visible_area_fraction == Approx(top_area / total).epsilon(1e-6));
+  CHECK(away.visible_area_fraction == 0);
+  // A fov of 360 is an omnidirectional scanner: it sees the top face looking either way.
+  up.fov_deg = 360;
+  CHECK(one_view(part, up).visible_area_fraction == Approx(top_area / total).epsilon(1e-6));
+  // An eye inside the closed box sees none of it: an error that names the eye, not 0 %.
+  visibility::VisibilityRequest r;
+  r.views = {eye_at(c, c + Eigen::Vector3d::UnitX())};
+  CHECK_THROWS_WITH(visibility::analyze_views(part, r), Catch::Contains("inside the part"));
+  CHECK(visibility::ViewSampler(part.mesh, true).inside(c));
+  CHECK_FALSE(visibility::ViewSampler(part.mesh, true).inside(top));
 }

@@ -94,6 +94,10 @@ struct GraspOptions {
   int refine_rounds = 40;           ///< local search rounds over neighbouring candidates
   double min_distance = 0;          ///< between fingers, input units
   std::vector<int> excluded_faces;  ///< faces no finger may touch (exclusion zones)
+  /// No finger nearer than this (input units) to a sharp edge (faces meeting at more than
+  /// `sharp_edge_deg`) or an open one: a fingertip on an edge or a corner has no normal to push along.
+  double edge_clearance = 0;
+  double sharp_edge_deg = 30;
   unsigned seed = 1;
 };
 
@@ -106,7 +110,13 @@ struct Grasp {
   double best_random_epsilon = 0;                           ///< the best of the random sets
   double searched_epsilon = 0;                              ///< after the discrete local search (before any refinement)
   std::string reason;                                       ///< when not found
+  /// Where fingers may go: the share of the surface that is neither excluded nor within the edge
+  /// clearance (estimated from the candidates drawn).
+  double allowed_area_fraction = 1;
 };
+
+/// The mesh's sharp edges (faces meeting at more than `angle_deg`) and open ones, as segments.
+std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> sharp_edges(const TriangleMesh& mesh, double angle_deg);
 
 /// `mask[f]` true for the listed faces (indices outside the mesh are ignored).
 std::vector<bool> face_mask(const TriangleMesh& mesh, const std::vector<int>& faces);

@@ -111,7 +111,13 @@ struct IkOptions {
   double timeout_ms = 5;       ///< wall-clock budget over all starts; ≤ 0 for none
   double damping = 1e-4;       ///< Levenberg–Marquardt damping of the least-squares step
   unsigned seed = 1;           ///< random restarts
-  double seed_weight = 0;      ///< ipopt: weight of ½|q − seed|² in the objective
+  /// ipopt: among the exact solutions, the one that minimises ½ w |q − seed|² (the residual is
+  /// never traded for it: the program's constraint is the task error itself).
+  double seed_weight = 0;
+  /// The task: the pose (default), its error's components weighted (ω first; a zero weight frees
+  /// that component), or the tool point's position alone (any orientation).
+  Vector6<double> weights = Vector6<double>::Ones();
+  bool position_only = false;
   /// newton: after the seed fails, start from the `table_starts` table entries nearest the goal
   /// before the random restarts (none without a table). Not owned.
   const IkSeedTable* table = nullptr;
@@ -125,14 +131,23 @@ struct IkOptions {
 struct IkResult {
   bool success = false;
   Eigen::VectorXd q;
-  double residual = 0;  ///< |log(T_goal T(q)⁻¹)|
+  double residual = 0;  ///< |W log(T_goal T(q)⁻¹)|, or |p_goal − p(q)| for a position-only task
   int iterations = 0;
+  bool timed_out = false;  ///< the time budget ran out before a solution was found
   std::string method;
 };
 
 /// The twist error e = log(T_goal T(q)⁻¹) (space frame) and its exact derivative
 /// de/dq = −dexp(−e)⁻¹ J_s(q), from log(e^E e^{−δ}) = E − dexp(−E)⁻¹ δ + O(δ²).
 Twist<double> pose_error(const SE3<double>& goal, const SE3<double>& current);
+
+/// The error of the task `options` sets at the pose T: pose_error weighted, or (0, p_goal − p) for
+/// the tool point p = T.t alone.
+Vector6<double> task_error(const SE3<double>& goal, const SE3<double>& T, const IkOptions& options);
+/// A = −de/dq of that error (6 × n) from the spatial Jacobian J at T: W dexp(−e)⁻¹ J with e the
+/// pose error, or (0; J_v − [p]× J_ω), the velocity of the tool point.
+void task_jacobian(const SE3<double>& goal, const SE3<double>& T, const Eigen::Matrix<double, 6, Eigen::Dynamic>& J, const IkOptions& options,
+                   Eigen::Matrix<double, 6, Eigen::Dynamic>& A);
 
 /// Damped least-squares Newton on the twist error with its exact derivative, clamped to the joint
 /// limits, from the seed, then from random configurations within the limits.

@@ -1,16 +1,18 @@
-// Inverse kinematics as a bound-constrained nonlinear program solved by Ipopt (only
-// src/adapters/ipopt_ik.cpp includes Ipopt):
-//   min ½ |log(T_goal T(q)⁻¹)|² + ½ w |q − seed|²   subject to   lower ≤ q ≤ upper,
-// with the exact gradient −(dexp(−e)⁻¹ J_s)ᵀ e + w (q − seed) and a limited-memory Hessian.
+// Inverse kinematics that chooses among exact solutions, through Ipopt (only ik_ipopt.cpp includes
+// Ipopt): from an exact solution q₀ (ik_newton), the equality-constrained program
+//   min ½ w |q − seed|²   subject to   e(q) = 0 (the task's rows),   lower ≤ q ≤ upper,
+// with the constraint Jacobian −A of task_jacobian and a limited-memory Hessian, so that a seed
+// weight picks the solution nearest the seed (on a redundant arm's self-motion) and never trades
+// the residual for it.
 #pragma once
 
 #include <reuleaux/kinematics/chain.hpp>
 
 namespace reuleaux {
 
-/// Solves from the seed, then from random configurations within the limits until the tolerance,
-/// the restarts or the time budget run out. `options.seed_weight` sets w (a preference for
-/// staying near the seed; 0 by default).
+/// ik_newton's solution, moved by Ipopt to the one nearest the seed when `options.seed_weight` > 0
+/// (and kept when Ipopt's answer no longer meets `options.max_residual`). The time budget bounds
+/// both stages.
 IkResult ik_ipopt(const Chain& chain, const SE3<double>& goal, const Eigen::VectorXd& seed, const IkOptions& options = {});
 
 }  // namespace reuleaux

@@ -31,9 +31,20 @@ inline const char* motion_kind(const Twist<double>& s) {
 /// Plain-language description of a twist in input coordinates, e.g. "rotation about the axis
 /// through (1, 2, 3) along (0, 0, 1)". The axis point named is the one nearest `near` (the
 /// part's centroid in reports, so that it matches the reported axis), the origin by default.
-inline std::string describe(const Twist<double>& s, int precision = 4, const Eigen::Vector3d& near = Eigen::Vector3d::Zero()) {
+/// With the part's size `scale` (its RMS radius), a screw whose rotation moves the part's points
+/// by under 1 % of its translation (|ω| scale < 0.01 |v + ω × near|) is told as the translation it
+/// nearly is, with the distance to its far axis: the axis and pitch of such a screw are
+/// ill-conditioned and say nothing a reader can use.
+inline std::string describe(const Twist<double>& s, int precision = 4, const Eigen::Vector3d& near = Eigen::Vector3d::Zero(), double scale = 0) {
   const Screw<double> sc = screw_of_twist(s);
   if (sc.translation) return "translation along " + format_vector(sc.direction, precision);
+  const Eigen::Vector3d at_near = s.v() + s.omega().cross(near);  // the velocity of the point `near`
+  if (scale > 0 && s.omega().norm() * scale < 0.01 * at_near.norm()) {
+    const Eigen::Vector3d point = sc.point + (near - sc.point).dot(sc.direction) * sc.direction;
+    char buf[96];
+    std::snprintf(buf, sizeof buf, " (nearly: a screw about an axis %.*g part sizes away)", 2, (point - near).norm() / scale);
+    return "translation along " + format_vector(at_near.normalized(), precision) + buf;
+  }
   const Eigen::Vector3d point = sc.point + (near - sc.point).dot(sc.direction) * sc.direction;
   const std::string axis = "the axis through " + format_vector(point, precision) + " along " + format_vector(sc.direction, precision);
   if (std::string(motion_kind(s)) == "rotation") return "rotation about " + axis;

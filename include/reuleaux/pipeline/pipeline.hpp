@@ -3,6 +3,7 @@
 #pragma once
 
 #include <reuleaux/pipeline/part.hpp>
+#include <reuleaux/util/progress.hpp>
 
 #include <optional>
 #include <string>
@@ -19,6 +20,8 @@ struct PipelineOptions {
   /// patches are those of `analysis` (one --tolerance for both), their crease angle `load`'s.
   bool patches = false;
   PatchOptions patch;
+  /// Told each stage as it starts (reading, analysing, segmenting); not an option of the result.
+  util::Progress progress;
 };
 
 struct Timing {

@@ -11,7 +11,8 @@ namespace reuleaux {
 /// The surface type of a lower pair alone (planar: plane, revolute: revolution, …).
 SurfaceType surface_of(LowerPair pair);
 
-/// Sets p.surface and refines p.symmetry from the patch's `samples` (indices into `s`): a sphere
+/// Sets p.surface and refines p.symmetry from the patch's `samples` (indices into `s`): a plane's
+/// normal points the way its samples' normals do (outward on a mesh wound outward), a sphere
 /// of radius over ten times `patch_radius` (the patch's RMS radius) becomes a plane; a surface
 /// of revolution whose positions advance along the axis as they turn becomes helical; a
 /// remaining one is a cone when its distance from the axis is affine in the height, a torus when

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <reuleaux/pipeline/part.hpp>
+#include <reuleaux/util/progress.hpp>
 
 #include <memory>
 #include <optional>
@@ -25,8 +26,9 @@ struct Camera {
   Eigen::Vector3d eye = Eigen::Vector3d::Zero();
   std::optional<Eigen::Vector3d> target;
   std::optional<Eigen::Quaterniond> orientation;
-  /// Full apex angle of the circular cone of view about the optical axis, degrees; 0 or ≥ 360:
-  /// no limit (everything in front of the surface's faces is in view).
+  /// Full apex angle of the circular cone of view about the optical axis, degrees. 0 (the default):
+  /// 180, a camera sees what is in front of it, the half-space its optical axis points into, and
+  /// nothing behind it; ≥ 360: every direction (an omnidirectional scanner).
   double fov_deg = 0;
 
   /// Unit; a look-at camera without a target looks at `default_target`; +z when it is at the eye.
@@ -54,6 +56,9 @@ class ViewSampler {
   /// One flag per sample: the sample faces the eye, lies in the cone of view, and the segment from it
   /// to the eye meets no other part of the surface. Rays are cast in parallel (OpenMP).
   std::vector<char> visible(const Camera& camera) const;
+  /// Whether p lies inside the solid (closed meshes only; false for an open one): an odd number of
+  /// crossings of the surface along each of three rays in general directions, by majority.
+  bool inside(const Eigen::Vector3d& p) const;
 
  private:
   struct Impl;
@@ -68,6 +73,7 @@ struct VisibilityOptions {
   /// this fraction of the surface's speed, the eigenvalue test of Zhang, Kaess & Singh (2016).
   double registration_threshold = 0.1;
   std::size_t samples = 60000;  ///< ViewSampler's target
+  util::Progress progress;      ///< told the plan's stages (ray casting the candidates, each pick)
 };
 
 /// What one view (or several together) shows.
@@ -133,8 +139,9 @@ struct VisibilityReport {
 
 /// The views of a loaded part. A mesh is ray cast from each view, once. A point cloud is already one
 /// view (a scan): its points are what was seen, so it is analysed as it is, once, under the first
-/// view's camera if one is given; a plan needs a mesh (throws std::invalid_argument for a cloud). The
-/// reported cameras have their targets filled in (the centroid where none was given).
+/// view's camera if one is given; a plan needs a mesh (throws std::invalid_argument for a cloud), and
+/// so does an eye inside a closed part (it sees nothing of its surface: std::invalid_argument naming
+/// the eye). The reported cameras have their targets filled in (the centroid where none was given).
 VisibilityReport analyze_views(const pipeline::Part& part, const VisibilityRequest& request, const AnalysisOptions& analysis = {});
 
 }  // namespace reuleaux::visibility

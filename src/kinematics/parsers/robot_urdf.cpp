@@ -1,6 +1,7 @@
 // The urdfdom adapter: a URDF kinematic tree → the product-of-exponentials chain base → tip.
 #include <reuleaux/kinematics/parsers/urdf.hpp>
 
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <filesystem>
@@ -9,6 +10,21 @@ namespace reuleaux::parsers {
 
 using io::LoadError;
 namespace {
+
+/// urdfdom reports through console_bridge, straight to the terminal ("Error: … at line 461 in
+/// ./urdf_parser/src/joint.cpp"). While it parses, its messages are kept instead, and the first
+/// error is said in the LoadError, in the program's own words.
+class KeptMessages : public console_bridge::OutputHandler {
+ public:
+  KeptMessages() { console_bridge::useOutputHandler(this); }
+  ~KeptMessages() override { console_bridge::restorePreviousOutputHandler(); }
+  KeptMessages(const KeptMessages&) = delete;
+  KeptMessages& operator=(const KeptMessages&) = delete;
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) first_error = text;
+  }
+  std::string first_error;
+};
 
 SE3<double> pose(const urdf::Pose& p) {
   double x, y, z, w;
@@ -21,8 +37,14 @@ SE3<double> pose(const urdf::Pose& p) {
 
 Chain read_urdf(const std::string& path, const std::string& base, const std::string& tip) {
   if (!std::filesystem::exists(path)) throw LoadError(path, "no such file");
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(path);
-  if (!model) throw LoadError(path, "not a valid URDF (urdfdom could not parse it)");
+  urdf::ModelInterfaceSharedPtr model;
+  std::string why;
+  {
+    KeptMessages messages;
+    model = urdf::parseURDFFile(path);
+    why = messages.first_error;
+  }
+  if (!model) throw LoadError(path, "not a valid URDF (urdfdom: " + (why.empty() ? std::string("it could not parse the file") : why) + ")");
   const auto root = model->getRoot();
   if (!root) throw LoadError(path, "the URDF has no root link");
   const std::string base_name = base.empty() ? root->name : base;
