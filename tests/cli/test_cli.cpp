@@ -37,8 +37,9 @@ struct Run {
   std::string out;
 };
 
-Run run(const std::string& args) {
-  const std::string cmd = kProgram + " " + args + " 2>/dev/null";
+/// The program's exit status and standard output (with its standard error too when asked).
+Run run(const std::string& args, bool with_stderr = false) {
+  const std::string cmd = kProgram + " " + args + (with_stderr ? " 2>&1" : " 2>/dev/null");
   FILE* p = popen(cmd.c_str(), "r");
   REQUIRE(p != nullptr);
   std::string out;
@@ -675,16 +676,7 @@ TEST_CASE("batch --timeout: a scene reader that hangs dies with its worker, and 
 namespace {
 
 /// Standard output and error together.
-Run run_all(const std::string& args) {
-  const std::string cmd = kProgram + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int rc = pclose(p);
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, out};
-}
+Run run_all(const std::string& args) { return run(args, true); }
 
 }  // namespace
 
