@@ -28,6 +28,7 @@ add_executable(reuleaux_tests
   report/test_schema.cpp
   store/test_store.cpp
   cli/test_cli.cpp
+  cli/test_cli_commands.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/huge_pages.cpp  # the program's huge-pages policy, tested as a function
 )
 find_package(nlohmann_json 3 REQUIRED)

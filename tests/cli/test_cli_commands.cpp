@@ -1,0 +1,427 @@
+// The reuleaux program's commands end to end: fk and ik, grasp, patches, joints, visibility, and
+// what the reports say.
+#include <catch2/catch.hpp>
+
+#include <reuleaux/pipeline/part.hpp>
+#include <reuleaux/pipeline/pipeline.hpp>
+#include <reuleaux/visibility/visibility.hpp>
+#include <reuleaux/io/write.hpp>
+#include <reuleaux/shapes/shapes.hpp>
+
+#include "cli_support.hpp"
+#include "support.hpp"
+#include "../../src/cli/huge_pages.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <iterator>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+#include <random>
+#include <set>
+#include <sys/time.h>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using reuleaux::test::slurp;
+using namespace reuleaux::test::cli;
+
+TEST_CASE("cli: fk and ik on the UR5 and the helical press", "[cli][kinematics]") {
+  const std::string data = std::string(REULEAUX_SOURCE_DIR) + "/tests/data/";
+  const Run fk = run("fk " + data + "ur5.urdf --q 0,0,0,0,0,0 --json");
+  REQUIRE(fk.status == 0);
+  const json j = json::parse(fk.out);
+  REQUIRE(j["pose"].size() == 4);
+  REQUIRE(j["jacobian_space"].size() == 6);
+  // UR5 at zero (standard DH): the tool at x = a2 + a3, y = −(d4 + d6), z = d1 − d5.
+  CHECK(j["pose"][0][3].get<double>() == Approx(-0.425 - 0.39225));
+  CHECK(j["pose"][1][3].get<double>() == Approx(-(0.10915 + 0.0823)));
+  CHECK(j["pose"][2][3].get<double>() == Approx(0.089159 - 0.09465));
+  // ik back to the pose of a known configuration.
+  const Run fk2 = run("fk " + data + "ur5.urdf --q 0.3,-1.2,1.1,-0.4,0.9,0.2 --json");
+  const json p = json::parse(fk2.out)["pose"];
+  std::string pose;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) pose += (pose.empty() ? "" : ",") + std::to_string(p[r][c].get<double>());
+  const Run ik = run("ik " + data + "ur5.urdf --pose " + pose + " --json");
+  CHECK(ik.status == 0);
+  const json r = json::parse(ik.out);
+  CHECK(r["success"] == true);
+  CHECK(r["residual"].get<double>() < 1e-4);  // the pose was printed with 6 decimals
+  CHECK(r["method"] == "newton");
+  CHECK(r["q"].size() == 6);
+  // Unreachable: exit 1 with success false; malformed: exit 2.
+  const Run far = run("ik " + data + "ur5.urdf --pose 3,0,0,1,0,0,0 --json --timeout 20");
+  CHECK(far.status == 1);
+  CHECK(json::parse(far.out)["success"] == false);
+  CHECK(run("ik " + data + "ur5.urdf --pose 1,2,3").status == 2);
+  CHECK(run("fk " + data + "ur5.urdf --q 1,2").status == 2);
+  // The helical spindle must turn twice (4π) to advance 0.01 at 0.005 per turn.
+  const Run hel = run("ik " + data + "helical_press.json --pose 0.49,0,0.2,1,0,0,0 --json");
+  CHECK(hel.status == 0);
+  CHECK(std::abs(json::parse(hel.out)["q"][1].get<double>()) == Approx(4 * M_PI).epsilon(1e-6));
+}
+
+TEST_CASE("cli: grasp certifies a box, rates given contacts and names the symmetry that defeats a torus", "[cli][grasp]") {
+  const fs::path d = sample_folder("grasp");
+  const Run box = run("grasp " + (d / "box.obj").string() + " --json");
+  CHECK(box.status == 0);
+  const json b = json::parse(box.out);
+  CHECK(b["found"] == true);
+  CHECK(b["certificate"]["form_closure"] == true);
+  CHECK(b["certificate"]["rank"] == 6);
+  CHECK(b["contacts"].size() == 7);
+  CHECK(b["epsilon"].get<double>() > 0);
+  CHECK(b["epsilon"].get<double>() >= b["searched_epsilon"].get<double>());
+  CHECK(b["refined"] == true);
+  REQUIRE(b["certificate"]["multipliers"].size() == 7);
+  for (const auto& m : b["certificate"]["multipliers"]) CHECK(m.get<double>() >= 1 - 1e-12);
+  // The printed grasp, fed back as given contacts, rates the same.
+  std::ofstream(d / "grasp.json") << box.out;
+  const Run again = run("grasp " + (d / "box.obj").string() + " --contacts " + (d / "grasp.json").string() + " --json");
+  CHECK(again.status == 0);
+  CHECK(json::parse(again.out)["epsilon"].get<double>() == Approx(b["epsilon"].get<double>()).epsilon(1e-9));
+  // Seven fingers on the box's sides whose normals all meet the vertical axis cannot stop the
+  // spin about it (the box is 2 × 1.4 × 1, centred: its sides are x = ±1 and y = ±0.7).
+  {
+    std::ofstream t(d / "ring.txt");
+    t << "# x y z nx ny nz\n";
+    const double side[7][4] = {{1, 0, -1, 0}, {-1, 0, 1, 0}, {0, 0.7, 0, -1}, {0, -0.7, 0, 1}, {1, 0, -1, 0}, {-1, 0, 1, 0}, {0, 0.7, 0, -1}};
+    for (int i = 0; i < 7; ++i) t << side[i][0] << " " << side[i][1] << " " << -0.4 + 0.13 * i << " " << side[i][2] << " " << side[i][3] << " 0\n";
+  }
+  const Run ring = run("grasp " + (d / "box.obj").string() + " --contacts " + (d / "ring.txt").string() + " --json");
+  CHECK(ring.status == 1);
+  CHECK(json::parse(ring.out)["certificate"]["form_closure"] == false);
+  CHECK(json::parse(ring.out)["certificate"]["rank"].get<int>() < 6);
+  // Exclusion zones: no finger on a face whose centroid is in the quadrant x, y > 0 (faces of the
+  // mesh as loaded, which the reported face indices refer to). Every side of the box keeps an
+  // allowed part, as closure needs.
+  const Run ex = run("grasp " + (d / "box.obj").string() + " --exclude-box 0,0,-10,10,10,10 --json");
+  CHECK(ex.status == 0);
+  const json excluded = json::parse(ex.out);
+  const reuleaux::pipeline::Part loaded = reuleaux::pipeline::load_part((d / "box.obj").string());
+  REQUIRE(excluded["contacts"].size() == 7);
+  for (const auto& c : excluded["contacts"]) {
+    const int f = c["face"].get<int>();
+    REQUIRE((f >= 0 && f < loaded.mesh.faces.cols()));
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k) centroid += loaded.mesh.vertices.col(loaded.mesh.faces(k, f)) / 3;
+    CHECK((centroid.x() < 0 || centroid.y() < 0));
+  }
+  const Run torus = run("grasp " + (d / "torus.stl").string() + " --json");
+  CHECK(torus.status == 1);
+  CHECK(json::parse(torus.out)["reason"].get<std::string>().find("rotation about the axis") != std::string::npos);
+  CHECK(json::parse(torus.out).contains("defeating_twist"));
+  CHECK(run("grasp " + (d / "missing.stl").string()).status == 2);
+  CHECK(run("grasp " + (d / "box.obj").string() + " --fingers 6").status == 2);
+  // grasp takes the pipeline's options as analyze does: a tolerance just above the box's weakest
+  // sqrt(λ) (about 0.44), unchecked, makes that motion a symmetry, which no grasp resists.
+  const Run loose = run("grasp " + (d / "box.obj").string() + " --json --no-refine --tolerance 0.45 --no-check");
+  CHECK(loose.status == 1);
+  CHECK(json::parse(loose.out).contains("defeating_twist"));
+  CHECK(run("grasp " + (d / "box.obj").string() + " --normals given").status == 2);  // a mesh has no given normals
+  CHECK(run("grasp " + (d / "box.obj").string() + " --contacts " + (d / "missing.txt").string()).status == 2);
+  fs::remove_all(d);
+}
+
+TEST_CASE("cli: a box wound half inward still gets a certified grasp, and an open one says where its gap is", "[cli][grasp]") {
+  const fs::path d = sample_folder("inward");
+  reuleaux::TriangleMesh box = reuleaux::shapes::make("box").mesh;
+  for (Eigen::Index f = 0; f < box.faces.cols(); f += 2) std::swap(box.faces(1, f), box.faces(2, f));
+  reuleaux::io::write_stl_binary((d / "inward.stl").string(), box);
+  const Run g = run("grasp " + (d / "inward.stl").string() + " --json --no-refine");
+  CHECK(g.status == 0);
+  CHECK(json::parse(g.out)["certificate"]["form_closure"] == true);
+  CHECK(json::parse(run("analyze --json " + (d / "inward.stl").string()).out)["input"]["repaired"]["faces_flipped"] == (box.faces.cols() + 1) / 2);
+  box.faces.conservativeResize(3, box.faces.cols() - 1);  // a missing triangle
+  reuleaux::io::write_stl_binary((d / "open.stl").string(), box);
+  const Run open = run("grasp " + (d / "open.stl").string());
+  CHECK(open.status == 2);
+  const reuleaux::pipeline::Part part = reuleaux::pipeline::load_part((d / "open.stl").string());
+  CHECK(part.boundary_edges == 3);
+  CHECK(part.largest_gap.find("open edge from (") != std::string::npos);
+  fs::remove_all(d);
+}
+
+TEST_CASE("analyze --patches: JSON patches and features, --patch-labels one id per face", "[cli][patches]") {
+  const fs::path dir = reuleaux::test::temp_dir("cli_patches");
+  const reuleaux::shapes::Composite c = reuleaux::shapes::make_composite("stepped_shaft");
+  const std::string file = (dir / "shaft.obj").string(), labels = (dir / "shaft.labels.txt").string();
+  reuleaux::io::write_obj(file, c.mesh);
+  const Run r = run("analyze --json --patch-labels " + labels + " " + file);
+  REQUIRE(r.status == 0);
+  const json j = json::parse(r.out);
+  REQUIRE(j.contains("patches"));
+  REQUIRE(j["patches"].size() == c.pieces.size());  // six pieces, six patches
+  std::set<std::string> surfaces;
+  double fractions = 0;
+  for (const json& p : j["patches"]) {
+    for (const char* key : {"id", "class", "surface", "area", "area_fraction", "count", "rms_angle", "neighbors", "centroid"}) CHECK(p.contains(key));
+    surfaces.insert(p["surface"].get<std::string>());
+    fractions += p["area_fraction"].get<double>();
+    if (p["surface"] == "cone") CHECK(std::abs(p["half_angle"].get<double>() - std::atan(1.0)) < 0.01);  // the chamfer: 0.2 in, 0.2 up
+    if (p["class"] == "cylindrical") CHECK(p.contains("radius"));
+  }
+  CHECK(surfaces == std::set<std::string>{"plane", "cylinder", "cone"});
+  CHECK(std::abs(fractions - 1) < 1e-6);
+  REQUIRE(j["features"].is_array());
+  bool coaxial = false;
+  for (const json& f : j["features"]) {
+    if (f["relation"] != "coaxial") continue;
+    coaxial = true;
+    CHECK(f["class"] == "revolute");  // two cylinders and a cone share the rotation only
+  }
+  CHECK(coaxial);
+  // One id per face after two comment lines.
+  std::ifstream in(labels);
+  std::string line;
+  std::size_t faces = 0, comments = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("#", 0) == 0) {
+      ++comments;
+      continue;
+    }
+    const int id = std::stoi(line);
+    CHECK(id >= 0);
+    CHECK(id < int(j["patches"].size()));
+    ++faces;
+  }
+  CHECK(comments == 2);
+  CHECK(faces == std::size_t(c.mesh.faces.cols()));
+  // batch --patches carries the same arrays.
+  const Run b = run("batch --quiet --patches " + file);
+  REQUIRE(b.status == 0);
+  CHECK(json_lines(b.out).at(0)["patches"].size() == j["patches"].size());
+  fs::remove_all(dir);
+}
+
+TEST_CASE("joints: JSON of schema reuleaux/joints-1, a chain that fk reads, a URDF, and no joint for parts apart", "[cli][joints]") {
+  const fs::path dir = reuleaux::test::temp_dir("cli_joints");
+  const reuleaux::shapes::Assembly hinge = reuleaux::shapes::make_assembly("hinge");
+  std::vector<std::string> files;
+  for (std::size_t i = 0; i < hinge.parts.size(); ++i) {
+    files.push_back((dir / ("hinge" + std::to_string(i) + ".stl")).string());
+    reuleaux::io::write_stl_binary(files.back(), hinge.parts[i]);
+  }
+  const std::string chain = (dir / "hinge.json").string(), urdf = (dir / "hinge.urdf").string();
+  const Run r = run("joints --json --chain " + chain + " --urdf " + urdf + " " + files[0] + " " + files[1]);
+  REQUIRE(r.status == 0);
+  const json j = json::parse(r.out);
+  CHECK(j["schema"] == "reuleaux/joints-1");
+  CHECK(j["ok"] == true);
+  REQUIRE(j["parts"].size() == 2);
+  REQUIRE(j["joints"].size() == 1);
+  const json& joint = j["joints"][0];
+  CHECK(joint["parts"] == json::array({0, 1}));
+  CHECK(joint["class"] == "revolute");
+  CHECK(joint["dof"] == 1);
+  CHECK(std::abs(std::abs(joint["axis"]["direction"][2].get<double>()) - 1) < 1e-6);
+  CHECK(joint["range"]["min"].is_null());  // a hinge turns all the way round
+  CHECK(joint["contact_area"].get<double>() > 0);
+  // fk on the written chain: the pin's centroid stays on the axis as it turns.
+  const Run fk = run("fk " + chain + " --q 0.7 --json");
+  REQUIRE(fk.status == 0);
+  CHECK(json::parse(fk.out).contains("pose"));
+  CHECK(reuleaux::test::slurp(urdf).find("type=\"continuous\"") != std::string::npos);
+  // Two spheres apart: no joint, and the text says why.
+  const reuleaux::shapes::Assembly apart = reuleaux::shapes::make_assembly("apart");
+  for (std::size_t i = 0; i < 2; ++i) reuleaux::io::write_obj((dir / ("apart" + std::to_string(i) + ".obj")).string(), apart.parts[i]);
+  const Run none = run("joints " + (dir / "apart0.obj").string() + " " + (dir / "apart1.obj").string());
+  CHECK(none.status == 0);
+  CHECK(none.out.find("no two parts touch") != std::string::npos);
+  // One part is not a joint; a missing file is an error with status 1.
+  CHECK(run("joints " + files[0]).status == 2);
+  // A 3MF of two objects (tests/data/make_stacked_3mf.py): each a part, a planar joint.
+  const Run scene = run("joints --json " + std::string(REULEAUX_SOURCE_DIR) + "/tests/data/stacked_boxes.3mf");
+  REQUIRE(scene.status == 0);
+  const json sj = json::parse(scene.out);
+  REQUIRE(sj["parts"].size() == 2);
+  CHECK(sj["parts"][0]["node"].is_string());
+  REQUIRE(sj["joints"].size() == 1);
+  CHECK(sj["joints"][0]["class"] == "planar");
+  CHECK(std::abs(sj["joints"][0]["contact_area"].get<double>() - 100) < 1);  // the block's 10 × 10 mm bottom
+  CHECK(run("joints " + files[0] + " " + (dir / "missing.stl").string()).status == 1);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("visibility: JSON of schema reuleaux/visibility-1 matching the library, plans, scans, and clean usage errors", "[cli][visibility]") {
+  const fs::path dir = reuleaux::test::temp_dir("cli_visibility");
+  const std::string box = (dir / "box.obj").string();
+  reuleaux::io::write_obj(box, reuleaux::shapes::make("box").mesh);  // 2 × 1.4 × 1, centred
+  const Run r = run("visibility --json " + box + " --view 0,0,6 --view 4,3,5");
+  REQUIRE(r.status == 0);
+  const json j = json::parse(r.out);
+  CHECK(j["schema"] == "reuleaux/visibility-1");
+  CHECK(j["ok"] == true);
+  REQUIRE(j["views"].size() == 2);
+  const json& face = j["views"][0];
+  CHECK(face["symmetry"]["class"] == "planar");
+  CHECK(face["invisible_motions"].size() == 3);
+  CHECK(face["registration"]["verdict"] == "degenerate");
+  CHECK(face["registration"]["degenerate_motions"].size() == 3);
+  CHECK(std::abs(face["visible_area_fraction"].get<double>() - 2.8 / 12.4) < 1e-9);
+  CHECK(face["spectrum"].size() == 6);
+  CHECK(face["eye"] == json::array({0.0, 0.0, 6.0}));
+  // The target defaults to the centroid of the (centred) box.
+  CHECK(std::abs(face["target"][2].get<double>()) < 1e-9);
+  CHECK(j["views"][1]["symmetry"]["class"] == "none");
+  CHECK(j["views"][1]["registration"]["verdict"] == "well-conditioned");
+  CHECK(j["combined"]["eyes"].size() == 2);
+  CHECK(j["combined"]["symmetry"]["class"] == "none");
+  CHECK(j["plan"].is_null());
+  // The same numbers as the library on the loaded file.
+  reuleaux::visibility::VisibilityRequest req;
+  reuleaux::visibility::Camera c;
+  c.eye = Eigen::Vector3d(4, 3, 5);
+  req.views = {c};
+  const reuleaux::visibility::VisibilityReport lib = reuleaux::visibility::analyze_views(reuleaux::pipeline::load_part(box), req);
+  for (int i = 0; i < 6; ++i)
+    CHECK(j["views"][1]["spectrum"][std::size_t(i)].get<double>() ==
+          Approx(lib.views[0].analysis.classification.spectrum.rms_angle()(i)).margin(1e-9));
+
+  const Run plan = run("visibility --json " + box + " --plan 2 --candidates 30");
+  REQUIRE(plan.status == 0);
+  const json p = json::parse(plan.out);
+  CHECK(p["plan"]["eyes"].size() == 2);
+  CHECK(p["plan"]["unrevealable"]["class"] == "none");
+  CHECK(p["plan"]["combined"]["symmetry"]["class"] == "none");
+  CHECK(p["plan"]["smallest"].get<double>() <= p["plan"]["all_candidates"].get<double>() + 1e-12);
+  CHECK(run("visibility " + box + " --view 0,0,6").out.find("registration: degenerate") != std::string::npos);
+
+  // A scan is one view: the points as seen (the upper half of a sphere: still spherical).
+  reuleaux::shapes::Shape sphere = reuleaux::shapes::make("sphere");
+  std::mt19937_64 rng(5);
+  reuleaux::SurfaceSamples s = reuleaux::shapes::sample(sphere, 6000, 0, rng);
+  std::vector<Eigen::Index> upper;
+  for (Eigen::Index i = 0; i < s.points.cols(); ++i)
+    if (s.points(2, i) > 0.3) upper.push_back(i);
+  const std::string cap = (dir / "cap.xyz").string();
+  reuleaux::io::write_xyz(cap, s.select(upper), true);
+  const Run scan = run("visibility --json " + cap);
+  REQUIRE(scan.status == 0);
+  const json sj = json::parse(scan.out);
+  CHECK(sj["views"][0]["symmetry"]["class"] == "spherical");
+  CHECK(sj["views"][0]["eye"].is_null());
+  CHECK(sj["views"][0]["check"]["ran"] == true);
+  CHECK(run("visibility " + cap + " --plan 2").status == 2);
+
+  // A view of a scan is the scan: --view on a cloud is refused, not echoed and ignored.
+  CHECK(run("visibility " + cap + " --view 0,0,5").status == 2);
+  // An eye inside the closed box sees none of its surface: a usage error that says so (it was
+  // 0 % with exit 0 and no reason).
+  const Run inside = run("visibility --json " + box + " --view 0,0,0");
+  CHECK(inside.status == 2);
+  const json ij = json::parse(inside.out);
+  CHECK(ij["ok"] == false);
+  CHECK_THAT(ij["error"].get<std::string>(), Catch::Contains("inside the part"));
+  // A camera that looks away from the box sees nothing of it (it saw 28.6 % without --fov).
+  const Run away = run("visibility --json " + box + " --view 0,0,6,1,0,0,0");
+  REQUIRE(away.status == 0);
+  const json aj = json::parse(away.out);
+  CHECK(aj["views"][0]["visible_area_fraction"] == 0.0);
+  CHECK(aj["views"][0]["symmetry"]["class"] == "insufficient");
+  CHECK(aj["views"][0]["registration"]["verdict"] == "unknown");
+
+  CHECK(run("visibility " + box).status == 2);                            // no view
+  CHECK(run("visibility " + box + " --view nan,0,1").status == 2);        // not finite
+  CHECK(run("visibility " + box + " --view 1,2").status == 2);            // not a point
+  CHECK(run("visibility " + box + " --view 1,2,x").status == 2);          // not a number
+  CHECK(run("visibility " + box + " --view 0,0,6,0,0,0,0").status == 2);  // zero quaternion
+  const Run missing = run("visibility --json " + (dir / "missing.stl").string() + " --view 0,0,6");
+  CHECK(missing.status == 1);
+  CHECK(json::parse(missing.out)["ok"] == false);
+  CHECK(run("visibility --help").out.find("--plan") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("reports say what they computed: corrected spectrum, the tolerance asked, each check's motion", "[cli][report]") {
+  const fs::path dir = reuleaux::test::temp_dir("cli_reports");
+  // A noisy sphere: the text's spectrum is the corrected one the JSON calls spectrum_corrected.
+  const std::string sphere = std::string(REULEAUX_SOURCE_DIR) + "/meshes/generated/sphere_noisy.pcd";
+  const json j = json::parse(run("analyze --json " + sphere).out);
+  const Run text = run("analyze " + sphere);
+  char first[32];
+  std::snprintf(first, sizeof first, "sqrt(λ) = %.3g ", j["spectrum_corrected"][0].get<double>());
+  CHECK_THAT(text.out, Catch::Contains(first));
+  CHECK_THAT(text.out, Catch::Contains("(measured:"));
+  // One check line per motion moved, naming it.
+  std::size_t checks = 0;
+  for (std::size_t at = 0; (at = text.out.find("  check:     pass, rotation about", at)) != std::string::npos; ++at) ++checks;
+  CHECK(checks == j["check"]["motions"].size());
+  // Points strewn through a cube: insufficient, and the text says the tolerance asked for, not 0.
+  {
+    std::ofstream cube(dir / "cube.xyz");
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int i = 0; i < 1000; ++i) cube << u(rng) << " " << u(rng) << " " << u(rng) << "\n";
+  }
+  const Run blob = run("analyze --tolerance 0.04 " + (dir / "cube.xyz").string());
+  CHECK_THAT(blob.out, Catch::Contains("insufficient"));
+  CHECK_THAT(blob.out, Catch::Contains("(tolerance 0.04; no decision, so no margin:"));
+  CHECK_THAT(blob.out, !Catch::Contains("tolerance 0,"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("kinematics tells the truth: URDF errors in our words, limits warned, rigid poses only", "[cli][kinematics]") {
+  const fs::path dir = reuleaux::test::temp_dir("cli_kinematics");
+  const std::string bad = (dir / "bad.urdf").string();
+  std::ofstream(bad) << "<robot name=\"x\"><link name=\"a\"/><link name=\"b\"/><joint name=\"j\" type=\"revolute\"><parent link=\"a\"/>"
+                        "<child link=\"b\"/></joint></robot>\n";
+  const Run r = run_all("fk " + bad + " --q 0");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.out, Catch::Contains("urdfdom: Joint [j] is of type REVOLUTE but it does not specify limits"));
+  CHECK_THAT(r.out, !Catch::Contains("at line"));  // urdfdom's own report went to the terminal before
+  const std::string ur5 = std::string(REULEAUX_SOURCE_DIR) + "/tests/data/ur5.urdf";
+  const Run inside = run_all("fk " + ur5 + " --q 0,0,0,0,0,0 --json");
+  CHECK(inside.status == 0);
+  CHECK_THAT(inside.out, !Catch::Contains("warning"));
+  const Run outside = run_all("fk " + ur5 + " --q 0,0,0,0,0,100 --json");
+  CHECK(outside.status == 0);
+  CHECK_THAT(outside.out, Catch::Contains("outside its limits"));
+  CHECK_THAT(outside.out, Catch::Contains("\"outside_limits\":[{"));
+  // A 4×4 whose last row is not (0, 0, 0, 1) is not a rigid motion.
+  CHECK(run("ik " + ur5 + " --pose 1,0,0,0.4,0,1,0,0.1,0,0,1,0.3,0,0,0,2").status == 2);
+  CHECK(run("ik " + ur5 + " --pose 1,0,0,0.4,0,1,0,0.1,0,0,1,0.3,0,0,0,1 --timeout 200").status <= 1);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("analyze --html with several files writes an index beside a page per file", "[cli][html]") {
+  const fs::path dir = reuleaux::test::temp_dir("cli_html_index");
+  const std::string a = std::string(REULEAUX_SOURCE_DIR) + "/meshes/generated/box.off";
+  const std::string b = std::string(REULEAUX_SOURCE_DIR) + "/meshes/generated/thread.obj";
+  const std::string index = (dir / "parts.html").string();
+  CHECK(run("analyze " + a + " " + b + " --html " + index).status == 0);
+  REQUIRE(fs::is_regular_file(index));
+  const std::string page = slurp(index);
+  CHECK_THAT(page, Catch::Contains("box.off"));
+  CHECK_THAT(page, Catch::Contains("thread.obj"));
+  int pages = 0;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename() != "parts.html" && e.path().extension() == ".html") ++pages;
+  CHECK(pages == 2);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("ik: the README's pose through ipopt within the default budget, seed weights exact, points, budgets said", "[cli][kinematics]") {
+  const std::string ur5 = std::string(REULEAUX_SOURCE_DIR) + "/tests/data/ur5.urdf";
+  for (const char* extra : {"", " --seed-weight 1", " --seed-weight 10 --seed 0.3,-1,1,0,0.5,0"}) {
+    const Run r = run("ik " + ur5 + " --pose 0.4,0.1,0.3,0,1,0,0 --method ipopt --json" + extra);
+    INFO(extra);
+    CHECK(r.status == 0);
+    const json j = json::parse(r.out);
+    CHECK(j["success"] == true);
+    CHECK(j["residual"].get<double>() < 1e-5);
+  }
+  const Run point = run("ik " + ur5 + " --position 0.4,0.1,0.3 --json");
+  CHECK(point.status == 0);
+  CHECK(run("ik " + ur5 + " --position 0.4,0.1 --json").status == 2);
+  CHECK(run("ik " + ur5 + " --position 0.4,0.1,0.3 --pose 0.4,0.1,0.3,1,0,0,0").status == 2);
+  CHECK(run("ik " + ur5 + " --pose 0.4,0.1,0.3,0,1,0,0 --weights 1,1,1").status == 2);
+  const Run late = run_all("ik " + ur5 + " --pose 100,0,0,1,0,0,0 --timeout 0.01");
+  CHECK(late.status == 1);
+  CHECK_THAT(late.out, Catch::Contains("time budget of 0.01 ms ran out"));
+}
