@@ -2,4 +2,5 @@
 #pragma once
 
 #include <reuleaux/store/sha256.hpp>
+#include <reuleaux/store/plan.hpp>
 #include <reuleaux/store/store.hpp>

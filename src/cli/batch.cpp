@@ -8,6 +8,7 @@
 
 #include <reuleaux/spatial/threads.hpp>
 #include <reuleaux/store/sha256.hpp>
+#include <reuleaux/store/plan.hpp>
 #include <reuleaux/store/store.hpp>
 
 #include <reuleaux/shapes/shapes.hpp>
@@ -144,73 +145,6 @@ std::string csv_escape(const std::string& s) {
   return o + "\"";
 }
 
-/// What the store holds of the files: those it has under the same path, size and modification
-/// time are done (`resumed`); those whose content it has under another path (moved, renamed or
-/// copied) get that analysis filed under their own path (`reused`); the rest are to be analysed,
-/// each distinct content once, the later copies filed when the first is done (`copies`).
-struct StorePlan {
-  std::vector<std::string> todo, todo_sha256;
-  std::multimap<std::string, std::string> copies;  ///< content hash → paths waiting for its analysis
-  std::size_t resumed = 0, reused = 0;
-};
-
-/// The summary a store's row gives without its JSON (class, ok, error), for the counts.
-json summary_of(const store::Row& r) {
-  json j = {{"file", r.file}, {"ok", r.ok}, {"error", r.error.empty() ? json(nullptr) : json(r.error)}};
-  if (r.ok) j["symmetry"] = {{"class", r.pair_class}};
-  return j;
-}
-
-StorePlan plan_with_store(store::Store& db, const std::vector<std::string>& files, bool retry_failed, std::map<std::string, json>& results) {
-  std::map<std::string, store::Row> known;  // by exact path
-  db.each("", false, [&](store::Row&& r) {
-    const std::string path = r.path();
-    known.emplace(path, std::move(r));
-  });
-  StorePlan plan;
-  std::vector<std::string> unknown;
-  std::vector<FileIdentity> ids;
-  for (const std::string& f : files) {
-    const FileIdentity id = file_identity(f);
-    const auto k = known.find(f);
-    if (id.ok && k != known.end() && k->second.size == id.size && k->second.mtime == id.mtime && (k->second.ok || !retry_failed)) {
-      ++plan.resumed;
-      results[f] = summary_of(k->second);
-    } else {
-      unknown.push_back(f);
-      ids.push_back(id);
-    }
-  }
-  // Hashing reads every new file once; the reading is shared by threads (none runs when the
-  // workers are forked).
-  std::vector<std::string> sha(unknown.size());
-  std::atomic<std::size_t> next{0};
-  std::vector<std::thread> pool;
-  for (int t = 0; t < spatial::threads(); ++t)
-    pool.emplace_back([&] {
-      for (std::size_t i; (i = next++) < unknown.size();) sha[i] = store::sha256_of_file(unknown[i]).value_or("");
-    });
-  for (auto& t : pool) t.join();
-  std::set<std::string> in_this_run;
-  for (std::size_t i = 0; i < unknown.size(); ++i) {
-    const std::string& f = unknown[i];
-    if (sha[i].empty()) {  // unreadable: the analysis reports why
-      plan.todo.push_back(f), plan.todo_sha256.push_back("");
-    } else if (in_this_run.count(sha[i])) {
-      plan.copies.emplace(sha[i], f);
-    } else if (const auto r = db.by_hash(sha[i]); r && (r->ok || !retry_failed) && ids[i].ok) {
-      const store::Row copy = store::row_for_path(*r, f, ids[i].size, ids[i].mtime);
-      db.put(copy);
-      results[f] = json::parse(copy.json);
-      ++plan.reused;
-    } else {
-      in_this_run.insert(sha[i]);
-      plan.todo.push_back(f), plan.todo_sha256.push_back(sha[i]);
-    }
-  }
-  return plan;
-}
-
 }  // namespace
 
 std::string csv_header() { return "file,ok,class,dof,axis_px,axis_py,axis_pz,axis_dx,axis_dy,axis_dz,pitch,radius,margin,grippable,error\n"; }
@@ -270,12 +204,12 @@ int run_batch(const BatchOptions& b, const pipeline::PipelineOptions& options) {
   std::set<std::string> done;
   if (b.resume && !b.out.empty()) done = read_done(b.out, b.retry_failed, previous);
   std::unique_ptr<store::Store> db;
-  StorePlan plan;
+  store::BatchPlan plan;
   std::size_t skipped = 0;
   if (!b.db.empty()) {
     try {
       db = store::open(b.db, store::Access::write);
-      plan = plan_with_store(*db, files, b.retry_failed, previous);
+      plan = store::plan_batch(*db, files, b.retry_failed, spatial::threads(), previous);
     } catch (const std::exception& e) {
       std::cerr << "reuleaux batch: " << e.what() << "\n";
       return 2;

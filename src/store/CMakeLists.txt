@@ -4,8 +4,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBPQ IMPORTED_TARGET libpq)
-add_library(reuleaux_store STATIC store.cpp sha256.cpp sqlite_store.cpp)
-target_link_libraries(reuleaux_store PUBLIC reuleaux_schema nlohmann_json::nlohmann_json PRIVATE SQLite::SQLite3 reuleaux_warnings)
+add_library(reuleaux_store STATIC store.cpp plan.cpp sha256.cpp sqlite_store.cpp)
+target_link_libraries(reuleaux_store PUBLIC reuleaux_schema nlohmann_json::nlohmann_json PRIVATE SQLite::SQLite3 Threads::Threads reuleaux_warnings)
 if(LIBPQ_FOUND)
   # Its header only: postgres_store.cpp loads libpq when a PostgreSQL store is first opened, so
   # that the program's every start does not pay for loading it (and TLS, Kerberos and LDAP).
