@@ -1,5 +1,7 @@
 #include "args.hpp"
 
+#include <reuleaux/util/text.hpp>
+
 #include <cstring>
 #include <map>
 #include <sstream>
@@ -9,20 +11,17 @@ namespace reuleaux::cli {
 
 std::string with_flags(std::string message) {
   // The options' fields, as the library's messages name them, and the flags that set them.
-  static const std::pair<const char*, const char*> flags[] = {{"option max_elements", "--max-elements"},
-                                                              {"option max_file_bytes", "--max-bytes"},
-                                                              {"option normals", "--normals"},
-                                                              {"option contacts", "--contacts"},
-                                                              {"option excluded_faces", "--exclude-faces"},
-                                                              {"option tip", "--tip"},
-                                                              {"option contact_distance", "--contact-distance"},
-                                                              {"option patches", "--patches"},
-                                                              {"option candidates", "--candidates"},
-                                                              {"option plan", "--plan"},
-                                                              {"option edge_clearance", "--edge-clearance"}};
-  for (const auto& [field, flag] : flags)
-    for (std::size_t at; (at = message.find(field)) != std::string::npos;) message.replace(at, std::strlen(field), flag);
-  return message;
+  return util::replaced(std::move(message), {{"option max_elements", "--max-elements"},
+                                             {"option max_file_bytes", "--max-bytes"},
+                                             {"option normals", "--normals"},
+                                             {"option contacts", "--contacts"},
+                                             {"option excluded_faces", "--exclude-faces"},
+                                             {"option tip", "--tip"},
+                                             {"option contact_distance", "--contact-distance"},
+                                             {"option patches", "--patches"},
+                                             {"option candidates", "--candidates"},
+                                             {"option plan", "--plan"},
+                                             {"option edge_clearance", "--edge-clearance"}});
 }
 
 std::vector<double> numbers(const std::string& s, const std::string& what) {

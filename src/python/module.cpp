@@ -11,6 +11,7 @@
 #include <reuleaux/report/format.hpp>
 #include <reuleaux/report/grasp_report.hpp>
 #include <reuleaux/report/report.hpp>
+#include <reuleaux/util/text.hpp>
 
 #include <cstring>
 #include <pybind11/eigen.h>
@@ -83,12 +84,12 @@ TriangleMesh mesh_from(const Rows3& vertices, const py::array_t<long long, py::a
 /// The library names an option by its field ("(option max_file_bytes)"); Python users read the
 /// keyword argument that sets it ("(argument max_bytes)").
 std::string python_words(std::string message) {
-  static const std::pair<const char*, const char*> words[] = {
-      {"option max_elements", "argument max_elements"},    {"option max_file_bytes", "argument max_bytes"}, {"option normals", "argument normals"},
-      {"option excluded_faces", "argument exclude_faces"}, {"option candidates", "argument candidates"},    {"option patches", "argument patches"}};
-  for (const auto& [field, word] : words)
-    for (std::size_t at; (at = message.find(field)) != std::string::npos;) message.replace(at, std::strlen(field), word);
-  return message;
+  return util::replaced(std::move(message), {{"option max_elements", "argument max_elements"},
+                                             {"option max_file_bytes", "argument max_bytes"},
+                                             {"option normals", "argument normals"},
+                                             {"option excluded_faces", "argument exclude_faces"},
+                                             {"option candidates", "argument candidates"},
+                                             {"option patches", "argument patches"}});
 }
 
 template <class Work>

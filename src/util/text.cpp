@@ -65,4 +65,12 @@ std::string percent_decoded(std::string_view s) {
   return o;
 }
 
+std::string replaced(std::string s, std::initializer_list<std::pair<std::string_view, std::string_view>> pairs) {
+  for (const auto& [from, to] : pairs) {
+    if (from.empty()) continue;
+    for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+  }
+  return s;
+}
+
 }  // namespace reuleaux::util

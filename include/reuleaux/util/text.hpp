@@ -3,8 +3,10 @@
 // without pulling in the geometry.
 #pragma once
 
+#include <initializer_list>
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace reuleaux::util {
 
@@ -13,5 +15,9 @@ bool valid_utf8(std::string_view s);
 /// survives JSON exactly (the `file_bytes` field); `percent_decoded` inverts it.
 std::string percent_encoded(std::string_view s);
 std::string percent_decoded(std::string_view s);
+
+/// s with every occurrence of each `from` replaced by its `to`, the pairs in turn (how the program
+/// and the Python module say the library's option names in their own words).
+std::string replaced(std::string s, std::initializer_list<std::pair<std::string_view, std::string_view>> pairs);
 
 }  // namespace reuleaux::util
