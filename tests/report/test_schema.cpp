@@ -5,6 +5,7 @@
 #include <reuleaux/pipeline/pipeline.hpp>
 #include <reuleaux/report/report.hpp>
 #include <reuleaux/report/schema.hpp>
+#include <reuleaux/util/text.hpp>
 
 #include "support.hpp"
 
@@ -51,4 +52,11 @@ TEST_CASE("summary_of reads failures and malformed objects without throwing", "[
   json odd = json::object();
   report::set_file_fields(odd, std::string("caf\xe9.stl"), report::FileIdentity{});
   CHECK(report::summary_of(odd).path == std::string("caf\xe9.stl"));
+}
+
+TEST_CASE("util::replaced replaces every occurrence, in turn, and terminates when the new text holds the old", "[report][schema]") {
+  CHECK(util::replaced("a (option x) and (option x)", {{"option x", "--x"}}) == "a (--x) and (--x)");
+  CHECK(util::replaced("option x", {{"option x", "option x option x"}}) == "option x option x");  // no endless loop
+  CHECK(util::replaced("ab", {{"a", "b"}, {"b", "c"}}) == "cc");                                  // the pairs in turn
+  CHECK(util::replaced("abc", {{"", "z"}}) == "abc");
 }
