@@ -10,6 +10,7 @@ target_link_libraries(reuleaux_peer_covariance PUBLIC reuleaux_core PRIVATE reul
 add_executable(reuleaux_tests
   main.cpp
   lie/test_lie.cpp
+  lie/test_lie_groups.cpp
   geometry/test_cloud_statistics.cpp
   symmetry/test_moment_matrix.cpp
   symmetry/test_symmetry.cpp
