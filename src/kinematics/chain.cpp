@@ -154,17 +154,19 @@ Eigen::VectorXd clamp_to_limits(const Chain& chain, Eigen::VectorXd q) {
 
 Twist<double> pose_error(const SE3<double>& goal, const SE3<double>& current) { return log(goal * current.inverse()); }
 
-Vector6<double> task_error(const SE3<double>& goal, const SE3<double>& T, const IkOptions& opt) {
+Vector6<double> task_error(const SE3<double>& goal, const SE3<double>& T, const IkOptions& opt, Twist<double>* pose) {
   if (opt.position_only) {
+    if (pose) *pose = Twist<double>(Vector6<double>::Zero());
     Vector6<double> e;
     e << 0, 0, 0, goal.t - T.t;
     return e;
   }
-  const Vector6<double> e = pose_error(goal, T).coeffs;
-  return (opt.weights.array() == 1).all() ? e : Vector6<double>(opt.weights.cwiseProduct(e));
+  const Twist<double> err = pose_error(goal, T);
+  if (pose) *pose = err;
+  return (opt.weights.array() == 1).all() ? err.coeffs : Vector6<double>(opt.weights.cwiseProduct(err.coeffs));
 }
 
-void task_jacobian(const SE3<double>& goal, const SE3<double>& T, const Eigen::Matrix<double, 6, Eigen::Dynamic>& J, const IkOptions& opt,
+void task_jacobian(const Twist<double>& pose, const SE3<double>& T, const Eigen::Matrix<double, 6, Eigen::Dynamic>& J, const IkOptions& opt,
                    Eigen::Matrix<double, 6, Eigen::Dynamic>& A) {
   if (opt.position_only) {
     // ṗ = v + ω × p = (J_v − [p]× J_ω) q̇ for the tool point p; the rotation rows are free.
@@ -173,7 +175,7 @@ void task_jacobian(const SE3<double>& goal, const SE3<double>& T, const Eigen::M
     A.bottomRows<3>().noalias() = J.bottomRows<3>() - hat(T.t) * J.topRows<3>();
     return;
   }
-  A.noalias() = dexp_right_inverse(pose_error(goal, T)) * J;
+  A.noalias() = dexp_right_inverse(pose) * J;
   if (!(opt.weights.array() == 1).all()) A = opt.weights.asDiagonal() * A;
 }
 
@@ -184,7 +186,8 @@ namespace {
 bool newton_run(const Chain& chain, const SE3<double>& goal, Eigen::VectorXd& q, const IkOptions& opt, int& iterations, double& residual,
                 std::chrono::steady_clock::time_point deadline, bool timed, ChainData& d) {
   SE3<double> T = forward_kinematics(chain, q, d.jacobian);
-  Vector6<double> e = task_error(goal, T, opt);
+  Twist<double> pose;  // the unweighted pose error at T, for the derivative
+  Vector6<double> e = task_error(goal, T, opt, &pose);
   residual = e.norm();
   double lambda = opt.damping;
   double residual_10_ago = residual;
@@ -199,7 +202,7 @@ bool newton_run(const Chain& chain, const SE3<double>& goal, Eigen::VectorXd& q,
     }
     ++iterations;
     // A = −de/dq (for the pose, dexp(−e)⁻¹ J: the exact derivative of the logarithmic error).
-    task_jacobian(goal, T, d.jacobian, opt, d.error_jacobian);
+    task_jacobian(pose, T, d.jacobian, opt, d.error_jacobian);
     bool improved = false;
     for (int tries = 0; tries < 6 && !improved; ++tries) {
       // The damped least-squares step: (AᵀA + λI) dq = Aᵀe.
@@ -211,10 +214,11 @@ bool newton_run(const Chain& chain, const SE3<double>& goal, Eigen::VectorXd& q,
       d.trial = q + d.step;
       clamp_in_place(chain, d.trial);
       const SE3<double> Tn = forward_kinematics(chain, d.trial, d.trial_jacobian);
-      const Vector6<double> en = task_error(goal, Tn, opt);
+      Twist<double> pose_n;
+      const Vector6<double> en = task_error(goal, Tn, opt, &pose_n);
       const double rn = en.norm();
       if (rn < residual) {
-        q.swap(d.trial), d.jacobian.swap(d.trial_jacobian), T = Tn, e = en, residual = rn, improved = true;
+        q.swap(d.trial), d.jacobian.swap(d.trial_jacobian), T = Tn, pose = pose_n, e = en, residual = rn, improved = true;
         lambda = std::max(lambda * 0.3, 1e-12);
       } else {
         lambda *= 10;

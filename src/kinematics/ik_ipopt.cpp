@@ -62,7 +62,9 @@ class NearestSolution : public Ipopt::TNLP {
     }
     Eigen::Matrix<double, 6, Eigen::Dynamic> J, A;
     const SE3<double> T = forward_kinematics(chain_, Eigen::Map<const Eigen::VectorXd>(x, n), J);
-    task_jacobian(goal_, T, J, o_, A);
+    Twist<double> pose;
+    task_error(goal_, T, o_, &pose);
+    task_jacobian(pose, T, J, o_, A);
     for (Index k = 0; k < m; ++k)
       for (Index i = 0; i < n; ++i) values[k * n + i] = -A(rows_[std::size_t(k)], i);  // de/dq = −A
     return true;

@@ -142,11 +142,12 @@ struct IkResult {
 Twist<double> pose_error(const SE3<double>& goal, const SE3<double>& current);
 
 /// The error of the task `options` sets at the pose T: pose_error weighted, or (0, p_goal − p) for
-/// the tool point p = T.t alone.
-Vector6<double> task_error(const SE3<double>& goal, const SE3<double>& T, const IkOptions& options);
-/// A = −de/dq of that error (6 × n) from the spatial Jacobian J at T: W dexp(−e)⁻¹ J with e the
-/// pose error, or (0; J_v − [p]× J_ω), the velocity of the tool point.
-void task_jacobian(const SE3<double>& goal, const SE3<double>& T, const Eigen::Matrix<double, 6, Eigen::Dynamic>& J, const IkOptions& options,
+/// the tool point p = T.t alone. `pose`, when given, receives the unweighted pose error that
+/// task_jacobian takes (zero for a position alone, which needs none).
+Vector6<double> task_error(const SE3<double>& goal, const SE3<double>& T, const IkOptions& options, Twist<double>* pose = nullptr);
+/// A = −de/dq of that error (6 × n) from the spatial Jacobian J at T: W dexp(−e)⁻¹ J with e = `pose`,
+/// task_error's pose error at T, or (0; J_v − [p]× J_ω), the velocity of the tool point.
+void task_jacobian(const Twist<double>& pose, const SE3<double>& T, const Eigen::Matrix<double, 6, Eigen::Dynamic>& J, const IkOptions& options,
                    Eigen::Matrix<double, 6, Eigen::Dynamic>& A);
 
 /// Damped least-squares Newton on the twist error with its exact derivative, clamped to the joint
