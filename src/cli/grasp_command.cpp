@@ -137,10 +137,7 @@ int run_grasp(const GraspCommandOptions& o) {
   try {
     // The same pipeline as `analyze`, with the same options (--tolerance, --normals, …).
     TerminalProgress progress(!o.json, o.file);
-    pipeline::PipelineOptions with_progress = o.pipeline;
-    with_progress.progress = progress.callback();
-    pipeline::Result r = pipeline::run_pipeline(o.file, with_progress);
-    r.options.progress = nullptr;
+    pipeline::Result r = pipeline::run_pipeline(o.file, o.pipeline, progress.callback());
     if (!r.ok()) throw std::runtime_error(r.error);
     pipeline::GraspRequest q;
     q.fingers = o.fingers, q.candidates = o.candidates, q.random_sets = o.random_sets, q.seed = o.seed;
@@ -148,8 +145,7 @@ int run_grasp(const GraspCommandOptions& o) {
     q.excluded_faces = o.excluded_faces;
     for (const std::string& b : o.exclude_boxes) q.excluded_boxes.push_back(box(b));
     if (!o.contacts_file.empty()) q.contacts = read_contacts(o.contacts_file);
-    q.progress = progress.callback();
-    const pipeline::GraspRun run = pipeline::grasp_part(r, q);
+    const pipeline::GraspRun run = pipeline::grasp_part(r, q, progress.callback());
     progress.clear();
     const GraspOutcome g = report::grasp_report(r, q, run);
     std::cout << (o.json ? json_line(g.json) + "\n" : with_flags(g.text));

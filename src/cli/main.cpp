@@ -177,10 +177,7 @@ int main(int argc, char** argv) {
       pipeline::Result r;
       {
         cli::TerminalProgress progress(!json_out, f);
-        pipeline::PipelineOptions with_progress = analyze_options;
-        with_progress.progress = progress.callback();
-        r = pipeline::run_pipeline(f, with_progress);
-        r.options.progress = nullptr;  // it referred to `progress`
+        r = pipeline::run_pipeline(f, analyze_options, progress.callback());
       }
       r.error = cli::with_flags(r.error);
       if (!patch_labels.empty() && r.ok()) {

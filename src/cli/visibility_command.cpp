@@ -71,9 +71,10 @@ visibility::Camera parse_view(const std::string& text, const std::optional<Eigen
 
 int run_visibility(VisibilityCommandOptions& o) {
   visibility::VisibilityRequest& req = o.request;
-  TerminalProgress* shown = nullptr;  // cleared before a failure is said
+  TerminalProgress progress(!o.json, o.file);
+  const util::Progress told = progress.callback();
   auto fail = [&](const std::string& what, int status) {
-    if (shown) shown->clear();
+    progress.clear();  // a failure is said on a line of its own
     const std::string message = with_flags(what);
     if (o.json) std::cout << report::json_line({{"schema", "reuleaux/visibility-1"}, {"file", o.file}, {"ok", false}, {"error", message}}) << "\n";
     std::cerr << "reuleaux: " << message << "\n";
@@ -90,12 +91,9 @@ int run_visibility(VisibilityCommandOptions& o) {
   } catch (const std::invalid_argument& e) {
     return fail(e.what(), 2);
   }
-  TerminalProgress progress(!o.json, o.file);
-  shown = &progress;
-  req.options.progress = progress.callback();
   pipeline::Part part;
   try {
-    util::report(req.options.progress, "reading the file and preparing its surface");
+    util::report(told, "reading the file and preparing its surface");
     part = pipeline::load_part(o.file, o.pipeline.load);
   } catch (const std::exception& e) {
     return fail(e.what(), 1);
@@ -107,8 +105,8 @@ int run_visibility(VisibilityCommandOptions& o) {
     return fail(o.file + ": a point cloud is already one view, its points what the scanner saw; --view and --fov apply to meshes", 2);
   visibility::VisibilityReport r;
   try {
-    util::report(req.options.progress, "ray casting and analysing the views");
-    r = visibility::analyze_views(part, req, o.pipeline.analysis);
+    util::report(told, "ray casting and analysing the views");
+    r = visibility::analyze_views(part, req, o.pipeline.analysis, told);
     progress.clear();
   } catch (const std::invalid_argument& e) {
     return fail(o.file + ": " + e.what(), 2);

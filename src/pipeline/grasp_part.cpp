@@ -26,7 +26,7 @@ std::vector<int> faces_in_boxes(const TriangleMesh& mesh, const std::vector<Eige
 
 }  // namespace
 
-GraspRun grasp_part(const Result& r, const GraspRequest& q) {
+GraspRun grasp_part(const Result& r, const GraspRequest& q, const util::Progress& progress) {
   const Part& part = *r.part;
   const Analysis& a = *r.analysis;
   Frame torques = a.moments.frame;
@@ -72,14 +72,16 @@ GraspRun grasp_part(const Result& r, const GraspRequest& q) {
         throw std::invalid_argument("no face " + std::to_string(f) + " to exclude (option excluded_faces): the mesh has " +
                                     std::to_string(part.mesh.faces.cols()));
     for (int f : faces_in_boxes(part.mesh, q.excluded_boxes)) opt.excluded_faces.push_back(f);
-    util::report(q.progress, "synthesising " + std::to_string(q.fingers) + " fingers from " + std::to_string(q.candidates) + " candidates");
+    util::report(progress, "synthesising " + std::to_string(q.fingers) + " fingers from " + std::to_string(q.candidates) + " candidates");
     g = synthesise_grasp(part.mesh, a.symmetry(), torques, opt);
-    if (g.found && q.refine) util::report(q.progress, "refining the contacts on the surface");
-    if (g.found && q.refine) g = refine_grasp(part.mesh, g, opt, 40, &run.refine), run.refined = true;
+    if (g.found && q.refine) {
+      util::report(progress, "refining the contacts on the surface");
+      g = refine_grasp(part.mesh, g, opt, 40, &run.refine), run.refined = true;
+    }
   }
   if (!g.contacts.empty()) {
     // The exact LP has the last word on closure (ε > 0 is computed in floating point).
-    util::report(q.progress, "certifying form closure (exact LP)");
+    util::report(progress, "certifying form closure (exact LP)");
     cert = certify_form_closure(g.contacts, g.torque_scale, g.torque_origin);
     if (cert.form_closure)
       g.reason.clear();

@@ -22,14 +22,14 @@ void guarded(Result& r, F&& stages) {
   }
 }
 
-void analyse(Result& r) {
+void analyse(Result& r, const util::Progress& progress) {
   const PipelineOptions& options = r.options;
   r.timing.load = r.part->load_ms;
   r.timing.normals = r.part->normals_ms;
-  util::report(options.progress, "analysing the surface");
+  util::report(progress, "analysing the surface");
   r.analysis = analyze_part(*r.part, options.analysis, &r.timing.analysis);
   if (options.patches) {
-    util::report(options.progress, "segmenting into patches");
+    util::report(progress, "segmenting into patches");
     PatchOptions po = options.patch;
     po.classify = options.analysis.classify;
     r.segmentation = segment_part(*r.part, po, options.load.crease_angle_deg, &r.timing.patches);
@@ -38,24 +38,24 @@ void analyse(Result& r) {
 
 }  // namespace
 
-Result run_pipeline(const std::string& file, const PipelineOptions& options) {
+Result run_pipeline(const std::string& file, const PipelineOptions& options, const util::Progress& progress) {
   Result r;
   r.file = file;
   r.options = options;
   guarded(r, [&] {
-    util::report(options.progress, "reading the file and preparing its surface");
+    util::report(progress, "reading the file and preparing its surface");
     r.part = load_part(file, options.load);
-    analyse(r);
+    analyse(r, progress);
   });
   return r;
 }
 
-Result run_pipeline(Part part, const PipelineOptions& options) {
+Result run_pipeline(Part part, const PipelineOptions& options, const util::Progress& progress) {
   Result r;
   r.file = part.path;
   r.options = options;
   r.part = std::move(part);
-  guarded(r, [&] { analyse(r); });
+  guarded(r, [&] { analyse(r, progress); });
   return r;
 }
 

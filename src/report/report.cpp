@@ -94,11 +94,6 @@ std::string patch_in_words(const Patch& p, const std::string& u) {
 
 namespace {
 
-/// sqrt(λ) of a twist as measured, before the noise is subtracted: its Rayleigh quotient.
-double measured_rms_angle(const MomentMatrix& m, const Twist<double>& s) {
-  return std::sqrt(std::max(0.0, m.rayleigh(m.frame.to_normalised(s).coeffs)));
-}
-
 /// The analysis fields of schema reuleaux/analysis-1, from `frame` to `check`.
 json analysis_json(const Analysis& a, double tolerance) {
   json j;
@@ -128,7 +123,7 @@ json analysis_json(const Analysis& a, double tolerance) {
                    {"twist", vec6(s.twists[i])},
                    {"rms_angle", s.twist_rms_angle[i]},
                    {"rms_angle_corrected", s.twist_rms_angle[i]},
-                   {"rms_angle_measured", measured_rms_angle(a.moments, s.twists[i])},
+                   {"rms_angle_measured", a.moments.rms_angle(s.twists[i])},
                    {"description", describe(s.twists[i], 4, a.moments.frame.centroid)}});
   j["invisible_motions"] = inv;
   json weak = json::array();
@@ -223,16 +218,17 @@ void put_analysis_text(std::ostream& o, const Analysis& a, const std::string& u,
     o << "  invisible: " << describe(s.twists[i], 4, a.moments.frame.centroid) << "  [" << fmt("%.2g", s.twist_rms_angle[i]) << " rad";
     // A motion is free when its corrected value is; when what was measured is under the noise
     // itself, the data cannot tell it from a weakly resisted one, and the reader should know.
-    const double measured = measured_rms_angle(a.moments, s.twists[i]);
-    if (noise > 0)
+    if (noise > 0) {
+      const double measured = a.moments.rms_angle(s.twists[i]);
       o << "; measured " << fmt("%.2g", measured)
         << (measured < noise ? ", under the normal noise " + fmt("%.2g", noise) + ": within the noise" : "");
+    }
     o << "]\n";
   }
   // The values the decision compares with the tolerance, as the JSON's spectrum_corrected and
   // the HTML page show them; the measured ones beside when noise was subtracted.
   const Classification& k = a.classification;
-  const bool corrected = k.noise_rms_angle > 0;
+  const bool corrected = noise > 0;
   o << "  spectrum:  sqrt(λ) =";
   for (int i = 0; i < 6; ++i) o << " " << fmt("%.3g", corrected ? k.corrected_rms_angle(i) : k.spectrum.rms_angle()(i));
   o << " rad";

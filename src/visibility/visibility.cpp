@@ -58,7 +58,7 @@ ViewAnalysis analyze_visible(const SurfaceSamples& all, const std::vector<char>&
     WeakMotion w;
     w.twist = sym.twists[i];
     w.corrected = sym.twist_rms_angle[i];
-    w.rms_angle = std::sqrt(std::max(0.0, m.rayleigh(m.frame.to_normalised(w.twist).coeffs)));
+    w.rms_angle = m.rms_angle(w.twist);
     out.degenerate.push_back(w);
   }
   const auto& weak = out.analysis.classification.weak_motions;
@@ -110,14 +110,14 @@ Vector6<double> revealed(const MomentSums& seen, const MomentMatrix& whole) {
 }  // namespace
 
 ViewPlan plan_views(const ViewSampler& sampler, const std::vector<Camera>& candidates, int n, const AnalysisOptions& analysis,
-                    const VisibilityOptions& options) {
+                    const VisibilityOptions& options, const util::Progress& progress) {
   ViewPlan plan;
   const SurfaceSamples& s = sampler.samples();
   const int K = int(candidates.size());
   std::vector<std::vector<char>> masks;
   masks.reserve(candidates.size());
   for (const Camera& c : candidates) {
-    util::report(options.progress, "ray casting the candidate views", double(masks.size()) / double(std::max(K, 1)));
+    util::report(progress, "ray casting the candidate views", double(masks.size()) / double(std::max(K, 1)));
     masks.push_back(sampler.visible(c));
   }
   std::vector<int> everyone(static_cast<std::size_t>(K));
@@ -138,7 +138,7 @@ ViewPlan plan_views(const ViewSampler& sampler, const std::vector<Camera>& candi
   // Greedy: each pick the candidate that most raises the objective with those already chosen.
   std::vector<int> chosen;
   for (int pick = 0; pick < std::min(n, K); ++pick) {
-    util::report(options.progress, "choosing view " + std::to_string(pick + 1) + " of " + std::to_string(std::min(n, K)),
+    util::report(progress, "choosing view " + std::to_string(pick + 1) + " of " + std::to_string(std::min(n, K)),
                  double(pick) / double(std::min(n, K)));
     int best = -1;
     double best_value = -1;
@@ -151,7 +151,7 @@ ViewPlan plan_views(const ViewSampler& sampler, const std::vector<Camera>& candi
     }
     chosen.push_back(best);
   }
-  util::report(options.progress, "improving the plan by swaps");
+  util::report(progress, "improving the plan by swaps");
   // Swaps: replace a chosen view by another candidate while that helps (first improvement, a few passes).
   double value = chosen.empty() ? 0 : objective(chosen);
   for (int pass = 0; pass < 3; ++pass) {
@@ -174,7 +174,7 @@ ViewPlan plan_views(const ViewSampler& sampler, const std::vector<Camera>& candi
   return plan;
 }
 
-VisibilityReport analyze_views(const Part& part, const VisibilityRequest& request, const AnalysisOptions& analysis) {
+VisibilityReport analyze_views(const Part& part, const VisibilityRequest& request, const AnalysisOptions& analysis, const util::Progress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   VisibilityReport out;
   out.analysis = analysis;
@@ -217,7 +217,7 @@ VisibilityReport analyze_views(const Part& part, const VisibilityRequest& reques
     const Eigen::Vector3d c = sampler.centroid();
     const double radius = (part.mesh.vertices.colwise() - c).colwise().norm().maxCoeff();
     const double distance = request.distance > 0 ? request.distance : 3 * radius;
-    out.plan = plan_views(sampler, sphere_of_eyes(c, distance, request.candidates), request.plan, analysis, opt);
+    out.plan = plan_views(sampler, sphere_of_eyes(c, distance, request.candidates), request.plan, analysis, opt, progress);
     std::vector<std::vector<char>> planned;
     for (const Camera& cam : out.plan->cameras) planned.push_back(sampler.visible(cam));
     out.planned = together(out.plan->cameras, planned);

@@ -25,7 +25,6 @@ struct GraspRequest {
   /// (3 %: a fingertip's own size on a hand-sized part); 0 lets them sit on edges and corners.
   double edge_clearance = 0.03;
   bool refine = true;
-  util::Progress progress;  ///< told each stage: synthesis, refinement, the certificate
 };
 
 struct GraspRun {
@@ -35,12 +34,13 @@ struct GraspRun {
   bool refined = false;
 };
 
-/// The grasp of an analysed part (r.ok(), precondition). The exact certificate has the last word
+/// The grasp of an analysed part (r.ok(), precondition); `progress` is told each stage (synthesis,
+/// refinement, the certificate). The exact certificate has the last word
 /// on `grasp.found`. Throws std::runtime_error for a part that cannot be grasped by synthesis (a
 /// cloud, an open mesh: the message says why and that given contacts can still be rated) and
 /// std::invalid_argument for excluded faces the mesh does not have (the message names the option
 /// `excluded_faces`) and for given contacts that are not on the surface (farther from it than
 /// 0.5 % of the part's RMS radius plus its noise or tessellation error; the message names each).
-GraspRun grasp_part(const Result& r, const GraspRequest& request);
+GraspRun grasp_part(const Result& r, const GraspRequest& request, const util::Progress& progress = {});
 
 }  // namespace reuleaux::pipeline

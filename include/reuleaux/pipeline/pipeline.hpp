@@ -20,8 +20,6 @@ struct PipelineOptions {
   /// patches are those of `analysis` (one --tolerance for both), their crease angle `load`'s.
   bool patches = false;
   PatchOptions patch;
-  /// Told each stage as it starts (reading, analysing, segmenting); not an option of the result.
-  util::Progress progress;
 };
 
 struct Timing {
@@ -40,10 +38,11 @@ struct Result {
   bool ok() const { return error.empty(); }
 };
 
-/// Loads and analyses one file. Never throws: every failure lands in Result::error.
-Result run_pipeline(const std::string& file, const PipelineOptions& options);
+/// Loads and analyses one file. Never throws: every failure lands in Result::error. `progress` is
+/// told each stage as it starts (reading, analysing, segmenting).
+Result run_pipeline(const std::string& file, const PipelineOptions& options, const util::Progress& progress = {});
 /// The same for a part already loaded or made in memory (mesh_part, cloud_part); the result's
 /// `file` is the part's path (its name).
-Result run_pipeline(Part part, const PipelineOptions& options);
+Result run_pipeline(Part part, const PipelineOptions& options, const util::Progress& progress = {});
 
 }  // namespace reuleaux::pipeline

@@ -9,6 +9,8 @@
 #include <reuleaux/lie/se3.hpp>
 #include <reuleaux/geometry/surface.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace reuleaux {
@@ -49,6 +51,8 @@ struct MomentMatrix {
 
   /// λ(s) = sᵀCs / sᵀDs of a twist in normalised coordinates.
   double rayleigh(const Vector6<double>& s) const { return s.dot(C * s) / s.dot(D * s); }
+  /// sqrt(λ) of a twist in input coordinates as measured, before any noise is subtracted.
+  double rms_angle(const Twist<double>& s) const { return std::sqrt(std::max(0.0, rayleigh(frame.to_normalised(s).coeffs))); }
 };
 
 /// The raw, additive sums behind a moment matrix, about a fixed `origin` (input coordinates):

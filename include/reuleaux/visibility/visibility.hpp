@@ -73,7 +73,6 @@ struct VisibilityOptions {
   /// this fraction of the surface's speed, the eigenvalue test of Zhang, Kaess & Singh (2016).
   double registration_threshold = 0.1;
   std::size_t samples = 60000;  ///< ViewSampler's target
-  util::Progress progress;      ///< told the plan's stages (ray casting the candidates, each pick)
 };
 
 /// What one view (or several together) shows.
@@ -114,8 +113,9 @@ struct ViewPlan {
 
 /// Chooses `n` of `candidates` greedily (each pick maximises the objective of the union of the visible
 /// samples), then swaps any chosen view for any other candidate while that improves it.
+/// `progress` is told the plan's stages (ray casting the candidates, each pick).
 ViewPlan plan_views(const ViewSampler& sampler, const std::vector<Camera>& candidates, int n, const AnalysisOptions& analysis,
-                    const VisibilityOptions& options);
+                    const VisibilityOptions& options, const util::Progress& progress = {});
 
 /// What `reuleaux visibility` asks for one part.
 struct VisibilityRequest {
@@ -142,6 +142,7 @@ struct VisibilityReport {
 /// view's camera if one is given; a plan needs a mesh (throws std::invalid_argument for a cloud), and
 /// so does an eye inside a closed part (it sees nothing of its surface: std::invalid_argument naming
 /// the eye). The reported cameras have their targets filled in (the centroid where none was given).
-VisibilityReport analyze_views(const pipeline::Part& part, const VisibilityRequest& request, const AnalysisOptions& analysis = {});
+VisibilityReport analyze_views(const pipeline::Part& part, const VisibilityRequest& request, const AnalysisOptions& analysis = {},
+                               const util::Progress& progress = {});
 
 }  // namespace reuleaux::visibility
