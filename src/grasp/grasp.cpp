@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <map>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -196,25 +195,21 @@ Contact contact_at(const TriangleMesh& mesh, const SurfacePoint& s, double inwar
 }
 
 std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> sharp_edges(const TriangleMesh& mesh, double angle_deg) {
-  // Every edge once, keyed by its two vertices, with the faces on it.
-  std::map<std::pair<int, int>, std::vector<Eigen::Index>> faces_of;
-  for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f)
-    for (int c = 0; c < 3; ++c) {
-      const int a = mesh.faces(c, f), b = mesh.faces((c + 1) % 3, f);
-      faces_of[{std::min(a, b), std::max(a, b)}].push_back(f);
-    }
+  const Eigen::Matrix3Xi across = face_neighbours(mesh);  // −1 at an open or non-manifold edge
   auto normal = [&](Eigen::Index f) {
     const Eigen::Vector3d a = mesh.vertices.col(mesh.faces(0, f)), b = mesh.vertices.col(mesh.faces(1, f)), c = mesh.vertices.col(mesh.faces(2, f));
     return Eigen::Vector3d((b - a).cross(c - a).normalized());
   };
   const double cos_sharp = std::cos(angle_deg * M_PI / 180);
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> out;
-  for (const auto& [e, fs] : faces_of) {
-    // Open (one face), non-manifold (three or more), or two faces turning by more than the angle.
-    // |n₁·n₂| and not n₁·n₂: a face wound against its neighbour is not an edge of the shape.
-    const bool sharp = fs.size() != 2 || std::abs(normal(fs[0]).dot(normal(fs[1]))) < cos_sharp;
-    if (sharp) out.emplace_back(mesh.vertices.col(e.first), mesh.vertices.col(e.second));
-  }
+  for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f)
+    for (int s = 0; s < 3; ++s) {
+      const int g = across(s, f);
+      if (g >= 0 && g < f) continue;  // an edge between two faces, taken from the first of them
+      // |n₁·n₂| and not n₁·n₂: a face wound against its neighbour is not an edge of the shape.
+      if (g < 0 || std::abs(normal(f).dot(normal(g))) < cos_sharp)
+        out.emplace_back(mesh.vertices.col(mesh.faces(s, f)), mesh.vertices.col(mesh.faces((s + 1) % 3, f)));
+    }
   return out;
 }
 

@@ -150,7 +150,7 @@ pipeline::PipelineOptions options_from(const py::dict& kw) {
 /// The JSON line of the pipeline's result on the part `make` builds, without the GIL; a failure
 /// is RuntimeError with its message.
 template <class Make>
-std::string analysed(Make&& make, const pipeline::PipelineOptions& o) {
+std::string analysed(Make&& make) {
   return without_gil([&] {
     const pipeline::Result r = make();
     if (!r.ok()) throw std::runtime_error(r.error);
@@ -214,7 +214,7 @@ PYBIND11_MODULE(_reuleaux, m) {
       "analyze_file",
       [](const std::string& path, const py::dict& kw) {
         const pipeline::PipelineOptions o = options_from(kw);
-        return analysed([&] { return pipeline::run_pipeline(path, o); }, o);
+        return analysed([&] { return pipeline::run_pipeline(path, o); });
       },
       py::arg("path"), py::arg("options"));
   m.def(
@@ -227,7 +227,7 @@ PYBIND11_MODULE(_reuleaux, m) {
           if (n.cols() != p.cols())
             throw py::value_error("normals: " + std::to_string(n.cols()) + " rows for " + std::to_string(p.cols()) + " points");
         }
-        return analysed([&] { return pipeline::run_pipeline(pipeline::cloud_part(std::move(p), std::move(n), o.load, "points"), o); }, o);
+        return analysed([&] { return pipeline::run_pipeline(pipeline::cloud_part(std::move(p), std::move(n), o.load, "points"), o); });
       },
       py::arg("points"), py::arg("normals"), py::arg("options"));
   m.def(
@@ -235,7 +235,7 @@ PYBIND11_MODULE(_reuleaux, m) {
       [](const Rows3& vertices, const py::array_t<long long, py::array::c_style | py::array::forcecast>& faces, const py::dict& kw) {
         const pipeline::PipelineOptions o = options_from(kw);
         TriangleMesh mesh = mesh_from(vertices, faces);
-        return analysed([&] { return pipeline::run_pipeline(pipeline::mesh_part(std::move(mesh), o.load, "mesh"), o); }, o);
+        return analysed([&] { return pipeline::run_pipeline(pipeline::mesh_part(std::move(mesh), o.load, "mesh"), o); });
       },
       py::arg("vertices"), py::arg("faces"), py::arg("options"));
 

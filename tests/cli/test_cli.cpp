@@ -307,12 +307,8 @@ TEST_CASE("batch --timeout: a scene reader that hangs dies with its worker, and 
                              std::filesystem::copy_options::overwrite_existing);
   const std::string hang = (dir / name).string();
   const auto t0 = std::chrono::steady_clock::now();
-  FILE* p = popen((kProgram + " batch --timeout 2 --quiet " + hang + " 2>/dev/null | cat").c_str(), "r");
-  REQUIRE(p != nullptr);
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  pclose(p);
+  // The batch's own error stream is silenced before the pipe; run() silences cat's.
+  const std::string out = run("batch --timeout 2 --quiet " + hang + " 2>/dev/null | cat").out;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   CHECK(seconds < 8);  // the pipe closed when the batch ended, not when an orphan did
   CHECK_THAT(out, Catch::Contains("timed out"));

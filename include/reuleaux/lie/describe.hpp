@@ -38,14 +38,13 @@ inline const char* motion_kind(const Twist<double>& s) {
 inline std::string describe(const Twist<double>& s, int precision = 4, const Eigen::Vector3d& near = Eigen::Vector3d::Zero(), double scale = 0) {
   const Screw<double> sc = screw_of_twist(s);
   if (sc.translation) return "translation along " + format_vector(sc.direction, precision);
-  const Eigen::Vector3d at_near = s.v() + s.omega().cross(near);  // the velocity of the point `near`
+  const Eigen::Vector3d point = sc.point + (near - sc.point).dot(sc.direction) * sc.direction;  // the axis point nearest `near`
+  const Eigen::Vector3d at_near = s.v() + s.omega().cross(near);                                // the velocity of `near`
   if (scale > 0 && s.omega().norm() * scale < 0.01 * at_near.norm()) {
-    const Eigen::Vector3d point = sc.point + (near - sc.point).dot(sc.direction) * sc.direction;
     char buf[96];
     std::snprintf(buf, sizeof buf, " (nearly: a screw about an axis %.*g part sizes away)", 2, (point - near).norm() / scale);
     return "translation along " + format_vector(at_near.normalized(), precision) + buf;
   }
-  const Eigen::Vector3d point = sc.point + (near - sc.point).dot(sc.direction) * sc.direction;
   const std::string axis = "the axis through " + format_vector(point, precision) + " along " + format_vector(sc.direction, precision);
   if (std::string(motion_kind(s)) == "rotation") return "rotation about " + axis;
   char buf[64];
