@@ -83,3 +83,9 @@ endif()
 add_executable(reuleaux_bench_store bench/bench_store.cpp)
 target_link_libraries(reuleaux_bench_store PRIVATE reuleaux_store reuleaux_report reuleaux_pipeline reuleaux_assembly reuleaux_visibility nlohmann_json::nlohmann_json)
 target_compile_definitions(reuleaux_bench_store PRIVATE REULEAUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The symmetry group on BOP's LM-O models and the bundled third-party parts, beside BOP's labels
+# and a brute-force search (issue #33).
+add_executable(reuleaux_evaluate_groups evaluate/evaluate_groups.cpp)
+target_link_libraries(reuleaux_evaluate_groups PRIVATE reuleaux_pipeline reuleaux_spatial_cgal nlohmann_json::nlohmann_json reuleaux_warnings)
+target_compile_definitions(reuleaux_evaluate_groups PRIVATE REULEAUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -14,6 +14,7 @@ add_executable(reuleaux_tests
   geometry/test_cloud_statistics.cpp
   symmetry/test_moment_matrix.cpp
   symmetry/test_symmetry.cpp
+  symmetry/test_group.cpp
   segmentation/test_patches.cpp
   kinematics/test_kinematics.cpp
   kinematics/test_allocation.cpp

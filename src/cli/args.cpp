@@ -78,4 +78,16 @@ void add_patch_options(CLI::App* app, pipeline::PipelineOptions& o) {
       ->check(CLI::Range(0.0, 0.5));
 }
 
+void add_group_options(CLI::App* app, pipeline::PipelineOptions& o, bool optional) {
+  if (optional)
+    app->add_flag_callback(
+        "--no-group", [&o] { o.group = false; },
+        "Skip the search for the symmetry group up to details (continuous and discrete symmetries, each with its deviation)");
+  app->add_option("--max-deviation", o.group_options.max_deviation,
+                  "A symmetry holds up to details when 99 % of the surface moves back onto the surface within this fraction of the "
+                  "part's diameter (largest distance between two vertices or points)")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-6, 0.5));
+}
+
 }  // namespace reuleaux::cli

@@ -7,6 +7,7 @@
 #include "kinematics_commands.hpp"
 #include "progress.hpp"
 #include "store_commands.hpp"
+#include "symmetries_command.hpp"
 #include "visibility_command.hpp"
 
 #include <reuleaux/spatial/threads.hpp>
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
       "  reuleaux ik tests/data/ur5.urdf --pose 0.4,0.1,0.3,0,1,0,0 --json\n"
       "  reuleaux joints bushing.stl pin.stl --chain hinge.json\n"
       "  reuleaux visibility box.stl --view 0,0,5 --plan 3\n"
+      "  reuleaux symmetries bracket.stl && reuleaux bop models/ --out models_info.json\n"
       "  reuleaux batch scans/ --db results.sqlite && reuleaux query results.sqlite --where \"class = 'helical'\"\n\n"
       "Lengths are in the file's own units; angles in radians unless named in degrees.");
 
@@ -54,6 +56,8 @@ int main(int argc, char** argv) {
   analyze->add_option("--threads", analyze_threads, "Threads for the parallel stages (normals, neighbour queries, the check; default: one per core)")
       ->check(CLI::NonNegativeNumber);
   cli::add_pipeline_options(analyze, analyze_options);
+  analyze_options.group = true;
+  cli::add_group_options(analyze, analyze_options, true);
   std::string patch_labels;
   analyze->add_option("--patch-labels", patch_labels,
                       "With --patches (implied): write the patch id of every face (one per line, in the order of the mesh's faces "
@@ -136,6 +140,10 @@ int main(int argc, char** argv) {
   cli::add_visibility(app, visibility_opt);
   cli::StoreCommandOptions query_opt, export_opt, merge_opt;
   cli::add_store_commands(app, query_opt, export_opt, merge_opt);
+  cli::SymmetriesCommandOptions symmetries_opt;
+  cli::add_symmetries(app, symmetries_opt);
+  cli::BopCommandOptions bop_opt;
+  cli::add_bop(app, bop_opt);
 
   try {
     app.parse(argc, argv);
@@ -152,6 +160,8 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("query")) return cli::run_query(query_opt);
   if (app.got_subcommand("export")) return cli::run_export(export_opt);
   if (app.got_subcommand("merge")) return cli::run_merge(merge_opt);
+  if (app.got_subcommand("symmetries")) return cli::run_symmetries(symmetries_opt);
+  if (app.got_subcommand("bop")) return cli::run_bop(bop_opt);
   if (analyze->parsed()) {
     spatial::set_threads(analyze_threads);
     int status = 0;

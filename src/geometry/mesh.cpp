@@ -575,4 +575,33 @@ double surface_area(const TriangleMesh& mesh) {
   return a;
 }
 
+SurfaceSamples spread_samples(const TriangleMesh& mesh, std::size_t count, std::vector<Eigen::Index>* face_of_sample) {
+  SurfaceSamples s;
+  const double total = surface_area(mesh);
+  if (face_of_sample) face_of_sample->clear();
+  if (!(total > 0) || count == 0) return s;
+  const double step = total / double(count);
+  std::vector<Eigen::Vector3d> points, normals;
+  std::vector<Eigen::Index> faces;
+  // The plastic-number lattice (Roberts' R2 sequence), folded into the triangle.
+  const double g = 1.32471795724474602596, a1 = 1 / g, a2 = 1 / (g * g);
+  double acc = 0, next = step / 2;
+  for (Eigen::Index f = 0; f < mesh.faces.cols(); ++f) {
+    const Eigen::Vector3d cross = face_cross(mesh, f);
+    acc += 0.5 * cross.norm();
+    const Eigen::Vector3d n = cross.normalized(), p0 = mesh.vertices.col(mesh.faces(0, f)), p1 = mesh.vertices.col(mesh.faces(1, f)),
+                          p2 = mesh.vertices.col(mesh.faces(2, f));
+    for (int j = 0; acc > next; ++j, next += step) {
+      double u = std::fmod(0.5 + a1 * (j + 1), 1.0), v = std::fmod(0.5 + a2 * (j + 1), 1.0);
+      if (u + v > 1) u = 1 - u, v = 1 - v;
+      points.push_back(p0 + u * (p1 - p0) + v * (p2 - p0)), normals.push_back(n), faces.push_back(f);
+    }
+  }
+  const auto m = Eigen::Index(points.size());
+  s.points.resize(3, m), s.normals.resize(3, m), s.areas.setConstant(m, total / double(m));
+  for (Eigen::Index i = 0; i < m; ++i) s.points.col(i) = points[std::size_t(i)], s.normals.col(i) = normals[std::size_t(i)];
+  if (face_of_sample) *face_of_sample = std::move(faces);
+  return s;
+}
+
 }  // namespace reuleaux

@@ -34,6 +34,10 @@ void analyse(Result& r, const util::Progress& progress) {
     po.classify = options.analysis.classify;
     r.segmentation = segment_part(*r.part, po, options.load.crease_angle_deg, &r.timing.patches);
   }
+  if (options.group) {
+    util::report(progress, "searching the symmetry group");
+    r.group = symmetry_group(*r.part, *r.analysis, options.group_options, r.segmentation ? &*r.segmentation : nullptr, &r.timing.group);
+  }
 }
 
 }  // namespace

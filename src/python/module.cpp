@@ -107,9 +107,11 @@ std::string without_gil(Work&& work) {
   return out;
 }
 
-/// The CLI's options from keyword arguments with the CLI's names (--crease-angle → crease_angle).
-pipeline::PipelineOptions options_from(const py::dict& kw) {
+/// The CLI's options from keyword arguments with the CLI's names (--crease-angle → crease_angle);
+/// `group`: the symmetry group is searched unless no_group (as `reuleaux analyze` does).
+pipeline::PipelineOptions options_from(const py::dict& kw, bool group = false) {
   pipeline::PipelineOptions o;
+  o.group = group;
   for (const auto& item : kw) {
     const std::string key = py::str(item.first);
     const py::handle v = item.second;
@@ -123,6 +125,10 @@ pipeline::PipelineOptions options_from(const py::dict& kw) {
       o.analysis.check.enabled = !v.cast<bool>();
     else if (key == "patches")
       o.patches = v.cast<bool>();
+    else if (key == "no_group")
+      o.group = !v.cast<bool>();
+    else if (key == "max_deviation")
+      o.group_options.max_deviation = v.cast<double>();
     else if (key == "min_patch_area")
       o.patch.min_area_fraction = v.cast<double>();
     else if (key == "max_elements")
@@ -138,7 +144,7 @@ pipeline::PipelineOptions options_from(const py::dict& kw) {
     } else {
       throw py::type_error("unexpected option '" + key +
                            "' (options: tolerance, normals, crease_angle, neighbours, no_check, patches, "
-                           "min_patch_area, max_elements, max_bytes)");
+                           "min_patch_area, no_group, max_deviation, max_elements, max_bytes)");
     }
   }
   if (!(o.analysis.classify.tolerance > 0 && o.analysis.classify.tolerance <= 1)) throw py::value_error("tolerance: expected a value in (0, 1] rad");
@@ -213,14 +219,14 @@ PYBIND11_MODULE(_reuleaux, m) {
   m.def(
       "analyze_file",
       [](const std::string& path, const py::dict& kw) {
-        const pipeline::PipelineOptions o = options_from(kw);
+        const pipeline::PipelineOptions o = options_from(kw, true);
         return analysed([&] { return pipeline::run_pipeline(path, o); });
       },
       py::arg("path"), py::arg("options"));
   m.def(
       "analyze_points",
       [](const Rows3& points, const py::object& normals, const py::dict& kw) {
-        const pipeline::PipelineOptions o = options_from(kw);
+        const pipeline::PipelineOptions o = options_from(kw, true);
         Eigen::Matrix3Xd p = columns(points, "points"), n;
         if (!normals.is_none()) {
           n = columns(normals.cast<Rows3>(), "normals");
@@ -233,7 +239,7 @@ PYBIND11_MODULE(_reuleaux, m) {
   m.def(
       "analyze_mesh",
       [](const Rows3& vertices, const py::array_t<long long, py::array::c_style | py::array::forcecast>& faces, const py::dict& kw) {
-        const pipeline::PipelineOptions o = options_from(kw);
+        const pipeline::PipelineOptions o = options_from(kw, true);
         TriangleMesh mesh = mesh_from(vertices, faces);
         return analysed([&] { return pipeline::run_pipeline(pipeline::mesh_part(std::move(mesh), o.load, "mesh"), o); });
       },

@@ -2,6 +2,7 @@
 #include <reuleaux/lie/describe.hpp>
 
 #include <reuleaux/report/format.hpp>
+#include <reuleaux/report/group_report.hpp>
 
 #include <reuleaux/lie/screw.hpp>
 
@@ -17,11 +18,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string fmt(const char* f, double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, x);
-  return buf;
-}
 const char* pair_in_words(LowerPair p) {
   switch (p) {
     case LowerPair::none: return "no continuous symmetry";
@@ -36,15 +32,7 @@ const char* pair_in_words(LowerPair p) {
   return "?";
 }
 
-std::string unit_name(const pipeline::Part& p) {
-  if (!p.unit_in_metres) return "file units";
-  const double u = *p.unit_in_metres;
-  if (std::abs(u - 1e-3) < 1e-12) return "mm";
-  if (std::abs(u - 1e-2) < 1e-12) return "cm";
-  if (std::abs(u - 1) < 1e-12) return "m";
-  if (std::abs(u - 0.0254) < 1e-12) return "in";
-  return fmt("units of %g m", u);
-}
+std::string unit_name(const pipeline::Part& p) { return report::unit_name(p.unit_in_metres); }
 
 json patch_json(const Patch& p) {
   json j = {{"id", p.id},
@@ -177,6 +165,10 @@ json to_json(const pipeline::Result& r) {
     j["features"] = features;
     j["timing_ms"]["patches"] = r.timing.patches;
   }
+  if (r.group) {
+    j["group"] = group_json(*r.group, options.group_options.max_deviation);
+    j["timing_ms"]["group"] = r.timing.group;
+  }
   return j;
 }
 
@@ -302,9 +294,11 @@ std::string to_text(const pipeline::Result& r) {
     }
     if (shown < g.patches.size()) o << "  …          " << g.patches.size() - shown << " smaller patches in the JSON output\n";
   }
+  if (r.group) o << group_text(*r.group, u);
   o << "  time:      load " << fmt("%.1f", r.timing.load) << " ms, normals " << fmt("%.1f", r.timing.normals) << " ms, analysis "
     << fmt("%.1f", r.timing.analysis) << " ms";
   if (r.segmentation) o << ", patches " << fmt("%.1f", r.timing.patches) << " ms";
+  if (r.group) o << ", group " << fmt("%.1f", r.timing.group) << " ms";
   o << "\n";
   return o.str();
 }

@@ -49,4 +49,29 @@ SurfaceDistance sample_distance(const SurfaceSamples& samples) {
   };
 }
 
+SurfaceNearest sample_nearest(const SurfaceSamples& samples) {
+  struct Index {
+    PointTree tree;
+    Eigen::Matrix3Xd normals;
+    Eigen::VectorXd reach;  // radius of each sample's share of the surface, sqrt(a / π)
+  };
+  auto index = std::make_shared<Index>(Index{PointTree(samples.points), samples.normals, (samples.areas / M_PI).cwiseSqrt()});
+  return [index](const Eigen::Matrix3Xd& q) {
+    NearestOnSurface out;
+    out.points.setConstant(3, q.cols(), std::numeric_limits<double>::quiet_NaN());
+    out.normals = out.points;
+#pragma omp parallel for schedule(static) if (q.cols() > 4096)
+    for (Eigen::Index i = 0; i < q.cols(); ++i) {
+      const Eigen::Index j = index->tree.nearest(q.col(i));
+      if (j < 0) continue;
+      // The foot on the sample's tangent plane while within twice its share, else the sample itself.
+      const Eigen::Vector3d p = index->tree.points().col(j), n = index->normals.col(j), r = q.col(i) - p;
+      const Eigen::Vector3d foot = q.col(i) - n.dot(r) * n;
+      out.points.col(i) = (foot - p).norm() <= 2 * index->reach(j) ? foot : p;
+      out.normals.col(i) = n;
+    }
+    return out;
+  };
+}
+
 }  // namespace reuleaux::spatial

@@ -425,3 +425,64 @@ TEST_CASE("ik: the README's pose through ipopt within the default budget, seed w
   CHECK(late.status == 1);
   CHECK_THAT(late.out, Catch::Contains("time budget of 0.01 ms ran out"));
 }
+
+TEST_CASE("symmetries and bop: the group of a hexagonal prism, and models_info.json as bop_toolkit reads it", "[cli][group]") {
+  using namespace reuleaux;
+  const fs::path d = reuleaux::test::temp_dir("cli_bop");
+  io::write_stl_binary((d / "obj_000001.stl").string(), shapes::extruded(shapes::regular_polygon(6, 10), 8));  // D6
+  io::write_ply_mesh((d / "obj_000002.ply").string(), shapes::box(10, 20, 30), true);                          // D2
+  io::write_stl_binary((d / "obj_000003.stl").string(), shapes::make("capped_cylinder").mesh);                 // D∞
+  { std::ofstream((d / "obj_000010.ply").string()) << "ply\nformat ascii 1.0\nelement vertex 3\n"; }           // truncated
+  { std::ofstream((d / "notes.txt").string()) << "not a model\n"; }
+
+  const auto one = json_lines(run("symmetries --json --max-deviation 0.002 " + (d / "obj_000001.stl").string()).out);
+  REQUIRE(one.size() == 1);
+  CHECK(one[0]["schema"] == "reuleaux/symmetries-1");
+  const json& g = one[0]["group"];
+  CHECK(g["name"] == "D6");
+  CHECK(g["elements"].size() == 11);
+  for (const json& e : g["elements"]) {
+    REQUIRE(e["transform"].size() == 16);
+    CHECK(e["deviation"]["p99"].get<double>() <= g["bound"].get<double>());
+  }
+  const Run text = run("symmetries --max-deviation 0.002 " + (d / "obj_000001.stl").string());
+  CHECK(text.status == 0);
+  CHECK(text.out.find("group:     D6 (12 rotations)") != std::string::npos);
+  CHECK(text.out.find("mirror planes") != std::string::npos);
+
+  // analyze --json carries the same group (additive: the analysis fields stay as they were).
+  const auto analysed = json_lines(run("analyze --json --max-deviation 0.002 " + (d / "obj_000001.stl").string()).out);
+  CHECK(analysed[0]["group"]["name"] == "D6");
+  CHECK(analysed[0]["symmetry"]["class"] == "none");
+  CHECK(json_lines(run("analyze --json --no-group " + (d / "obj_000001.stl").string()).out)[0].contains("group") == false);
+
+  const Run bop = run("bop --quiet " + d.string() + " --out " + (d / "models_info.json").string() + " --max-deviation 0.002");
+  CHECK(bop.status == 1);  // one model could not be read; the others are kept
+  std::ifstream in(d / "models_info.json");
+  const json info = json::parse(in);
+  REQUIRE(info.size() == 4);
+  for (const std::string id : {"1", "2", "3"}) {
+    INFO("object " << id);
+    REQUIRE(info.contains(id));  // bop_toolkit keys the objects by their ids as strings
+    for (const char* field : {"diameter", "min_x", "min_y", "min_z", "size_x", "size_y", "size_z"}) CHECK(info[id][field].is_number());
+  }
+  CHECK(info["1"]["diameter"].get<double>() == Approx(std::sqrt(400.0 + 64.0)).epsilon(1e-6));  // corner to opposite corner
+  CHECK(info["2"]["size_z"].get<double>() == Approx(30));
+  CHECK(info["1"]["symmetries_discrete"].size() == 11);
+  CHECK(info["2"]["symmetries_discrete"].size() == 3);
+  CHECK(!info["1"].contains("symmetries_continuous"));
+  for (const json& m : info["2"]["symmetries_discrete"]) {
+    REQUIRE(m.size() == 16);
+    Eigen::Matrix4d T;
+    for (int i = 0; i < 16; ++i) T(i / 4, i % 4) = m[std::size_t(i)].get<double>();
+    const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
+    CHECK((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-6);
+    CHECK(R.determinant() == Approx(1));
+    CHECK(T.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1)));
+  }
+  // The capped cylinder: its axis as a continuous symmetry, and only the flip it does not generate.
+  REQUIRE(info["3"].contains("symmetries_continuous"));
+  CHECK(std::abs(info["3"]["symmetries_continuous"][0]["axis"][2].get<double>()) > 0.999);
+  CHECK(info["3"]["symmetries_discrete"].size() == 1);
+  CHECK(info["10"].contains("error"));
+}

@@ -74,6 +74,13 @@ void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg = 40.0);
 /// Sets corner normals to the face normals (exact for polyhedral parts).
 void compute_face_normals(TriangleMesh& mesh);
 
+/// About `count` points spread over the faces by area (systematic sampling on the cumulative area,
+/// and a low-discrepancy lattice inside each face), each with its face's normal by winding and an
+/// equal share of the area: a dense, deterministic sampling of the faces themselves (where the
+/// quadrature samples of moment_matrix stay at six per face, however large). `face_of_sample`,
+/// when given, receives each sample's face.
+SurfaceSamples spread_samples(const TriangleMesh& mesh, std::size_t count, std::vector<Eigen::Index>* face_of_sample = nullptr);
+
 /// True when every edge is shared by exactly two faces (a closed surface).
 bool is_closed(const TriangleMesh& mesh);
 

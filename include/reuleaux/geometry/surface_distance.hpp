@@ -15,3 +15,16 @@ namespace reuleaux {
 using SurfaceDistance = std::function<Eigen::VectorXd(const Eigen::Matrix3Xd& queries)>;
 
 }  // namespace reuleaux
+
+namespace reuleaux {
+
+/// A point of the surface near each query (the nearest sample of a sampled surface) and the
+/// surface's unit normal there (columns in query order; NaN in both for a query with no answer).
+/// What point-to-plane registration consumes: the symmetry-group search screens and refines its
+/// candidate transforms with it, and measures the survivors with a SurfaceDistance.
+struct NearestOnSurface {
+  Eigen::Matrix3Xd points, normals;
+};
+using SurfaceNearest = std::function<NearestOnSurface(const Eigen::Matrix3Xd& queries)>;
+
+}  // namespace reuleaux

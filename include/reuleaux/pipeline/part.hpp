@@ -7,6 +7,7 @@
 #include <reuleaux/segmentation.hpp>
 #include <reuleaux/spatial/cloud_normals.hpp>
 #include <reuleaux/symmetry/decision.hpp>
+#include <reuleaux/symmetry/group.hpp>
 
 #include <optional>
 #include <string>
@@ -90,5 +91,12 @@ SurfaceGraph surface_graph(const Part& part, double crease_angle_deg, double nei
 /// Segments a loaded part into patches and features (symmetry/patches.hpp); `segment_ms`
 /// receives the time taken.
 Segmentation segment_part(const Part& part, const PatchOptions& options, double crease_angle_deg, double* segment_ms = nullptr);
+
+/// The part's symmetry group up to details (symmetry/group.hpp), measured with CGAL's distance to
+/// the mesh (and refined onto its nearest faces), or the k-d tree of a cloud's samples. With a
+/// `segmentation`, the patches' axes join the candidates and breaking regions name their patch.
+/// `group_ms` receives the time taken.
+SymmetryGroup symmetry_group(const Part& part, const Analysis& analysis, const GroupOptions& options = {}, const Segmentation* segmentation = nullptr,
+                             double* group_ms = nullptr);
 
 }  // namespace reuleaux::pipeline

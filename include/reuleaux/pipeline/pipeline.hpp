@@ -20,10 +20,14 @@ struct PipelineOptions {
   /// patches are those of `analysis` (one --tolerance for both), their crease angle `load`'s.
   bool patches = false;
   PatchOptions patch;
+  /// Search the symmetry group up to details too (symmetry/group.hpp; on by default for
+  /// `analyze` and `symmetries`, --no-group turns it off; --max-deviation sets its bound).
+  bool group = false;
+  GroupOptions group_options;
 };
 
 struct Timing {
-  double load = 0, normals = 0, analysis = 0, patches = 0;  ///< milliseconds
+  double load = 0, normals = 0, analysis = 0, patches = 0, group = 0;  ///< milliseconds
 };
 
 /// One file's result: the part and its analysis, or the error that stopped it.
@@ -33,6 +37,7 @@ struct Result {
   std::optional<Part> part;
   std::optional<Analysis> analysis;
   std::optional<Segmentation> segmentation;  ///< with PipelineOptions::patches
+  std::optional<SymmetryGroup> group;        ///< with PipelineOptions::group
   std::string error;                         ///< "<file>: <reason>", one line; empty when ok
   Timing timing;
   bool ok() const { return error.empty(); }

@@ -8,9 +8,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
+#include <string>
+
 namespace reuleaux::report {
 
 nlohmann::json vec(const Eigen::Vector3d& v);
+/// One number through a printf format ("%.4g").
+std::string fmt(const char* format, double x);
+/// "mm", "cm", "m", "in", "units of … m", or "file units" when the file does not say.
+std::string unit_name(const std::optional<double>& unit_in_metres);
 nlohmann::json vec6(const Twist<double>& s);  ///< (ω, v)
 
 /// The parameters of a lower pair under the names of schema reuleaux/analysis-1, which

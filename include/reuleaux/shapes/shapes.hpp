@@ -52,6 +52,29 @@ Shape make(const std::string& name, const Resolution& res = {});
 Shape tetrahedron();
 Shape hex_bolt(int segments = 48);
 
+/// Closed solids with a known finite symmetry group, the truth of the symmetry-group tests:
+/// centred at the origin, main axis z, flat faces (face normals), not welded across pieces.
+/// The profile (counter-clockwise, star-shaped about the origin) swept from z = −h/2 to h/2 in
+/// `layers` bands, turned by `twist` (rad) from bottom to top, capped by fans: a regular n-gon
+/// gives D_n (proper rotations) and, untwisted, the mirrors of D_nh; twisted, D_n and no mirror.
+TriangleMesh extruded(const std::vector<Eigen::Vector2d>& profile, double height, int layers = 1, double twist = 0);
+/// The regular n-gon of circumradius r, one corner on +x.
+std::vector<Eigen::Vector2d> regular_polygon(int n, double r);
+/// A regular n-gonal antiprism (top turned by π/n against the bottom): D_n proper, D_nd in all.
+TriangleMesh antiprism(int n, double radius, double height);
+/// A box of the given edge lengths (D2; a cube: O).
+TriangleMesh box(double x, double y, double z);
+/// The regular icosahedron with corners (0, ±1, ±φ) and their cyclic shifts, scaled to `radius` (I).
+TriangleMesh icosahedron(double radius = 1);
+/// A spur gear: `teeth` trapezoidal teeth between radii `inner` and `outer` (D_teeth).
+TriangleMesh gear(int teeth, double outer, double inner, double height);
+/// A wheel rim: a ring (radii 1 and 0.9, width 0.3), a hub and `spokes` bars joining them (D_spokes).
+TriangleMesh spoked_rim(int spokes);
+/// Several meshes as one (faces re-indexed; nothing welded).
+TriangleMesh merged(const std::vector<TriangleMesh>& parts);
+/// x ↦ R x + t applied to a mesh (normals turned alike).
+TriangleMesh moved(const TriangleMesh& m, const Eigen::Matrix3d& R, const Eigen::Vector3d& t);
+
 /// Moves a shape (mesh and truth) by g after scaling it by `scale` about the origin.
 Shape place(const Shape& s, const SE3<double>& g, double scale);
 

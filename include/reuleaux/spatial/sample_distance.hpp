@@ -12,5 +12,9 @@ namespace reuleaux::spatial {
 /// outside the support, for a query beyond that share and more along the tangent plane than off it.
 /// The tree is built at the first query.
 SurfaceDistance sample_distance(const SurfaceSamples& samples);
+/// For each query, its foot on the nearest sample's tangent plane (the sample itself when the foot
+/// lies beyond twice the sample's share of the surface) and the sample's normal; a k-d tree over the
+/// samples, built here.
+SurfaceNearest sample_nearest(const SurfaceSamples& samples);
 
 }  // namespace reuleaux::spatial
