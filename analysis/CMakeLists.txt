@@ -87,5 +87,5 @@ target_compile_definitions(reuleaux_bench_store PRIVATE REULEAUX_SOURCE_DIR="${P
 # The symmetry group on BOP's LM-O models and the bundled third-party parts, beside BOP's labels
 # and a brute-force search (issue #33).
 add_executable(reuleaux_evaluate_groups evaluate/evaluate_groups.cpp)
-target_link_libraries(reuleaux_evaluate_groups PRIVATE reuleaux_pipeline reuleaux_spatial_cgal nlohmann_json::nlohmann_json reuleaux_warnings)
+target_link_libraries(reuleaux_evaluate_groups PRIVATE reuleaux_pipeline reuleaux_spatial_cgal reuleaux_shapes nlohmann_json::nlohmann_json reuleaux_warnings)
 target_compile_definitions(reuleaux_evaluate_groups PRIVATE REULEAUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -9,6 +9,8 @@
 #include <reuleaux/pipeline/pipeline.hpp>
 #include <reuleaux/spatial/mesh_distance.hpp>
 #include <reuleaux/spatial/point_tree.hpp>
+#include <reuleaux/io/write.hpp>
+#include <reuleaux/shapes/shapes.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -142,6 +144,10 @@ int main(int argc, char** argv) {
   std::cout << "| model | faces | group | elements + improper | worst p99 | group ms | BOP (diameter; labels by our deviation) | nearest found "
                "element to BOP's label | brute force (passing rotations by order) |\n"
                "|---|---|---|---|---|---|---|---|---|\n";
+  // A part of 10⁵ faces with a known group (D24): the time goal.
+  const std::string big = (std::filesystem::temp_directory_path() / "reuleaux_gear_100k.stl").string();
+  io::write_stl_binary(big, shapes::extruded(shapes::gear_profile(24, 1, 0.85), 0.3, 520));  // 96 corners × 2 × 520 bands
+  args.push_back(big);
   for (const std::string& a : args) {
     if (std::filesystem::is_directory(a) && std::filesystem::exists(a + "/models_info.json")) {
       std::ifstream in(a + "/models_info.json");

@@ -100,7 +100,7 @@ TriangleMesh icosahedron(double radius) {
   return b.mesh();
 }
 
-TriangleMesh gear(int teeth, double outer, double inner, double height) {
+std::vector<Eigen::Vector2d> gear_profile(int teeth, double outer, double inner) {
   std::vector<Eigen::Vector2d> p;
   const double pitch = 2 * M_PI / teeth;
   for (int k = 0; k < teeth; ++k) {  // per tooth: root, flank up, tip, flank down (a quarter pitch each)
@@ -108,8 +108,10 @@ TriangleMesh gear(int teeth, double outer, double inner, double height) {
     for (const auto& [r, da] : {std::pair{inner, -0.375}, {outer, -0.125}, {outer, 0.125}, {inner, 0.375}})
       p.emplace_back(r * std::cos(a + da * pitch), r * std::sin(a + da * pitch));
   }
-  return extruded(p, height);
+  return p;
 }
+
+TriangleMesh gear(int teeth, double outer, double inner, double height) { return extruded(gear_profile(teeth, outer, inner), height); }
 
 TriangleMesh merged(const std::vector<TriangleMesh>& parts) {
   TriangleMesh m;

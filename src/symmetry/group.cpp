@@ -301,7 +301,7 @@ class Search {
   /// Whether a refined g is worth measuring in full: first the 90th percentile of the search
   /// samples' distances to the nearest samples' tangent planes within 3 bounds (cheap, also far off
   /// the surface, where the exact distance is slow), then the 95th percentile of the exact
-  /// distances of 256 measure points within 1.5 bounds (the tangent planes are no measure at this
+  /// distances of 128 measure points within 1.5 bounds (the tangent planes are no measure at this
   /// precision: beside a crease the nearest sample may lie across it).
   bool promising(const Map& g) const {
     {
@@ -313,7 +313,7 @@ class Search {
       if (double(v.size()) < 0.5 * double(y.cols()) || quantile(v, 0.9) > 3 * bound_ * diameter_) return false;
     }
     const Measure& m = element_measure_;
-    const Eigen::Index n = std::min<Eigen::Index>(m.area_count, 256);
+    const Eigen::Index n = std::min<Eigen::Index>(m.area_count, 128);
     if (n == 0) return false;
     Eigen::Matrix3Xd probe(3, n);  // spread over the surface: every (count / n)-th
     for (Eigen::Index k = 0; k < n; ++k) probe.col(k) = m.points.col(k * m.area_count / n);
@@ -757,9 +757,18 @@ SymmetryGroup find_symmetry_group(const SurfaceSamples& samples, const Eigen::Ma
   if (rotation_continuous) {
     perpendicular_scan(cont.direction, cont.point, 1);
   } else if (cont.pair != LowerPair::spherical) {
-    for (const Candidate& c : candidates)
+    // Per axis, every order screened first; the eight that screen best (the exact ones score
+    // nearly 0, ties to the higher order) refined and measured, until one holds.
+    for (const Candidate& c : candidates) {
+      std::vector<std::pair<double, int>> passing;
       for (int order = c.max_order; order >= 2; --order)
-        if (try_rotation(c.direction, c.point, order)) break;
+        if (double score = 0; search.screen(element_map(ElementKind::rotation, c.direction, c.point, 2 * M_PI / order), &score))
+          passing.emplace_back(score, order);
+      std::stable_sort(passing.begin(), passing.end(),
+                       [&](const auto& a, const auto& b) { return a.first < b.first - 1e-3 * group.bound * group.diameter; });
+      for (std::size_t k = 0; k < passing.size() && k < 8; ++k)
+        if (try_rotation(c.direction, c.point, passing[k].second)) break;
+    }
     const auto main = std::max_element(found.begin(), found.end(), [](const Found& a, const Found& b) { return a.order < b.order; });
     if (main != found.end()) {
       const SymmetryElement e = describe_isometry(main->map, c0);
@@ -830,10 +839,19 @@ SymmetryGroup find_symmetry_group(const SurfaceSamples& samples, const Eigen::Ma
     std::vector<std::pair<ElementKind, std::pair<Vec3, double>>> tries;  // kind, (direction, angle)
     const auto [e1, e2] = perpendicular_basis(main_axis);
     tries.push_back({ElementKind::mirror, {main_axis, 0}});
-    for (int k = 0; k < 16; ++k) {  // planes through the main axis
+    // Planes through the main axis; across a continuous rotation they are all one up to details,
+    // and only the one that screens best is refined.
+    std::pair<double, Vec3> best_through = {std::numeric_limits<double>::infinity(), e1};
+    for (int k = 0; k < 16; ++k) {
       const double phi = M_PI / main_order * k / 16;
-      tries.push_back({ElementKind::mirror, {std::cos(phi) * e1 + std::sin(phi) * e2, 0}});
+      const Vec3 n = std::cos(phi) * e1 + std::sin(phi) * e2;
+      if (!rotation_continuous) {
+        tries.push_back({ElementKind::mirror, {n, 0}});
+      } else if (double score = 0; search.screen(element_map(ElementKind::mirror, n, group.center, 0), &score) && score < best_through.first) {
+        best_through = {score, n};
+      }
     }
+    if (rotation_continuous) tries.push_back({ElementKind::mirror, {best_through.second, 0}});
     if (!rotation_continuous) {
       for (const auto& [a, degenerate] : dirs.principal) tries.push_back({ElementKind::mirror, {a, 0}});
       for (const auto& g : group.generators) tries.push_back({ElementKind::mirror, {g.direction, 0}});

@@ -66,8 +66,10 @@ TriangleMesh antiprism(int n, double radius, double height);
 TriangleMesh box(double x, double y, double z);
 /// The regular icosahedron with corners (0, ±1, ±φ) and their cyclic shifts, scaled to `radius` (I).
 TriangleMesh icosahedron(double radius = 1);
-/// A spur gear: `teeth` trapezoidal teeth between radii `inner` and `outer` (D_teeth).
+/// A spur gear: `teeth` trapezoidal teeth between radii `inner` and `outer` (D_teeth); its profile
+/// (four corners per tooth) for extruded().
 TriangleMesh gear(int teeth, double outer, double inner, double height);
+std::vector<Eigen::Vector2d> gear_profile(int teeth, double outer, double inner);
 /// A wheel rim: a ring (radii 1 and 0.9, width 0.3), a hub and `spokes` bars joining them (D_spokes).
 TriangleMesh spoked_rim(int spokes);
 /// Several meshes as one (faces re-indexed; nothing welded).
