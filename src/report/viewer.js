@@ -281,6 +281,18 @@
     });
   }
 
+  // ---- the symmetry group: every generator's axis (orange, teal for half-turns), played below ----
+  var Y = A.group || null;
+  if (Y) {
+    row('group', Y.name + (Y.continuous === null ? ' (' + Y.order + ')' : ''), 'group');
+    (Y.generators || []).forEach(function (g) {
+      var d = vec(g.axis.direction).normalize(), q = vec(g.axis.point), span = extent(d);
+      var mid = q.clone().add(d.clone().multiplyScalar(0.5 * (span[0] + span[1]) - q.dot(d)));
+      var half = 0.5 * Math.max(span[1] - span[0], 0.3 * size) + 0.15 * size;
+      line([mid.clone().addScaledVector(d, -half), mid.clone().addScaledVector(d, half)], g.order === 2 ? 0x2a9d8f : 0xe76f51);
+    });
+  }
+
   // ---- motions: play each invisible one (the surface seems to stand still) and the weakest ----
   // exp of t·(ω, v) as a matrix: R = Rodrigues(ω̂, |ω| t), p = (I − R)(ω̂ × v/|ω|) + ω̂ ω̂ᵀ v t
   // (Murray, Li & Sastry 1994, eq. 2.36, for the unit twist (ω̂, v/|ω|) and angle |ω| t).
@@ -319,6 +331,26 @@
     button('▶ weakest constrained (sqrt λ ' + fmt(weakest.rms_angle, 3) + ')', weakest.twist, 'weak');
     list.appendChild(el('div', { 'class': 'description' }, weakest.description));
   }
+  // Each element of the group: a rotation turns the part onto itself about its axis and back; an
+  // improper element (a mirror) flips between the part and its image.
+  function element_button(e, label) {
+    var b = el('button', { 'data-kind': 'element' }, label);
+    b.addEventListener('click', function () {
+      var again = playing && playing.button === b;
+      if (playing) playing.button.classList.remove('on');
+      part.matrix.identity();
+      playing = again ? null : { button: b, element: e, kind: 'element' };
+      if (playing) b.classList.add('on'), start = performance.now();
+      render();
+    });
+    list.appendChild(b);
+  }
+  if (Y) {
+    (Y.elements || []).concat(Y.improper || []).slice(0, 60).forEach(function (e) {
+      var what = e.kind === 'rotation' || e.kind === 'rotoreflection' ? e.kind + ' ' + fmt(e.angle_deg, 4) + '°' : e.kind;
+      element_button(e, '▶ ' + what + ' (p99 ' + fmt(100 * e.deviation.p99, 2) + ' % of the diameter)');
+    });
+  }
   if (!list.children.length) list.textContent = 'no motions in this report';
   // The amplitude: the fastest point of the box moves 0.15 of the size (a full turn for pure
   // rotations, which an invisible rotation makes look still).
@@ -346,8 +378,27 @@
     camera.updateProjectionMatrix();
   }
   function render() { renderer.render(scene, camera); }
+  // The element's map at s ∈ [0, 1]: a rotation by s × its angle about its axis; an improper one
+  // shown at s > ½.
+  function element_at(e, s) {
+    var m = new THREE.Matrix4();
+    if (e.kind === 'rotation') {
+      var d = vec(e.axis.direction).normalize(), q = vec(e.axis.point);
+      m.makeRotationAxis(d, s * e.angle_deg * Math.PI / 180);
+      var R = new THREE.Matrix3().setFromMatrix4(m);
+      m.setPosition(q.clone().sub(q.clone().applyMatrix3(R)));
+      return m;
+    }
+    if (s <= 0.5) return m;
+    var t = e.transform;
+    return m.set(t[0], t[1], t[2], t[3], t[4], t[5], t[6], t[7], t[8], t[9], t[10], t[11], t[12], t[13], t[14], t[15]);
+  }
   function frame(now) {
-    if (playing) {
+    if (playing && playing.element) {
+      var u = ((now - start) / 3000) % 1;
+      part.matrix.copy(element_at(playing.element, u < 0.5 ? 2 * u : 2 - 2 * u));
+      render();
+    } else if (playing) {
       var w = new THREE.Vector3(playing.twist[0], playing.twist[1], playing.twist[2]).length();
       var pure = w > 1e-12 && Math.abs(new THREE.Vector3(playing.twist[3], playing.twist[4], playing.twist[5]).dot(
         new THREE.Vector3(playing.twist[0], playing.twist[1], playing.twist[2]))) < 1e-9 * w * size;
@@ -366,7 +417,7 @@
   // RK4 (200 steps) from a vertex, for every motion the page can play; the largest gap, relative
   // to the size, is published for the tests (data-motion-error).
   var worst = 0;
-  list.querySelectorAll('button').forEach(function (b, k) {
+  Array.prototype.filter.call(list.querySelectorAll('button'), function (b) { return b.dataset.kind !== 'element'; }).forEach(function (b, k) {
     var twist = k < (A.invisible_motions || []).length ? A.invisible_motions[k].twist : weakest.twist;
     var t = amplitude(twist) || 1, p0 = vec([positions[0], positions[1], positions[2]]);
     var p = p0.clone(), h = t / 200;

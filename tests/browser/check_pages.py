@@ -135,6 +135,11 @@ def check_part_page(page, result, name, grasp=None):
         check(abs(float(text_of(html, "pitch")) - s["pitch"]) <= 5e-4 * abs(s["pitch"]), name + ": pitch")
     motions = len(re.findall(r'data-kind="invisible"', html))
     check(motions == len(result["invisible_motions"]), "%s: one play button per invisible motion (%d, %d)" % (name, motions, len(result["invisible_motions"])))
+    if result.get("group") and grasp is None:  # a grasp page is made without the group search
+        g = result["group"]
+        check((text_of(html, "group") or "").startswith(g["name"]), "%s: group %s against %s" % (name, text_of(html, "group"), g["name"]))
+        shown = len(re.findall(r'data-kind="element"', html))
+        check(shown == min(60, len(g["elements"]) + len(g["improper"])), "%s: one play button per group element (%d)" % (name, shown))
     motion_error = attribute(html, "status", "data-motion-error")
     check(motion_error is not None and float(motion_error) < 1e-8,
           "%s: the played motions are exp of the twists (closed form against RK4 in the page: %s of the size)" % (name, motion_error))
