@@ -21,8 +21,10 @@ void add_symmetries(CLI::App& app, SymmetriesCommandOptions& o) {
   c->add_option("--html", o.html, "Also write the part's HTML page (its axes drawn, each element played) here (one file only)");
   o.pipeline.group = true;
   add_pipeline_options(c, o.pipeline, false);
+  add_patch_options(c, o.pipeline);
   add_group_options(c, o.pipeline, false);
   c->footer(
+      "With --patches the patches' axes join the search and each breaking region names the patch that holds it.\n"
       "The group: the continuous pair (as analyze names it) and the finite group of proper rotations beside it\n"
       "(C_N, D_N, T, O, I; C∞/D∞ for bodies of revolution), mirrors and rotoreflections apart as `improper`. Each\n"
       "element is kept only when 99 % of the surface, moved by it, lands within --max-deviation of the surface\n"

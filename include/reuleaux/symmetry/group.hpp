@@ -108,10 +108,10 @@ struct GroupOptions {
   /// Orders tried on axes that may carry high-order rotations (the axis of a near-degenerate
   /// inertia, the decision's weakest motions, the hint axes).
   int max_order = 128;
-  std::size_t search_points = 800;     ///< area-spread samples moved while screening and refining
-  std::size_t measure_points = 4000;   ///< samples (and as many vertices) measured for generators and continuous motions
-  std::size_t element_points = 1000;   ///< measured for each other element
-  bool improper = true;                ///< look for mirrors, rotoreflections and the inversion too
+  std::size_t search_points = 800;    ///< area-spread samples moved while screening and refining
+  std::size_t measure_points = 4000;  ///< samples (and as many vertices) measured for generators and continuous motions
+  std::size_t element_points = 1000;  ///< measured for each other element
+  bool improper = true;               ///< look for mirrors, rotoreflections and the inversion too
   /// Position noise of the samples (input units); the larger of this and the samples' own
   /// estimate widens the bound by 4σ / diameter (the p99 distance between two noisy copies of a
   /// surface is 3.6 σ).
