@@ -641,9 +641,14 @@ SymmetryGroup find_symmetry_group(const SurfaceSamples& samples, const Eigen::Ma
       break;
     case LowerPair::helical:
       cont.direction = sym.axis_direction, cont.point = nearest_on_line(sym.axis_point, sym.axis_direction, c0), cont.pitch = sym.pitch;
-      for (double f : turns) {
-        Map g = element_map(ElementKind::rotation, cont.direction, cont.point, 2 * M_PI * f);
-        g.topRightCorner<3, 1>() += f * sym.pitch * cont.direction;
+      // Screws that move the fastest point (at most half the diameter from the axis) by up to 1 % of
+      // the diameter, as the translations below: a finite thread's or spring's ends move along
+      // the helix by that much, whatever else holds.
+      for (double f : {0.25, 0.5, 1.0}) {
+        const double speed = std::hypot(group.diameter / 2, sym.pitch / (2 * M_PI));  // per rad
+        const double angle = f * 0.01 * group.diameter / speed;
+        Map g = element_map(ElementKind::rotation, cont.direction, cont.point, angle);
+        g.topRightCorner<3, 1>() += angle / (2 * M_PI) * sym.pitch * cont.direction;
         continuous_maps.push_back(g);
       }
       break;

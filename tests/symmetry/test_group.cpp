@@ -201,6 +201,16 @@ TEST_CASE("Symmetric up to a detail: a can with a seam and a connector with a la
   CHECK(strict.continuous.pair == LowerPair::none);
 }
 
+TEST_CASE("A thread keeps its continuous screw: helical, of the thread's pitch, measured at screws that advance 1 % of the diameter", "[group]") {
+  const shapes::Shape thread = shapes::make("thread");
+  const SymmetryGroup g = group_of(pipeline::mesh_part(thread.mesh), 0.05);
+  CHECK(g.continuous.pair == LowerPair::helical);
+  CHECK(g.continuous.exact);
+  CHECK(g.continuous.pitch == Approx(thread.truth.pitch).epsilon(0.02));
+  CHECK(std::abs(g.continuous.direction.dot(thread.truth.axis_direction)) > 0.999);
+  CHECK(g.name.rfind("helical", 0) == 0);
+}
+
 TEST_CASE("Clouds and open meshes: a noisy sampled cube is O, an open box is C4", "[group]") {
   // A cube of edge 1 sampled with 0.2 % noise, normals estimated.
   const shapes::Shape cube{"cube", shapes::box(1, 1, 1), {}};
