@@ -16,8 +16,9 @@ The analysis functions return the object ``reuleaux analyze --json`` prints (sch
 ``reuleaux/analysis-1``) as a dict, and take the command line's options as keyword arguments with
 ``-`` spelt ``_``: ``tolerance`` (rad, default 0.03), ``normals`` ('auto', 'face', 'smooth',
 'given', 'estimate'), ``crease_angle`` (degrees, 40), ``neighbours`` (0: automatic),
-``no_check`` (bool), ``patches`` (bool), ``min_patch_area`` (fraction), ``max_elements``,
-``max_bytes``. Bad input raises ValueError (arrays) or RuntimeError (files, with the CLI's
+``no_check`` (bool), ``patches`` (bool), ``min_patch_area`` (fraction), ``max_deviation``
+(fraction of the diameter, 0.05: the symmetry group's bound), ``no_group`` (bool), ``max_elements``,
+``max_bytes``. The result's ``group`` is the symmetry group up to details. Bad input raises ValueError (arrays) or RuntimeError (files, with the CLI's
 message); the GIL is released while the analysis runs, so threads can analyse in parallel.
 
 Example::
