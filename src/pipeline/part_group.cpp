@@ -12,10 +12,10 @@ SymmetryGroup symmetry_group(const Part& part, const Analysis& analysis, const G
   const auto t0 = std::chrono::steady_clock::now();
   GroupHints hints;
   std::vector<Eigen::Index> face_of_sample;
-  // A mesh's faces sampled densely (at least 60 000 points, 8 per face; no noise: the measure is of
+  // A mesh's faces sampled densely (at least 60 000 points, 2 per face; no noise: the measure is of
   // the mesh itself, facets included); a cloud's own samples with their estimated noise.
   const SurfaceSamples samples =
-      part.kind == PartKind::mesh ? spread_samples(part.mesh, std::max<std::size_t>(60000, 8 * std::size_t(part.mesh.faces.cols())), &face_of_sample)
+      part.kind == PartKind::mesh ? spread_samples(part.mesh, std::max<std::size_t>(60000, 2 * std::size_t(part.mesh.faces.cols())), &face_of_sample)
                                   : part.samples;
   if (segmentation) {
     for (const Patch& p : segmentation->patches) {

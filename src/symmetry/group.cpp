@@ -429,6 +429,18 @@ class Search {
     return out;
   }
   Assessment assess(const Map& g, bool full) const { return assess(std::vector<Map>{g}, full); }
+  /// Several maps (a continuous motion's finite steps): each on the element measure, then the worst
+  /// of them, when all hold, on the full measure.
+  Assessment assess_worst(const std::vector<Map>& maps) const {
+    std::size_t worst = 0;
+    double worst_p99 = -1;
+    for (std::size_t k = 0; k < maps.size(); ++k) {
+      const Deviation d = assess(maps[k], false).deviation;
+      if (!holds(d)) return Assessment{d, {}};
+      if (d.p99 > worst_p99) worst_p99 = d.p99, worst = k;
+    }
+    return assess(maps[worst], true);
+  }
   bool holds(const Deviation& d) const { return d.judged >= 0.5 && d.p99 <= bound_; }
 
  private:
@@ -671,7 +683,7 @@ SymmetryGroup find_symmetry_group(const SurfaceSamples& samples, const Eigen::Ma
     default: break;
   }
   if (!continuous_maps.empty()) {
-    const Assessment a = search.assess(continuous_maps, true);
+    const Assessment a = search.assess_worst(continuous_maps);
     if (search.holds(a.deviation)) {
       cont.pair = sym.pair, cont.exact = true, cont.deviation = a.deviation, cont.breaking = a.breaking;
     } else {
@@ -714,7 +726,7 @@ SymmetryGroup find_symmetry_group(const SurfaceSamples& samples, const Eigen::Ma
       if (!search.refine(g, ElementKind::rotation, M_PI / 2) || !search.promising(g)) continue;
       const SymmetryElement e = describe_isometry(g, c0);
       maps = rotation_maps(e.direction, e.point);
-      const Assessment a = search.assess(maps, true);
+      const Assessment a = search.assess_worst(maps);
       if (!search.holds(a.deviation)) continue;
       cont.pair = LowerPair::revolute, cont.exact = false, cont.direction = e.direction, cont.point = e.point;
       cont.deviation = a.deviation, cont.breaking = a.breaking;

@@ -66,18 +66,20 @@ def start_shard(parts, db, shard, count, env=None, jobs=1):
 
 
 def run_three_shards_one_killed(parts: Path, db: str, count_rows):
-    """Shards 0 and 2 run through; shard 1 hangs on a file in the middle of its list and is killed
-    (the batch process alone, with SIGKILL) once it has stored everything before that file."""
+    """Two shards run through; the largest (the split hashes paths, which hold the temporary folder's
+    name, so which one is largest varies) hangs on a file in the middle of its list and is killed (the
+    batch process alone, with SIGKILL) once it has stored everything before that file."""
     files = files_under(parts)
-    mine = [f for f in files if shard_of(f, 3) == 1]
+    killed = max(range(3), key=lambda s: sum(shard_of(f, 3) == s for f in files))
+    mine = [f for f in files if shard_of(f, 3) == killed]
     assert len(mine) >= 6
     victim = mine[len(mine) // 2]
-    others = [start_shard(parts, db, s, 3) for s in (0, 2)]
-    hung = start_shard(parts, db, 1, 3, env={"REULEAUX_FAULT_INJECTION": "hang:" + Path(victim).name})
+    others = [start_shard(parts, db, s, 3) for s in range(3) if s != killed]
+    hung = start_shard(parts, db, killed, 3, env={"REULEAUX_FAULT_INJECTION": "hang:" + Path(victim).name})
     deadline = time.time() + 300
     while count_rows(mine) < len(mine) // 2:
         assert hung.poll() is None, hung.stderr.read()
-        assert time.time() < deadline, "shard 1 did not reach the hanging file"
+        assert time.time() < deadline, "the killed shard did not reach the hanging file"
         time.sleep(0.1)
     time.sleep(0.5)  # it is in the hanging file now
     assert hung.poll() is None
@@ -96,7 +98,7 @@ def run_three_shards_one_killed(parts: Path, db: str, count_rows):
     for p in others:
         _, err = p.communicate(timeout=600)
         assert p.returncode == 0, err
-    resumed = start_shard(parts, db, 1, 3)
+    resumed = start_shard(parts, db, killed, 3)
     _, err = resumed.communicate(timeout=600)
     assert resumed.returncode == 0, err
     assert f"{len(mine) - len(mine) // 2} analysed now, {len(mine) // 2} already in the store" in err, err

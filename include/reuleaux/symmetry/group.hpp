@@ -76,7 +76,7 @@ struct ContinuousSymmetry {
   /// Whether the decision found it within its tolerance (false: found here, up to details, on a
   /// part the decision calls none).
   bool exact = false;
-  Deviation deviation;  ///< the worst over the finite motions checked
+  Deviation deviation;  ///< of the worst of the finite motions checked (by p99)
   std::vector<BreakingRegion> breaking;
 };
 
