@@ -432,12 +432,16 @@ class Search {
   /// Several maps (a continuous motion's finite steps): each on the element measure, then the worst
   /// of them, when all hold, on the full measure.
   Assessment assess_worst(const std::vector<Map>& maps) const {
+    // The worst: the largest p99, ties (within a millionth of the bound) to the least judged share,
+    // so that rounding never picks another step.
     std::size_t worst = 0;
-    double worst_p99 = -1;
+    Deviation w;
+    w.p99 = -1;
     for (std::size_t k = 0; k < maps.size(); ++k) {
       const Deviation d = assess(maps[k], false).deviation;
       if (!holds(d)) return Assessment{d, {}};
-      if (d.p99 > worst_p99) worst_p99 = d.p99, worst = k;
+      const bool tie = std::abs(d.p99 - w.p99) <= 1e-6 * bound_;
+      if ((!tie && d.p99 > w.p99) || (tie && d.judged < w.judged - 1e-9)) w = d, worst = k;
     }
     return assess(maps[worst], true);
   }
