@@ -119,6 +119,9 @@ int main(int argc, char** argv) {
                     "every machine (for job arrays: --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT)");
   batch->add_flag("--quiet", bopt.quiet, "No progress on standard error");
   cli::add_pipeline_options(batch, batch_options);
+  batch->add_flag("--group", batch_options.group,
+                  "Also search each part's symmetry group up to details (the `group` field, as analyze and symmetries give it)");
+  cli::add_group_options(batch, batch_options, false);
   batch->footer(
       "Each file is analysed in a worker process of its own: a file that crashes, hangs or runs out of memory is\n"
       "reported as failed (\"crashed: signal 11 (SIGSEGV)\", \"timed out after 900 s\") and the batch goes on.\n"

@@ -456,6 +456,12 @@ TEST_CASE("symmetries and bop: the group of a hexagonal prism, and models_info.j
   CHECK(analysed[0]["symmetry"]["class"] == "none");
   CHECK(json_lines(run("analyze --json --no-group " + (d / "obj_000001.stl").string()).out)[0].contains("group") == false);
 
+  // batch gives the group when asked, in the same field.
+  const auto batched = json_lines(run("batch --quiet --jobs 1 --group --max-deviation 0.002 " + (d / "obj_000001.stl").string()).out);
+  REQUIRE(batched.size() == 1);
+  CHECK(batched[0]["group"]["name"] == "D6");
+  CHECK(!json_lines(run("batch --quiet --jobs 1 " + (d / "obj_000002.ply").string()).out)[0].contains("group"));
+
   const Run bop = run("bop --quiet " + d.string() + " --out " + (d / "models_info.json").string() + " --max-deviation 0.002");
   CHECK(bop.status == 1);  // one model could not be read; the others are kept
   std::ifstream in(d / "models_info.json");
