@@ -23,7 +23,6 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <optional>
 
 namespace reuleaux {
 namespace {
@@ -74,12 +73,13 @@ int order_of_turn(double turns, int max_order) {
 /// The point on the line (p, a) nearest q.
 Vec3 nearest_on_line(const Vec3& p, const Vec3& a, const Vec3& q) { return p + (q - p).dot(a) * a; }
 
-/// The fixed line of a proper rotation g (angle > 0): its direction from the rotation, its point
-/// from (I − R) c = t − (a·t) a in least squares, moved along the axis to be nearest `near`.
+/// The axis (unit) and angle in [0, π] of a rotation matrix.
 std::pair<Vec3, double> axis_and_angle(const Mat3& R) {
   const Eigen::AngleAxisd aa(R);
   return {aa.axis(), aa.angle()};
 }
+/// A point of the fixed line of a proper rotation g (angle > 0) with axis a: (I − R) c = t − (a·t) a
+/// in least squares, moved along the axis to be nearest `near`.
 Vec3 fixed_point(const Map& g, const Vec3& a, const Vec3& near) {
   const Mat3 R = linear(g);
   const Vec3 t = offset(g);
@@ -88,6 +88,16 @@ Vec3 fixed_point(const Map& g, const Vec3& a, const Vec3& near) {
   svd.setThreshold(1e-8);
   Vec3 c = svd.solve(a.isZero() ? t : Vec3(t - t.dot(a) * a));
   return a.isZero() ? c : nearest_on_line(c, a, near);
+}
+
+/// Unit directions along a Fibonacci spiral over the sphere.
+std::vector<Vec3> sphere_directions(int n) {
+  std::vector<Vec3> out;
+  for (int k = 0; k < n; ++k) {
+    const double z = 1 - 2 * (k + 0.5) / n, r = std::sqrt(std::max(0.0, 1 - z * z)), phi = k * M_PI * (3 - std::sqrt(5.0));
+    out.emplace_back(r * std::cos(phi), r * std::sin(phi), z);
+  }
+  return out;
 }
 
 }  // namespace
@@ -135,16 +145,12 @@ SymmetryElement describe_isometry(const Map& g, const Vec3& near, int max_order)
 double point_set_diameter(const Eigen::Matrix3Xd& points) {
   const Eigen::Index n = points.cols();
   if (n < 2) return 0;
-  // Extremes along a Fibonacci spiral of directions, then every pair of them.
+  // Extremes along 400 directions (200 lines, both ends), then every pair of them.
   std::vector<Eigen::Index> extreme;
-  const int directions = 200;
-  for (int k = 0; k < directions; ++k) {
-    const double z = 1 - (k + 0.5) / directions, r = std::sqrt(std::max(0.0, 1 - z * z)), phi = k * M_PI * (3 - std::sqrt(5.0));
-    const Vec3 d(r * std::cos(phi), r * std::sin(phi), z);
-    Eigen::Index lo = 0, hi = 0;
-    const Eigen::VectorXd s = points.transpose() * d;
-    s.minCoeff(&lo), s.maxCoeff(&hi);
-    extreme.push_back(lo), extreme.push_back(hi);
+  for (const Vec3& d : sphere_directions(400)) {
+    Eigen::Index hi = 0;
+    (points.transpose() * d).maxCoeff(&hi);
+    extreme.push_back(hi);
   }
   std::sort(extreme.begin(), extreme.end());
   extreme.erase(std::unique(extreme.begin(), extreme.end()), extreme.end());
@@ -203,29 +209,9 @@ struct Measure {
   std::vector<Eigen::Index> area_index;
 };
 
-/// The indices samples.thinned(n) keeps (the same systematic sampling on the cumulative area).
-std::vector<Eigen::Index> thinned_index(const SurfaceSamples& s, std::size_t n) {
-  std::vector<Eigen::Index> keep;
-  if (s.size() <= n || n == 0) {
-    keep.resize(s.size());
-    std::iota(keep.begin(), keep.end(), 0);
-    return keep;
-  }
-  const double step = s.areas.sum() / double(n);
-  double acc = 0, next = step / 2;
-  for (Eigen::Index i = 0; i < s.points.cols() && keep.size() < n; ++i) {
-    acc += s.areas(i);
-    if (acc > next) {
-      keep.push_back(i);
-      while (acc > next) next += step;
-    }
-  }
-  return keep;
-}
-
 Measure make_measure(const SurfaceSamples& samples, const Eigen::Matrix3Xd& vertices, std::size_t n) {
   Measure m;
-  m.area_index = thinned_index(samples, n);
+  m.area_index = samples.thinned_indices(n);
   m.area_count = Eigen::Index(m.area_index.size());
   const Eigen::Index nv = std::min<Eigen::Index>(vertices.cols(), Eigen::Index(n));
   m.points.resize(3, m.area_count + nv);
@@ -364,30 +350,24 @@ class Search {
     return true;
   }
 
-  /// How far the maps move the surface (the worst of them per statistic) and the regions they move
-  /// farther than the rest: area samples beyond max(¼ max_deviation, 4 × median), linked when
-  /// within three sample spacings. `full`: the full measure (generators, continuous motions), else
-  /// the smaller element measure.
-  Assessment assess(const std::vector<Map>& maps, bool full) const {
+  /// How far g moves the surface and the regions it moves farther than the rest: area samples
+  /// beyond max(¼ max_deviation, 4 × median), linked when within three sample spacings. `full`:
+  /// the full measure (generators, continuous motions), else the smaller element measure.
+  Assessment assess(const Map& g, bool full) const {
     const Measure& m = full ? measure_ : element_measure_;
     Assessment out;
     const Eigen::Index n = m.area_count;
-    Eigen::VectorXd worst = Eigen::VectorXd::Zero(n);
-    std::vector<double> area_distances;
-    out.deviation.judged = 1;
-    for (const Map& g : maps) {
-      Eigen::VectorXd distances;
-      const Deviation d = measure_deviation(g, m.points, distance_, diameter_, &distances);
-      Deviation& w = out.deviation;
-      w.rms = std::max(w.rms, d.rms), w.p99 = std::max(w.p99, d.p99), w.max = std::max(w.max, d.max), w.judged = std::min(w.judged, d.judged);
-      for (Eigen::Index i = 0; i < n; ++i)
-        if (!std::isnan(distances(i))) worst(i) = std::max(worst(i), distances(i)), area_distances.push_back(distances(i));
-    }
+    Eigen::VectorXd distances;
+    out.deviation = measure_deviation(g, m.points, distance_, diameter_, &distances);
     if (!holds(out.deviation) || n == 0) return out;
+    const Eigen::VectorXd moved_by = distances.head(n).unaryExpr([](double d) { return std::isnan(d) ? 0.0 : d; });
+    std::vector<double> area_distances;
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (!std::isnan(distances(i))) area_distances.push_back(distances(i));
     const double cut = std::max(0.25 * o_.max_deviation * diameter_, 4 * quantile(area_distances, 0.5));
     std::vector<Eigen::Index> far;
     for (Eigen::Index i = 0; i < n; ++i)
-      if (worst(i) > cut) far.push_back(i);
+      if (moved_by(i) > cut) far.push_back(i);
     if (far.empty()) return out;
     // Keep the clustering quadratic in a bounded count; each kept sample then stands for more.
     const double weight = double(far.size()) / double(std::min<std::size_t>(far.size(), 2000)) / double(n);
@@ -414,7 +394,7 @@ class Search {
       Vec3 c = Vec3::Zero();
       std::vector<int> patches;
       for (Eigen::Index k : region) {
-        c += m.points.col(k), r.deviation = std::max(r.deviation, worst(k) / diameter_);
+        c += m.points.col(k), r.deviation = std::max(r.deviation, moved_by(k) / diameter_);
         if (!sample_patch_.empty()) patches.push_back(sample_patch_[std::size_t(m.area_index[std::size_t(k)])]);
       }
       r.center = c / double(region.size());
@@ -428,7 +408,6 @@ class Search {
     if (out.breaking.size() > 5) out.breaking.resize(5);
     return out;
   }
-  Assessment assess(const Map& g, bool full) const { return assess(std::vector<Map>{g}, full); }
   /// Several maps (a continuous motion's finite steps): each on the element measure, then the worst
   /// of them, when all hold, on the full measure.
   Assessment assess_worst(const std::vector<Map>& maps) const {
@@ -508,16 +487,6 @@ class Search {
   Vec3 centroid_ = Vec3::Zero();
   std::size_t screened_ = 0;
 };
-
-/// Unit directions along a Fibonacci spiral over the sphere.
-std::vector<Vec3> sphere_directions(int n) {
-  std::vector<Vec3> out;
-  for (int k = 0; k < n; ++k) {
-    const double z = 1 - 2 * (k + 0.5) / n, r = std::sqrt(std::max(0.0, 1 - z * z)), phi = k * M_PI * (3 - std::sqrt(5.0));
-    out.emplace_back(r * std::cos(phi), r * std::sin(phi), z);
-  }
-  return out;
-}
 
 /// Directions worth trying as axes: principal axes of the area's second moment (with whether the
 /// other two moments nearly agree, which any axis of order ≥ 3 forces), the peaks of the

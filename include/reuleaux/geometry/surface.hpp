@@ -54,8 +54,19 @@ struct SurfaceSamples {
   /// them, unchanged, when there are no more than n.
   SurfaceSamples thinned(std::size_t n) const {
     if (size() <= n || n == 0) return *this;
-    const double total = areas.sum(), step = total / double(n);
+    const std::vector<Eigen::Index> keep = thinned_indices(n);
+    SurfaceSamples out = select(keep);
+    out.areas.setConstant(areas.sum() / double(keep.size()));
+    return out;
+  }
+  /// The indices thinned(n) keeps, in order (every index when there are no more than n).
+  std::vector<Eigen::Index> thinned_indices(std::size_t n) const {
     std::vector<Eigen::Index> keep;
+    if (size() <= n || n == 0) {
+      for (Eigen::Index i = 0; i < points.cols(); ++i) keep.push_back(i);
+      return keep;
+    }
+    const double step = areas.sum() / double(n);
     keep.reserve(n);
     double acc = 0, next = step / 2;
     for (Eigen::Index i = 0; i < points.cols() && keep.size() < n; ++i) {
@@ -65,9 +76,7 @@ struct SurfaceSamples {
         while (acc > next) next += step;  // a sample larger than a step is kept once
       }
     }
-    SurfaceSamples out = select(keep);
-    out.areas.setConstant(total / double(keep.size()));
-    return out;
+    return keep;
   }
   /// Keeps the first n samples of every per-sample field (filters compact in place, then cut).
   void truncate(Eigen::Index n) {
