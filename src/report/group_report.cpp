@@ -65,27 +65,29 @@ std::string deviation_words(const Deviation& d) {
   return "deviation p99 " + percent(d.p99) + ", RMS " + percent(d.rms) + ", max " + percent(d.max) + " of the diameter";
 }
 
+/// A continuous pair with its finite motions' deviation; null for none.
+json continuous_json(const ContinuousSymmetry& c) {
+  if (c.pair == LowerPair::none) return nullptr;
+  json k = {{"class", to_string(c.pair)}, {"exact", c.exact}};
+  switch (c.pair) {
+    case LowerPair::prismatic: k["direction"] = vec(c.direction); break;
+    case LowerPair::spherical: k["center"] = vec(c.point); break;
+    case LowerPair::planar: k["normal"] = vec(c.direction), k["point"] = vec(c.point); break;
+    default: k["axis"] = {{"point", vec(c.point)}, {"direction", vec(c.direction)}};
+  }
+  if (c.pair == LowerPair::helical) k["pitch"] = c.pitch;
+  k["deviation"] = deviation_json(c.deviation);
+  k["breaking"] = breaking_json(c.breaking);
+  return k;
+}
+
 }  // namespace
 
 json group_json(const SymmetryGroup& g, double max_deviation) {
   json j = {{"name", g.name},   {"order", g.order},        {"diameter", g.diameter},    {"max_deviation", max_deviation},
             {"bound", g.bound}, {"center", vec(g.center)}, {"candidates", g.candidates}};
-  const ContinuousSymmetry& c = g.continuous;
-  if (c.pair == LowerPair::none) {
-    j["continuous"] = nullptr;
-  } else {
-    json k = {{"class", to_string(c.pair)}, {"exact", c.exact}};
-    switch (c.pair) {
-      case LowerPair::prismatic: k["direction"] = vec(c.direction); break;
-      case LowerPair::spherical: k["center"] = vec(c.point); break;
-      case LowerPair::planar: k["normal"] = vec(c.direction), k["point"] = vec(c.point); break;
-      default: k["axis"] = {{"point", vec(c.point)}, {"direction", vec(c.direction)}};
-    }
-    if (c.pair == LowerPair::helical) k["pitch"] = c.pitch;
-    k["deviation"] = deviation_json(c.deviation);
-    k["breaking"] = breaking_json(c.breaking);
-    j["continuous"] = k;
-  }
+  j["continuous"] = continuous_json(g.continuous);
+  j["continuous_rejected"] = continuous_json(g.rejected);
   json gens = json::array(), elements = json::array(), improper = json::array();
   for (const GroupGenerator& q : g.generators)
     gens.push_back({{"axis", {{"point", vec(q.point)}, {"direction", vec(q.direction)}}}, {"order", q.order}});
@@ -113,6 +115,14 @@ std::string group_text(const SymmetryGroup& g, const std::string& unit) {
     if (c.pair == LowerPair::helical) o << ", pitch " << fmt("%.5g", c.pitch) << " " << unit;
     o << (c.exact ? "" : " (up to details; the decision's tolerance rejects it)") << ": " << deviation_words(c.deviation) << "\n";
     if (const std::string b = breaking_words(c.breaking); !b.empty()) o << pad << "  " << b << "\n";
+  }
+  if (const ContinuousSymmetry& r = g.rejected; r.pair != LowerPair::none) {
+    if (r.deviation.judged < 0.5)
+      o << pad << "the decision's " << to_string(r.pair) << " cannot be confirmed at finite motions: only " << percent(r.deviation.judged)
+        << " of the moved surface lands where the surface was sampled\n";
+    else
+      o << pad << "the decision's " << to_string(r.pair) << " does not hold at finite motions (" << deviation_words(r.deviation)
+        << "): a symmetry of small motions only\n";
   }
   for (const GroupGenerator& q : g.generators) {
     // The generator's element: the rotation by 2π / order about its axis, measured on the full measure.

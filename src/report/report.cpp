@@ -174,6 +174,17 @@ json to_json(const pipeline::Result& r) {
 
 namespace {
 
+/// For a rotation about an axis far from the part (over 3 RMS radii from the centroid), what the
+/// motion is over the part: the velocity ω × (c − u) at the centroid, nearly the same everywhere
+/// on it, so the data tells it from a slide only by the path's curvature. Empty for a near axis.
+std::string far_axis_words(const Symmetry& s, const Frame& frame) {
+  const Eigen::Vector3d d = s.axis_direction.normalized(), r = frame.centroid - s.axis_point;
+  const double distance = (r - r.dot(d) * d).norm();
+  if (!(frame.scale > 0) || distance <= 3 * frame.scale) return "";
+  return "(the axis is " + fmt("%.3g", distance / frame.scale) + " RMS radii from the centroid: over the part the motion is nearly a slide along " +
+         format_vector(d.cross(r).normalized(), 4) + ")";
+}
+
 /// The analysis lines of the text report, from the symmetry to the check.
 /// `tolerance`: the one asked for (the options'), said when no decision was made.
 void put_analysis_text(std::ostream& o, const Analysis& a, const std::string& u, double tolerance, bool whole_part = true) {
@@ -186,6 +197,7 @@ void put_analysis_text(std::ostream& o, const Analysis& a, const std::string& u,
     case LowerPair::helical:
     case LowerPair::cylindrical:
       o << "  axis:      through " << format_vector(s.axis_point) << " along " << format_vector(s.axis_direction) << "\n";
+      if (const std::string far = far_axis_words(s, a.moments.frame); !far.empty()) o << "             " << far << "\n";
       if (s.pair == LowerPair::helical)
         o << "  pitch:     " << fmt("%.6g", s.pitch) << " " << u << " per turn, " << (s.pitch > 0 ? "right" : "left") << "-handed\n";
       if (s.pair == LowerPair::cylindrical) o << "  radius:    " << fmt("%.6g", s.radius) << " " << u << "\n";

@@ -610,9 +610,19 @@ SymmetryGroup find_symmetry_group(const SurfaceSamples& samples, const Eigen::Ma
   ContinuousSymmetry& cont = group.continuous;
   const Symmetry& sym = analysis.symmetry();
   const std::vector<double> turns = {0.1, 0.25, 0.382, 0.5};  // fractions of a turn: generic, a quarter, golden, a half
+  // About an axis outside the part (farther than half the diameter from the centroid: an arc of a
+  // large ring, a scan's sheet) a fraction of a turn carries the part bodily off itself; there the
+  // rotation is measured as the translations and screws below are, by steps that move the centroid
+  // by up to 1 % of the diameter (what an open end leaves behind).
   auto rotation_maps = [&](const Vec3& a, const Vec3& p) {
     std::vector<Map> maps;
-    for (double f : turns) maps.push_back(element_map(ElementKind::rotation, a, p, 2 * M_PI * f));
+    const Vec3 r = c0 - p, d = a.normalized();
+    const double reach = (r - r.dot(d) * d).norm();
+    if (reach > 0.5 * group.diameter) {
+      for (double f : {0.25, 0.5, 1.0}) maps.push_back(element_map(ElementKind::rotation, a, p, f * 0.01 * group.diameter / reach));
+    } else {
+      for (double f : turns) maps.push_back(element_map(ElementKind::rotation, a, p, 2 * M_PI * f));
+    }
     return maps;
   };
   auto translation = [&](const Vec3& d) { return make_map(Mat3::Identity(), 0.01 * group.diameter * d.normalized()); };
@@ -659,8 +669,10 @@ SymmetryGroup find_symmetry_group(const SurfaceSamples& samples, const Eigen::Ma
     const Assessment a = search.assess_worst(continuous_maps);
     if (search.holds(a.deviation)) {
       cont.pair = sym.pair, cont.exact = true, cont.deviation = a.deviation, cont.breaking = a.breaking;
-    } else {
-      cont = ContinuousSymmetry{};  // the decision's pair fails its finite motions at this bound
+    } else {  // the decision's pair fails its finite motions at this bound
+      group.rejected = cont;
+      group.rejected.pair = sym.pair, group.rejected.exact = true, group.rejected.deviation = a.deviation, group.rejected.breaking = a.breaking;
+      cont = ContinuousSymmetry{};
     }
   }
 

@@ -492,3 +492,32 @@ TEST_CASE("symmetries and bop: the group of a hexagonal prism, and models_info.j
   CHECK(info["3"]["symmetries_discrete"].size() == 1);
   CHECK(info["10"].contains("error"));
 }
+
+TEST_CASE("analyze on sac_plane_test.pcd: a rotation about a far axis is said to be nearly a slide, and the group measures it at slide-sized steps",
+          "[cli][group]") {
+  // PCL's plane "with 29 % outliers": the points off the plane lie on a cylinder of radius 0.245
+  // (analysis/results/report.md), and the one motion within the noise is a rotation about an axis
+  // ~11 RMS radii away. Before: the group rotated it by a tenth of a turn, which carries the cloud
+  // off its own support, and silently dropped it ("C1") beside the decision's "revolute".
+  const std::string pcd = std::string(REULEAUX_SOURCE_DIR) + "/meshes/third_party/pcl/test/sac_plane_test.pcd";
+  const Run text = run("analyze " + pcd);
+  REQUIRE(text.status == 0);
+  CHECK(text.out.find("RMS radii from the centroid: over the part the motion is nearly a slide along") != std::string::npos);
+  const auto j = json_lines(run("symmetries --json " + pcd).out);
+  REQUIRE(j.size() == 1);
+  const json& g = j[0]["group"];
+  REQUIRE(j[0]["class"] == "revolute");
+  REQUIRE(g["continuous"].is_object());
+  CHECK(g["continuous"]["deviation"]["judged"].get<double>() > 0.5);
+  CHECK(g["continuous_rejected"].is_null());
+  // A bounded square plate is planar to first order, but a tenth of a turn about its normal moves
+  // its corners off: the group keeps the decision's claim beside it as rejected, with what it measured.
+  const std::string plane = std::string(REULEAUX_SOURCE_DIR) + "/meshes/generated/plane.stl";
+  const auto p = json_lines(run("symmetries --json " + plane).out);
+  REQUIRE(p.size() == 1);
+  CHECK(p[0]["class"] == "planar");
+  REQUIRE(p[0]["group"]["continuous_rejected"].is_object());
+  CHECK(p[0]["group"]["continuous_rejected"]["class"] == "planar");
+  CHECK(p[0]["group"]["continuous_rejected"]["deviation"]["p99"].get<double>() > p[0]["group"]["bound"].get<double>());
+  CHECK(run("symmetries " + plane).out.find("the decision's planar does not hold at finite motions") != std::string::npos);
+}

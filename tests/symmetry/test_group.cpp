@@ -295,3 +295,33 @@ TEST_CASE("BOP's LM-O: the eggbox and glue flips BOP labels are found at the def
     CHECK(std::acos(std::clamp((D.trace() - 1) / 2, -1.0, 1.0)) < 2 * M_PI / 180);
   }
 }
+
+TEST_CASE("An arc of a large ring keeps its rotation: steps about an axis outside the part move it by a share of its size", "[group]") {
+  // A 30° arc of a torus (ring radius 10, tube 1): its axis lies 9.9 from the centroid, 2× the
+  // diameter; a tenth of a turn would carry the whole arc off itself, a step of a tenth of the
+  // diameter slides it along itself (deviation only at the arc's two ends).
+  const double R = 10, r = 1, half = M_PI / 12;
+  const int nu = 48, nv = 32;
+  TriangleMesh arc;
+  arc.vertices.resize(3, (nu + 1) * nv);
+  for (int i = 0; i <= nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const double u = -half + 2 * half * i / nu, v = 2 * M_PI * j / nv;
+      arc.vertices.col(i * nv + j) = Eigen::Vector3d((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v));
+    }
+  arc.faces.resize(3, 2 * nu * nv);
+  for (int i = 0, f = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const int a = i * nv + j, b = i * nv + (j + 1) % nv, c = a + nv, d = b + nv;
+      arc.faces.col(f++) = Eigen::Vector3i(a, c, d), arc.faces.col(f++) = Eigen::Vector3i(a, d, b);
+    }
+  const SymmetryGroup g = group_of(arc);
+  INFO("rejected " << to_string(g.rejected.pair) << " p99 " << g.rejected.deviation.p99 << " judged " << g.rejected.deviation.judged << " bound "
+                   << g.bound);
+  REQUIRE(g.continuous.pair == LowerPair::revolute);
+  CHECK(std::abs(g.continuous.direction.z()) > 0.9999);
+  CHECK(g.continuous.point.head<2>().norm() < 1e-3 * R);
+  CHECK(g.continuous.deviation.judged == 1.0);  // a mesh: every moved point is measured
+  CHECK(g.continuous.deviation.p99 < 0.02);
+  CHECK(g.rejected.pair == LowerPair::none);
+}

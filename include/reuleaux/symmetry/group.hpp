@@ -88,6 +88,10 @@ struct SymmetryGroup {
   std::string name = "C1";
   int order = 1;  ///< of the finite group of proper rotations (identity included)
   ContinuousSymmetry continuous;
+  /// The decision's pair when its finite motions fail the bound (pair none otherwise), with the
+  /// deviation they reached: a symmetry of the slippage only, which holds for small motions (the
+  /// moment matrix's first order) but moves the surface off itself at a finite step.
+  ContinuousSymmetry rejected;
   std::vector<GroupGenerator> generators;
   std::vector<SymmetryElement> elements;             ///< proper rotations, identity excluded
   std::vector<SymmetryElement> improper;             ///< mirrors, rotoreflections, the inversion
