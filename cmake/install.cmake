@@ -10,7 +10,7 @@ include(CMakePackageConfigHelpers)
 # library's dependencies must be), under their room's names.
 set(reuleaux_exported
   reuleaux_warnings reuleaux_lie reuleaux_geometry reuleaux_symmetry reuleaux_segmentation reuleaux_kinematics reuleaux_grasp reuleaux_core
-  reuleaux_formats reuleaux_io_assimp reuleaux_pcl_deps reuleaux_io_pcl reuleaux_io
+  reuleaux_formats reuleaux_io_assimp reuleaux_pcl_deps reuleaux_io_pcl reuleaux_io_occt reuleaux_io
   reuleaux_spatial reuleaux_spatial_cgal reuleaux_pipeline reuleaux_parsers
   reuleaux_assembly_cgal reuleaux_assembly reuleaux_visibility_cgal reuleaux_visibility
   reuleaux_util reuleaux_schema reuleaux_report)

@@ -13,6 +13,9 @@ if(REULEAUX_FUZZ)
   return()  # the fuzz targets need only the readers and the mesh repairs
 endif()
 find_package(OpenMP)
+# OpenCASCADE, for the STEP and IGES reader (io/) and the CAD solids of the tests (shapes/). Its
+# CMake package on Debian 12 declares every toolkit as an imported target.
+find_package(OpenCASCADE CONFIG REQUIRED)
 add_subdirectory(symmetry)
 add_subdirectory(segmentation)
 add_subdirectory(kinematics)

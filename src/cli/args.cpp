@@ -1,5 +1,6 @@
 #include "args.hpp"
 
+#include <reuleaux/io/cad.hpp>
 #include <reuleaux/util/text.hpp>
 
 #include <cstring>
@@ -63,9 +64,27 @@ void add_pipeline_options(CLI::App* app, pipeline::PipelineOptions& o, bool patc
   app->add_flag_callback(
       "--no-check", [&o] { o.analysis.check.enabled = false; }, "Skip the finite-motion check of claimed symmetries");
   if (patches) add_patch_options(app, o);
+  add_cad_options(app, o.load);
   app->add_option("--max-elements", o.load.limits.max_elements, "Refuse files that declare more vertices, faces or points than this")
       ->capture_default_str();
   app->add_option("--max-bytes", o.load.limits.max_file_bytes, "Refuse files larger than this many bytes")->capture_default_str();
+}
+
+void add_cad_options(CLI::App* app, pipeline::PartOptions& o) {
+  app->add_option("--deflection", o.deflection,
+                  "STEP and IGES: chord deflection of the tessellation used for display, grasps and distances, in output units "
+                  "(0: 0.1 % of the model's diagonal); the analysis samples the exact faces")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app->add_option_function<std::string>(
+         "--unit",
+         [&o](const std::string& name) {
+           o.unit_in_metres = io::length_unit(name);
+           if (!o.unit_in_metres) throw CLI::ValidationError("--unit", "'" + name + "' is not one of mm, cm, m, in, ft, um");
+         },
+         "Output length unit: mm, cm, m, in, ft or um. Files that state their unit (STEP, IGES, 3MF, glTF, COLLADA) are converted; "
+         "others are taken to be in it. Default: the file's own")
+      ->type_name("UNIT");
 }
 
 void add_patch_options(CLI::App* app, pipeline::PipelineOptions& o) {

@@ -21,6 +21,8 @@ std::vector<double> numbers(const std::string& s, const std::string& what);
 /// owner; `patches`: with --patches and --min-patch-area.
 void add_pipeline_options(CLI::App* app, pipeline::PipelineOptions& o, bool patches = true);
 void add_patch_options(CLI::App* app, pipeline::PipelineOptions& o);
+/// --deflection and --unit (STEP and IGES, and any file's unit).
+void add_cad_options(CLI::App* app, pipeline::PartOptions& o);
 /// --max-deviation, and with `optional` --no-group (the group is searched unless asked not to).
 void add_group_options(CLI::App* app, pipeline::PipelineOptions& o, bool optional);
 

@@ -13,8 +13,10 @@ void add_joints(CLI::App& app, JointsCommandOptions& o) {
   auto* c = app.add_subcommand("joints", "Which lower pair touching parts form (from their mating surfaces), its range, and the chain");
   c->add_option("PART", o.files,
                 "Meshes, one rigid part each, all in one common frame; a scene file (glTF, COLLADA, 3MF, …) gives each node that "
-                "holds meshes as a part. Two parts or more; the first is the base")
+                "holds meshes as a part, a STEP or IGES assembly each instance of its product structure (named and placed). "
+                "Two parts or more; the first is the base")
       ->required();
+  add_cad_options(c, o.pipeline.load);
   c->add_flag("--json", o.json, "JSON (schema reuleaux/joints-1)");
   c->add_option("--chain", o.chain, "Write the serial chain (JSON that `reuleaux fk` and `ik` read) here");
   c->add_option("--urdf", o.urdf, "Write a URDF of the parts as links and the joints between them here");

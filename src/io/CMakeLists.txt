@@ -23,5 +23,12 @@ target_link_libraries(reuleaux_pcl_deps INTERFACE ${PCL_LIBS} ${FLANN_CPP_LIBRAR
 add_library(reuleaux_io_pcl STATIC write_pcd_pcl.cpp)
 target_link_libraries(reuleaux_io_pcl PUBLIC reuleaux_geometry PRIVATE reuleaux_pcl_deps reuleaux_warnings)
 
-add_library(reuleaux_io STATIC sandbox.cpp write.cpp)
-target_link_libraries(reuleaux_io PUBLIC reuleaux_geometry reuleaux_formats reuleaux_io_assimp reuleaux_io_pcl PRIVATE reuleaux_warnings)
+# OpenCASCADE (found in src/CMakeLists.txt): STEP and IGES (exact faces, tessellation, product
+# structure); the adapter links the few toolkits it uses.
+add_library(reuleaux_io_occt STATIC cad_occt.cpp)
+target_include_directories(reuleaux_io_occt SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_link_libraries(reuleaux_io_occt PUBLIC reuleaux_geometry PRIVATE TKXDESTEP TKXDEIGES TKSTEP TKIGES TKXSBase TKXCAF TKLCAF TKCAF
+                                                                      TKMesh TKTopAlgo TKBRep TKG3d TKG2d TKGeomBase TKMath TKernel reuleaux_warnings)
+
+add_library(reuleaux_io STATIC sandbox.cpp write.cpp cad.cpp)
+target_link_libraries(reuleaux_io PUBLIC reuleaux_geometry reuleaux_formats reuleaux_io_assimp reuleaux_io_pcl reuleaux_io_occt PRIVATE reuleaux_warnings)

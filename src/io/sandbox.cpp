@@ -1,5 +1,7 @@
 #include <reuleaux/io/sandbox.hpp>
 
+#include "bytes.hpp"
+
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -14,58 +16,34 @@
 namespace reuleaux::io {
 namespace {
 
-/// The message across the pipe: a status byte ('M' mesh, 'E' error), then for a mesh the counts,
-/// the unit (NaN for none) and the raw arrays; for an error its text.
-struct Writer {
-  int fd;
-  bool ok = true;
-  void bytes(const void* p, std::size_t n) {
-    const char* c = static_cast<const char*>(p);
-    while (ok && n > 0) {
-      const ssize_t w = write(fd, c, n);
-      if (w < 0 && errno == EINTR) continue;
-      if (w <= 0)
-        ok = false;
-      else
-        c += w, n -= std::size_t(w);
-    }
+/// Writes all of `data` to fd; false when the pipe closed.
+bool write_all(int fd, const char* c, std::size_t n) {
+  while (n > 0) {
+    const ssize_t w = write(fd, c, n);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    c += w, n -= std::size_t(w);
   }
-  template <class T>
-  void value(T x) {
-    bytes(&x, sizeof x);
-  }
-};
+  return true;
+}
 
-[[noreturn]] void child(const std::string& path, const LoadLimits& limits, int fd) {
-  Writer w{fd};
+/// The child's side: a status byte ('R' result, 'E' error), then the result's bytes or the
+/// error's text.
+[[noreturn]] void child(const std::string& path, const std::function<std::string()>& work, int fd) {
+  std::string msg;
   try {
-    const MeshFile f = read_mesh(path, limits);
-    w.value('M');
-    w.value(std::uint64_t(f.mesh.vertices.cols()));
-    w.value(std::uint64_t(f.mesh.faces.cols()));
-    w.value(std::uint64_t(f.meshes));
-    w.value(std::uint64_t(f.non_triangles));
-    w.value(f.unit_in_metres ? *f.unit_in_metres : std::nan(""));
-    w.bytes(f.mesh.vertices.data(), sizeof(double) * std::size_t(f.mesh.vertices.size()));
-    w.bytes(f.mesh.faces.data(), sizeof(int) * std::size_t(f.mesh.faces.size()));
-    // The parts: node count, each name as length and bytes, then the node of every face.
-    w.value(std::uint64_t(f.node_names.size()));
-    for (const std::string& n : f.node_names) w.value(std::uint64_t(n.size())), w.bytes(n.data(), n.size());
-    w.bytes(f.face_node.data(), sizeof(int) * f.face_node.size());
+    msg = "R" + work();
   } catch (const LoadError& e) {
     // The reason without the "path: " prefix, which the parent adds again.
     const std::string what = e.what();
-    const std::string reason = what.rfind(path + ": ", 0) == 0 ? what.substr(path.size() + 2) : what;
-    w.value('E');
-    w.bytes(reason.data(), reason.size());
+    msg = "E" + (what.rfind(path + ": ", 0) == 0 ? what.substr(path.size() + 2) : what);
   } catch (const std::exception& e) {
-    w.value('E');
-    w.bytes(e.what(), std::strlen(e.what()));
+    msg = std::string("E") + e.what();
   }
-  _exit(w.ok ? 0 : 1);
+  _exit(write_all(fd, msg.data(), msg.size()) ? 0 : 1);
 }
 
-std::string reader_name(const std::string& path) {
+std::string assimp_reader_name(const std::string& path) {
   const auto dot = path.rfind('.');
   std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
   for (char& c : ext) c = char(std::toupper(static_cast<unsigned char>(c)));
@@ -80,7 +58,7 @@ std::string signal_name(int sig) {
   return abbrev ? std::string("SIG") + abbrev : "unknown";
 }
 
-MeshFile read_mesh_isolated(const std::string& path, const LoadLimits& limits, double timeout_s) {
+std::string run_isolated(const std::string& path, const std::string& reader, double timeout_s, const std::function<std::string()>& work) {
   int fds[2];
   if (pipe(fds) != 0) throw LoadError(path, std::string("cannot create a pipe: ") + std::strerror(errno));
   std::fflush(nullptr);
@@ -98,13 +76,13 @@ MeshFile read_mesh_isolated(const std::string& path, const LoadLimits& limits, d
     if (getppid() != parent) _exit(1);  // the parent died before the line above
     close(fds[0]);
     // It keeps only its pipe: no standard output or error of the program's (a reader left
-    // behind must not keep a `batch … | tail` waiting, and assimp's assertion messages would
+    // behind must not keep a `batch … | tail` waiting, and a library's assertion messages would
     // read as ours; the parent names the failure instead), no other descriptor of the parent's.
     const int null = open("/dev/null", O_RDWR);
     if (null >= 0) dup2(null, STDIN_FILENO), dup2(null, STDOUT_FILENO), dup2(null, STDERR_FILENO);
     if (fds[1] > 3) close_range(3, unsigned(fds[1]) - 1, 0);
     close_range(unsigned(fds[1]) + 1, ~0U, 0);
-    child(path, limits, fds[1]);
+    child(path, work, fds[1]);
   }
   close(fds[1]);
   std::string msg;
@@ -138,58 +116,54 @@ MeshFile read_mesh_isolated(const std::string& path, const LoadLimits& limits, d
   if (timed_out) {
     char t[32];
     std::snprintf(t, sizeof t, "%.0f", timeout_s);
-    throw LoadError(path, reader_name(path) + " did not finish within " + t + " s (a damaged file?)");
+    throw LoadError(path, reader + " did not finish within " + t + " s (a damaged file?)");
   }
   if (WIFSIGNALED(status))
-    throw LoadError(path, reader_name(path) + " crashed on this file: signal " + std::to_string(WTERMSIG(status)) + " (" +
-                              signal_name(WTERMSIG(status)) + "); the file is damaged or uses a feature the reader mishandles");
-  if (msg.empty() || !WIFEXITED(status) || WEXITSTATUS(status) != 0) throw LoadError(path, reader_name(path) + " ended without a result");
+    throw LoadError(path, reader + " crashed on this file: signal " + std::to_string(WTERMSIG(status)) + " (" + signal_name(WTERMSIG(status)) +
+                              "); the file is damaged or uses a feature the reader mishandles");
+  if (msg.empty() || !WIFEXITED(status) || WEXITSTATUS(status) != 0) throw LoadError(path, reader + " ended without a result");
   if (msg[0] == 'E') throw LoadError(path, msg.substr(1));
-  // 'M': the header, then exactly the arrays it announces.
-  constexpr std::size_t head = 1 + 4 * sizeof(std::uint64_t) + sizeof(double);
-  std::uint64_t nv = 0, nf = 0, meshes = 0, non_tri = 0;
-  double unit = 0;
-  if (msg[0] != 'M' || msg.size() < head) throw LoadError(path, reader_name(path) + " sent a malformed result");
-  const char* p = msg.data() + 1;
-  std::memcpy(&nv, p, 8), std::memcpy(&nf, p + 8, 8), std::memcpy(&meshes, p + 16, 8), std::memcpy(&non_tri, p + 24, 8);
-  std::memcpy(&unit, p + 32, 8);
-  if (nv > limits.max_elements || nf > limits.max_elements || msg.size() < head + 24 * nv + 12 * nf + 8)
-    throw LoadError(path, reader_name(path) + " sent a malformed result");
+  if (msg[0] != 'R') throw LoadError(path, reader + " sent a malformed result");
+  return msg.substr(1);
+}
+
+MeshFile read_mesh_isolated(const std::string& path, const LoadLimits& limits, double timeout_s) {
+  const std::string reader = assimp_reader_name(path);
+  const std::string msg = run_isolated(path, reader, timeout_s, [&] {
+    const MeshFile f = read_mesh(path, limits);
+    bytes::Out o;
+    o.matrix(f.mesh.vertices), o.matrix(f.mesh.faces);
+    o.value(std::uint64_t(f.meshes)), o.value(std::uint64_t(f.non_triangles));
+    o.value(f.unit_in_metres ? *f.unit_in_metres : std::nan(""));
+    // The parts: the node names, then the node of every face.
+    o.value(std::uint64_t(f.node_names.size()));
+    for (const std::string& n : f.node_names) o.text(n);
+    o.ints(f.face_node);
+    return o.data;
+  });
   MeshFile f;
   f.format = path.substr(path.rfind('.') + 1);
-  f.meshes = std::size_t(meshes);
-  f.non_triangles = std::size_t(non_tri);
-  if (!std::isnan(unit)) f.unit_in_metres = unit;
-  f.mesh.vertices.resize(3, Eigen::Index(nv));
-  f.mesh.faces.resize(3, Eigen::Index(nf));
-  std::memcpy(f.mesh.vertices.data(), msg.data() + head, 24 * nv);
-  std::memcpy(f.mesh.faces.data(), msg.data() + head + 24 * nv, 12 * nf);
-  // The child read the indices from assimp; check them here, where a bad one would be used.
-  if (nf > 0 && (f.mesh.faces.minCoeff() < 0 || f.mesh.faces.maxCoeff() >= Eigen::Index(nv)))
-    throw LoadError(path, reader_name(path) + " returned a face index out of range");
-  // The parts, every length checked against what is left before it is used.
-  std::size_t at = head + 24 * nv + 12 * nf;
-  auto take = [&](std::size_t n) {
-    if (msg.size() - at < n) throw LoadError(path, reader_name(path) + " sent a malformed result");
-    const char* q = msg.data() + at;
-    at += n;
-    return q;
-  };
-  std::uint64_t nodes = 0;
-  std::memcpy(&nodes, take(8), 8);
-  if (nodes > nf) throw LoadError(path, reader_name(path) + " sent a malformed result");
-  for (std::uint64_t k = 0; k < nodes; ++k) {
-    std::uint64_t len = 0;
-    std::memcpy(&len, take(8), 8);
-    if (len > msg.size()) throw LoadError(path, reader_name(path) + " sent a malformed result");
-    const char* q = take(std::size_t(len));
-    f.node_names.emplace_back(q, std::size_t(len));
+  try {
+    bytes::In in{msg, limits.max_elements};
+    f.mesh.vertices = in.matrix<Eigen::Matrix3Xd>();
+    f.mesh.faces = in.matrix<Eigen::Matrix3Xi>();
+    f.meshes = std::size_t(in.value<std::uint64_t>());
+    f.non_triangles = std::size_t(in.value<std::uint64_t>());
+    if (const double unit = in.value<double>(); !std::isnan(unit)) f.unit_in_metres = unit;
+    const auto nodes = in.value<std::uint64_t>();
+    if (nodes > std::uint64_t(f.mesh.faces.cols())) throw bytes::Malformed();
+    for (std::uint64_t k = 0; k < nodes; ++k) f.node_names.push_back(in.text());
+    f.face_node = in.ints();
+    if (!in.done() || f.face_node.size() != std::size_t(f.mesh.faces.cols())) throw bytes::Malformed();
+  } catch (const bytes::Malformed&) {
+    throw LoadError(path, reader + " sent a malformed result");
   }
-  f.face_node.resize(std::size_t(nf));
-  if (nf > 0) std::memcpy(f.face_node.data(), take(4 * std::size_t(nf)), 4 * std::size_t(nf));
-  if (at != msg.size()) throw LoadError(path, reader_name(path) + " sent a malformed result");
+  // The child read the indices from assimp; check them here, where a bad one would be used.
+  const Eigen::Index nv = f.mesh.vertices.cols();
+  if (f.mesh.faces.size() > 0 && (f.mesh.faces.minCoeff() < 0 || f.mesh.faces.maxCoeff() >= nv))
+    throw LoadError(path, reader + " returned a face index out of range");
   for (int n : f.face_node)
-    if (n < 0 || std::uint64_t(n) >= nodes) throw LoadError(path, reader_name(path) + " returned a node index out of range");
+    if (n < 0 || std::size_t(n) >= f.node_names.size()) throw LoadError(path, reader + " returned a node index out of range");
   return f;
 }
 

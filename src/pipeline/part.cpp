@@ -45,15 +45,8 @@ std::string read_bytes(const std::string& path, std::uintmax_t size) {
   return bytes;
 }
 
-void prepare_mesh(Part& part, TriangleMesh&& mesh, const PartOptions& opt) {
-  part.mesh = std::move(mesh);
-  const auto t0 = std::chrono::steady_clock::now();
-  const MeshRepairs repairs = repair_mesh(part.mesh, opt.limits.max_coordinate);
-  part.degenerate_faces = repairs.degenerate_faces;
-  part.dropped_vertices = repairs.unused_vertices;
-  part.t_junctions_split = repairs.t_junctions_split;
-  part.faces_flipped = repairs.faces_flipped;
-  if (part.mesh.faces.cols() == 0) throw LoadError(part.path, "every face is degenerate (zero area, non-finite or absurd coordinates)");
+/// Counts and closedness of a repaired mesh, and where its largest gap is.
+void describe_mesh(Part& part) {
   part.vertices = std::size_t(part.mesh.vertices.cols());
   part.faces = std::size_t(part.mesh.faces.cols());
   part.closed = is_closed(part.mesh);  // every edge with exactly two faces
@@ -67,6 +60,18 @@ void prepare_mesh(Part& part, TriangleMesh&& mesh, const PartOptions& opt) {
     });
     part.largest_gap = "the open edge from " + format_vector(part.mesh.vertices.col(a)) + " to " + format_vector(part.mesh.vertices.col(b));
   }
+}
+
+void prepare_mesh(Part& part, TriangleMesh&& mesh, const PartOptions& opt) {
+  part.mesh = std::move(mesh);
+  const auto t0 = std::chrono::steady_clock::now();
+  const MeshRepairs repairs = repair_mesh(part.mesh, opt.limits.max_coordinate);
+  part.degenerate_faces = repairs.degenerate_faces;
+  part.dropped_vertices = repairs.unused_vertices;
+  part.t_junctions_split = repairs.t_junctions_split;
+  part.faces_flipped = repairs.faces_flipped;
+  if (part.mesh.faces.cols() == 0) throw LoadError(part.path, "every face is degenerate (zero area, non-finite or absurd coordinates)");
+  describe_mesh(part);
   switch (opt.normals) {
     case NormalMode::face: compute_face_normals(part.mesh), part.normals = NormalSource::face; break;
     case NormalMode::given:
@@ -75,6 +80,94 @@ void prepare_mesh(Part& part, TriangleMesh&& mesh, const PartOptions& opt) {
     default: compute_crease_normals(part.mesh, opt.crease_angle_deg), part.normals = NormalSource::smooth; break;
   }
   part.normals_ms = ms_since(t0);
+}
+
+/// A CAD model as a part: its tessellation welded into the part's mesh (triangles that welding
+/// collapses dropped with their samples; no other repair: OpenCASCADE's triangles of adjacent
+/// faces share their edges' points and are wound by the B-rep's orientation), its exact samples
+/// and faces.
+void prepare_cad(Part& part, io::CadModel&& m, const PartOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  TriangleMesh mesh = std::move(m.mesh);
+  weld_vertices(mesh);
+  const Eigen::Index nf = mesh.faces.cols();
+  std::vector<Eigen::Index> renumbered(std::size_t(nf), -1);
+  CadSurface c;
+  Eigen::Index kept = 0;
+  for (Eigen::Index f = 0; f < nf; ++f) {
+    const Eigen::Vector3i t = mesh.faces.col(f);
+    const Eigen::Vector3d a = mesh.vertices.col(t(0)), b = mesh.vertices.col(t(1)), c3 = mesh.vertices.col(t(2));
+    if (t(0) == t(1) || t(1) == t(2) || t(0) == t(2) || !((b - a).cross(c3 - a).norm() > 0)) continue;
+    renumbered[std::size_t(f)] = kept;
+    mesh.faces.col(kept++) = t;
+    c.triangle_face.push_back(m.triangle_face[std::size_t(f)]);
+  }
+  mesh.faces.conservativeResize(3, kept);
+  part.degenerate_faces = std::size_t(nf - kept);
+  part.dropped_vertices = remove_unused_vertices(mesh);
+  if (kept == 0) throw LoadError(part.path, "the tessellation has no triangle with area");
+  std::vector<Eigen::Index> keep;
+  for (Eigen::Index i = 0; i < m.points.cols(); ++i)
+    if (renumbered[std::size_t(m.sample_triangle[std::size_t(i)])] >= 0 && m.weights(i) > 0) keep.push_back(i);
+  c.samples.points.resize(3, Eigen::Index(keep.size())), c.samples.normals.resize(3, Eigen::Index(keep.size()));
+  c.samples.areas.resize(Eigen::Index(keep.size()));
+  for (std::size_t k = 0; k < keep.size(); ++k) {
+    const Eigen::Index i = keep[k];
+    c.samples.points.col(Eigen::Index(k)) = m.points.col(i), c.samples.normals.col(Eigen::Index(k)) = m.normals.col(i);
+    c.samples.areas(Eigen::Index(k)) = m.weights(i);
+    c.sample_triangle.push_back(renumbered[std::size_t(m.sample_triangle[std::size_t(i)])]);
+  }
+  c.samples.normal_variance = Eigen::VectorXd::Zero(Eigen::Index(keep.size()));
+  c.faces = std::move(m.faces), c.parts = std::move(m.parts), c.deflection = m.deflection, c.file_unit = m.file_unit;
+  part.mesh = std::move(mesh);
+  describe_mesh(part);
+  compute_crease_normals(part.mesh, opt.crease_angle_deg);  // for display; the analysis uses the exact normals
+  part.normals = NormalSource::exact;
+  part.points = c.samples.size();
+  part.unit_in_metres = m.unit_in_metres;
+  part.cad = std::move(c);
+  part.normals_ms = ms_since(t0);
+}
+
+/// The faces, samples and triangles of instance `k` of a CAD model (its placement kept), with
+/// their indices renumbered.
+io::CadModel instance_of(const io::CadModel& m, int k) {
+  io::CadModel out;
+  out.format = m.format, out.deflection = m.deflection, out.unit_in_metres = m.unit_in_metres, out.file_unit = m.file_unit;
+  out.parts = {m.parts[std::size_t(k)]};
+  std::vector<int> face_id(m.faces.size(), -1);
+  for (std::size_t f = 0; f < m.faces.size(); ++f)
+    if (m.faces[f].part == k) face_id[f] = int(out.faces.size()), out.faces.push_back(m.faces[f]), out.faces.back().part = 0;
+  std::vector<int> vertex_id(std::size_t(m.mesh.vertices.cols()), -1), triangle_id(m.triangle_face.size(), -1);
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Eigen::Vector3i> triangles;
+  for (std::size_t t = 0; t < m.triangle_face.size(); ++t) {
+    if (face_id[std::size_t(m.triangle_face[t])] < 0) continue;
+    Eigen::Vector3i tri;
+    for (int c = 0; c < 3; ++c) {
+      int& v = vertex_id[std::size_t(m.mesh.faces(c, Eigen::Index(t)))];
+      if (v < 0) v = int(vertices.size()), vertices.push_back(m.mesh.vertices.col(m.mesh.faces(c, Eigen::Index(t))));
+      tri(c) = v;
+    }
+    triangle_id[t] = int(triangles.size());
+    triangles.push_back(tri);
+    out.triangle_face.push_back(face_id[std::size_t(m.triangle_face[t])]);
+  }
+  out.mesh.vertices.resize(3, Eigen::Index(vertices.size())), out.mesh.faces.resize(3, Eigen::Index(triangles.size()));
+  for (std::size_t v = 0; v < vertices.size(); ++v) out.mesh.vertices.col(Eigen::Index(v)) = vertices[v];
+  for (std::size_t t = 0; t < triangles.size(); ++t) out.mesh.faces.col(Eigen::Index(t)) = triangles[t];
+  std::vector<Eigen::Index> keep;
+  for (Eigen::Index i = 0; i < m.points.cols(); ++i)
+    if (face_id[std::size_t(m.sample_face[std::size_t(i)])] >= 0) keep.push_back(i);
+  out.points.resize(3, Eigen::Index(keep.size())), out.normals.resize(3, Eigen::Index(keep.size())), out.weights.resize(Eigen::Index(keep.size()));
+  for (std::size_t j = 0; j < keep.size(); ++j) {
+    const Eigen::Index i = keep[j];
+    out.points.col(Eigen::Index(j)) = m.points.col(i), out.normals.col(Eigen::Index(j)) = m.normals.col(i),
+    out.weights(Eigen::Index(j)) = m.weights(i);
+    out.sample_face.push_back(face_id[std::size_t(m.sample_face[std::size_t(i)])]);
+    out.sample_triangle.push_back(triangle_id[std::size_t(m.sample_triangle[std::size_t(i)])]);
+  }
+  return out;
 }
 
 void prepare_cloud(Part& part, RawGeometry&& raw, const PartOptions& opt) {
@@ -134,6 +227,7 @@ const char* to_string(NormalSource n) {
     case NormalSource::smooth: return "smooth";
     case NormalSource::given: return "given";
     case NormalSource::estimated: return "estimated";
+    case NormalSource::exact: return "exact";
   }
   return "?";
 }
@@ -147,6 +241,7 @@ namespace {
 struct Loaded {
   Part part;
   RawGeometry raw;
+  std::optional<io::CadModel> cad;  ///< STEP and IGES
   std::vector<std::string> nodes;
   std::vector<int> face_node;
 };
@@ -174,13 +269,19 @@ Loaded read_file(const std::string& path, const PartOptions& opt) {
 
   part.format = ext;
   RawGeometry& raw = l.raw;
-  if (type->reader != Reader::scene) {
+  if (type->reader != Reader::scene && type->reader != Reader::cad) {
     const std::string bytes = read_bytes(path, size);
     try {
       raw = io::read_bytes_as(type->reader, bytes, opt.limits);
     } catch (const FormatError& e) {
       throw LoadError(path, e.what());
     }
+  } else if (type->reader == Reader::cad) {
+    // STEP and IGES through OpenCASCADE, in a child process: it too can abort or loop on a
+    // damaged file. Reading and meshing a healthy file of 1000 faces takes about a second.
+    io::CadOptions co;
+    co.deflection = opt.deflection, co.unit_in_metres = opt.unit_in_metres;
+    l.cad = io::read_cad_isolated(path, co, opt.limits, 60 + 2e-5 * double(size));
   } else {
     // Scene formats (glTF, 3MF, COLLADA, …) through assimp, in a child process: it aborts or
     // hangs on some damaged files.
@@ -192,6 +293,11 @@ Loaded read_file(const std::string& path, const PartOptions& opt) {
     l.nodes = std::move(f.node_names);
     l.face_node = std::move(f.face_node);
   }
+  // A file's stated unit converted to the one asked for; a file without one is taken to be in it.
+  if (opt.unit_in_metres && !l.cad) {
+    if (part.unit_in_metres && *part.unit_in_metres != *opt.unit_in_metres) raw.vertices *= *part.unit_in_metres / *opt.unit_in_metres;
+    part.unit_in_metres = opt.unit_in_metres;
+  }
   part.load_ms = ms_since(t0);
   return l;
 }
@@ -200,7 +306,10 @@ Part prepared(Loaded&& l, const PartOptions& opt) {
   Part& part = l.part;
   const FileType* type = io::file_type(part.path);
   const bool cloud_format = type && type->cloud && !type->mesh;
-  if (cloud_format || (type && type->cloud && l.raw.faces.cols() == 0)) {
+  if (l.cad) {
+    part.kind = PartKind::mesh;
+    prepare_cad(part, std::move(*l.cad), opt);
+  } else if (cloud_format || (type && type->cloud && l.raw.faces.cols() == 0)) {
     part.kind = PartKind::points;
     prepare_cloud(part, std::move(l.raw), opt);
   } else {
@@ -244,6 +353,22 @@ Part cloud_part(Eigen::Matrix3Xd points, Eigen::Matrix3Xd normals, const PartOpt
 std::vector<Part> load_parts(const std::string& path, const PartOptions& opt) {
   Loaded l = read_file(path, opt);
   std::vector<Part> out;
+  if (l.cad && l.cad->parts.size() > 1) {
+    // A STEP or IGES assembly: every instance of the product structure is a part, placed.
+    for (std::size_t k = 0; k < l.cad->parts.size(); ++k) {
+      Loaded sub;
+      sub.part = l.part;
+      sub.part.node = l.cad->parts[k].name.empty() ? "instance " + std::to_string(k + 1) : l.cad->parts[k].name;
+      sub.cad = instance_of(*l.cad, int(k));
+      if (sub.cad->points.cols() == 0) continue;  // an instance without faces (wires, points)
+      try {
+        out.push_back(prepared(std::move(sub), opt));
+      } catch (const LoadError& e) {
+        throw LoadError(path, "part '" + l.cad->parts[k].name + "': " + std::string(e.what()).substr(path.size() + 2));
+      }
+    }
+    return out;
+  }
   if (l.nodes.size() <= 1) {
     out.push_back(prepared(std::move(l), opt));
     return out;
@@ -283,7 +408,14 @@ std::vector<Part> load_parts(const std::string& path, const PartOptions& opt) {
 Analysis analyze_part(const Part& part, const AnalysisOptions& options, double* analysis_ms) {
   const auto t0 = std::chrono::steady_clock::now();
   Analysis a;
-  if (part.kind == PartKind::mesh) {
+  if (part.cad) {
+    // The exact samples: their moment matrix has the B-rep's own null space. The check moves them
+    // and measures back to the tessellation, which lies within the deflection of them.
+    SurfaceSamples samples = part.cad->samples;
+    const MomentMatrix moments = moment_matrix(samples);
+    samples.position_noise = part.cad->deflection;
+    a = analyze(moments, samples, spatial::mesh_distance(part.mesh), options);
+  } else if (part.kind == PartKind::mesh) {
     // Moving a coarse tessellation along its smooth surface's symmetry lands it up to a sagitta
     // away from itself: the check must allow for that, as it allows for scan noise.
     // The moment matrix is accumulated from the same quadrature samples the check moves, so they

@@ -46,8 +46,14 @@ SurfaceGraph surface_graph(const Part& part, double crease_angle_deg, double nei
     const TriangleMesh& m = part.mesh;
     const Eigen::Index n = m.faces.cols();
     std::vector<Eigen::Index> face_of;
-    g.samples = quadrature_samples(m, &face_of);
-    g.samples.position_noise = tessellation_deviation(m);
+    if (part.cad) {
+      // A CAD part's elements are its tessellation's triangles with the exact samples drawn over
+      // them: points on the surface itself, no noise to correct the moments for.
+      g.samples = part.cad->samples, face_of = part.cad->sample_triangle;
+    } else {
+      g.samples = quadrature_samples(m, &face_of);
+      g.samples.position_noise = tessellation_deviation(m);
+    }
     g.first_sample.assign(std::size_t(n) + 1, 0);
     for (Eigen::Index f : face_of) ++g.first_sample[std::size_t(f) + 1];
     for (std::size_t i = 1; i < g.first_sample.size(); ++i) g.first_sample[i] += g.first_sample[i - 1];
@@ -112,7 +118,30 @@ SurfaceGraph surface_graph(const Part& part, double crease_angle_deg, double nei
 
 Segmentation segment_part(const Part& part, const PatchOptions& options, double crease_angle_deg, double* segment_ms) {
   const auto t0 = std::chrono::steady_clock::now();
-  Segmentation s = segment(surface_graph(part, crease_angle_deg, options.cloud_neighbour_angle_deg), options);
+  const SurfaceGraph graph = surface_graph(part, crease_angle_deg, options.cloud_neighbour_angle_deg);
+  if (!part.cad) {
+    Segmentation s = segment(graph, options);
+    if (segment_ms) *segment_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return s;
+  }
+  // A CAD part's patches are unions of its B-rep faces, each said with the faces' CAD types.
+  const CadSurface& cad = *part.cad;
+  Segmentation s = segment_regions(graph, cad.triangle_face, options);
+  std::vector<std::vector<int>> faces(s.patches.size());
+  for (std::size_t t = 0; t < s.labels.size(); ++t)
+    if (const int p = s.labels[t]; p >= 0) faces[std::size_t(p)].push_back(cad.triangle_face[t]);
+  for (std::size_t p = 0; p < s.patches.size(); ++p) {
+    std::vector<int>& f = faces[p];
+    std::sort(f.begin(), f.end());
+    f.erase(std::unique(f.begin(), f.end()), f.end());
+    std::vector<std::string> types;
+    for (int k : f) types.push_back(io::to_string(cad.faces[std::size_t(k)].type));
+    std::sort(types.begin(), types.end());
+    types.erase(std::unique(types.begin(), types.end()), types.end());
+    std::string joined;
+    for (const std::string& t : types) joined += (joined.empty() ? "" : "+") + t;
+    s.patches[p].cad_faces = std::move(f), s.patches[p].cad_type = joined;
+  }
   if (segment_ms) *segment_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return s;
 }

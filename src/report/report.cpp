@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace reuleaux::report {
@@ -48,6 +49,7 @@ json patch_json(const Patch& p) {
   if (p.surface == SurfaceType::torus) j["minor_radius"] = p.minor_radius, j["major_radius"] = p.major_radius;
   j["centroid"] = vec(p.centroid);
   j["neighbors"] = p.neighbors;
+  if (!p.cad_type.empty()) j["cad_type"] = p.cad_type, j["cad_faces"] = p.cad_faces;
   return j;
 }
 
@@ -156,6 +158,13 @@ json to_json(const pipeline::Result& r) {
                 {"boundary_edges", p.kind == pipeline::PartKind::mesh ? json(p.boundary_edges) : json(nullptr)},
                 {"closed", p.kind == pipeline::PartKind::mesh ? json(p.closed) : json(nullptr)},
                 {"unit", p.unit_in_metres ? json(unit_name(p)) : json(nullptr)}};
+  if (p.cad) {
+    // What the B-rep holds, beside the tessellation counted above: its faces by CAD type.
+    std::map<std::string, int> types;
+    for (const io::CadFace& f : p.cad->faces) ++types[io::to_string(f.type)];
+    j["input"]["cad"] = {{"faces", p.cad->faces.size()},    {"face_types", types},           {"samples", p.cad->samples.size()},
+                         {"deflection", p.cad->deflection}, {"file_unit", p.cad->file_unit}, {"instances", p.cad->parts.size()}};
+  }
   j.update(analysis_json(a, options.analysis.classify.tolerance));
   if (r.segmentation) {
     json patches = json::array(), features = json::array();
@@ -273,12 +282,16 @@ std::string to_text(const pipeline::Result& r) {
   const Analysis& a = *r.analysis;
   const std::string u = unit_name(p);
   o << "  input:     " << pipeline::to_string(p.kind) << " (" << p.format << "), ";
-  if (p.kind == pipeline::PartKind::mesh)
+  if (p.cad)
+    o << p.cad->faces.size() << " B-rep faces sampled exactly (" << p.cad->samples.size() << " samples), tessellated into " << p.faces
+      << " triangles at deflection " << fmt("%.3g", p.cad->deflection) << " " << u << (p.closed ? ", closed" : ", open")
+      << (p.cad->file_unit.empty() ? "" : ", file unit " + p.cad->file_unit);
+  else if (p.kind == pipeline::PartKind::mesh)
     o << p.faces << " faces, " << p.vertices << " vertices" << (p.closed ? ", closed" : ", open");
   else
     o << p.points << " points";
   o << ", normals " << pipeline::to_string(p.normals);
-  if (p.degenerate_faces) o << ", " << p.degenerate_faces << " degenerate faces dropped";
+  if (p.degenerate_faces) o << ", " << p.degenerate_faces << (p.cad ? " degenerate triangles" : " degenerate faces") << " dropped";
   if (p.dropped_points) o << ", " << p.dropped_points << " points dropped";
   if (p.faces_flipped) o << ", " << p.faces_flipped << " faces re-wound outward";
   if (p.t_junctions_split) o << ", " << p.t_junctions_split << " T-junctions closed";
@@ -302,7 +315,9 @@ std::string to_text(const pipeline::Result& r) {
     for (std::size_t i = 0; i < shown; ++i) {
       const Patch& q = g.patches[i];
       o << "  patch " << q.id << ":" << std::string(q.id < 10 ? 4 : 3, ' ') << fmt("%.1f", 100 * q.area_fraction) << " % of the area, "
-        << patch_in_words(q, u) << "  [" << fmt("%.2g", q.rms_angle) << " rad]\n";
+        << patch_in_words(q, u) << "  [" << fmt("%.2g", q.rms_angle) << " rad]";
+      if (!q.cad_type.empty()) o << "  CAD: " << q.cad_faces.size() << (q.cad_faces.size() == 1 ? " face, " : " faces, ") << q.cad_type;
+      o << "\n";
     }
     if (shown < g.patches.size()) o << "  …          " << g.patches.size() - shown << " smaller patches in the JSON output\n";
   }

@@ -21,6 +21,8 @@
 #include <algorithm>
 #include <array>
 #include <complex>
+#include <map>
+#include <stdexcept>
 #include <cmath>
 #include <numeric>
 #include <queue>
@@ -72,6 +74,27 @@ class Segmenter {
     merge_compatible();
     fold_small();
     absorb_unlabelled();
+    return finish();
+  }
+
+  /// Regions given (a B-rep's faces): each classified whole, then merged where their union keeps
+  /// the class. Nothing is grown, folded or split: every patch is a union of regions.
+  Segmentation run_regions(const std::vector<int>& region) {
+    std::map<int, std::size_t> index;
+    for (Index e = 0; e < Index(g_.size()); ++e) {
+      const int r = region[std::size_t(e)];
+      if (r < 0) continue;
+      const auto [it, fresh] = index.emplace(r, grown_.size());
+      if (fresh) grown_.emplace_back();
+      grown_[it->second].elements.push_back(e);
+      label_[std::size_t(e)] = int(it->second);
+    }
+    for (Grown& r : grown_) {
+      MomentAccumulator acc(origin_);
+      for (Index e : r.elements) add_element(acc, g_, e);
+      r.sums = acc.sums(), r.fit = classify_sums(r.sums, g_, o_.classify), r.established = true;
+    }
+    merge_compatible();
     return finish();
   }
 
@@ -551,6 +574,14 @@ Segmentation Segmenter::finish() {
 }
 
 }  // namespace
+
+Segmentation segment_regions(const SurfaceGraph& graph, const std::vector<int>& region, const PatchOptions& options) {
+  if (graph.size() == 0) return {};
+  if (region.size() != graph.size()) throw std::invalid_argument("segment_regions: one region per element");
+  PatchOptions o = options;
+  o.classify.cylinder_over_narrow_sphere = true;
+  return Segmenter(graph, o).run_regions(region);
+}
 
 Segmentation segment(const SurfaceGraph& graph, const PatchOptions& options) {
   if (graph.size() == 0) return {};

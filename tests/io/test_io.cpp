@@ -183,6 +183,8 @@ TEST_CASE("a corpus of broken files: each gives one clear line naming the file a
     for (int i = 0; i < 50; ++i) z << i << ' ' << (i * 7) % 11 << ' ' << (i * 3) % 5 << " 0 0 0\n";
   }
   write_text(dir / "part.step", "ISO-10303-21;");
+  write_text(dir / "part.sldprt", "not readable here");
+  write_text(dir / "drawing.step", "solid x\nendsolid x\n");
   write_text(dir / "noext", "solid x\nendsolid x\n");
   write_text(dir / "junk.stl", std::string(200, '\x07'));
   fs::create_directories(dir / "folder.stl");
@@ -203,7 +205,9 @@ TEST_CASE("a corpus of broken files: each gives one clear line naming the file a
       {"nan.xyz", "no finite points"},
       {"identical.xyz", "all points are identical"},
       {"zero_normals.pwn", "no point has a usable normal"},
-      {"part.step", "unknown extension '.step'"},
+      {"part.step", "the STEP reader (OpenCASCADE) could not parse the file"},
+      {"drawing.step", "not a STEP file (no ISO-10303-21 header)"},
+      {"part.sldprt", "unknown extension '.sldprt'"},
       {"noext", "no file extension"},
       {"junk.stl", "truncated binary STL"},
   };

@@ -10,9 +10,9 @@
 
 namespace reuleaux::io {
 
-/// The strict byte readers of formats.hpp, and assimp's scene reader (mesh_file.hpp, run in the
-/// reader sandbox).
-enum class Reader { stl, ply, off, obj, pcd, text, scene };
+/// The strict byte readers of formats.hpp, assimp's scene reader (mesh_file.hpp) and
+/// OpenCASCADE's STEP and IGES readers (cad.hpp), the last two run in the reader sandbox.
+enum class Reader { stl, ply, off, obj, pcd, text, scene, cad };
 
 struct FileType {
   const char* extension;  ///< lower case, no dot
@@ -27,7 +27,7 @@ const std::vector<FileType>& file_types();
 const FileType* file_type(const std::string& path);
 /// The lower-case extension of a path without its dot ("" when none).
 std::string extension_of(const std::string& path);
-/// Runs a byte reader (precondition: reader != Reader::scene). Throws FormatError.
+/// Runs a byte reader (precondition: reader is neither scene nor cad). Throws FormatError.
 RawGeometry read_bytes_as(Reader reader, std::string_view bytes, const LoadLimits& limits = {});
 
 }  // namespace reuleaux::io

@@ -3,6 +3,7 @@
 // load → sample with normals → moment matrix → spectrum → classify → check.
 #pragma once
 
+#include <reuleaux/io/cad.hpp>
 #include <reuleaux/io/errors.hpp>
 #include <reuleaux/segmentation.hpp>
 #include <reuleaux/spatial/cloud_normals.hpp>
@@ -27,14 +28,33 @@ struct PartOptions {
   double crease_angle_deg = 40;  ///< smooth mesh normals are not averaged across sharper edges
   spatial::NormalOptions estimation;
   io::LoadLimits limits;
+  /// STEP and IGES: chord deflection of the tessellation used for display, grasps and distances,
+  /// in output units (0: 0.1 % of the model's diagonal). The analysis samples the exact faces.
+  double deflection = 0;
+  /// Metres per output unit: a file that states its unit (STEP, IGES, 3MF, glTF, COLLADA) is
+  /// converted to it; a file that states none is taken to be in it. Empty: the file's own.
+  std::optional<double> unit_in_metres;
 };
 
 enum class PartKind { mesh, points };
-/// Where the normals the engine uses came from.
-enum class NormalSource { face, smooth, given, estimated };
-/// "mesh", "points"; "face", "smooth", "given", "estimated": the JSON schema's words.
+/// Where the normals the engine uses came from (exact: a CAD face's own surface).
+enum class NormalSource { face, smooth, given, estimated, exact };
+/// "mesh", "points"; "face", "smooth", "given", "estimated", "exact": the JSON schema's words.
 const char* to_string(PartKind k);
 const char* to_string(NormalSource n);
+
+/// A STEP or IGES part's exact surface beside its tessellation (Part::mesh): samples drawn from the
+/// B-rep faces' own surfaces, grouped by the mesh triangle over whose parameter-plane image they
+/// were drawn, the B-rep face of every triangle, and the faces' CAD types and parameters.
+struct CadSurface {
+  SurfaceSamples samples;                     ///< exact points and normals, quadrature weights; no noise
+  std::vector<Eigen::Index> sample_triangle;  ///< the mesh triangle of each sample (ascending)
+  std::vector<int> triangle_face;             ///< the B-rep face (index into `faces`) of each mesh triangle
+  std::vector<io::CadFace> faces;
+  std::vector<io::CadPart> parts;  ///< the instances the faces belong to (CadFace::part)
+  double deflection = 0;           ///< of the tessellation, output units
+  std::string file_unit;           ///< as the file names it
+};
 
 struct Part {
   std::string path;
@@ -53,7 +73,8 @@ struct Part {
   std::string largest_gap;            ///< where the longest open edge is, when there is one
   NormalSource normals = NormalSource::smooth;
   std::optional<double> unit_in_metres;
-  bool closed = false;  ///< meshes: every edge has two faces
+  std::optional<CadSurface> cad;  ///< STEP and IGES
+  bool closed = false;            ///< meshes: every edge has two faces
   double load_ms = 0, normals_ms = 0;
 };
 

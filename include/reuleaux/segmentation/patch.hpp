@@ -4,6 +4,7 @@
 
 #include <reuleaux/symmetry/classify.hpp>
 
+#include <string>
 #include <vector>
 
 namespace reuleaux {
@@ -63,6 +64,10 @@ struct Patch {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   std::vector<int> neighbors;  ///< patch ids sharing an edge or a neighbourhood
   MomentSums sums;             ///< of the samples the patch was fitted to
+  /// STEP and IGES: the B-rep faces the patch is the union of (indices into the part's faces), and
+  /// their CAD surface types, "+"-joined when several ("plane", "bspline+cylinder"); else empty.
+  std::vector<int> cad_faces;
+  std::string cad_type;
 };
 
 /// Patches that share a symmetry.

@@ -19,4 +19,12 @@ namespace reuleaux {
 /// docs/maths.md §6.
 Segmentation segment(const SurfaceGraph& graph, const PatchOptions& options = {});
 
+/// Segments a surface whose elements come in given regions (`region[e]`, −1 for none): a B-rep's
+/// faces, whose boundaries are the model's own. Each region is classified whole; adjacent regions
+/// whose union keeps their class and motions merge (a plane cut by a slot, a cylinder split at its
+/// seam, a B-spline face on the cylinder beside it); nothing is split or folded, so every patch is a
+/// union of regions. Patches and features otherwise as segment(). Throws std::invalid_argument
+/// when `region` is not one per element.
+Segmentation segment_regions(const SurfaceGraph& graph, const std::vector<int>& region, const PatchOptions& options = {});
+
 }  // namespace reuleaux

@@ -13,7 +13,9 @@ const std::vector<FileType>& file_types() {
       {"off", Reader::off, true, false},   {"gltf", Reader::scene, true, false}, {"glb", Reader::scene, true, false},
       {"3mf", Reader::scene, true, false}, {"dae", Reader::scene, true, false},  {"fbx", Reader::scene, true, false},
       {"3ds", Reader::scene, true, false}, {"amf", Reader::scene, true, false},  {"pcd", Reader::pcd, false, true},
-      {"xyz", Reader::text, false, true},  {"pwn", Reader::text, false, true},   {"txt", Reader::text, false, true}};
+      {"xyz", Reader::text, false, true},  {"pwn", Reader::text, false, true},   {"txt", Reader::text, false, true},
+      {"step", Reader::cad, true, false},  {"stp", Reader::cad, true, false},    {"iges", Reader::cad, true, false},
+      {"igs", Reader::cad, true, false}};
   return table;
 }
 
@@ -39,9 +41,10 @@ RawGeometry read_bytes_as(Reader reader, std::string_view bytes, const LoadLimit
     case Reader::obj: return read_obj(bytes, limits);
     case Reader::pcd: return read_pcd(bytes, limits);
     case Reader::text: return read_text_points(bytes, limits);
-    case Reader::scene: break;
+    case Reader::scene:
+    case Reader::cad: break;
   }
-  throw std::invalid_argument("read_bytes_as: scene files are read by read_mesh (assimp), not from bytes");
+  throw std::invalid_argument("read_bytes_as: scene and CAD files are read by read_mesh (assimp) and read_cad (OpenCASCADE), not from bytes");
 }
 
 }  // namespace reuleaux::io
