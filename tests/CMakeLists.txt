@@ -22,6 +22,7 @@ add_executable(reuleaux_tests
   grasp/test_grasp_request.cpp
   io/test_io.cpp
   io/test_formats.cpp
+  io/test_cad.cpp
   spatial/test_neighbourhoods.cpp
   pipeline/test_scans.cpp
   assembly/test_joints.cpp
@@ -36,7 +37,7 @@ add_executable(reuleaux_tests
 find_package(nlohmann_json 3 REQUIRED)
 find_package(orocos_kdl REQUIRED)  # the independent implementation the kinematics are checked against
 target_include_directories(reuleaux_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(reuleaux_tests PRIVATE reuleaux_pipeline reuleaux_pipeline_grasp reuleaux_assembly reuleaux_visibility reuleaux_report reuleaux_report_grasp reuleaux_shapes reuleaux_parsers reuleaux_kinematics_ipopt reuleaux_grasp_cgal reuleaux_grasp_ipopt reuleaux_store ${orocos_kdl_LIBRARIES} nlohmann_json::nlohmann_json Catch2::Catch2 reuleaux_warnings
+target_link_libraries(reuleaux_tests PRIVATE reuleaux_pipeline reuleaux_pipeline_grasp reuleaux_assembly reuleaux_visibility reuleaux_report reuleaux_report_grasp reuleaux_shapes reuleaux_shapes_occt reuleaux_parsers reuleaux_kinematics_ipopt reuleaux_grasp_cgal reuleaux_grasp_ipopt reuleaux_store ${orocos_kdl_LIBRARIES} nlohmann_json::nlohmann_json Catch2::Catch2 reuleaux_warnings
                       reuleaux_peer_covariance)
 add_dependencies(reuleaux_tests reuleaux)  # the end-to-end tests run the program
 target_include_directories(reuleaux_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

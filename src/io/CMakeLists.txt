@@ -28,7 +28,7 @@ target_link_libraries(reuleaux_io_pcl PUBLIC reuleaux_geometry PRIVATE reuleaux_
 add_library(reuleaux_io_occt STATIC cad_occt.cpp)
 target_include_directories(reuleaux_io_occt SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(reuleaux_io_occt PUBLIC reuleaux_geometry PRIVATE TKXDESTEP TKXDEIGES TKSTEP TKIGES TKXSBase TKXCAF TKLCAF TKCAF
-                                                                      TKMesh TKTopAlgo TKBRep TKG3d TKG2d TKGeomBase TKMath TKernel reuleaux_warnings)
+                                                                      TKMesh TKTopAlgo TKGeomAlgo TKBRep TKG3d TKG2d TKGeomBase TKMath TKernel reuleaux_warnings)
 
 add_library(reuleaux_io STATIC sandbox.cpp write.cpp cad.cpp)
 target_link_libraries(reuleaux_io PUBLIC reuleaux_geometry reuleaux_formats reuleaux_io_assimp reuleaux_io_pcl reuleaux_io_occt PRIVATE reuleaux_warnings)

@@ -4,6 +4,8 @@
 
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepBndLib.hxx>
+#include <BRepGProp.hxx>
+#include <GProp_GProps.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
@@ -323,6 +325,7 @@ CadModel read_cad(const std::string& path, const CadOptions& options, const Load
         }
         const gp_Trsf T = loc.Transformation();
         const int base = int(verts.size());
+        const std::size_t first_sample = wts.size();
         for (Standard_Integer i = 1; i <= t->NbNodes(); ++i) verts.push_back(s * vec(t->Node(i).Transformed(T).XYZ()));
         const bool uv = t->HasUVNodes();
         for (Standard_Integer j = 1; j <= t->NbTriangles(); ++j) {
@@ -353,6 +356,16 @@ CadModel read_cad(const std::string& path, const CadOptions& options, const Load
             model.sample_triangle.push_back(int(tris.size()) - 1);
             f.area += w;
           }
+        }
+        // The samples cover the face's trimmed domain up to its boundary's polygon in the parameter
+        // plane (a disk's cap, the slivers at a sphere's poles): their weights are scaled to the
+        // face's exact area, Gauss-integrated by OpenCASCADE over the exact trimming curves.
+        GProp_GProps props;
+        BRepGProp::SurfaceProperties(face, props);
+        const double exact = props.Mass() * s * s;
+        if (f.area > 0 && exact > 0 && std::isfinite(exact)) {
+          for (std::size_t i = first_sample; i < wts.size(); ++i) wts[i] *= exact / f.area;
+          f.area = exact;
         }
         f.location *= s, f.radius *= s, f.minor_radius *= s;
         model.faces.push_back(f);

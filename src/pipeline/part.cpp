@@ -106,16 +106,31 @@ void prepare_cad(Part& part, io::CadModel&& m, const PartOptions& opt) {
   part.degenerate_faces = std::size_t(nf - kept);
   part.dropped_vertices = remove_unused_vertices(mesh);
   if (kept == 0) throw LoadError(part.path, "the tessellation has no triangle with area");
+  // A triangle that welding collapses still stands for a piece of its face's parameter plane (at a
+  // sphere's pole, a strip whose corners are one point): its samples go to the nearest kept
+  // triangle of the same face, before it in the order or else after.
+  std::vector<Eigen::Index> owner = renumbered;
+  for (Eigen::Index f = 0; f < nf; ++f) {
+    if (owner[std::size_t(f)] >= 0) continue;
+    const int face = m.triangle_face[std::size_t(f)];
+    for (Eigen::Index g = f - 1; g >= 0 && m.triangle_face[std::size_t(g)] == face && owner[std::size_t(f)] < 0; --g)
+      owner[std::size_t(f)] = renumbered[std::size_t(g)];
+    for (Eigen::Index g = f + 1; g < nf && m.triangle_face[std::size_t(g)] == face && owner[std::size_t(f)] < 0; ++g)
+      owner[std::size_t(f)] = renumbered[std::size_t(g)];
+  }
   std::vector<Eigen::Index> keep;
   for (Eigen::Index i = 0; i < m.points.cols(); ++i)
-    if (renumbered[std::size_t(m.sample_triangle[std::size_t(i)])] >= 0 && m.weights(i) > 0) keep.push_back(i);
+    if (owner[std::size_t(m.sample_triangle[std::size_t(i)])] >= 0 && m.weights(i) > 0) keep.push_back(i);
+  std::stable_sort(keep.begin(), keep.end(), [&](Eigen::Index a, Eigen::Index b) {
+    return owner[std::size_t(m.sample_triangle[std::size_t(a)])] < owner[std::size_t(m.sample_triangle[std::size_t(b)])];
+  });
   c.samples.points.resize(3, Eigen::Index(keep.size())), c.samples.normals.resize(3, Eigen::Index(keep.size()));
   c.samples.areas.resize(Eigen::Index(keep.size()));
   for (std::size_t k = 0; k < keep.size(); ++k) {
     const Eigen::Index i = keep[k];
     c.samples.points.col(Eigen::Index(k)) = m.points.col(i), c.samples.normals.col(Eigen::Index(k)) = m.normals.col(i);
     c.samples.areas(Eigen::Index(k)) = m.weights(i);
-    c.sample_triangle.push_back(renumbered[std::size_t(m.sample_triangle[std::size_t(i)])]);
+    c.sample_triangle.push_back(owner[std::size_t(m.sample_triangle[std::size_t(i)])]);
   }
   c.samples.normal_variance = Eigen::VectorXd::Zero(Eigen::Index(keep.size()));
   c.faces = std::move(m.faces), c.parts = std::move(m.parts), c.deflection = m.deflection, c.file_unit = m.file_unit;

@@ -76,8 +76,10 @@ SurfaceGraph surface_graph(const Part& part, double crease_angle_deg, double nei
       for (int c = 0; c < 3; ++c) reach(f) = std::max(reach(f), (m.vertices.col(m.faces(c, f)) - centroid.col(f)).norm());
     }
     const Eigen::Matrix3Xi across = face_neighbours(m);
+    // A B-rep is watertight by construction and its tessellation shares the edges' points: its
+    // triangles are joined across edges only (a near join would bridge the two floors of a step).
     constexpr int kNear = 6;
-    const Eigen::MatrixXi near = nearest_neighbours(centroid, kNear);
+    const Eigen::MatrixXi near = part.cad ? Eigen::MatrixXi::Constant(kNear, n, -1) : nearest_neighbours(centroid, kNear);
     auto edge_adjacent = [&](Eigen::Index e, Eigen::Index f) { return across(0, e) == f || across(1, e) == f || across(2, e) == f; };
     // Only pairs with e < f are offered; build_adjacency adds both directions.
     build_adjacency(
