@@ -4,7 +4,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 add_executable(reuleaux_make_samples evaluate/make_samples.cpp)
-target_link_libraries(reuleaux_make_samples PRIVATE reuleaux_report reuleaux_shapes nlohmann_json::nlohmann_json reuleaux_warnings)
+target_link_libraries(reuleaux_make_samples PRIVATE reuleaux_report reuleaux_shapes reuleaux_shapes_occt nlohmann_json::nlohmann_json reuleaux_warnings)
 
 # Benchmarks: peers are optional so that a missing one never breaks the build.
 find_package(orocos_kdl QUIET)
@@ -86,6 +86,15 @@ target_compile_definitions(reuleaux_bench_store PRIVATE REULEAUX_SOURCE_DIR="${P
 
 # The symmetry group on BOP's LM-O models and the bundled third-party parts, beside BOP's labels
 # and a brute-force search (issue #33).
+# STEP against STL, and the reader's time against OpenCASCADE's own (peers/peers_occt.cpp).
+find_package(OpenCASCADE CONFIG REQUIRED)
+add_library(reuleaux_peers_occt STATIC peers/peers_occt.cpp)
+target_include_directories(reuleaux_peers_occt SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_link_libraries(reuleaux_peers_occt PUBLIC reuleaux_geometry PRIVATE TKSTEP TKXSBase TKMesh TKTopAlgo TKBRep TKG3d TKGeomBase TKMath TKernel)
+add_executable(reuleaux_evaluate_cad evaluate/evaluate_cad.cpp)
+target_link_libraries(reuleaux_evaluate_cad PRIVATE reuleaux_peers_occt reuleaux_pipeline reuleaux_shapes_occt nlohmann_json::nlohmann_json reuleaux_warnings)
+target_compile_definitions(reuleaux_evaluate_cad PRIVATE REULEAUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 add_executable(reuleaux_evaluate_groups evaluate/evaluate_groups.cpp)
 target_link_libraries(reuleaux_evaluate_groups PRIVATE reuleaux_pipeline reuleaux_spatial_cgal reuleaux_shapes nlohmann_json::nlohmann_json reuleaux_warnings)
 target_compile_definitions(reuleaux_evaluate_groups PRIVATE REULEAUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

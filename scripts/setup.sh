@@ -12,6 +12,7 @@ packages=(
   libeigen3-dev libcgal-dev libassimp-dev libpcl-dev coinor-libipopt-dev catch2
   nlohmann-json3-dev libcli11-dev libnanoflann-dev pybind11-dev python3-dev python3-numpy libsqlite3-dev libpq-dev
   liborocos-kdl-dev liburdfdom-dev
+  libocct-data-exchange-dev libocct-modeling-algorithms-dev libocct-modeling-data-dev libocct-foundation-dev
 )
 case "${1:-}" in
   --test) packages+=(chromium python3-pytest python3-scipy postgresql clang-format) ;;

@@ -2,8 +2,9 @@
 //   build/bin/reuleaux_make_samples meshes
 // Every analytic shape of reuleaux::shapes, placed by a seeded random rigid motion at the scale of
 // a small machined part (tens of mm), as meshes in several formats and as point clouds, some
-// noisy and without normals.
+// noisy and without normals; and CAD solids as STEP and IGES (meshes/cad/).
 #include <reuleaux/io/write.hpp>
+#include <reuleaux/shapes/cad_solids.hpp>
 #include <reuleaux/shapes/shapes.hpp>
 
 #include <reuleaux/report/format.hpp>
@@ -62,7 +63,7 @@ int main(int argc, char** argv) {
     const json old = json::parse(in, nullptr, false);
     if (old.is_object())
       for (auto it = old.begin(); it != old.end(); ++it)
-        if (it.key().rfind("generated/", 0) != 0 && it.key() != "_about") kept[it.key()] = it.value();
+        if (it.key().rfind("generated/", 0) != 0 && it.key().rfind("cad/", 0) != 0 && it.key() != "_about") kept[it.key()] = it.value();
   }
   json labels = {{"_about",
                   "Ground truth of the bundled parts, made by analysis/evaluate/make_samples.cpp (regenerate with "
@@ -109,6 +110,18 @@ int main(int argc, char** argv) {
     else
       io::write_ply_cloud((dir / b).string(), noisy, false, false);
     labels[b] = label(s, "points");
+  }
+  // CAD parts as engineers keep them: STEP and IGES written by OpenCASCADE's modelling API, placed
+  // off the axes (shapes/cad_solids.hpp), in millimetres.
+  std::filesystem::create_directories(dir / "cad");
+  const std::pair<const char*, const char*> cad_parts[] = {
+      {"thread", "step"}, {"filleted_block", "step"}, {"revolved_spline", "stp"}, {"cylinder", "igs"}, {"extruded_spline", "step"}};
+  for (const auto& [name, ext] : cad_parts) {
+    const std::string file = std::string("cad/") + name + "." + ext;
+    const shapes::cad::Solid s = shapes::cad::write(name, (dir / file).string());
+    json j = {{"class", to_string(s.truth.pair)}, {"kind", "cad"}, {"shape", name}};
+    report::put_pair_parameters(j, s.truth.pair, s.truth);
+    labels[file] = j;
   }
   for (auto it = kept.begin(); it != kept.end(); ++it) labels[it.key()] = it.value();
   std::ofstream((dir / "labels.json").string()) << labels.dump(1) << "\n";

@@ -23,7 +23,7 @@ seed = int(opt("--seed", "1")); timeout = float(opt("--timeout", "60"))
 binary, out, n, *seed_dirs = args; n = int(n)
 rs = random.Random(seed)
 os.makedirs(out, exist_ok=True)
-exts = (".stl", ".obj", ".ply", ".off", ".gltf", ".glb", ".dae", ".3mf", ".pcd", ".xyz", ".pwn", ".txt")
+exts = (".stl", ".obj", ".ply", ".off", ".gltf", ".glb", ".dae", ".3mf", ".pcd", ".xyz", ".pwn", ".txt", ".step", ".stp", ".igs", ".iges")
 
 # Scene seeds: a unit box in glTF (embedded buffer), GLB and COLLADA.
 V = [(0,0,0),(1,0,0),(1,1,0),(0,1,0),(0,0,1),(1,0,1),(1,1,1),(0,1,1)]

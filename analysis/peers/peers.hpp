@@ -42,6 +42,11 @@ std::vector<Primitive> cgal_ransac_segments(const SurfaceSamples& s, std::vector
 /// are not exposed by CGAL 5.5's region types, so only `type` is set.
 std::vector<Primitive> cgal_region_growing_segments(const SurfaceSamples& s, std::vector<int>& labels);
 
+/// OpenCASCADE's STEP reader alone, as a CAD tool or script would use it: STEPControl_Reader's
+/// ReadFile and TransferRoots, and optionally BRepMesh_IncrementalMesh at `deflection` (> 0).
+/// Returns the milliseconds taken; NaN when the file cannot be read.
+double occt_read_step_ms(const std::string& path, double deflection = 0);
+
 /// GraspIt!'s grasp quality "epsilon": the convex hull of the wrenches (columns of a 6 × k
 /// matrix, column-major) by qhull, ε = the least distance from the origin to a facet, negative
 /// when the origin is outside. Returns NaN when qhull fails (e.g. a flat hull).

@@ -3,6 +3,8 @@
 #include <reuleaux/shapes/cad_solids.hpp>
 
 #include <BRepBuilderAPI_MakeEdge.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakePolygon.hxx>
 #include <BRepBuilderAPI_MakeWire.hxx>
 #include <BRepBuilderAPI_Transform.hxx>
 #include <BRepFilletAPI_MakeChamfer.hxx>
@@ -223,6 +225,23 @@ Solid write(const std::string& name, const std::string& path, const std::string&
   s.face_types = face_types(shape);
   write_shape(shape, path, unit);
   return s;
+}
+
+int write_toothed_prism(const std::string& path, int teeth) {
+  BRepBuilderAPI_MakePolygon polygon;
+  for (int k = 0; k < teeth; ++k)
+    for (int c = 0; c < 4; ++c) {
+      // Corners of tooth k: inner, outer, outer, inner, a quarter of the pitch angle apart.
+      const double a = 2 * M_PI * (k + 0.25 * c) / teeth, r = (c == 1 || c == 2) ? 50 : 45;
+      polygon.Add(gp_Pnt(r * std::cos(a), r * std::sin(a), 0));
+    }
+  polygon.Close();
+  const TopoDS_Face base = BRepBuilderAPI_MakeFace(polygon.Wire(), true).Face();
+  const TopoDS_Shape prism = placed(BRepPrimAPI_MakePrism(base, gp_Vec(0, 0, 10)).Shape());
+  write_shape(prism, path, "MM");
+  int faces = 0;
+  for (TopExp_Explorer ex(prism, TopAbs_FACE); ex.More(); ex.Next()) ++faces;
+  return faces;
 }
 
 std::vector<std::pair<std::string, Eigen::Matrix4d>> write_assembly(const std::string& path) {

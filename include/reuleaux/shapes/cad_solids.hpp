@@ -34,6 +34,11 @@ Solid write(const std::string& name, const std::string& path, const std::string&
 /// placements returned (in the order plate, pin 1, pin 2; model units, mm).
 std::vector<std::pair<std::string, Eigen::Matrix4d>> write_assembly(const std::string& path);
 
+/// A prism of `teeth` square teeth about z (outer radius 50, inner 45, height 10; two planar side
+/// faces per tooth flank and land: 4 × teeth side faces and two caps), written as STEP: a part of
+/// many faces for timing the reader. Returns its face count.
+int write_toothed_prism(const std::string& path, int teeth);
+
 /// The rigid motion every solid is placed by (rotation about (1, 2, 3) by 0.7 rad, then a shift
 /// of (3, −2, 5)).
 Eigen::Matrix4d placement();
