@@ -50,7 +50,11 @@ int main(int argc, char** argv) {
   auto* analyze = app.add_subcommand("analyze", "Analyse files and print a report (or JSON with --json)");
   std::vector<std::string> files;
   bool json_out = false;
-  analyze->add_option("FILE", files, "Mesh (stl obj ply off gltf glb 3mf dae …) or point cloud (pcd ply xyz pwn txt)")->required();
+  analyze
+      ->add_option(
+          "FILE", files,
+          "Mesh (stl obj ply off gltf glb 3mf dae …), CAD part (step stp iges igs: analysed on its exact faces) or point cloud (pcd ply xyz pwn txt)")
+      ->required();
   analyze->add_flag("--json", json_out, "One JSON object per file and line (schema reuleaux/analysis-1)");
   int analyze_threads = 0;
   analyze->add_option("--threads", analyze_threads, "Threads for the parallel stages (normals, neighbour queries, the check; default: one per core)")

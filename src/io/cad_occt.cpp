@@ -10,12 +10,14 @@
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
 #include <IGESCAFControl_Reader.hxx>
+#include <IGESControl_Controller.hxx>
 #include <IGESData_IGESModel.hxx>
 #include <Interface_Static.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <Poly_Triangulation.hxx>
 #include <STEPCAFControl_Reader.hxx>
+#include <STEPControl_Controller.hxx>
 #include <STEPControl_Reader.hxx>
 #include <Standard_Failure.hxx>
 #include <TColStd_SequenceOfAsciiString.hxx>
@@ -245,6 +247,10 @@ CadModel read_cad(const std::string& path, const CadOptions& options, const Load
   try {
     Handle(TDocStd_Document) doc;
     XCAFApp_Application::GetApplication()->NewDocument("MDTV-XCAF", doc);
+    // The translators' parameters exist once their controllers are initialised; only then does
+    // setting the session's unit take (otherwise it is silently ignored in a fresh process).
+    STEPControl_Controller::Init();
+    IGESControl_Controller::Init();
     Interface_Static::SetCVal("xstep.cascade.unit", "MM");
     if (step) {
       STEPCAFControl_Reader r;

@@ -3,6 +3,7 @@
 // prints (the package parses it, so the dict is the CLI's object exactly). The GIL is released
 // while C++ works; errors are raised as Python exceptions carrying the CLI's messages.
 #include <reuleaux/assembly/joints.hpp>
+#include <reuleaux/io/cad.hpp>
 #include <reuleaux/pipeline/pipeline.hpp>
 #include <reuleaux/kinematics/parsers/robot.hpp>
 #include <reuleaux/kinematics/chain.hpp>
@@ -135,7 +136,13 @@ pipeline::PipelineOptions options_from(const py::dict& kw, bool group = false) {
       o.load.limits.max_elements = v.cast<std::size_t>();
     else if (key == "max_bytes")
       o.load.limits.max_file_bytes = v.cast<std::size_t>();
-    else if (key == "normals") {
+    else if (key == "deflection")
+      o.load.deflection = v.cast<double>();
+    else if (key == "unit") {
+      const std::string u = v.cast<std::string>();
+      o.load.unit_in_metres = io::length_unit(u);
+      if (!o.load.unit_in_metres) throw py::value_error("unit: expected 'mm', 'cm', 'm', 'in', 'ft' or 'um', got '" + u + "'");
+    } else if (key == "normals") {
       const std::string m = v.cast<std::string>();
       const auto& modes = pipeline::normal_modes();
       const auto it = std::find_if(modes.begin(), modes.end(), [&](const auto& named) { return named.first == m; });
@@ -144,12 +151,13 @@ pipeline::PipelineOptions options_from(const py::dict& kw, bool group = false) {
     } else {
       throw py::type_error("unexpected option '" + key +
                            "' (options: tolerance, normals, crease_angle, neighbours, no_check, patches, "
-                           "min_patch_area, no_group, max_deviation, max_elements, max_bytes)");
+                           "min_patch_area, no_group, max_deviation, max_elements, max_bytes, deflection, unit)");
     }
   }
   if (!(o.analysis.classify.tolerance > 0 && o.analysis.classify.tolerance <= 1)) throw py::value_error("tolerance: expected a value in (0, 1] rad");
   if (!(o.load.crease_angle_deg >= 0 && o.load.crease_angle_deg <= 180)) throw py::value_error("crease_angle: expected degrees in [0, 180]");
   if (o.load.estimation.neighbours < 0) throw py::value_error("neighbours: expected 0 (automatic) or more");
+  if (!(o.load.deflection >= 0)) throw py::value_error("deflection: expected 0 (automatic) or a positive length");
   return o;
 }
 

@@ -59,13 +59,14 @@ GraspOutcome grasp_report(const pipeline::Result& r, const pipeline::GraspReques
     if (refined) j["refine"] = {{"rounds", refine.rounds}, {"face_crossings", refine.crossings}};
   }
   std::ostringstream text;
+  const std::string unit = r.part ? unit_name(r.part->unit_in_metres) : "file units";
   if (g.found) {
     text << r.file << ": form closure with " << g.contacts.size() << " frictionless fingers, ε = " << g.quality.epsilon << "\n"
          << "  torques about " << format_vector(g.torque_origin) << " (the part's area centroid) divided by " << g.torque_scale
          << (q.torque_length > 0 ? " (the torque length given)" : " (its RMS radius)") << "\n";
     if (q.contacts.empty())
       text << "  fingers may go on " << fmt_percent(g.allowed_area_fraction) << " of the surface: at least "
-           << q.edge_clearance * a.moments.frame.scale << " file units from every sharp or open edge"
+           << q.edge_clearance * a.moments.frame.scale << " " << unit << " from every sharp or open edge"
            << (q.excluded_faces.empty() && q.excluded_boxes.empty() ? "" : ", outside the excluded faces") << "\n";
     if (q.contacts.empty())
       text << "  ε: best of " << q.random_sets << " random sets " << g.best_random_epsilon << ", after local search " << g.searched_epsilon
@@ -78,7 +79,7 @@ GraspOutcome grasp_report(const pipeline::Result& r, const pipeline::GraspReques
     text << r.file << ": no grasp — " << g.reason << "\n";
     if (q.contacts.empty() && sym.dof() == 0)
       text << "  fingers may go on " << fmt_percent(g.allowed_area_fraction) << " of the surface (edge clearance "
-           << q.edge_clearance * a.moments.frame.scale << " file units)\n";
+           << q.edge_clearance * a.moments.frame.scale << " " << unit << ")\n";
     if (!g.contacts.empty()) {
       const Twist<double>& e = cert.escape;
       text << "  every contact lets the part move with the twist ω = " << format_vector(e.omega()) << ", v = " << format_vector(e.v()) << "\n";

@@ -29,6 +29,7 @@
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <STEPCAFControl_Writer.hxx>
+#include <STEPControl_Controller.hxx>
 #include <STEPControl_Writer.hxx>
 #include <TColgp_HArray1OfPnt.hxx>
 #include <TDataStd_Name.hxx>
@@ -120,7 +121,9 @@ void write_shape(const TopoDS_Shape& shape, const std::string& path, const std::
     if (!w.Write(path.c_str())) throw std::runtime_error("IGES writer could not write " + path);
     return;
   }
-  // The coordinates are given in `unit` (xstep.cascade.unit) and the file says so (write.step.unit).
+  // The coordinates are given in `unit` (xstep.cascade.unit) and the file says so (write.step.unit);
+  // the parameters exist once the controller is initialised.
+  STEPControl_Controller::Init();
   Interface_Static::SetCVal("xstep.cascade.unit", unit.c_str());
   Interface_Static::SetCVal("write.step.unit", unit.c_str());
   STEPControl_Writer w;
@@ -274,6 +277,8 @@ std::vector<std::pair<std::string, Eigen::Matrix4d>> write_assembly(const std::s
   add(pin, "pin 1", pin1);
   add(pin, "pin 2", pin2);
   tool->UpdateAssemblies();
+  STEPControl_Controller::Init();
+  Interface_Static::SetCVal("xstep.cascade.unit", "MM");
   Interface_Static::SetCVal("write.step.unit", "MM");
   STEPCAFControl_Writer w;
   w.SetNameMode(true);

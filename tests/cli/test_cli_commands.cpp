@@ -6,6 +6,7 @@
 #include <reuleaux/pipeline/pipeline.hpp>
 #include <reuleaux/visibility/visibility.hpp>
 #include <reuleaux/io/write.hpp>
+#include <reuleaux/shapes/cad_solids.hpp>
 #include <reuleaux/shapes/shapes.hpp>
 
 #include "cli_support.hpp"
@@ -520,4 +521,62 @@ TEST_CASE("analyze on sac_plane_test.pcd: a rotation about a far axis is said to
   CHECK(p[0]["group"]["continuous_rejected"]["class"] == "planar");
   CHECK(p[0]["group"]["continuous_rejected"]["deviation"]["p99"].get<double>() > p[0]["group"]["bound"].get<double>());
   CHECK(run("symmetries " + plane).out.find("the decision's planar does not hold at finite motions") != std::string::npos);
+}
+
+TEST_CASE("Every command reads STEP and IGES: analyze, batch, symmetries, grasp, visibility and joints, --unit and --deflection", "[cli][cad]") {
+  using namespace reuleaux;
+  const fs::path d = reuleaux::test::temp_dir("cli_cad");
+  const std::string thread = (d / "thread.step").string(), block = (d / "block.igs").string(), fixture = (d / "fixture.step").string();
+  const shapes::cad::Solid t = shapes::cad::write("thread", thread);
+  shapes::cad::write("chamfered_block", block, "INCH");
+  shapes::cad::write_assembly(fixture);
+
+  // analyze: the exact pitch, the CAD fields, each patch's CAD type.
+  const auto a = json_lines(run("analyze --json --patches --no-group " + thread).out);
+  REQUIRE(a.size() == 1);
+  CHECK(a[0]["symmetry"]["class"] == "helical");
+  CHECK(a[0]["symmetry"]["pitch"].get<double>() == Approx(t.truth.pitch).epsilon(1e-9));
+  CHECK(a[0]["input"]["normals"] == "exact");
+  CHECK(a[0]["input"]["unit"] == "mm");
+  CHECK(a[0]["input"]["cad"]["faces"] == 1);
+  CHECK(a[0]["input"]["cad"]["face_types"]["bspline"] == 1);
+  REQUIRE(a[0]["patches"].size() == 1);
+  CHECK(a[0]["patches"][0]["cad_type"] == "bspline");
+  CHECK(a[0]["patches"][0]["class"] == "helical");  // a B-spline face that is a screw surface says so
+
+  // IGES in inches; --unit mm converts; a coarser --deflection gives fewer triangles, the same samples.
+  const auto in = json_lines(run("analyze --json --no-group " + block).out);
+  const auto mm = json_lines(run("analyze --json --no-group --unit mm " + block).out);
+  CHECK(in[0]["input"]["unit"] == "in");
+  CHECK(mm[0]["input"]["unit"] == "mm");
+  CHECK(mm[0]["frame"]["scale"].get<double>() == Approx(25.4 * in[0]["frame"]["scale"].get<double>()).epsilon(1e-9));
+  const auto coarse = json_lines(run("analyze --json --no-group --deflection 5 " + thread).out);
+  CHECK(coarse[0]["input"]["faces"].get<int>() < a[0]["input"]["faces"].get<int>());
+  CHECK(coarse[0]["input"]["cad"]["deflection"].get<double>() == Approx(5));
+  CHECK(coarse[0]["symmetry"]["pitch"].get<double>() == Approx(t.truth.pitch).epsilon(1e-9));
+  CHECK(run("analyze --unit furlong " + thread).status == 2);
+
+  // batch survives a damaged STEP beside good ones.
+  { std::ofstream(d / "broken.step") << reuleaux::test::slurp(thread).substr(0, 3000); }
+  const Run b = run("batch --quiet --jobs 2 " + d.string());
+  CHECK(b.status == 1);
+  const auto lines = json_lines(b.out);
+  CHECK(lines.size() == 4);
+  int ok = 0;
+  for (const json& l : lines) ok += l["ok"].get<bool>();
+  CHECK(ok == 3);
+
+  // symmetries, grasp, visibility.
+  CHECK(run("symmetries " + block).out.find("group:") != std::string::npos);
+  const Run g = run("grasp " + block);
+  CHECK(g.status == 0);
+  CHECK(g.out.find("form closure") != std::string::npos);
+  CHECK(g.out.find(" in from every sharp or open edge") != std::string::npos);
+  CHECK(run("visibility " + block + " --view 100,100,100").status == 0);
+
+  // joints: one assembly file, its instances the parts.
+  const Run j = run("joints " + fixture);
+  CHECK(j.status == 0);
+  CHECK(j.out.find("node 'pin 2'") != std::string::npos);
+  CHECK(j.out.find("joint 0–1: planar") != std::string::npos);
 }

@@ -360,7 +360,8 @@ TEST_CASE("the extension table: one entry per extension, found whatever its case
     REQUIRE(back != nullptr);
     CHECK(back->reader == t.reader);
   }
-  CHECK(io::file_type("part.step") == nullptr);
+  CHECK(io::file_type("part.step")->reader == io::Reader::cad);  // STEP and IGES: OpenCASCADE, not a byte reader
+  CHECK(io::file_type("part.sldprt") == nullptr);
   CHECK(io::file_type("noextension") == nullptr);
   CHECK(io::extension_of("a.b/c") == "");
   // Each byte reader reads what the writers write of its own format.

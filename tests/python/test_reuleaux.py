@@ -111,6 +111,18 @@ def test_analyze_is_the_cli_json(name):
         without_timing(cli_json(path, "--tolerance", "0.05", "--patches"))
 
 
+def test_analyze_reads_step_exactly_with_the_cli_options():
+    path = os.path.join(SOURCE, "meshes", "cad", "thread.step")
+    r = reuleaux.analyze(path, no_group=True)
+    assert without_timing(r) == without_timing(cli_json(path, "--no-group"))
+    assert r["symmetry"]["class"] == "helical" and abs(r["symmetry"]["pitch"] - 2) < 1e-9  # built with pitch 2 mm
+    inches = reuleaux.analyze(path, no_group=True, unit="in", deflection=0.05)
+    assert inches["input"]["unit"] == "in"
+    assert abs(inches["symmetry"]["pitch"] - 2 / 25.4) < 1e-9
+    with pytest.raises(ValueError):
+        reuleaux.analyze(path, unit="furlong")
+
+
 def sphere(n, noise=0.0):
     p = rng.normal(size=(n, 3))
     p /= np.linalg.norm(p, axis=1)[:, None]
