@@ -126,9 +126,14 @@ Segmentation segment_part(const Part& part, const PatchOptions& options, double 
     if (segment_ms) *segment_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return s;
   }
-  // A CAD part's patches are unions of its B-rep faces, each said with the faces' CAD types.
+  // A CAD part's patches are unions of its B-rep faces, each said with the faces' CAD types. Its
+  // samples are exact, so each face is classified to 1e-4 rad (the fit of a real file's B-spline
+  // faces to the surfaces they stand for), not to the tolerance meant for noise: a chamfer's
+  // narrow cone band is 0.02 rad from a sphere band.
   const CadSurface& cad = *part.cad;
-  Segmentation s = segment_regions(graph, cad.triangle_face, options);
+  PatchOptions exact = options;
+  exact.classify.tolerance = std::min(options.classify.tolerance, 1e-4);
+  Segmentation s = segment_regions(graph, cad.triangle_face, exact);
   std::vector<std::vector<int>> faces(s.patches.size());
   for (std::size_t t = 0; t < s.labels.size(); ++t)
     if (const int p = s.labels[t]; p >= 0) faces[std::size_t(p)].push_back(cad.triangle_face[t]);

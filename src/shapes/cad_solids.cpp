@@ -2,7 +2,10 @@
 // API and written as STEP or IGES, with their truth.
 #include <reuleaux/shapes/cad_solids.hpp>
 
+#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepBuilderAPI_MakeEdge.hxx>
+#include <BRep_Tool.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakePolygon.hxx>
 #include <BRepBuilderAPI_MakeWire.hxx>
@@ -196,6 +199,33 @@ TopoDS_Shape build(const std::string& name, Truth& truth) {
     for (int i = 1; i <= edges.Extent(); ++i) c.Add(1.5, TopoDS::Edge(edges(i)));
     return c.Shape();
   }
+  if (name == "bracket") {
+    // An L-bracket: a base 60 × 40 × 8 and an upright 8 × 40 × 50, the inner corner filleted
+    // (radius 5), two holes of radius 4 through the base and one through the upright.
+    truth.pair = LowerPair::none;
+    TopoDS_Shape l = BRepAlgoAPI_Fuse(BRepPrimAPI_MakeBox(60, 40, 8).Shape(), BRepPrimAPI_MakeBox(8, 40, 50).Shape()).Shape();
+    BRepFilletAPI_MakeFillet fillet(l);
+    for (TopExp_Explorer ex(l, TopAbs_EDGE); ex.More(); ex.Next()) {
+      const TopoDS_Edge& e = TopoDS::Edge(ex.Current());
+      const gp_Pnt a = BRep_Tool::Pnt(TopExp::FirstVertex(e)), b = BRep_Tool::Pnt(TopExp::LastVertex(e));
+      if (std::abs(a.X() - 8) < 1e-9 && std::abs(b.X() - 8) < 1e-9 && std::abs(a.Z() - 8) < 1e-9 && std::abs(b.Z() - 8) < 1e-9) fillet.Add(5, e);
+    }
+    l = fillet.Shape();
+    for (const auto& [x, y] : {std::pair{30.0, 12.0}, std::pair{48.0, 28.0}})
+      l = BRepAlgoAPI_Cut(l, BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(x, y, -1), gp_Dir(0, 0, 1)), 4, 10).Shape()).Shape();
+    return BRepAlgoAPI_Cut(l, BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(-1, 20, 32), gp_Dir(1, 0, 0)), 4, 10).Shape()).Shape();
+  }
+  if (name == "stepped_shaft") {
+    // Radii 10, 14 and 8 over lengths 30, 20 and 40 about z, its ends chamfered by 1: planes,
+    // cylinders and cones, revolved from one profile.
+    revolute(10);
+    const double rz[][2] = {{0, 0}, {9, 0}, {10, 1}, {10, 30}, {14, 30}, {14, 50}, {8, 50}, {8, 89}, {7, 90}, {0, 90}};
+    BRepBuilderAPI_MakePolygon profile;
+    for (const auto& p : rz) profile.Add(gp_Pnt(p[0], 0, p[1]));
+    profile.Close();
+    const TopoDS_Face face = BRepBuilderAPI_MakeFace(profile.Wire(), true).Face();
+    return BRepPrimAPI_MakeRevol(face, gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1))).Shape();
+  }
   if (name == "thread") {
     // The flank of a thread: lines joining the points of two helices of pitch 2 (radii 5 and 6.5,
     // the outer 0.6 higher) at one angle, over 4 turns: a ruled screw surface.
@@ -209,7 +239,8 @@ TopoDS_Shape build(const std::string& name, Truth& truth) {
 
 const std::vector<std::string>& names() {
   static const std::vector<std::string> n = {
-      "box", "cylinder", "cone", "sphere", "torus", "revolved_spline", "extruded_spline", "filleted_block", "chamfered_block", "thread"};
+      "box",    "cylinder", "cone",         "sphere", "torus", "revolved_spline", "extruded_spline", "filleted_block", "chamfered_block",
+      "thread", "bracket",  "stepped_shaft"};
   return n;
 }
 

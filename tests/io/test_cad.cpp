@@ -33,6 +33,10 @@ std::map<std::string, int> expected_faces(const std::string& name) {
   if (name == "filleted_block") return {{"plane", 6}, {"cylinder", 12}, {"sphere", 8}};  // faces, edge blends, corner blends
   if (name == "chamfered_block") return {{"plane", 26}};                                 // 6 faces, 12 edge and 8 corner chamfers
   if (name == "thread") return {{"bspline", 1}};                                         // a ruled surface between two helices
+  // The L's planes (its sides split where the two boxes were fused), the inner-corner fillet and
+  // the three holes.
+  if (name == "bracket") return {{"plane", 14}, {"cylinder", 4}};
+  if (name == "stepped_shaft") return {{"plane", 4}, {"cylinder", 3}, {"cone", 2}};  // ends and shoulders; three diameters; two chamfers
   return {};
 }
 

@@ -21,7 +21,9 @@ struct Solid {
 
 /// The names: "box", "cylinder", "cone", "sphere", "torus", "revolved_spline", "extruded_spline"
 /// (an open extrusion of a closed spline profile: no caps), "filleted_block", "chamfered_block",
-/// "thread" (an open screw surface: the ruled surface between two helices of one pitch).
+/// "thread" (an open screw surface: the ruled surface between two helices of one pitch), "bracket"
+/// (an L-bracket with a filleted inner corner and three holes), "stepped_shaft" (three diameters,
+/// chamfered ends: planes, cylinders, cones).
 const std::vector<std::string>& names();
 
 /// Builds solid `name` and writes it to `path` (.step/.stp: STEP AP214; .iges/.igs: IGES, B-rep
