@@ -14,6 +14,8 @@
 #include <reuleaux/io/formats.hpp>
 #include <reuleaux/pipeline/part.hpp>
 #include <reuleaux/io/write.hpp>
+#include <reuleaux/io/cad.hpp>
+#include <reuleaux/shapes/cad_solids.hpp>
 #include <reuleaux/shapes/shapes.hpp>
 
 #include <nlohmann/json.hpp>
@@ -22,6 +24,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <random>
@@ -42,6 +45,9 @@ SE3<double> random_motion(std::mt19937_64& rng) {
   q.normalize();
   return SE3<double>(q.toRotationMatrix(), Eigen::Vector3d(N(rng), N(rng), N(rng)) * 30);
 }
+
+/// Whether a recalled piece must also have its parameters right (the CAD evaluation).
+bool strict_parameters = false;
 
 struct Score {
   double recall = 0;
@@ -74,7 +80,7 @@ Score score(const shapes::Composite& c, const std::vector<int>& truth, const std
     for (std::size_t f = 0; f < F; ++f)
       if (best == F || overlap[p][f] > overlap[p][best]) best = f;
     if (best < F) matched[best] = true;  // a patch holding most of any piece is not spurious
-    if (piece_area[p] < 0.03 * total) continue;
+    if (piece_area[p] < 0.03 * total || c.pieces[p].truth.pair == LowerPair::insufficient) continue;  // small, or of unknown truth
     ++s.pieces;
     considered += piece_area[p];
     if (best == F) continue;
@@ -83,9 +89,15 @@ Score score(const shapes::Composite& c, const std::vector<int>& truth, const std
       s.confusions.emplace_back(to_string(want), to_string(found_class[best]));
       continue;
     }
+    const shapes::Errors e = shapes::compare(c.pieces[p].truth, symmetry(best));
+    // With the parameters required (CAD truth), a piece counts only when its patch has its
+    // surface within issue #35's goals: axis or normal 0.5°, offset and radius 0.5 %.
+    if (strict_parameters && (e.axis_deg > 0.5 || e.offset > 0.005 || e.radius > 0.005)) {
+      s.confusions.emplace_back(to_string(want), std::string(to_string(found_class[best])) + " (parameters off)");
+      continue;
+    }
     ++s.recalled;
     hit += overlap[p][best];
-    const shapes::Errors e = shapes::compare(c.pieces[p].truth, symmetry(best));
     s.worst_axis_deg = std::max(s.worst_axis_deg, e.axis_deg);
     s.worst_offset = std::max(s.worst_offset, e.offset);
     s.worst_pitch = std::max(s.worst_pitch, e.pitch);
@@ -224,6 +236,48 @@ nlohmann::json evaluate_scene(const fs::path& file, const PatchOptions& po) {
   return j;
 }
 
+/// A CAD part as a composite: OpenCASCADE's tessellation at `relative_deflection` of its diagonal,
+/// every B-rep face a piece with the truth of its own surface (free-form faces: truth unknown,
+/// not scored).
+shapes::Composite cad_composite(const std::string& name, const std::string& step, double relative_deflection) {
+  const io::CadModel probe = io::read_cad(step);
+  const double diagonal = (probe.mesh.vertices.rowwise().maxCoeff() - probe.mesh.vertices.rowwise().minCoeff()).norm();
+  io::CadOptions o;
+  o.deflection = relative_deflection * diagonal;
+  const io::CadModel m = io::read_cad(step, o);
+  shapes::Composite c;
+  c.name = name, c.mesh = m.mesh, c.face_piece = m.triangle_face, c.size = diagonal;
+  for (const io::CadFace& f : m.faces) {
+    shapes::PatchTruth p;
+    shapes::Truth& t = p.truth;
+    t.size = diagonal;
+    switch (f.type) {
+      case io::CadSurfaceType::plane: t.pair = LowerPair::planar, t.normal = f.direction, t.point = f.location, p.surface = SurfaceType::plane; break;
+      case io::CadSurfaceType::cylinder:
+        t.pair = LowerPair::cylindrical, t.axis_direction = f.direction, t.axis_point = f.location, t.radius = f.radius;
+        p.surface = SurfaceType::cylinder;
+        break;
+      case io::CadSurfaceType::sphere:
+        t.pair = LowerPair::spherical, t.center = f.location, t.radius = f.radius, p.surface = SurfaceType::sphere;
+        break;
+      case io::CadSurfaceType::cone:
+      case io::CadSurfaceType::torus:
+      case io::CadSurfaceType::revolution:
+        t.pair = LowerPair::revolute, t.axis_direction = f.direction, t.axis_point = f.location;
+        p.surface = f.type == io::CadSurfaceType::cone    ? SurfaceType::cone
+                    : f.type == io::CadSurfaceType::torus ? SurfaceType::torus
+                                                          : SurfaceType::revolution;
+        p.half_angle = f.half_angle, p.minor_radius = f.minor_radius;
+        break;
+      case io::CadSurfaceType::extrusion: t.pair = LowerPair::prismatic, t.direction = f.direction, p.surface = SurfaceType::extrusion; break;
+      default: t.pair = LowerPair::insufficient; break;
+    }
+    p.name = io::to_string(f.type);
+    c.pieces.push_back(p);
+  }
+  return c;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -234,6 +288,7 @@ int main(int argc, char** argv) {
   bool with_peers = true;
   double tolerance = ClassifyOptions{}.tolerance;
   std::string json_out, only, dump, mosd;
+  bool cad = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&] { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
@@ -257,8 +312,11 @@ int main(int argc, char** argv) {
       mosd = next();
     else if (a == "--tolerance")
       tolerance = std::stod(next());
+    else if (a == "--cad")
+      cad = true;
     else {
-      std::cerr << "usage: reuleaux_evaluate_patches [--trials N] [--seed S] [--noise F] [--points N] [--no-peers] [--only NAME] [--json OUT]\n";
+      std::cerr
+          << "usage: reuleaux_evaluate_patches [--trials N] [--seed S] [--noise F] [--points N] [--no-peers] [--only NAME] [--json OUT] [--cad]\n";
       return 2;
     }
   }
@@ -283,13 +341,40 @@ int main(int argc, char** argv) {
   Tally mesh_all, cloud_all, ransac_all, growing_all;
   nlohmann::json per_part = nlohmann::json::array();
   PatchOptions po;
-  for (const std::string& name : shapes::composite_names()) {
-    if (!only.empty() && name != only) continue;
+  // The parts: generated composites at random poses and scales, or (--cad) CAD parts with the truth
+  // of their B-rep faces, OpenCASCADE-made and MFCAD's, meshed at a coarse and a fine deflection.
+  std::vector<std::pair<std::string, std::function<shapes::Composite(int)>>> parts;
+  if (cad) {
+    strict_parameters = true;
+    std::vector<std::pair<std::string, std::string>> steps;
+    for (const std::string name : {"bracket", "stepped_shaft", "filleted_block", "chamfered_block", "cylinder", "cone", "revolved_spline", "torus"}) {
+      const std::string step = (dir / (name + std::string(".step"))).string();
+      shapes::cad::write(name, step);
+      steps.emplace_back(name, step);
+    }
+    const std::string mfcad = std::string(REULEAUX_SOURCE_DIR) + "/tests/data/third_party/mfcad/";
+    for (const auto& e : fs::directory_iterator(mfcad))
+      if (e.path().extension() == ".step") steps.emplace_back("mfcad " + e.path().stem().string(), e.path().string());
+    std::sort(steps.begin() + 8, steps.end());
+    for (const auto& [name, step] : steps)
+      for (const double d : {0.01, 0.001})
+        parts.emplace_back(name + (d > 0.005 ? " coarse" : " fine"), [=, name = name, step = step](int) { return cad_composite(name, step, d); });
+    trials = 1;
+  } else {
+    for (const std::string& name : shapes::composite_names())
+      parts.emplace_back(name, [&, name](int) {
+        const double scale = std::exp(std::uniform_real_distribution<double>(std::log(0.5), std::log(20))(rng));
+        return shapes::place(shapes::make_composite(name), random_motion(rng), scale);
+      });
+  }
+  for (const auto& [name, make] : parts) {
+    if (!only.empty() && name.find(only) == std::string::npos) continue;
     for (int t = 0; t < trials; ++t) {
-      const double scale = std::exp(std::uniform_real_distribution<double>(std::log(0.5), std::log(20))(rng));
-      const shapes::Composite c = shapes::place(shapes::make_composite(name), random_motion(rng), scale);
+      const shapes::Composite c = make(t);
       // As a mesh, through a file and the loader (welding, repair, crease normals).
-      const fs::path file = dir / (name + ".obj");
+      std::string file_name = name + ".obj";
+      std::replace(file_name.begin(), file_name.end(), ' ', '_');
+      const fs::path file = dir / file_name;
       io::write_obj(file.string(), c.mesh);
       const pipeline::Part part = pipeline::load_part(file.string());
       double whole_ms = 0, seg_ms = 0;
@@ -336,7 +421,7 @@ int main(int argc, char** argv) {
       cloud_all.add(cs, cloud_ms, cloud_whole);
       nlohmann::json row = {{"part", name},
                             {"trial", t},
-                            {"scale", scale},
+                            {"size", c.size},
                             {"mesh_recall", ms.recall},
                             {"mesh_spurious", ms.spurious},
                             {"mesh_patches", seg.patches.size()},

@@ -91,7 +91,14 @@ SurfaceGraph surface_graph(const Part& part, double crease_angle_deg, double nei
           return out;
         },
         [&](Eigen::Index e, Eigen::Index f) {
-          return edge_adjacent(e, f) || (centroid.col(e) - centroid.col(f)).norm() <= 1.5 * (reach(e) + reach(f));
+          if (edge_adjacent(e, f)) return true;
+          // Near, and each in the other's tangent plane (the gap or crack of one surface; not the
+          // two floors of a step, which the moment matrix could not tell apart: a plane's motions
+          // are those of every plane parallel to it): the line between the centroids rises out of
+          // either face's plane by under a tenth of its length.
+          const Eigen::Vector3d d = centroid.col(f) - centroid.col(e);
+          const double rise = std::max(std::abs(normal.col(e).dot(d)), std::abs(normal.col(f).dot(d)));
+          return d.norm() <= 1.5 * (reach(e) + reach(f)) && rise <= 0.1 * d.norm();
         },
         [&](Eigen::Index e, Eigen::Index f) { return normal.col(e).dot(normal.col(f)) >= cos_crease; });
     return g;
