@@ -316,11 +316,16 @@ class Segmenter {
         tried_[std::size_t(seed)] = true;
         return;
       }
-      // A region that never settled and stayed small is a piece of a surface with no symmetry
-      // that happened to look like one locally: dissolve it.
+      // A region that never settled, stayed small and fits its motions only loosely is a piece of
+      // a surface with no symmetry that happened to look like one locally: dissolve it. A mesh
+      // region that fits them within half the tolerance is a surface of its own however few its
+      // faces (a CAD face of two triangles never grows through a reclassification), and stays
+      // down to the documented minimum area.
       double area = 0;
       for (Index e : r.elements) area += area_[std::size_t(e)];
-      if (!r.established && area < 4 * o_.min_area_fraction * total_area_) {
+      const bool mesh = g_.samples.size() != g_.size();  // a cloud's element is its sample; its loose fits stay suspect
+      const bool tight = mesh && r.fit.symmetry.residual < 0.5 * r.fit.tolerance;
+      if (!r.established && area < (tight ? 1 : 4) * o_.min_area_fraction * total_area_) {
         for (Index e : r.elements) label_[std::size_t(e)] = -1, tried_[std::size_t(e)] = true;
         return;
       }
