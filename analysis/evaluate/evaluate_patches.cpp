@@ -18,6 +18,8 @@
 #include <reuleaux/shapes/cad_solids.hpp>
 #include <reuleaux/shapes/shapes.hpp>
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <nlohmann/json.hpp>
 
 #include <chrono>
@@ -120,9 +122,48 @@ SurfaceSamples sample_pieces(const shapes::Composite& c, std::size_t n, double s
   return s;
 }
 
+/// A peer's shape refitted by least squares to the points it was given (plane: PCA; sphere: the
+/// algebraic fit |p|² = 2 c·p + k; cylinder: the axis of least normal scatter, then a circle fit
+/// across it), so that the strict CAD score measures the peer's segmentation, not its fitter.
+peers::Primitive refitted(peers::Primitive p, const SurfaceSamples& cloud, const std::vector<int>& labels, int id) {
+  std::vector<Eigen::Index> mine;
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    if (labels[i] == id) mine.push_back(Eigen::Index(i));
+  if (mine.size() < 6) return p;
+  const Eigen::Index n = Eigen::Index(mine.size());
+  Eigen::Matrix3Xd P(3, n), N(3, n);
+  for (Eigen::Index k = 0; k < n; ++k) P.col(k) = cloud.points.col(mine[std::size_t(k)]), N.col(k) = cloud.normals.col(mine[std::size_t(k)]);
+  const Eigen::Vector3d c = P.rowwise().mean();
+  const Eigen::Matrix3Xd Q = P.colwise() - c;
+  if (p.type == "plane") {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(Q * Q.transpose());
+    p.axis = es.eigenvectors().col(0), p.point = c;
+  } else if (p.type == "sphere") {
+    Eigen::MatrixXd A(n, 4);
+    Eigen::VectorXd b(n);
+    for (Eigen::Index k = 0; k < n; ++k) A.row(k) << 2 * Q.col(k).transpose(), 1, b(k) = Q.col(k).squaredNorm();
+    const Eigen::Vector4d x = A.colPivHouseholderQr().solve(b);
+    p.point = c + x.head<3>(), p.radius = std::sqrt(std::max(0.0, x(3) + x.head<3>().squaredNorm()));
+  } else if (p.type == "cylinder") {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(N * N.transpose());
+    const Eigen::Vector3d a = es.eigenvectors().col(0), u = a.unitOrthogonal(), v = a.cross(u);
+    Eigen::MatrixXd A(n, 3);
+    Eigen::VectorXd b(n);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const double x = Q.col(k).dot(u), y = Q.col(k).dot(v);
+      A.row(k) << 2 * x, 2 * y, 1, b(k) = x * x + y * y;
+    }
+    const Eigen::Vector3d x = A.colPivHouseholderQr().solve(b);
+    p.axis = a, p.point = c + x(0) * u + x(1) * v, p.radius = std::sqrt(std::max(0.0, x(2) + x(0) * x(0) + x(1) * x(1)));
+  }
+  return p;
+}
+
 /// A peer's shapes as a segmentation: each point labelled with the shape it was assigned to.
-Score score_peer(const shapes::Composite& c, const std::vector<int>& truth, const std::vector<double>& area,
-                 const std::vector<peers::Primitive>& shapes, const std::vector<int>& labels) {
+Score score_peer(const shapes::Composite& c, const std::vector<int>& truth, const std::vector<double>& area, std::vector<peers::Primitive> shapes,
+                 const std::vector<int>& labels, const SurfaceSamples& cloud) {
+  if (strict_parameters)
+    for (std::size_t k = 0; k < shapes.size(); ++k) shapes[k] = refitted(shapes[k], cloud, labels, int(k));
   std::vector<LowerPair> cls;
   for (const auto& p : shapes)
     cls.push_back(p.type == "plane"                       ? LowerPair::planar
@@ -436,13 +477,13 @@ int main(int argc, char** argv) {
         std::vector<int> labels;
         const auto ransac = peers::cgal_ransac_segments(cloud.samples, labels);
         const double r_ms = ms_since(t0);
-        const Score rs = score_peer(c, truth, carea, ransac, labels);
+        const Score rs = score_peer(c, truth, carea, ransac, labels, cloud.samples);
         ransac_all.add(rs, r_ms, 0);
         const auto t1 = std::chrono::steady_clock::now();
         std::vector<int> glabels;
         const auto grown = peers::cgal_region_growing_segments(cloud.samples, glabels);
         const double g_ms = ms_since(t1);
-        const Score gs = score_peer(c, truth, carea, grown, glabels);
+        const Score gs = score_peer(c, truth, carea, grown, glabels, cloud.samples);
         growing_all.add(gs, g_ms, 0);
         row["cgal_ransac_recall"] = rs.recall, row["cgal_ransac_spurious"] = rs.spurious;
         row["cgal_growing_recall"] = gs.recall, row["cgal_growing_spurious"] = gs.spurious;

@@ -259,8 +259,18 @@ int run_batch(const BatchOptions& b, const pipeline::PipelineOptions& options) {
       return 2;
     }
   }
+  pipeline::PipelineOptions run_options = options;
+  if (!b.patch_labels.empty()) {
+    run_options.patches = true;  // the labels need the segmentation
+    std::error_code ec;
+    fs::create_directories(b.patch_labels, ec);
+    if (ec) {
+      std::cerr << "reuleaux batch: cannot write the patch labels: " << b.patch_labels << ": " << ec.message() << "\n";
+      return 2;
+    }
+  }
   run_isolated(
-      todo, jobs, b.limits, options,
+      todo, jobs, b.limits, run_options,
       [&](std::size_t i, const json& j) {
         const std::string line = json_line(j) + "\n";
         if (out.is_open()) {
@@ -301,7 +311,7 @@ int run_batch(const BatchOptions& b, const pipeline::PipelineOptions& options) {
             std::fprintf(stderr, "%zu/%zu %s\n", finished, todo.size(), sum.error.empty() ? "?" : sum.error.c_str());
         }
       },
-      page_dir);
+      WorkerOutputs{page_dir, b.patch_labels});
   if (!b.html.empty()) {
     // The index of everything in the output, this run and the resumed one; a file links to its
     // page when the page is there (resumed files keep theirs from the earlier run).

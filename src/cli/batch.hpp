@@ -17,6 +17,7 @@ struct BatchOptions {
   std::string csv;                 ///< summary CSV, written at the end
   std::string labels;              ///< ground truth to compare with (meshes/labels.json format)
   std::string html;                ///< index page; each part's page is written beside it
+  std::string patch_labels;        ///< folder: each file's patch labels (<name>.labels.txt), with --patches implied
   std::string db;                  ///< results store (SQLite file or postgresql:// address); resumes by content
   unsigned shard = 0, shards = 1;  ///< --shard I/N: only the files of shard I of N
   int jobs = 0;

@@ -67,6 +67,11 @@ int main(int argc, char** argv) {
                       "With --patches (implied): write the patch id of every face (one per line, in the order of the mesh's faces "
                       "as analysed) or point (x y z id per line) here; with several files, OUT is a folder and gets <name>.labels.txt "
                       "per file");
+  std::string patch_mesh;
+  analyze->add_option("--patch-mesh", patch_mesh,
+                      "With --patches (implied): write the part with one colour per patch here, as .ply (each face, or each point, with "
+                      "red, green, blue and its patch id) or .obj (a group and material per patch, colours in a .mtl beside it), for "
+                      "MeshLab or CloudCompare; with several files, OUT is a folder and gets <name>.patches.ply per file");
   std::string html_out;
   analyze->add_option(
       "--html", html_out,
@@ -109,6 +114,11 @@ int main(int argc, char** argv) {
                    "reported as over the memory limit; default: the machine's memory; 0: no limit")
       ->check(CLI::NonNegativeNumber);
   batch->add_option("--labels", bopt.labels, "Ground truth (labels.json) to compare the results with");
+  batch
+      ->add_option("--patch-labels", bopt.patch_labels,
+                   "Write each file's patch labels (as analyze --patch-labels: one id per face, or x y z id per point) to "
+                   "DIR/<name>.labels.txt; implies --patches")
+      ->type_name("DIR");
   batch->add_option("--html", bopt.html,
                     "Write an index page here (every file, sortable and filterable by class, grippable, margin, pitch) and each "
                     "part's own page beside it (a 3D view with its axes, motions and spectrum; they open offline)");
@@ -172,7 +182,7 @@ int main(int argc, char** argv) {
   if (analyze->parsed()) {
     spatial::set_threads(analyze_threads);
     int status = 0;
-    if (!patch_labels.empty()) analyze_options.patches = true;
+    if (!patch_labels.empty() || !patch_mesh.empty()) analyze_options.patches = true;
     // With several files, --html OUT is their index with a page per file beside it, as batch
     // writes them: OUT itself when it names an .html file, else OUT/index.html.
     std::string index_path, page_dir;
@@ -200,6 +210,17 @@ int main(int argc, char** argv) {
       if (!patch_labels.empty() && r.ok()) {
         const std::string out = files.size() == 1 ? patch_labels : report::labels_path(patch_labels, f);
         if (const std::string err = report::write_patch_labels(out, r); !err.empty()) {
+          std::cerr << "reuleaux: " << cli::with_flags(err) << "\n";
+          status = 1;
+        }
+      }
+      if (!patch_mesh.empty() && r.ok()) {
+        std::string out = patch_mesh;
+        if (files.size() > 1) {
+          std::filesystem::create_directories(patch_mesh);
+          out = (std::filesystem::path(patch_mesh) / (std::filesystem::path(f).filename().string() + ".patches.ply")).string();
+        }
+        if (const std::string err = report::write_patch_mesh(out, r); !err.empty()) {
           std::cerr << "reuleaux: " << cli::with_flags(err) << "\n";
           status = 1;
         }

@@ -76,7 +76,7 @@ bool write_all(int fd, const std::string& s) {
 /// its input exit without running the parent's destructors or flushing its buffers (they belong
 /// to the parent).
 [[noreturn]] void work(const std::vector<std::string>& files, int in, int out, const WorkerLimits& limits, const pipeline::PipelineOptions& options,
-                       const std::string& page_dir) {
+                       const WorkerOutputs& outputs) {
   if (limits.max_memory_mib > 0) {
     const auto bytes = rlim_t(limits.max_memory_mib * 1024 * 1024);
     const rlimit lim{bytes, bytes};
@@ -103,10 +103,13 @@ bool write_all(int fd, const std::string& s) {
       if (limits.max_memory_mib > 0 && r.error == file + ": out of memory")
         r.error = file + ": over the memory limit (--max-memory " + std::to_string(long(limits.max_memory_mib)) + " MiB)";
       line = report::json_line(report::to_json(r)) + "\n";  // one line: JSON escapes every newline inside strings
-      if (!page_dir.empty() && r.part)
-        if (const std::string err = report::write_part_page((std::filesystem::path(page_dir) / report::page_name(file)).string(), r, nullptr, nullptr,
-                                                            report::kViewerScriptsName);
+      if (!outputs.page_dir.empty() && r.part)
+        if (const std::string err = report::write_part_page((std::filesystem::path(outputs.page_dir) / report::page_name(file)).string(), r, nullptr,
+                                                            nullptr, report::kViewerScriptsName);
             !err.empty())
+          std::fprintf(stderr, "reuleaux batch: %s\n", err.c_str());
+      if (!outputs.labels_dir.empty() && r.ok())
+        if (const std::string err = report::write_patch_labels(report::labels_path(outputs.labels_dir, file), r); !err.empty())
           std::fprintf(stderr, "reuleaux batch: %s\n", err.c_str());
     } catch (const std::bad_alloc&) {
       _exit(3);  // not even the result could be made: the parent reports the memory limit
@@ -148,7 +151,7 @@ std::string death(int status, bool timed_out, const WorkerLimits& limits) {
 }  // namespace
 
 void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerLimits& limits, const pipeline::PipelineOptions& options,
-                  const std::function<void(std::size_t, const json&)>& done, const std::string& page_dir) {
+                  const std::function<void(std::size_t, const json&)>& done, const WorkerOutputs& outputs) {
   std::signal(SIGPIPE, SIG_IGN);  // a worker that died must not take the parent with it
   const std::size_t n_workers = std::min<std::size_t>(std::size_t(std::max(1, jobs)), files.size());
   std::vector<Worker> workers(n_workers);
@@ -172,7 +175,7 @@ void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerL
         if (o.pid > 0) close(o.to), close(o.from);
       // J workers share the cores: each gets cores / J threads (at least one), not one per core.
       spatial::set_threads(std::max(1, int(std::thread::hardware_concurrency()) / int(n_workers)));
-      work(files, to[0], from[1], limits, options, page_dir);
+      work(files, to[0], from[1], limits, options, outputs);
     }
     close(to[0]), close(from[1]);
     w = Worker{pid, to[1], from[0], false, 0, {}, {}};

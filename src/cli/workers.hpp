@@ -26,10 +26,15 @@ struct WorkerLimits {
 /// alloc:NAME" makes a worker whose file path contains NAME raise SIGSEGV, abort, sleep forever or
 /// allocate without end; it is read only here, in the workers.
 ///
-/// With `page_dir` set, each worker also writes the HTML page of each part it analysed there, as
-/// report::page_name(file), loading the viewer from report::kViewerScriptsName beside it (a page
-/// that cannot be written is named on standard error).
+/// What the workers write beside the results, each in its folder when set: the HTML page of each
+/// part (as report::page_name(file), loading the viewer from report::kViewerScriptsName beside
+/// it) and its patch labels (<name>.labels.txt). A file that cannot be written is named on
+/// standard error.
+struct WorkerOutputs {
+  std::string page_dir, labels_dir;
+};
+
 void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerLimits& limits, const pipeline::PipelineOptions& options,
-                  const std::function<void(std::size_t, const nlohmann::json&)>& done, const std::string& page_dir = "");
+                  const std::function<void(std::size_t, const nlohmann::json&)>& done, const WorkerOutputs& outputs = {});
 
 }  // namespace reuleaux::cli

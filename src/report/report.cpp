@@ -6,6 +6,7 @@
 
 #include <reuleaux/lie/screw.hpp>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -350,6 +351,77 @@ std::string write_patch_labels(const std::string& path, const pipeline::Result& 
   }
   out.close();
   return out ? "" : path + ": writing the patch labels failed";
+}
+
+namespace {
+/// A patch's colour: hues a golden angle apart, so that neighbouring ids differ; grey for none.
+std::array<unsigned char, 3> patch_colour(int id) {
+  if (id < 0) return {160, 160, 160};
+  const double h = std::fmod(id * 0.618033988749895, 1.0) * 6, v = 0.92, sat = 0.65;
+  const int k = int(h);
+  const double f = h - k, p = v * (1 - sat), q = v * (1 - sat * f), t = v * (1 - sat * (1 - f));
+  const double rgb[6][3] = {{v, t, p}, {q, v, p}, {p, v, t}, {p, q, v}, {t, p, v}, {v, p, q}};
+  return {(unsigned char)(255 * rgb[k % 6][0]), (unsigned char)(255 * rgb[k % 6][1]), (unsigned char)(255 * rgb[k % 6][2])};
+}
+}  // namespace
+
+std::string write_patch_mesh(const std::string& path, const pipeline::Result& r) {
+  if (!r.segmentation || !r.part) return path + ": no segmentation to write (option patches)";
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext != ".ply" && ext != ".obj") return path + ": the patch mesh is written as .ply or .obj";
+  const pipeline::Part& part = *r.part;
+  const std::vector<int>& labels = r.segmentation->labels;
+  const bool mesh = part.kind == pipeline::PartKind::mesh;
+  if (ext == ".obj") {
+    if (!mesh) return path + ": a point cloud's patches are written as .ply";
+    const std::filesystem::path mtl = std::filesystem::path(path).replace_extension(".mtl");
+    std::ofstream m(mtl), o(path);
+    if (!m || !o) return path + ": cannot write the patch mesh";
+    o << "# reuleaux patches of " << r.file << "\nmtllib " << mtl.filename().string() << "\n";
+    for (Eigen::Index v = 0; v < part.mesh.vertices.cols(); ++v)
+      o << "v " << fmt("%.9g", part.mesh.vertices(0, v)) << " " << fmt("%.9g", part.mesh.vertices(1, v)) << " "
+        << fmt("%.9g", part.mesh.vertices(2, v)) << "\n";
+    std::map<int, std::vector<Eigen::Index>> faces;
+    for (Eigen::Index f = 0; f < part.mesh.faces.cols(); ++f) faces[labels[std::size_t(f)]].push_back(f);
+    for (const auto& [id, list] : faces) {
+      const auto c = patch_colour(id);
+      const std::string name = id < 0 ? "no_patch" : "patch_" + std::to_string(id);
+      m << "newmtl " << name << "\nKd " << c[0] / 255.0 << " " << c[1] / 255.0 << " " << c[2] / 255.0 << "\n";
+      o << "g " << name << "\nusemtl " << name << "\n";
+      for (Eigen::Index f : list)
+        o << "f " << part.mesh.faces(0, f) + 1 << " " << part.mesh.faces(1, f) + 1 << " " << part.mesh.faces(2, f) + 1 << "\n";
+    }
+    return m && o ? "" : path + ": writing the patch mesh failed";
+  }
+  std::ofstream o(path, std::ios::binary);
+  if (!o) return path + ": cannot write the patch mesh";
+  auto put = [&](auto x) { o.write(reinterpret_cast<const char*>(&x), sizeof x); };
+  const Eigen::Matrix3Xd& points = mesh ? part.mesh.vertices : part.samples.points;
+  o << "ply\nformat binary_little_endian 1.0\ncomment reuleaux patches; patch -1: none\nelement vertex " << points.cols()
+    << "\nproperty double x\nproperty double y\nproperty double z\n";
+  if (!mesh) o << "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty int patch\n";
+  if (mesh)
+    o << "element face " << part.mesh.faces.cols()
+      << "\nproperty list uchar int vertex_indices\nproperty uchar red\nproperty uchar green\nproperty uchar blue\nproperty int patch\n";
+  o << "end_header\n";
+  for (Eigen::Index v = 0; v < points.cols(); ++v) {
+    put(points(0, v)), put(points(1, v)), put(points(2, v));
+    if (!mesh) {
+      const int id = std::size_t(v) < labels.size() ? labels[std::size_t(v)] : -1;
+      const auto c = patch_colour(id);
+      put(c[0]), put(c[1]), put(c[2]), put(std::int32_t(id));
+    }
+  }
+  if (mesh)
+    for (Eigen::Index f = 0; f < part.mesh.faces.cols(); ++f) {
+      const int id = labels[std::size_t(f)];
+      const auto c = patch_colour(id);
+      put((unsigned char)3), put(std::int32_t(part.mesh.faces(0, f))), put(std::int32_t(part.mesh.faces(1, f))),
+          put(std::int32_t(part.mesh.faces(2, f)));
+      put(c[0]), put(c[1]), put(c[2]), put(std::int32_t(id));
+    }
+  o.close();
+  return o ? "" : path + ": writing the patch mesh failed";
 }
 
 std::string labels_path(const std::string& folder, const std::string& file) {

@@ -22,6 +22,8 @@
 #include <fstream>
 #include <unistd.h>
 #include <random>
+#include <array>
+#include <map>
 #include <set>
 #include <sys/time.h>
 #include <sys/wait.h>
@@ -579,4 +581,67 @@ TEST_CASE("Every command reads STEP and IGES: analyze, batch, symmetries, grasp,
   CHECK(j.status == 0);
   CHECK(j.out.find("node 'pin 2'") != std::string::npos);
   CHECK(j.out.find("joint 0–1: planar") != std::string::npos);
+}
+
+TEST_CASE(
+    "--patch-mesh writes the patches for MeshLab (PLY with colour and id per face or point, OBJ with a material per patch), batch --patch-labels a "
+    "folder",
+    "[cli][patches]") {
+  using namespace reuleaux;
+  const fs::path d = reuleaux::test::temp_dir("cli_patch_mesh");
+  const std::string part = std::string(REULEAUX_SOURCE_DIR) + "/meshes/cad/filleted_block.step";
+  const std::string cloud = std::string(REULEAUX_SOURCE_DIR) + "/meshes/generated/tube_noisy.ply";
+  REQUIRE(
+      run("analyze --no-group --patch-labels " + (d / "block.txt").string() + " --patch-mesh " + (d / "block.ply").string() + " " + part).status ==
+      0);
+  // The labels written as text, one per face after two comment lines.
+  std::vector<int> labels;
+  {
+    std::ifstream in(d / "block.txt");
+    std::string line;
+    while (std::getline(in, line))
+      if (!line.empty() && line[0] != '#') labels.push_back(std::stoi(line));
+  }
+  // The PLY read back by hand: its header, then per face a count, three indices, a colour and the id.
+  std::ifstream ply(d / "block.ply", std::ios::binary);
+  std::string line;
+  long vertices = -1, faces = -1;
+  while (std::getline(ply, line) && line != "end_header") {
+    if (line.rfind("element vertex ", 0) == 0) vertices = std::stol(line.substr(15));
+    if (line.rfind("element face ", 0) == 0) faces = std::stol(line.substr(13));
+  }
+  REQUIRE(faces == long(labels.size()));
+  ply.seekg(std::streamoff(24 * vertices), std::ios::cur);
+  std::map<int, std::array<unsigned char, 3>> colour;
+  for (long f = 0; f < faces; ++f) {
+    unsigned char count = 0, rgb[3];
+    std::int32_t idx[3], id = 0;
+    ply.read(reinterpret_cast<char*>(&count), 1), ply.read(reinterpret_cast<char*>(idx), 12), ply.read(reinterpret_cast<char*>(rgb), 3);
+    ply.read(reinterpret_cast<char*>(&id), 4);
+    REQUIRE(ply);
+    CHECK(count == 3);
+    CHECK((idx[0] >= 0 && idx[0] < vertices));
+    CHECK(id == labels[std::size_t(f)]);
+    const auto [it, fresh] = colour.emplace(id, std::array<unsigned char, 3>{rgb[0], rgb[1], rgb[2]});
+    if (!fresh) CHECK(it->second == (std::array<unsigned char, 3>{rgb[0], rgb[1], rgb[2]}));  // one colour per patch
+  }
+  CHECK(colour.size() == 26);  // the block's 26 faces, each its own patch
+  std::set<std::array<unsigned char, 3>> distinct;
+  for (const auto& [id, c] : colour) distinct.insert(c);
+  CHECK(distinct.size() > 20);
+  // OBJ: a group per patch, their materials beside.
+  REQUIRE(run("analyze --no-group --patch-mesh " + (d / "block.obj").string() + " " + part).status == 0);
+  const std::string obj = reuleaux::test::slurp(d / "block.obj"), mtl = reuleaux::test::slurp(d / "block.mtl");
+  std::size_t groups = 0;
+  for (std::size_t at = obj.find("\ng patch_"); at != std::string::npos; at = obj.find("\ng patch_", at + 1)) ++groups;
+  CHECK(groups == 26);
+  CHECK(mtl.find("newmtl patch_25") != std::string::npos);
+  // A cloud: its points with their ids.
+  REQUIRE(run("analyze --no-group --patch-mesh " + (d / "tube.ply").string() + " " + cloud).status == 0);
+  CHECK(reuleaux::test::slurp(d / "tube.ply").find("property int patch") != std::string::npos);
+  CHECK(run("analyze --no-group --patch-mesh " + (d / "block.stl").string() + " " + part).status == 1);  // only .ply and .obj
+  // batch: the same labels, one file per part, in the folder given.
+  const Run b = run("batch --quiet --jobs 1 --patch-labels " + (d / "labels").string() + " " + part);
+  CHECK(b.status == 0);
+  CHECK(reuleaux::test::slurp(d / "labels" / "filleted_block.step.labels.txt") == reuleaux::test::slurp(d / "block.txt"));
 }

@@ -21,6 +21,11 @@ std::string to_text(const pipeline::Result& r);
 /// faces in the order analysed), "x y z id" per line for a cloud (its points as analysed), after
 /// '#' comment lines that say which. Returns an error line, empty on success.
 std::string write_patch_labels(const std::string& path, const pipeline::Result& r);
+/// The part with one colour per patch, for MeshLab and CloudCompare: `.ply` (binary; a mesh's
+/// faces, or a cloud's points, each with red, green, blue and an int `patch`, −1 for none) or
+/// `.obj` (a group and a material per patch, the colours in OUT.mtl beside it). Returns "" or the
+/// one-line reason it could not be written.
+std::string write_patch_mesh(const std::string& path, const pipeline::Result& r);
 /// The joints between parts (schema reuleaux/joints-1): `parts` [{file, node}], `joints`
 /// [{parts: [parent, child], class (a lower pair or "rigid"), dof, the pair's parameters under the
 /// analysis names, twists, contact_area, range {min, max} (null ends unbounded; absent for
