@@ -584,7 +584,7 @@ TEST_CASE("Every command reads STEP and IGES: analyze, batch, symmetries, grasp,
 }
 
 TEST_CASE(
-    "--patch-mesh writes the patches for MeshLab (PLY with colour and id per face or point, OBJ with a material per patch), batch --patch-labels a "
+    "Patches for MeshLab: --patch-mesh writes them (PLY with colour and id per face or point, OBJ with a material per patch), batch --patch-labels a "
     "folder",
     "[cli][patches]") {
   using namespace reuleaux;
