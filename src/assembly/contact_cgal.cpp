@@ -13,7 +13,7 @@ namespace reuleaux::assembly {
 
 using spatial::detail::K;
 
-SurfaceSamples touching_samples(const TriangleMesh& mesh, const TriangleMesh& other, double distance) {
+SurfaceSamples touching_samples(const TriangleMesh& mesh, const TriangleMesh& other, double distance, Eigen::VectorXd* gaps) {
   const auto index = spatial::detail::triangle_tree(other);
   if (!index) return {};
   std::vector<Eigen::Index> face_of;
@@ -28,19 +28,26 @@ SurfaceSamples touching_samples(const TriangleMesh& mesh, const TriangleMesh& ot
     near[std::size_t(f)] = index->tree.do_intersect(K::Iso_cuboid_3(K::Point_3(lo.x(), lo.y(), lo.z()), K::Point_3(hi.x(), hi.y(), hi.z())));
   }
   std::vector<char> touches(std::size_t(s.points.cols()), 0);
+  Eigen::VectorXd gap = Eigen::VectorXd::Zero(s.points.cols());
   // The tree is read-only once built: queries run in parallel.
 #pragma omp parallel for schedule(dynamic, 256)
   for (Eigen::Index i = 0; i < s.points.cols(); ++i) {
     if (!near[std::size_t(face_of[std::size_t(i)])] || !s.points.col(i).allFinite()) continue;
     const K::Point_3 q(s.points(0, i), s.points(1, i), s.points(2, i));
     const auto [closest, primitive] = index->tree.closest_point_and_primitive(q);
-    if (CGAL::squared_distance(q, closest) > distance * distance) continue;
+    const double d2 = CGAL::squared_distance(q, closest);
+    if (d2 > distance * distance) continue;
+    gap(i) = std::sqrt(d2);
     const auto face = std::size_t(primitive - index->triangles.cbegin());
     touches[std::size_t(i)] = s.normals.col(i).dot(index->normals[face]) < -0.5;
   }
   std::vector<Eigen::Index> keep;
   for (Eigen::Index i = 0; i < s.points.cols(); ++i)
     if (touches[std::size_t(i)]) keep.push_back(i);
+  if (gaps) {
+    gaps->resize(Eigen::Index(keep.size()));
+    for (std::size_t k = 0; k < keep.size(); ++k) (*gaps)(Eigen::Index(k)) = gap(keep[k]);
+  }
   return s.select(keep);
 }
 

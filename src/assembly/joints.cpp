@@ -5,10 +5,12 @@
 #include <reuleaux/assembly/joints.hpp>
 
 #include <reuleaux/assembly/contact.hpp>
+#include <reuleaux/geometry/mesh.hpp>
 #include <reuleaux/kinematics/parsers/chain_json.hpp>
 #include <reuleaux/kinematics/parsers/urdf.hpp>
 #include <reuleaux/symmetry/moment_matrix.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -79,6 +81,66 @@ double free_until(const Eigen::Matrix3Xd& points, const Twist<double>& s, double
   return sign * kInf;
 }
 
+/// The contact distance a pair's gaps call for: its facing samples' gaps (`gaps`, with `areas`)
+/// grouped from the smallest up into levels [g, 1.25 g + touching]; a level holding at least
+/// `min_area` is a fit (a large area at a nearly constant gap: surfaces modelled touching at 0, a
+/// pin in its bore at the clearance), and the distance reaches the highest fit's level. 0 when no
+/// level holds that much (surfaces that only approach each other, as two spheres do).
+double fit_distance(const Eigen::VectorXd& gaps, const Eigen::VectorXd& areas, double touching, double min_area) {
+  std::vector<Eigen::Index> order(std::size_t(gaps.size()));
+  for (Eigen::Index i = 0; i < gaps.size(); ++i) order[std::size_t(i)] = i;
+  std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return gaps(a) < gaps(b); });
+  double reach = 0;
+  for (std::size_t i = 0; i < order.size();) {
+    const double upper = 1.25 * gaps(order[i]) + touching;
+    double area = 0;
+    std::size_t j = i;
+    for (; j < order.size() && gaps(order[j]) <= upper; ++j) area += areas(order[j]);
+    if (area >= min_area) reach = upper;
+    i = j;
+  }
+  return reach;
+}
+
+/// Whether two closed parts overlap, and how: the deepest point of either inside the other, the
+/// overlap's volume by points on a 24³ grid over the boxes' intersection inside both, and whether
+/// the overlapping samples form a cylindrical or revolute shell (a press fit).
+std::optional<Interference> interference_of(const Part& a, const Part& b, const SurfaceSamples& sa, const SurfaceSamples& sb, double radius,
+                                            double allowance, const ClassifyOptions& classify_options) {
+  const auto depth_a = penetration_depth(a.mesh), depth_b = penetration_depth(b.mesh);
+  if (!depth_a || !depth_b) return std::nullopt;
+  const Eigen::VectorXd in_b = depth_b(sa.points), in_a = depth_a(sb.points);
+  const double deepest = std::max(in_b.size() ? in_b.maxCoeff() : 0.0, in_a.size() ? in_a.maxCoeff() : 0.0);
+  if (!(deepest > allowance)) return std::nullopt;
+  Interference f;
+  f.depth = deepest;
+  const Vec3 lo = a.mesh.vertices.rowwise().minCoeff().cwiseMax(b.mesh.vertices.rowwise().minCoeff());
+  const Vec3 hi = a.mesh.vertices.rowwise().maxCoeff().cwiseMin(b.mesh.vertices.rowwise().maxCoeff());
+  if ((hi - lo).minCoeff() > 0) {
+    constexpr int n = 24;
+    Eigen::Matrix3Xd grid(3, n * n * n);
+    for (int i = 0, k = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        for (int l = 0; l < n; ++l) grid.col(k++) = lo + (hi - lo).cwiseProduct(Vec3(i + 0.5, j + 0.5, l + 0.5) / n);
+    const Eigen::VectorXd da = depth_a(grid), db = depth_b(grid);
+    int inside = 0;
+    for (Eigen::Index k = 0; k < grid.cols(); ++k) inside += da(k) > 0 && db(k) > 0;
+    f.volume = (hi - lo).prod() * inside / double(grid.cols());
+  }
+  // The overlapping samples of both sides as one surface, classified as a contact would be.
+  std::vector<Eigen::Index> ka, kb;
+  for (Eigen::Index i = 0; i < in_b.size(); ++i)
+    if (in_b(i) > allowance) ka.push_back(i);
+  for (Eigen::Index i = 0; i < in_a.size(); ++i)
+    if (in_a(i) > allowance) kb.push_back(i);
+  const SurfaceSamples shell = joined(sa.select(ka), sb.select(kb));
+  if (shell.size() >= 8 && deepest < 0.05 * radius) {
+    const LowerPair p = classify(moment_matrix(shell), classify_options).symmetry.pair;
+    f.press_fit = p == LowerPair::cylindrical || p == LowerPair::revolute;
+  }
+  return f;
+}
+
 }  // namespace
 
 std::vector<JointFound> find_joints(const std::vector<Part>& parts, const ClassifyOptions& classify_options, const JointOptions& opt) {
@@ -92,18 +154,53 @@ std::vector<JointFound> find_joints(const std::vector<Part>& parts, const Classi
   for (std::size_t i = 0; i < parts.size(); ++i)
     for (std::size_t j = i + 1; j < parts.size(); ++j) {
       if (parts[i].kind != PartKind::mesh || parts[j].kind != PartKind::mesh) continue;
-      const double d = opt.contact_distance > 0 ? opt.contact_distance : 0.005 * std::min(radius[i], radius[j]);
-      const SurfaceSamples a = touching_samples(parts[i].mesh, parts[j].mesh, d);
-      const SurfaceSamples b = touching_samples(parts[j].mesh, parts[i].mesh, d);
+      const double r = std::min(radius[i], radius[j]);
+      const double touching = 0.005 * r;
+      JointFound jf;
+      jf.parent = int(i), jf.child = int(j);
+      // Overlapping solids are not a joint, whatever their surfaces would allow. Surfaces modelled
+      // coincident overlap by nothing but rounding and, where their facets do not line up, by the
+      // tessellations' sagitta; deeper than that (and than 0.1 % of the smaller part's RMS radius)
+      // is an overlap of the solids.
+      const double sagitta = std::max(tessellation_deviation(parts[i].mesh), tessellation_deviation(parts[j].mesh));
+      const double allowance = opt.contact_distance > 0 ? opt.contact_distance : std::max(1e-3 * r, 1.5 * sagitta);
+      if (auto f = interference_of(parts[i], parts[j], samples[i], samples[j], r, allowance, classify_options)) {
+        jf.interference = f;
+        out.push_back(std::move(jf));
+        continue;
+      }
+      // The contact distance: given, or found from the gaps of the facing surfaces near the other
+      // part, so that a fit with clearance is as much a joint as surfaces modelled touching.
+      double d = opt.contact_distance;
+      if (!(d > 0)) {
+        Eigen::VectorXd ga, gb;
+        const double window = 0.05 * r;
+        const SurfaceSamples wa = touching_samples(parts[i].mesh, parts[j].mesh, window, &ga);
+        const SurfaceSamples wb = touching_samples(parts[j].mesh, parts[i].mesh, window, &gb);
+        if (std::max(wa.size(), wb.size()) < 3) continue;  // nothing faces the other part closely: apart
+        Eigen::VectorXd gaps(ga.size() + gb.size()), areas(ga.size() + gb.size());
+        gaps << ga, gb;
+        areas << wa.areas, wb.areas;
+        d = fit_distance(gaps, areas, touching, 0.01 * std::min(samples[i].areas.sum(), samples[j].areas.sum()));
+        if (!(d > 0)) continue;  // facing surfaces, but none at a constant gap over any area: apart
+      }
+      jf.contact_distance = d;
+      Eigen::VectorXd ga, gb;
+      const SurfaceSamples a = touching_samples(parts[i].mesh, parts[j].mesh, d, &ga);
+      const SurfaceSamples b = touching_samples(parts[j].mesh, parts[i].mesh, d, &gb);
       // Touching along a curve or at points leaves no area to constrain anything: not a joint.
       // Either side alone can show the contact (a coarse plate has no sample under the small
       // block standing on it, while the block's whole bottom touches the plate).
       if (std::max(a.size(), b.size()) < 3) continue;
-      JointFound jf;
-      jf.parent = int(i), jf.child = int(j);
       // The smaller side's: a coarse face's few samples each stand for much more area than touches.
       const bool a_shows = a.size() >= 3, b_shows = b.size() >= 3;
       jf.contact_area = a_shows && b_shows ? std::min(a.areas.sum(), b.areas.sum()) : a_shows ? a.areas.sum() : b.areas.sum();
+      {
+        Eigen::VectorXd g(ga.size() + gb.size()), w(ga.size() + gb.size());
+        g << ga, gb;
+        w << a.areas, b.areas;
+        jf.clearance = {g.dot(w) / w.sum(), g.minCoeff(), g.maxCoeff()};
+      }
       const Classification c = classify(moment_matrix(joined(a, b)), classify_options);
       jf.symmetry = c.symmetry;
       if (jf.symmetry.pair == LowerPair::insufficient) jf.symmetry.pair = LowerPair::none;
@@ -115,8 +212,8 @@ std::vector<JointFound> find_joints(const std::vector<Part>& parts, const Classi
           const double limit = opt.penetration > 0 ? opt.penetration : 2 * d;
           const double size = 2 * std::max(radius[i], radius[j]) * 2;
           const double reach = jf.symmetry.pair == LowerPair::prismatic ? size : jf.symmetry.pair == LowerPair::helical ? 8 * M_PI : M_PI;
-          Range r{free_until(pts, s, -1, reach, limit, opt.range_steps, depth), free_until(pts, s, +1, reach, limit, opt.range_steps, depth)};
-          jf.range = r;
+          Range range{free_until(pts, s, -1, reach, limit, opt.range_steps, depth), free_until(pts, s, +1, reach, limit, opt.range_steps, depth)};
+          jf.range = range;
         }
       }
       out.push_back(std::move(jf));
@@ -124,18 +221,21 @@ std::vector<JointFound> find_joints(const std::vector<Part>& parts, const Classi
   return out;
 }
 
-Chain chain_from_joints(const std::vector<Part>& parts, const std::vector<JointFound>& joints) {
+Chain chain_from_joints(const std::vector<Part>& parts, const std::vector<JointFound>& joints, std::vector<std::size_t>* left_out) {
   Chain chain;
+  std::vector<bool> used(joints.size(), false);
   std::vector<bool> reached(parts.size(), false);
   if (parts.empty()) return chain;
   reached[0] = true;
   int last = 0;
   // Depth first from the base: each part joins through the first joint that reaches it.
   std::function<void(int)> walk = [&](int p) {
-    for (const JointFound& j : joints) {
+    for (std::size_t k = 0; k < joints.size(); ++k) {
+      const JointFound& j = joints[k];
       const int other = j.parent == p ? j.child : j.child == p ? j.parent : -1;
-      if (other < 0 || reached[std::size_t(other)]) continue;
+      if (other < 0 || reached[std::size_t(other)] || j.interference) continue;
       reached[std::size_t(other)] = true;
+      used[k] = true;
       const Symmetry& s = j.symmetry;
       const std::string name = "joint_" + std::to_string(p) + "_" + std::to_string(other);
       switch (s.pair) {
@@ -162,14 +262,17 @@ Chain chain_from_joints(const std::vector<Part>& parts, const std::vector<JointF
     }
   };
   walk(0);
+  if (left_out)
+    for (std::size_t k = 0; k < joints.size(); ++k)
+      if (!used[k] && !joints[k].interference) left_out->push_back(k);
   const Part& tip = parts[std::size_t(last)];
   const SurfaceSamples s = tip.kind == PartKind::mesh ? quadrature_samples(tip.mesh) : tip.samples;
   chain.home = SE3<double>(Matrix3<double>::Identity(), moment_matrix(s).frame.centroid);
   return chain;
 }
 
-std::string joints_chain_json(const std::vector<Part>& parts, const std::vector<JointFound>& joints) {
-  return parsers::chain_json(chain_from_joints(parts, joints),
+std::string joints_chain_json(const std::vector<Part>& parts, const std::vector<JointFound>& joints, std::vector<std::size_t>* left_out) {
+  return parsers::chain_json(chain_from_joints(parts, joints, left_out),
                              "written by reuleaux joints: the first part is the base, all in its frame at the zero configuration");
 }
 
@@ -186,7 +289,7 @@ std::string joints_urdf(const std::vector<Part>& parts, const std::vector<JointF
   std::function<void(std::size_t)> walk = [&](std::size_t p) {
     for (const JointFound& j : joints) {
       const int other_i = j.parent == int(p) ? j.child : j.child == int(p) ? j.parent : -1;
-      if (other_i < 0 || reached[std::size_t(other_i)]) continue;
+      if (other_i < 0 || reached[std::size_t(other_i)] || j.interference) continue;
       const std::size_t other = std::size_t(other_i);
       reached[other] = true;
       const Symmetry& s = j.symmetry;

@@ -62,7 +62,16 @@ int run_joints(const JointsCommandOptions& o) {
     }
     return true;
   };
-  if (!o.chain.empty() && !write(o.chain, assembly::joints_chain_json(parts, joints))) return 1;
+  if (!o.chain.empty()) {
+    std::vector<std::size_t> left_out;
+    if (!write(o.chain, assembly::joints_chain_json(parts, joints, &left_out))) return 1;
+    // A serial chain holds one path from the base: say what a tree's other branches lost.
+    if (!left_out.empty()) {
+      std::cerr << "reuleaux: " << o.chain << " is a serial chain from part 0; left out (other branches, or closing a loop):";
+      for (std::size_t k : left_out) std::cerr << " joint " << joints[k].parent << "–" << joints[k].child;
+      std::cerr << " (--urdf writes every joint of a tree)\n";
+    }
+  }
   if (!o.urdf.empty() && !write(o.urdf, assembly::joints_urdf(parts, joints))) return 1;
   return 0;
 }

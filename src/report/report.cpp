@@ -438,6 +438,11 @@ json joints_json(const std::vector<pipeline::Part>& parts, const std::vector<ass
   for (const assembly::JointFound& f : joints) {
     const Symmetry& s = f.symmetry;
     json e = {{"parts", {f.parent, f.child}}, {"class", f.joint_class()}, {"dof", s.dof()}, {"contact_area", f.contact_area}, {"margin", s.margin}};
+    e["contact_distance"] = f.contact_distance;
+    e["clearance"] = {{"mean", f.clearance.mean}, {"min", f.clearance.min}, {"max", f.clearance.max}};
+    e["interference"] = f.interference
+                            ? json{{"depth", f.interference->depth}, {"volume", f.interference->volume}, {"press_fit", f.interference->press_fit}}
+                            : json(nullptr);
     put_pair_parameters(e, s.pair, s);
     json tw = json::array();
     for (const auto& t : s.twists) tw.push_back(vec6(t));
@@ -454,9 +459,15 @@ std::string joints_text(const std::vector<pipeline::Part>& parts, const std::vec
   std::ostringstream o;
   for (std::size_t i = 0; i < parts.size(); ++i)
     o << "part " << i << ": " << parts[i].path << (parts[i].node.empty() ? "" : " (node '" + parts[i].node + "')") << "\n";
-  if (joints.empty()) o << "no two parts touch (option contact_distance)\n";
+  if (joints.empty()) o << "no two parts touch or fit with a clearance (option contact_distance)\n";
   for (const assembly::JointFound& f : joints) {
     const Symmetry& s = f.symmetry;
+    if (f.interference) {
+      o << "parts " << f.parent << " and " << f.child << (f.interference->press_fit ? " are a press fit (rigid): " : " interfere: ")
+        << "their solids overlap by up to " << fmt("%.4g", f.interference->depth) << ", about " << fmt("%.3g", f.interference->volume)
+        << " cubed units of volume; not a joint\n";
+      continue;
+    }
     o << "joint " << f.parent << "–" << f.child << ": " << f.joint_class();
     switch (s.pair) {
       case LowerPair::revolute:
@@ -470,7 +481,8 @@ std::string joints_text(const std::vector<pipeline::Part>& parts, const std::vec
       case LowerPair::planar: o << " in the plane through " << format_vector(s.point, 5) << " with normal " << format_vector(s.normal, 5); break;
       default: break;
     }
-    o << "; contact area " << fmt("%.4g", f.contact_area);
+    o << "; contact area " << fmt("%.4g", f.contact_area) << ", clearance " << fmt("%.3g", f.clearance.mean) << " (" << fmt("%.3g", f.clearance.min)
+      << " to " << fmt("%.3g", f.clearance.max) << ")";
     if (f.range) {
       const char* unit = s.pair == LowerPair::prismatic ? "" : " rad";
       auto end = [&](double x) { return std::isfinite(x) ? fmt("%.4g", x) + unit : std::string(x < 0 ? "−∞" : "+∞"); };

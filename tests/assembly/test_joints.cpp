@@ -34,7 +34,7 @@ double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return st
 
 TEST_CASE("generated assemblies: every joint's class, axis and pitch, coincident and with clearance", "[joints]") {
   const fs::path dir = test::temp_dir("joints");
-  for (double clearance : {0.0, 0.002}) {
+  for (double clearance : {0.0, 0.002, 0.005, 0.01, 0.02}) {
     for (const std::string& name : shapes::assembly_names()) {
       const shapes::Assembly a = shapes::make_assembly(name, clearance);
       const auto parts = load_assembly(a, dir);
@@ -49,6 +49,11 @@ TEST_CASE("generated assemblies: every joint's class, axis and pitch, coincident
         CHECK(j.child == a.joints[k].child);
         REQUIRE(j.symmetry.pair == t.pair);
         CHECK(j.contact_area > 0);
+        CHECK(!j.interference);
+        // The gap measured over the contact: a sleeve's and a ball's whole contact is at the
+        // clearance they were built with.
+        if ((name == "sleeve" || name == "ball_in_cup") && clearance > 0) CHECK(j.clearance.mean == Approx(clearance).epsilon(0.1));
+        if (clearance == 0) CHECK(j.clearance.max <= j.contact_distance);
         const Symmetry& s = j.symmetry;
         switch (t.pair) {
           case LowerPair::revolute:
@@ -197,5 +202,36 @@ TEST_CASE("a base, a pin and an arm make a chain of two joints: cylindrical, the
   CHECK(align > 1 - 1e-9);
   for (const Joint& j : chain.joints)
     CHECK(std::abs(std::abs((j.type == JointType::prismatic ? j.screw.v() : j.screw.omega()).normalized().z()) - 1) < 1e-6);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("overlapping solids interfere, never a joint: a tilted cylinder through a box (volume against the closed form), a press-fit pin",
+          "[joints]") {
+  const fs::path dir = test::temp_dir("interference");
+  // A box 2 × 2 × 0.5 and a cylinder of radius 0.3, length 4, tilted by 0.3 rad about x through
+  // the box's centre: it passes through the top and bottom faces, so the overlap is the slab of the
+  // cylinder between them, π r² · 0.5 / cos 0.3.
+  const TriangleMesh box = shapes::moved(shapes::box(2, 2, 0.5), Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());
+  TriangleMesh rod = shapes::make("capped_cylinder").mesh;  // radius 1, z in [−1, 1]
+  rod.vertices.row(0) *= 0.3, rod.vertices.row(1) *= 0.3, rod.vertices.row(2) *= 2;
+  rod = shapes::moved(rod, Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).toRotationMatrix(), Eigen::Vector3d::Zero());
+  shapes::Assembly a{"tilted_rod", {box, rod}, {}};
+  const auto parts = load_assembly(a, dir);
+  const auto joints = assembly::find_joints(parts);
+  REQUIRE(joints.size() == 1);
+  REQUIRE(joints[0].interference);
+  CHECK(std::string(joints[0].joint_class()) == "interference");
+  CHECK(!joints[0].interference->press_fit);
+  CHECK(joints[0].interference->volume == Approx(M_PI * 0.09 * 0.5 / std::cos(0.3)).epsilon(0.2));
+  CHECK(joints[0].symmetry.pair == LowerPair::none);
+  CHECK(!joints[0].range);
+  // A sleeve whose shaft is 1 % too thick: interference over the whole bore, a press fit.
+  const auto press = load_assembly(shapes::make_assembly("sleeve", -0.003), dir);
+  const auto pj = assembly::find_joints(press);
+  REQUIRE(pj.size() == 1);
+  REQUIRE(pj[0].interference);
+  CHECK(pj[0].interference->press_fit);
+  CHECK(pj[0].interference->depth == Approx(0.003).epsilon(0.3));
+  CHECK(std::string(pj[0].joint_class()) == "press fit");
   fs::remove_all(dir);
 }

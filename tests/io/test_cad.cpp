@@ -220,7 +220,14 @@ TEST_CASE("A STEP assembly's product structure: named instances at their placeme
     CHECK(j.parent == 0);
     CHECK(j.symmetry.pair == LowerPair::planar);
     CHECK(j.contact_area == Approx(4 * M_PI).epsilon(0.02));
+    CHECK(j.clearance.max < 1e-9);  // modelled touching
   }
+  // A tree (one base, two pins): the serial chain holds one branch and names the other.
+  std::vector<std::size_t> left_out;
+  const Chain chain = assembly::chain_from_joints(parts, joints, &left_out);
+  CHECK(chain.joints.size() == 3);  // the first pin's planar pair: two slides and a turn
+  REQUIRE(left_out.size() == 1);
+  CHECK(joints[left_out[0]].child == 2);
 }
 
 TEST_CASE("Damaged STEP and IGES files: one clear error each, never a crash, and the sandboxed reader agrees with the direct one", "[cad]") {

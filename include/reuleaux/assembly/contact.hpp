@@ -14,7 +14,8 @@ namespace reuleaux::assembly {
 /// surface and face it: the outward normal of the nearest face of `other` points back at them
 /// (n · n_other < −cos 60°). Those are where the parts touch. Faces whose box, grown by
 /// `distance`, meets no face of `other` are passed over whole.
-SurfaceSamples touching_samples(const TriangleMesh& mesh, const TriangleMesh& other, double distance);
+/// `gaps`, when given, receives each kept sample's distance to `other` (input units).
+SurfaceSamples touching_samples(const TriangleMesh& mesh, const TriangleMesh& other, double distance, Eigen::VectorXd* gaps = nullptr);
 
 /// For a closed mesh: how deep each query lies inside it (0 outside or on it; input units).
 /// Empty when the mesh is not closed (no inside to speak of).
