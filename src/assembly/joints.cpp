@@ -357,10 +357,16 @@ std::string joints_urdf(const std::vector<Part>& parts, const std::vector<JointF
   return parsers::urdf_xml(model);
 }
 
-std::vector<Part> load_assembly(const std::vector<std::string>& files, const PartOptions& options) {
+std::vector<Part> load_assembly(const std::vector<std::string>& files, const PartOptions& options, bool split_bodies) {
   std::vector<Part> parts;
   for (const std::string& f : files) {
-    for (Part& p : load_parts(f, options)) parts.push_back(std::move(p));
+    for (Part& p : load_parts(f, options)) {
+      if (!split_bodies) {
+        parts.push_back(std::move(p));
+        continue;
+      }
+      for (Part& b : pipeline::split_bodies(p, options)) parts.push_back(std::move(b));
+    }
     if (!parts.empty() && parts.back().kind != PartKind::mesh)
       throw LoadError(f, "joints need meshes (a point cloud has no inside to test contact against)");
   }

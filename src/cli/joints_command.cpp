@@ -13,10 +13,14 @@ void add_joints(CLI::App& app, JointsCommandOptions& o) {
   auto* c = app.add_subcommand("joints", "Which lower pair touching parts form (from their mating surfaces), its range, and the chain");
   c->add_option("PART", o.files,
                 "Meshes, one rigid part each, all in one common frame; a scene file (glTF, COLLADA, 3MF, …) gives each node that "
-                "holds meshes as a part, a STEP or IGES assembly each instance of its product structure (named and placed). "
+                "holds meshes as a part, an OBJ each of its groups or objects, a STEP or IGES assembly each instance of its product "
+                "structure (named and placed). "
                 "Two parts or more; the first is the base")
       ->required();
   add_cad_options(c, o.pipeline.load);
+  c->add_flag("--split-bodies", o.split_bodies,
+              "Each file's connected bodies are parts of their own (an assembly exported as one STL or PLY); OBJ groups and objects, "
+              "scene nodes and STEP instances are parts without it");
   c->add_flag("--json", o.json, "JSON (schema reuleaux/joints-1)");
   c->add_option("--chain", o.chain, "Write the serial chain (JSON that `reuleaux fk` and `ik` read) here");
   c->add_option("--urdf", o.urdf, "Write a URDF of the parts as links and the joints between them here");
@@ -39,7 +43,7 @@ void add_joints(CLI::App& app, JointsCommandOptions& o) {
 int run_joints(const JointsCommandOptions& o) {
   std::vector<pipeline::Part> parts;
   try {
-    parts = assembly::load_assembly(o.files, o.pipeline.load);
+    parts = assembly::load_assembly(o.files, o.pipeline.load, o.split_bodies);
   } catch (const std::invalid_argument& e) {
     std::cerr << "reuleaux: " << with_flags(e.what()) << "\n";
     return 2;

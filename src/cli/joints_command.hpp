@@ -14,6 +14,7 @@ namespace reuleaux::cli {
 struct JointsCommandOptions {
   std::vector<std::string> files;
   bool json = false;
+  bool split_bodies = false;  ///< each file's connected bodies as parts
   std::string chain, urdf;
   assembly::JointOptions joints;
   pipeline::PipelineOptions pipeline;  ///< the load options and the tolerance, as analyze has them

@@ -12,6 +12,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <functional>
 #include <sstream>
 
 namespace reuleaux::pipeline {
@@ -291,6 +293,16 @@ Loaded read_file(const std::string& path, const PartOptions& opt) {
     } catch (const FormatError& e) {
       throw LoadError(path, e.what());
     }
+    // Bodies the file names (OBJ groups and objects) are its parts, as a scene's nodes are.
+    if (!raw.groups.empty() && raw.face_group.size() == std::size_t(raw.faces.cols())) {
+      l.nodes = raw.groups;
+      l.face_node = raw.face_group;
+      if (std::find(l.face_node.begin(), l.face_node.end(), -1) != l.face_node.end()) {
+        l.nodes.push_back("(no group)");
+        for (int& n : l.face_node)
+          if (n < 0) n = int(l.nodes.size()) - 1;
+      }
+    }
   } else if (type->reader == Reader::cad) {
     // STEP and IGES through OpenCASCADE, in a child process: it too can abort or loop on a
     // damaged file. Reading and meshing a healthy file of 1000 faces takes about a second.
@@ -416,6 +428,35 @@ std::vector<Part> load_parts(const std::string& path, const PartOptions& opt) {
     } catch (const LoadError& e) {
       throw LoadError(path, "node '" + l.nodes[k] + "': " + std::string(e.what()).substr(path.size() + 2));
     }
+  }
+  return out;
+}
+
+std::vector<Part> split_bodies(const Part& part, const PartOptions& options) {
+  if (part.kind != PartKind::mesh || part.cad) return {part};
+  const TriangleMesh& m = part.mesh;
+  // Union-find over the vertices the faces join.
+  std::vector<int> root(std::size_t(m.vertices.cols()));
+  for (std::size_t v = 0; v < root.size(); ++v) root[v] = int(v);
+  std::function<int(int)> find = [&](int v) { return root[std::size_t(v)] == v ? v : root[std::size_t(v)] = find(root[std::size_t(v)]); };
+  for (Eigen::Index f = 0; f < m.faces.cols(); ++f)
+    for (int c = 1; c < 3; ++c) root[std::size_t(find(m.faces(c, f)))] = find(m.faces(0, f));
+  std::map<int, std::vector<Eigen::Index>> bodies;
+  for (Eigen::Index f = 0; f < m.faces.cols(); ++f) bodies[find(m.faces(0, f))].push_back(f);
+  if (bodies.size() <= 1) return {part};
+  std::vector<std::vector<Eigen::Index>> list;
+  for (auto& [r, faces] : bodies) list.push_back(std::move(faces));
+  std::stable_sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
+  std::vector<Part> out;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    TriangleMesh sub;
+    sub.vertices = m.vertices;
+    sub.faces.resize(3, Eigen::Index(list[k].size()));
+    for (std::size_t i = 0; i < list[k].size(); ++i) sub.faces.col(Eigen::Index(i)) = m.faces.col(list[k][i]);
+    Part p = mesh_part(std::move(sub), options, part.path);  // unused vertices are dropped by the repair
+    p.format = part.format, p.unit_in_metres = part.unit_in_metres;
+    p.node = (part.node.empty() ? "" : part.node + " / ") + "body " + std::to_string(k + 1);
+    out.push_back(std::move(p));
   }
   return out;
 }

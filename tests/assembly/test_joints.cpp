@@ -235,3 +235,44 @@ TEST_CASE("overlapping solids interfere, never a joint: a tilted cylinder throug
   CHECK(std::string(pj[0].joint_class()) == "press fit");
   fs::remove_all(dir);
 }
+
+TEST_CASE("parts from one file: an OBJ's objects and groups, an STL's bodies with split_bodies, each joint as from separate files", "[joints]") {
+  const fs::path dir = test::temp_dir("one_file");
+  const shapes::Assembly a = shapes::make_assembly("hinge", 0.004);
+  // One OBJ, an object per part (vertex numbers run on through the file).
+  {
+    std::ofstream obj(dir / "hinge.obj");
+    Eigen::Index base = 0;
+    const char* names[] = {"bushing", "pin"};
+    for (std::size_t k = 0; k < a.parts.size(); ++k) {
+      obj << "o " << names[k] << "\n";
+      for (Eigen::Index v = 0; v < a.parts[k].vertices.cols(); ++v)
+        obj << "v " << a.parts[k].vertices(0, v) << " " << a.parts[k].vertices(1, v) << " " << a.parts[k].vertices(2, v) << "\n";
+      for (Eigen::Index f = 0; f < a.parts[k].faces.cols(); ++f)
+        obj << "f " << base + a.parts[k].faces(0, f) + 1 << " " << base + a.parts[k].faces(1, f) + 1 << " " << base + a.parts[k].faces(2, f) + 1
+            << "\n";
+      base += a.parts[k].vertices.cols();
+    }
+  }
+  const auto from_obj = assembly::load_assembly({(dir / "hinge.obj").string()});
+  REQUIRE(from_obj.size() == 2);
+  CHECK(from_obj[0].node == "bushing");
+  CHECK(from_obj[1].node == "pin");
+  // One STL of both bodies: one part, unless split.
+  io::write_stl_binary((dir / "hinge.stl").string(), shapes::merged(a.parts));
+  CHECK_THROWS_AS(assembly::load_assembly({(dir / "hinge.stl").string()}), std::invalid_argument);
+  const auto from_stl = assembly::load_assembly({(dir / "hinge.stl").string()}, {}, true);
+  REQUIRE(from_stl.size() == 2);
+  CHECK(from_stl[0].node == "body 1");
+  const auto separate = load_assembly(a, dir);
+  const auto expected = assembly::find_joints(separate);
+  REQUIRE(expected.size() == 1);
+  for (const auto* parts : {&from_obj, &from_stl}) {
+    const auto joints = assembly::find_joints(*parts);
+    REQUIRE(joints.size() == 1);
+    CHECK(joints[0].symmetry.pair == LowerPair::revolute);
+    CHECK(angle_deg(joints[0].symmetry.axis_direction, expected[0].symmetry.axis_direction) < 1e-6);
+    CHECK(joints[0].clearance.max == Approx(0.004).epsilon(0.01));  // the clearance built in (files round to floats)
+  }
+  fs::remove_all(dir);
+}

@@ -149,6 +149,13 @@ TEST_CASE("OBJ: v/t/n corners, negative indices, polygons, other statements igno
   CHECK(g.faces.col(2) == Eigen::Vector3i(0, 1, 2));
   CHECK_THROWS_WITH(io::read_obj("v 0 0 0\nf 1 2 3\n"), Catch::Contains("out of range"));
   CHECK_THROWS_WITH(io::read_obj("v 0 0 0\nf 0 1 1\n"), Catch::Contains("bad face corner"));
+  // Objects and groups name the bodies: every triangle (a quad's two included) knows its own; a
+  // group named again continues; faces before any name are −1.
+  const io::RawGeometry b =
+      io::read_obj("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\no base plate\nf 1 2 3 4\ng pin left\nf 2 3 4\no base plate\nf 1 3 4\n");
+  CHECK(g.groups == std::vector<std::string>{"thing"});
+  REQUIRE(b.groups == (std::vector<std::string>{"base plate", "pin left"}));
+  CHECK(b.face_group == (std::vector<int>{-1, 0, 0, 1, 0}));
 }
 
 TEST_CASE("STL: ascii with a binary-looking name, binary that starts with 'solid'", "[formats]") {

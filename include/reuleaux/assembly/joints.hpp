@@ -70,7 +70,10 @@ std::vector<JointFound> find_joints(const std::vector<pipeline::Part>& parts, co
 /// The parts of an assembly for find_joints: every scene node of every file (load_parts), meshes
 /// only, two or more in all. Throws LoadError (a file that cannot be read, or is a point cloud)
 /// or std::invalid_argument (fewer than two parts), each one line for the user.
-std::vector<pipeline::Part> load_assembly(const std::vector<std::string>& files, const pipeline::PartOptions& options = {});
+/// With `split_bodies`, each mesh's connected components are parts of their own (an assembly
+/// exported as one STL or PLY).
+std::vector<pipeline::Part> load_assembly(const std::vector<std::string>& files, const pipeline::PartOptions& options = {},
+                                          bool split_bodies = false);
 
 /// A serial chain from the joints, part 0 the base: each joint is found on the path from the base
 /// through the parts (a tree is walked depth first; parts not reached are left out). Multi-dof

@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <vector>
 #include <string_view>
 
 namespace reuleaux::io {
@@ -26,10 +27,14 @@ struct FormatError : std::runtime_error {
 /// What a file holds, before any cleaning: positions, optional per-point normals, triangles.
 /// Coordinates are as read (non-finite ones included: the loader drops and counts them).
 struct RawGeometry {
-  Eigen::Matrix3Xd vertices;       ///< one column per vertex or point
-  Eigen::Matrix3Xd normals;        ///< empty, or one column per vertex (PLY nx/ny/nz, PCD normal_x…, text x y z nx ny nz)
-  Eigen::Matrix3Xi faces;          ///< triangles, indices into vertices (checked in range); empty for clouds
-  Eigen::VectorXd labels;          ///< empty, or one per point: a PCD's `label` field (segmentation ground truth)
+  Eigen::Matrix3Xd vertices;  ///< one column per vertex or point
+  Eigen::Matrix3Xd normals;   ///< empty, or one column per vertex (PLY nx/ny/nz, PCD normal_x…, text x y z nx ny nz)
+  Eigen::Matrix3Xi faces;     ///< triangles, indices into vertices (checked in range); empty for clouds
+  Eigen::VectorXd labels;     ///< empty, or one per point: a PCD's `label` field (segmentation ground truth)
+  /// The bodies a file names (OBJ `o` and `g`), and the group of every face (−1: before any);
+  /// empty when it names none.
+  std::vector<std::string> groups;
+  std::vector<int> face_group;
   std::size_t polygons_split = 0;  ///< polygons of more than three corners, split into triangle fans
   std::size_t faces_skipped = 0;   ///< faces of fewer than three corners (points, lines)
 };

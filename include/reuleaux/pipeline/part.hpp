@@ -98,6 +98,12 @@ Part cloud_part(Eigen::Matrix3Xd points, Eigen::Matrix3Xd normals = {}, const Pa
 /// Throws LoadError as load_part does.
 std::vector<Part> load_parts(const std::string& path, const PartOptions& options = {});
 
+/// The bodies of a mesh part: its connected components (faces sharing a vertex after welding), each
+/// a part of its own prepared as mesh_part prepares one, named "body 1", "body 2", … (largest first)
+/// after the part's node; a cloud, or a mesh of one body, comes back as it is. For an assembly
+/// exported as one STL or PLY.
+std::vector<Part> split_bodies(const Part& part, const PartOptions& options = {});
+
 /// The engine on a loaded part; the finite-motion check measures distances with CGAL's AABB tree
 /// (meshes) or the k-d tree of the samples (clouds). `analysis_ms` receives the time taken.
 Analysis analyze_part(const Part& part, const AnalysisOptions& options = {}, double* analysis_ms = nullptr);
