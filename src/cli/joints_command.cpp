@@ -71,9 +71,22 @@ int run_joints(const JointsCommandOptions& o) {
     if (!write(o.chain, assembly::joints_chain_json(parts, joints, &left_out))) return 1;
     // A serial chain holds one path from the base: say what a tree's other branches lost.
     if (!left_out.empty()) {
-      std::cerr << "reuleaux: " << o.chain << " is a serial chain from part 0; left out (other branches, or closing a loop):";
-      for (std::size_t k : left_out) std::cerr << " joint " << joints[k].parent << "–" << joints[k].child;
-      std::cerr << " (--urdf writes every joint of a tree)\n";
+      // A left-out joint between two parts of the chain closes a loop; one that reaches past it is
+      // another branch of a tree.
+      std::vector<bool> on_chain(parts.size(), false), out(joints.size(), false);
+      on_chain[0] = true;
+      for (std::size_t k : left_out) out[k] = true;
+      for (std::size_t k = 0; k < joints.size(); ++k)
+        if (!out[k] && !joints[k].interference) on_chain[std::size_t(joints[k].parent)] = on_chain[std::size_t(joints[k].child)] = true;
+      std::string branches, loops;
+      for (std::size_t k : left_out) {
+        const std::string name = " " + std::to_string(joints[k].parent) + "–" + std::to_string(joints[k].child);
+        (on_chain[std::size_t(joints[k].parent)] && on_chain[std::size_t(joints[k].child)] ? loops : branches) += name;
+      }
+      std::cerr << "reuleaux: " << o.chain << " is a serial chain from part 0; left out:";
+      if (!branches.empty()) std::cerr << " the joints of other branches" << branches << " (--urdf writes every joint of a tree)";
+      if (!loops.empty()) std::cerr << (branches.empty() ? "" : ";") << " the joints that close a loop" << loops;
+      std::cerr << "\n";
     }
   }
   if (!o.urdf.empty() && !write(o.urdf, assembly::joints_urdf(parts, joints))) return 1;

@@ -581,6 +581,10 @@ TEST_CASE("Every command reads STEP and IGES: analyze, batch, symmetries, grasp,
   CHECK(j.status == 0);
   CHECK(j.out.find("node 'pin 2'") != std::string::npos);
   CHECK(j.out.find("joint 0–1: planar") != std::string::npos);
+  // The fixture is a tree (a plate, two pins): the serial chain says which branch it left out.
+  const Run chain = run("joints " + fixture + " --chain " + (d / "fixture.json").string(), true);
+  CHECK(chain.status == 0);
+  CHECK(chain.out.find("left out: the joints of other branches 0–2") != std::string::npos);
 }
 
 TEST_CASE(
