@@ -35,7 +35,8 @@ std::optional<double> length_unit(const std::string& name) {
   if (n == "m" || n == "metre" || n == "meter") return 1.0;
   if (n == "in" || n == "inch") return 0.0254;
   if (n == "ft" || n == "foot") return 0.3048;
-  if (n == "um" || n == "µm" || n == "micrometre" || n == "micron") return 1e-6;
+  if (n == "um" || n == "µm" || n == "micrometre" || n == "micrometer" || n == "micron") return 1e-6;
+  if (n == "km" || n == "kilometre" || n == "kilometer") return 1e3;
   return std::nullopt;
 }
 

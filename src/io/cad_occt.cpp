@@ -108,26 +108,13 @@ void walk(const TDF_Label& label, const TopLoc_Location& placement, std::map<std
   if (shape.IsNull()) return;
   TCollection_AsciiString entry;
   TDF_Tool::Entry(product, entry);
-  const auto [it, fresh] = prototypes.emplace(entry.ToCString(), int(prototypes.size()));
-  (void)fresh;
+  const auto it = prototypes.try_emplace(entry.ToCString(), int(prototypes.size())).first;
   Instance inst;
   inst.shape = here.IsIdentity() ? shape : shape.Moved(here);
   inst.part.name = name;
   inst.part.placement = matrix(here);
   inst.part.prototype = it->second;
   out.push_back(std::move(inst));
-}
-
-/// Metres per unit for the names STEP and IGES files give their length units.
-std::optional<double> file_unit_in_metres(std::string name) {
-  for (char& c : name) c = char(std::toupper(static_cast<unsigned char>(c)));
-  const std::pair<const char*, double> table[] = {{"MILLIMETRE", 1e-3}, {"MILLIMETER", 1e-3}, {"MM", 1e-3},     {"CENTIMETRE", 1e-2},
-                                                  {"CENTIMETER", 1e-2}, {"CM", 1e-2},         {"METRE", 1.0},   {"METER", 1.0},
-                                                  {"M", 1.0},           {"INCH", 0.0254},     {"IN", 0.0254},   {"FOOT", 0.3048},
-                                                  {"FT", 0.3048},       {"MICROMETRE", 1e-6}, {"MICRON", 1e-6}, {"KILOMETRE", 1e3}};
-  for (const auto& [n, v] : table)
-    if (name == n) return v;
-  return std::nullopt;
 }
 
 /// Whether the bytes begin as the format says: STEP's "ISO-10303-21;", IGES's start or global
@@ -271,7 +258,7 @@ CadModel read_cad(const std::string& path, const CadOptions& options, const Load
     // The document's unit (metres per unit of the coordinates OpenCASCADE gives) and the output's.
     double doc_unit = 1e-3;
     XCAFDoc_DocumentTool::GetLengthUnit(doc, doc_unit);
-    const std::optional<double> file_unit = file_unit_in_metres(model.file_unit);
+    const std::optional<double> file_unit = length_unit(model.file_unit);
     const double out_unit = options.unit_in_metres ? *options.unit_in_metres : file_unit ? *file_unit : doc_unit;
     model.unit_in_metres = out_unit;
     const double s = doc_unit / out_unit;  // output units per document unit

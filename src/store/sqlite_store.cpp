@@ -11,9 +11,11 @@
 
 #include <sqlite3.h>
 
+#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
+#include <thread>
 
 namespace reuleaux::store::detail {
 namespace {
@@ -29,7 +31,14 @@ class SqliteStore final : public Store {
     sqlite3_busy_timeout(db(), 60000);
     sqlite3_extended_result_codes(db(), 1);
     if (access == Access::write) {
-      exec("PRAGMA journal_mode=WAL");
+      // Switching a new file to WAL needs it alone for a moment, and SQLite answers that request
+      // busy at once, without its busy handler, while another process is creating the same
+      // store: that one step is retried for as long as the handler would wait.
+      for (int waited_ms = 0;; waited_ms += 20) {
+        if (sqlite3_exec(db(), "PRAGMA journal_mode=WAL", nullptr, nullptr, nullptr) == SQLITE_OK) break;
+        if ((sqlite3_errcode(db()) != SQLITE_BUSY && sqlite3_errcode(db()) != SQLITE_LOCKED) || waited_ms >= 60000) exec("PRAGMA journal_mode=WAL");
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
       exec("PRAGMA synchronous=NORMAL");
       exec("BEGIN IMMEDIATE");
       exec(kCreate);

@@ -79,7 +79,9 @@ CadModel read_cad(const std::string& path, const CadOptions& options = {}, const
 /// or a LoadError naming how the reader failed. `timeout_s` ≤ 0: no limit.
 CadModel read_cad_isolated(const std::string& path, const CadOptions& options, const LoadLimits& limits, double timeout_s);
 
-/// Metres per unit for "mm", "cm", "m", "in", "ft", "um" (and their long names); empty when unknown.
+/// Metres per unit for "mm", "cm", "m", "in", "ft", "um", "km" and their long names in either
+/// spelling and any case (as STEP and IGES files name their units: "MILLIMETRE", "INCH"); empty
+/// when unknown.
 std::optional<double> length_unit(const std::string& name);
 
 }  // namespace reuleaux::io
