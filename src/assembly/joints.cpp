@@ -81,6 +81,19 @@ double free_until(const Eigen::Matrix3Xd& points, const Twist<double>& s, double
   return sign * kInf;
 }
 
+using Depth = std::function<Eigen::VectorXd(const Eigen::Matrix3Xd&)>;
+
+/// The samples of `s` whose gap is at most `d`, their gaps in `kept`: the touching samples at a
+/// smaller distance, without asking the other part's tree again.
+SurfaceSamples within(const SurfaceSamples& s, const Eigen::VectorXd& gaps, double d, Eigen::VectorXd& kept) {
+  std::vector<Eigen::Index> keep;
+  for (Eigen::Index i = 0; i < gaps.size(); ++i)
+    if (gaps(i) <= d) keep.push_back(i);
+  kept.resize(Eigen::Index(keep.size()));
+  for (std::size_t k = 0; k < keep.size(); ++k) kept(Eigen::Index(k)) = gaps(keep[k]);
+  return s.select(keep);
+}
+
 /// The contact distance a pair's gaps call for: its facing samples' gaps (`gaps`, with `areas`)
 /// grouped from the smallest up into levels [g, 1.25 g + touching]; a level holding at least
 /// `min_area` is a fit (a large area at a nearly constant gap: surfaces modelled touching at 0, a
@@ -105,9 +118,9 @@ double fit_distance(const Eigen::VectorXd& gaps, const Eigen::VectorXd& areas, d
 /// Whether two closed parts overlap, and how: the deepest point of either inside the other, the
 /// overlap's volume by points on a 24³ grid over the boxes' intersection inside both, and whether
 /// the overlapping samples form a cylindrical or revolute shell (a press fit).
-std::optional<Interference> interference_of(const Part& a, const Part& b, const SurfaceSamples& sa, const SurfaceSamples& sb, double radius,
-                                            double allowance, const ClassifyOptions& classify_options) {
-  const auto depth_a = penetration_depth(a.mesh), depth_b = penetration_depth(b.mesh);
+/// `depth_a` and `depth_b` are the parts' penetration depths (penetration_depth; empty when open).
+std::optional<Interference> interference_of(const Part& a, const Part& b, const SurfaceSamples& sa, const SurfaceSamples& sb, const Depth& depth_a,
+                                            const Depth& depth_b, double radius, double allowance, const ClassifyOptions& classify_options) {
   if (!depth_a || !depth_b) return std::nullopt;
   const Eigen::VectorXd in_b = depth_b(sa.points), in_a = depth_a(sb.points);
   const double deepest = std::max(in_b.size() ? in_b.maxCoeff() : 0.0, in_a.size() ? in_a.maxCoeff() : 0.0);
@@ -144,11 +157,16 @@ std::optional<Interference> interference_of(const Part& a, const Part& b, const 
 }  // namespace
 
 std::vector<JointFound> find_joints(const std::vector<Part>& parts, const ClassifyOptions& classify_options, const JointOptions& opt) {
+  // Per part, once: its samples, size, inside test (a closed mesh's AABB tree) and sagitta.
   std::vector<SurfaceSamples> samples;
-  std::vector<double> radius;
+  std::vector<double> radius, sagitta;
+  std::vector<Depth> depth;
   for (const Part& p : parts) {
-    samples.push_back(p.kind == PartKind::mesh ? quadrature_samples(p.mesh) : p.samples);
+    const bool mesh = p.kind == PartKind::mesh;
+    samples.push_back(mesh ? quadrature_samples(p.mesh) : p.samples);
     radius.push_back(rms_radius(samples.back()));
+    sagitta.push_back(mesh ? tessellation_deviation(p.mesh) : 0.0);
+    depth.push_back(mesh ? penetration_depth(p.mesh) : Depth());
   }
   std::vector<JointFound> out;
   for (std::size_t i = 0; i < parts.size(); ++i)
@@ -162,9 +180,8 @@ std::vector<JointFound> find_joints(const std::vector<Part>& parts, const Classi
       // coincident overlap by nothing but rounding and, where their facets do not line up, by the
       // tessellations' sagitta; deeper than that (and than 0.1 % of the smaller part's RMS radius)
       // is an overlap of the solids.
-      const double sagitta = std::max(tessellation_deviation(parts[i].mesh), tessellation_deviation(parts[j].mesh));
-      const double allowance = opt.contact_distance > 0 ? opt.contact_distance : std::max(1e-3 * r, 1.5 * sagitta);
-      if (auto f = interference_of(parts[i], parts[j], samples[i], samples[j], r, allowance, classify_options)) {
+      const double allowance = opt.contact_distance > 0 ? opt.contact_distance : std::max(1e-3 * r, 1.5 * std::max(sagitta[i], sagitta[j]));
+      if (auto f = interference_of(parts[i], parts[j], samples[i], samples[j], depth[i], depth[j], r, allowance, classify_options)) {
         jf.interference = f;
         out.push_back(std::move(jf));
         continue;
@@ -172,22 +189,28 @@ std::vector<JointFound> find_joints(const std::vector<Part>& parts, const Classi
       // The contact distance: given, or found from the gaps of the facing surfaces near the other
       // part, so that a fit with clearance is as much a joint as surfaces modelled touching.
       double d = opt.contact_distance;
+      Eigen::VectorXd ga, gb;
+      SurfaceSamples a, b;
+      bool filtered = false;
       if (!(d > 0)) {
-        Eigen::VectorXd ga, gb;
+        Eigen::VectorXd wga, wgb;
         const double window = 0.05 * r;
-        const SurfaceSamples wa = touching_samples(parts[i].mesh, parts[j].mesh, window, &ga);
-        const SurfaceSamples wb = touching_samples(parts[j].mesh, parts[i].mesh, window, &gb);
+        const SurfaceSamples wa = touching_samples(parts[i].mesh, parts[j].mesh, window, &wga);
+        const SurfaceSamples wb = touching_samples(parts[j].mesh, parts[i].mesh, window, &wgb);
         if (std::max(wa.size(), wb.size()) < 3) continue;  // nothing faces the other part closely: apart
-        Eigen::VectorXd gaps(ga.size() + gb.size()), areas(ga.size() + gb.size());
-        gaps << ga, gb;
+        Eigen::VectorXd gaps(wga.size() + wgb.size()), areas(wga.size() + wgb.size());
+        gaps << wga, wgb;
         areas << wa.areas, wb.areas;
         d = fit_distance(gaps, areas, touching, 0.01 * std::min(samples[i].areas.sum(), samples[j].areas.sum()));
         if (!(d > 0)) continue;  // facing surfaces, but none at a constant gap over any area: apart
+        // A fit's level may reach past the window (1.25 g + touching): only then ask again.
+        if (d <= window) a = within(wa, wga, d, ga), b = within(wb, wgb, d, gb), filtered = true;
       }
       jf.contact_distance = d;
-      Eigen::VectorXd ga, gb;
-      const SurfaceSamples a = touching_samples(parts[i].mesh, parts[j].mesh, d, &ga);
-      const SurfaceSamples b = touching_samples(parts[j].mesh, parts[i].mesh, d, &gb);
+      if (!filtered) {
+        a = touching_samples(parts[i].mesh, parts[j].mesh, d, &ga);
+        b = touching_samples(parts[j].mesh, parts[i].mesh, d, &gb);
+      }
       // Touching along a curve or at points leaves no area to constrain anything: not a joint.
       // Either side alone can show the contact (a coarse plate has no sample under the small
       // block standing on it, while the block's whole bottom touches the plate).
@@ -205,14 +228,14 @@ std::vector<JointFound> find_joints(const std::vector<Part>& parts, const Classi
       jf.symmetry = c.symmetry;
       if (jf.symmetry.pair == LowerPair::insufficient) jf.symmetry.pair = LowerPair::none;
       if (jf.symmetry.dof() == 1) {
-        const auto depth = penetration_depth(parts[i].mesh);
-        if (depth) {
+        if (depth[i]) {
           const Twist<double>& s = jf.symmetry.twists[0];
           const Eigen::Matrix3Xd pts = thinned(samples[j], 1000);
           const double limit = opt.penetration > 0 ? opt.penetration : 2 * d;
           const double size = 2 * std::max(radius[i], radius[j]) * 2;
           const double reach = jf.symmetry.pair == LowerPair::prismatic ? size : jf.symmetry.pair == LowerPair::helical ? 8 * M_PI : M_PI;
-          Range range{free_until(pts, s, -1, reach, limit, opt.range_steps, depth), free_until(pts, s, +1, reach, limit, opt.range_steps, depth)};
+          Range range{free_until(pts, s, -1, reach, limit, opt.range_steps, depth[i]),
+                      free_until(pts, s, +1, reach, limit, opt.range_steps, depth[i])};
           jf.range = range;
         }
       }

@@ -215,11 +215,7 @@ int main(int argc, char** argv) {
         }
       }
       if (!patch_mesh.empty() && r.ok()) {
-        std::string out = patch_mesh;
-        if (files.size() > 1) {
-          std::filesystem::create_directories(patch_mesh);
-          out = (std::filesystem::path(patch_mesh) / (std::filesystem::path(f).filename().string() + ".patches.ply")).string();
-        }
+        const std::string out = files.size() == 1 ? patch_mesh : report::labels_path(patch_mesh, f, ".patches.ply");
         if (const std::string err = report::write_patch_mesh(out, r); !err.empty()) {
           std::cerr << "reuleaux: " << cli::with_flags(err) << "\n";
           status = 1;

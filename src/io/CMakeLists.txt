@@ -25,9 +25,9 @@ target_link_libraries(reuleaux_io_pcl PUBLIC reuleaux_geometry PRIVATE reuleaux_
 
 # OpenCASCADE (found in src/CMakeLists.txt): STEP and IGES (exact faces, tessellation, product
 # structure); the adapter links the few toolkits it uses.
-add_library(reuleaux_io_occt STATIC cad_occt.cpp)
+add_library(reuleaux_io_occt STATIC cad_occt.cpp cad_names.cpp)
 target_include_directories(reuleaux_io_occt SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
-target_link_libraries(reuleaux_io_occt PUBLIC reuleaux_geometry PRIVATE TKXDESTEP TKXDEIGES TKSTEP TKIGES TKXSBase TKXCAF TKLCAF TKCAF
+target_link_libraries(reuleaux_io_occt PUBLIC reuleaux_geometry reuleaux_formats PRIVATE TKXDESTEP TKXDEIGES TKSTEP TKIGES TKXSBase TKXCAF TKLCAF TKCAF
                                                                       TKMesh TKTopAlgo TKGeomAlgo TKBRep TKG3d TKG2d TKGeomBase TKMath TKernel reuleaux_warnings)
 
 add_library(reuleaux_io STATIC sandbox.cpp write.cpp cad.cpp)

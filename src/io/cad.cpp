@@ -1,49 +1,16 @@
-// What of the CAD reader needs no OpenCASCADE: names, units, and the sandboxed call.
+// The CAD reader in the sandbox: read_cad in a child, its model across the pipe, every index checked.
 #include <reuleaux/io/cad.hpp>
 #include <reuleaux/io/sandbox.hpp>
 
 #include "bytes.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 
 namespace reuleaux::io {
 
-const char* to_string(CadSurfaceType t) {
-  switch (t) {
-    case CadSurfaceType::plane: return "plane";
-    case CadSurfaceType::cylinder: return "cylinder";
-    case CadSurfaceType::cone: return "cone";
-    case CadSurfaceType::sphere: return "sphere";
-    case CadSurfaceType::torus: return "torus";
-    case CadSurfaceType::revolution: return "revolution";
-    case CadSurfaceType::extrusion: return "extrusion";
-    case CadSurfaceType::bspline: return "bspline";
-    case CadSurfaceType::bezier: return "bezier";
-    case CadSurfaceType::offset: return "offset";
-    case CadSurfaceType::other: return "other";
-  }
-  return "other";
-}
-
-std::optional<double> length_unit(const std::string& name) {
-  std::string n;
-  for (char c : name) n += char(std::tolower(static_cast<unsigned char>(c)));
-  if (n == "mm" || n == "millimetre" || n == "millimeter") return 1e-3;
-  if (n == "cm" || n == "centimetre" || n == "centimeter") return 1e-2;
-  if (n == "m" || n == "metre" || n == "meter") return 1.0;
-  if (n == "in" || n == "inch") return 0.0254;
-  if (n == "ft" || n == "foot") return 0.3048;
-  if (n == "um" || n == "µm" || n == "micrometre" || n == "micrometer" || n == "micron") return 1e-6;
-  if (n == "km" || n == "kilometre" || n == "kilometer") return 1e3;
-  return std::nullopt;
-}
-
 CadModel read_cad_isolated(const std::string& path, const CadOptions& options, const LoadLimits& limits, double timeout_s) {
-  const std::string ext = path.substr(path.rfind('.') == std::string::npos ? path.size() : path.rfind('.') + 1);
-  const bool iges = ext == "igs" || ext == "iges" || ext == "IGS" || ext == "IGES";
-  const std::string reader = iges ? "the IGES reader (OpenCASCADE)" : "the STEP reader (OpenCASCADE)";
+  const std::string reader = cad_reader_name(path);
   const std::string msg = run_isolated(path, reader, timeout_s, [&] {
     const CadModel m = read_cad(path, options, limits);
     bytes::Out o;

@@ -218,13 +218,8 @@ bool same_surface(const CadFace& a, const CadFace& b, double tol) {
 }  // namespace
 
 CadModel read_cad(const std::string& path, const CadOptions& options, const LoadLimits& limits) {
-  const std::string ext = [&] {
-    std::string e = path.substr(path.rfind('.') == std::string::npos ? path.size() : path.rfind('.') + 1);
-    for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return e;
-  }();
-  const bool step = ext == "step" || ext == "stp" || ext == "p21";
-  const std::string reader_name = step ? "the STEP reader (OpenCASCADE)" : "the IGES reader (OpenCASCADE)";
+  const bool step = !is_iges(path);
+  const std::string reader_name = cad_reader_name(path);
   if (!looks_like(path, step))
     throw LoadError(path, step ? "not a STEP file (no ISO-10303-21 header)" : "not an IGES file (no start or global section in columns 73–80)");
   // OpenCASCADE reports through its messenger, on standard output by default: ours to word.

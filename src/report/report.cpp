@@ -424,9 +424,9 @@ std::string write_patch_mesh(const std::string& path, const pipeline::Result& r)
   return o ? "" : path + ": writing the patch mesh failed";
 }
 
-std::string labels_path(const std::string& folder, const std::string& file) {
+std::string labels_path(const std::string& folder, const std::string& file, const std::string& suffix) {
   std::filesystem::create_directories(folder);
-  return (std::filesystem::path(folder) / (std::filesystem::path(file).filename().string() + ".labels.txt")).string();
+  return (std::filesystem::path(folder) / (std::filesystem::path(file).filename().string() + suffix)).string();
 }
 
 json joints_json(const std::vector<pipeline::Part>& parts, const std::vector<assembly::JointFound>& joints) {

@@ -71,6 +71,11 @@ struct CadOptions {
   std::optional<double> unit_in_metres;
 };
 
+/// Whether `path` is read as IGES (.iges, .igs in any case); every other CAD path is STEP.
+bool is_iges(const std::string& path);
+/// "the STEP reader (OpenCASCADE)" or "the IGES reader (OpenCASCADE)", as errors name it.
+std::string cad_reader_name(const std::string& path);
+
 /// Reads a STEP or IGES file. Throws LoadError with the reason: unreadable, not STEP/IGES,
 /// no shape transferred, or no face with area.
 CadModel read_cad(const std::string& path, const CadOptions& options = {}, const LoadLimits& limits = {});

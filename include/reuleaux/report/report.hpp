@@ -41,7 +41,7 @@ std::string joints_text(const std::vector<pipeline::Part>& parts, const std::vec
 nlohmann::json visibility_json(const pipeline::Part& part, const visibility::VisibilityReport& v, const visibility::VisibilityRequest& request);
 std::string visibility_text(const pipeline::Part& part, const visibility::VisibilityReport& v, const visibility::VisibilityRequest& request);
 
-/// `folder`/<file name>.labels.txt.
-std::string labels_path(const std::string& folder, const std::string& file);
+/// `folder`/<file name><suffix>, the folder made when missing: a file's patch labels, or with another suffix its patch mesh.
+std::string labels_path(const std::string& folder, const std::string& file, const std::string& suffix = ".labels.txt");
 
 }  // namespace reuleaux::report
