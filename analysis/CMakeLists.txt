@@ -57,6 +57,8 @@ target_compile_definitions(reuleaux_bench_scan PRIVATE REULEAUX_BINARY_DIR="${PR
 add_dependencies(reuleaux_bench_scan reuleaux)  # it times the program
 add_executable(reuleaux_bench_joints bench/bench_joints.cpp)
 target_link_libraries(reuleaux_bench_joints PRIVATE reuleaux_pipeline reuleaux_assembly reuleaux_visibility reuleaux_shapes)
+add_executable(reuleaux_evaluate_joints evaluate/evaluate_joints.cpp)
+target_link_libraries(reuleaux_evaluate_joints PRIVATE reuleaux_pipeline reuleaux_assembly reuleaux_shapes reuleaux_warnings)
 add_executable(reuleaux_evaluate_patches evaluate/evaluate_patches.cpp)
 target_link_libraries(reuleaux_evaluate_patches PRIVATE reuleaux_peers reuleaux_pipeline reuleaux_assembly reuleaux_visibility reuleaux_shapes reuleaux_shapes_occt nlohmann_json::nlohmann_json)
 target_compile_definitions(reuleaux_evaluate_patches PRIVATE REULEAUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

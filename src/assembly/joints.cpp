@@ -6,6 +6,7 @@
 
 #include <reuleaux/assembly/contact.hpp>
 #include <reuleaux/geometry/mesh.hpp>
+#include <reuleaux/io/write.hpp>
 #include <reuleaux/kinematics/parsers/chain_json.hpp>
 #include <reuleaux/kinematics/parsers/urdf.hpp>
 #include <reuleaux/symmetry/moment_matrix.hpp>
@@ -18,6 +19,7 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <unordered_set>
 
 namespace reuleaux::assembly {
 
@@ -43,12 +45,24 @@ SurfaceSamples joined(const SurfaceSamples& a, const SurfaceSamples& b) {
   return s;
 }
 
-/// An area-weighted deterministic subset of at most n points (every k-th).
-Eigen::Matrix3Xd thinned(const SurfaceSamples& s, Eigen::Index n) {
-  const Eigen::Index step = std::max<Eigen::Index>(1, s.points.cols() / n);
-  Eigen::Matrix3Xd out(3, (s.points.cols() + step - 1) / step);
-  for (Eigen::Index i = 0, k = 0; i < s.points.cols(); i += step) out.col(k++) = s.points.col(i);
-  return out;
+/// About n of the samples spread over the whole surface (their indices): the first in each cell
+/// of a grid whose cells hold about one n-th of the area each. (Every k-th sample would leave a
+/// small feature, an arm that meets a stop, with none.)
+std::vector<Eigen::Index> spread(const SurfaceSamples& s, Eigen::Index n) {
+  std::vector<Eigen::Index> keep;
+  if (s.points.cols() <= n) {
+    for (Eigen::Index i = 0; i < s.points.cols(); ++i) keep.push_back(i);
+    return keep;
+  }
+  const double h = std::sqrt(s.areas.sum() / double(n));
+  const Vec3 lo = s.points.rowwise().minCoeff();
+  std::unordered_set<std::uint64_t> taken;
+  for (Eigen::Index i = 0; i < s.points.cols(); ++i) {
+    const Eigen::Array3d c = ((s.points.col(i) - lo) / h).array().floor();
+    const std::uint64_t key = (std::uint64_t(c.x()) << 42) ^ (std::uint64_t(c.y()) << 21) ^ std::uint64_t(c.z());
+    if (taken.insert(key).second) keep.push_back(i);
+  }
+  return keep;
 }
 
 double rms_radius(const SurfaceSamples& s) { return moment_matrix(s).frame.scale; }
@@ -122,7 +136,11 @@ double fit_distance(const Eigen::VectorXd& gaps, const Eigen::VectorXd& areas, d
 std::optional<Interference> interference_of(const Part& a, const Part& b, const SurfaceSamples& sa, const SurfaceSamples& sb, const Depth& depth_a,
                                             const Depth& depth_b, double radius, double allowance, const ClassifyOptions& classify_options) {
   if (!depth_a || !depth_b) return std::nullopt;
-  const Eigen::VectorXd in_b = depth_b(sa.points), in_a = depth_a(sb.points);
+  // The inside tests (a ray each) on samples spread over each surface, √(area / 20 000) apart (2.5 %
+  // of a sphere's radius): an overlap narrower than that over the surface is missed, a press
+  // fit's shell over a whole bore is not.
+  const SurfaceSamples ta = sa.select(spread(sa, 20000)), tb = sb.select(spread(sb, 20000));
+  const Eigen::VectorXd in_b = depth_b(ta.points), in_a = depth_a(tb.points);
   const double deepest = std::max(in_b.size() ? in_b.maxCoeff() : 0.0, in_a.size() ? in_a.maxCoeff() : 0.0);
   if (!(deepest > allowance)) return std::nullopt;
   Interference f;
@@ -146,7 +164,7 @@ std::optional<Interference> interference_of(const Part& a, const Part& b, const 
     if (in_b(i) > allowance) ka.push_back(i);
   for (Eigen::Index i = 0; i < in_a.size(); ++i)
     if (in_a(i) > allowance) kb.push_back(i);
-  const SurfaceSamples shell = joined(sa.select(ka), sb.select(kb));
+  const SurfaceSamples shell = joined(ta.select(ka), tb.select(kb));
   if (shell.size() >= 8 && deepest < 0.05 * radius) {
     const LowerPair p = classify(moment_matrix(shell), classify_options).symmetry.pair;
     f.press_fit = p == LowerPair::cylindrical || p == LowerPair::revolute;
@@ -154,6 +172,22 @@ std::optional<Interference> interference_of(const Part& a, const Part& b, const 
   return f;
 }
 
+/// How far one factor of a joint moves the child (`points`) before it sinks deeper than `limit`
+/// into the parent, each way from the assembled pose. A rotation is followed over the whole turn:
+/// free to half a turn both ways, the circle is free; stopped one way at θ₀, the other way can go
+/// on only to θ₀ + 2π, where it meets the same obstacle from the other side.
+Range factor_range(const Eigen::Matrix3Xd& points, const Joint& f, double size, double limit, int steps, const Depth& depth) {
+  const Twist<double>& s = f.screw;
+  if (f.type != JointType::revolute) {
+    const double reach = f.type == JointType::prismatic ? size : 8 * M_PI;  // a screw: four turns
+    return {free_until(points, s, -1, reach, limit, steps, depth), free_until(points, s, +1, reach, limit, steps, depth)};
+  }
+  Range r{free_until(points, s, -1, M_PI, limit, steps, depth), free_until(points, s, +1, M_PI, limit, steps, depth)};
+  if (std::isinf(r.min) && std::isinf(r.max)) return r;
+  if (std::isinf(r.max)) r.max = std::min(free_until(points, s, +1, 2 * M_PI + r.min, limit, 2 * steps, depth), 2 * M_PI + r.min);
+  if (std::isinf(r.min)) r.min = std::max(free_until(points, s, -1, 2 * M_PI - r.max, limit, 2 * steps, depth), r.max - 2 * M_PI);
+  return r;
+}
 }  // namespace
 
 std::vector<JointFound> find_joints(const std::vector<Part>& parts, const ClassifyOptions& classify_options, const JointOptions& opt) {
@@ -227,157 +261,229 @@ std::vector<JointFound> find_joints(const std::vector<Part>& parts, const Classi
       const Classification c = classify(moment_matrix(joined(a, b)), classify_options);
       jf.symmetry = c.symmetry;
       if (jf.symmetry.pair == LowerPair::insufficient) jf.symmetry.pair = LowerPair::none;
-      if (jf.symmetry.dof() == 1) {
-        if (depth[i]) {
-          const Twist<double>& s = jf.symmetry.twists[0];
-          const Eigen::Matrix3Xd pts = thinned(samples[j], 1000);
-          const double limit = opt.penetration > 0 ? opt.penetration : 2 * d;
-          const double size = 2 * std::max(radius[i], radius[j]) * 2;
-          const double reach = jf.symmetry.pair == LowerPair::prismatic ? size : jf.symmetry.pair == LowerPair::helical ? 8 * M_PI : M_PI;
-          Range range{free_until(pts, s, -1, reach, limit, opt.range_steps, depth[i]),
-                      free_until(pts, s, +1, reach, limit, opt.range_steps, depth[i])};
-          jf.range = range;
-        }
+      if (depth[i] && jf.symmetry.dof() > 0) {
+        const Eigen::Matrix3Xd pts = samples[j].select(spread(samples[j], 1000)).points;
+        const double limit = opt.penetration > 0 ? opt.penetration : 2 * d;
+        const double size = 2 * std::max(radius[i], radius[j]) * 2;
+        for (const Joint& f : joint_factors(jf.symmetry, "")) jf.ranges.push_back(factor_range(pts, f, size, limit, opt.range_steps, depth[i]));
       }
       out.push_back(std::move(jf));
     }
   return out;
 }
 
-Chain chain_from_joints(const std::vector<Part>& parts, const std::vector<JointFound>& joints, std::vector<std::size_t>* left_out) {
-  Chain chain;
-  std::vector<bool> used(joints.size(), false);
-  std::vector<bool> reached(parts.size(), false);
-  if (parts.empty()) return chain;
-  reached[0] = true;
-  int last = 0;
-  // Depth first from the base: each part joins through the first joint that reaches it.
+std::vector<Joint> joint_factors(const Symmetry& s, const std::string& name) {
+  Chain c;
+  switch (s.pair) {
+    case LowerPair::revolute: c.joints.push_back(Joint::revolute(name, s.axis_direction, s.axis_point)); break;
+    case LowerPair::prismatic: c.joints.push_back(Joint::prismatic(name, s.direction)); break;
+    case LowerPair::helical: c.joints.push_back(Joint::helical(name, s.axis_direction, s.axis_point, s.pitch)); break;
+    case LowerPair::cylindrical: c.add_cylindrical(name, s.axis_direction, s.axis_point); break;
+    case LowerPair::spherical: c.add_spherical(name, s.center); break;
+    case LowerPair::planar: c.add_planar(name, s.normal, s.point); break;
+    default: break;  // rigid
+  }
+  return c.joints;
+}
+
+namespace {
+
+/// The end of joint `j` other than part `p`; −1 when `p` is neither.
+int other_end(const JointFound& j, int p) { return j.parent == p ? j.child : j.child == p ? j.parent : -1; }
+
+}  // namespace
+
+JointGraph joint_graph(std::size_t parts, const std::vector<JointFound>& joints, int base) {
+  if (base < 0 || std::size_t(base) >= parts)
+    throw std::invalid_argument("the base, part " + std::to_string(base) + ", is not one of the " + std::to_string(parts) + " parts");
+  JointGraph g;
+  g.base = base;
+  g.reached_by.assign(parts, -1);
+  std::vector<int> up(parts, -1);  // each reached part's neighbour towards the base
+  std::vector<bool> reached(parts, false), in_tree(joints.size(), false);
+  reached[std::size_t(base)] = true;
   std::function<void(int)> walk = [&](int p) {
     for (std::size_t k = 0; k < joints.size(); ++k) {
-      const JointFound& j = joints[k];
-      const int other = j.parent == p ? j.child : j.child == p ? j.parent : -1;
-      if (other < 0 || reached[std::size_t(other)] || j.interference) continue;
-      reached[std::size_t(other)] = true;
-      used[k] = true;
-      const Symmetry& s = j.symmetry;
-      const std::string name = "joint_" + std::to_string(p) + "_" + std::to_string(other);
-      switch (s.pair) {
-        case LowerPair::revolute: chain.joints.push_back(Joint::revolute(name, s.axis_direction, s.axis_point)); break;
-        case LowerPair::prismatic: chain.joints.push_back(Joint::prismatic(name, s.direction)); break;
-        case LowerPair::helical: chain.joints.push_back(Joint::helical(name, s.axis_direction, s.axis_point, s.pitch)); break;
-        case LowerPair::cylindrical: chain.add_cylindrical(name, s.axis_direction, s.axis_point); break;
-        case LowerPair::spherical: chain.add_spherical(name, s.center); break;
-        case LowerPair::planar: chain.add_planar(name, s.normal, s.point); break;
-        default: break;  // rigid: no joint
-      }
-      if (s.dof() == 1 && j.range) {
-        // The range is of the child relative to the parent; walking from the child reverses it.
-        Joint& jt = chain.joints.back();
-        const bool reversed = j.child == p;
-        jt.lower = reversed ? -j.range->max : j.range->min;
-        jt.upper = reversed ? -j.range->min : j.range->max;
-        if (reversed) jt.lower = -j.range->max, jt.upper = -j.range->min;
-        jt.continuous = s.pair == LowerPair::revolute && std::isinf(jt.lower) && std::isinf(jt.upper);
-      }
-      last = other;
-      walk(other);
-      return;  // a serial chain: one branch
+      const int q = other_end(joints[k], p);
+      if (q < 0 || reached[std::size_t(q)] || joints[k].interference) continue;
+      reached[std::size_t(q)] = true, in_tree[k] = true, up[std::size_t(q)] = p;
+      g.tree.push_back(k);
+      g.reached_by[std::size_t(q)] = int(k);
+      walk(q);
     }
   };
-  walk(0);
+  walk(base);
+  for (std::size_t i = 0; i < parts; ++i)
+    if (!reached[i]) g.unreached.push_back(int(i));
+  // Each other joint between reached parts closes the loop through the tree from one end to the
+  // other: up from both ends to where the two paths meet.
+  auto to_base = [&](int p) {
+    std::vector<int> path{p};
+    while (up[std::size_t(path.back())] >= 0) path.push_back(up[std::size_t(path.back())]);
+    return path;
+  };
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    const JointFound& j = joints[k];
+    if (in_tree[k] || j.interference || !reached[std::size_t(j.parent)] || !reached[std::size_t(j.child)]) continue;
+    std::vector<int> a = to_base(j.parent), b = to_base(j.child);
+    while (a.size() > 1 && b.size() > 1 && a[a.size() - 2] == b[b.size() - 2]) a.pop_back(), b.pop_back();
+    JointLoop loop{k, a};  // parent … up to the meeting part, then down to the child
+    loop.parts.insert(loop.parts.end(), b.rbegin() + 1, b.rend());
+    g.loops.push_back(std::move(loop));
+  }
+  return g;
+}
+
+Chain chain_from_joints(const std::vector<Part>& parts, const std::vector<JointFound>& joints, std::vector<std::size_t>* left_out,
+                        const ChainPath& path) {
+  Chain chain;
+  if (parts.empty()) return chain;
+  const JointGraph g = joint_graph(parts.size(), joints, path.base);
+  // The joints from the base to the tip: up from a given tip, or down each part's first joint.
+  std::vector<std::size_t> steps;
+  int tip = path.base;
+  if (path.tip >= 0) {
+    if (std::size_t(path.tip) >= parts.size())
+      throw std::invalid_argument("the tip, part " + std::to_string(path.tip) + ", is not one of the " + std::to_string(parts.size()) + " parts");
+    if (path.tip != path.base && g.reached_by[std::size_t(path.tip)] < 0)
+      throw std::invalid_argument("no joints lead from part " + std::to_string(path.base) + " to part " + std::to_string(path.tip));
+    for (int p = path.tip; p != path.base;) {
+      const std::size_t k = std::size_t(g.reached_by[std::size_t(p)]);
+      steps.push_back(k);
+      p = other_end(joints[k], p);
+    }
+    std::reverse(steps.begin(), steps.end());
+    tip = path.tip;
+  } else {
+    for (bool more = true; more;) {
+      more = false;
+      for (std::size_t k : g.tree)
+        if (other_end(joints[k], tip) >= 0 && g.reached_by[std::size_t(other_end(joints[k], tip))] == int(k)) {
+          steps.push_back(k);
+          tip = other_end(joints[k], tip), more = true;
+          break;
+        }
+    }
+  }
+  int p = path.base;
+  for (std::size_t k : steps) {
+    const JointFound& j = joints[k];
+    const int q = other_end(j, p);
+    // The ranges are the child's relative to the parent; walking from the child reverses them.
+    const bool reversed = j.child == p;
+    std::vector<Joint> factors = joint_factors(j.symmetry, "joint_" + std::to_string(p) + "_" + std::to_string(q));
+    for (std::size_t f = 0; f < factors.size(); ++f) {
+      Joint& jt = factors[f];
+      if (f < j.ranges.size()) {
+        const Range& r = j.ranges[f];
+        jt.lower = reversed ? -r.max : r.min, jt.upper = reversed ? -r.min : r.max;
+      }
+      jt.continuous = jt.type == JointType::revolute && std::isinf(jt.lower) && std::isinf(jt.upper);
+      chain.joints.push_back(std::move(jt));
+    }
+    p = q;
+  }
   if (left_out)
     for (std::size_t k = 0; k < joints.size(); ++k)
-      if (!used[k] && !joints[k].interference) left_out->push_back(k);
-  const Part& tip = parts[std::size_t(last)];
-  const SurfaceSamples s = tip.kind == PartKind::mesh ? quadrature_samples(tip.mesh) : tip.samples;
+      if (std::find(steps.begin(), steps.end(), k) == steps.end() && !joints[k].interference) left_out->push_back(k);
+  const Part& end = parts[std::size_t(tip)];
+  const SurfaceSamples s = end.kind == PartKind::mesh ? quadrature_samples(end.mesh) : end.samples;
   chain.home = SE3<double>(Matrix3<double>::Identity(), moment_matrix(s).frame.centroid);
   return chain;
 }
 
-std::string joints_chain_json(const std::vector<Part>& parts, const std::vector<JointFound>& joints, std::vector<std::size_t>* left_out) {
-  return parsers::chain_json(chain_from_joints(parts, joints, left_out),
-                             "written by reuleaux joints: the first part is the base, all in its frame at the zero configuration");
+std::string joints_chain_json(const std::vector<Part>& parts, const std::vector<JointFound>& joints, std::vector<std::size_t>* left_out,
+                              const ChainPath& path) {
+  return parsers::chain_json(
+      chain_from_joints(parts, joints, left_out, path),
+      "written by reuleaux joints: a serial chain from part " + std::to_string(path.base) + ", all in its frame at the assembled pose");
 }
 
-std::string joints_urdf(const std::vector<Part>& parts, const std::vector<JointFound>& joints) {
+std::string joints_urdf(const std::vector<Part>& parts, const std::vector<JointFound>& joints, const std::vector<std::string>& meshes) {
   parsers::UrdfModel model;
   model.name = "assembly";
   model.comment = "written by reuleaux joints: parts as links, joints from their mating surfaces";
+  if (parts.empty()) return parsers::urdf_xml(model);
+  const JointGraph g = joint_graph(parts.size(), joints);
   auto link_name = [&](std::size_t i) { return "part" + std::to_string(i); };
   // Each part's frame is the common frame shifted to its joint's origin; `origin_of[i]` is where
   // part i's frame sits in the common frame, so that its mesh is drawn at −origin.
   std::vector<Vec3> origin_of(parts.size(), Vec3::Zero());
-  std::vector<bool> reached(parts.size(), false);
-  if (!parts.empty()) reached[0] = true;
-  std::function<void(std::size_t)> walk = [&](std::size_t p) {
-    for (const JointFound& j : joints) {
-      const int other_i = j.parent == int(p) ? j.child : j.child == int(p) ? j.parent : -1;
-      if (other_i < 0 || reached[std::size_t(other_i)] || j.interference) continue;
-      const std::size_t other = std::size_t(other_i);
-      reached[other] = true;
-      const Symmetry& s = j.symmetry;
-      Vec3 origin = s.pair == LowerPair::spherical ? s.center : s.pair == LowerPair::planar ? s.point : s.axis_point;
-      if (s.pair == LowerPair::prismatic || s.pair == LowerPair::none) origin = origin_of[p];
-      origin_of[other] = origin;
-      const std::string parent = link_name(p), child = link_name(other);
-      auto one = [&](const std::string& name, const std::string& type, const std::string& from, const std::string& to, const Vec3& at,
-                     const Vec3& axis, std::optional<std::pair<double, double>> limits, const std::string& comment = "") {
-        model.joints.push_back({name, type, from, to, at, axis, limits, comment});
-      };
-      const std::string name = "joint_" + std::to_string(p) + "_" + std::to_string(other);
-      const bool reversed = j.child == int(p);
-      const double lo = j.range ? (reversed ? -j.range->max : j.range->min) : -kInf, hi = j.range ? (reversed ? -j.range->min : j.range->max) : kInf;
-      const Vec3 at = origin - origin_of[p];
-      switch (s.pair) {
-        case LowerPair::revolute:
-        case LowerPair::helical: {
-          std::string comment;
-          if (s.pair == LowerPair::helical) {
-            std::ostringstream c;
-            c << "helical pair of pitch " << s.pitch << " per turn (URDF has none): written as revolute; the JSON chain has it exactly";
-            comment = c.str();
-          }
-          if (std::isinf(lo) && std::isinf(hi))
-            one(name, "continuous", parent, child, at, s.axis_direction, std::nullopt, comment);
-          else
-            one(name, "revolute", parent, child, at, s.axis_direction, std::make_pair(lo, hi), comment);
-          break;
-        }
-        case LowerPair::prismatic: one(name, "prismatic", parent, child, at, s.direction, std::make_pair(lo, hi)); break;
-        case LowerPair::none: one(name, "fixed", parent, child, at, Vec3::UnitZ(), std::nullopt); break;
-        default: {
-          // Multi-dof pairs as chains of massless links, one 1-dof joint each.
-          std::vector<std::pair<std::string, Vec3>> factors;
-          if (s.pair == LowerPair::cylindrical) factors = {{"continuous", s.axis_direction}, {"prismatic", s.axis_direction}};
-          // The same factors, in the same order, as Chain::add_spherical and add_planar.
-          if (s.pair == LowerPair::spherical) factors = {{"continuous", Vec3::UnitZ()}, {"continuous", Vec3::UnitY()}, {"continuous", Vec3::UnitX()}};
-          if (s.pair == LowerPair::planar) {
-            const Vec3 n = s.normal.normalized();
-            const auto [t1, t2] = perpendicular_basis(n);
-            factors = {{"prismatic", t1}, {"prismatic", t2}, {"continuous", n}};
-          }
-          const std::string comment =
-              std::string(to_string(s.pair)) + " pair as " + std::to_string(factors.size()) + " joints through massless links";
-          std::string from = parent;
-          for (std::size_t k = 0; k < factors.size(); ++k) {
-            const bool end = k + 1 == factors.size();
-            const std::string to = end ? child : name + "_link" + std::to_string(k + 1);
-            if (!end) model.links.push_back({to, "", Vec3::Zero()});
-            std::optional<std::pair<double, double>> limits;
-            if (factors[k].first == "prismatic") limits = std::make_pair(-kInf, kInf);
-            one(name + "_" + std::to_string(k + 1), factors[k].first, from, to, k == 0 ? at : Vec3::Zero(), factors[k].second, limits,
-                k == 0 ? comment : "");
-            from = to;
-          }
-        }
-      }
-      walk(other);
+  for (std::size_t k : g.tree) {
+    const JointFound& j = joints[k];
+    const std::size_t other = std::size_t(g.reached_by[std::size_t(j.child)] == int(k) ? j.child : j.parent);
+    const std::size_t p = std::size_t(other_end(j, int(other)));
+    const Symmetry& s = j.symmetry;
+    Vec3 origin = s.pair == LowerPair::spherical ? s.center : s.pair == LowerPair::planar ? s.point : s.axis_point;
+    if (s.pair == LowerPair::prismatic || s.pair == LowerPair::none) origin = origin_of[p];
+    origin_of[other] = origin;
+    const std::string name = "joint_" + std::to_string(p) + "_" + std::to_string(other);
+    const std::string parent = link_name(p), child = link_name(other);
+    const Vec3 at = origin - origin_of[p];
+    const std::vector<Joint> factors = joint_factors(s, name);
+    if (factors.empty()) {
+      model.joints.push_back({name, "fixed", parent, child, at, Vec3::UnitZ(), std::nullopt, ""});
+      continue;
     }
-  };
-  walk(0);
+    std::string comment;
+    if (s.pair == LowerPair::helical) {
+      std::ostringstream c;
+      c << "helical pair of pitch " << s.pitch << " per turn (URDF has none): written as revolute; the JSON chain has it exactly";
+      comment = c.str();
+    } else if (factors.size() > 1) {
+      comment = std::string(to_string(s.pair)) + " pair as " + std::to_string(factors.size()) + " joints through massless links";
+    }
+    // Every factor's axis passes through the joint's origin (or is a slide): the massless links
+    // sit there too.
+    const bool reversed = j.child == int(p);
+    std::string from = parent;
+    for (std::size_t f = 0; f < factors.size(); ++f) {
+      const bool last = f + 1 == factors.size();
+      const std::string to = last ? child : name + "_link" + std::to_string(f + 1);
+      if (!last) model.links.push_back({to, "", Vec3::Zero()});
+      const Range r = f < j.ranges.size() ? j.ranges[f] : Range{-kInf, kInf};
+      const double lo = reversed ? -r.max : r.min, hi = reversed ? -r.min : r.max;
+      const bool slide = factors[f].type == JointType::prismatic;
+      const Vec3 axis = slide ? Vec3(factors[f].screw.v()) : Vec3(factors[f].screw.omega());
+      const std::string type = slide ? "prismatic" : std::isinf(lo) && std::isinf(hi) ? "continuous" : "revolute";
+      const auto limits = type == "continuous" ? std::nullopt : std::make_optional(std::make_pair(lo, hi));
+      model.joints.push_back({factors.size() > 1 ? name + "_" + std::to_string(f + 1) : name, type, from, to, f == 0 ? at : Vec3::Zero(), axis,
+                              limits, f == 0 ? comment : ""});
+      from = to;
+    }
+  }
+  for (const JointLoop& l : g.loops) {
+    std::string cycle;
+    for (int q : l.parts) cycle += (cycle.empty() ? "" : " ") + link_name(std::size_t(q));
+    model.comment += "; URDF holds trees only: left out joint_" + std::to_string(joints[l.closing].parent) + "_" +
+                     std::to_string(joints[l.closing].child) + ", which closes the loop " + cycle;
+  }
+  for (int q : g.unreached) model.comment += "; part" + std::to_string(q) + " is joined to part0 by no joint: left out";
   for (std::size_t i = 0; i < parts.size(); ++i)
-    if (reached[i]) model.links.push_back({link_name(i), std::filesystem::absolute(parts[i].path).string(), -origin_of[i]});
+    if (i == std::size_t(g.base) || g.reached_by[i] >= 0)
+      model.links.push_back({link_name(i), i < meshes.size() ? meshes[i] : std::filesystem::absolute(parts[i].path).string(), -origin_of[i]});
   return parsers::urdf_xml(model);
+}
+
+std::vector<std::string> urdf_meshes(const std::vector<Part>& parts, const std::string& urdf_path) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> out;
+  const fs::path urdf = fs::absolute(urdf_path);
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const Part& p = parts[i];
+    if (p.node.empty() && (p.format == "stl" || p.format == "dae")) {
+      out.push_back(fs::absolute(p.path).string());
+      continue;
+    }
+    const fs::path file = urdf.parent_path() / (urdf.stem().string() + "_part" + std::to_string(i) + ".stl");
+    try {
+      io::write_stl_binary(file.string(), p.mesh);
+    } catch (const std::exception& e) {
+      throw LoadError(file.string(), std::string("cannot write the part's mesh for the URDF: ") + e.what());
+    }
+    out.push_back(file.string());
+  }
+  return out;
 }
 
 std::vector<Part> load_assembly(const std::vector<std::string>& files, const PartOptions& options, bool split_bodies) {

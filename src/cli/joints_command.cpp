@@ -4,6 +4,7 @@
 #include <reuleaux/report/format.hpp>
 #include <reuleaux/report/report.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 
@@ -22,11 +23,20 @@ void add_joints(CLI::App& app, JointsCommandOptions& o) {
               "Each file's connected bodies are parts of their own (an assembly exported as one STL or PLY); OBJ groups and objects, "
               "scene nodes and STEP instances are parts without it");
   c->add_flag("--json", o.json, "JSON (schema reuleaux/joints-1)");
-  c->add_option("--chain", o.chain, "Write the serial chain (JSON that `reuleaux fk` and `ik` read) here");
-  c->add_option("--urdf", o.urdf, "Write a URDF of the parts as links and the joints between them here");
+  c->add_option("--chain", o.chain,
+                "Write the serial chain (JSON that `reuleaux fk` and `ik` read) here: from the base part along each part's first joint, "
+                "or to --tip; the joints it leaves out (other branches, joints closing a loop) are named on stderr");
+  c->add_option("--base", o.path.base, "The chain's base part (index as listed, from 0)")->capture_default_str()->check(CLI::NonNegativeNumber);
+  c->add_option("--tip", o.path.tip, "The chain's tip part (index as listed): the chain runs through the joints from the base to it")
+      ->check(CLI::NonNegativeNumber);
+  c->add_option("--urdf", o.urdf,
+                "Write a URDF of the parts as links and every joint of the tree from part 0 here (a loop's closing joint is named "
+                "in its comment); a part that is not an STL or COLLADA file of its own (a STEP instance, an OBJ group, a split "
+                "body) gets its mesh written beside it as URDF-NAME_partN.stl");
   c->add_option("--contact-distance", o.joints.contact_distance,
-                "Faces closer than this to the other part, and facing it, are in contact (file units); default 0.5 % of the smaller "
-                "part's RMS radius")
+                "Faces closer than this to the other part, and facing it, are in contact (file units); default: found from the "
+                "data, the gap of the largest constant-gap area within 5 % of the smaller part's RMS radius (a fit with its "
+                "clearance), parts with no such area being apart")
       ->check(CLI::NonNegativeNumber);
   c->add_option("--tolerance", o.pipeline.analysis.classify.tolerance,
                 "As for analyze: motions under this RMS angle (rad) are allowed by the contact")
@@ -34,8 +44,9 @@ void add_joints(CLI::App& app, JointsCommandOptions& o) {
       ->check(CLI::Range(1e-9, 1.0));
   c->footer(
       "The joint's motions are the twists that every contact sample of both parts allows: the null space of the moment matrix\n"
-      "of the contact surfaces, classified like a part (rigid when nothing moves). For 1-dof joints between closed parts the\n"
-      "range is where the moving part does not sink into the other. Pairs that do not touch are not listed.\n"
+      "of the contact surfaces, classified like a part (rigid when nothing moves). For a joint between closed parts the\n"
+      "range of each of its 1-dof factors is where the moving part does not sink into the other (leaving the contact is not\n"
+      "a stop). Pairs that do not touch are not listed; a loop of joints is listed with the joint that closes it.\n"
       "Example:\n  reuleaux joints bushing.stl pin.stl --chain hinge.json && reuleaux fk hinge.json --q 0.5\n"
       "Exit status: 0 done, 1 a part could not be read, 2 usage error.");
 }
@@ -68,28 +79,37 @@ int run_joints(const JointsCommandOptions& o) {
   };
   if (!o.chain.empty()) {
     std::vector<std::size_t> left_out;
-    if (!write(o.chain, assembly::joints_chain_json(parts, joints, &left_out))) return 1;
-    // A serial chain holds one path from the base: say what a tree's other branches lost.
+    std::string text;
+    try {
+      text = assembly::joints_chain_json(parts, joints, &left_out, o.path);
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "reuleaux: --chain: " << e.what() << "\n";
+      return 2;
+    }
+    if (!write(o.chain, text)) return 1;
+    // A serial chain holds one path from the base: say what the tree's other branches and the
+    // loops' closing joints lost.
     if (!left_out.empty()) {
-      // A left-out joint between two parts of the chain closes a loop; one that reaches past it is
-      // another branch of a tree.
-      std::vector<bool> on_chain(parts.size(), false), out(joints.size(), false);
-      on_chain[0] = true;
-      for (std::size_t k : left_out) out[k] = true;
-      for (std::size_t k = 0; k < joints.size(); ++k)
-        if (!out[k] && !joints[k].interference) on_chain[std::size_t(joints[k].parent)] = on_chain[std::size_t(joints[k].child)] = true;
+      const assembly::JointGraph g = assembly::joint_graph(parts.size(), joints, o.path.base);
       std::string branches, loops;
       for (std::size_t k : left_out) {
-        const std::string name = " " + std::to_string(joints[k].parent) + "–" + std::to_string(joints[k].child);
-        (on_chain[std::size_t(joints[k].parent)] && on_chain[std::size_t(joints[k].child)] ? loops : branches) += name;
+        const bool closes = std::any_of(g.loops.begin(), g.loops.end(), [&](const assembly::JointLoop& l) { return l.closing == k; });
+        (closes ? loops : branches) += " " + std::to_string(joints[k].parent) + "–" + std::to_string(joints[k].child);
       }
-      std::cerr << "reuleaux: " << o.chain << " is a serial chain from part 0; left out:";
-      if (!branches.empty()) std::cerr << " the joints of other branches" << branches << " (--urdf writes every joint of a tree)";
+      std::cerr << "reuleaux: " << o.chain << " is a serial chain from part " << o.path.base << "; left out:";
+      if (!branches.empty()) std::cerr << " the joints of other branches" << branches << " (--tip chooses the path; --urdf writes the whole tree)";
       if (!loops.empty()) std::cerr << (branches.empty() ? "" : ";") << " the joints that close a loop" << loops;
       std::cerr << "\n";
     }
   }
-  if (!o.urdf.empty() && !write(o.urdf, assembly::joints_urdf(parts, joints))) return 1;
+  if (!o.urdf.empty()) {
+    try {
+      if (!write(o.urdf, assembly::joints_urdf(parts, joints, assembly::urdf_meshes(parts, o.urdf)))) return 1;
+    } catch (const std::exception& e) {
+      std::cerr << "reuleaux: " << e.what() << "\n";
+      return 1;
+    }
+  }
   return 0;
 }
 

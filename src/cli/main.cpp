@@ -65,7 +65,8 @@ int main(int argc, char** argv) {
   std::string patch_labels;
   analyze->add_option("--patch-labels", patch_labels,
                       "With --patches (implied): write the patch id of every face (one per line, in the order of the mesh's faces "
-                      "as analysed) or point (x y z id per line) here; with several files, OUT is a folder and gets <name>.labels.txt "
+                      "as analysed) or point (one per line, in the order of the file's points, -1 for a point dropped at load) here; with several "
+                      "files, OUT is a folder and gets <name>.labels.txt "
                       "per file");
   std::string patch_mesh;
   analyze->add_option("--patch-mesh", patch_mesh,
@@ -116,7 +117,7 @@ int main(int argc, char** argv) {
   batch->add_option("--labels", bopt.labels, "Ground truth (labels.json) to compare the results with");
   batch
       ->add_option("--patch-labels", bopt.patch_labels,
-                   "Write each file's patch labels (as analyze --patch-labels: one id per face, or x y z id per point) to "
+                   "Write each file's patch labels (as analyze --patch-labels: one id per face, or per point of the file) to "
                    "DIR/<name>.labels.txt; implies --patches")
       ->type_name("DIR");
   batch->add_option("--html", bopt.html,

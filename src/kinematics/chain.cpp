@@ -59,6 +59,15 @@ Joint Joint::helical(const std::string& name, const Eigen::Vector3d& axis, const
   return j;
 }
 
+const char* to_string(JointType t) {
+  switch (t) {
+    case JointType::revolute: return "revolute";
+    case JointType::prismatic: return "prismatic";
+    case JointType::helical: return "helical";
+  }
+  return "?";
+}
+
 void Chain::add_cylindrical(const std::string& name, const Eigen::Vector3d& axis, const Eigen::Vector3d& point) {
   joints.push_back(Joint::revolute(name + "_rotation", axis, point));
   joints.push_back(Joint::prismatic(name + "_translation", axis));

@@ -194,8 +194,10 @@ void prepare_cloud(Part& part, RawGeometry&& raw, const PartOptions& opt) {
   file.points.resize(3, raw.vertices.cols());
   if (with_normals) file.normals.resize(3, raw.vertices.cols());
   Eigen::Index k = 0;
+  std::vector<Eigen::Index> kept;  // the file's index of each point passed on
   for (Eigen::Index i = 0; i < raw.vertices.cols(); ++i) {
     if (!bounded_point(raw.vertices.col(i), opt.limits.max_coordinate)) continue;
+    kept.push_back(i);
     file.points.col(k) = raw.vertices.col(i);
     if (with_normals) file.normals.col(k) = raw.normals.col(i);
     ++k;
@@ -222,6 +224,17 @@ void prepare_cloud(Part& part, RawGeometry&& raw, const PartOptions& opt) {
   }
   part.dropped_points += std::size_t(file.points.cols()) - part.samples.size();
   if (part.samples.size() == 0) throw LoadError(part.path, "no point has a usable normal (zero-length or non-finite)");
+  // The samples keep the points' order and coordinates, some dropped: the file's index of each is
+  // found by walking both.
+  part.source_index.reserve(part.samples.size());
+  for (Eigen::Index j = 0, q = 0; j < part.samples.points.cols(); ++j, ++q) {
+    while (q < file.points.cols() && file.points.col(q) != part.samples.points.col(j)) ++q;
+    if (q == file.points.cols()) {
+      part.source_index.clear();
+      break;
+    }
+    part.source_index.push_back(kept[std::size_t(q)]);
+  }
   part.points = part.samples.size();
   part.normals_ms = ms_since(t0);
 }

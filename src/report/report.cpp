@@ -340,6 +340,12 @@ std::string write_patch_labels(const std::string& path, const pipeline::Result& 
   if (r.part->kind == pipeline::PartKind::mesh) {
     out << "# one patch id per face, in the order of the faces as analysed (" << labels.size() << ")\n";
     for (int l : labels) out << l << "\n";
+  } else if (r.part->source_index.size() == labels.size()) {
+    // Per point of the file, in its order: a scalar field for the file as it is.
+    std::vector<int> per_point(r.part->points + r.part->dropped_points, -1);
+    for (std::size_t i = 0; i < labels.size(); ++i) per_point[std::size_t(r.part->source_index[i])] = labels[i];
+    out << "# one patch id per point of the file, in its order (" << per_point.size() << "); -1: no patch, or dropped at load\n";
+    for (int l : per_point) out << l << "\n";
   } else {
     out << "# x y z patch_id per point as analysed (" << labels.size() << "); -1: no patch\n";
     const Eigen::Matrix3Xd& p = r.part->samples.points;
@@ -429,6 +435,13 @@ std::string labels_path(const std::string& folder, const std::string& file, cons
   return (std::filesystem::path(folder) / (std::filesystem::path(file).filename().string() + suffix)).string();
 }
 
+namespace {
+
+/// A joint factor's name without the joint's: "rotation", "translation", "x", …; "" for a 1-dof pair.
+std::string factor_name(const Joint& f) { return f.name.empty() ? f.name : f.name.substr(1); }
+
+}  // namespace
+
 json joints_json(const std::vector<pipeline::Part>& parts, const std::vector<assembly::JointFound>& joints) {
   json j = {{"schema", "reuleaux/joints-1"}, {"ok", true}};
   json ps = json::array();
@@ -448,10 +461,25 @@ json joints_json(const std::vector<pipeline::Part>& parts, const std::vector<ass
     for (const auto& t : s.twists) tw.push_back(vec6(t));
     e["twists"] = tw;
     auto end = [](double x) { return std::isfinite(x) ? json(x) : json(nullptr); };
-    e["range"] = f.range ? json{{"min", end(f.range->min)}, {"max", end(f.range->max)}} : json(nullptr);
+    auto range = [&](const assembly::Range& r) { return json{{"min", end(r.min)}, {"max", end(r.max)}}; };
+    e["range"] = s.dof() == 1 && !f.ranges.empty() ? range(f.ranges[0]) : json(nullptr);
+    json fs = json::array();
+    const std::vector<Joint> factors = assembly::joint_factors(s, "");
+    for (std::size_t k = 0; k < factors.size(); ++k)
+      fs.push_back({{"name", factor_name(factors[k])},
+                    {"type", to_string(factors[k].type)},
+                    {"screw", vec6(factors[k].screw)},
+                    {"range", k < f.ranges.size() ? range(f.ranges[k]) : json(nullptr)}});
+    e["factors"] = fs;
     js.push_back(e);
   }
   j["joints"] = js;
+  const assembly::JointGraph g = assembly::joint_graph(parts.size(), joints);
+  json loops = json::array();
+  for (const assembly::JointLoop& l : g.loops) loops.push_back({{"closing_joint", l.closing}, {"parts", l.parts}});
+  j["tree"] = g.tree;
+  j["loops"] = loops;
+  j["unreached"] = g.unreached;
   return j;
 }
 
@@ -483,13 +511,23 @@ std::string joints_text(const std::vector<pipeline::Part>& parts, const std::vec
     }
     o << "; contact area " << fmt("%.4g", f.contact_area) << ", clearance " << fmt("%.3g", f.clearance.mean) << " (" << fmt("%.3g", f.clearance.min)
       << " to " << fmt("%.3g", f.clearance.max) << ")";
-    if (f.range) {
-      const char* unit = s.pair == LowerPair::prismatic ? "" : " rad";
+    const std::vector<Joint> factors = assembly::joint_factors(s, "");
+    for (std::size_t k = 0; k < factors.size() && k < f.ranges.size(); ++k) {
+      const char* unit = factors[k].type == JointType::prismatic ? "" : " rad";
       auto end = [&](double x) { return std::isfinite(x) ? fmt("%.4g", x) + unit : std::string(x < 0 ? "−∞" : "+∞"); };
-      o << "; range " << end(f.range->min) << " to " << end(f.range->max);
+      o << (k == 0 ? "; range " : ", ") << (factors.size() > 1 ? factor_name(factors[k]) + " " : "") << end(f.ranges[k].min) << " to "
+        << end(f.ranges[k].max);
     }
     o << "\n";
   }
+  const assembly::JointGraph g = assembly::joint_graph(parts.size(), joints);
+  for (const assembly::JointLoop& l : g.loops) {
+    o << "loop: parts";
+    for (std::size_t k = 0; k < l.parts.size(); ++k) o << (k ? "–" : " ") << l.parts[k];
+    o << ", closed by joint " << joints[l.closing].parent << "–" << joints[l.closing].child
+      << " (a serial chain or a URDF, which hold trees, leave it out)\n";
+  }
+  for (int q : g.unreached) o << "part " << q << " is joined to part 0 by no chain of joints\n";
   return o.str();
 }
 

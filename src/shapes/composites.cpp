@@ -253,6 +253,28 @@ Truth truth_of(LowerPair pair, double size) {
   return t;
 }
 
+/// The axis-aligned box [lo, hi].
+TriangleMesh block(const Vec3& lo, const Vec3& hi) {
+  const Vec3 d = hi - lo;
+  return moved(box(d.x(), d.y(), d.z()), Eigen::Matrix3d::Identity(), 0.5 * (lo + hi));
+}
+
+/// A prism of a star-shaped profile (x, y; counter-clockwise) from z0 to z1.
+TriangleMesh prism(std::vector<Eigen::Vector2d> profile, double z0, double z1) {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const auto& q : profile) centre += q / double(profile.size());
+  for (auto& q : profile) q -= centre;
+  return moved(extruded(profile, z1 - z0), Eigen::Matrix3d::Identity(), Vec3(centre.x(), centre.y(), 0.5 * (z0 + z1)));
+}
+
+TriangleMesh shifted(const TriangleMesh& m, double x, double y) { return moved(m, Eigen::Matrix3d::Identity(), Vec3(x, y, 0)); }
+
+Truth revolute_about(double x, double y, double size) {
+  Truth t = truth_of(LowerPair::revolute, size);
+  t.axis_point = Vec3(x, y, 0);
+  return t;
+}
+
 Assembly build_assembly(const std::string& name, double c, const Resolution& res) {
   Assembly a;
   a.name = name;
@@ -340,6 +362,48 @@ Assembly build_assembly(const std::string& name, double c, const Resolution& res
     a.parts = {revolved(bushing, res), revolved({{0, -1}, {0.3 - c, -1}, {0.3 - c, 1.6}, {0.6, 1.6}, {0.6, 1.8}, {0, 1.8}}, res),
                revolved({{0.3, 1.1}, {1.5, 1.1}, {1.5, 1.6}, {0.3, 1.6}, {0.3, 1.1}}, res)};
     a.joints = {{0, 1, truth_of(LowerPair::cylindrical, size)}, {1, 2, truth_of(LowerPair::revolute, size)}};
+  } else if (name == "key_in_keyway") {
+    // A key in the open slot of a hub, along z: it sits on the slot's floor between its walls.
+    const TriangleMesh hub = merged({block({-1, -0.6, -1}, {1, 0, 1}), block({-1, 0, -1}, {-0.25, 0.4, 1}), block({0.25, 0, -1}, {1, 0.4, 1})});
+    a.parts = {hub, block({-0.25 + c, c, -0.6}, {0.25 - c, 0.6, 0.6})};
+    a.joints = {{0, 1, truth_of(LowerPair::prismatic, size)}};
+  } else if (name == "dovetail") {
+    // A dovetail slide along z: the groove 1.0 wide at its floor, 0.6 at its top (y = 0.4), and
+    // a tongue whose floor and flanks stand off by the clearance.
+    const Eigen::Vector2d d(-0.2, 0.4), n = Eigen::Vector2d(-0.4, -0.2).normalized();  // the right flank, its normal into the groove
+    auto flank_x = [&](double y) {                                                     // the tongue's right flank: the groove's moved by c along n
+      const Eigen::Vector2d p = Eigen::Vector2d(0.5, 0) + c * n;
+      return p.x() + (y - p.y()) / d.y() * d.x();
+    };
+    const double xb = flank_x(c), xt = flank_x(0.4);
+    const TriangleMesh groove = merged({block({-1.2, -0.6, -1}, {1.2, 0, 1}), prism({{-1.2, 0}, {-0.5, 0}, {-0.3, 0.4}, {-1.2, 0.4}}, -1, 1),
+                                        prism({{0.5, 0}, {1.2, 0}, {1.2, 0.4}, {0.3, 0.4}}, -1, 1)});
+    a.parts = {groove, prism({{-xb, c}, {xb, c}, {xt, 0.4}, {xt, 0.8}, {-xt, 0.8}, {-xt, 0.4}}, -0.6, 0.6)};
+    a.joints = {{0, 1, truth_of(LowerPair::prismatic, size)}};
+  } else if (name == "box_in_corner") {
+    // A cube on a floor against two walls: three planes, nothing moves.
+    const TriangleMesh corner = merged({block({-0.2, -0.2, -0.3}, {2, 2, 0}), block({-0.2, -0.2, 0}, {2, 0, 1.2}), block({-0.2, 0, 0}, {0, 2, 1.2})});
+    a.parts = {corner, block({c, c, c}, {1 + c, 1 + c, 1 + c})};
+    a.joints = {{0, 1, truth_of(LowerPair::none, size)}};
+  } else if (name == "two_pins") {
+    // A base of two bushings on a plate, a headed pin in each: a tree of two revolute joints.
+    const TriangleMesh pin = revolved({{0, -0.6}, {0.3 - c, -0.6}, {0.3 - c, 1}, {0.6, 1}, {0.6, 1.2}, {0, 1.2}}, res);
+    const TriangleMesh b = revolved(bushing, res);
+    a.parts = {merged({block({-2.6, -1.1, -1.2}, {2.6, 1.1, -0.8}), shifted(b, -1.5, 0), shifted(b, 1.5, 0)}), shifted(pin, -1.5, 0),
+               shifted(pin, 1.5, 0)};
+    a.joints = {{0, 1, revolute_about(-1.5, 0, size)}, {0, 2, revolute_about(1.5, 0, size)}};
+  } else if (name == "four_bar") {
+    // A parallelogram four-bar: the base's and the coupler's bushings (each pair joined by a web),
+    // the crank's and the rocker's pins (each pair joined by a bar resting on the bushings' tops).
+    // Four revolute joints about z at the square's corners, a loop.
+    const TriangleMesh b = revolved(bushing, res), pin = revolved({{0, -1}, {0.3 - c, -1}, {0.3 - c, 1}, {0, 1}}, res);
+    auto bushings = [&](double y) { return merged({shifted(b, 0, y), shifted(b, 3, y), block({0.65, y - 0.3, -0.8}, {2.35, y + 0.3, 0.5})}); };
+    auto pins = [&](double x) { return merged({shifted(pin, x, 0), shifted(pin, x, 3), block({x - 0.6, -0.6, 1}, {x + 0.6, 3.6, 1.25})}); };
+    a.parts = {bushings(0), pins(0), bushings(3), pins(3)};
+    a.joints = {{0, 1, revolute_about(0, 0, size)},
+                {0, 3, revolute_about(3, 0, size)},
+                {1, 2, revolute_about(0, 3, size)},
+                {2, 3, revolute_about(3, 3, size)}};
   } else if (name == "apart") {
     Builder s1{{}, res}, s2{{}, res};
     s1.revolve_arc("one", 0, 0, 0.5, -M_PI / 2, M_PI / 2);
@@ -354,9 +418,9 @@ Assembly build_assembly(const std::string& name, double c, const Resolution& res
 }  // namespace
 
 const std::vector<std::string>& assembly_names() {
-  static const std::vector<std::string> all = {"hinge",          "sleeve",      "ball_in_cup",  "screw_and_nut",  "left_screw_and_nut",
-                                               "block_on_plate", "peg_in_hole", "cone_in_seat", "cube_in_pocket", "base_pin_arm",
-                                               "apart"};
+  static const std::vector<std::string> all = {
+      "hinge",          "sleeve",       "ball_in_cup",   "screw_and_nut", "left_screw_and_nut", "block_on_plate", "peg_in_hole", "cone_in_seat",
+      "cube_in_pocket", "base_pin_arm", "key_in_keyway", "dovetail",      "box_in_corner",      "two_pins",       "four_bar",    "apart"};
   return all;
 }
 

@@ -60,7 +60,10 @@ TEST_CASE("generated assemblies: every joint's class, axis and pitch, coincident
           case LowerPair::cylindrical:
           case LowerPair::helical:
             CHECK(angle_deg(s.axis_direction, t.axis_direction) <= 0.1);
-            CHECK((s.axis_point - s.axis_point.dot(t.axis_direction) * t.axis_direction).norm() <= 1e-3 * t.size);
+            {
+              const Eigen::Vector3d off = s.axis_point - t.axis_point;
+              CHECK((off - off.dot(t.axis_direction) * t.axis_direction).norm() <= 1e-3 * t.size);
+            }
             if (t.pair == LowerPair::helical) CHECK(std::abs(s.pitch - t.pitch) <= 0.01 * std::abs(t.pitch));
             break;
           case LowerPair::prismatic: CHECK(angle_deg(s.direction, t.direction) <= 0.1); break;
@@ -107,11 +110,11 @@ TEST_CASE("moving the child along its joint keeps the contact, and the range sto
     // A hinge turns freely; a cone in its seat too; a peg slides until it would leave nothing to
     // stop it: unbounded both ways. (The thread's parts are open: no range.)
     if (std::string(name) == "screw_and_nut") {
-      CHECK(!j.range);
+      CHECK(j.ranges.empty());
     } else {
-      REQUIRE(j.range);
-      CHECK(std::isinf(j.range->min));
-      CHECK(std::isinf(j.range->max));
+      REQUIRE(j.ranges.size() == 1);
+      CHECK(std::isinf(j.ranges[0].min));
+      CHECK(std::isinf(j.ranges[0].max));
     }
   }
   fs::remove_all(dir);
@@ -127,10 +130,11 @@ TEST_CASE("a peg whose hole has a floor slides only up to the floor and out of t
   const auto joints = assembly::find_joints(parts);
   REQUIRE(joints.size() == 1);
   REQUIRE(joints[0].symmetry.pair == LowerPair::prismatic);
-  REQUIRE(joints[0].range);
+  REQUIRE(joints[0].ranges.size() == 1);
+  const assembly::Range& r = joints[0].ranges[0];
   const double sign = joints[0].symmetry.direction.z() > 0 ? 1 : -1;
-  const double down = sign > 0 ? joints[0].range->min : -joints[0].range->max;
-  const double up = sign > 0 ? joints[0].range->max : -joints[0].range->min;
+  const double down = sign > 0 ? r.min : -r.max;
+  const double up = sign > 0 ? r.max : -r.min;
   CHECK(std::abs(down + 0.1) < 0.01);  // to the floor, within twice the contact distance
   CHECK(std::isinf(up));
   fs::remove_all(dir);
@@ -224,7 +228,7 @@ TEST_CASE("overlapping solids interfere, never a joint: a tilted cylinder throug
   CHECK(!joints[0].interference->press_fit);
   CHECK(joints[0].interference->volume == Approx(M_PI * 0.09 * 0.5 / std::cos(0.3)).epsilon(0.2));
   CHECK(joints[0].symmetry.pair == LowerPair::none);
-  CHECK(!joints[0].range);
+  CHECK(joints[0].ranges.empty());
   // A sleeve whose shaft is 1 % too thick: interference over the whole bore, a press fit.
   const auto press = load_assembly(shapes::make_assembly("sleeve", -0.003), dir);
   const auto pj = assembly::find_joints(press);
@@ -273,6 +277,163 @@ TEST_CASE("parts from one file: an OBJ's objects and groups, an STL's bodies wit
     CHECK(joints[0].symmetry.pair == LowerPair::revolute);
     CHECK(angle_deg(joints[0].symmetry.axis_direction, expected[0].symmetry.axis_direction) < 1e-6);
     CHECK(joints[0].clearance.max == Approx(0.004).epsilon(0.01));  // the clearance built in (files round to floats)
+  }
+  fs::remove_all(dir);
+}
+
+namespace {
+
+/// Whether two convex polygons overlap (separating axis test over both polygons' edge normals):
+/// the truth of a hinge's stops, independent of the joint finder's inside tests.
+bool overlap(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
+  for (const auto* poly : {&a, &b})
+    for (std::size_t k = 0; k < poly->size(); ++k) {
+      const Eigen::Vector2d e = (*poly)[(k + 1) % poly->size()] - (*poly)[k], n(-e.y(), e.x());
+      double amin = 1e300, amax = -1e300, bmin = 1e300, bmax = -1e300;
+      for (const auto& p : a) amin = std::min(amin, n.dot(p)), amax = std::max(amax, n.dot(p));
+      for (const auto& p : b) bmin = std::min(bmin, n.dot(p)), bmax = std::max(bmax, n.dot(p));
+      if (amax <= bmin || bmax <= amin) return false;
+    }
+  return true;
+}
+
+std::vector<Eigen::Vector2d> rectangle(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+
+}  // namespace
+
+TEST_CASE("a hinge with a stop turns until its arm meets the stop, both ways round, where the plain hinge turns freely", "[joints]") {
+  // The hinge's bushing with a stop block on its top at 0°, the pin with an arm over the top at
+  // 90°: turning the pin one way the arm meets the stop's near side, the other way round (past
+  // 180° and 270°) its far side. The truth: the first angles where the arm's and the stop's
+  // rectangles overlap in plan (they share the height 1 to 1.2).
+  const fs::path dir = test::temp_dir("joints_stop");
+  shapes::Assembly a = shapes::make_assembly("hinge");
+  a.parts[0] = shapes::merged({a.parts[0], shapes::moved(shapes::box(0.2, 0.2, 0.4), Eigen::Matrix3d::Identity(), {0.8, 0, 1.2})});
+  a.parts[1] = shapes::merged({a.parts[1], shapes::moved(shapes::box(0.2, 0.5, 0.2), Eigen::Matrix3d::Identity(), {0, 0.75, 1.1})});
+  const auto parts = load_assembly(a, dir);
+  const auto joints = assembly::find_joints(parts);
+  REQUIRE(joints.size() == 1);
+  REQUIRE(joints[0].symmetry.pair == LowerPair::revolute);
+  REQUIRE(joints[0].ranges.size() == 1);
+  const std::vector<Eigen::Vector2d> stop = rectangle(0.7, -0.1, 0.9, 0.1), arm = rectangle(-0.1, 0.5, 0.1, 1.0);
+  auto first_hit = [&](double sign) {
+    for (double t = 0;; t += sign * 1e-4) {
+      const Eigen::Rotation2Dd R(t);
+      std::vector<Eigen::Vector2d> turned;
+      for (const auto& p : arm) turned.push_back(R * p);
+      if (overlap(turned, stop)) return t;
+    }
+  };
+  // The joint's angle is about its own axis direction: about −z the angles change sign.
+  const double sign = joints[0].symmetry.axis_direction.z() > 0 ? 1 : -1;
+  const double lo = sign > 0 ? joints[0].ranges[0].min : -joints[0].ranges[0].max;
+  const double hi = sign > 0 ? joints[0].ranges[0].max : -joints[0].ranges[0].min;
+  INFO("range " << lo << " to " << hi << ", truth " << first_hit(-1) << " to " << first_hit(+1));
+  // Never before the first touch (a stop found early would forbid a motion the parts allow), and
+  // within 2° past it: the range lets the arm sink twice the contact distance into the stop, and
+  // its samples lie inside the arm's faces, not on its leading edge.
+  INFO("contact distance " << joints[0].contact_distance);
+  CHECK(lo <= first_hit(-1));
+  CHECK(lo > first_hit(-1) - 2 * M_PI / 180);
+  CHECK(hi >= first_hit(+1));
+  CHECK(hi < first_hit(+1) + 2 * M_PI / 180);
+  CHECK(hi > M_PI);  // past half a turn: followed the whole way round
+  // The chain and the URDF carry the limits.
+  const Chain chain = assembly::chain_from_joints(parts, joints);
+  REQUIRE(chain.dof() == 1);
+  CHECK(!chain.joints[0].continuous);
+  CHECK(chain.joints[0].upper - chain.joints[0].lower == Approx(hi - lo));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("each factor of a multi-dof joint has its range: the pin of base, pin and arm turns freely and slides down to its head", "[joints]") {
+  const fs::path dir = test::temp_dir("joints_factors");
+  const shapes::Assembly a = shapes::make_assembly("base_pin_arm");
+  const auto parts = load_assembly(a, dir);
+  const auto joints = assembly::find_joints(parts);
+  REQUIRE(joints.size() == 2);
+  const assembly::JointFound& j = joints[0];
+  REQUIRE(j.symmetry.pair == LowerPair::cylindrical);
+  const std::vector<Joint> factors = assembly::joint_factors(j.symmetry, "pin");
+  REQUIRE(factors.size() == 2);
+  REQUIRE(j.ranges.size() == 2);
+  CHECK(factors[0].type == JointType::revolute);
+  CHECK(std::isinf(j.ranges[0].min));
+  CHECK(std::isinf(j.ranges[0].max));
+  // The head's underside (z = 1.6) comes down on the base's top (z = 1): 0.6 down, free upwards.
+  CHECK(factors[1].type == JointType::prismatic);
+  const double sign = factors[1].screw.v().z() > 0 ? 1 : -1;
+  const double down = sign > 0 ? j.ranges[1].min : -j.ranges[1].max, up = sign > 0 ? j.ranges[1].max : -j.ranges[1].min;
+  CHECK(down == Approx(-0.6).margin(2 * j.contact_distance + 1e-3));
+  CHECK(std::isinf(up));
+  // The chain's slide carries it.
+  const Chain chain = assembly::chain_from_joints(parts, joints);
+  REQUIRE(chain.dof() == 3);
+  CHECK(chain.joints[0].continuous);
+  CHECK(chain.joints[1].limited());
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a tree and a loop: the chain to either tip, every tree joint in the URDF, the loop named with its closing joint", "[joints][kinematics]") {
+  const fs::path dir = test::temp_dir("joints_graph");
+  {
+    const shapes::Assembly a = shapes::make_assembly("two_pins");
+    const auto parts = load_assembly(a, dir);
+    const auto joints = assembly::find_joints(parts);
+    REQUIRE(joints.size() == 2);
+    const assembly::JointGraph g = assembly::joint_graph(parts.size(), joints);
+    CHECK(g.tree.size() == 2);
+    CHECK(g.loops.empty());
+    CHECK(g.unreached.empty());
+    for (int tip : {1, 2}) {
+      std::vector<std::size_t> left_out;
+      const Chain chain = assembly::chain_from_joints(parts, joints, &left_out, {0, tip});
+      REQUIRE(chain.dof() == 1);
+      CHECK(std::abs(chain.joints[0].screw.v().norm() - 1.5) < 1e-3);  // the pin's axis, 1.5 from the origin
+      CHECK(left_out == std::vector<std::size_t>{std::size_t(tip == 1 ? 1 : 0)});
+      // The tool sits at the tip pin's centroid.
+      CHECK(chain.home.t.x() == Approx(tip == 1 ? -1.5 : 1.5).margin(1e-3));
+    }
+    // The URDF holds both joints: read back from the base to each pin.
+    const fs::path urdf = dir / "two_pins.urdf";
+    std::ofstream(urdf) << assembly::joints_urdf(parts, joints, assembly::urdf_meshes(parts, urdf.string()));
+    for (int tip : {1, 2}) {
+      const Chain back = parsers::read_urdf(urdf.string(), "part0", "part" + std::to_string(tip));
+      REQUIRE(back.dof() == 1);
+      const Twist<double>& s = joints[std::size_t(tip - 1)].symmetry.twists[0];
+      CHECK(std::abs(s.coeffs.normalized().dot(back.joints[0].screw.coeffs.normalized())) > 1 - 1e-9);
+    }
+    CHECK_THROWS_AS(assembly::chain_from_joints(parts, joints, nullptr, {0, 5}), std::invalid_argument);
+  }
+  {
+    const shapes::Assembly a = shapes::make_assembly("four_bar");
+    const auto parts = load_assembly(a, dir);
+    const auto joints = assembly::find_joints(parts);
+    REQUIRE(joints.size() == 4);
+    const assembly::JointGraph g = assembly::joint_graph(parts.size(), joints);
+    REQUIRE(g.loops.size() == 1);
+    // The walk goes base, crank, coupler, rocker; the base–rocker joint closes the loop.
+    CHECK(joints[g.loops[0].closing].parent == 0);
+    CHECK(joints[g.loops[0].closing].child == 3);
+    CHECK(g.loops[0].parts == std::vector<int>{0, 1, 2, 3});
+    std::vector<std::size_t> left_out;
+    const Chain chain = assembly::chain_from_joints(parts, joints, &left_out);
+    CHECK(chain.dof() == 3);
+    CHECK(left_out == std::vector<std::size_t>{g.loops[0].closing});
+    // Around the loop the three tree joints and the closing one compose to the identity when the
+    // angles are a parallelogram's (θ, −θ, θ with the crank's and rocker's equal): the chain to
+    // the rocker at (θ, −θ, θ) puts the rocker where the closing joint alone turns it by θ.
+    for (double theta : {0.2, -0.4}) {
+      Eigen::VectorXd q(3);
+      const double s1 = chain.joints[0].screw.omega().z(), s2 = chain.joints[1].screw.omega().z(), s3 = chain.joints[2].screw.omega().z();
+      q << theta * s1, -theta * s2, theta * s3;
+      const SE3<double> rocker = forward_kinematics(chain, q) * chain.home.inverse();
+      const Joint closing = Joint::revolute("closing", Eigen::Vector3d::UnitZ(), {3, 0, 0});
+      const SE3<double> expected = exp(closing.screw * theta);
+      CHECK((rocker.matrix() - expected.matrix()).cwiseAbs().maxCoeff() < 1e-3);
+    }
+    const std::string urdf = assembly::joints_urdf(parts, joints);
+    CHECK(urdf.find("left out joint_0_3, which closes the loop part0 part1 part2 part3") != std::string::npos);
   }
   fs::remove_all(dir);
 }

@@ -150,6 +150,54 @@ TEST_CASE("cli: a box wound half inward still gets a certified grasp, and an ope
   fs::remove_all(d);
 }
 
+TEST_CASE("analyze --patch-labels on a cloud: one id per point of the file, in its order, -1 for the points dropped at load", "[cli][patches]") {
+  // A cube's surface as points with their normals, a non-finite row among them: each face's points
+  // share one id, the six faces have six, and the bad row is −1 in its place.
+  const fs::path dir = reuleaux::test::temp_dir("cli_cloud_labels");
+  const std::string file = (dir / "cube.xyz").string(), labels = (dir / "cube.labels.txt").string();
+  std::vector<int> face_of;
+  {
+    std::ofstream t(file);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int i = 0; i < 6000; ++i) {
+      if (i == 17) {
+        t << "nan 0 0 0 0 1\n";
+        face_of.push_back(-1);
+        continue;
+      }
+      const int f = i % 6, axis = f / 2;
+      const double sign = f % 2 ? 1 : -1;
+      double p[3] = {u(rng), u(rng), u(rng)}, n[3] = {0, 0, 0};
+      p[axis] = sign, n[axis] = sign;
+      t << p[0] << " " << p[1] << " " << p[2] << " " << n[0] << " " << n[1] << " " << n[2] << "\n";
+      face_of.push_back(f);
+    }
+  }
+  const Run r = run("analyze --no-group --patch-labels " + labels + " " + file);
+  REQUIRE(r.status == 0);
+  std::ifstream in(labels);
+  std::vector<int> ids;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] != '#') ids.push_back(std::stoi(line));
+  REQUIRE(ids.size() == face_of.size());
+  CHECK(ids[17] == -1);
+  // Each face's points carry its patch's id (a point at an edge may go to the neighbour): were the
+  // ids in another order, no face would have a majority.
+  std::map<int, std::map<int, int>> count;  // face → id → points
+  for (std::size_t i = 0; i < ids.size(); ++i)
+    if (face_of[i] >= 0) ++count[face_of[i]][ids[i]];
+  std::set<int> majority;
+  for (const auto& [f, c] : count) {
+    const auto best = std::max_element(c.begin(), c.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    CHECK(best->first >= 0);
+    CHECK(best->second >= 0.98 * 1000);
+    majority.insert(best->first);
+  }
+  CHECK(majority.size() == 6);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("analyze --patches: JSON patches and features, --patch-labels one id per face", "[cli][patches]") {
   const fs::path dir = reuleaux::test::temp_dir("cli_patches");
   const reuleaux::shapes::Composite c = reuleaux::shapes::make_composite("stepped_shaft");
@@ -248,6 +296,28 @@ TEST_CASE("joints: JSON of schema reuleaux/joints-1, a chain that fk reads, a UR
   CHECK(sj["joints"][0]["class"] == "planar");
   CHECK(std::abs(sj["joints"][0]["contact_area"].get<double>() - 100) < 1);  // the block's 10 × 10 mm bottom
   CHECK(run("joints " + files[0] + " " + (dir / "missing.stl").string()).status == 1);
+  // A four-bar linkage: its loop is named with the joint that closes it, in the text and the JSON,
+  // and each joint's factors carry their ranges.
+  const reuleaux::shapes::Assembly four = reuleaux::shapes::make_assembly("four_bar");
+  std::string four_files;
+  for (std::size_t i = 0; i < four.parts.size(); ++i) {
+    const std::string f = (dir / ("bar" + std::to_string(i) + ".stl")).string();
+    reuleaux::io::write_stl_binary(f, four.parts[i]);
+    four_files += " " + f;
+  }
+  const Run loop = run("joints" + four_files);
+  REQUIRE(loop.status == 0);
+  CHECK(loop.out.find("loop: parts 0–1–2–3, closed by joint 0–3") != std::string::npos);
+  const Run loop_json = run("joints --json" + four_files);
+  REQUIRE(loop_json.status == 0);
+  const json lj = json::parse(loop_json.out);
+  REQUIRE(lj["loops"].size() == 1);
+  CHECK(lj["loops"][0]["parts"] == json::array({0, 1, 2, 3}));
+  CHECK(lj["tree"].size() == 3);
+  REQUIRE(lj["joints"][0]["factors"].size() == 1);
+  CHECK(lj["joints"][0]["factors"][0]["type"] == "revolute");
+  const Run loop_chain = run("joints --chain " + (dir / "bar.json").string() + four_files, true);
+  CHECK(loop_chain.out.find("the joints that close a loop 0–3") != std::string::npos);
   fs::remove_all(dir);
 }
 
@@ -585,6 +655,23 @@ TEST_CASE("Every command reads STEP and IGES: analyze, batch, symmetries, grasp,
   const Run chain = run("joints " + fixture + " --chain " + (d / "fixture.json").string(), true);
   CHECK(chain.status == 0);
   CHECK(chain.out.find("left out: the joints of other branches 0–2") != std::string::npos);
+  const Run tip = run("joints " + fixture + " --tip 2 --chain " + (d / "fixture2.json").string(), true);
+  CHECK(tip.status == 0);
+  CHECK(tip.out.find("left out: the joints of other branches 0–1") != std::string::npos);
+  CHECK(run("joints " + fixture + " --tip 7 --chain " + (d / "fixture3.json").string()).status == 2);
+  // The URDF holds both pins; its links' meshes are the instances, written beside it as STL
+  // (a URDF reader cannot open the STEP file, and the file holds all three parts).
+  const std::string urdf = (d / "fixture.urdf").string();
+  REQUIRE(run("joints " + fixture + " --urdf " + urdf).status == 0);
+  const std::string text = reuleaux::test::slurp(urdf);
+  CHECK(text.find("name=\"joint_0_1_1\"") != std::string::npos);  // planar: three factors
+  CHECK(text.find("name=\"joint_0_2_1\"") != std::string::npos);
+  for (int i = 0; i < 3; ++i) {
+    const fs::path mesh = d / ("fixture_part" + std::to_string(i) + ".stl");
+    CHECK(fs::exists(mesh));
+    CHECK(text.find(mesh.string()) != std::string::npos);
+    CHECK(reuleaux::pipeline::load_part(mesh.string()).faces > 0);
+  }
 }
 
 TEST_CASE(

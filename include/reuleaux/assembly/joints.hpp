@@ -18,9 +18,9 @@ struct JointOptions {
   /// of that radius]; every level holding 1 % of the smaller part's area is a fit, and the
   /// distance reaches the highest. Parts with no such level are apart. Input units.
   double contact_distance = 0;
-  /// Range of motion of 1-dof joints: the moving part may not sink deeper than this into the
-  /// other (0: twice the contact distance); rotations are followed to ±π, translations to the
-  /// larger part's diagonal, screws to ±4 turns.
+  /// Range of motion of each factor of a joint (joint_factors): the moving part may not sink
+  /// deeper than this into the other (0: twice the contact distance); rotations are followed
+  /// around the whole turn, translations to the larger part's diagonal, screws to ±4 turns.
   double penetration = 0;
   /// Steps over each direction's reach before bisecting the first collision (an obstacle
   /// narrower than one step, 7.5° of a turn, can be stepped over).
@@ -53,7 +53,10 @@ struct JointFound {
   double contact_area = 0;      ///< the smaller of the two sides' contact areas (the one side's, when the other's samples miss it)
   double contact_distance = 0;  ///< the one used (given, or found from the gaps)
   Clearance clearance;
-  std::optional<Range> range;                ///< 1-dof joints whose parts are closed
+  /// Per factor of the joint (joint_factors' order), when the parts are closed: each factor
+  /// followed alone from the assembled pose, the others held at 0. Empty for rigid joints and
+  /// interference. A revolute factor free over the whole turn is unbounded both ways.
+  std::vector<Range> ranges;
   std::optional<Interference> interference;  ///< the parts overlap: symmetry none, no range
   const char* joint_class() const {
     return interference                       ? (interference->press_fit ? "press fit" : "interference")
@@ -75,24 +78,64 @@ std::vector<JointFound> find_joints(const std::vector<pipeline::Part>& parts, co
 std::vector<pipeline::Part> load_assembly(const std::vector<std::string>& files, const pipeline::PartOptions& options = {},
                                           bool split_bodies = false);
 
-/// A serial chain from the joints, part 0 the base: each joint is found on the path from the base
-/// through the parts (a tree is walked depth first; parts not reached are left out). Multi-dof
-/// joints become their 1-dof factors about the same axis or centre (cylindrical: rotation then
-/// slide; spherical: rotations about x, y, z; planar: two slides then the rotation about the
-/// normal); rigid joints are skipped. The tool is the last part's centroid. `left_out`, when
-/// given, receives the indices of the joints the serial chain does not hold (the other branches of
-/// a tree, the joint that closes a loop; interference is never a joint).
-Chain chain_from_joints(const std::vector<pipeline::Part>& parts, const std::vector<JointFound>& joints,
-                        std::vector<std::size_t>* left_out = nullptr);
+/// The 1-dof joints a lower pair is the product of, in the chain's convention
+/// (kinematics/chain.hpp): revolute, prismatic and helical pairs are themselves; cylindrical a
+/// rotation then a slide along the axis; spherical rotations about z, y, x through the centre;
+/// planar two slides in the plane then the rotation about its normal. Rigid: none.
+std::vector<Joint> joint_factors(const Symmetry& pair, const std::string& name);
+
+/// A joint that closes a loop of the joint graph, and the loop: its parts from the closing
+/// joint's parent through the tree to its child.
+struct JointLoop {
+  std::size_t closing = 0;  ///< index into the joints
+  std::vector<int> parts;
+};
+
+/// How the joints connect the parts, from a base part: the spanning tree a depth-first walk finds
+/// (the order chain_from_joints and joints_urdf use; at each part its joints in their order),
+/// every joint outside it as the loop it closes, and the parts no joint reaches. Interference is
+/// never an edge; rigid joints are (fixed).
+struct JointGraph {
+  int base = 0;
+  std::vector<std::size_t> tree;  ///< joint indices in the walk's order
+  std::vector<int> reached_by;    ///< per part, the tree joint that reaches it; −1 for the base and the unreached
+  std::vector<JointLoop> loops;
+  std::vector<int> unreached;
+};
+JointGraph joint_graph(std::size_t parts, const std::vector<JointFound>& joints, int base = 0);
+
+/// Where a serial chain of the joints goes: from `base` to `tip` along the joint graph's tree;
+/// `tip` −1 follows each part's first joint to a new part (a serial assembly's whole chain).
+/// Throws std::invalid_argument naming a part out of range or not reached from the base.
+struct ChainPath {
+  int base = 0, tip = -1;
+};
+
+/// A serial chain from the joints along `path` (all in the base's frame at the assembled pose).
+/// Multi-dof joints become their factors (joint_factors), each with its range; a joint walked from
+/// its child to its parent has its ranges reversed; rigid joints add nothing. The tool is the tip
+/// part's centroid. `left_out`, when given, receives the joints the chain does not hold (the
+/// other branches of a tree, the joints that close a loop; interference is never a joint).
+Chain chain_from_joints(const std::vector<pipeline::Part>& parts, const std::vector<JointFound>& joints, std::vector<std::size_t>* left_out = nullptr,
+                        const ChainPath& path = {});
 
 /// chain_from_joints in the JSON chain format that `reuleaux fk` and `ik` read
 /// (kinematics/parsers/chain_json.hpp).
 std::string joints_chain_json(const std::vector<pipeline::Part>& parts, const std::vector<JointFound>& joints,
-                              std::vector<std::size_t>* left_out = nullptr);
+                              std::vector<std::size_t>* left_out = nullptr, const ChainPath& path = {});
 
-/// A URDF of the parts as links (their files as meshes) and the joints between them: revolute
-/// (continuous when unbounded), prismatic with limits from the range, fixed for rigid; multi-dof
-/// joints as chains of massless links; helical as revolute with a comment giving the pitch.
-std::string joints_urdf(const std::vector<pipeline::Part>& parts, const std::vector<JointFound>& joints);
+/// A URDF of the parts as links and the joints of the joint graph's tree between them (from part
+/// 0): revolute (continuous when unbounded), prismatic with limits from the range, fixed for
+/// rigid; multi-dof joints as chains of massless links; helical as revolute with a comment giving
+/// the pitch. URDF holds trees only: each joint that closes a loop is named in the file's comment.
+/// `meshes`: each part's mesh file (urdf_meshes), the part's own file when not given.
+std::string joints_urdf(const std::vector<pipeline::Part>& parts, const std::vector<JointFound>& joints, const std::vector<std::string>& meshes = {});
+
+/// The mesh file of each part for a URDF written at `urdf_path`: the part's own file when it is an
+/// STL or COLLADA file holding that part alone, otherwise the part's mesh (in the common frame,
+/// input units, as the joints) written as a binary STL beside the URDF, named after it and the
+/// link (a STEP instance, an OBJ group, a split body, any other format). Throws io::LoadError when
+/// one cannot be written.
+std::vector<std::string> urdf_meshes(const std::vector<pipeline::Part>& parts, const std::string& urdf_path);
 
 }  // namespace reuleaux::assembly

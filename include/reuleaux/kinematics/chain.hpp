@@ -18,6 +18,7 @@
 namespace reuleaux {
 
 enum class JointType { revolute, prismatic, helical };
+const char* to_string(JointType t);  ///< "revolute", "prismatic", "helical"
 
 /// A 1-dof joint: its screw in the home pose, space frame. Revolute: (ω, u × ω); prismatic:
 /// (0, t); helical: (ω, u × ω + (p / 2π) ω). q is an angle (rad) or a distance (length units).

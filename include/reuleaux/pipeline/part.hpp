@@ -64,9 +64,12 @@ struct Part {
   TriangleMesh mesh;       ///< meshes: welded, cleaned, with normals for the chosen mode
   SurfaceSamples samples;  ///< clouds: the weighted samples; meshes: empty
   std::size_t vertices = 0, faces = 0, points = 0;
-  std::size_t degenerate_faces = 0;   ///< dropped at load: zero area, or a non-finite or absurd corner
-  std::size_t dropped_vertices = 0;   ///< used by no usable face
-  std::size_t dropped_points = 0;     ///< non-finite or absurd coordinates, or unusable normals
+  std::size_t degenerate_faces = 0;  ///< dropped at load: zero area, or a non-finite or absurd corner
+  std::size_t dropped_vertices = 0;  ///< used by no usable face
+  std::size_t dropped_points = 0;    ///< non-finite or absurd coordinates, or unusable normals
+  /// Clouds: each analysed point's index among the file's points (which number points +
+  /// dropped_points); empty when not known.
+  std::vector<Eigen::Index> source_index;
   std::size_t faces_flipped = 0;      ///< re-wound to agree with their neighbours and face outward
   std::size_t t_junctions_split = 0;  ///< cracks at T-junctions closed
   std::size_t boundary_edges = 0;     ///< edges with one face (0 for a closed mesh)

@@ -139,8 +139,11 @@ struct Assembly {
 /// ball_in_cup (spherical), screw_and_nut and left_screw_and_nut (helical, pitch ±0.2),
 /// block_on_plate (planar), peg_in_hole (a square peg: prismatic), cone_in_seat (revolute),
 /// cube_in_pocket (rigid), base_pin_arm (a pin sliding and turning in a base, an arm turning on
-/// the pin: two joints), apart (two spheres that do not touch: no joint). `clearance` opens the
-/// mating surfaces by that much (radially, or along the axis for threads, cones and blocks).
+/// the pin: two joints), key_in_keyway and dovetail (slides: prismatic), box_in_corner (a cube
+/// against a floor and two walls: rigid), two_pins (a base with two headed pins: a tree of two
+/// revolute joints), four_bar (a parallelogram linkage: four revolute joints in a loop), apart
+/// (two spheres that do not touch: no joint). `clearance` opens the mating surfaces by that much
+/// (radially, along the axis for threads, cones and blocks, along each flank's normal for slides).
 const std::vector<std::string>& assembly_names();
 Assembly make_assembly(const std::string& name, double clearance = 0, const Resolution& res = {});
 
