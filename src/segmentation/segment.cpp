@@ -74,6 +74,7 @@ class Segmenter {
     merge_compatible();
     fold_small();
     absorb_unlabelled();
+    settle_boundaries();
     return finish();
   }
 
@@ -454,6 +455,62 @@ class Segmenter {
       queue.clear();
       for (Index e = 0; e < Index(g_.size()); ++e)
         if (label_[std::size_t(e)] >= 0) queue.push_back(e);
+    }
+  }
+
+  /// A mesh patch grown first can take in faces of the surface beside it where the two meet
+  /// without a crease (a revolved spline's flat cap the spline's first rows). Each boundary face
+  /// that the neighbour's motions fit within its tolerance and less than half as far off as its
+  /// own patch's goes over; the patches are refitted, and a pass that changes any patch's class is
+  /// undone. Variational shape approximation's reassignment step
+  /// (Cohen-Steiner, Alliez, Desbrun 2004), one face deep, with motions for proxies. Clouds are
+  /// left: their boundary normals straddle both surfaces.
+  void settle_boundaries() {
+    if (g_.samples.size() == g_.size()) return;
+    const double near = 1e-3 * scale_;
+    for (int pass = 0; pass < 3; ++pass) {
+      std::vector<std::pair<Index, int>> moves;
+      for (Index e = 0; e < Index(g_.size()); ++e) {
+        const int a = label_[std::size_t(e)];
+        if (a < 0 || !symmetric(grown_[std::size_t(a)].fit)) continue;
+        const Grown& A = grown_[std::size_t(a)];
+        const double own = deviation(g_, e, A.fit.symmetry.twists, near);
+        if (own <= 0.05 * A.fit.tolerance) continue;
+        int best = -1;
+        double best_d = 0.5 * own;
+        for (Index f : neighbours(g_, e)) {
+          const int b = label_[std::size_t(f)];
+          if (b < 0 || b == a || !symmetric(grown_[std::size_t(b)].fit)) continue;
+          const Grown& B = grown_[std::size_t(b)];
+          const double d = deviation(g_, e, B.fit.symmetry.twists, near);
+          if (d < best_d && d <= B.fit.tolerance) best_d = d, best = b;
+        }
+        if (best >= 0) moves.emplace_back(e, best);
+      }
+      if (moves.empty()) return;
+      std::vector<int> before(label_);
+      std::vector<bool> touched(grown_.size(), false);
+      for (const auto& [e, b] : moves) touched[std::size_t(label_[std::size_t(e)])] = touched[std::size_t(b)] = true, label_[std::size_t(e)] = b;
+      std::vector<Grown> saved;
+      std::vector<std::size_t> which;
+      for (std::size_t r = 0; r < grown_.size(); ++r)
+        if (touched[r]) saved.push_back(grown_[r]), which.push_back(r), grown_[r].elements.clear();
+      for (Index e = 0; e < Index(g_.size()); ++e)
+        if (const int r = label_[std::size_t(e)]; r >= 0 && touched[std::size_t(r)]) grown_[std::size_t(r)].elements.push_back(e);
+      bool same_classes = true;
+      for (std::size_t r : which) {
+        Grown& G = grown_[r];
+        MomentAccumulator acc(origin_);
+        for (Index e : G.elements) add_element(acc, g_, e);
+        const LowerPair was = G.fit.symmetry.pair;
+        G.sums = acc.sums(), G.fit = classify_sums(G.sums, g_, o_.classify);
+        same_classes = same_classes && !G.elements.empty() && G.fit.symmetry.pair == was;
+      }
+      if (!same_classes) {
+        label_ = before;
+        for (std::size_t k = 0; k < which.size(); ++k) grown_[which[k]] = saved[k];
+        return;
+      }
     }
   }
 
