@@ -291,6 +291,20 @@ namespace {
 /// The end of joint `j` other than part `p`; −1 when `p` is neither.
 int other_end(const JointFound& j, int p) { return j.parent == p ? j.child : j.child == p ? j.parent : -1; }
 
+/// The factors of joint `j` walked from part `from`, each with its range as the joint variable's
+/// limits: the ranges are the child's relative to the parent, so walking from the child reverses
+/// them. A revolute factor free both ways is continuous.
+std::vector<Joint> walked_factors(const JointFound& j, int from) {
+  const bool reversed = j.child == from;
+  std::vector<Joint> factors = joint_factors(j.symmetry, "joint_" + std::to_string(from) + "_" + std::to_string(other_end(j, from)));
+  for (std::size_t f = 0; f < factors.size() && f < j.ranges.size(); ++f) {
+    const Range& r = j.ranges[f];
+    factors[f].lower = reversed ? -r.max : r.min, factors[f].upper = reversed ? -r.min : r.max;
+  }
+  for (Joint& f : factors) f.continuous = f.type == JointType::revolute && std::isinf(f.lower) && std::isinf(f.upper);
+  return factors;
+}
+
 }  // namespace
 
 JointGraph joint_graph(std::size_t parts, const std::vector<JointFound>& joints, int base) {
@@ -307,7 +321,7 @@ JointGraph joint_graph(std::size_t parts, const std::vector<JointFound>& joints,
       const int q = other_end(joints[k], p);
       if (q < 0 || reached[std::size_t(q)] || joints[k].interference) continue;
       reached[std::size_t(q)] = true, in_tree[k] = true, up[std::size_t(q)] = p;
-      g.tree.push_back(k);
+      g.tree.push_back({k, p, q});
       g.reached_by[std::size_t(q)] = int(k);
       walk(q);
     }
@@ -355,33 +369,14 @@ Chain chain_from_joints(const std::vector<Part>& parts, const std::vector<JointF
     std::reverse(steps.begin(), steps.end());
     tip = path.tip;
   } else {
-    for (bool more = true; more;) {
-      more = false;
-      for (std::size_t k : g.tree)
-        if (other_end(joints[k], tip) >= 0 && g.reached_by[std::size_t(other_end(joints[k], tip))] == int(k)) {
-          steps.push_back(k);
-          tip = other_end(joints[k], tip), more = true;
-          break;
-        }
-    }
+    // In the depth-first order each part's first child comes after it: one pass down the tree.
+    for (const TreeJoint& t : g.tree)
+      if (t.from == tip) steps.push_back(t.joint), tip = t.to;
   }
   int p = path.base;
   for (std::size_t k : steps) {
-    const JointFound& j = joints[k];
-    const int q = other_end(j, p);
-    // The ranges are the child's relative to the parent; walking from the child reverses them.
-    const bool reversed = j.child == p;
-    std::vector<Joint> factors = joint_factors(j.symmetry, "joint_" + std::to_string(p) + "_" + std::to_string(q));
-    for (std::size_t f = 0; f < factors.size(); ++f) {
-      Joint& jt = factors[f];
-      if (f < j.ranges.size()) {
-        const Range& r = j.ranges[f];
-        jt.lower = reversed ? -r.max : r.min, jt.upper = reversed ? -r.min : r.max;
-      }
-      jt.continuous = jt.type == JointType::revolute && std::isinf(jt.lower) && std::isinf(jt.upper);
-      chain.joints.push_back(std::move(jt));
-    }
-    p = q;
+    for (Joint& f : walked_factors(joints[k], p)) chain.joints.push_back(std::move(f));
+    p = other_end(joints[k], p);
   }
   if (left_out)
     for (std::size_t k = 0; k < joints.size(); ++k)
@@ -409,10 +404,9 @@ std::string joints_urdf(const std::vector<Part>& parts, const std::vector<JointF
   // Each part's frame is the common frame shifted to its joint's origin; `origin_of[i]` is where
   // part i's frame sits in the common frame, so that its mesh is drawn at −origin.
   std::vector<Vec3> origin_of(parts.size(), Vec3::Zero());
-  for (std::size_t k : g.tree) {
-    const JointFound& j = joints[k];
-    const std::size_t other = std::size_t(g.reached_by[std::size_t(j.child)] == int(k) ? j.child : j.parent);
-    const std::size_t p = std::size_t(other_end(j, int(other)));
+  for (const TreeJoint& t : g.tree) {
+    const JointFound& j = joints[t.joint];
+    const std::size_t p = std::size_t(t.from), other = std::size_t(t.to);
     const Symmetry& s = j.symmetry;
     Vec3 origin = s.pair == LowerPair::spherical ? s.center : s.pair == LowerPair::planar ? s.point : s.axis_point;
     if (s.pair == LowerPair::prismatic || s.pair == LowerPair::none) origin = origin_of[p];
@@ -420,7 +414,7 @@ std::string joints_urdf(const std::vector<Part>& parts, const std::vector<JointF
     const std::string name = "joint_" + std::to_string(p) + "_" + std::to_string(other);
     const std::string parent = link_name(p), child = link_name(other);
     const Vec3 at = origin - origin_of[p];
-    const std::vector<Joint> factors = joint_factors(s, name);
+    const std::vector<Joint> factors = walked_factors(j, t.from);
     if (factors.empty()) {
       model.joints.push_back({name, "fixed", parent, child, at, Vec3::UnitZ(), std::nullopt, ""});
       continue;
@@ -435,18 +429,17 @@ std::string joints_urdf(const std::vector<Part>& parts, const std::vector<JointF
     }
     // Every factor's axis passes through the joint's origin (or is a slide): the massless links
     // sit there too.
-    const bool reversed = j.child == int(p);
     std::string from = parent;
     for (std::size_t f = 0; f < factors.size(); ++f) {
       const bool last = f + 1 == factors.size();
       const std::string to = last ? child : name + "_link" + std::to_string(f + 1);
       if (!last) model.links.push_back({to, "", Vec3::Zero()});
-      const Range r = f < j.ranges.size() ? j.ranges[f] : Range{-kInf, kInf};
-      const double lo = reversed ? -r.max : r.min, hi = reversed ? -r.min : r.max;
-      const bool slide = factors[f].type == JointType::prismatic;
-      const Vec3 axis = slide ? Vec3(factors[f].screw.v()) : Vec3(factors[f].screw.omega());
-      const std::string type = slide ? "prismatic" : std::isinf(lo) && std::isinf(hi) ? "continuous" : "revolute";
-      const auto limits = type == "continuous" ? std::nullopt : std::make_optional(std::make_pair(lo, hi));
+      const Joint& jt = factors[f];
+      const bool slide = jt.type == JointType::prismatic;
+      const Vec3 axis = slide ? Vec3(jt.screw.v()) : Vec3(jt.screw.omega());
+      // A helical factor free both ways is written as a continuous revolute joint, as URDF has none.
+      const std::string type = slide ? "prismatic" : std::isinf(jt.lower) && std::isinf(jt.upper) ? "continuous" : "revolute";
+      const auto limits = type == "continuous" ? std::nullopt : std::make_optional(std::make_pair(jt.lower, jt.upper));
       model.joints.push_back({factors.size() > 1 ? name + "_" + std::to_string(f + 1) : name, type, from, to, f == 0 ? at : Vec3::Zero(), axis,
                               limits, f == 0 ? comment : ""});
       from = to;

@@ -477,7 +477,9 @@ json joints_json(const std::vector<pipeline::Part>& parts, const std::vector<ass
   const assembly::JointGraph g = assembly::joint_graph(parts.size(), joints);
   json loops = json::array();
   for (const assembly::JointLoop& l : g.loops) loops.push_back({{"closing_joint", l.closing}, {"parts", l.parts}});
-  j["tree"] = g.tree;
+  json tree = json::array();
+  for (const assembly::TreeJoint& t : g.tree) tree.push_back(t.joint);
+  j["tree"] = tree;
   j["loops"] = loops;
   j["unreached"] = g.unreached;
   return j;

@@ -28,6 +28,10 @@ std::vector<pipeline::Part> load_assembly(const shapes::Assembly& a, const fs::p
   return parts;
 }
 
+/// A joint variable's range as a motion along or about +z: a joint whose axis or slide points
+/// along −z has its variable's sign reversed.
+assembly::Range along_z(const assembly::Range& r, const Eigen::Vector3d& axis) { return axis.z() > 0 ? r : assembly::Range{-r.max, -r.min}; }
+
 double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std::atan2(a.cross(b).norm(), std::abs(a.dot(b))) * 180 / M_PI; }
 
 }  // namespace
@@ -132,9 +136,8 @@ TEST_CASE("a peg whose hole has a floor slides only up to the floor and out of t
   REQUIRE(joints[0].symmetry.pair == LowerPair::prismatic);
   REQUIRE(joints[0].ranges.size() == 1);
   const assembly::Range& r = joints[0].ranges[0];
-  const double sign = joints[0].symmetry.direction.z() > 0 ? 1 : -1;
-  const double down = sign > 0 ? r.min : -r.max;
-  const double up = sign > 0 ? r.max : -r.min;
+  const assembly::Range z = along_z(r, joints[0].symmetry.direction);
+  const double down = z.min, up = z.max;
   CHECK(std::abs(down + 0.1) < 0.01);  // to the floor, within twice the contact distance
   CHECK(std::isinf(up));
   fs::remove_all(dir);
@@ -325,9 +328,8 @@ TEST_CASE("a hinge with a stop turns until its arm meets the stop, both ways rou
     }
   };
   // The joint's angle is about its own axis direction: about −z the angles change sign.
-  const double sign = joints[0].symmetry.axis_direction.z() > 0 ? 1 : -1;
-  const double lo = sign > 0 ? joints[0].ranges[0].min : -joints[0].ranges[0].max;
-  const double hi = sign > 0 ? joints[0].ranges[0].max : -joints[0].ranges[0].min;
+  const assembly::Range z = along_z(joints[0].ranges[0], joints[0].symmetry.axis_direction);
+  const double lo = z.min, hi = z.max;
   INFO("range " << lo << " to " << hi << ", truth " << first_hit(-1) << " to " << first_hit(+1));
   // Never before the first touch (a stop found early would forbid a motion the parts allow), and
   // within 2° past it: the range lets the arm sink twice the contact distance into the stop, and
@@ -362,8 +364,8 @@ TEST_CASE("each factor of a multi-dof joint has its range: the pin of base, pin 
   CHECK(std::isinf(j.ranges[0].max));
   // The head's underside (z = 1.6) comes down on the base's top (z = 1): 0.6 down, free upwards.
   CHECK(factors[1].type == JointType::prismatic);
-  const double sign = factors[1].screw.v().z() > 0 ? 1 : -1;
-  const double down = sign > 0 ? j.ranges[1].min : -j.ranges[1].max, up = sign > 0 ? j.ranges[1].max : -j.ranges[1].min;
+  const assembly::Range z = along_z(j.ranges[1], factors[1].screw.v());
+  const double down = z.min, up = z.max;
   CHECK(down == Approx(-0.6).margin(2 * j.contact_distance + 1e-3));
   CHECK(std::isinf(up));
   // The chain's slide carries it.

@@ -95,10 +95,16 @@ struct JointLoop {
 /// (the order chain_from_joints and joints_urdf use; at each part its joints in their order),
 /// every joint outside it as the loop it closes, and the parts no joint reaches. Interference is
 /// never an edge; rigid joints are (fixed).
+/// A joint of the spanning tree as the walk from the base meets it: from the part already reached
+/// to the part it reaches.
+struct TreeJoint {
+  std::size_t joint = 0;  ///< index into the joints
+  int from = 0, to = 0;
+};
 struct JointGraph {
   int base = 0;
-  std::vector<std::size_t> tree;  ///< joint indices in the walk's order
-  std::vector<int> reached_by;    ///< per part, the tree joint that reaches it; −1 for the base and the unreached
+  std::vector<TreeJoint> tree;  ///< in the walk's order (depth first: each part's first child right after it)
+  std::vector<int> reached_by;  ///< per part, the tree joint that reaches it; −1 for the base and the unreached
   std::vector<JointLoop> loops;
   std::vector<int> unreached;
 };
