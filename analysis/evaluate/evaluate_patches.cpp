@@ -28,6 +28,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <array>
 #include <map>
 #include <random>
 #include <unistd.h>
@@ -56,7 +57,11 @@ struct Score {
   int spurious = 0, pieces = 0, recalled = 0;
   double worst_axis_deg = 0, worst_offset = 0, worst_pitch = 0, worst_radius = 0;
   std::vector<std::pair<std::string, std::string>> confusions;  // truth class → found class of missed pieces
+  std::vector<std::string> misses;                              // each missed piece, its area share and what was found
 };
+
+/// Whether to print each missed piece (--misses).
+bool print_misses = false;
 
 /// `truth[e]` is the piece of element e, `found[e]` its patch; `area[e]` its area; `found_class[p]`
 /// the class of patch p and `symmetry(p)` its parameters.
@@ -85,17 +90,29 @@ Score score(const shapes::Composite& c, const std::vector<int>& truth, const std
     if (piece_area[p] < 0.03 * total || c.pieces[p].truth.pair == LowerPair::insufficient) continue;  // small, or of unknown truth
     ++s.pieces;
     considered += piece_area[p];
-    if (best == F) continue;
     const LowerPair want = c.pieces[p].truth.pair;
+    auto miss = [&](const std::string& found, const std::string& why) {
+      s.confusions.emplace_back(to_string(want), found);
+      char line[256];
+      std::snprintf(line, sizeof line, "piece %zu (%.1f %% of the area, %s): %s, its patch holds %.0f %% of it%s", p, 100 * piece_area[p] / total,
+                    to_string(want), found.c_str(), best < F ? 100 * overlap[p][best] / piece_area[p] : 0.0, why.c_str());
+      s.misses.push_back(line);
+    };
+    if (best == F) {
+      miss("no patch", "");
+      continue;
+    }
     if (found_class[best] != want) {
-      s.confusions.emplace_back(to_string(want), to_string(found_class[best]));
+      miss(to_string(found_class[best]), "");
       continue;
     }
     const shapes::Errors e = shapes::compare(c.pieces[p].truth, symmetry(best));
     // With the parameters required (CAD truth), a piece counts only when its patch has its
     // surface within issue #35's goals: axis or normal 0.5°, offset and radius 0.5 %.
     if (strict_parameters && (e.axis_deg > 0.5 || e.offset > 0.005 || e.radius > 0.005)) {
-      s.confusions.emplace_back(to_string(want), std::string(to_string(found_class[best])) + " (parameters off)");
+      char why[128];
+      std::snprintf(why, sizeof why, " (axis %.2f°, offset %.4f, radius %.2f %%)", e.axis_deg, e.offset, 100 * e.radius);
+      miss(std::string(to_string(found_class[best])) + " (parameters off)", why);
       continue;
     }
     ++s.recalled;
@@ -280,43 +297,48 @@ nlohmann::json evaluate_scene(const fs::path& file, const PatchOptions& po) {
 /// A CAD part as a composite: OpenCASCADE's tessellation at `relative_deflection` of its diagonal,
 /// every B-rep face a piece with the truth of its own surface (free-form faces: truth unknown,
 /// not scored).
+/// The piece of each face of `loaded`, the composite's mesh after the loader (which welds close
+/// vertices, drops the faces that leaves degenerate and re-indexes): the piece of the composite's
+/// face whose centroid is nearest, within a thousandth of the diagonal. Empty when some loaded face
+/// has none.
+std::vector<int> loaded_face_pieces(const shapes::Composite& c, const TriangleMesh& loaded) {
+  if (loaded.faces.cols() == Eigen::Index(c.face_piece.size())) return c.face_piece;
+  auto centroid = [](const TriangleMesh& m, Eigen::Index f) -> Eigen::Vector3d {
+    return (m.vertices.col(m.faces(0, f)) + m.vertices.col(m.faces(1, f)) + m.vertices.col(m.faces(2, f))) / 3;
+  };
+  const double cell = 1e-3 * c.size;
+  auto cell_of = [&](const Eigen::Vector3d& x) {
+    return std::array<long long, 3>{std::llround(std::floor(x(0) / cell)), std::llround(std::floor(x(1) / cell)),
+                                    std::llround(std::floor(x(2) / cell))};
+  };
+  std::map<std::array<long long, 3>, std::vector<Eigen::Index>> grid;
+  for (Eigen::Index f = 0; f < c.mesh.faces.cols(); ++f) grid[cell_of(centroid(c.mesh, f))].push_back(f);
+  std::vector<int> out;
+  for (Eigen::Index f = 0; f < loaded.faces.cols(); ++f) {
+    const Eigen::Vector3d x = centroid(loaded, f);
+    const auto k = cell_of(x);
+    double best = cell;
+    int piece = -1;
+    for (long long i = -1; i <= 1; ++i)
+      for (long long j = -1; j <= 1; ++j)
+        for (long long l = -1; l <= 1; ++l) {
+          const auto it = grid.find({k[0] + i, k[1] + j, k[2] + l});
+          if (it == grid.end()) continue;
+          for (Eigen::Index g : it->second)
+            if (const double d = (centroid(c.mesh, g) - x).norm(); d < best) best = d, piece = c.face_piece[std::size_t(g)];
+        }
+    if (piece < 0) return {};
+    out.push_back(piece);
+  }
+  return out;
+}
+
+/// A STEP part tessellated at a chord deflection relative to its diagonal, with its B-rep's truth.
 shapes::Composite cad_composite(const std::string& name, const std::string& step, double relative_deflection) {
   const io::CadModel probe = io::read_cad(step);
-  const double diagonal = (probe.mesh.vertices.rowwise().maxCoeff() - probe.mesh.vertices.rowwise().minCoeff()).norm();
   io::CadOptions o;
-  o.deflection = relative_deflection * diagonal;
-  const io::CadModel m = io::read_cad(step, o);
-  shapes::Composite c;
-  c.name = name, c.mesh = m.mesh, c.face_piece = m.triangle_face, c.size = diagonal;
-  for (const io::CadFace& f : m.faces) {
-    shapes::PatchTruth p;
-    shapes::Truth& t = p.truth;
-    t.size = diagonal;
-    switch (f.type) {
-      case io::CadSurfaceType::plane: t.pair = LowerPair::planar, t.normal = f.direction, t.point = f.location, p.surface = SurfaceType::plane; break;
-      case io::CadSurfaceType::cylinder:
-        t.pair = LowerPair::cylindrical, t.axis_direction = f.direction, t.axis_point = f.location, t.radius = f.radius;
-        p.surface = SurfaceType::cylinder;
-        break;
-      case io::CadSurfaceType::sphere:
-        t.pair = LowerPair::spherical, t.center = f.location, t.radius = f.radius, p.surface = SurfaceType::sphere;
-        break;
-      case io::CadSurfaceType::cone:
-      case io::CadSurfaceType::torus:
-      case io::CadSurfaceType::revolution:
-        t.pair = LowerPair::revolute, t.axis_direction = f.direction, t.axis_point = f.location;
-        p.surface = f.type == io::CadSurfaceType::cone    ? SurfaceType::cone
-                    : f.type == io::CadSurfaceType::torus ? SurfaceType::torus
-                                                          : SurfaceType::revolution;
-        p.half_angle = f.half_angle, p.minor_radius = f.minor_radius;
-        break;
-      case io::CadSurfaceType::extrusion: t.pair = LowerPair::prismatic, t.direction = f.direction, p.surface = SurfaceType::extrusion; break;
-      default: t.pair = LowerPair::insufficient; break;
-    }
-    p.name = io::to_string(f.type);
-    c.pieces.push_back(p);
-  }
-  return c;
+  o.deflection = relative_deflection * (probe.mesh.vertices.rowwise().maxCoeff() - probe.mesh.vertices.rowwise().minCoeff()).norm();
+  return shapes::cad::composite_of(io::read_cad(step, o), name);
 }
 
 }  // namespace
@@ -355,9 +377,11 @@ int main(int argc, char** argv) {
       tolerance = std::stod(next());
     else if (a == "--cad")
       cad = true;
+    else if (a == "--misses")
+      print_misses = true;
     else {
-      std::cerr
-          << "usage: reuleaux_evaluate_patches [--trials N] [--seed S] [--noise F] [--points N] [--no-peers] [--only NAME] [--json OUT] [--cad]\n";
+      std::cerr << "usage: reuleaux_evaluate_patches [--trials N] [--seed S] [--noise F] [--points N] [--no-peers] [--only NAME] [--json OUT] "
+                   "[--cad] [--misses] [--dump DIR] [--mosd DIR] [--tolerance T]\n";
       return 2;
     }
   }
@@ -429,12 +453,13 @@ int main(int argc, char** argv) {
       }
       std::vector<LowerPair> cls;
       for (const Patch& p : seg.patches) cls.push_back(p.symmetry.pair);
-      if (part.mesh.faces.cols() != Eigen::Index(c.face_piece.size())) {
-        std::printf("%s: the loader changed the face count (%ld → %ld); skipped\n", name.c_str(), long(c.face_piece.size()),
+      const std::vector<int> face_truth = loaded_face_pieces(c, part.mesh);
+      if (face_truth.empty()) {
+        std::printf("%s: the loader changed faces beyond dropping some (%ld → %ld); skipped\n", name.c_str(), long(c.face_piece.size()),
                     long(part.mesh.faces.cols()));
         continue;
       }
-      const Score ms = score(c, c.face_piece, seg.labels, area, cls, [&](std::size_t f) { return seg.patches[f].symmetry; });
+      const Score ms = score(c, face_truth, seg.labels, area, cls, [&](std::size_t f) { return seg.patches[f].symmetry; });
       mesh_all.add(ms, seg_ms, whole_ms);
       // As a noisy cloud without normals.
       std::vector<int> truth;
@@ -496,6 +521,10 @@ int main(int argc, char** argv) {
                                 std::to_string(int(std::round(100 * per_part.back()["cgal_growing_recall"].get<double>()))) + " %")
                                    .c_str()
                              : "");
+      if (print_misses) {
+        for (const std::string& m : ms.misses) std::printf("    mesh  %s\n", m.c_str());
+        for (const std::string& m : cs.misses) std::printf("    cloud %s\n", m.c_str());
+      }
       std::fflush(stdout);
     }
   }

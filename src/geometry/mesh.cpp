@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <map>
 #include <numeric>
+#include <set>
 #include <vector>
 
 namespace reuleaux {
@@ -351,6 +352,100 @@ void compute_face_normals(TriangleMesh& mesh) {
   }
 }
 
+std::vector<int> own_flats(const TriangleMesh& mesh, double crease_angle_deg) {
+  const Eigen::Index nf = mesh.faces.cols();
+  const double cos_crease = std::cos(crease_angle_deg * M_PI / 180), cos_flat = std::cos(0.25 * M_PI / 180);
+  std::vector<Eigen::Vector3d> fn(static_cast<std::size_t>(nf));
+  std::vector<double> area(static_cast<std::size_t>(nf));
+  double total = 0;
+  for (Eigen::Index f = 0; f < nf; ++f) {
+    const Eigen::Vector3d c = face_cross(mesh, f);
+    fn[std::size_t(f)] = c.normalized(), area[std::size_t(f)] = 0.5 * c.norm(), total += area[std::size_t(f)];
+  }
+  auto usable = [&](int f) { return fn[std::size_t(f)].allFinite(); };
+  // Smooth manifold edges (dihedral angle under the crease angle): the faces and the edge's direction.
+  struct Fold {
+    int f, g;
+    Eigen::Vector3d along;
+  };
+  std::vector<Fold> smooth;
+  std::vector<std::vector<int>> across(static_cast<std::size_t>(nf));
+  const std::vector<EdgeUse> edges = sorted_edges(mesh);
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j].key == edges[i].key) ++j;
+    const int f = edges[i].face, g = j - i == 2 ? edges[i + 1].face : -1;
+    if (g >= 0 && usable(f) && usable(g) && fn[std::size_t(f)].dot(fn[std::size_t(g)]) >= cos_crease) {
+      const Eigen::Vector3d along = mesh.vertices.col(mesh.faces((edges[i].slot + 1) % 3, f)) - mesh.vertices.col(mesh.faces(edges[i].slot, f));
+      smooth.push_back({f, g, along.normalized()});
+      across[std::size_t(f)].push_back(g), across[std::size_t(g)].push_back(f);
+    }
+    i = j;
+  }
+  // Flats grown breadth first, each face within 0.25° of the flat's first face (pairwise
+  // closeness alone would chain round a finely tessellated torus's top circle).
+  std::vector<int> flat(static_cast<std::size_t>(nf), -1);
+  for (Eigen::Index s0 = 0; s0 < nf; ++s0) {
+    if (flat[std::size_t(s0)] >= 0 || !usable(int(s0))) continue;
+    std::vector<int> queue{int(s0)};
+    flat[std::size_t(s0)] = int(s0);
+    for (std::size_t q = 0; q < queue.size(); ++q)
+      for (int g : across[std::size_t(queue[q])])
+        if (flat[std::size_t(g)] < 0 && fn[std::size_t(g)].dot(fn[std::size_t(s0)]) >= cos_flat) flat[std::size_t(g)] = int(s0), queue.push_back(g);
+  }
+  auto flat_of = [&](int f) { return flat[std::size_t(f)]; };
+  // Each flat's outline (the vertices of its edges that no face of the flat shares): where its
+  // extent is found.
+  std::vector<std::vector<int>> outline(static_cast<std::size_t>(nf));
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j].key == edges[i].key) ++j;
+    for (std::size_t k = i; k < j; ++k) {
+      const int f = edges[k].face;
+      if (!usable(f)) continue;
+      const int r = flat_of(f);
+      bool inner = false;
+      for (std::size_t l = i; l < j; ++l) inner = inner || (l != k && usable(edges[l].face) && flat_of(edges[l].face) == r);
+      if (inner) continue;
+      outline[std::size_t(r)].push_back(mesh.faces(edges[k].slot, f));
+      outline[std::size_t(r)].push_back(mesh.faces((edges[k].slot + 1) % 3, f));
+    }
+    i = j;
+  }
+  for (auto& o : outline) std::sort(o.begin(), o.end()), o.erase(std::unique(o.begin(), o.end()), o.end());
+  // The extent of flat r across a fold along d: in its plane, perpendicular to d.
+  auto width = [&](int r, const Eigen::Vector3d& d) {
+    const Eigen::Vector3d t = fn[std::size_t(r)].cross(d);
+    double lo = INFINITY, hi = -INFINITY;
+    for (int v : outline[std::size_t(r)]) {
+      const double x = t.dot(mesh.vertices.col(v));
+      lo = std::min(lo, x), hi = std::max(hi, x);
+    }
+    return hi - lo;
+  };
+  std::vector<char> turns(static_cast<std::size_t>(nf), 0), narrow(static_cast<std::size_t>(nf), 0);
+  std::set<std::pair<int, int>> seen;
+  for (const Fold& k : smooth) {
+    const int a = flat_of(k.f), b = flat_of(k.g);
+    if (a == b) continue;  // inside one flat
+    if (!seen.emplace(std::min(a, b), std::max(a, b)).second) continue;
+    const double wa = width(a, k.along), wb = width(b, k.along);
+    turns[std::size_t(a)] = turns[std::size_t(b)] = 1;
+    if (wa < 1.5 * wb) narrow[std::size_t(a)] = 1;
+    if (wb < 1.5 * wa) narrow[std::size_t(b)] = 1;
+  }
+  std::vector<double> flat_area(static_cast<std::size_t>(nf), 0.0);
+  for (Eigen::Index f = 0; f < nf; ++f)
+    if (usable(int(f))) flat_area[std::size_t(flat_of(int(f)))] += area[std::size_t(f)];
+  std::vector<int> out(static_cast<std::size_t>(nf), -1);
+  for (Eigen::Index f = 0; f < nf; ++f) {
+    if (!usable(int(f))) continue;
+    const int r = flat_of(int(f));
+    if (turns[std::size_t(r)] && !narrow[std::size_t(r)] && flat_area[std::size_t(r)] >= 0.005 * total) out[std::size_t(f)] = r;
+  }
+  return out;
+}
+
 void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg) {
   const Eigen::Index nf = mesh.faces.cols();
   const double cos_crease = std::cos(crease_angle_deg * M_PI / 180);
@@ -369,13 +464,23 @@ void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg) {
   };
   // Edge slot s of face f (from corner s to s + 1) is on the mesh's boundary (one face only).
   std::vector<char> boundary(std::size_t(3 * nf), 0);
+  // A face of its own (a flat plane wider than what it turns into, own_flats) keeps its plane's
+  // normal up to its edges: averaged with the next face's, the interpolated normals would lean its
+  // whole face into that neighbour (a CAD face beside a tangent fillet's first facet by a quarter
+  // of the facet's turn). Its smooth edges are cut, and on the far side they count as an open
+  // boundary, so that the neighbour's normal there is extrapolated from its own surface.
+  const std::vector<int> own = own_flats(mesh, crease_angle_deg);
+  std::vector<char> cut(std::size_t(3 * nf), 0);  // edge slots cut beside a face of its own
   for (std::size_t i = 0; i < edges.size();) {
     std::size_t j = i;
     while (j < edges.size() && edges[j].key == edges[i].key) ++j;
     if (j - i == 1) boundary[std::size_t(3 * edges[i].face + edges[i].slot)] = 1;
     if (j - i == 2) {  // a manifold edge; boundary and non-manifold edges stay sharp
       const int f = edges[i].face, g = edges[i + 1].face;
-      if (fn[std::size_t(f)].dot(fn[std::size_t(g)]) >= cos_crease) {
+      if (own[std::size_t(f)] != own[std::size_t(g)]) {
+        if (own[std::size_t(f)] < 0) cut[std::size_t(3 * f + edges[i].slot)] = 1;
+        if (own[std::size_t(g)] < 0) cut[std::size_t(3 * g + edges[i + 1].slot)] = 1;
+      } else if (fn[std::size_t(f)].dot(fn[std::size_t(g)]) >= cos_crease) {
         const int a = mesh.faces(edges[i].slot, f), b = mesh.faces((edges[i].slot + 1) % 3, f);
         uf.unite(corner_of(f, a), corner_of(g, a));
         uf.unite(corner_of(f, b), corner_of(g, b));
@@ -387,7 +492,7 @@ void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg) {
   // normal holds).
   std::vector<Eigen::Vector3d> sum(std::size_t(3 * nf), Eigen::Vector3d::Zero()), at(std::size_t(3 * nf), Eigen::Vector3d::Zero());
   std::vector<double> weight(std::size_t(3 * nf), 0);
-  std::vector<char> open(std::size_t(3 * nf), 0);
+  std::vector<char> open(std::size_t(3 * nf), 0);                                    // 1: at the mesh's boundary; 2: only at a cut edge
   std::vector<Eigen::Matrix3d> along(std::size_t(3 * nf), Eigen::Matrix3d::Zero());  // Σ e eᵀ of the boundary edges' directions
   for (Eigen::Index f = 0; f < nf; ++f)
     for (int s = 0; s < 3; ++s) {
@@ -404,6 +509,7 @@ void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg) {
       // across an open patch's edge, and a cylinder's rim must stay exactly radial.)
       if (boundary[std::size_t(3 * f + s)]) open[w] = 1, along[w] += e1 * e1.transpose();
       if (boundary[std::size_t(3 * f + (s + 2) % 3)]) open[w] = 1, along[w] += e2 * e2.transpose();
+      if ((cut[std::size_t(3 * f + s)] || cut[std::size_t(3 * f + (s + 2) % 3)]) && !open[w]) open[w] = 2;
     }
   std::vector<Eigen::Vector3d> wedge(std::size_t(3 * nf));
   for (std::size_t w = 0; w < wedge.size(); ++w) wedge[w] = sum[w].norm() > 0 ? Eigen::Vector3d(sum[w].normalized()) : Eigen::Vector3d::Zero();
@@ -464,6 +570,20 @@ void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg) {
     const Eigen::Vector3d n = a + ND * pinv * dv;
     return n.norm() > 0 && n.normalized().dot(a) >= cos_crease ? Eigen::Vector3d(n.normalized()) : a;
   };
+  // A wedge beside a face of its own holds the faces between the cut edge and its inner
+  // neighbours, its mean normal holding midway: the normal at the edge turns from it as far again
+  // as from the neighbours to it (a tessellated arc's first facet: exactly the arc's normal at the
+  // tangent edge). The general fit above places the mean at the faces' centroids, a third of the
+  // way across a facet's triangles.
+  auto reflected = [&](std::size_t w) -> Eigen::Vector3d {
+    const Eigen::Vector3d a = wedge[w];
+    Eigen::Vector3d m = Eigen::Vector3d::Zero();
+    for (const auto& [x, n] : inner[w])
+      if (n.dot(a) >= cos_crease) m += n;
+    if (!(m.norm() > 0)) return a;
+    const Eigen::Vector3d n = 2 * a - m.normalized();
+    return n.norm() > 0 && n.normalized().dot(a) >= cos_crease ? Eigen::Vector3d(n.normalized()) : a;
+  };
   // Wedges with full neighbours first; then those with none (a patch's corner, whose faces touch only
   // other edge vertices) from their neighbours as just extrapolated.
   std::vector<Eigen::Vector3d> result(wedge);
@@ -472,7 +592,7 @@ void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg) {
     for (Eigen::Index c = 0; c < 3 * nf; ++c) {
       const auto w = std::size_t(uf.find(int(c)));
       if (done[w] || wedge[w].isZero() || !open[w] || inner[w].empty()) continue;
-      result[w] = extrapolated(w, mesh.vertices.col(mesh.faces(c % 3, c / 3)));
+      result[w] = open[w] == 2 ? reflected(w) : extrapolated(w, mesh.vertices.col(mesh.faces(c % 3, c / 3)));
       done[w] = 1;
     }
   };

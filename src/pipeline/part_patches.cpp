@@ -101,6 +101,7 @@ SurfaceGraph surface_graph(const Part& part, double crease_angle_deg, double nei
           return d.norm() <= 1.5 * (reach(e) + reach(f)) && rise <= 0.1 * d.norm();
         },
         [&](Eigen::Index e, Eigen::Index f) { return normal.col(e).dot(normal.col(f)) >= cos_crease; });
+    g.own_flat = own_flats(m, crease_angle_deg);
     return g;
   }
   g.samples = part.samples;

@@ -75,6 +75,7 @@ class Segmenter {
     fold_small();
     absorb_unlabelled();
     settle_boundaries();
+    merge_approximate();
     return finish();
   }
 
@@ -129,15 +130,17 @@ class Segmenter {
   }
 
   /// Breadth-first from the seed through unclaimed elements, until they hold `samples` samples
-  /// and are at least 8.
+  /// and are at least 8, never across the edge of a mesh's face of its own (a CAD plane beside a
+  /// 35° chamfer: a seed region holding both would be an extrusion, and grow as one).
   std::vector<Index> seed_region(Index seed, std::size_t samples) const {
+    auto flat = [&](Index e) { return g_.own_flat.size() == g_.size() ? g_.own_flat[std::size_t(e)] : -1; };
     std::vector<Index> out{seed};
     std::size_t held = std::size_t(g_.first_sample[std::size_t(seed) + 1] - g_.first_sample[std::size_t(seed)]);
     auto enough = [&] { return held >= samples && out.size() >= 8; };
     mark_[std::size_t(seed)] = stamp_;
     for (std::size_t i = 0; i < out.size() && !enough(); ++i)
       for (Index f : neighbours(g_, out[i])) {
-        if (label_[std::size_t(f)] != -1 || mark_[std::size_t(f)] == stamp_) continue;
+        if (label_[std::size_t(f)] != -1 || mark_[std::size_t(f)] == stamp_ || flat(f) != flat(seed)) continue;
         mark_[std::size_t(f)] = stamp_;
         out.push_back(f);
         held += std::size_t(g_.first_sample[std::size_t(f) + 1] - g_.first_sample[std::size_t(f)]);
@@ -239,8 +242,12 @@ class Segmenter {
     // A region that stopped where its surface goes on smoothly (the elements it turned away barely
     // fail: their median deviation is under twice the limit) is a piece of a surface with fewer
     // motions, e.g. an extrusion that looks like a cylinder locally; in the first pass it is undone
-    // for the second to grow whole. At a crease the elements turned away fail by far.
-    if (min_dof > 1 && !rejected.empty()) {
+    // for the second to grow whole. At a crease the elements turned away fail by far. A mesh's face
+    // of its own that its motions fit within half the tolerance is kept: it is a plane beside a
+    // tangent fillet, which its first facets leave smoothly.
+    const bool own_face =
+        g_.own_flat.size() == g_.size() && g_.own_flat[std::size_t(seed)] >= 0 && best.fit.symmetry.residual < 0.5 * best.fit.tolerance;
+    if (min_dof > 1 && !rejected.empty() && !own_face) {
       std::vector<double> d;
       for (Index e : rejected)
         if (label_[std::size_t(e)] == -1) d.push_back(deviation(g_, e, motions, near));
@@ -510,6 +517,36 @@ class Segmenter {
         label_ = before;
         for (std::size_t k = 0; k < which.size(); ++k) grown_[which[k]] = saved[k];
         return;
+      }
+    }
+  }
+
+  /// A mesh patch whose class holds only approximately (its own residual over a twentieth of the
+  /// tolerance) joins an adjacent patch when their union keeps that patch's motions and fits them
+  /// at under half that residual: a sphere band on a revolved spline beside its flat cap fits a
+  /// sphere to 0.005 rad and the spline's revolution exactly; the more specific claim is not made
+  /// where the data say it is the less specific one. Exact faces (a CAD sphere beside a coaxial
+  /// torus, a cap) stay.
+  void merge_approximate() {
+    if (g_.samples.size() == g_.size()) return;
+    for (bool merged = true; merged;) {
+      merged = false;
+      const auto adj = patch_adjacency();
+      for (std::size_t b = 0; b < grown_.size() && !merged; ++b) {
+        const Grown& B = grown_[b];
+        if (B.elements.empty() || !symmetric(B.fit) || B.fit.symmetry.residual <= 0.05 * B.fit.tolerance) continue;
+        for (int a : adj[b]) {
+          Grown& A = grown_[std::size_t(a)];
+          if (A.elements.empty() || !symmetric(A.fit) || A.fit.symmetry.dof() >= B.fit.symmetry.dof()) continue;
+          MomentSums u = A.sums;
+          u += B.sums;
+          Classification fit = classify_sums(u, g_, o_.classify);
+          if (!same_motions(fit.symmetry, A.fit.symmetry, scale_) || fit.symmetry.residual >= 0.5 * B.fit.symmetry.residual) continue;
+          A.sums = u, A.fit = fit, A.established = A.established || B.established;
+          relabel(int(b), a);
+          merged = true;
+          break;
+        }
       }
     }
   }

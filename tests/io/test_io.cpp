@@ -264,6 +264,77 @@ TEST_CASE("crease-aware normals on a capped cylinder: sides radial, caps axial",
   fs::remove_all(dir);
 }
 
+namespace {
+
+/// The face normal of face f.
+Vec3 face_normal(const TriangleMesh& m, Eigen::Index f) {
+  return (m.vertices.col(m.faces(1, f)) - m.vertices.col(m.faces(0, f)))
+      .cross(m.vertices.col(m.faces(2, f)) - m.vertices.col(m.faces(0, f)))
+      .normalized();
+}
+
+}  // namespace
+
+TEST_CASE("a face of its own keeps its plane's normal beside a 35° chamfer and a tangent fillet, while a coarse prism's facets stay smooth",
+          "[io][normals]") {
+  // A profile extruded along z: the top y = 7 from x = 0 to 8 turns by 35° into a chamfer down to
+  // x = 10 (the chamfer then meets the side x = 10 at 55°, a crease); its left end rounds into the
+  // side x = 0 by a quarter circle of radius 2 about (2, 5) in 8 facets (11.25° each).
+  std::vector<Eigen::Vector2d> profile{{10, 0}, {10, 7 - 2 * std::tan(35 * M_PI / 180)}, {8, 7}};
+  const Eigen::Vector2d centre(2, 5);
+  for (int k = 0; k <= 8; ++k) {
+    const double a = M_PI / 2 + k * (M_PI / 2) / 8;  // from straight up (the top) to straight left (the side)
+    profile.push_back(centre + 2 * Eigen::Vector2d(std::cos(a), std::sin(a)));
+  }
+  profile.push_back({0, 0});
+  TriangleMesh m = shapes::extruded(profile, 5);
+  weld_vertices(m);
+  compute_crease_normals(m);
+  const Vec3 chamfer = Vec3(std::sin(35 * M_PI / 180), std::cos(35 * M_PI / 180), 0);
+  double worst_top = 0, worst_chamfer = 0, worst_fillet = 0, tangent_fillet = 0;
+  int fillet = 0;
+  for (Eigen::Index f = 0; f < m.faces.cols(); ++f) {
+    const Vec3 face = face_normal(m, f);
+    for (int c = 0; c < 3; ++c) {
+      const Vec3 p = m.vertices.col(m.faces(c, f)), n = m.corner_normals.col(3 * f + c);
+      if (face.dot(Vec3::UnitY()) > 1 - 1e-12) worst_top = std::max(worst_top, std::acos(std::min(1.0, n.dot(Vec3::UnitY()))));
+      if (face.dot(chamfer) > 1 - 1e-12) worst_chamfer = std::max(worst_chamfer, std::acos(std::min(1.0, n.dot(chamfer))));
+      // A fillet facet's corners: the arc's own normal there, radial from its centre.
+      const bool on_fillet = std::abs(face.z()) < 1e-9 && face.x() < -1e-6 && face.y() > 1e-6;
+      if (!on_fillet) continue;
+      ++fillet;
+      const Vec3 radial = Vec3(p.x() - centre.x(), p.y() - centre.y(), 0).normalized();
+      const double err = std::acos(std::min(1.0, n.dot(radial)));
+      worst_fillet = std::max(worst_fillet, err);
+      if (p.y() > 7 - 1e-9) tangent_fillet = std::max(tangent_fillet, err);
+    }
+  }
+  INFO("top " << worst_top << ", chamfer " << worst_chamfer << ", fillet " << worst_fillet << " (at the tangent edge " << tangent_fillet << ") rad");
+  CHECK(worst_top < 1e-9);      // averaged with the chamfer it would lean by about 17°
+  CHECK(worst_chamfer < 1e-9);  // its edges are the top's (cut) and a crease
+  REQUIRE(fillet > 0);
+  // Where the fillet leaves the top tangentially, averaging the top's normal with the first
+  // facet's gives a quarter of the facet turn, 2.8°; extrapolated along the arc it is nearer.
+  CHECK(tangent_fillet < 0.5 * (11.25 / 4) * M_PI / 180);
+  CHECK(worst_fillet < (11.25 / 2) * M_PI / 180);
+  // The top is a face of its own; the chamfer, narrower, and the fillet's facets are not.
+  const std::vector<int> own = own_flats(m);
+  for (Eigen::Index f = 0; f < m.faces.cols(); ++f) {
+    const Vec3 face = face_normal(m, f);
+    if (face.dot(Vec3::UnitY()) > 1 - 1e-12) CHECK(own[std::size_t(f)] >= 0);
+    if (face.dot(chamfer) > 1 - 1e-12 || (std::abs(face.z()) < 1e-9 && face.x() < -1e-6 && face.y() > 1e-6)) CHECK(own[std::size_t(f)] < 0);
+  }
+  // A coarse regular prism's facets (10 and 16 per turn) are each as wide as the next: none is a
+  // face of its own, and the smooth side normals stay radial.
+  for (int n : {10, 16}) {
+    TriangleMesh prism = shapes::extruded(shapes::regular_polygon(n, 3), 4);
+    weld_vertices(prism);
+    const std::vector<int> none = own_flats(prism);
+    for (Eigen::Index f = 0; f < prism.faces.cols(); ++f)
+      if (std::abs(face_normal(prism, f).z()) < 0.5) CHECK(none[std::size_t(f)] < 0);
+  }
+}
+
 TEST_CASE("estimated normals on a sampled sphere point radially, with a calibrated variance", "[io][normals]") {
   std::mt19937_64 gen(42);
   const shapes::Shape s = shapes::make("sphere", {64, 8});

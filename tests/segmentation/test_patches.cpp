@@ -6,6 +6,8 @@
 #include <reuleaux/io/formats.hpp>
 #include <reuleaux/pipeline/part.hpp>
 #include <reuleaux/io/write.hpp>
+#include <reuleaux/io/cad.hpp>
+#include <reuleaux/shapes/cad_solids.hpp>
 #include <reuleaux/shapes/shapes.hpp>
 
 #include "support.hpp"
@@ -125,6 +127,52 @@ TEST_CASE("composite meshes: every piece above 3 % found with its class and para
         if (t.surface == SurfaceType::cone) CHECK(std::abs(found.half_angle - t.half_angle) < 1.0 * M_PI / 180);
         if (t.surface == SurfaceType::torus) CHECK(std::abs(found.minor_radius - t.minor_radius * scale) < 0.02 * t.minor_radius * scale);
       }
+    }
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("CAD tessellations as meshes: every B-rep face above 3 % found with its class and surface, nothing invented", "[patches][cad]") {
+  // Truth from the B-rep (shapes::cad::composite_of): each triangle's face, each face's CAD type
+  // and parameters. MFCAD's two parts with a plane beside a shallow chamfer (a 35° turn, under the
+  // crease angle: the plane and the chamfer used to grow as one extrusion), and OpenCASCADE-made
+  // parts: a bracket whose planes meet a tangent fillet (they leaned 0.47° into it), a chamfered
+  // block, a revolved spline between two flat caps.
+  const fs::path dir = test::temp_dir("patches_cad");
+  std::vector<std::pair<std::string, std::string>> parts;
+  for (const std::string id : {"1-1-8-13-13-23", "1-3-10-13-14-23"})
+    parts.emplace_back("mfcad " + id, std::string(REULEAUX_SOURCE_DIR) + "/tests/data/third_party/mfcad/" + id + ".step");
+  for (const std::string name : {"bracket", "chamfered_block", "revolved_spline"}) {
+    parts.emplace_back(name, (dir / (name + ".step")).string());
+    shapes::cad::write(name, parts.back().second);
+  }
+  for (const auto& [name, step] : parts) {
+    const io::CadModel probe = io::read_cad(step);
+    io::CadOptions o;
+    o.deflection = 0.01 * (probe.mesh.vertices.rowwise().maxCoeff() - probe.mesh.vertices.rowwise().minCoeff()).norm();
+    const shapes::Composite c = shapes::cad::composite_of(io::read_cad(step, o), name);
+    const std::string file = (dir / "part.obj").string();
+    io::write_obj(file, c.mesh);
+    const pipeline::Part part = pipeline::load_part(file);
+    REQUIRE(part.mesh.faces.cols() == Eigen::Index(c.face_piece.size()));
+    const Segmentation s = pipeline::segment_part(part, {}, 40);
+    std::vector<double> area(c.face_piece.size());
+    for (std::size_t f = 0; f < area.size(); ++f) area[f] = face_area(part.mesh, Eigen::Index(f));
+    const Match m = match(c, c.face_piece, area, s, 0.03);
+    INFO(name << ": " << s.patches.size() << " patches");
+    CHECK(m.spurious == 0);
+    for (std::size_t p = 0; p < c.pieces.size(); ++p) {
+      if (m.patch_of_piece[p] < 0 || c.pieces[p].truth.pair == LowerPair::insufficient) continue;
+      const Patch& found = s.patches[std::size_t(m.patch_of_piece[p])];
+      const shapes::PatchTruth& t = c.pieces[p];
+      INFO("face " << p << " (" << t.name << ", " << 100 * m.piece_share[p] << " % of the area) as patch " << found.id << " "
+                   << to_string(found.symmetry.pair));
+      REQUIRE(found.symmetry.pair == t.truth.pair);
+      const shapes::Errors e = shapes::compare(t.truth, found.symmetry);
+      // Issue #35's goals: normal or axis 0.5°, offset and radius 0.5 % of the size.
+      CHECK(e.axis_deg <= 0.5);
+      CHECK(e.offset <= 0.005);
+      CHECK(e.radius <= 0.005);
     }
   }
   fs::remove_all(dir);

@@ -60,6 +60,14 @@ MeshRepairs repair_mesh(TriangleMesh& mesh, double max_coordinate = 1e15);
 /// The boundary edges (used by one face only), as pairs of vertex indices; empty for a closed mesh.
 std::vector<std::pair<int, int>> boundary_edges(const TriangleMesh& mesh);
 
+/// The faces of their own among a mesh's flats (faces joined across edges within 0.25° of one
+/// plane): a flat of at least 0.5 % of the area that turns smoothly (under `crease_angle_deg`) into
+/// other flats, and is at least 1.5 × as wide across each such fold as the flat it turns into. A CAD
+/// plane beside a tangent fillet or a shallow chamfer is one; the facets of a tessellated cylinder,
+/// cone or sphere, each about as wide as the next, are not. Returns each face's flat id when the
+/// flat is a face of its own, else −1.
+std::vector<int> own_flats(const TriangleMesh& mesh, double crease_angle_deg = 40.0);
+
 /// Crease-aware smooth normals: the corners around a vertex share one normal within each wedge of
 /// faces joined across edges whose dihedral angle (between face normals) is below
 /// `crease_angle_deg`; sharp edges split the fan. The shared normal is the angle-weighted mean of
@@ -67,7 +75,8 @@ std::vector<std::pair<int, int>> boundary_edges(const TriangleMesh& mesh);
 /// get the normals of the surface they approximate, while box edges stay sharp. A wedge at the
 /// mesh's open boundary has faces on one side only, and its mean is the normal half a face inward:
 /// it is extrapolated to the vertex from the full wedges of its neighbours (first order; planes are
-/// unchanged, and so are closed meshes).
+/// unchanged, and so are closed meshes). A face of its own (own_flats) keeps its plane's normal:
+/// its smooth edges are cut, and the far side's wedges are extrapolated as at an open boundary.
 /// Precondition: vertices welded (see weld_vertices).
 void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg = 40.0);
 

@@ -21,6 +21,9 @@ struct SurfaceGraph {
   /// Elements that touch, creases included (optional, the same layout; empty: `adjacency`):
   /// which patches are neighbours, and where stray elements go.
   std::vector<Eigen::Index> touching_offsets, touching;
+  /// Meshes (optional): each element's flat when that flat is a face of its own (own_flats in
+  /// geometry/mesh.hpp), else −1. A seed region does not reach across such a flat's edge.
+  std::vector<int> own_flat;
   std::size_t size() const { return first_sample.empty() ? 0 : first_sample.size() - 1; }
 };
 

@@ -9,6 +9,10 @@
 #include <string>
 #include <vector>
 
+namespace reuleaux::io {
+struct CadModel;
+}
+
 namespace reuleaux::shapes::cad {
 
 /// What a built solid is: its lower pair and parameters (Truth, in model units), and how many
@@ -40,6 +44,12 @@ std::vector<std::pair<std::string, Eigen::Matrix4d>> write_assembly(const std::s
 /// faces per tooth flank and land: 4 × teeth side faces and two caps), written as STEP: a part of
 /// many faces for timing the reader. Returns its face count.
 int write_toothed_prism(const std::string& path, int teeth);
+
+/// A B-rep tessellation (io::read_cad) as a composite whose truth is the B-rep: one piece per face,
+/// with the face's CAD type and parameters (planes, cylinders and spheres as such; cones, tori and
+/// surfaces of revolution as revolute; extrusions as prismatic; any other face of unknown truth),
+/// each triangle's piece its face's, and the size the mesh's bounding-box diagonal.
+Composite composite_of(const io::CadModel& model, const std::string& name);
 
 /// The rigid motion every solid is placed by (rotation about (1, 2, 3) by 0.7 rad, then a shift
 /// of (3, −2, 5)).
