@@ -202,6 +202,7 @@ struct Tally {
   double recall = 0;
   int spurious = 0, parts = 0, pieces = 0, recalled = 0;
   double axis = 0, offset = 0, pitch = 0, radius = 0, ms = 0, whole_ms = 0;
+  double normals_ms = 0;  // clouds: estimating the normals, which both the whole-part analysis and the patches need
   std::map<std::string, int> confusion;
   void add(const Score& s, double t_ms, double whole) {
     recall += s.recall, spurious += s.spurious, ++parts, pieces += s.pieces, recalled += s.recalled;
@@ -221,7 +222,8 @@ struct Tally {
                         {"worst_pitch", pitch},
                         {"worst_radius", radius},
                         {"mean_ms", parts ? ms / parts : 0},
-                        {"mean_whole_part_ms", parts ? whole_ms / parts : 0}};
+                        {"mean_whole_part_ms", parts ? whole_ms / parts : 0},
+                        {"mean_normals_ms", parts ? normals_ms / parts : 0}};
     j["confusion"] = confusion;
     return j;
   }
@@ -229,7 +231,9 @@ struct Tally {
     std::printf("%-32s recall %5.1f %%  spurious/part %.2f  pieces %d/%d  axis ≤ %.2f°  offset ≤ %.3f  pitch ≤ %.2f %%  radius ≤ %.2f %%  %7.1f ms",
                 what.c_str(), parts ? 100 * recall / parts : 0.0, parts ? double(spurious) / parts : 0.0, recalled, pieces, axis, offset, 100 * pitch,
                 100 * radius, parts ? ms / parts : 0.0);
-    if (whole_ms > 0) std::printf(" (%.2f× the whole-part analysis)", ms / whole_ms);
+    if (whole_ms > 0) std::printf(" (%.2f× the whole-part analysis", ms / whole_ms);
+    if (whole_ms > 0 && normals_ms > 0) std::printf("; %.2f× it with the normals' estimation", ms / (whole_ms + normals_ms));
+    if (whole_ms > 0) std::printf(")");
     std::printf("\n");
     for (const auto& [k, n] : confusion) std::printf("    missed: %s ×%d\n", k.c_str(), n);
   }
@@ -471,9 +475,12 @@ int main(int argc, char** argv) {
       }
       pipeline::Part cloud;
       cloud.kind = pipeline::PartKind::points;
+      const auto t_normals = std::chrono::steady_clock::now();
       cloud.samples = spatial::estimate_normals(raw.points);
+      const double normals_ms = ms_since(t_normals);
       double cloud_whole = 0, cloud_ms = 0;
       pipeline::analyze_part(cloud, {}, &cloud_whole);
+      cloud_all.normals_ms += normals_ms;
       const Segmentation cseg = pipeline::segment_part(cloud, po, 40, &cloud_ms);
       std::vector<LowerPair> ccls;
       for (const Patch& p : cseg.patches) ccls.push_back(p.symmetry.pair);

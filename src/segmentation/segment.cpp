@@ -158,7 +158,12 @@ class Segmenter {
     for (Index e : seed_region(seed, std::size_t(std::max(1, o_.seed_samples)))) {
       r.elements.push_back(e), add_element(r.acc, g_, e), r.area += area_[std::size_t(e)];
     }
-    Classification fit = classify_sums(r.acc.sums(), g_, o_.classify);
+    // Screened first by its spectrum alone: a class of min_dof motions needs that many under the
+    // tolerance (classify counts them so), and most seeds of the first pass fail that.
+    if (!could_have(r.acc.sums(), min_dof)) return undo(r.elements);
+    ClassifyOptions seed_options = o_.classify;
+    seed_options.min_dof = min_dof;
+    Classification fit = classify_sums(r.acc.sums(), g_, seed_options);
     // No seed to grow from here; its neighbourhood would answer alike, so it is not tried again
     // in this pass.
     if (!symmetric(fit) || fit.symmetry.dof() < min_dof) return undo(r.elements);
@@ -253,7 +258,13 @@ class Segmenter {
         if (label_[std::size_t(e)] == -1) d.push_back(deviation(g_, e, motions, near));
       if (!d.empty()) {
         std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.end());
-        if (d[d.size() / 2] < 2 * limit) return undo(best.elements);
+        if (d[d.size() / 2] < 2 * limit) {
+          // The surface goes on past the rejected elements as it does here: seeds there would be
+          // undone alike in this pass.
+          for (Index e : rejected)
+            if (label_[std::size_t(e)] == -1) tried_[std::size_t(e)] = true;
+          return undo(best.elements);
+        }
       }
     }
     return best;
@@ -271,6 +282,14 @@ class Segmenter {
     if (corrected_rms_angle(subspace_energy(m, B).maxCoeff(), m, o_.classify) >= 0.7 * tol) return false;
     const Spectrum sp = spectrum(m);
     return dof >= 6 || corrected_rms_angle(sp.lambda(dof), m, o_.classify) >= tol;
+  }
+
+  /// Whether the region of `sums` has `dof` motions whose noise-corrected sqrt(λ) is under the
+  /// tolerance: the count classify starts from, so no class of `dof` motions without them.
+  bool could_have(const MomentSums& sums, int dof) const {
+    if (dof <= 1) return true;
+    const MomentMatrix m = position_corrected(moment_matrix(sums, g_.samples.position_noise), o_.classify);
+    return corrected_rms_angle(spectrum(m).lambda(dof - 1), m, o_.classify) < effective_tolerance(m, o_.classify);
   }
 
   /// Gives a region's elements back, marked as tried for this pass.

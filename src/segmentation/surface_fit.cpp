@@ -122,23 +122,33 @@ double positional_pitch(const SurfaceSamples& s, const std::vector<Index>& sampl
   if (!(L > 0)) return 0;
   // e^{iθ} = e^{2πi (z − z_min) / P} · w e^{−iφ}; the second factor once per sample.
   std::vector<std::complex<double>> turn(z.size());
-  std::array<double, kBands> weight{};
-  for (std::size_t i = 0; i < z.size(); ++i) turn[i] = w[i] * std::polar(1.0, -phi[i]), weight[std::size_t(band[i])] += w[i];
-  auto score = [&](double P) {
+  for (std::size_t i = 0; i < z.size(); ++i) turn[i] = w[i] * std::polar(1.0, -phi[i]);
+  // The score over every `step`-th sample (the grid's screening: a resultant of 0.5 stands far
+  // above the ~1/√n of a few hundred samples whose θ run round) or over all of them.
+  auto score_over = [&](double P, std::size_t step) {
     std::array<std::complex<double>, kBands> sum{};
-    for (std::size_t i = 0; i < z.size(); ++i) sum[std::size_t(band[i])] += std::polar(1.0, 2 * M_PI * (z[i] - zmin) / P) * turn[i];
+    std::array<double, kBands> held{};
+    for (std::size_t i = 0; i < z.size(); i += step)
+      sum[std::size_t(band[i])] += std::polar(1.0, 2 * M_PI * (z[i] - zmin) / P) * turn[i], held[std::size_t(band[i])] += w[i];
     double R = 0, W = 0;
-    for (int b = 0; b < kBands; ++b) R += std::abs(sum[std::size_t(b)]), W += weight[std::size_t(b)];
+    for (int b = 0; b < kBands; ++b) R += std::abs(sum[std::size_t(b)]), W += held[std::size_t(b)];
     return W > 0 ? R / W : 0.0;
   };
-  double best = 0, bestP = 0;
+  auto score = [&](double P) { return score_over(P, 1); };
   constexpr int kGrid = 700;  // steps of 1 %: the peak is ~P / (2π z-extent) wide
+  const std::size_t screen = std::max<std::size_t>(1, z.size() / 300);
+  std::vector<std::pair<double, double>> candidates;  // (screened score, P)
   for (int sign : {1, -1})
     for (int k = 0; k < kGrid; ++k) {
       const double P = sign * L / 500 * std::pow(1000.0, double(k) / (kGrid - 1));
-      const double sc = score(P);
-      if (sc > best) best = sc, bestP = P;
+      candidates.emplace_back(score_over(P, screen), P);
     }
+  // The best few screened cells, rescored on every sample.
+  const std::size_t keep = std::min<std::size_t>(8, candidates.size());
+  std::partial_sort(candidates.begin(), candidates.begin() + std::ptrdiff_t(keep), candidates.end(), std::greater<>());
+  double best = 0, bestP = 0;
+  for (std::size_t k = 0; k < keep; ++k)
+    if (const double sc = score(candidates[k].second); sc > best) best = sc, bestP = candidates[k].second;
   if (best < 0.5) return 0;
   // Golden section on the grid cell around the best.
   const double ratio = std::pow(1000.0, 1.0 / (kGrid - 1));

@@ -323,7 +323,7 @@ Classification classify(const MomentMatrix& m, const ClassifyOptions& opt) {
   // some pitch, and a plane is the limit of ever larger spheres, so energy alone cannot decide.
   const double significant = significance_threshold(m, opt);
   std::optional<Fit> chosen;
-  for (int kk = k; kk >= 1 && !chosen; --kk) {
+  for (int kk = k; kk >= std::max(1, opt.min_dof) && !chosen; --kk) {
     const Basis X = out.spectrum.twists.leftCols(kk);
     for (const Model& model : candidates(kk, X)) {  // listed simplest first
       Fit f = refine(corrected_m, model);

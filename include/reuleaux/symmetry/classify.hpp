@@ -52,6 +52,9 @@ struct ClassifyOptions {
   /// sphere of the cylinder's radius. Off for whole parts (the larger subgroup that passes is the
   /// answer); on for the patches of a segmentation, whose regions are often narrow bands.
   bool cylinder_over_narrow_sphere = false;
+  /// Only models of at least this many motions are fitted; fewer passing is `none`. A
+  /// segmentation's first pass, which grows planes, spheres and cylinders only, sets 2.
+  int min_dof = 1;
 };
 
 /// A continuous symmetry with its parameters, in the input's own coordinates and units.
