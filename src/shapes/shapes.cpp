@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <functional>
+#include <tuple>
+#include <random>
 #include <map>
 #include <stdexcept>
 
@@ -314,6 +316,54 @@ Shape hex_bolt(int n) {
   for (std::size_t i = 0; i < f.size(); ++i) s.mesh.faces.col(Eigen::Index(i)) = f[i];
   compute_crease_normals(s.mesh);
   s.truth.size = bbox_diag(s.mesh);
+  return s;
+}
+
+Shape blob(std::uint64_t seed) {
+  TriangleMesh m = icosahedron(1);
+  // Each subdivision splits a face into four at its edges' midpoints, pushed out to the sphere.
+  for (int level = 0; level < 4; ++level) {
+    std::map<std::pair<int, int>, int> midpoint;
+    std::vector<Vec3> v(std::size_t(m.vertices.cols()));
+    for (Eigen::Index i = 0; i < m.vertices.cols(); ++i) v[std::size_t(i)] = m.vertices.col(i);
+    auto mid = [&](int a, int b) {
+      const auto key = std::minmax(a, b);
+      const auto [it, fresh] = midpoint.emplace(key, int(v.size()));
+      if (fresh) v.push_back((v[std::size_t(a)] + v[std::size_t(b)]).normalized());
+      return it->second;
+    };
+    Eigen::Matrix3Xi faces(3, 4 * m.faces.cols());
+    for (Eigen::Index f = 0; f < m.faces.cols(); ++f) {
+      const int a = m.faces(0, f), b = m.faces(1, f), c = m.faces(2, f), ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
+      faces.col(4 * f) << a, ab, ca;
+      faces.col(4 * f + 1) << ab, b, bc;
+      faces.col(4 * f + 2) << ca, bc, c;
+      faces.col(4 * f + 3) << ab, bc, ca;
+    }
+    m.faces = faces;
+    m.vertices.resize(3, Eigen::Index(v.size()));
+    for (std::size_t i = 0; i < v.size(); ++i) m.vertices.col(Eigen::Index(i)) = v[i];
+  }
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> N(0, 1);
+  std::uniform_real_distribution<double> U(0, 1);
+  std::vector<std::tuple<Vec3, double, double>> bumps;
+  for (int k = 0; k < 6; ++k) bumps.emplace_back(Vec3(N(rng), N(rng), N(rng)).normalized(), 0.15 + 0.25 * U(rng), 0.3 + 0.3 * U(rng));
+  for (Eigen::Index i = 0; i < m.vertices.cols(); ++i) {
+    const Vec3 u = m.vertices.col(i);
+    double r = 1;
+    for (const auto& [c, h, w] : bumps) r += h * std::exp(-std::pow(std::acos(std::clamp(u.dot(c), -1.0, 1.0)) / w, 2) / 2);
+    m.vertices.col(i) = r * u;
+  }
+  for (Eigen::Index f = 0; f < m.faces.cols(); ++f) {  // wound outward: the blob is star-shaped about the origin
+    const Vec3 a = m.vertices.col(m.faces(0, f)), b = m.vertices.col(m.faces(1, f)), c = m.vertices.col(m.faces(2, f));
+    if ((b - a).cross(c - a).dot(a + b + c) < 0) std::swap(m.faces(1, f), m.faces(2, f));
+  }
+  compute_crease_normals(m);
+  Shape s;
+  s.name = "blob";
+  s.mesh = m;
+  s.truth.size = bbox_diag(m);
   return s;
 }
 

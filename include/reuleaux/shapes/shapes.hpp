@@ -51,6 +51,10 @@ Shape make(const std::string& name, const Resolution& res = {});
 /// multiple of 6) per turn.
 Shape tetrahedron();
 Shape hex_bolt(int segments = 48);
+/// A random blob with no symmetry: a sphere of radius 1 (an icosahedron subdivided four times,
+/// 5120 faces) whose radius grows by six Gaussian bumps of random centres, heights 0.15–0.4 and
+/// widths 0.3–0.6 rad, drawn from `seed`; smooth normals. Truth: none.
+Shape blob(std::uint64_t seed);
 
 /// Closed solids with a known finite symmetry group, the truth of the symmetry-group tests:
 /// centred at the origin, main axis z, flat faces (face normals), not welded across pieces.
