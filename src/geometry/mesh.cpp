@@ -467,8 +467,8 @@ void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg) {
   // A face of its own (a flat plane wider than what it turns into, own_flats) keeps its plane's
   // normal up to its edges: averaged with the next face's, the interpolated normals would lean its
   // whole face into that neighbour (a CAD face beside a tangent fillet's first facet by a quarter
-  // of the facet's turn). Its smooth edges are cut, and on the far side they count as an open
-  // boundary, so that the neighbour's normal there is extrapolated from its own surface.
+  // of the facet's turn). Its smooth edges are cut, and on the far side the neighbour's corner
+  // normal is reflected from its own surface (`reflected`, below).
   const std::vector<int> own = own_flats(mesh, crease_angle_deg);
   std::vector<char> cut(std::size_t(3 * nf), 0);  // edge slots cut beside a face of its own
   for (std::size_t i = 0; i < edges.size();) {
@@ -477,10 +477,12 @@ void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg) {
     if (j - i == 1) boundary[std::size_t(3 * edges[i].face + edges[i].slot)] = 1;
     if (j - i == 2) {  // a manifold edge; boundary and non-manifold edges stay sharp
       const int f = edges[i].face, g = edges[i + 1].face;
-      if (own[std::size_t(f)] != own[std::size_t(g)]) {
+      if (!(fn[std::size_t(f)].dot(fn[std::size_t(g)]) >= cos_crease)) {
+        // a crease (or a degenerate face): sharp, as it always was; a cylinder's rim stays radial
+      } else if (own[std::size_t(f)] != own[std::size_t(g)]) {
         if (own[std::size_t(f)] < 0) cut[std::size_t(3 * f + edges[i].slot)] = 1;
         if (own[std::size_t(g)] < 0) cut[std::size_t(3 * g + edges[i + 1].slot)] = 1;
-      } else if (fn[std::size_t(f)].dot(fn[std::size_t(g)]) >= cos_crease) {
+      } else {
         const int a = mesh.faces(edges[i].slot, f), b = mesh.faces((edges[i].slot + 1) % 3, f);
         uf.unite(corner_of(f, a), corner_of(g, a));
         uf.unite(corner_of(f, b), corner_of(g, b));
