@@ -593,6 +593,8 @@ class Segmenter {
         if (deviation(g_, e, r.fit.symmetry.twists, near) <= 1.5 * r.fit.tolerance + element_noise(g_, e)) add_element(acc, g_, e), ++kept;
       if (kept < fitted.size() / 2) return;  // the fit is not worth trimming to
       const MomentSums sums = acc.sums();
+      // Every element kept, and they are those the fit is of (a mesh patch, mostly): it stands.
+      if (kept == fitted.size() && sums.samples == r.sums.samples && (sums.C - r.sums.C).norm() <= 1e-12 * r.sums.C.norm()) return;
       Classification fit = classify_sums(sums, g_, o_.classify);
       if (!symmetric(fit)) return;
       r.sums = sums, r.fit = fit;
