@@ -14,7 +14,6 @@
 #include <reuleaux/io/formats.hpp>
 #include <reuleaux/pipeline/part.hpp>
 #include <reuleaux/io/write.hpp>
-#include <reuleaux/io/cad.hpp>
 #include <reuleaux/shapes/cad_solids.hpp>
 #include <reuleaux/shapes/shapes.hpp>
 
@@ -337,14 +336,6 @@ std::vector<int> loaded_face_pieces(const shapes::Composite& c, const TriangleMe
   return out;
 }
 
-/// A STEP part tessellated at a chord deflection relative to its diagonal, with its B-rep's truth.
-shapes::Composite cad_composite(const std::string& name, const std::string& step, double relative_deflection) {
-  const io::CadModel probe = io::read_cad(step);
-  io::CadOptions o;
-  o.deflection = relative_deflection * (probe.mesh.vertices.rowwise().maxCoeff() - probe.mesh.vertices.rowwise().minCoeff()).norm();
-  return shapes::cad::composite_of(io::read_cad(step, o), name);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -427,7 +418,8 @@ int main(int argc, char** argv) {
     std::sort(steps.begin() + 8, steps.end());
     for (const auto& [name, step] : steps)
       for (const double d : {0.01, 0.001})
-        parts.emplace_back(name + (d > 0.005 ? " coarse" : " fine"), [=, name = name, step = step](int) { return cad_composite(name, step, d); });
+        parts.emplace_back(name + (d > 0.005 ? " coarse" : " fine"),
+                           [=, name = name, step = step](int) { return shapes::cad::tessellated(step, d, name); });
     trials = 1;
   } else {
     for (const std::string& name : shapes::composite_names())

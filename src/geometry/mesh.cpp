@@ -352,7 +352,10 @@ void compute_face_normals(TriangleMesh& mesh) {
   }
 }
 
-std::vector<int> own_flats(const TriangleMesh& mesh, double crease_angle_deg) {
+namespace {
+
+/// own_flats over the mesh's sorted edges (compute_crease_normals has them already).
+std::vector<int> own_flats(const TriangleMesh& mesh, const std::vector<EdgeUse>& edges, double crease_angle_deg) {
   const Eigen::Index nf = mesh.faces.cols();
   const double cos_crease = std::cos(crease_angle_deg * M_PI / 180), cos_flat = std::cos(0.25 * M_PI / 180);
   std::vector<Eigen::Vector3d> fn(static_cast<std::size_t>(nf));
@@ -370,7 +373,6 @@ std::vector<int> own_flats(const TriangleMesh& mesh, double crease_angle_deg) {
   };
   std::vector<Fold> smooth;
   std::vector<std::vector<int>> across(static_cast<std::size_t>(nf));
-  const std::vector<EdgeUse> edges = sorted_edges(mesh);
   for (std::size_t i = 0; i < edges.size();) {
     std::size_t j = i;
     while (j < edges.size() && edges[j].key == edges[i].key) ++j;
@@ -446,6 +448,10 @@ std::vector<int> own_flats(const TriangleMesh& mesh, double crease_angle_deg) {
   return out;
 }
 
+}  // namespace
+
+std::vector<int> own_flats(const TriangleMesh& mesh, double crease_angle_deg) { return own_flats(mesh, sorted_edges(mesh), crease_angle_deg); }
+
 void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg) {
   const Eigen::Index nf = mesh.faces.cols();
   const double cos_crease = std::cos(crease_angle_deg * M_PI / 180);
@@ -469,7 +475,7 @@ void compute_crease_normals(TriangleMesh& mesh, double crease_angle_deg) {
   // whole face into that neighbour (a CAD face beside a tangent fillet's first facet by a quarter
   // of the facet's turn). Its smooth edges are cut, and on the far side the neighbour's corner
   // normal is reflected from its own surface (`reflected`, below).
-  const std::vector<int> own = own_flats(mesh, crease_angle_deg);
+  const std::vector<int> own = own_flats(mesh, edges, crease_angle_deg);
   std::vector<char> cut(std::size_t(3 * nf), 0);  // edge slots cut beside a face of its own
   for (std::size_t i = 0; i < edges.size();) {
     std::size_t j = i;

@@ -91,11 +91,7 @@ class Segmenter {
       grown_[it->second].elements.push_back(e);
       label_[std::size_t(e)] = int(it->second);
     }
-    for (Grown& r : grown_) {
-      MomentAccumulator acc(origin_);
-      for (Index e : r.elements) add_element(acc, g_, e);
-      r.sums = acc.sums(), r.fit = classify_sums(r.sums, g_, o_.classify), r.established = true;
-    }
+    for (Grown& r : grown_) refit_whole(r), r.established = true;
     merge_compatible();
     return finish();
   }
@@ -107,6 +103,19 @@ class Segmenter {
     Classification fit;
     bool established = false;
   };
+
+  /// A region's sums and fit from all its elements.
+  void refit_whole(Grown& r) const {
+    MomentAccumulator acc(origin_);
+    for (Index e : r.elements) add_element(acc, g_, e);
+    r.sums = acc.sums(), r.fit = classify_sums(r.sums, g_, o_.classify);
+  }
+
+  /// A cloud's element is its sample; a mesh's a triangle with several.
+  bool cloud() const { return g_.samples.size() == g_.size(); }
+
+  /// The face of its own (SurfaceGraph::own_flat) element e lies in, −1 for none.
+  int own_flat(Index e) const { return g_.own_flat.size() == g_.size() ? g_.own_flat[std::size_t(e)] : -1; }
 
   /// Seeds, smoothest first: the largest angle between an element's mean normal and a
   /// neighbour's.
@@ -133,14 +142,13 @@ class Segmenter {
   /// and are at least 8, never across the edge of a mesh's face of its own (a CAD plane beside a
   /// 35° chamfer: a seed region holding both would be an extrusion, and grow as one).
   std::vector<Index> seed_region(Index seed, std::size_t samples) const {
-    auto flat = [&](Index e) { return g_.own_flat.size() == g_.size() ? g_.own_flat[std::size_t(e)] : -1; };
     std::vector<Index> out{seed};
     std::size_t held = std::size_t(g_.first_sample[std::size_t(seed) + 1] - g_.first_sample[std::size_t(seed)]);
     auto enough = [&] { return held >= samples && out.size() >= 8; };
     mark_[std::size_t(seed)] = stamp_;
     for (std::size_t i = 0; i < out.size() && !enough(); ++i)
       for (Index f : neighbours(g_, out[i])) {
-        if (label_[std::size_t(f)] != -1 || mark_[std::size_t(f)] == stamp_ || flat(f) != flat(seed)) continue;
+        if (label_[std::size_t(f)] != -1 || mark_[std::size_t(f)] == stamp_ || own_flat(f) != own_flat(seed)) continue;
         mark_[std::size_t(f)] = stamp_;
         out.push_back(f);
         held += std::size_t(g_.first_sample[std::size_t(f) + 1] - g_.first_sample[std::size_t(f)]);
@@ -158,9 +166,7 @@ class Segmenter {
     for (Index e : seed_region(seed, std::size_t(std::max(1, o_.seed_samples)))) {
       r.elements.push_back(e), add_element(r.acc, g_, e), r.area += area_[std::size_t(e)];
     }
-    // Screened first by its spectrum alone: a class of min_dof motions needs that many under the
-    // tolerance (classify counts them so), and most seeds of the first pass fail that.
-    if (!could_have(r.acc.sums(), min_dof)) return undo(r.elements);
+    // Only the models this pass keeps are fitted (most first-pass seeds have fewer motions).
     ClassifyOptions seed_options = o_.classify;
     seed_options.min_dof = min_dof;
     Classification fit = classify_sums(r.acc.sums(), g_, seed_options);
@@ -250,8 +256,7 @@ class Segmenter {
     // for the second to grow whole. At a crease the elements turned away fail by far. A mesh's face
     // of its own that its motions fit within half the tolerance is kept: it is a plane beside a
     // tangent fillet, which its first facets leave smoothly.
-    const bool own_face =
-        g_.own_flat.size() == g_.size() && g_.own_flat[std::size_t(seed)] >= 0 && best.fit.symmetry.residual < 0.5 * best.fit.tolerance;
+    const bool own_face = own_flat(seed) >= 0 && best.fit.symmetry.residual < 0.5 * best.fit.tolerance;
     if (min_dof > 1 && !rejected.empty() && !own_face) {
       std::vector<double> d;
       for (Index e : rejected)
@@ -282,14 +287,6 @@ class Segmenter {
     if (corrected_rms_angle(subspace_energy(m, B).maxCoeff(), m, o_.classify) >= 0.7 * tol) return false;
     const Spectrum sp = spectrum(m);
     return dof >= 6 || corrected_rms_angle(sp.lambda(dof), m, o_.classify) >= tol;
-  }
-
-  /// Whether the region of `sums` has `dof` motions whose noise-corrected sqrt(λ) is under the
-  /// tolerance: the count classify starts from, so no class of `dof` motions without them.
-  bool could_have(const MomentSums& sums, int dof) const {
-    if (dof <= 1) return true;
-    const MomentMatrix m = position_corrected(moment_matrix(sums, g_.samples.position_noise), o_.classify);
-    return corrected_rms_angle(spectrum(m).lambda(dof - 1), m, o_.classify) < effective_tolerance(m, o_.classify);
   }
 
   /// Gives a region's elements back, marked as tried for this pass.
@@ -350,8 +347,7 @@ class Segmenter {
       // down to the documented minimum area.
       double area = 0;
       for (Index e : r.elements) area += area_[std::size_t(e)];
-      const bool mesh = g_.samples.size() != g_.size();  // a cloud's element is its sample; its loose fits stay suspect
-      const bool tight = mesh && r.fit.symmetry.residual < 0.5 * r.fit.tolerance;
+      const bool tight = !cloud() && r.fit.symmetry.residual < 0.5 * r.fit.tolerance;  // a cloud's loose fits stay suspect
       if (!r.established && area < (tight ? 1 : 4) * o_.min_area_fraction * total_area_) {
         for (Index e : r.elements) label_[std::size_t(e)] = -1, tried_[std::size_t(e)] = true;
         return;
@@ -412,30 +408,42 @@ class Segmenter {
     grown_[std::size_t(from)].elements.clear();
   }
 
-  /// Adjacent patches of one class whose union keeps it (a surface split by noise or by the order
-  /// of growth) become one; so do adjacent free patches.
-  void merge_compatible() {
+  /// Merges adjacent patches while any pair may: for each patch x and each neighbour y, `from`
+  /// joins `into`, the pair (into, from) being (x, y), or (y, x) with `into_neighbour`, when
+  /// `eligible(into, from)` and then `accept(into, from, fit)`, fit the union's classification.
+  template <class Eligible, class Accept>
+  void merge_adjacent(bool into_neighbour, Eligible eligible, Accept accept) {
     for (bool merged = true; merged;) {
       merged = false;
       const auto adj = patch_adjacency();
-      for (std::size_t a = 0; a < grown_.size() && !merged; ++a) {
-        if (grown_[a].elements.empty()) continue;
-        for (int b : adj[a]) {
-          Grown& A = grown_[a];
-          Grown& B = grown_[std::size_t(b)];
-          if (B.elements.empty() || A.fit.symmetry.pair != B.fit.symmetry.pair) continue;
+      for (std::size_t x = 0; x < grown_.size() && !merged; ++x) {
+        if (grown_[x].elements.empty()) continue;
+        for (int y : adj[x]) {
+          const int into = into_neighbour ? y : int(x), from = into_neighbour ? int(x) : y;
+          Grown& A = grown_[std::size_t(into)];
+          const Grown& B = grown_[std::size_t(from)];
+          if (A.elements.empty() || B.elements.empty() || !eligible(A, B)) continue;
           MomentSums u = A.sums;
           u += B.sums;
           Classification fit = classify_sums(u, g_, o_.classify);
-          if (fit.symmetry.pair != A.fit.symmetry.pair) continue;
-          if (symmetric(fit) && !same_motions(fit.symmetry, A.fit.symmetry, scale_)) continue;
-          A.sums = u, A.fit = fit, A.established = A.established || B.established;
-          relabel(b, int(a));
+          if (!accept(A, B, fit)) continue;
+          A.sums = u, A.fit = std::move(fit), A.established = A.established || B.established;
+          relabel(from, into);
           merged = true;
           break;
         }
       }
     }
+  }
+
+  /// Adjacent patches of one class whose union keeps it (a surface split by noise or by the order
+  /// of growth) become one; so do adjacent free patches.
+  void merge_compatible() {
+    merge_adjacent(
+        false, [](const Grown& A, const Grown& B) { return A.fit.symmetry.pair == B.fit.symmetry.pair; },
+        [&](const Grown& A, const Grown&, const Classification& fit) {
+          return fit.symmetry.pair == A.fit.symmetry.pair && (!symmetric(fit) || same_motions(fit.symmetry, A.fit.symmetry, scale_));
+        });
   }
 
   /// Patches under the minimum area join the adjacent patch whose union fits best (their elements
@@ -492,7 +500,7 @@ class Segmenter {
   /// (Cohen-Steiner, Alliez, Desbrun 2004), one face deep, with motions for proxies. Clouds are
   /// left: their boundary normals straddle both surfaces.
   void settle_boundaries() {
-    if (g_.samples.size() == g_.size()) return;
+    if (cloud()) return;
     const double near = 1e-3 * scale_;
     for (int pass = 0; pass < 3; ++pass) {
       std::vector<std::pair<Index, int>> moves;
@@ -526,10 +534,8 @@ class Segmenter {
       bool same_classes = true;
       for (std::size_t r : which) {
         Grown& G = grown_[r];
-        MomentAccumulator acc(origin_);
-        for (Index e : G.elements) add_element(acc, g_, e);
         const LowerPair was = G.fit.symmetry.pair;
-        G.sums = acc.sums(), G.fit = classify_sums(G.sums, g_, o_.classify);
+        refit_whole(G);
         same_classes = same_classes && !G.elements.empty() && G.fit.symmetry.pair == was;
       }
       if (!same_classes) {
@@ -547,27 +553,16 @@ class Segmenter {
   /// where the data say it is the less specific one. Exact faces (a CAD sphere beside a coaxial
   /// torus, a cap) stay.
   void merge_approximate() {
-    if (g_.samples.size() == g_.size()) return;
-    for (bool merged = true; merged;) {
-      merged = false;
-      const auto adj = patch_adjacency();
-      for (std::size_t b = 0; b < grown_.size() && !merged; ++b) {
-        const Grown& B = grown_[b];
-        if (B.elements.empty() || !symmetric(B.fit) || B.fit.symmetry.residual <= 0.05 * B.fit.tolerance) continue;
-        for (int a : adj[b]) {
-          Grown& A = grown_[std::size_t(a)];
-          if (A.elements.empty() || !symmetric(A.fit) || A.fit.symmetry.dof() >= B.fit.symmetry.dof()) continue;
-          MomentSums u = A.sums;
-          u += B.sums;
-          Classification fit = classify_sums(u, g_, o_.classify);
-          if (!same_motions(fit.symmetry, A.fit.symmetry, scale_) || fit.symmetry.residual >= 0.5 * B.fit.symmetry.residual) continue;
-          A.sums = u, A.fit = fit, A.established = A.established || B.established;
-          relabel(int(b), a);
-          merged = true;
-          break;
-        }
-      }
-    }
+    if (cloud()) return;
+    merge_adjacent(
+        true,
+        [](const Grown& A, const Grown& B) {
+          return symmetric(B.fit) && B.fit.symmetry.residual > 0.05 * B.fit.tolerance && symmetric(A.fit) &&
+                 A.fit.symmetry.dof() < B.fit.symmetry.dof();
+        },
+        [&](const Grown& A, const Grown& B, const Classification& fit) {
+          return same_motions(fit.symmetry, A.fit.symmetry, scale_) && fit.symmetry.residual < 0.5 * B.fit.symmetry.residual;
+        });
   }
 
   Segmentation finish();
@@ -582,7 +577,7 @@ class Segmenter {
   void refit_inliers(Grown& r, int id) const {
     const double near = 1e-3 * scale_;
     std::vector<Index> fitted = r.elements;
-    if (g_.samples.size() == g_.size()) {
+    if (cloud()) {
       const std::vector<Index> inner = interior(r.elements, id, 3);
       if (inner.size() * 4 >= r.elements.size()) fitted = inner;
     }

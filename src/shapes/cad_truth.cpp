@@ -40,4 +40,11 @@ Composite composite_of(const io::CadModel& m, const std::string& name) {
   return c;
 }
 
+Composite tessellated(const std::string& path, double relative_deflection, const std::string& name) {
+  const io::CadModel probe = io::read_cad(path);
+  io::CadOptions o;
+  o.deflection = relative_deflection * (probe.mesh.vertices.rowwise().maxCoeff() - probe.mesh.vertices.rowwise().minCoeff()).norm();
+  return composite_of(io::read_cad(path, o), name);
+}
+
 }  // namespace reuleaux::shapes::cad

@@ -63,6 +63,13 @@ int segl(double length, const Resolution& r) { return std::max(2, int(std::ceil(
 
 Vec3 cyl(double r, double phi, double z) { return {r * std::cos(phi), r * std::sin(phi), z}; }
 
+void wind_away_from_origin(TriangleMesh& m) {
+  for (Eigen::Index f = 0; f < m.faces.cols(); ++f) {
+    const Vec3 a = m.vertices.col(m.faces(0, f)), b = m.vertices.col(m.faces(1, f)), c = m.vertices.col(m.faces(2, f));
+    if ((b - a).cross(c - a).dot(a + b + c) < 0) std::swap(m.faces(1, f), m.faces(2, f));
+  }
+}
+
 void add_disk(TriangleMesh& m, double r, double z, bool up, const Resolution& res) {
   add_patch(
       m, [z](double rho, double phi) { return cyl(rho, phi, z); }, 0, r, segl(r, res), 0, 2 * M_PI, segs(1, res), true, !up);
@@ -264,10 +271,7 @@ Shape tetrahedron() {
   m.vertices << 1, 1, -1, -1, 1, -1, 1, -1, 1, -1, -1, 1;
   m.faces.resize(3, 4);
   m.faces << 0, 0, 0, 1, 1, 2, 3, 3, 2, 3, 1, 2;
-  for (Eigen::Index f = 0; f < 4; ++f) {  // wind each face away from the centroid (the origin)
-    const Vec3 a = m.vertices.col(m.faces(0, f)), b = m.vertices.col(m.faces(1, f)), c = m.vertices.col(m.faces(2, f));
-    if ((b - a).cross(c - a).dot(a + b + c) < 0) std::swap(m.faces(1, f), m.faces(2, f));
-  }
+  wind_away_from_origin(m);  // the centroid is the origin
   compute_face_normals(m);
   s.truth.size = bbox_diag(m);
   return s;
@@ -355,10 +359,7 @@ Shape blob(std::uint64_t seed) {
     for (const auto& [c, h, w] : bumps) r += h * std::exp(-std::pow(std::acos(std::clamp(u.dot(c), -1.0, 1.0)) / w, 2) / 2);
     m.vertices.col(i) = r * u;
   }
-  for (Eigen::Index f = 0; f < m.faces.cols(); ++f) {  // wound outward: the blob is star-shaped about the origin
-    const Vec3 a = m.vertices.col(m.faces(0, f)), b = m.vertices.col(m.faces(1, f)), c = m.vertices.col(m.faces(2, f));
-    if ((b - a).cross(c - a).dot(a + b + c) < 0) std::swap(m.faces(1, f), m.faces(2, f));
-  }
+  wind_away_from_origin(m);  // the blob is star-shaped about the origin
   compute_crease_normals(m);
   Shape s;
   s.name = "blob";

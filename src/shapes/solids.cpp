@@ -3,6 +3,8 @@
 #include <reuleaux/shapes/shapes.hpp>
 #include <reuleaux/geometry/mesh.hpp>
 
+#include "tessellate.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -20,11 +22,7 @@ struct MeshBuilder {
     m.faces.resize(3, Eigen::Index(f.size()));
     for (std::size_t i = 0; i < v.size(); ++i) m.vertices.col(Eigen::Index(i)) = v[i];
     for (std::size_t i = 0; i < f.size(); ++i) m.faces.col(Eigen::Index(i)) = f[i];
-    // Wind every face away from the origin (each solid here is star-shaped about it), then flat normals.
-    for (Eigen::Index k = 0; k < m.faces.cols(); ++k) {
-      const Eigen::Vector3d a = m.vertices.col(m.faces(0, k)), b = m.vertices.col(m.faces(1, k)), c = m.vertices.col(m.faces(2, k));
-      if ((b - a).cross(c - a).dot(a + b + c) < 0) std::swap(m.faces(1, k), m.faces(2, k));
-    }
+    detail::wind_away_from_origin(m);  // each solid here is star-shaped about the origin
     compute_face_normals(m);
     return m;
   }

@@ -15,6 +15,9 @@ using Param = std::function<Vec3(double, double)>;
 /// of the parametrisation, error ~1e-10 of the size), oriented by `flip`.
 void add_patch(TriangleMesh& m, const Param& f, double u0, double u1, int nu, double v0, double v1, int nv, bool periodic_v, bool flip = false);
 
+/// Winds every face away from the origin (for a mesh star-shaped about it).
+void wind_away_from_origin(TriangleMesh& m);
+
 /// (r cos φ, r sin φ, z).
 Vec3 cyl(double r, double phi, double z);
 

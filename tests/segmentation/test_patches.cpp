@@ -6,7 +6,6 @@
 #include <reuleaux/io/formats.hpp>
 #include <reuleaux/pipeline/part.hpp>
 #include <reuleaux/io/write.hpp>
-#include <reuleaux/io/cad.hpp>
 #include <reuleaux/shapes/cad_solids.hpp>
 #include <reuleaux/shapes/shapes.hpp>
 
@@ -147,10 +146,7 @@ TEST_CASE("CAD tessellations as meshes: every B-rep face above 3 % found with it
     shapes::cad::write(name, parts.back().second);
   }
   for (const auto& [name, step] : parts) {
-    const io::CadModel probe = io::read_cad(step);
-    io::CadOptions o;
-    o.deflection = 0.01 * (probe.mesh.vertices.rowwise().maxCoeff() - probe.mesh.vertices.rowwise().minCoeff()).norm();
-    const shapes::Composite c = shapes::cad::composite_of(io::read_cad(step, o), name);
+    const shapes::Composite c = shapes::cad::tessellated(step, 0.01, name);
     const std::string file = (dir / "part.obj").string();
     io::write_obj(file, c.mesh);
     const pipeline::Part part = pipeline::load_part(file);

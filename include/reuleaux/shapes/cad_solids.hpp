@@ -50,6 +50,9 @@ int write_toothed_prism(const std::string& path, int teeth);
 /// surfaces of revolution as revolute; extrusions as prismatic; any other face of unknown truth),
 /// each triangle's piece its face's, and the size the mesh's bounding-box diagonal.
 Composite composite_of(const io::CadModel& model, const std::string& name);
+/// The STEP or IGES file at `path` read by io::read_cad, tessellated at a chord deflection of
+/// `relative_deflection` × its bounding-box diagonal, as composite_of that tessellation.
+Composite tessellated(const std::string& path, double relative_deflection, const std::string& name);
 
 /// The rigid motion every solid is placed by (rotation about (1, 2, 3) by 0.7 rad, then a shift
 /// of (3, −2, 5)).
