@@ -25,6 +25,7 @@ add_executable(reuleaux_tests
   io/test_cad.cpp
   spatial/test_neighbourhoods.cpp
   pipeline/test_scans.cpp
+  pipeline/test_depth_camera.cpp
   assembly/test_joints.cpp
   visibility/test_visibility.cpp
   report/test_html.cpp

@@ -259,7 +259,9 @@ nlohmann::json evaluate_scene(const fs::path& file, const PatchOptions& po) {
   pipeline::Part cloud;
   cloud.kind = pipeline::PartKind::points;
   const auto t0 = std::chrono::steady_clock::now();
-  cloud.samples = spatial::estimate_normals(points);
+  spatial::NormalOptions estimation;
+  estimation.viewpoint = raw.viewpoint.value_or(Eigen::Vector3d::Zero());  // the camera at the origin (the README)
+  cloud.samples = spatial::estimate_normals(points, estimation);
   const double normals_ms = ms_since(t0);
   nlohmann::json j = {{"file", file.filename().string()}, {"points", keep.size()}};
   if (cloud.samples.size() != keep.size()) {
@@ -267,7 +269,9 @@ nlohmann::json evaluate_scene(const fs::path& file, const PatchOptions& po) {
     return j;
   }
   double seg_ms = 0;
-  const Segmentation s = pipeline::segment_part(cloud, po, 40, &seg_ms);
+  PatchOptions scene_po = po;
+  scene_po.classify = for_samples(po.classify, cloud.samples);
+  const Segmentation s = pipeline::segment_part(cloud, scene_po, 40, &seg_ms);
   j["normals_ms"] = normals_ms, j["segment_ms"] = seg_ms, j["patches"] = s.patches.size();
   const int objects = *std::max_element(object.begin(), object.end()) + 1;
   // Per object: the share of its points in each patch.

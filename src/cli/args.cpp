@@ -1,5 +1,7 @@
 #include "args.hpp"
 
+#include <cmath>
+
 #include <reuleaux/io/cad.hpp>
 #include <reuleaux/util/text.hpp>
 
@@ -61,6 +63,26 @@ void add_pipeline_options(CLI::App* app, pipeline::PipelineOptions& o, bool patc
                   "Neighbours per normal estimate for point clouds; 0 chooses from the cloud's density and noise")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  const std::map<std::string, pipeline::Sensor> sensors(pipeline::sensors().begin(), pipeline::sensors().end());
+  app->add_option(
+         "--sensor", o.load.sensor,
+         "What made a point cloud, for the noise of its estimated normals. auto: a depth camera when the file says so "
+         "(an organised PCD, WIDTH x HEIGHT, or a VIEWPOINT away from the origin), else independent noise. depth: a depth camera (at --viewpoint, "
+         "the file's or the origin), whose error is correlated between neighbours and is measured on the cloud's flat "
+         "regions. independent: the model of independent position noise (laser scans, samples of CAD parts)")
+      ->transform(CLI::CheckedTransformer(sensors))
+      ->default_str("auto");
+  app->add_option_function<std::vector<double>>(
+         "--viewpoint",
+         [&o](const std::vector<double>& v) {
+           if (v.size() != 3 || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
+             throw CLI::ValidationError("--viewpoint", "give the depth camera's position as three numbers X,Y,Z");
+           o.load.estimation.viewpoint = Eigen::Vector3d(v[0], v[1], v[2]);
+           if (o.load.sensor == pipeline::Sensor::automatic) o.load.sensor = pipeline::Sensor::depth_camera;
+         },
+         "Where the depth camera stood, X,Y,Z in the cloud's units (point clouds; implies --sensor depth)")
+      ->delimiter(',')
+      ->expected(3);
   app->add_flag_callback(
       "--no-check", [&o] { o.analysis.check.enabled = false; }, "Skip the finite-motion check of claimed symmetries");
   if (patches) add_patch_options(app, o);

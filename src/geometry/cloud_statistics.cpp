@@ -52,10 +52,13 @@ void areas_from_spacing(const Eigen::VectorXd& r2, int m, Eigen::VectorXd& areas
     if (!(areas(i) > 0)) areas(i) = med > 0 ? med : 1.0;
 }
 
+int largest_neighbourhood(double area_per_point, double rms_radius) {
+  return std::clamp(int(M_PI * std::pow(0.2 * rms_radius, 2) / area_per_point), 16, 500);
+}
+
 int neighbours_for_noise(double sigma_p, double area_per_point, double rms_radius, double target) {
-  const double k_cap = M_PI * std::pow(0.2 * rms_radius, 2) / area_per_point;
   const int k = int(std::ceil(std::sqrt(4 * M_PI / area_per_point) * sigma_p / target));
-  return std::clamp(k, 16, std::clamp(int(k_cap), 16, 500));
+  return std::clamp(k, 16, largest_neighbourhood(area_per_point, rms_radius));
 }
 
 SurfaceSamples weigh_estimated_normals(const Eigen::Matrix3Xd& points, const Eigen::Matrix3Xd& normals, const Eigen::VectorXd& variation,

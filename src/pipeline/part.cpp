@@ -187,6 +187,11 @@ io::CadModel instance_of(const io::CadModel& m, int k) {
   return out;
 }
 
+/// Whether a file's cloud is a depth camera's by what the file says: an organised cloud (a depth
+/// image, row by row), or a sensor placed away from the origin. (PCL writes VIEWPOINT 0 0 0 1 0 0 0
+/// into every PCD, whatever made the points, so that alone says nothing.)
+bool depth_image(const RawGeometry& raw) { return raw.image_height > 1 || (raw.viewpoint && raw.viewpoint->norm() > 0); }
+
 void prepare_cloud(Part& part, RawGeometry&& raw, const PartOptions& opt) {
   // Non-finite and absurd points are dropped and counted before PCL's k-d tree sees them.
   PointCloudFile file;
@@ -219,8 +224,14 @@ void prepare_cloud(Part& part, RawGeometry&& raw, const PartOptions& opt) {
     part.samples = spatial::with_given_normals(file.points, file.normals);
     part.normals = NormalSource::given;
   } else {
-    part.samples = spatial::estimate_normals(file.points, opt.estimation);
+    spatial::NormalOptions estimation = opt.estimation;
+    if (opt.sensor == Sensor::independent)
+      estimation.viewpoint.reset();
+    else if (!estimation.viewpoint && (opt.sensor == Sensor::depth_camera || depth_image(raw)))
+      estimation.viewpoint = raw.viewpoint.value_or(Eigen::Vector3d::Zero());
+    part.samples = spatial::estimate_normals(file.points, estimation);
     part.normals = NormalSource::estimated;
+    part.viewpoint = estimation.viewpoint;
   }
   part.dropped_points += std::size_t(file.points.cols()) - part.samples.size();
   if (part.samples.size() == 0) throw LoadError(part.path, "no point has a usable normal (zero-length or non-finite)");
@@ -249,6 +260,12 @@ const std::vector<std::pair<std::string, NormalMode>>& normal_modes() {
                                                                         {"given", NormalMode::given},
                                                                         {"estimate", NormalMode::estimate}};
   return modes;
+}
+
+const std::vector<std::pair<std::string, Sensor>>& sensors() {
+  static const std::vector<std::pair<std::string, Sensor>> all = {
+      {"auto", Sensor::automatic}, {"depth", Sensor::depth_camera}, {"independent", Sensor::independent}};
+  return all;
 }
 
 const char* to_string(NormalSource n) {

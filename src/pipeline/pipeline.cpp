@@ -27,11 +27,13 @@ void analyse(Result& r, const util::Progress& progress) {
   r.timing.load = r.part->load_ms;
   r.timing.normals = r.part->normals_ms;
   util::report(progress, "analysing the surface");
-  r.analysis = analyze_part(*r.part, options.analysis, &r.timing.analysis);
+  AnalysisOptions analysis = options.analysis;
+  analysis.classify = for_samples(analysis.classify, r.part->samples);
+  r.analysis = analyze_part(*r.part, analysis, &r.timing.analysis);
   if (options.patches) {
     util::report(progress, "segmenting into patches");
     PatchOptions po = options.patch;
-    po.classify = options.analysis.classify;
+    po.classify = analysis.classify;
     r.segmentation = segment_part(*r.part, po, options.load.crease_angle_deg, &r.timing.patches);
   }
   if (options.group) {

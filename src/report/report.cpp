@@ -159,6 +159,12 @@ json to_json(const pipeline::Result& r) {
                 {"boundary_edges", p.kind == pipeline::PartKind::mesh ? json(p.boundary_edges) : json(nullptr)},
                 {"closed", p.kind == pipeline::PartKind::mesh ? json(p.closed) : json(nullptr)},
                 {"unit", p.unit_in_metres ? json(unit_name(p)) : json(nullptr)}};
+  if (p.kind == pipeline::PartKind::points && p.normals == pipeline::NormalSource::estimated)
+    j["input"]["noise"] = {
+        {"model", p.viewpoint ? "depth camera" : "independent"},
+        {"viewpoint", p.viewpoint ? json(std::vector<double>{p.viewpoint->x(), p.viewpoint->y(), p.viewpoint->z()}) : json(nullptr)},
+        {"normal_error_over_model", p.samples.structured_noise},
+        {"position_noise", p.samples.position_noise}};
   if (p.cad) {
     // What the B-rep holds, beside the tessellation counted above: its faces by CAD type.
     std::map<std::string, int> types;
@@ -296,6 +302,14 @@ std::string to_text(const pipeline::Result& r) {
   if (p.dropped_points) o << ", " << p.dropped_points << " points dropped";
   if (p.faces_flipped) o << ", " << p.faces_flipped << " faces re-wound outward";
   if (p.t_junctions_split) o << ", " << p.t_junctions_split << " T-junctions closed";
+  if (p.kind == pipeline::PartKind::points && p.normals == pipeline::NormalSource::estimated) {
+    o << "\n  noise:     position " << fmt("%.3g", p.samples.position_noise) << " " << u;
+    if (p.viewpoint)
+      o << "; a depth camera at " << format_vector(*p.viewpoint) << ": its normals' error measured on flat regions, "
+        << fmt("%.3g", p.samples.structured_noise) << " × the variance independent noise would give";
+    else
+      o << " (independent noise assumed; --sensor depth for a depth camera's cloud)";
+  }
   o << "\n  frame:     centroid " << format_vector(a.moments.frame.centroid) << ", RMS radius " << fmt("%.6g", a.moments.frame.scale) << " " << u
     << "\n";
   put_analysis_text(o, a, u, r.options.analysis.classify.tolerance);

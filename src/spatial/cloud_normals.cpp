@@ -10,6 +10,7 @@
 
 #include <reuleaux/geometry/cloud_statistics.hpp>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -274,6 +275,52 @@ std::vector<T> to_input_order(const std::vector<T>& x, const std::vector<Eigen::
   return out;
 }
 
+/// Fits of balls holding about k points each: the table's last neighbour's distance grown by
+/// sqrt(k / found) (points on a surface), searched by radius, which is far cheaper than keeping
+/// hundreds of neighbours sorted; the fits use the count found.
+Fits fits_of_about(const PointTree& tree, const Neighbourhoods& table, int k, int threads) {
+  const Eigen::Index n = tree.points().cols();
+  Eigen::VectorXd radii(n);
+  std::vector<double> positive;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const int found = std::max(table.found(i, table.k), 1);
+    radii(i) = std::sqrt(double(table.last_d2(i)) * double(k) / double(found));
+    if (radii(i) > 0) positive.push_back(radii(i));
+  }
+  // A point with k copies of itself has a ball of radius 0; it takes the cloud's median ball,
+  // which holds the surface around the copies.
+  const double typical = median(positive);
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (!(radii(i) > 0)) radii(i) = typical;
+  return fit_balls(tree, table, radii, threads);
+}
+
+/// The normals' target RMS error (rad) when k is chosen from the cloud; for a depth camera's,
+/// whose error falls only as 1/k, a looser one: 0.03 would take disks of 3 cm on a Kinect's table
+/// at 1 m, wider than a can's side.
+constexpr double kTargetAngle = 0.03;
+constexpr double kDepthTargetAngle = 0.05;
+
+/// The finite values of v.
+std::vector<double> finite_values(std::vector<double> v) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  return v;
+}
+
+/// RMS distance of the finite points from their mean (a NaN must not make the cap NaN).
+double rms_radius(const Eigen::Matrix3Xd& points) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  double count = 0, squares = 0;
+  for (Eigen::Index i = 0; i < points.cols(); ++i)
+    if (points.col(i).allFinite()) mean += points.col(i), ++count;
+  mean /= std::max(count, 1.0);
+  for (Eigen::Index i = 0; i < points.cols(); ++i)
+    if (points.col(i).allFinite()) squares += (points.col(i) - mean).squaredNorm();
+  return std::sqrt(squares / std::max(count, 1.0));
+}
+
+double median_area(const Eigen::VectorXd& areas) { return median(std::vector<double>(areas.data(), areas.data() + areas.size())); }
+
 /// The fits with k chosen as estimate_normals documents (24, then sized to the noise).
 Fits sized_fits(const PointTree& tree, const NormalOptions& opt, const Eigen::VectorXd& areas, int threads, int& k, const Neighbourhoods& table) {
   const Eigen::Matrix3Xd& points = tree.points();
@@ -284,39 +331,110 @@ Fits sized_fits(const PointTree& tree, const NormalOptions& opt, const Eigen::Ve
   // differs by more than a third. The noise is a median over the points, so on large clouds the
   // first fit of every stride-th point (about kNoiseSample of them, spread over the whole surface
   // by the spatial order) measures it, and the whole first fit is made only when it is the answer.
-  // (The mean and RMS radius are over the finite points: a NaN must not make the cap NaN.)
   const Eigen::Index stride = std::max<Eigen::Index>(1, n / kNoiseSample);
   Fits f = fit_neighbours(points, table, k, threads, stride);
   Eigen::VectorXd sampled_areas(f.variation.size());
   for (Eigen::Index j = 0; j < sampled_areas.size(); ++j) sampled_areas(j) = areas(j * stride);
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  double count = 0, squares = 0;
-  for (Eigen::Index i = 0; i < n; ++i)
-    if (points.col(i).allFinite()) mean += points.col(i), ++count;
-  mean /= std::max(count, 1.0);
-  for (Eigen::Index i = 0; i < n; ++i)
-    if (points.col(i).allFinite()) squares += (points.col(i) - mean).squaredNorm();
-  const double rms = std::sqrt(squares / std::max(count, 1.0));
-  const double area_per_point = median(std::vector<double>(areas.data(), areas.data() + areas.size()));
-  const int k2 = std::min(neighbours_for_noise(position_noise_from_fits(f.variation, k, sampled_areas), area_per_point, rms, 0.03), n);
+  const int k2 = std::min(
+      neighbours_for_noise(position_noise_from_fits(f.variation, k, sampled_areas), median_area(areas), rms_radius(points), kTargetAngle), n);
   if (k2 <= k + k / 3) return stride == 1 ? f : fit_neighbours(points, table, k, threads);
-  // A ball holding about k2 points: the first pass's 24th-neighbour distance grown by
-  // sqrt(k2 / 24) (points on a surface), searched by radius, which is far cheaper than keeping
-  // hundreds of neighbours sorted; the fits use the count found.
-  Eigen::VectorXd radii(n);
-  std::vector<double> positive;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const int found = std::max(table.found(i, table.k), 1);
-    radii(i) = std::sqrt(double(table.last_d2(i)) * double(k2) / double(found));
-    if (radii(i) > 0) positive.push_back(radii(i));
-  }
-  // A point with k copies of itself has a ball of radius 0; it takes the cloud's median ball,
-  // which holds the surface around the copies.
-  const double typical = median(positive);
-  for (Eigen::Index i = 0; i < n; ++i)
-    if (!(radii(i) > 0)) radii(i) = typical;
   k = k2;
-  return fit_balls(tree, table, radii, threads);
+  return fits_of_about(tree, table, k2, threads);
+}
+
+/// Points of a depth camera's cloud whose fits are compared with wider ones to measure its error
+/// (medians; their relative standard error is then about 2 %).
+constexpr Eigen::Index kCalibrationSample = 5000;
+/// How many times the points of a fit its wider comparison holds (a disk 4 × as wide): its own
+/// error is then small beside the fit's (1/256 of it under independent noise, about 1/16 under a
+/// depth camera's), and its normal at the centre of a smooth surface is the surface's.
+constexpr int kWiderFit = 16;
+
+/// The normal at point i of the quadric height field z = f + d x + e y + a x² + b xy + c y² fitted
+/// by least squares to the points within `radius`, in a frame whose z is `normal`: (−d, −e, 1)
+/// normalised. Unlike a plane's, its tilt at i is unbiased on a curved surface also where the ball
+/// is lopsided (a scan's edge, uneven density). Also the fit's RMS residual and its sagitta (the
+/// height its curvature reaches over the ball's radius), input units. NaN when fewer than 12
+/// points or a singular fit.
+struct QuadricFit {
+  Eigen::Vector3d normal = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  double rms_residual = 0, sagitta = 0;
+};
+QuadricFit fit_quadric(const PointTree& tree, Eigen::Index i, const Eigen::Vector3d& normal, double radius, std::vector<Eigen::Index>& ball) {
+  const Eigen::Matrix3Xd& p = tree.points();
+  QuadricFit out;
+  if (tree.within(p.col(i), radius, ball) < 12) return out;
+  Eigen::Matrix3d frame;  // rows: tangent u, tangent v, normal
+  frame.row(2) = normal.normalized().transpose();
+  const Eigen::Vector3d t = std::abs(normal(0)) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  frame.row(0) = normal.cross(t).normalized().transpose();
+  frame.row(1) = frame.row(2).cross(frame.row(0));
+  Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
+  double zz = 0;
+  const double s = 1 / radius;  // scaled to the ball: the normal equations stay well conditioned
+  for (const Eigen::Index j : ball) {
+    const Eigen::Vector3d d = frame * (p.col(j) - p.col(i)) * s;
+    Eigen::Matrix<double, 6, 1> row;
+    row << 1, d(0), d(1), d(0) * d(0), d(0) * d(1), d(1) * d(1);
+    A.selfadjointView<Eigen::Lower>().rankUpdate(row);
+    b += row * d(2);
+    zz += d(2) * d(2);
+  }
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(A.selfadjointView<Eigen::Lower>());
+  if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-10)) return out;
+  const Eigen::Matrix<double, 6, 1> x = ldlt.solve(b);
+  // Σ (z − rowᵀx)² = Σ z² − 2 xᵀb + xᵀA x = Σ z² − xᵀb at the solution.
+  out.rms_residual = std::sqrt(std::max(0.0, zz - x.dot(b)) / double(ball.size())) * radius;
+  // The quadric's height over the ball's rim: its largest curvature |κ| times radius² / 2.
+  out.sagitta =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>((Eigen::Matrix2d() << 2 * x(3), x(4), x(4), 2 * x(5)).finished(), Eigen::EigenvaluesOnly)
+          .eigenvalues()
+          .cwiseAbs()
+          .maxCoeff() /
+      2 * radius;
+  out.normal = frame.transpose() * Eigen::Vector3d(-x(1), -x(2), 1).normalized();
+  return out;
+}
+
+/// A depth camera's error, measured on its cloud's flat regions: the points whose wider quadric fit
+/// (kWiderFit × their k neighbours) bends by less than twice its residual over the ball and fits
+/// within 3 × their own fit's residual (no crease, no feature inside). `normal_ratio` is the median
+/// over them of θ² / σ²_k / (2 ln 2): θ the angle between the point's fit and the wider one, σ²_k
+/// the model's variance (pca_normal_variance) and 2 ln 2 the median of χ²₂ (a tilt has two
+/// tangent components); under independent noise it is 1. `position_noise` is the median RMS
+/// residual of the wider fits: the surface's error at the scale of the normals' fits, where the
+/// model sees only the neighbourhood's own thickness (on mOSD's Kinect tables 0.75 mm against
+/// 1.7 mm about the table's plane). Measured on the tables: θ² matches the normals' error about
+/// the plane to 6 % (ratio 7.0 at k = 24, 12.3 at k = 50; the truth 7.4 and 12.0). Fewer than 50
+/// flat points: nothing measured (ratio 1, noise 0).
+struct DepthNoise {
+  double normal_ratio = 1, position_noise = 0;
+};
+DepthNoise measured_depth_noise(const PointTree& tree, const Neighbourhoods& table, const Fits& f, int k, int threads) {
+  const Eigen::Matrix3Xd& p = tree.points();
+  const Eigen::Index n = p.cols(), stride = std::max<Eigen::Index>(1, n / kCalibrationSample);
+  const Eigen::Index m = (n + stride - 1) / stride;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> ratio(static_cast<std::size_t>(m), nan), residual(static_cast<std::size_t>(m), nan);
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<Eigen::Index> ball;
+#pragma omp for schedule(static)
+    for (Eigen::Index j = 0; j < m; ++j) {
+      const Eigen::Index i = j * stride;
+      const int found = table.found(i, table.k);
+      if (found < 3 || !f.normals.col(i).allFinite() || !(f.variance(i) > 0) || !(table.last_d2(i) > 0)) continue;
+      const QuadricFit wide = fit_quadric(tree, i, f.normals.col(i), std::sqrt(double(table.last_d2(i)) * kWiderFit * k / found), ball);
+      if (!wide.normal.allFinite() || !(wide.rms_residual < 3 * f.residual(i)) || !(wide.sagitta < 2 * wide.rms_residual)) continue;
+      const double theta = std::acos(std::min(1.0, std::abs(f.normals.col(i).dot(wide.normal))));
+      ratio[std::size_t(j)] = theta * theta / f.variance(i) / (2 * std::log(2.0));
+      residual[std::size_t(j)] = wide.rms_residual;
+    }
+  }
+  ratio = finite_values(std::move(ratio));
+  if (ratio.size() < 50) return {};
+  return {median(ratio), median(finite_values(std::move(residual)))};
 }
 
 }  // namespace
@@ -334,10 +452,32 @@ SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& input, const NormalOptio
   Eigen::Matrix3Xd neighbour_mean;
   spacing_areas(points, table, areas, spacing, neighbour_mean);
   int k = 0;
-  const Fits f = sized_fits(tree, opt, areas, threads, k, table);
+  Fits f = sized_fits(tree, opt, areas, threads, k, table);
+  DepthNoise depth;
+  if (opt.viewpoint) {
+    depth = measured_depth_noise(tree, table, f, k, threads);
+    // A depth camera's normals' error falls about as 1/k where independent noise's falls as
+    // 1/k² (mOSD's tables: variance 0.021, 0.011, 0.0049, 0.0019, 0.00076 at k = 24, 50, 100,
+    // 200, 400). So when k is the cloud's to choose, the fits grow by the measured variance over
+    // the target's, within the same cap, and the error is measured again.
+    const double measured = depth.normal_ratio * median(finite_values({f.variance.data(), f.variance.data() + f.variance.size()}));
+    const int most = std::min(largest_neighbourhood(median_area(areas), rms_radius(points)), int(points.cols()));
+    const int k2 = std::min(most, int(std::ceil(k * measured / (kDepthTargetAngle * kDepthTargetAngle))));
+    if (opt.neighbours == 0 && k2 > k + k / 3) {
+      f = fits_of_about(tree, table, k2, threads), k = k2;
+      depth = measured_depth_noise(tree, table, f, k, threads);
+    }
+    depth.normal_ratio = std::max(1.0, depth.normal_ratio);  // never below the model
+    f.variance *= depth.normal_ratio;
+    for (Eigen::Index i = 0; i < f.normals.cols(); ++i)  // facing the camera
+      if (f.normals.col(i).dot(*opt.viewpoint - points.col(i)) < 0) f.normals.col(i) *= -1;
+  }
   const auto back = [&](const auto& x) { return to_input_order(x, order); };
-  return weigh_estimated_normals(input, back(f.normals), back(f.variation), back(f.variance), back(f.residual), k, back(areas), back(spacing),
-                                 back(neighbour_mean));
+  SurfaceSamples out = weigh_estimated_normals(input, back(f.normals), back(f.variation), back(f.variance), back(f.residual), k, back(areas),
+                                               back(spacing), back(neighbour_mean));
+  out.structured_noise = depth.normal_ratio;
+  out.position_noise = std::max(out.position_noise, depth.position_noise);
+  return out;
 }
 
 SurfaceSamples with_given_normals(const Eigen::Matrix3Xd& input, const Eigen::Matrix3Xd& given) {

@@ -255,6 +255,11 @@ MomentMatrix position_corrected(const MomentMatrix& m, const ClassifyOptions& op
   return out;
 }
 
+ClassifyOptions for_samples(ClassifyOptions o, const SurfaceSamples& s) {
+  if (s.structured_noise > 1) o.noise_correlation = std::max(o.noise_correlation, s.structured_noise);
+  return o;
+}
+
 double normal_noise_variance(const MomentMatrix& m, const ClassifyOptions& opt) {
   return opt.correct_noise ? m.normal_variance + opt.extra_normal_variance : opt.extra_normal_variance;
 }
@@ -265,7 +270,7 @@ double effective_tolerance(const MomentMatrix& m, const ClassifyOptions& opt) {
 
 double significance_threshold(const MomentMatrix& m, const ClassifyOptions& opt) {
   const double sigma = std::sqrt(std::max(0.0, normal_noise_variance(m, opt)));
-  return std::max(opt.pitch_significance * opt.tolerance, opt.noise_significance * sigma);
+  return std::max(opt.pitch_significance * opt.tolerance, opt.noise_significance * sigma * std::sqrt(std::max(1.0, opt.noise_correlation)));
 }
 
 double corrected_rms_angle(double lambda, const MomentMatrix& m, const ClassifyOptions& opt) {

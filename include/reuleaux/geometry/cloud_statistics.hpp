@@ -44,6 +44,9 @@ void areas_from_spacing(const Eigen::VectorXd& r2, int m, Eigen::VectorXd& areas
 /// ρ = 1 / area per point (the slope error of a fit over a disk of k samples), clamped to
 /// [16, 500] and capped so that the disk's radius stays under 20 % of the part's RMS radius.
 int neighbours_for_noise(double position_noise, double area_per_point, double rms_radius, double target_rms_angle);
+/// The most neighbours a normal's fit may take: a disk of 20 % of the part's RMS radius, within
+/// [16, 500].
+int largest_neighbourhood(double area_per_point, double rms_radius);
 
 /// Samples from PCA normals (`normal_variance` the fits' predicted variances): the area weights multiplied by biweights of (a) the fit's surface
 /// variation against 4× its median (creases, isotropic blobs), (b) the point's offset from its

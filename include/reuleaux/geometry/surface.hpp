@@ -29,6 +29,10 @@ struct SurfaceSamples {
   Eigen::VectorXd normal_variance;
   /// RMS distance of the points from the surface they sample (input units), when estimated.
   double position_noise = 0;
+  /// The normals' error variance as measured on a depth camera's cloud over what the
+  /// independent-noise model predicts (NormalOptions::viewpoint); 1 when not measured. The
+  /// normal_variance and position_noise above already include it.
+  double structured_noise = 1;
 
   std::size_t size() const { return std::size_t(points.cols()); }
   /// Whether sample i can enter the analysis: finite point and normal, finite area > 0.
@@ -45,7 +49,7 @@ struct SurfaceSamples {
       out.points.col(k) = points.col(i), out.normals.col(k) = normals.col(i), out.areas(k) = areas(i);
       if (variance) out.normal_variance(k) = normal_variance(i);
     }
-    out.position_noise = position_noise;
+    out.position_noise = position_noise, out.structured_noise = structured_noise;
     return out;
   }
   /// At most n samples, spread as the area is: systematic sampling on the cumulative area (every

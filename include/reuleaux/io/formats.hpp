@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <stdexcept>
+#include <optional>
 #include <string>
 #include <vector>
 #include <string_view>
@@ -35,6 +36,11 @@ struct RawGeometry {
   /// empty when it names none.
   std::vector<std::string> groups;
   std::vector<int> face_group;
+  /// Where the sensor stood (a PCD's VIEWPOINT translation), when the file says.
+  std::optional<Eigen::Vector3d> viewpoint;
+  /// An organised cloud's image size (PCD WIDTH × HEIGHT with HEIGHT > 1: a depth image, points
+  /// row by row); 0 for an unorganised one.
+  Eigen::Index image_width = 0, image_height = 0;
   std::size_t polygons_split = 0;  ///< polygons of more than three corners, split into triangle fans
   std::size_t faces_skipped = 0;   ///< faces of fewer than three corners (points, lines)
 };

@@ -21,12 +21,23 @@ enum class NormalMode { automatic, face, smooth, given, estimate };
 /// command line and the Python package alike.
 const std::vector<std::pair<std::string, NormalMode>>& normal_modes();
 
+/// What made a cloud's points, for the noise model of its normals. `automatic`: a depth camera
+/// when the file says so (an organised PCD, WIDTH × HEIGHT, or a VIEWPOINT away from the
+/// origin), else independent noise.
+/// `depth_camera`: the error is measured on the cloud's flat regions (NormalOptions::viewpoint),
+/// the camera at the given viewpoint, the file's, or the origin. `independent`: the PCA model of
+/// independent position noise (laser scans, samples of a CAD part).
+enum class Sensor { automatic, depth_camera, independent };
+/// The sensors by the names of `--sensor` ("auto", "depth", "independent").
+const std::vector<std::pair<std::string, Sensor>>& sensors();
+
 struct PartOptions {
   /// auto: crease-aware smooth normals for meshes; the file's normals for clouds that have them,
   /// estimated ones otherwise.
   NormalMode normals = NormalMode::automatic;
-  double crease_angle_deg = 40;  ///< smooth mesh normals are not averaged across sharper edges
-  spatial::NormalOptions estimation;
+  double crease_angle_deg = 40;       ///< smooth mesh normals are not averaged across sharper edges
+  spatial::NormalOptions estimation;  ///< its viewpoint, when set, overrides the file's
+  Sensor sensor = Sensor::automatic;
   io::LoadLimits limits;
   /// STEP and IGES: chord deflection of the tessellation used for display, grasps and distances,
   /// in output units (0: 0.1 % of the model's diagonal). The analysis samples the exact faces.
@@ -75,6 +86,9 @@ struct Part {
   std::size_t boundary_edges = 0;     ///< edges with one face (0 for a closed mesh)
   std::string largest_gap;            ///< where the longest open edge is, when there is one
   NormalSource normals = NormalSource::smooth;
+  /// Clouds whose normals were estimated under the depth-camera model: where the camera stood
+  /// (samples.structured_noise is what was measured).
+  std::optional<Eigen::Vector3d> viewpoint;
   std::optional<double> unit_in_metres;
   std::optional<CadSurface> cad;  ///< STEP and IGES
   bool closed = false;            ///< meshes: every edge has two faces

@@ -5,6 +5,8 @@
 
 #include <reuleaux/geometry/surface.hpp>
 
+#include <optional>
+
 namespace reuleaux::spatial {
 
 struct NormalOptions {
@@ -13,6 +15,15 @@ struct NormalOptions {
   /// error is about 0.015 rad, capped so that the neighbourhood's radius stays under 10 % of the part's
   /// RMS radius (larger ones blur small features such as thread flanks).
   int neighbours = 0;
+  /// Where a depth camera stood (a PCD's VIEWPOINT), for its clouds. Its error is not the
+  /// independent position noise the PCA model assumes: depth is quantised along the rays and
+  /// distorted smoothly over the image, so neighbours move together, a neighbourhood looks thinner
+  /// than the surface's error, and the model underestimates the normals' error (8–13 × in variance
+  /// on mOSD's Kinect tables). With a viewpoint the error is measured on the cloud's flat regions
+  /// (see measured_depth_noise) and the normals face the camera. Without, the model stands: on
+  /// curved or creased parts under independent noise that measurement mistakes the fits' own bias
+  /// for noise (up to 7 × on the generated shapes).
+  std::optional<Eigen::Vector3d> viewpoint;
 };
 
 /// Normals by PCA over k nearest neighbours, each sample's area weight from its local spacing

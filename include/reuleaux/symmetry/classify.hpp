@@ -45,6 +45,11 @@ struct ClassifyOptions {
   /// widening the tolerance to sqrt(τ² + u σ²). (The estimate is good to about 25 %; at σ = 0.2 rad
   /// a 25 % error alone leaves sqrt(0.25 · 0.04) = 0.1 rad of spurious λ.)
   double noise_uncertainty = 0.3;
+  /// How many times the normals' error variance exceeds what independent position noise would
+  /// give (SurfaceSamples::structured_noise; 1 for independent noise). A depth camera's errors are
+  /// correlated over the image, so a richer model's gain from fitting them scatters √ of this
+  /// more: the significance's noise term grows with its square root.
+  double noise_correlation = 1;
   /// Extra noise variance (rad²) to assume on top of what the samples carry.
   double extra_normal_variance = 0;
   /// When a sphere passes, also fit a cylinder and take it when its worst motion is significantly
@@ -56,6 +61,10 @@ struct ClassifyOptions {
   /// segmentation's first pass, which grows planes, spheres and cylinders only, sets 2.
   int min_dof = 1;
 };
+
+/// `o` for samples whose normals carry a depth camera's structured error
+/// (SurfaceSamples::structured_noise > 1): noise_correlation from it; unchanged for others.
+ClassifyOptions for_samples(ClassifyOptions o, const SurfaceSamples& s);
 
 /// A continuous symmetry with its parameters, in the input's own coordinates and units.
 struct Symmetry {

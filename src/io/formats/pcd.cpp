@@ -73,6 +73,7 @@ RawGeometry read_pcd(std::string_view b, const LoadLimits& limits) {
   std::string types;
   std::int64_t width = -1, height = 1, points = -1;
   std::string data;
+  std::vector<double> viewpoint;  // tx ty tz qw qx qy qz
   auto list = [&](auto&& each) {
     for (std::string_view tok = t.token_on_line(); !tok.empty(); tok = t.token_on_line()) each(tok);
   };
@@ -98,9 +99,15 @@ RawGeometry read_pcd(std::string_view b, const LoadLimits& limits) {
       height = whole(t.token_on_line(), "HEIGHT");
     else if (key == "POINTS")
       points = whole(t.token_on_line(), "POINTS");
+    else if (key == "VIEWPOINT")
+      list([&](std::string_view v) {
+        double x = 0;
+        if (!scan::parse(v, x) || !std::isfinite(x)) throw FormatError(t.where() + ": VIEWPOINT must be 7 numbers, got '" + printable(v) + "'");
+        viewpoint.push_back(x);
+      });
     else if (key == "DATA")
       data = std::string(t.token_on_line());
-    else if (!key.empty() && key != "VERSION" && key != "VIEWPOINT" && key[0] != '#')
+    else if (!key.empty() && key != "VERSION" && key[0] != '#')
       throw FormatError(t.where() + ": unexpected '" + printable(key) + "' in the PCD header");
     t.rest_of_line();
   }
@@ -141,8 +148,11 @@ RawGeometry read_pcd(std::string_view b, const LoadLimits& limits) {
   const std::size_t body = t.pos;
   const std::uint64_t left = b.size() - body;
 
+  if (!viewpoint.empty() && viewpoint.size() != 7) throw FormatError("VIEWPOINT must be 7 numbers (tx ty tz qw qx qy qz)");
   RawGeometry g;
   g.vertices.resize(3, 0);
+  if (viewpoint.size() == 7) g.viewpoint = Eigen::Vector3d(viewpoint[0], viewpoint[1], viewpoint[2]);
+  if (height > 1) g.image_width = width, g.image_height = height;
   if (data == "ascii") {
     scan::check_count(n, 2 * fields.size(), left, "points", limits);
     g.vertices.resize(3, Eigen::Index(n));

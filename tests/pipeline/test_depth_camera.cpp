@@ -1,0 +1,144 @@
+// Depth-camera clouds (issue #39): a pinhole camera's view of planes whose depth is quantised
+// along the rays and bent by a smooth distortion over the image, as a Kinect's is. The truth is the
+// plane the rays were cast at; the noise model must measure the normals' error that the
+// independent-noise model misses, and leave independent noise as it was.
+#include <catch2/catch.hpp>
+
+#include <reuleaux/io/formats.hpp>
+#include <reuleaux/pipeline/part.hpp>
+#include <reuleaux/spatial/cloud_normals.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+using namespace reuleaux;
+
+namespace {
+
+/// A 240 × 180 depth image (57° across) of the plane n·x = d, from a camera at the origin looking
+/// along +z: each pixel's depth quantised as a Kinect's disparity is (steps of 2.85e-3 z² m),
+/// displaced by a smooth distortion (`bend` m: two waves across the image) and white noise `white`
+/// (m) before quantising. Pixels whose ray misses the plane in front of the camera are left out.
+Eigen::Matrix3Xd depth_view(const Eigen::Vector3d& n, double d, double bend, double white, std::mt19937_64& rng) {
+  std::normal_distribution<double> noise(0, white);
+  const int w = 240, h = 180;
+  const double f = (w / 2) / std::tan(28.5 * M_PI / 180);
+  std::vector<Eigen::Vector3d> out;
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      const Eigen::Vector3d ray((u - w / 2 + 0.5) / f, (v - h / 2 + 0.5) / f, 1);
+      const double t = d / n.dot(ray);  // the point is t · ray, at depth z = t
+      if (!(t > 0.3 && t < 3)) continue;
+      double z = t + bend * (std::sin(2 * M_PI * u / 90.0) + std::cos(2 * M_PI * v / 70.0)) / 2 + noise(rng);
+      const double step = 2.85e-3 * z * z;
+      z = step * std::round(z / step);
+      out.push_back(ray * z);
+    }
+  Eigen::Matrix3Xd p(3, Eigen::Index(out.size()));
+  for (std::size_t i = 0; i < out.size(); ++i) p.col(Eigen::Index(i)) = out[i];
+  return p;
+}
+
+/// Area-weighted mean of the squared tilt of the normals from n, per tangent direction (what
+/// normal_variance predicts), and the samples' predicted mean.
+double tilt_variance(const SurfaceSamples& s, const Eigen::Vector3d& n) {
+  double e = 0, w = 0;
+  for (Eigen::Index i = 0; i < s.points.cols(); ++i) {
+    const double c = std::abs(s.normals.col(i).dot(n));
+    e += s.areas(i) * (1 - c * c) / 2, w += s.areas(i);
+  }
+  return e / w;
+}
+double predicted_variance(const SurfaceSamples& s) { return s.areas.dot(s.normal_variance) / s.areas.sum(); }
+
+}  // namespace
+
+TEST_CASE("a depth camera's normals' error is measured, not taken from the independent-noise model", "[depth][statistics]") {
+  std::mt19937_64 rng(39);
+  // A table seen at 50° from its normal, 1 m away.
+  const Eigen::Vector3d n = Eigen::Vector3d(0, -std::sin(50 * M_PI / 180), -std::cos(50 * M_PI / 180)).normalized();
+  const Eigen::Matrix3Xd p = depth_view(n, -1.0, 0.003, 0.0004, rng);
+  REQUIRE(p.cols() > 30000);
+
+  spatial::NormalOptions independent, depth;
+  depth.viewpoint = Eigen::Vector3d::Zero();
+  const SurfaceSamples a = spatial::estimate_normals(p, independent), b = spatial::estimate_normals(p, depth);
+  INFO("independent model: predicted " << predicted_variance(a) << ", actual " << tilt_variance(a, n));
+  INFO("depth camera: predicted " << predicted_variance(b) << ", actual " << tilt_variance(b, n) << ", measured ratio " << b.structured_noise);
+  // The independent model underestimates this error several times over (the test has teeth) …
+  CHECK(tilt_variance(a, n) > 2.5 * predicted_variance(a));
+  CHECK(a.structured_noise == 1);
+  // … the depth model predicts it within 40 %, at the larger neighbourhoods it chose.
+  CHECK(b.structured_noise > 2);
+  CHECK(predicted_variance(b) == Approx(tilt_variance(b, n)).epsilon(0.4));
+  CHECK(tilt_variance(b, n) <= tilt_variance(a, n));  // wider fits only when the error measured is over 0.05 rad
+  // Its position noise is the surface's error about the plane at the fits' scale, not the
+  // neighbourhoods' thickness.
+  double r2 = 0;
+  for (Eigen::Index i = 0; i < p.cols(); ++i) r2 += std::pow(n.dot(p.col(i)) + 1.0, 2);
+  const double rms = std::sqrt(r2 / double(p.cols()));
+  INFO("RMS distance from the plane " << rms << ", position noise " << a.position_noise << " and " << b.position_noise);
+  CHECK(b.position_noise > a.position_noise);
+  CHECK(b.position_noise < 1.5 * rms);
+  // The normals face the camera.
+  for (Eigen::Index i = 0; i < b.points.cols(); i += 97) CHECK(b.normals.col(i).dot(-b.points.col(i)) > 0);
+}
+
+TEST_CASE("under independent noise the depth model measures what the PCA model predicts", "[depth][statistics]") {
+  std::mt19937_64 rng(7);
+  const Eigen::Vector3d n = Eigen::Vector3d(0, -0.5, -1).normalized();
+  // No bend, no quantisation to speak of (a step of 3 µm at 1 m is hidden under 1 mm of white noise).
+  Eigen::Matrix3Xd p = depth_view(n, -1.0, 0.0, 0.0, rng);
+  std::normal_distribution<double> noise(0, 0.001);
+  for (Eigen::Index i = 0; i < p.cols(); ++i) p.col(i) += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+  spatial::NormalOptions depth;
+  depth.viewpoint = Eigen::Vector3d::Zero();
+  const SurfaceSamples a = spatial::estimate_normals(p), b = spatial::estimate_normals(p, depth);
+  INFO("measured ratio " << b.structured_noise << "; predicted " << predicted_variance(a) << " and " << predicted_variance(b) << ", actual "
+                         << tilt_variance(a, n));
+  CHECK(b.structured_noise < 1.35);
+  CHECK(predicted_variance(b) == Approx(tilt_variance(b, n)).epsilon(0.4));
+}
+
+TEST_CASE("an organised PCD or one placing its sensor makes a depth camera's cloud, unless the sensor is named", "[depth][io]") {
+  std::mt19937_64 rng(11);
+  const Eigen::Vector3d n = Eigen::Vector3d(0, -1, -1).normalized();
+  const Eigen::Matrix3Xd p = depth_view(n, -0.9, 0.0015, 0.0004, rng);
+  std::string pcd = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH " + std::to_string(p.cols()) +
+                    "\nHEIGHT 1\nVIEWPOINT 0.5 0 0 1 0 0 0\nPOINTS " + std::to_string(p.cols()) + "\nDATA ascii\n";
+  for (Eigen::Index i = 0; i < p.cols(); ++i) pcd += std::to_string(p(0, i)) + " " + std::to_string(p(1, i)) + " " + std::to_string(p(2, i)) + "\n";
+  const io::RawGeometry raw = io::read_pcd(pcd);
+  REQUIRE(raw.viewpoint);
+  CHECK(*raw.viewpoint == Eigen::Vector3d(0.5, 0, 0));
+  CHECK(raw.image_height == 0);
+  CHECK_THROWS_WITH(io::read_pcd("FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nVIEWPOINT 0 0 0 1\nDATA ascii\n0 0 0\n"),
+                    Catch::Contains("VIEWPOINT must be 7 numbers"));
+  CHECK_THROWS_WITH(io::read_pcd("FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nVIEWPOINT 0 0 nan 1 0 0 0\nDATA ascii\n0 0 0\n"),
+                    Catch::Contains("VIEWPOINT must be 7 numbers"));
+  const std::string organised = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 2\nDATA ascii\n0 0 1\n1 0 1\n0 1 1\nnan nan nan\n";
+  CHECK(io::read_pcd(organised).image_width == 2);
+  CHECK(io::read_pcd(organised).image_height == 2);
+
+  const auto dir = std::filesystem::temp_directory_path() / "reuleaux_depth_camera_test";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "view.pcd";
+  std::ofstream(file) << pcd;
+  const pipeline::Part automatic = pipeline::load_part(file.string());
+  REQUIRE(automatic.viewpoint);
+  CHECK(*automatic.viewpoint == Eigen::Vector3d(0.5, 0, 0));
+  CHECK(automatic.samples.structured_noise > 1.3);
+  pipeline::PartOptions independent;
+  independent.sensor = pipeline::Sensor::independent;
+  const pipeline::Part plain = pipeline::load_part(file.string(), independent);
+  CHECK_FALSE(plain.viewpoint);
+  CHECK(plain.samples.structured_noise == 1);
+  // PCL writes VIEWPOINT 0 0 0 1 0 0 0 into every PCD: on an unorganised cloud that says nothing.
+  const auto origin = dir / "origin.pcd";
+  std::string at_origin = pcd;
+  at_origin.replace(at_origin.find("VIEWPOINT 0.5"), 13, "VIEWPOINT 0");
+  std::ofstream(origin) << at_origin;
+  CHECK_FALSE(pipeline::load_part(origin.string()).viewpoint);
+  std::filesystem::remove_all(dir);
+}
