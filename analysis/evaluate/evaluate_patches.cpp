@@ -238,6 +238,13 @@ struct Tally {
   }
 };
 
+/// x with one decimal.
+std::string f1(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f", x);
+  return b;
+}
+
 /// One real Kinect scene of mOSD: the patches of the table (labels 1–9) and of each object
 /// (labels 10 k … 10 k + 9), and for the objects' largest patches the angle of their axis or
 /// normal to the table's normal.
@@ -280,6 +287,8 @@ nlohmann::json evaluate_scene(const fs::path& file, const PatchOptions& po) {
   for (std::size_t k = 0; k < keep.size(); ++k) ++count[std::size_t(object[k])], share[std::size_t(object[k])][s.labels[k]] += 1;
   Eigen::Vector3d table_normal = Eigen::Vector3d::Zero();
   nlohmann::json objs = nlohmann::json::array();
+  std::vector<std::vector<Eigen::Index>> members(static_cast<std::size_t>(objects));
+  for (std::size_t k = 0; k < keep.size(); ++k) members[std::size_t(object[k])].push_back(Eigen::Index(k));
   for (int o = 0; o < objects; ++o) {
     nlohmann::json parts = nlohmann::json::array();
     std::vector<std::pair<double, int>> order;
@@ -295,7 +304,13 @@ nlohmann::json evaluate_scene(const fs::path& file, const PatchOptions& po) {
         e["angle_to_table_normal_deg"] = std::acos(std::min(1.0, std::abs(dir.normalized().dot(table_normal)))) * 180 / M_PI;
       parts.push_back(e);
     }
-    objs.push_back({{"object", o == 0 ? "table" : "object " + std::to_string(o)}, {"points", count[std::size_t(o)]}, {"patches", parts}});
+    // The peer on the same points and normals: PCL's plane and cylinder models, the one with more inliers.
+    const peers::Primitive pcl = peers::pcl_sac(cloud.samples.select(members[std::size_t(o)]), {"plane", "cylinder"});
+    nlohmann::json peer = {{"type", pcl.type}, {"inlier_share", pcl.inlier_share}, {"radius", pcl.radius}, {"ms", pcl.ms}};
+    if (o > 0 && table_normal.norm() > 0 && pcl.axis.norm() > 0)
+      peer["angle_to_table_normal_deg"] = std::acos(std::min(1.0, std::abs(pcl.axis.normalized().dot(table_normal)))) * 180 / M_PI;
+    objs.push_back(
+        {{"object", o == 0 ? "table" : "object " + std::to_string(o)}, {"points", count[std::size_t(o)]}, {"patches", parts}, {"pcl_sac", peer}});
   }
   j["objects"] = objs;
   return j;
@@ -394,8 +409,26 @@ int main(int argc, char** argv) {
       PatchOptions po_scene;
       po_scene.classify.tolerance = tolerance;
       scenes.push_back(evaluate_scene(f, po_scene));
-      std::printf("%s\n", scenes.back().dump(1).c_str());
     }
+    // One row per object: our patches over 15 % of it (class, share, axis or normal to the
+    // table's normal), and PCL's answer on the same points.
+    std::printf("| scene | object | points | reuleaux patches | PCL SAC (plane, cylinder) |\n|---|---|---|---|---|\n");
+    for (const auto& sc : scenes)
+      for (const auto& ob : sc["objects"]) {
+        std::string ours;
+        for (const auto& p : ob["patches"]) {
+          char b[160];
+          std::snprintf(b, sizeof b, "%s%s %.0f %%", ours.empty() ? "" : " + ", p["surface"].get<std::string>().c_str(),
+                        100 * p["share"].get<double>());
+          ours += b;
+          if (p.contains("angle_to_table_normal_deg")) ours += " (" + f1(p["angle_to_table_normal_deg"].get<double>()) + "°)";
+        }
+        const auto& q = ob["pcl_sac"];
+        std::string peer = q["type"].get<std::string>() + " " + f1(100 * q["inlier_share"].get<double>()) + " %";
+        if (q.contains("angle_to_table_normal_deg")) peer += " (" + f1(q["angle_to_table_normal_deg"].get<double>()) + "°)";
+        std::printf("| %s | %s | %.0f | %s | %s |\n", sc["file"].get<std::string>().c_str(), ob["object"].get<std::string>().c_str(),
+                    ob["points"].get<double>(), ours.c_str(), peer.c_str());
+      }
     if (!json_out.empty()) std::ofstream(json_out) << scenes.dump(1) << "\n";
     return 0;
   }

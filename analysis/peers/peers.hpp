@@ -18,10 +18,11 @@ struct Primitive {
   double ms = 0;
 };
 
-/// PCL SACSegmentationFromNormals, one run per model (normal plane, normal sphere, cylinder,
-/// cone), RANSAC with 1000 iterations, distance threshold 1 % of the bounding-box diagonal
-/// (CGAL's default) and normal weight 0.1; the model with the most inliers is the answer.
-Primitive pcl_sac(const SurfaceSamples& s);
+/// PCL SACSegmentationFromNormals, one run per model of `models` (of plane, sphere, cylinder,
+/// cone: PCL's normal plane, normal sphere, cylinder and cone), RANSAC with 1000 iterations,
+/// distance threshold 1 % of the bounding-box diagonal (CGAL's default) and normal weight 0.1; the
+/// model with the most inliers is the answer.
+Primitive pcl_sac(const SurfaceSamples& s, const std::vector<std::string>& models = {"plane", "sphere", "cylinder", "cone"});
 
 /// CGAL Efficient RANSAC (Schnabel et al.) with plane, sphere, cylinder, cone and torus
 /// factories and CGAL's documented defaults (ε = 1 % of the diagonal, normal threshold 0.9,

@@ -8,11 +8,12 @@
 #include <pcl/sample_consensus/model_types.h>
 #include <pcl/segmentation/sac_segmentation.h>
 
+#include <algorithm>
 #include <chrono>
 
 namespace reuleaux::peers {
 
-Primitive pcl_sac(const SurfaceSamples& s) {
+Primitive pcl_sac(const SurfaceSamples& s, const std::vector<std::string>& models) {
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   const auto t0 = std::chrono::steady_clock::now();
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
@@ -30,6 +31,7 @@ Primitive pcl_sac(const SurfaceSamples& s) {
   std::size_t best_count = 0;
   for (const auto& [model, name] : {std::pair{pcl::SACMODEL_NORMAL_PLANE, "plane"}, std::pair{pcl::SACMODEL_NORMAL_SPHERE, "sphere"},
                                     std::pair{pcl::SACMODEL_CYLINDER, "cylinder"}, std::pair{pcl::SACMODEL_CONE, "cone"}}) {
+    if (std::find(models.begin(), models.end(), std::string(name)) == models.end()) continue;
     pcl::SACSegmentationFromNormals<pcl::PointXYZ, pcl::Normal> seg;
     seg.setOptimizeCoefficients(true);
     seg.setModelType(model);

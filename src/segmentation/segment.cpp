@@ -55,6 +55,14 @@ struct Region {
   explicit Region(const Vec3& origin) : acc(origin) {}
 };
 
+/// RMS distance (length units) of a piece of surface from the plane through its centroid with
+/// unit normal n, from its sums.
+double spread_along(const MomentSums& s, const Vec3& n) {
+  if (!(s.area > 0)) return 0;
+  const Vec3 m = s.first / s.area;
+  return std::sqrt(std::max(0.0, n.dot((s.second / s.area - m * m.transpose()) * n)));
+}
+
 class Segmenter {
  public:
   Segmenter(const SurfaceGraph& g, const PatchOptions& o) : g_(g), o_(o), label_(g.size(), -1), tried_(g.size(), false), tiny_(g.size(), false) {
@@ -437,12 +445,20 @@ class Segmenter {
   }
 
   /// Adjacent patches of one class whose union keeps it (a surface split by noise or by the order
-  /// of growth) become one; so do adjacent free patches.
+  /// of growth) become one; so do adjacent free patches. Planes must also be one plane: parallel
+  /// planes share their motions, but a can's top and the table it stands on are two surfaces
+  /// (they touch once the can's narrow side has been folded into one of them).
   void merge_compatible() {
     merge_adjacent(
         false, [](const Grown& A, const Grown& B) { return A.fit.symmetry.pair == B.fit.symmetry.pair; },
-        [&](const Grown& A, const Grown&, const Classification& fit) {
-          return fit.symmetry.pair == A.fit.symmetry.pair && (!symmetric(fit) || same_motions(fit.symmetry, A.fit.symmetry, scale_));
+        [&](const Grown& A, const Grown& B, const Classification& fit) {
+          if (fit.symmetry.pair != A.fit.symmetry.pair || (symmetric(fit) && !same_motions(fit.symmetry, A.fit.symmetry, scale_))) return false;
+          if (fit.symmetry.pair != LowerPair::planar) return true;
+          const Vec3 n = fit.symmetry.normal.normalized();
+          MomentSums u = A.sums;
+          u += B.sums;
+          const double own = std::max(spread_along(A.sums, n), spread_along(B.sums, n));
+          return spread_along(u, n) <= 2 * own + 3 * g_.samples.position_noise + 1e-6 * scale_;
         });
   }
 
@@ -672,6 +688,7 @@ Segmentation Segmenter::finish() {
     if (r.sums.area > 0) p.centroid = r.sums.origin + r.sums.first / r.sums.area;
     const double patch_radius = p.symmetry.pair == LowerPair::spherical ? moment_matrix(r.sums).frame.scale : 0;
     fit_surface(p, g_.samples, samples_of[k], patch_radius, 2 * g_.samples.position_noise);
+    if (cloud() && o_.classify.noise_correlation > 1) flatten_if_flat(p, g_.samples, samples_of[k], 2 * g_.samples.position_noise);
     out.patches.push_back(std::move(p));
   }
   for (Index e = 0; e < Index(g_.size()); ++e) {

@@ -3,6 +3,8 @@
 // positions where the normals allow only the rotation (docs/maths.md §6).
 #include <reuleaux/segmentation/surface_fit.hpp>
 
+#include <Eigen/Eigenvalues>
+
 #include "graph.hpp"
 #include <Eigen/SVD>
 
@@ -72,19 +74,24 @@ void classify_profile(Patch& p, const SurfaceSamples& s, const std::vector<Index
   p.surface = SurfaceType::revolution;
 }
 
-/// A sphere ten times wider than its patch is a plane bent by noise: within the tolerance the
-/// two are alike there, and the plane is the simpler model (its motions are reported).
-void flatten_vast_sphere(Patch& p, double patch_radius) {
+/// The patch taken as the plane through its centroid with normal n: its motions, and why.
+void make_plane(Patch& p, const Vec3& n, const std::string& reason) {
   Symmetry& s = p.symmetry;
-  if (!(s.radius > 10 * patch_radius)) return;
-  const Vec3 n = (p.centroid - s.center).normalized();
   const auto [t1, t2] = perpendicular_basis(n);
   s.pair = LowerPair::planar;
   s.normal = n, s.point = p.centroid;
-  s.center.setZero(), s.radius = 0;
+  s.center.setZero(), s.radius = 0, s.axis_point.setZero(), s.axis_direction.setZero(), s.direction.setZero(), s.pitch = 0;
   s.twists = {Twist<double>::rotation(n, p.centroid), Twist<double>::translation(t1), Twist<double>::translation(t2)};
   s.twist_rms_angle.assign(3, s.residual);
-  s.reason = "a sphere of radius " + std::to_string(p.symmetry.radius) + " fitted as well: taken as a plane";
+  s.reason = reason;
+}
+
+/// A sphere ten times wider than its patch is a plane bent by noise: within the tolerance the
+/// two are alike there, and the plane is the simpler model (its motions are reported).
+void flatten_vast_sphere(Patch& p, double patch_radius) {
+  const Symmetry& s = p.symmetry;
+  if (!(s.radius > 10 * patch_radius)) return;
+  make_plane(p, (p.centroid - s.center).normalized(), "a sphere of radius " + std::to_string(s.radius) + " fitted as well: taken as a plane");
 }
 
 /// The pitch of a helical arrangement from positions alone: for a helical surface of pitch P about
@@ -180,6 +187,26 @@ void helical_from_positions(Patch& p, const SurfaceSamples& s, const std::vector
 }
 
 }  // namespace
+
+bool flatten_if_flat(Patch& p, const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, double within) {
+  if (p.symmetry.pair == LowerPair::planar || p.symmetry.dof() == 0 || samples.size() < 3) return false;
+  double w = 0;
+  Vec3 c = Vec3::Zero(), mean_normal = Vec3::Zero();
+  for (Eigen::Index i : samples) w += s.areas(i), c += s.areas(i) * s.points.col(i), mean_normal += s.areas(i) * s.normals.col(i);
+  if (!(w > 0)) return false;
+  c /= w;
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (Eigen::Index i : samples) cov += s.areas(i) * (s.points.col(i) - c) * (s.points.col(i) - c).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov / w);
+  const double rms = std::sqrt(std::max(0.0, es.eigenvalues()(0)));
+  if (!(rms <= within)) return false;
+  Vec3 n = es.eigenvectors().col(0);
+  if (n.dot(mean_normal) < 0) n = -n;
+  p.centroid = c;
+  make_plane(p, n, "its points lie within " + std::to_string(rms) + " (RMS) of a plane: taken as the plane");
+  p.surface = SurfaceType::plane;
+  return true;
+}
 
 SurfaceType surface_of(LowerPair pair) {
   switch (pair) {

@@ -6,11 +6,13 @@
 
 #include <reuleaux/io/formats.hpp>
 #include <reuleaux/pipeline/part.hpp>
+#include <reuleaux/segmentation/surface_fit.hpp>
 #include <reuleaux/spatial/cloud_normals.hpp>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numeric>
 #include <random>
 
 using namespace reuleaux;
@@ -141,4 +143,40 @@ TEST_CASE("an organised PCD or one placing its sensor makes a depth camera's clo
   std::ofstream(origin) << at_origin;
   CHECK_FALSE(pipeline::load_part(origin.string()).viewpoint);
   std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a patch whose points lie within the noise of a plane is that plane, a can's side is not", "[depth][patches]") {
+  // Samples of a cylinder of radius R about the z axis, over ±half_angle and ±4 cm of height,
+  // with 1 mm of noise along the radius: the normals exact, the patch classified cylindrical.
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> noise(0, 0.001);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  const auto patch_of = [&](double R, double half_angle, SurfaceSamples& s) {
+    const int n = 4000;
+    s.points.resize(3, n), s.normals.resize(3, n), s.areas.setOnes(n);
+    for (int i = 0; i < n; ++i) {
+      const double a = half_angle * unit(rng), z = 0.04 * unit(rng);
+      const Eigen::Vector3d radial(std::cos(a), std::sin(a), 0);
+      s.points.col(i) = (R + noise(rng)) * radial + Eigen::Vector3d(0, 0, z), s.normals.col(i) = radial;
+    }
+    Patch p;
+    p.symmetry.pair = LowerPair::cylindrical, p.symmetry.axis_direction = Eigen::Vector3d::UnitZ(), p.symmetry.radius = R;
+    p.surface = SurfaceType::cylinder;
+    return p;
+  };
+  std::vector<Eigen::Index> all(4000);
+  std::iota(all.begin(), all.end(), Eigen::Index(0));
+  SurfaceSamples s;
+  // A box face bowed by a depth camera: radius 1 m over ±8 cm, its sagitta 3.2 mm, within 2 mm RMS.
+  Patch bowed = patch_of(1.0, 0.08, s);
+  REQUIRE(flatten_if_flat(bowed, s, all, 0.002));
+  CHECK(bowed.symmetry.pair == LowerPair::planar);
+  CHECK(bowed.surface == SurfaceType::plane);
+  CHECK(std::abs(bowed.symmetry.normal.x()) > 0.999);  // the chord plane's normal, the way the normals point
+  CHECK(bowed.symmetry.normal.x() > 0);
+  CHECK(bowed.symmetry.twists.size() == 3);
+  // A can of radius 4 cm seen over ±45°: 3 mm RMS off its chord plane.
+  Patch can = patch_of(0.04, M_PI / 4, s);
+  CHECK_FALSE(flatten_if_flat(can, s, all, 0.002));
+  CHECK(can.symmetry.pair == LowerPair::cylindrical);
 }
