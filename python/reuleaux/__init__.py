@@ -18,7 +18,8 @@ The analysis functions return the object ``reuleaux analyze --json`` prints (sch
 'given', 'estimate'), ``crease_angle`` (degrees, 40), ``neighbours`` (0: automatic),
 ``no_check`` (bool), ``patches`` (bool), ``min_patch_area`` (fraction), ``max_deviation``
 (fraction of the diameter, 0.05: the symmetry group's bound), ``no_group`` (bool), ``max_elements``,
-``max_bytes``. The result's ``group`` is the symmetry group up to details. Bad input raises ValueError (arrays) or RuntimeError (files, with the CLI's
+``max_bytes``, ``sensor`` ('auto', 'depth', 'independent': the noise model of a cloud's estimated
+normals) and ``viewpoint`` (the depth camera's position, three numbers; implies 'depth'). The result's ``group`` is the symmetry group up to details. Bad input raises ValueError (arrays) or RuntimeError (files, with the CLI's
 message); the GIL is released while the analysis runs, so threads can analyse in parallel.
 
 Example::

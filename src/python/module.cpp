@@ -108,6 +108,18 @@ std::string without_gil(Work&& work) {
   return out;
 }
 
+/// The value named `name` in `named` (pairs of name and value, as the CLI's choices are listed);
+/// ValueError naming the argument and the choices otherwise.
+template <class T>
+T by_name(const std::vector<std::pair<std::string, T>>& named, const std::string& name, const char* argument) {
+  std::string choices;
+  for (std::size_t i = 0; i < named.size(); ++i) {
+    if (named[i].first == name) return named[i].second;
+    choices += (i == 0 ? "'" : i + 1 == named.size() ? " or '" : ", '") + named[i].first + "'";
+  }
+  throw py::value_error(std::string(argument) + ": expected " + choices + ", got '" + name + "'");
+}
+
 /// The CLI's options from keyword arguments with the CLI's names (--crease-angle → crease_angle);
 /// `group`: the symmetry group is searched unless no_group (as `reuleaux analyze` does).
 pipeline::PipelineOptions options_from(const py::dict& kw, bool group = false) {
@@ -143,15 +155,19 @@ pipeline::PipelineOptions options_from(const py::dict& kw, bool group = false) {
       o.load.unit_in_metres = io::length_unit(u);
       if (!o.load.unit_in_metres) throw py::value_error("unit: expected 'mm', 'cm', 'm', 'in', 'ft' or 'um', got '" + u + "'");
     } else if (key == "normals") {
-      const std::string m = v.cast<std::string>();
-      const auto& modes = pipeline::normal_modes();
-      const auto it = std::find_if(modes.begin(), modes.end(), [&](const auto& named) { return named.first == m; });
-      if (it == modes.end()) throw py::value_error("normals: expected 'auto', 'face', 'smooth', 'given' or 'estimate', got '" + m + "'");
-      o.load.normals = it->second;
+      o.load.normals = by_name(pipeline::normal_modes(), v.cast<std::string>(), "normals");
+    } else if (key == "sensor") {
+      o.load.sensor = by_name(pipeline::sensors(), v.cast<std::string>(), "sensor");
+    } else if (key == "viewpoint") {
+      const auto xyz = v.cast<std::vector<double>>();
+      if (xyz.size() != 3 || !std::all_of(xyz.begin(), xyz.end(), [](double x) { return std::isfinite(x); }))
+        throw py::value_error("viewpoint: expected the depth camera's position as three finite numbers (x, y, z)");
+      o.load.estimation.viewpoint = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
+      if (o.load.sensor == pipeline::Sensor::automatic) o.load.sensor = pipeline::Sensor::depth_camera;
     } else {
       throw py::type_error("unexpected option '" + key +
                            "' (options: tolerance, normals, crease_angle, neighbours, no_check, patches, "
-                           "min_patch_area, no_group, max_deviation, max_elements, max_bytes, deflection, unit)");
+                           "min_patch_area, no_group, max_deviation, max_elements, max_bytes, deflection, unit, sensor, viewpoint)");
     }
   }
   if (!(o.analysis.classify.tolerance > 0 && o.analysis.classify.tolerance <= 1)) throw py::value_error("tolerance: expected a value in (0, 1] rad");

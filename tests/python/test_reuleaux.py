@@ -158,6 +158,11 @@ def test_analyze_points_on_analytic_surfaces(given):
     assert r["symmetry"]["class"] == "helical"
     assert abs(abs(r["symmetry"]["pitch"]) - 2 * np.pi * 0.15) < 0.01 * 2 * np.pi * 0.15
     assert r["input"]["normals"] == ("given" if given else "estimated")
+    if not given:  # the noise model is stated, and a depth camera's is the one asked for
+        assert r["input"]["noise"]["model"] == "independent"
+        d = reuleaux.analyze_points(p, viewpoint=(0, 0, 10))
+        assert d["input"]["noise"]["model"] == "depth camera"
+        assert d["input"]["noise"]["viewpoint"] == [0, 0, 10]
 
 
 def test_analyze_mesh_is_the_file_analysis():
@@ -190,6 +195,10 @@ def test_bad_arrays_raise_clean_errors():
         reuleaux.analyze_points(good, tolerence=0.1)
     with pytest.raises(ValueError, match="normals: expected 'auto'"):
         reuleaux.analyze(os.path.join(SOURCE, "meshes", "generated", "box.off"), normals="guess")
+    with pytest.raises(ValueError, match="sensor: expected 'auto', 'depth' or 'independent'"):
+        reuleaux.analyze_points(good, sensor="kinect")
+    with pytest.raises(ValueError, match="viewpoint: expected"):
+        reuleaux.analyze_points(good, viewpoint=(0, 1))
     with pytest.raises(ValueError, match="tolerance"):
         reuleaux.analyze_points(good, tolerance=-1)
     with pytest.raises(RuntimeError, match="no such file"):
