@@ -189,20 +189,16 @@ void helical_from_positions(Patch& p, const SurfaceSamples& s, const std::vector
 }  // namespace
 
 bool flatten_if_flat(Patch& p, const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, double within) {
-  if (p.symmetry.pair == LowerPair::planar || p.symmetry.dof() == 0 || samples.size() < 3) return false;
-  double w = 0;
-  Vec3 c = Vec3::Zero(), mean_normal = Vec3::Zero();
-  for (Eigen::Index i : samples) w += s.areas(i), c += s.areas(i) * s.points.col(i), mean_normal += s.areas(i) * s.normals.col(i);
-  if (!(w > 0)) return false;
-  c /= w;
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (Eigen::Index i : samples) cov += s.areas(i) * (s.points.col(i) - c) * (s.points.col(i) - c).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov / w);
+  const MomentSums& m = p.sums;
+  if (p.symmetry.pair == LowerPair::planar || p.symmetry.dof() == 0 || !(m.area > 0)) return false;
+  const Vec3 mean = m.first / m.area;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(m.second / m.area - mean * mean.transpose());
   const double rms = std::sqrt(std::max(0.0, es.eigenvalues()(0)));
   if (!(rms <= within)) return false;
-  Vec3 n = es.eigenvectors().col(0);
+  Vec3 n = es.eigenvectors().col(0), mean_normal = Vec3::Zero();
+  for (Eigen::Index i : samples) mean_normal += s.areas(i) * s.normals.col(i);
   if (n.dot(mean_normal) < 0) n = -n;
-  p.centroid = c;
+  p.centroid = m.origin + mean;
   make_plane(p, n, "its points lie within " + std::to_string(rms) + " (RMS) of a plane: taken as the plane");
   p.surface = SurfaceType::plane;
   return true;

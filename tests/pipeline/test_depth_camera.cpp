@@ -7,6 +7,7 @@
 #include <reuleaux/io/formats.hpp>
 #include <reuleaux/pipeline/part.hpp>
 #include <reuleaux/segmentation/surface_fit.hpp>
+#include <reuleaux/symmetry/moment_matrix.hpp>
 #include <reuleaux/spatial/cloud_normals.hpp>
 
 #include <cmath>
@@ -147,7 +148,8 @@ TEST_CASE("an organised PCD or one placing its sensor makes a depth camera's clo
 
 TEST_CASE("a patch whose points lie within the noise of a plane is that plane, a can's side is not", "[depth][patches]") {
   // Samples of a cylinder of radius R about the z axis, over ±half_angle and ±4 cm of height,
-  // with 1 mm of noise along the radius: the normals exact, the patch classified cylindrical.
+  // with 1 mm of noise along the radius: the normals exact, the patch classified cylindrical, its
+  // fit's sums over all of them.
   std::mt19937_64 rng(5);
   std::normal_distribution<double> noise(0, 0.001);
   std::uniform_real_distribution<double> unit(-1, 1);
@@ -162,6 +164,9 @@ TEST_CASE("a patch whose points lie within the noise of a plane is that plane, a
     Patch p;
     p.symmetry.pair = LowerPair::cylindrical, p.symmetry.axis_direction = Eigen::Vector3d::UnitZ(), p.symmetry.radius = R;
     p.surface = SurfaceType::cylinder;
+    MomentAccumulator acc(s.points.col(0));
+    acc.add(s, 0, n);
+    p.sums = acc.sums();
     return p;
   };
   std::vector<Eigen::Index> all(4000);

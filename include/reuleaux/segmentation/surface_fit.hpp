@@ -20,9 +20,9 @@ SurfaceType surface_of(LowerPair pair);
 /// units, the tessellation error), whichever is larger.
 void fit_surface(Patch& p, const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, double patch_radius, double allowance);
 
-/// A patch of fewer motions than a plane's whose samples lie within `within` (RMS, length units)
-/// of their plane becomes that plane, its normal the way its samples' normals point; returns
-/// whether it did. For depth cameras, whose low-frequency distortion bends a flat face by
+/// A patch of fewer motions than a plane's whose fitted surface (p.sums: the elements its fit
+/// kept) lies within `within` (RMS, length units) of its plane becomes that plane, its normal the
+/// way its `samples`' normals point; returns whether it did. For depth cameras, whose low-frequency distortion bends a flat face by
 /// millimetres over its width: the normals then tilt beyond the angular tolerance, and the face
 /// passes as a cylinder of a metre's radius (mOSD's boxes), while a can's side stands off its
 /// chord plane by far more than the noise. (Judged region by region while growing, the same test
