@@ -13,6 +13,7 @@
 #include <reuleaux/geometry/mesh.hpp>
 #include <reuleaux/io/formats.hpp>
 #include <reuleaux/pipeline/part.hpp>
+#include <reuleaux/report/format.hpp>
 #include <reuleaux/io/write.hpp>
 #include <reuleaux/shapes/cad_solids.hpp>
 #include <reuleaux/shapes/shapes.hpp>
@@ -238,13 +239,6 @@ struct Tally {
   }
 };
 
-/// x with one decimal.
-std::string f1(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.1f", x);
-  return b;
-}
-
 /// One real Kinect scene of mOSD: the patches of the table (labels 1–9) and of each object
 /// (labels 10 k … 10 k + 9), and for the objects' largest patches the angle of their axis or
 /// normal to the table's normal.
@@ -286,6 +280,8 @@ nlohmann::json evaluate_scene(const fs::path& file, const PatchOptions& po) {
   std::vector<double> count(static_cast<std::size_t>(objects), 0.0);
   for (std::size_t k = 0; k < keep.size(); ++k) ++count[std::size_t(object[k])], share[std::size_t(object[k])][s.labels[k]] += 1;
   Eigen::Vector3d table_normal = Eigen::Vector3d::Zero();
+  // Degrees between a line (an axis or a normal, either sign) and the table's normal.
+  const auto to_table = [&](const Eigen::Vector3d& d) { return std::acos(std::min(1.0, std::abs(d.normalized().dot(table_normal)))) * 180 / M_PI; };
   nlohmann::json objs = nlohmann::json::array();
   std::vector<std::vector<Eigen::Index>> members(static_cast<std::size_t>(objects));
   for (std::size_t k = 0; k < keep.size(); ++k) members[std::size_t(object[k])].push_back(Eigen::Index(k));
@@ -300,15 +296,13 @@ nlohmann::json evaluate_scene(const fs::path& file, const PatchOptions& po) {
       nlohmann::json e = {{"patch", patch}, {"share", frac}, {"class", to_string(p.symmetry.pair)}, {"surface", to_string(p.surface)}};
       const Eigen::Vector3d dir = p.symmetry.pair == LowerPair::planar ? p.symmetry.normal : p.symmetry.axis_direction;
       if (o == 0 && parts.empty() && p.symmetry.pair == LowerPair::planar) table_normal = p.symmetry.normal.normalized();
-      if (o > 0 && table_normal.norm() > 0 && dir.norm() > 0)
-        e["angle_to_table_normal_deg"] = std::acos(std::min(1.0, std::abs(dir.normalized().dot(table_normal)))) * 180 / M_PI;
+      if (o > 0 && table_normal.norm() > 0 && dir.norm() > 0) e["angle_to_table_normal_deg"] = to_table(dir);
       parts.push_back(e);
     }
     // The peer on the same points and normals: PCL's plane and cylinder models, the one with more inliers.
     const peers::Primitive pcl = peers::pcl_sac(cloud.samples.select(members[std::size_t(o)]), {"plane", "cylinder"});
     nlohmann::json peer = {{"type", pcl.type}, {"inlier_share", pcl.inlier_share}, {"radius", pcl.radius}, {"ms", pcl.ms}};
-    if (o > 0 && table_normal.norm() > 0 && pcl.axis.norm() > 0)
-      peer["angle_to_table_normal_deg"] = std::acos(std::min(1.0, std::abs(pcl.axis.normalized().dot(table_normal)))) * 180 / M_PI;
+    if (o > 0 && table_normal.norm() > 0 && pcl.axis.norm() > 0) peer["angle_to_table_normal_deg"] = to_table(pcl.axis);
     objs.push_back(
         {{"object", o == 0 ? "table" : "object " + std::to_string(o)}, {"points", count[std::size_t(o)]}, {"patches", parts}, {"pcl_sac", peer}});
   }
@@ -421,11 +415,11 @@ int main(int argc, char** argv) {
           std::snprintf(b, sizeof b, "%s%s %.0f %%", ours.empty() ? "" : " + ", p["surface"].get<std::string>().c_str(),
                         100 * p["share"].get<double>());
           ours += b;
-          if (p.contains("angle_to_table_normal_deg")) ours += " (" + f1(p["angle_to_table_normal_deg"].get<double>()) + "°)";
+          if (p.contains("angle_to_table_normal_deg")) ours += " (" + report::fmt("%.1f", p["angle_to_table_normal_deg"].get<double>()) + "°)";
         }
         const auto& q = ob["pcl_sac"];
-        std::string peer = q["type"].get<std::string>() + " " + f1(100 * q["inlier_share"].get<double>()) + " %";
-        if (q.contains("angle_to_table_normal_deg")) peer += " (" + f1(q["angle_to_table_normal_deg"].get<double>()) + "°)";
+        std::string peer = q["type"].get<std::string>() + " " + report::fmt("%.1f", 100 * q["inlier_share"].get<double>()) + " %";
+        if (q.contains("angle_to_table_normal_deg")) peer += " (" + report::fmt("%.1f", q["angle_to_table_normal_deg"].get<double>()) + "°)";
         std::printf("| %s | %s | %.0f | %s | %s |\n", sc["file"].get<std::string>().c_str(), ob["object"].get<std::string>().c_str(),
                     ob["points"].get<double>(), ours.c_str(), peer.c_str());
       }

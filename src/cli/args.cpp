@@ -77,8 +77,7 @@ void add_pipeline_options(CLI::App* app, pipeline::PipelineOptions& o, bool patc
          [&o](const std::vector<double>& v) {
            if (v.size() != 3 || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
              throw CLI::ValidationError("--viewpoint", "give the depth camera's position as three numbers X,Y,Z");
-           o.load.estimation.viewpoint = Eigen::Vector3d(v[0], v[1], v[2]);
-           if (o.load.sensor == pipeline::Sensor::automatic) o.load.sensor = pipeline::Sensor::depth_camera;
+           o.load.estimation.viewpoint = Eigen::Vector3d(v[0], v[1], v[2]);  // a given viewpoint is a depth camera's (load_part)
          },
          "Where the depth camera stood, X,Y,Z in the cloud's units (point clouds; implies --sensor depth)")
       ->delimiter(',')

@@ -11,8 +11,6 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-namespace {
-/// The median of the finite entries (0 when there are none).
 double median_of_finite(const Eigen::VectorXd& x) {
   std::vector<double> v;
   v.reserve(std::size_t(x.size()));
@@ -20,7 +18,6 @@ double median_of_finite(const Eigen::VectorXd& x) {
     if (std::isfinite(x(i))) v.push_back(x(i));
   return median(std::move(v));
 }
-}  // namespace
 
 double biweight(double r) { return r >= 1 ? 0.0 : (1 - r * r) * (1 - r * r); }
 

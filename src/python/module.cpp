@@ -162,8 +162,7 @@ pipeline::PipelineOptions options_from(const py::dict& kw, bool group = false) {
       const auto xyz = v.cast<std::vector<double>>();
       if (xyz.size() != 3 || !std::all_of(xyz.begin(), xyz.end(), [](double x) { return std::isfinite(x); }))
         throw py::value_error("viewpoint: expected the depth camera's position as three finite numbers (x, y, z)");
-      o.load.estimation.viewpoint = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
-      if (o.load.sensor == pipeline::Sensor::automatic) o.load.sensor = pipeline::Sensor::depth_camera;
+      o.load.estimation.viewpoint = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);  // a given viewpoint is a depth camera's (load_part)
     } else {
       throw py::type_error("unexpected option '" + key +
                            "' (options: tolerance, normals, crease_angle, neighbours, no_check, patches, "

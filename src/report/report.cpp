@@ -160,11 +160,10 @@ json to_json(const pipeline::Result& r) {
                 {"closed", p.kind == pipeline::PartKind::mesh ? json(p.closed) : json(nullptr)},
                 {"unit", p.unit_in_metres ? json(unit_name(p)) : json(nullptr)}};
   if (p.kind == pipeline::PartKind::points && p.normals == pipeline::NormalSource::estimated)
-    j["input"]["noise"] = {
-        {"model", p.viewpoint ? "depth camera" : "independent"},
-        {"viewpoint", p.viewpoint ? json(std::vector<double>{p.viewpoint->x(), p.viewpoint->y(), p.viewpoint->z()}) : json(nullptr)},
-        {"normal_error_over_model", p.samples.structured_noise},
-        {"position_noise", p.samples.position_noise}};
+    j["input"]["noise"] = {{"model", p.viewpoint ? "depth camera" : "independent"},
+                           {"viewpoint", p.viewpoint ? vec(*p.viewpoint) : json(nullptr)},
+                           {"normal_error_over_model", p.samples.structured_noise},
+                           {"position_noise", p.samples.position_noise}};
   if (p.cad) {
     // What the B-rep holds, beside the tessellation counted above: its faces by CAD type.
     std::map<std::string, int> types;

@@ -56,11 +56,10 @@ struct Region {
 };
 
 /// RMS distance (length units) of a piece of surface from the plane through its centroid with
-/// unit normal n, from its sums.
+/// unit normal n, from its sums (moment_matrix's second moment about the centroid, scaled back).
 double spread_along(const MomentSums& s, const Vec3& n) {
-  if (!(s.area > 0)) return 0;
-  const Vec3 m = s.first / s.area;
-  return std::sqrt(std::max(0.0, n.dot((s.second / s.area - m * m.transpose()) * n)));
+  const MomentMatrix m = moment_matrix(s);
+  return m.frame.scale * std::sqrt(std::max(0.0, n.dot(m.second * n)));
 }
 
 class Segmenter {
@@ -688,7 +687,7 @@ Segmentation Segmenter::finish() {
     if (r.sums.area > 0) p.centroid = r.sums.origin + r.sums.first / r.sums.area;
     const double patch_radius = p.symmetry.pair == LowerPair::spherical ? moment_matrix(r.sums).frame.scale : 0;
     fit_surface(p, g_.samples, samples_of[k], patch_radius, 2 * g_.samples.position_noise);
-    if (cloud() && o_.classify.noise_correlation > 1) flatten_if_flat(p, g_.samples, samples_of[k], 2 * g_.samples.position_noise);
+    if (cloud() && g_.samples.structured_noise > 1) flatten_if_flat(p, g_.samples, samples_of[k], 2 * g_.samples.position_noise);
     out.patches.push_back(std::move(p));
   }
   for (Index e = 0; e < Index(g_.size()); ++e) {

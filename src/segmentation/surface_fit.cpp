@@ -189,16 +189,17 @@ void helical_from_positions(Patch& p, const SurfaceSamples& s, const std::vector
 }  // namespace
 
 bool flatten_if_flat(Patch& p, const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, double within) {
-  const MomentSums& m = p.sums;
-  if (p.symmetry.pair == LowerPair::planar || p.symmetry.dof() == 0 || !(m.area > 0)) return false;
-  const Vec3 mean = m.first / m.area;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(m.second / m.area - mean * mean.transpose());
-  const double rms = std::sqrt(std::max(0.0, es.eigenvalues()(0)));
+  if (p.symmetry.pair == LowerPair::planar || p.symmetry.dof() == 0 || !(p.sums.area > 0)) return false;
+  // The positions' second moment about the centroid (normalised by the RMS radius L): its least
+  // eigenvalue is the squared RMS distance from the best plane, over L².
+  const MomentMatrix m = moment_matrix(p.sums);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(m.second);
+  const double rms = m.frame.scale * std::sqrt(std::max(0.0, es.eigenvalues()(0)));
   if (!(rms <= within)) return false;
   Vec3 n = es.eigenvectors().col(0), mean_normal = Vec3::Zero();
   for (Eigen::Index i : samples) mean_normal += s.areas(i) * s.normals.col(i);
   if (n.dot(mean_normal) < 0) n = -n;
-  p.centroid = m.origin + mean;
+  p.centroid = m.frame.centroid;
   make_plane(p, n, "its points lie within " + std::to_string(rms) + " (RMS) of a plane: taken as the plane");
   p.surface = SurfaceType::plane;
   return true;

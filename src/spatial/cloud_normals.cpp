@@ -301,14 +301,13 @@ Fits fits_of_about(const PointTree& tree, const Neighbourhoods& table, int k, in
 constexpr double kTargetAngle = 0.03;
 constexpr double kDepthTargetAngle = 0.05;
 
-/// The finite values of v.
-std::vector<double> finite_values(std::vector<double> v) {
-  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
-  return v;
-}
-
+/// What caps a cloud's neighbourhoods (largest_neighbourhood): the median area per point, and the
 /// RMS distance of the finite points from their mean (a NaN must not make the cap NaN).
-double rms_radius(const Eigen::Matrix3Xd& points) {
+struct CloudExtent {
+  double area_per_point = 0, rms_radius = 0;
+  int largest_neighbourhood() const { return reuleaux::largest_neighbourhood(area_per_point, rms_radius); }
+};
+CloudExtent extent_of(const Eigen::Matrix3Xd& points, const Eigen::VectorXd& areas) {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   double count = 0, squares = 0;
   for (Eigen::Index i = 0; i < points.cols(); ++i)
@@ -316,13 +315,12 @@ double rms_radius(const Eigen::Matrix3Xd& points) {
   mean /= std::max(count, 1.0);
   for (Eigen::Index i = 0; i < points.cols(); ++i)
     if (points.col(i).allFinite()) squares += (points.col(i) - mean).squaredNorm();
-  return std::sqrt(squares / std::max(count, 1.0));
+  return {median(std::vector<double>(areas.data(), areas.data() + areas.size())), std::sqrt(squares / std::max(count, 1.0))};
 }
 
-double median_area(const Eigen::VectorXd& areas) { return median(std::vector<double>(areas.data(), areas.data() + areas.size())); }
-
 /// The fits with k chosen as estimate_normals documents (24, then sized to the noise).
-Fits sized_fits(const PointTree& tree, const NormalOptions& opt, const Eigen::VectorXd& areas, int threads, int& k, const Neighbourhoods& table) {
+Fits sized_fits(const PointTree& tree, const NormalOptions& opt, const Eigen::VectorXd& areas, const CloudExtent& extent, int threads, int& k,
+                const Neighbourhoods& table) {
   const Eigen::Matrix3Xd& points = tree.points();
   const int n = int(points.cols());
   k = std::min(opt.neighbours > 0 ? opt.neighbours : 24, n);
@@ -336,7 +334,7 @@ Fits sized_fits(const PointTree& tree, const NormalOptions& opt, const Eigen::Ve
   Eigen::VectorXd sampled_areas(f.variation.size());
   for (Eigen::Index j = 0; j < sampled_areas.size(); ++j) sampled_areas(j) = areas(j * stride);
   const int k2 = std::min(
-      neighbours_for_noise(position_noise_from_fits(f.variation, k, sampled_areas), median_area(areas), rms_radius(points), kTargetAngle), n);
+      neighbours_for_noise(position_noise_from_fits(f.variation, k, sampled_areas), extent.area_per_point, extent.rms_radius, kTargetAngle), n);
   if (k2 <= k + k / 3) return stride == 1 ? f : fit_neighbours(points, table, k, threads);
   k = k2;
   return fits_of_about(tree, table, k2, threads);
@@ -416,7 +414,7 @@ DepthNoise measured_depth_noise(const PointTree& tree, const Neighbourhoods& tab
   const Eigen::Index n = p.cols(), stride = std::max<Eigen::Index>(1, n / kCalibrationSample);
   const Eigen::Index m = (n + stride - 1) / stride;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> ratio(static_cast<std::size_t>(m), nan), residual(static_cast<std::size_t>(m), nan);
+  Eigen::VectorXd ratio = Eigen::VectorXd::Constant(m, nan), residual = Eigen::VectorXd::Constant(m, nan);
 #pragma omp parallel num_threads(threads)
   {
     std::vector<Eigen::Index> ball;
@@ -428,13 +426,12 @@ DepthNoise measured_depth_noise(const PointTree& tree, const Neighbourhoods& tab
       const QuadricFit wide = fit_quadric(tree, i, f.normals.col(i), std::sqrt(double(table.last_d2(i)) * kWiderFit * k / found), ball);
       if (!wide.normal.allFinite() || !(wide.rms_residual < 3 * f.residual(i)) || !(wide.sagitta < 2 * wide.rms_residual)) continue;
       const double theta = std::acos(std::min(1.0, std::abs(f.normals.col(i).dot(wide.normal))));
-      ratio[std::size_t(j)] = theta * theta / f.variance(i) / (2 * std::log(2.0));
-      residual[std::size_t(j)] = wide.rms_residual;
+      ratio(j) = theta * theta / f.variance(i) / (2 * std::log(2.0));
+      residual(j) = wide.rms_residual;
     }
   }
-  ratio = finite_values(std::move(ratio));
-  if (ratio.size() < 50) return {};
-  return {median(ratio), median(finite_values(std::move(residual)))};
+  if (ratio.array().isFinite().count() < 50) return {};
+  return {median_of_finite(ratio), median_of_finite(residual)};
 }
 
 }  // namespace
@@ -452,7 +449,8 @@ SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& input, const NormalOptio
   Eigen::Matrix3Xd neighbour_mean;
   spacing_areas(points, table, areas, spacing, neighbour_mean);
   int k = 0;
-  Fits f = sized_fits(tree, opt, areas, threads, k, table);
+  const CloudExtent extent = opt.neighbours > 0 ? CloudExtent{} : extent_of(points, areas);  // only a chosen k needs it
+  Fits f = sized_fits(tree, opt, areas, extent, threads, k, table);
   DepthNoise depth;
   if (opt.viewpoint) {
     depth = measured_depth_noise(tree, table, f, k, threads);
@@ -460,12 +458,14 @@ SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& input, const NormalOptio
     // 1/k² (mOSD's tables: variance 0.021, 0.011, 0.0049, 0.0019, 0.00076 at k = 24, 50, 100,
     // 200, 400). So when k is the cloud's to choose, the fits grow by the measured variance over
     // the target's, within the same cap, and the error is measured again.
-    const double measured = depth.normal_ratio * median(finite_values({f.variance.data(), f.variance.data() + f.variance.size()}));
-    const int most = std::min(largest_neighbourhood(median_area(areas), rms_radius(points)), int(points.cols()));
-    const int k2 = std::min(most, int(std::ceil(k * measured / (kDepthTargetAngle * kDepthTargetAngle))));
-    if (opt.neighbours == 0 && k2 > k + k / 3) {
-      f = fits_of_about(tree, table, k2, threads), k = k2;
-      depth = measured_depth_noise(tree, table, f, k, threads);
+    if (opt.neighbours == 0) {
+      const double measured = depth.normal_ratio * median_of_finite(f.variance);
+      const int most = std::min(extent.largest_neighbourhood(), int(points.cols()));
+      const int k2 = std::min(most, int(std::ceil(k * measured / (kDepthTargetAngle * kDepthTargetAngle))));
+      if (k2 > k + k / 3) {
+        f = fits_of_about(tree, table, k2, threads), k = k2;
+        depth = measured_depth_noise(tree, table, f, k, threads);
+      }
     }
     depth.normal_ratio = std::max(1.0, depth.normal_ratio);  // never below the model
     f.variance *= depth.normal_ratio;
@@ -520,7 +520,7 @@ SurfaceSamples with_given_normals(const Eigen::Matrix3Xd& input, const Eigen::Ma
     }
   }
   int kp = 0;
-  Fits f = sized_fits(tree, NormalOptions{}, areas, threads, kp, table);
+  Fits f = sized_fits(tree, NormalOptions{}, areas, extent_of(points, areas), threads, kp, table);
   // Back to the input's order (the work above ran in spatial order, as in estimate_normals).
   unit = to_input_order(unit, order), valid = to_input_order(valid, order), angle = to_input_order(angle, order);
   offset = to_input_order(offset, order), areas = to_input_order(areas, order);

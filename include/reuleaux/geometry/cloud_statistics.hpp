@@ -12,6 +12,8 @@ namespace reuleaux {
 
 /// The median (the upper one for an even count); 0 for none.
 double median(std::vector<double> v);
+/// The median of the finite entries (0 when there are none).
+double median_of_finite(const Eigen::VectorXd& x);
 
 /// Tukey's biweight of r relative to the cut-off: (1 − r²)² below 1, 0 beyond.
 double biweight(double r);
