@@ -101,3 +101,7 @@ target_compile_definitions(reuleaux_evaluate_cad PRIVATE REULEAUX_SOURCE_DIR="${
 add_executable(reuleaux_evaluate_groups evaluate/evaluate_groups.cpp)
 target_link_libraries(reuleaux_evaluate_groups PRIVATE reuleaux_pipeline reuleaux_spatial_cgal reuleaux_shapes nlohmann_json::nlohmann_json reuleaux_warnings)
 target_compile_definitions(reuleaux_evaluate_groups PRIVATE REULEAUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Issue #35's speed goal by stage (surface graph, segmenter, whole-part analysis).
+add_executable(reuleaux_bench_patches bench/bench_patches.cpp)
+target_link_libraries(reuleaux_bench_patches PRIVATE reuleaux_pipeline)

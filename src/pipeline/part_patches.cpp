@@ -6,6 +6,9 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <vector>
+#include <utility>
+#include <vector>
 
 namespace reuleaux::pipeline {
 
@@ -14,27 +17,48 @@ using spatial::nearest_neighbours;
 namespace {
 
 /// CSR adjacency from a list of neighbour candidates per element: `adjacency` where `joined`
-/// says, `touching` where `touches` says (a superset).
+/// says, `touching` where `touches` says (a superset). Packed by counting, in two passes over the
+/// candidates and with no list per element: a cloud's graph has 40 000 elements or more, and fresh
+/// memory is much of its time.
 template <class Candidates, class Touches, class Joined>
 void build_adjacency(SurfaceGraph& g, Eigen::Index n, Candidates candidates, Touches touches, Joined joined) {
-  std::vector<std::vector<Eigen::Index>> adj(static_cast<std::size_t>(n)), touch(static_cast<std::size_t>(n));
-  for (Eigen::Index e = 0; e < n; ++e)
-    for (Eigen::Index f : candidates(e)) {
-      if (f < 0 || f == e || !touches(e, f)) continue;
-      touch[std::size_t(e)].push_back(f), touch[std::size_t(f)].push_back(e);
-      if (joined(e, f)) adj[std::size_t(e)].push_back(f), adj[std::size_t(f)].push_back(e);
-    }
-  auto pack = [](std::vector<std::vector<Eigen::Index>>& lists, std::vector<Eigen::Index>& offsets, std::vector<Eigen::Index>& flat) {
-    offsets.assign(1, 0);
-    for (auto& a : lists) {
-      std::sort(a.begin(), a.end());
-      a.erase(std::unique(a.begin(), a.end()), a.end());
-      flat.insert(flat.end(), a.begin(), a.end());
-      offsets.push_back(Eigen::Index(flat.size()));
-    }
+  // A row's start per element, then its fill: counted first, then written at the row's cursor.
+  struct Rows {
+    std::vector<Eigen::Index> start, cursor;
   };
-  pack(adj, g.adjacency_offsets, g.adjacency);
-  pack(touch, g.touching_offsets, g.touching);
+  Rows adj{std::vector<Eigen::Index>(std::size_t(n) + 1, 0), {}}, touch = adj;
+  const auto visit = [&](auto&& add) {
+    for (Eigen::Index e = 0; e < n; ++e)
+      for (Eigen::Index f : candidates(e)) {
+        if (f < 0 || f == e || !touches(e, f)) continue;
+        add(touch, g.touching, e, f);
+        if (joined(e, f)) add(adj, g.adjacency, e, f);
+      }
+  };
+  visit([](Rows& r, std::vector<Eigen::Index>&, Eigen::Index e, Eigen::Index f) { ++r.start[std::size_t(e) + 1], ++r.start[std::size_t(f) + 1]; });
+  for (auto [r, flat] : {std::pair{&adj, &g.adjacency}, std::pair{&touch, &g.touching}}) {
+    for (std::size_t i = 1; i < r->start.size(); ++i) r->start[i] += r->start[i - 1];
+    r->cursor.assign(r->start.begin(), r->start.end() - 1);
+    flat->assign(std::size_t(r->start.back()), 0);
+  }
+  visit([](Rows& r, std::vector<Eigen::Index>& flat, Eigen::Index e, Eigen::Index f) {
+    flat[std::size_t(r.cursor[std::size_t(e)]++)] = f, flat[std::size_t(r.cursor[std::size_t(f)]++)] = e;
+  });
+  // Each row sorted and without repeats, compacted in place.
+  const auto compact = [n](const std::vector<Eigen::Index>& start, std::vector<Eigen::Index>& offsets, std::vector<Eigen::Index>& flat) {
+    offsets.assign(1, 0);
+    offsets.reserve(std::size_t(n) + 1);
+    auto out = flat.begin();
+    for (Eigen::Index e = 0; e < n; ++e) {
+      const auto b = flat.begin() + start[std::size_t(e)], end = flat.begin() + start[std::size_t(e) + 1];
+      std::sort(b, end);
+      out = std::copy(b, std::unique(b, end), out);
+      offsets.push_back(Eigen::Index(out - flat.begin()));
+    }
+    flat.resize(std::size_t(out - flat.begin()));
+  };
+  compact(adj.start, g.adjacency_offsets, g.adjacency);
+  compact(touch.start, g.touching_offsets, g.touching);
 }
 
 }  // namespace

@@ -553,18 +553,16 @@ Eigen::MatrixXi nearest_neighbours(const Eigen::Matrix3Xd& points, int k) {
   const Eigen::Index n = points.cols();
   Eigen::MatrixXi out = Eigen::MatrixXi::Constant(k, n, -1);
   if (n < 2 || k < 1) return out;
-  const PointTree tree(points);
-#pragma omp parallel
-  {
-    std::vector<Eigen::Index> idx;
-    std::vector<double> d2;
-#pragma omp for schedule(static)
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const int found = tree.neighbours(points.col(i), k + 1, idx, d2);
-      int c = 0;
-      for (int j = 0; j < found && c < k; ++j)
-        if (idx[std::size_t(j)] != i) out(c++, i) = int(idx[std::size_t(j)]);
-    }
+  // The normals' blocked search (neighbourhoods), in spatial order, with one more neighbour for
+  // the point itself; the columns and indices go back to the input's order.
+  const std::vector<Eigen::Index> order = spatial_order(points);
+  const PointTree tree(in_order(points, order));
+  const Neighbourhoods table = neighbourhoods(tree, k + 1, spatial::threads());
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const Eigen::Index i = order[std::size_t(j)];
+    int c = 0;
+    for (int m = 0; m < table.k && c < k; ++m)
+      if (const int q = table.index(m, j); q >= 0 && q != j) out(c++, i) = int(order[std::size_t(q)]);
   }
   return out;
 }

@@ -71,6 +71,8 @@ using Vec6 = Vector6<double>;
 // At most three columns: fixed-capacity storage keeps the refinement free of heap allocation.
 using Basis = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 3>;
 using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
+// A model's parameters: at most five (a helix's direction, axis point and pitch).
+using Params = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 5, 1>;
 
 /// A unit direction near d0, parametrised by its offset in the plane orthogonal to d0 (regular
 /// around the start, unlike spherical angles).
@@ -92,21 +94,21 @@ struct Model {
   DirectionChart chart;
   Vec3 u0;        // a point of the axis, or the centre (normalised frame)
   double h0 = 0;  // pitch / 2π, normalised units
-  Eigen::VectorXd start;
+  Params start;
 
   Model(LowerPair p, const Vec3& dir, const Vec3& point, double h = 0) : pair(p), chart(dir), u0(point), h0(h) {
     const int n = p == LowerPair::prismatic || p == LowerPair::planar ? 2 : p == LowerPair::spherical ? 3 : p == LowerPair::helical ? 5 : 4;
-    start = Eigen::VectorXd::Zero(n);
+    start = Params::Zero(n);
   }
 
-  Vec3 direction(const Eigen::VectorXd& x) const { return chart.at(x(0), x(1)); }
-  Vec3 point(const Eigen::VectorXd& x) const {
+  Vec3 direction(const Params& x) const { return chart.at(x(0), x(1)); }
+  Vec3 point(const Params& x) const {
     if (pair == LowerPair::spherical) return u0 + x.head<3>();
     return u0 + x(2) * chart.e1 + x(3) * chart.e2;
   }
-  double h(const Eigen::VectorXd& x) const { return pair == LowerPair::helical ? h0 + x(4) : 0.0; }
+  double h(const Params& x) const { return pair == LowerPair::helical ? h0 + x(4) : 0.0; }
 
-  Basis basis(const Eigen::VectorXd& x) const {
+  Basis basis(const Params& x) const {
     switch (pair) {
       case LowerPair::prismatic: return twist(Vec3::Zero(), direction(x));
       case LowerPair::revolute:
@@ -140,16 +142,29 @@ struct Model {
 
 struct Fit {
   LowerPair pair = LowerPair::none;
-  Eigen::VectorXd x;
+  Params x;
   Eigen::VectorXd energy;  // ascending generalised eigenvalues of the model's pencil
   Basis basis;
 };
 
+/// tr(G⁻¹H), G = BᵀDB and H = BᵀCB: the sum of the generalised Rayleigh quotients of C over D
+/// on span(B), which `refine` minimises. Fixed sizes per column count: this is evaluated a few
+/// hundred times per fit.
+template <int K>
+double pencil_trace(const MomentMatrix& m, const Basis& B) {
+  const Eigen::Matrix<double, 6, K> b = B;
+  const Eigen::Matrix<double, K, K> G = b.transpose() * m.D * b, H = b.transpose() * m.C * b;
+  return G.ldlt().solve(H).trace();
+}
+
 Fit refine(const MomentMatrix& m, const Model& model) {
-  auto objective = [&](const Eigen::VectorXd& x) {
+  auto objective = [&](const Params& x) {
     const Basis B = model.basis(x);
-    const Small G = B.transpose() * m.D * B, H = B.transpose() * m.C * B;
-    return Eigen::LDLT<Small>(G).solve(H).trace();
+    switch (B.cols()) {
+      case 1: return B.col(0).dot(m.C * B.col(0)) / B.col(0).dot(m.D * B.col(0));
+      case 2: return pencil_trace<2>(m, B);
+      default: return pencil_trace<3>(m, B);
+    }
   };
   Fit f;
   f.pair = model.pair;

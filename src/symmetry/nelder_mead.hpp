@@ -1,5 +1,7 @@
 // A small Nelder–Mead minimiser for the few (≤ 5) parameters of a lower-pair model; the
 // objective (a 6×6 generalised Rayleigh quotient) is smooth and cheap, and the start is close.
+// `Vec` is the parameter vector's type: a fixed-capacity Eigen vector keeps the thousands of
+// trial points of a segmentation's fits off the heap.
 #pragma once
 
 #include <Eigen/Core>
@@ -9,12 +11,12 @@
 
 namespace reuleaux::detail {
 
-template <class F>
-Eigen::VectorXd nelder_mead(F&& f, Eigen::VectorXd x0, double step, int max_evals = 4000, double ftol = 1e-15) {
+template <class Vec, class F>
+Vec nelder_mead(F&& f, Vec x0, double step, int max_evals = 4000, double ftol = 1e-15) {
   const Eigen::Index n = x0.size();
   if (n == 0) return x0;
   for (int restart = 0; restart < 2; ++restart) {
-    std::vector<Eigen::VectorXd> x(n + 1, x0);
+    std::vector<Vec> x(std::size_t(n + 1), x0);
     std::vector<double> fx(n + 1);
     for (Eigen::Index i = 0; i < n; ++i) x[i + 1](i) += step;
     for (Eigen::Index i = 0; i <= n; ++i) fx[i] = f(x[i]);
@@ -25,15 +27,15 @@ Eigen::VectorXd nelder_mead(F&& f, Eigen::VectorXd x0, double step, int max_eval
       std::sort(order.begin(), order.end(), [&](auto a, auto b) { return fx[a] < fx[b]; });
       const auto best = order.front(), worst = order.back(), second = order[n - 1];
       if (fx[worst] - fx[best] <= ftol * (1 + std::abs(fx[best]))) break;
-      Eigen::VectorXd centroid = Eigen::VectorXd::Zero(n);
+      Vec centroid = Vec::Zero(n);
       for (Eigen::Index i = 0; i <= n; ++i)
         if (i != worst) centroid += x[i];
       centroid /= double(n);
-      const Eigen::VectorXd xr = centroid + (centroid - x[worst]);
+      const Vec xr = centroid + (centroid - x[worst]);
       const double fr = f(xr);
       ++evals;
       if (fr < fx[best]) {
-        const Eigen::VectorXd xe = centroid + 2 * (centroid - x[worst]);
+        const Vec xe = centroid + 2 * (centroid - x[worst]);
         const double fe = f(xe);
         ++evals;
         if (fe < fr)
@@ -43,8 +45,7 @@ Eigen::VectorXd nelder_mead(F&& f, Eigen::VectorXd x0, double step, int max_eval
       } else if (fr < fx[second]) {
         x[worst] = xr, fx[worst] = fr;
       } else {
-        const Eigen::VectorXd xc =
-            fr < fx[worst] ? Eigen::VectorXd(centroid + 0.5 * (xr - centroid)) : Eigen::VectorXd(centroid + 0.5 * (x[worst] - centroid));
+        const Vec xc = fr < fx[worst] ? Vec(centroid + 0.5 * (xr - centroid)) : Vec(centroid + 0.5 * (x[worst] - centroid));
         const double fc = f(xc);
         ++evals;
         if (fc < std::min(fr, fx[worst])) {
