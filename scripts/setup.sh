@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages Reuleaux needs, only those that are missing,
 # without questions. Runs `apt-get update` at most once, and only when something is missing.
 # Uses sudo when not root. `--test` adds what only the tests use (chromium, to open the HTML
-# reports in a real browser; pytest and scipy for the Python package; a PostgreSQL server for the
+# reports in a real browser; pytest and scipy for the Python package, pip, venv, setuptools and
+# wheel for its wheel; a PostgreSQL server for the
 # store's tests; clang-format, which checks that the code keeps the root .clang-format); `--cluster` what scripts/slurm_smoke.sh runs (Slurm, munge, PostgreSQL); `--bench` adds the peers that only the benchmarks use (DART, Open3D);
 # `--fuzz` adds clang and its libFuzzer runtime for scripts/fuzz.sh.
 set -euo pipefail
@@ -15,7 +16,7 @@ packages=(
   libocct-data-exchange-dev libocct-modeling-algorithms-dev libocct-modeling-data-dev libocct-foundation-dev
 )
 case "${1:-}" in
-  --test) packages+=(chromium python3-pytest python3-scipy postgresql clang-format) ;;
+  --test) packages+=(chromium python3-pytest python3-scipy postgresql clang-format python3-pip python3-venv python3-setuptools python3-wheel) ;;
   --bench) packages+=(libdart-dev libdart-external-ikfast-dev python3-open3d) ;;  # DART; Open3D for analysis/peers/mosd_open3d.py
   --fuzz) packages+=(clang libclang-rt-14-dev) ;;  # libFuzzer and the sanitizers' runtimes
   --cluster) packages+=(slurm-wlm munge postgresql) ;;  # scripts/slurm_smoke.sh: a one-node Slurm and a PostgreSQL server

@@ -74,6 +74,15 @@ if(TARGET _reuleaux)
   else()
     message(STATUS "pytest or scipy missing for ${Python_EXECUTABLE}: the Python package is not tested (bash scripts/setup.sh --test)")
   endif()
+  # `pip wheel .` and a fresh venv, offline (pip, venv, setuptools and wheel from Debian).
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import setuptools, wheel, venv, ensurepip, pip" RESULT_VARIABLE python_wheel_modules OUTPUT_QUIET ERROR_QUIET)
+  if(python_wheel_modules EQUAL 0)
+    add_test(NAME "Python wheel builds with pip and installs into a fresh venv"
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/wheel.sh ${Python_EXECUTABLE} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+    set_tests_properties("Python wheel builds with pip and installs into a fresh venv" PROPERTIES TIMEOUT 900)
+  else()
+    message(STATUS "pip, venv, setuptools or wheel missing for ${Python_EXECUTABLE}: the wheel is not tested (bash scripts/setup.sh --test)")
+  endif()
 endif()
 
 # The results store under concurrent shards, a SIGKILL and a resume (tests/store), read back by
@@ -91,7 +100,7 @@ endif()
 # The installed package, used by a separate project (tests/consumer): cmake --install into a
 # temporary prefix, find_package(Reuleaux), pkg-config.
 add_test(NAME "installed package builds a separate project with find_package and pkg-config"
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${Python_EXECUTABLE})
 set_tests_properties("installed package builds a separate project with find_package and pkg-config" PROPERTIES TIMEOUT 900)
 
 # The code keeps the house style of the root .clang-format (clang-format -i on a file fixes it).

@@ -479,21 +479,25 @@ std::vector<std::string> urdf_meshes(const std::vector<Part>& parts, const std::
   return out;
 }
 
-std::vector<Part> load_assembly(const std::vector<std::string>& files, const PartOptions& options, bool split_bodies) {
+std::vector<Part> assembly_of(std::vector<Part> loaded, const PartOptions& options, bool split_bodies) {
   std::vector<Part> parts;
-  for (const std::string& f : files) {
-    for (Part& p : load_parts(f, options)) {
-      if (!split_bodies) {
-        parts.push_back(std::move(p));
-        continue;
-      }
-      for (Part& b : pipeline::split_bodies(p, options)) parts.push_back(std::move(b));
+  for (Part& p : loaded) {
+    if (p.kind != PartKind::mesh) throw LoadError(p.path, "joints need meshes (a point cloud has no inside to test contact against)");
+    if (!split_bodies) {
+      parts.push_back(std::move(p));
+      continue;
     }
-    if (!parts.empty() && parts.back().kind != PartKind::mesh)
-      throw LoadError(f, "joints need meshes (a point cloud has no inside to test contact against)");
+    for (Part& b : pipeline::split_bodies(p, options)) parts.push_back(std::move(b));
   }
   if (parts.size() < 2) throw std::invalid_argument("joints need two parts or more (" + std::to_string(parts.size()) + " read)");
   return parts;
+}
+
+std::vector<Part> load_assembly(const std::vector<std::string>& files, const PartOptions& options, bool split_bodies) {
+  std::vector<Part> parts;
+  for (const std::string& f : files)
+    for (Part& p : load_parts(f, options)) parts.push_back(std::move(p));
+  return assembly_of(std::move(parts), options, split_bodies);
 }
 
 }  // namespace reuleaux::assembly

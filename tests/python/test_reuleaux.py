@@ -284,3 +284,185 @@ def test_joints_is_the_cli_json():
     assert r["joints"] and r["joints"][0]["class"] == "planar"
     with pytest.raises(RuntimeError, match="two parts"):
         reuleaux.joints([os.path.join(SOURCE, "meshes", "generated", "box.off")])
+
+
+# ---- arguments as a user writes them (issue #38) ----
+
+def untimed(x):
+    """A result without its timings (keys timing_ms, *_ms), which differ from run to run."""
+    if isinstance(x, dict):
+        return {k: untimed(v) for k, v in x.items() if k != "timing_ms" and not k.endswith("_ms")}
+    if isinstance(x, list):
+        return [untimed(v) for v in x]
+    return x
+
+
+def cube(offset=(0.0, 0.0, 0.0), size=1.0):
+    """A closed cube's vertices and outward-wound faces, built here."""
+    v = np.array([[x, y, z] for z in (0, 1) for y in (0, 1) for x in (0, 1)], dtype=float) * size + np.asarray(offset)
+    quads = [(0, 2, 3, 1), (4, 5, 7, 6), (0, 1, 5, 4), (2, 6, 7, 3), (0, 4, 6, 2), (1, 3, 7, 5)]
+    return v, np.array([t for a, b, c, d in quads for t in ((a, b, c), (a, c, d))], dtype=np.int64)
+
+
+def sphere_points(n=3000):
+    p = rng.normal(size=(n, 3))
+    return p / np.linalg.norm(p, axis=1)[:, None]
+
+
+def test_arguments_as_a_user_writes_them():
+    p = sphere_points()
+    # The documented normals mode as the second argument, not an array.
+    assert untimed(reuleaux.analyze_points(p, normals="estimate")) == untimed(reuleaux.analyze_points(p))
+    assert reuleaux.analyze_points(p, "estimate")["symmetry"]["class"] == "spherical"
+    with pytest.raises(ValueError, match="normals: expected an \\(N, 3\\) array, None, or one of"):
+        reuleaux.analyze_points(p, normals="estimated")
+    # grasp(V, F) as analyze_mesh takes them; grasp(path, 8) is eight fingers.
+    v, f = cube()
+    by_pair = reuleaux.grasp((v, f), refine=False)
+    assert untimed(reuleaux.grasp(v, f, refine=False)) == untimed(by_pair) and by_pair["found"]
+    box = os.path.join(SOURCE, "meshes", "generated", "box.off")
+    assert len(reuleaux.grasp(box, 8, refine=False)["contacts"]) == 8
+    # joints of arrays: a cube standing on another touches it over a face, a planar pair.
+    r = reuleaux.joints([cube(), cube((0.25, 0.25, 1.0), 0.5)])
+    assert [j["class"] for j in r["joints"]] == ["planar"]
+    assert [p["file"] for p in r["parts"]] == ["parts[0]", "parts[1]"]
+    with pytest.raises(TypeError, match="one path"):
+        reuleaux.joints(box)
+    with pytest.raises(TypeError, match=r"parts\[1\]: expected a file path, a \(vertices, faces\) pair"):
+        reuleaux.joints([box, 42])
+    # analyze of several files is a list of results, in order; an array is not a path.
+    cyl = os.path.join(SOURCE, "meshes", "generated", "capped_cylinder.obj")
+    assert untimed(reuleaux.analyze([box, cyl])) == untimed([reuleaux.analyze(box), reuleaux.analyze(cyl)])
+    with pytest.raises(TypeError, match="analyze_points"):
+        reuleaux.analyze(p)
+    with pytest.raises(RuntimeError, match="nowhere.stl: no such file"):
+        reuleaux.analyze([box, "nowhere.stl"])
+
+
+def test_lie_functions_refuse_what_is_not_a_rigid_motion():
+    for bad in (2 * np.eye(4), np.diag([1.0, 1.0, 1.0, 2.0])):
+        with pytest.raises(ValueError, match="T: "):
+            reuleaux.se3_log(bad)
+        with pytest.raises(ValueError, match="T: "):
+            reuleaux.adjoint(bad)
+    shear = np.eye(3)
+    shear[0, 1] = 0.1
+    with pytest.raises(ValueError, match="R: not a rotation"):
+        reuleaux.so3_log(shear)
+    with pytest.raises(ValueError, match="determinant"):
+        reuleaux.so3_log(np.diag([1.0, 1.0, -1.0]))  # a reflection
+    # Rotations off orthonormal by rounding only are still taken.
+    R = scipy.linalg.expm(hat(np.r_[0.3, -0.2, 0.5, 0, 0, 0]))[:3, :3] + 1e-9
+    assert np.allclose(reuleaux.so3_exp(reuleaux.so3_log(R)), R, atol=1e-8)
+
+
+def test_version_is_the_programs():
+    out = subprocess.run([BIN, "--version"], capture_output=True, text=True).stdout.split()
+    assert reuleaux.__version__ == out[-1] and reuleaux.__version__.count(".") == 2
+
+
+def test_results_are_dicts_with_numpy_attributes():
+    cyl = os.path.join(SOURCE, "meshes", "generated", "capped_cylinder.obj")
+    r = reuleaux.analyze(cyl)
+    assert untimed(r) == untimed(cli("analyze", cyl, "--json"))  # still the CLI's object, key for key
+    d = r.symmetry.axis.direction
+    assert isinstance(d, np.ndarray) and d.shape == (3,)
+    assert np.array_equal(d, np.array(r["symmetry"]["axis"]["direction"]))
+    assert isinstance(r["symmetry"]["axis"]["direction"], list)
+    assert r.symmetry.twists.shape == (1, 6)
+    # The axis twist (ω, v) has v = u × ω for its axis point u (the convention, checked here).
+    w, v = r.symmetry.twists[0, :3], r.symmetry.twists[0, 3:]
+    assert np.allclose(v, np.cross(r.symmetry.axis.point, w), atol=1e-6 * np.linalg.norm(v))
+    assert r.spectrum.shape == (6,) and np.all(np.diff(r.spectrum) >= 0)
+    assert r.symmetry["class"] == "revolute" and r.ok is True and isinstance(r.file, str)
+    assert json.loads(json.dumps(r)) == r
+    with pytest.raises(AttributeError, match="no 'axes'"):
+        r.symmetry.axes
+
+
+def test_symmetries_visibility_and_bop_are_the_cli_json(tmp_path):
+    cyl = os.path.join(SOURCE, "meshes", "generated", "capped_cylinder.obj")
+    box = os.path.join(SOURCE, "meshes", "generated", "box.off")
+    assert untimed(reuleaux.symmetries(cyl)) == untimed(cli("symmetries", cyl, "--json"))
+    assert untimed(reuleaux.symmetries(box, max_deviation=0.01)) == untimed(cli("symmetries", box, "--json", "--max-deviation", "0.01"))
+    v = untimed(reuleaux.visibility(box, views=[(0, 0, 5)]))
+    assert v == untimed(cli("visibility", box, "--view", "0,0,5", "--json"))
+    assert v == untimed(reuleaux.visibility(box, views=[np.array([0.0, 0.0, 5.0])]))
+    planned = untimed(reuleaux.visibility(cyl, plan=2, candidates=40))
+    assert planned == untimed(cli("visibility", cyl, "--plan", "2", "--candidates", "40", "--json"))
+    with pytest.raises(RuntimeError, match="give views"):
+        reuleaux.visibility(box)
+    with pytest.raises(ValueError, match=r"views\[0\]: expected \(x, y, z\)"):
+        reuleaux.visibility(box, views=[(0, 5)])
+    models = tmp_path / "models"
+    models.mkdir()
+    for i, name in ((1, "capped_cylinder.obj"), (2, "box.off")):
+        src = os.path.join(SOURCE, "meshes", "generated", name)
+        (models / f"obj_{i:06d}{os.path.splitext(name)[1]}").write_bytes(open(src, "rb").read())
+    out = tmp_path / "models_info.json"
+    subprocess.run([BIN, "bop", str(models), "--out", str(out), "--quiet"], check=True)
+    assert untimed(reuleaux.bop(models)) == untimed(json.load(open(out)))
+    assert untimed(reuleaux.bop(box)) == untimed(json.load(open(out))["2"])
+
+
+def test_grasp_exclude_box_and_given_contacts(tmp_path):
+    box = os.path.join(SOURCE, "meshes", "generated", "box.off")
+    lines = [l.split() for l in open(box) if l.strip() and not l.startswith("#")]
+    nv = int(lines[1][0])
+    v = np.array(lines[2:2 + nv], dtype=float)
+    top = v[:, 2].max()
+    lo, hi = v.min(0) - 1, v.max(0) + 1
+    r = reuleaux.grasp(box, refine=False, exclude_box=[lo[0], lo[1], top - 1e-6, hi[0], hi[1], hi[2]])
+    assert r["found"] and all(c["point"][2] < top - 1e-9 for c in r["contacts"])
+    assert untimed(r) == untimed(cli("grasp", box, "--json", "--no-refine", "--exclude-box", ",".join(map(repr, [lo[0], lo[1], top - 1e-6, hi[0], hi[1], hi[2]]))))
+    # Rating given contacts: the same as the program's --contacts on the same fingers.
+    given = np.array([c["point"] + c["normal"] for c in r["contacts"]])
+    path = tmp_path / "fingers.txt"
+    path.write_text("\n".join(" ".join(repr(x) for x in row) for row in given) + "\n")
+    rated = reuleaux.grasp(box, contacts=given)
+    assert untimed(rated) == untimed(cli("grasp", box, "--json", "--contacts", str(path)))
+    assert rated["epsilon"] > 0
+    with pytest.raises(ValueError, match=r"contacts: expected an array of shape \(K, 6\)"):
+        reuleaux.grasp(box, contacts=given[:, :3])
+    with pytest.raises(TypeError, match="grasp options: fingers"):
+        reuleaux._reuleaux.grasp(box, {"exclude_boxes": 1}, {})
+
+
+def test_chain_names_limits_and_ik_methods():
+    import xml.etree.ElementTree as ET
+    urdf = os.path.join(SOURCE, "tests", "data", "ur5.urdf")
+    chain = reuleaux.Chain.from_urdf(urdf)
+    moving = [j for j in ET.parse(urdf).getroot().iter("joint") if j.get("type") != "fixed"]
+    assert chain.joint_names == [j.get("name") for j in moving]
+    for (lo, hi), j in zip(chain.limits, moving):
+        lim = j.find("limit")
+        if j.get("type") == "continuous" or lim is None:
+            assert lo == -np.inf and hi == np.inf
+        else:
+            assert (lo, hi) == (float(lim.get("lower")), float(lim.get("upper")))
+    assert chain.limits.shape == (6, 2) and chain.screws.shape == (6, 6)
+    assert np.allclose(chain.fk(np.zeros(6)), chain.home)
+    assert repr(chain).startswith("<reuleaux.Chain, 6 joints: " + chain.joint_names[0])
+    q = np.array([0.3, -1.0, 1.2, -0.4, 0.8, 0.2])
+    goal = chain.fk(q)
+    for method in ("newton", "ode", "ipopt"):
+        r = chain.ik(goal, seed=q + 0.05, method=method)
+        assert r["success"] and np.allclose(chain.fk(r["q"]), goal, atol=1e-4), method
+    with pytest.raises(ValueError, match="method: expected 'newton', 'ode' or 'ipopt'"):
+        chain.ik(goal, method="jacobian")
+    with pytest.raises(ValueError, match="pose: "):
+        chain.ik(2 * goal)
+
+
+def test_type_stubs_cover_the_package():
+    import ast
+    stub = os.path.join(os.path.dirname(reuleaux.__file__), "__init__.pyi")
+    assert os.path.exists(os.path.join(os.path.dirname(reuleaux.__file__), "py.typed"))
+    tree = ast.parse(open(stub).read())
+    declared = {n.name for n in tree.body if isinstance(n, (ast.FunctionDef, ast.ClassDef))}
+    declared |= {t.id for n in tree.body if isinstance(n, (ast.AnnAssign, ast.Assign)) for t in ([n.target] if isinstance(n, ast.AnnAssign) else n.targets) if isinstance(t, ast.Name)}
+    assert set(reuleaux.__all__) <= declared
+    chain_stub = next(n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == "Chain")
+    members = {n.name for n in chain_stub.body if isinstance(n, ast.FunctionDef)}
+    public = {m for m in dir(reuleaux.Chain) if not m.startswith("_")}
+    assert public <= members

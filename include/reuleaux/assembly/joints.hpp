@@ -70,6 +70,10 @@ struct JointFound {
 /// pipeline's options: one owner for both).
 std::vector<JointFound> find_joints(const std::vector<pipeline::Part>& parts, const ClassifyOptions& classify = {}, const JointOptions& options = {});
 
+/// Parts already loaded as an assembly: each must be a mesh (LoadError naming it otherwise), each
+/// split into its bodies when `split_bodies`; std::invalid_argument for fewer than two.
+std::vector<pipeline::Part> assembly_of(std::vector<pipeline::Part> parts, const pipeline::PartOptions& options = {}, bool split_bodies = false);
+
 /// The parts of an assembly for find_joints: every scene node of every file (load_parts), meshes
 /// only, two or more in all. Throws LoadError (a file that cannot be read, or is a point cloud)
 /// or std::invalid_argument (fewer than two parts), each one line for the user.
