@@ -311,7 +311,7 @@ int run_batch(const BatchOptions& b, const pipeline::PipelineOptions& options) {
             std::fprintf(stderr, "%zu/%zu %s\n", finished, todo.size(), sum.error.empty() ? "?" : sum.error.c_str());
         }
       },
-      WorkerOutputs{page_dir, b.patch_labels});
+      WorkerOutputs{page_dir, b.patch_labels, b.html.empty() ? std::string() : fs::path(b.html).filename().string()});
   if (!b.html.empty()) {
     // The index of everything in the output, this run and the resumed one; a file links to its
     // page when the page is there (resumed files keep theirs from the earlier run).

@@ -226,7 +226,8 @@ int main(int argc, char** argv) {
         const std::string page = files.size() > 1 ? report::page_name(f) : std::string();
         const std::string out = files.size() > 1 ? (std::filesystem::path(page_dir) / page).string() : html_out;
         std::string err;
-        if (r.part) err = report::write_part_page(out, r);
+        if (r.part)
+          err = report::write_part_page(out, r, nullptr, nullptr, "", files.size() > 1 ? std::filesystem::path(index_path).filename().string() : "");
         if (!err.empty()) {
           std::cerr << "reuleaux: " << err << "\n";
           status = 1;

@@ -105,7 +105,7 @@ bool write_all(int fd, const std::string& s) {
       line = report::json_line(report::to_json(r)) + "\n";  // one line: JSON escapes every newline inside strings
       if (!outputs.page_dir.empty() && r.part)
         if (const std::string err = report::write_part_page((std::filesystem::path(outputs.page_dir) / report::page_name(file)).string(), r, nullptr,
-                                                            nullptr, report::kViewerScriptsName);
+                                                            nullptr, report::kViewerScriptsName, outputs.index_name);
             !err.empty())
           std::fprintf(stderr, "reuleaux batch: %s\n", err.c_str());
       if (!outputs.labels_dir.empty() && r.ok())

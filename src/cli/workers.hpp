@@ -32,6 +32,7 @@ struct WorkerLimits {
 /// standard error.
 struct WorkerOutputs {
   std::string page_dir, labels_dir;
+  std::string index_name;  ///< the batch index's file name beside the pages, which link back to it
 };
 
 void run_isolated(const std::vector<std::string>& files, int jobs, const WorkerLimits& limits, const pipeline::PipelineOptions& options,

@@ -19,7 +19,7 @@ add_custom_command(
 add_library(reuleaux_schema STATIC schema.cpp)
 target_link_libraries(reuleaux_schema PUBLIC reuleaux_util nlohmann_json::nlohmann_json PRIVATE reuleaux_warnings)
 
-add_library(reuleaux_report STATIC format.cpp report.cpp group_report.cpp html.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_scripts.cpp)
+add_library(reuleaux_report STATIC format.cpp report.cpp group_report.cpp html.cpp thumbnail.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_scripts.cpp)
 target_link_libraries(reuleaux_report PUBLIC reuleaux_schema reuleaux_pipeline reuleaux_assembly reuleaux_visibility nlohmann_json::nlohmann_json PRIVATE reuleaux_warnings)
 # One literal of 850 kB (three.js, concatenated from 16 kB pieces) is beyond what -Wpedantic
 # wants compilers to promise, and fine for GCC and Clang.

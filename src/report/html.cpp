@@ -2,6 +2,7 @@
 
 #include <reuleaux/report/format.hpp>
 #include <reuleaux/report/report.hpp>
+#include <reuleaux/report/thumbnail.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -146,7 +147,8 @@ DisplayGeometry display_geometry(const pipeline::Part& part, const Segmentation*
 
 std::string viewer_scripts() { return std::string(kThreeJs) + "\n;\n" + kOrbitControlsJs + "\n;\n" + kViewerJs + "\n"; }
 
-std::string part_page(const json& analysis, const std::string& text, const DisplayGeometry& g, const json* grasp, const std::string& scripts) {
+std::string part_page(const json& analysis, const std::string& text, const DisplayGeometry& g, const json* grasp, const std::string& scripts,
+                      const std::string& index) {
   json geometry = {{"kind", g.faces.cols() > 0 ? "mesh" : "points"},
                    {"positions", base64(g.positions.data(), sizeof(float) * std::size_t(g.positions.size()))},
                    {"count", g.positions.cols()},
@@ -179,7 +181,9 @@ pre { font-size: 12px; white-space: pre-wrap; background: #f7f7f9; padding: 6px;
 </style>
 )css";
   page += "</head><body>\n<div id=\"view\"><div id=\"legend\"></div><div id=\"status\" data-ready=\"0\">loading…</div></div>\n";
-  page += "<div id=\"side\"><h1>" + escaped(title) +
+  page += "<div id=\"side\">";
+  if (!index.empty()) page += "<a id=\"index-link\" href=\"" + escaped(index) + "\">← all files</a>\n";
+  page += "<h1>" + escaped(title) +
           "</h1>\n<table id=\"summary\"></table>\n<h2>Motions</h2><div id=\"motions\"></div>\n"
           "<h2>Spectrum: sqrt(λ) of the six eigen-motions</h2><svg id=\"spectrum\" width=\"400\" height=\"150\"></svg>\n"
           "<h2>Grasp</h2><div id=\"grasp\">none in this report (reuleaux grasp FILE --html OUT)</div>\n"
@@ -202,6 +206,7 @@ std::string index_page(const std::vector<json>& results, const std::vector<std::
     const auto or_null = [](const auto& x) { return x ? json(*x) : json(nullptr); };
     rows.push_back({{"file", s.file},
                     {"page", i < pages.size() ? pages[i] : std::string()},
+                    {"thumbnail", i < pages.size() && !pages[i].empty() ? thumbnail_of(pages[i]) : std::string()},
                     {"ok", s.ok},
                     {"class", s.pair_class.empty() && !s.ok ? std::string("error") : s.pair_class},
                     {"dof", or_null(s.dof)},
@@ -217,6 +222,7 @@ body { font: 14px/1.4 system-ui, sans-serif; margin: 16px; color: #222; }
 table { border-collapse: collapse; } th, td { padding: 3px 10px 3px 0; text-align: left; border-bottom: 1px solid #e4e4ea; }
 th { cursor: pointer; user-select: none; } th.sorted::after { content: " ▾"; } th.sorted.up::after { content: " ▴"; }
 td.num { font-variant-numeric: tabular-nums; } tr.error td { color: #a22; }
+img.thumb { vertical-align: middle; margin-right: 8px; border: 1px solid #e4e4ea; }
 #filters { margin: 8px 0 12px; } #filters label { margin-right: 14px; }
 </style>
 )css";
@@ -246,11 +252,22 @@ std::string write_file(const std::string& path, const std::string& content) {
 }
 
 std::string write_part_page(const std::string& path, const pipeline::Result& r, const json* grasp, const std::string* text,
-                            const std::string& scripts) {
+                            const std::string& scripts, const std::string& index) {
   if (!r.part) return path + ": no part to draw (" + r.error + ")";
   const DisplayGeometry g = display_geometry(*r.part, r.segmentation ? &*r.segmentation : nullptr);
-  return write_file(path, part_page(to_json(r), text ? *text : to_text(r), g, grasp, scripts));
+  if (std::string err = write_file(path, part_page(to_json(r), text ? *text : to_text(r), g, grasp, scripts, index)); !err.empty()) return err;
+  if (index.empty()) return "";
+  // A listed page's thumbnail beside it, for the index (index_page's `thumbnail_of`).
+  std::optional<Eigen::Vector3d> avoid;
+  if (r.analysis) {
+    const Symmetry& s = r.analysis->symmetry();
+    for (const Eigen::Vector3d& d : {s.axis_direction, s.direction})
+      if (!avoid && d.norm() > 0) avoid = d;
+  }
+  return write_file(thumbnail_of(path), png(thumbnail(*r.part, 96, avoid)));
 }
+
+std::string thumbnail_of(const std::string& page) { return page + ".png"; }
 
 std::string page_name(const std::string& file) {
   std::string name;

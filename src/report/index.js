@@ -45,6 +45,14 @@
       var tr = document.createElement('tr');
       if (!r.ok) tr.className = 'error';
       var td = document.createElement('td');
+      if (r.thumbnail) {  // written beside the part's page, from its geometry
+        var img = document.createElement('img');
+        img.src = encodeURI(r.thumbnail);
+        img.className = 'thumb';
+        img.width = img.height = 48;
+        img.alt = '';
+        td.appendChild(img);
+      }
       if (r.page) {
         var a = document.createElement('a');
         a.href = encodeURI(r.page);

@@ -74,7 +74,7 @@
     var values = A.spectrum_corrected || A.spectrum || [];
     var tol = A.tolerance_effective !== undefined ? A.tolerance_effective : A.tolerance;
     var top = Math.max(0.05, tol || 0, Math.max.apply(null, values.concat([0]))) * 1.1;
-    var W = 400, H = 150, left = 34, bottom = 20, bar = (W - left) / Math.max(values.length, 1);
+    var W = 400, H = 150, left = 52, bottom = 20, bar = (W - left) / Math.max(values.length, 1);
     function add(tag, attrs, text) {
       var e = document.createElementNS(ns, tag);
       for (var k in attrs) e.setAttribute(k, attrs[k]);
@@ -91,7 +91,13 @@
     if (tol) {
       var y = H - bottom - (H - bottom - 10) * tol / top;
       add('line', { x1: left, x2: W, y1: y, y2: y, stroke: '#222', 'stroke-dasharray': '4 3', id: 'tolerance-line' });
-      add('text', { x: 2, y: y + 3, 'font-size': 10 }, 'τ ' + fmt(tol, 2));
+      // In the margin left of the bars, right-aligned against it: clear of the first bar.
+      var label = add('text', { x: left - 4, y: y + 3, 'font-size': 10, 'text-anchor': 'end', id: 'tolerance-label' }, 'τ ' + fmt(tol, 2));
+      var first = svg.querySelector('rect.bar');
+      if (first && label.getBBox) {
+        var a = label.getBBox(), b = first.getBBox();
+        svg.dataset.tauClear = a.x + a.width <= b.x || b.x + b.width <= a.x || a.y + a.height <= b.y || b.y + b.height <= a.y ? '1' : '0';
+      }
     }
   })();
 
@@ -175,8 +181,13 @@
       var c3 = low.clone().lerp(high, t);
       colours.set([c3.r, c3.g, c3.b], 3 * e3);
     }
+    // Where fingers go only means something when some grasp holds the part: a symmetry (or a
+    // grasp search that found none) leaves a motion no finger resists.
+    var slips = (S.dof || 0) > 0 || (data.grasp && !data.grasp.found);
     legend.innerHTML = 'colour: resistance to the weakest constrained motion |n·v| / max|v| ' +
-      '<span class="swatch" style="background: linear-gradient(90deg, #c9d3de, #d2552d)"></span> 0 → 1 (fingers go on the orange)';
+      '<span class="swatch" style="background: linear-gradient(90deg, #c9d3de, #d2552d)"></span> 0 → 1 ' +
+      (slips ? '<span id="no-grasp-legend">(no fingers hold this part: it slips along its ' + (S['class'] || 'weakest') + ' motion)</span>'
+             : '(fingers go on the orange)');
   } else {
     for (var e4 = 0; e4 < count; ++e4) colours.set([0.6, 0.66, 0.74], 3 * e4);
   }
@@ -208,6 +219,7 @@
   // ---- the symmetry, drawn in place ----
   var glyphs = new THREE.Group();
   scene.add(glyphs);
+  var axisGlyph = null;  // the axis arrow's two ends, for the on-screen check
   var ink = 0x1b2a41;
   function arrow(origin, direction, length, colour, headFraction) {
     var head = headFraction ? headFraction * length : Math.min(0.06 * length, 0.05 * size);
@@ -242,8 +254,13 @@
         pts.push(mid.clone().add(e1.clone().multiplyScalar(radius * Math.cos(phi))).add(e2.clone().multiplyScalar(radius * Math.sin(phi)))
           .add(d.clone().multiplyScalar(h)));
       }
-      line(pts, 0xd2552d);
+      // A tube in ink, drawn over the surface (whose colouring runs to orange): it reads at any angle.
+      var helix = new THREE.Mesh(new THREE.TubeGeometry(new THREE.CatmullRomCurve3(pts), pts.length, 0.006 * size, 6, false),
+        new THREE.MeshBasicMaterial({ color: ink, depthTest: false, transparent: true, opacity: 0.85 }));
+      helix.renderOrder = 10;
+      glyphs.add(helix);
     }
+    axisGlyph = [mid.clone().sub(d.clone().multiplyScalar(0.5 * shaft)), mid.clone().add(d.clone().multiplyScalar(0.5 * shaft))];
   }
   if (S.normal) {
     var nn = vec(S.normal).normalize(), o = S.point ? vec(S.point) : centre.clone();
@@ -272,13 +289,28 @@
     graspBox.appendChild(el('div', { id: 'grasp-verdict' }, gr.found ? 'form closure with ' + gr.contacts.length + ' fingers' : 'no grasp: ' + (gr.reason || '')));
     graspBox.appendChild(el('div', {}, 'ε = '));
     graspBox.lastChild.appendChild(el('span', { id: 'epsilon' }, fmt(gr.epsilon)));
+    if (!gr.found) {
+      // No ε to show: the verdict says why, and the motion that escapes is played below.
+      graspBox.lastChild.remove();
+      graspBox.appendChild(el('div', { id: 'no-grasp' }, 'No grasp: no set of ' + (gr.fingers || 7) + ' frictionless fingers holds this part' +
+        (gr.defeating_twist ? '; it escapes along the motion in the list below.' : '.')));
+    }
+    // Fingers behind the part are drawn through it (x-ray): without depth test, over everything.
+    var fingers = new THREE.Group();
     (gr.contacts || []).forEach(function (c) {
       var p = vec(c.point), dir = vec(c.normal).normalize();
-      arrow(p.clone().sub(dir.clone().multiplyScalar(0.18 * size)), dir, 0.18 * size, 0x2b8a3e, 0.25);
+      var head = 0.25 * 0.18 * size;
+      fingers.add(new THREE.ArrowHelper(dir, p.clone().sub(dir.clone().multiplyScalar(0.18 * size)), 0.18 * size, 0x2b8a3e, head, 0.45 * head));
       var tip = new THREE.Mesh(new THREE.SphereGeometry(0.012 * size, 12, 8), new THREE.MeshBasicMaterial({ color: 0x2b8a3e }));
       tip.position.copy(p);
-      glyphs.add(tip);
+      fingers.add(tip);
     });
+    fingers.traverse(function (o) {
+      if (o.material) o.material.depthTest = false, o.material.transparent = true, o.material.opacity = 0.9;
+      o.renderOrder = 20;
+    });
+    glyphs.add(fingers);
+    status.dataset.fingers = String((gr.contacts || []).length);
   }
 
   // ---- the symmetry group: every generator's axis (orange, teal for half-turns), played below ----
@@ -365,7 +397,24 @@
   part.matrixAutoUpdate = false;
 
   // ---- camera, controls, loop ----
-  camera.position.copy(centre.clone().add(new THREE.Vector3(0.9, 0.6, 1.2).normalize().multiplyScalar(2.2 * size)));
+  // The default view: from above one corner, but never down the symmetry's axis or direction (a
+  // cylinder seen end on shows its axis as a dot): within 50° of it, the view is turned to 70°.
+  // (A plane is best seen from near its normal, which the corner view is.)
+  var look = new THREE.Vector3(0.9, 0.6, 1.2).normalize();
+  var special = S.axis ? vec(S.axis.direction) : S.direction ? vec(S.direction) :
+    (Y && Y.generators && Y.generators.length) ? vec(Y.generators[0].axis.direction) : null;
+  if (special && special.length() > 0) {
+    special.normalize();
+    if (Math.abs(look.dot(special)) > Math.cos(50 * Math.PI / 180)) {
+      var side = look.clone().sub(special.clone().multiplyScalar(look.dot(special)));
+      if (side.length() < 1e-6) side = new THREE.Vector3(1, 0, 0).sub(special.clone().multiplyScalar(special.x));
+      if (side.length() < 1e-6) side = new THREE.Vector3(0, 1, 0);
+      side.normalize();
+      look = side.multiplyScalar(Math.sin(70 * Math.PI / 180)).add(special.clone().multiplyScalar(Math.cos(70 * Math.PI / 180) * (look.dot(special) < 0 ? -1 : 1)));
+    }
+    status.dataset.viewAxisAngle = String(Math.acos(Math.min(1, Math.abs(look.dot(special)))) * 180 / Math.PI);
+  }
+  camera.position.copy(centre.clone().add(look.multiplyScalar(2.2 * size)));
   camera.near = size / 1000, camera.far = size * 100;
   camera.updateProjectionMatrix();
   var controls = new THREE.OrbitControls(camera, renderer.domElement);
@@ -377,7 +426,54 @@
     camera.aspect = w / h;
     camera.updateProjectionMatrix();
   }
-  function render() { renderer.render(scene, camera); }
+  // The axes triad (top left) and the scale bar (bottom right), redrawn with the view.
+  var unit = (A.input && A.input.unit) || 'file units';
+  var triad = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
+  triad.setAttribute('id', 'triad'), triad.setAttribute('width', '70'), triad.setAttribute('height', '70');
+  triad.style.cssText = 'position:absolute;left:8px;top:8px;pointer-events:none';
+  view.appendChild(triad);
+  var scaleBar = el('div', { id: 'scale' });
+  scaleBar.style.cssText = 'position:absolute;right:12px;top:30px;font-size:12px;text-align:center;pointer-events:none';
+  view.appendChild(scaleBar);
+  function overlays() {
+    var q = camera.quaternion.clone().inverse(), parts = [];
+    [['x', 0xc0392b, [1, 0, 0]], ['y', 0x27ae60, [0, 1, 0]], ['z', 0x2c6fbb, [0, 0, 1]]].forEach(function (a) {
+      var p = vec(a[2]).applyQuaternion(q), colour = '#' + new THREE.Color(a[1]).getHexString();
+      var x = 35 + 24 * p.x, y = 35 - 24 * p.y;
+      parts.push('<line x1="35" y1="35" x2="' + x.toFixed(1) + '" y2="' + y.toFixed(1) + '" stroke="' + colour + '" stroke-width="2"/>' +
+                 '<text x="' + (35 + 31 * p.x).toFixed(1) + '" y="' + (39 - 31 * p.y).toFixed(1) + '" font-size="11" text-anchor="middle" fill="' + colour + '">' + a[0] + '</text>');
+    });
+    triad.innerHTML = parts.join('');
+    // World length per pixel at the orbit target's distance; the bar is the round length
+    // (1, 2 or 5 × 10ᵏ) nearest 120 px.
+    var h = view.clientHeight || 600;
+    var perPixel = 2 * camera.position.distanceTo(controls.target) * Math.tan(camera.fov * Math.PI / 360) / h;
+    var want = 120 * perPixel, k = Math.pow(10, Math.floor(Math.log10(want))), nice = [1, 2, 5, 10].map(function (m) { return m * k; });
+    var length = nice.reduce(function (best, x) { return Math.abs(Math.log(x / want)) < Math.abs(Math.log(best / want)) ? x : best; }, nice[0]);
+    var px = length / perPixel;
+    scaleBar.innerHTML = '<div style="width:' + px.toFixed(1) + 'px;height:6px;border:2px solid #222;border-top:none;margin:0 auto"></div>' +
+      '<span id="scale-label">' + Number(length.toPrecision(3)) + ' ' + unit + '</span>';
+    scaleBar.dataset.length = String(length), scaleBar.dataset.pixels = String(px);
+    if (axisGlyph) status.dataset.axisPixels = String(on_screen(axisGlyph[0], axisGlyph[1]));
+  }
+  // Pixels of the segment a–b inside the view (Liang–Barsky against the NDC square).
+  function on_screen(a, b) {
+    var p = a.clone().project(camera), q = b.clone().project(camera), t0 = 0, t1 = 1, d = [q.x - p.x, q.y - p.y];
+    var tests = [[-d[0], p.x + 1], [d[0], 1 - p.x], [-d[1], p.y + 1], [d[1], 1 - p.y]];
+    for (var i = 0; i < 4; ++i) {
+      var den = tests[i][0], num = tests[i][1];
+      if (den === 0) { if (num < 0) return 0; continue; }
+      var r = num / den;
+      if (den < 0) t0 = Math.max(t0, r); else t1 = Math.min(t1, r);
+    }
+    if (t1 <= t0) return 0;
+    var w = view.clientWidth || 800, hh = view.clientHeight || 600;
+    return (t1 - t0) * Math.hypot(0.5 * d[0] * w, 0.5 * d[1] * hh);
+  }
+  function render() {
+    renderer.render(scene, camera);
+    overlays();
+  }
   // The element's map at s ∈ [0, 1]: a rotation by s × its angle about its axis; an improper one
   // shown at s > ½.
   function element_at(e, s) {
@@ -436,6 +532,7 @@
   var gl = renderer.getContext();
   status.dataset.ready = gl && !gl.isContextLost() ? '1' : '0';
   status.dataset.elements = String(count);
+  status.dataset.viewWidth = String(view.clientWidth || 800);
   if (!errors.length) status.textContent = '';
   requestAnimationFrame(frame);
 })();

@@ -6,8 +6,11 @@ shows must be those of the program's JSON for the same file.
 
     check_pages.py REULEAUX CHROMIUM MESHES_DIR
 
-Pages checked: a mesh (analyze), a noisy point cloud with --patches (analyze), a grasp (grasp)
-and a batch index with its part pages (batch). Exit status 0 when all pass.
+Pages checked: a mesh (analyze), a noisy point cloud with --patches (analyze), a grasp (grasp), a
+part no grasp holds (grasp), and a batch index with its part pages and thumbnails (batch). On
+every part page: the axes triad, a scale bar in the part's units, the tolerance label clear of
+the bars; with an axis, the default view at least 45° off it and the axis glyph on screen over
+more than a tenth of the view's width. Exit status 0 when all pass.
 """
 import json
 import os
@@ -117,8 +120,27 @@ def check_view(page, name):
     check(len(colours) >= 8, "%s: the view is shaded, not one flat colour (%d colours)" % (name, len(colours)))
 
 
+def check_overlays(html, result, name):
+    """The axes triad, the scale bar and (with an axis) the axis glyph, as the page measured them."""
+    triad = re.search(r'<svg id="triad"[^>]*>(.*?)</svg>', html, re.S)
+    check(triad is not None and len(re.findall(r"<line", triad.group(1))) == 3 and
+          [t for t in re.findall(r">([xyz])</text>", triad.group(1))] == ["x", "y", "z"], name + ": the axes triad shows x, y and z")
+    label = text_of(html, "scale-label") or ""
+    unit = (result.get("input") or {}).get("unit") or "file units"
+    pixels = float(attribute(html, "scale", "data-pixels") or 0)
+    check(label.endswith(unit) and float(label.split()[0]) > 0, "%s: the scale bar says its length in %s (%r)" % (name, unit, label))
+    check(40 <= pixels <= 300, "%s: the scale bar is %.0f px long" % (name, pixels))
+    check(attribute(html, "spectrum", "data-tau-clear") == "1", name + ": the τ label is clear of the first bar")
+    if "axis" in result["symmetry"]:
+        angle = float(attribute(html, "status", "data-view-axis-angle") or 0)
+        shown, width = float(attribute(html, "status", "data-axis-pixels") or 0), float(attribute(html, "status", "data-view-width") or 1)
+        check(angle >= 45, "%s: the default view is %.0f° off the axis (not down it)" % (name, angle))
+        check(shown > 0.1 * width, "%s: the axis glyph spans %.0f px of the %.0f px view" % (name, shown, width))
+
+
 def check_part_page(page, result, name, grasp=None):
     html = dom(page)
+    check_overlays(html, result, name)
     check(attribute(html, "status", "data-ready") == "1", name + ": the view rendered (status data-ready=1)")
     errors = attribute(html, "status", "data-errors")
     check(errors is None, "%s: no script or console error (%s)" % (name, errors))
@@ -147,9 +169,15 @@ def check_part_page(page, result, name, grasp=None):
         played = dom(page + "#play=0")
         check(attribute(played, "status", "data-playing") == "invisible" and attribute(played, "status", "data-errors") is None,
               name + ": #play=0 plays the first invisible motion without error")
-    if grasp is not None:
+    if grasp is not None and grasp["found"]:
         eps = float(text_of(html, "epsilon"))
         check(abs(eps - grasp["epsilon"]) <= 5e-4 * abs(grasp["epsilon"]), "%s: ε %s against %s" % (name, eps, grasp["epsilon"]))
+        check(attribute(html, "status", "data-fingers") == str(len(grasp["contacts"])), name + ": every finger drawn")
+    if grasp is not None and not grasp["found"]:
+        check(text_of(html, "epsilon") is None and (text_of(html, "no-grasp") or "").startswith("No grasp"),
+              "%s: a page without a grasp says so and shows no ε (%r)" % (name, text_of(html, "no-grasp")))
+        check(text_of(html, "no-grasp-legend") is not None and "fingers go on" not in (text_of(html, "legend") or ""),
+              name + ": the legend does not tell where fingers go when none hold the part")
     check_view(page, name)
 
 
@@ -172,6 +200,12 @@ def main():
         page = os.path.join(work, "box_grasp.html")
         grasp = json.loads(subprocess.run([REULEAUX, "grasp", box, "--json", "--html", page], capture_output=True, text=True).stdout)
         check_part_page(page, json.loads(run("analyze", box, "--json")), "grasp", grasp)
+
+        cylinder = os.path.join(MESHES, "generated", "capped_cylinder.obj")
+        page = os.path.join(work, "cylinder_grasp.html")
+        grasp = json.loads(subprocess.run([REULEAUX, "grasp", cylinder, "--json", "--no-refine", "--html", page], capture_output=True, text=True).stdout)
+        check(not grasp["found"], "no grasp holds the capped cylinder")
+        check_part_page(page, json.loads(run("analyze", cylinder, "--json")), "no grasp", grasp)
 
         folder = os.path.join(work, "parts")
         os.makedirs(folder)
@@ -197,10 +231,20 @@ def main():
         links = re.findall(r'<a href="([^"]+)"', html)
         check(len(links) == 4, "index: the four analysed files link to their pages (%s)" % links)
         by_file = {l["file"]: l for l in lines}
+        thumbs = re.findall(r'<img src="([^"]+)" class="thumb"', html)
+        check(len(thumbs) == len(links), "index: a thumbnail per analysed file (%d of %d)" % (len(thumbs), len(links)))
+        for thumb in thumbs:
+            width, height, rows = png_pixels(os.path.join(work, "report", thumb))
+            background = (0xF4, 0xF5, 0xF7)
+            drawn = [p for row in rows for p in row if max(abs(a - b) for a, b in zip(p, background)) > 24]
+            shades = {tuple(c // 8 for c in p) for p in drawn}
+            check(width == height == 96 and len(drawn) > 0.05 * width * height and len(shades) >= 3,
+                  "index: thumbnail %s decodes and shows the part (%d drawn pixels, %d shades)" % (thumb, len(drawn), len(shades)))
         for link in links:
             page = os.path.join(work, "report", link)
             result = next(l for f, l in by_file.items() if os.path.basename(f) in link)
             check_part_page(page, result, "batch page " + os.path.basename(result["file"]))
+            check(attribute(dom(page), "index-link", "href") == "index.html", "batch page %s links back to the index" % os.path.basename(link))
     finally:
         if failures:
             print("pages kept in", work)

@@ -32,8 +32,9 @@ DisplayGeometry display_geometry(const pipeline::Part& part, const Segmentation*
 /// `text` the readable report; `grasp` (optional) the object `grasp --json` prints. The scripts
 /// (three.js and the viewer, about 0.9 MB) are inlined, or, when `scripts` names a file (a path
 /// relative to the page, as written by viewer_scripts()), loaded from it: a batch's pages share one.
+/// `index`, when not empty, is the link (relative to the page) back to the index the page is listed in.
 std::string part_page(const nlohmann::json& analysis, const std::string& text, const DisplayGeometry& geometry, const nlohmann::json* grasp = nullptr,
-                      const std::string& scripts = "");
+                      const std::string& scripts = "", const std::string& index = "");
 
 /// three.js, its orbit controls and the viewer in one script, for part_page's `scripts`.
 std::string viewer_scripts();
@@ -49,9 +50,14 @@ std::string index_page(const std::vector<nlohmann::json>& results, const std::ve
 std::string write_file(const std::string& path, const std::string& content);
 
 /// The page of a pipeline result, as `analyze --html` writes it (display geometry from the part,
-/// patches when they ran). Returns an error line, empty on success.
+/// patches when they ran). A page listed in an index (`index` given) gets its thumbnail beside it
+/// (thumbnail_of). Returns an error line, empty on success.
 std::string write_part_page(const std::string& path, const pipeline::Result& r, const nlohmann::json* grasp = nullptr,
-                            const std::string* text = nullptr, const std::string& scripts = "");
+                            const std::string* text = nullptr, const std::string& scripts = "", const std::string& index = "");
+
+/// The thumbnail written beside a listed page (write_part_page with an `index`): the page's name
+/// with ".png" added; the index shows it in each row.
+std::string thumbnail_of(const std::string& page);
 
 /// The page name for `file` in a batch's index folder: its path with separators and unsafe
 /// characters as '_', plus ".html" (distinct files give distinct names).
