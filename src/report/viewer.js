@@ -323,6 +323,31 @@
       var half = 0.5 * Math.max(span[1] - span[0], 0.3 * size) + 0.15 * size;
       line([mid.clone().addScaledVector(d, -half), mid.clone().addScaledVector(d, half)], g.order === 2 ? 0x2a9d8f : 0xe76f51);
     });
+    // Mirror planes, faint violet squares through the point each gives (at most nine).
+    var mirrors = (Y.improper || []).filter(function (e) { return e.kind === 'mirror' && e.normal && e.point; }).slice(0, 9);
+    mirrors.forEach(function (e) {
+      var plane = new THREE.Mesh(new THREE.PlaneGeometry(1.1 * size, 1.1 * size),
+        new THREE.MeshBasicMaterial({ color: 0x7b52ab, transparent: true, opacity: 0.12, side: THREE.DoubleSide, depthWrite: false }));
+      plane.position.copy(vec(e.point));
+      plane.lookAt(vec(e.point).add(vec(e.normal)));
+      glyphs.add(plane);
+    });
+    status.dataset.mirrors = String(mirrors.length);
+  }
+  // What breaks an element: its breaking regions (where the surface moved by it lands farthest from
+  // itself), red balls of their radius, shown while the element plays.
+  function breaking_regions(e) {
+    var g = new THREE.Group();
+    (e.breaking || []).forEach(function (r) {
+      var ball = new THREE.Mesh(new THREE.SphereGeometry(Math.max(r.radius, 0.02 * size), 20, 14),
+        new THREE.MeshBasicMaterial({ color: 0xc0392b, transparent: true, opacity: 0.35, depthTest: false }));
+      ball.position.copy(vec(r.center));
+      ball.renderOrder = 15;
+      g.add(ball);
+    });
+    g.visible = false;
+    glyphs.add(g);
+    return g;
   }
 
   // ---- motions: play each invisible one (the surface seems to stand still) and the weakest ----
@@ -366,13 +391,16 @@
   // Each element of the group: a rotation turns the part onto itself about its axis and back; an
   // improper element (a mirror) flips between the part and its image.
   function element_button(e, label) {
-    var b = el('button', { 'data-kind': 'element' }, label);
+    var b = el('button', { 'data-kind': 'element', 'data-breaking': String((e.breaking || []).length) }, label);
+    var regions = breaking_regions(e);
     b.addEventListener('click', function () {
       var again = playing && playing.button === b;
       if (playing) playing.button.classList.remove('on');
+      if (playing && playing.regions) playing.regions.visible = false;
       part.matrix.identity();
-      playing = again ? null : { button: b, element: e, kind: 'element' };
-      if (playing) b.classList.add('on'), start = performance.now();
+      playing = again ? null : { button: b, element: e, kind: 'element', regions: regions };
+      if (playing) b.classList.add('on'), start = performance.now(), regions.visible = true;
+      status.dataset.breakingShown = playing ? String(regions.children.length) : '0';
       render();
     });
     list.appendChild(b);

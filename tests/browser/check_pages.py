@@ -162,6 +162,14 @@ def check_part_page(page, result, name, grasp=None):
         check((text_of(html, "group") or "").startswith(g["name"]), "%s: group %s against %s" % (name, text_of(html, "group"), g["name"]))
         shown = len(re.findall(r'data-kind="element"', html))
         check(shown == min(60, len(g["elements"]) + len(g["improper"])), "%s: one play button per group element (%d)" % (name, shown))
+        mirrors = sum(e["kind"] == "mirror" for e in g["improper"])
+        check(attribute(html, "status", "data-mirrors") == str(min(9, mirrors)), "%s: every mirror plane drawn (%d)" % (name, mirrors))
+        buttons = re.findall(r'<button[^>]*data-kind="([^"]+)"(?:[^>]*data-breaking="(\d+)")?', html)
+        breaking = [k for k, (kind, n) in enumerate(buttons) if kind == "element" and n and int(n) > 0]
+        if breaking:
+            played = dom(page + "#play=%d" % breaking[0])
+            check(attribute(played, "status", "data-breaking-shown") == buttons[breaking[0]][1],
+                  "%s: playing an element highlights its breaking regions (%s of %s)" % (name, attribute(played, "status", "data-breaking-shown"), buttons[breaking[0]][1]))
     motion_error = attribute(html, "status", "data-motion-error")
     check(motion_error is not None and float(motion_error) < 1e-8,
           "%s: the played motions are exp of the twists (closed form against RK4 in the page: %s of the size)" % (name, motion_error))
