@@ -2,6 +2,7 @@
 #include "args.hpp"
 
 #include <reuleaux/report/format.hpp>
+#include <reuleaux/report/html.hpp>
 #include <reuleaux/report/report.hpp>
 
 #include <algorithm>
@@ -33,6 +34,10 @@ void add_joints(CLI::App& app, JointsCommandOptions& o) {
                 "Write a URDF of the parts as links and every joint of the tree from part 0 here (a loop's closing joint is named "
                 "in its comment); a part that is not an STL or COLLADA file of its own (a STEP instance, an OBJ group, a split "
                 "body) gets its mesh written beside it as URDF-NAME_partN.stl");
+  c->add_option("--html", o.html,
+                "Also write the joints page here: the parts in their colours, each joint's axis or plane, a play button per "
+                "factor moving the child part over its range, and the table of contact areas, clearances and ranges (opens "
+                "offline in a browser)");
   c->add_option("--contact-distance", o.joints.contact_distance,
                 "Faces closer than this to the other part, and facing it, are in contact (file units); default: found from the "
                 "data, the gap of the largest constant-gap area within 5 % of the smaller part's RMS radius (a fit with its "
@@ -102,6 +107,7 @@ int run_joints(const JointsCommandOptions& o) {
       std::cerr << "\n";
     }
   }
+  if (!o.html.empty() && !write(o.html, report::joints_page(parts, report::joints_json(parts, joints)))) return 1;
   if (!o.urdf.empty()) {
     try {
       if (!write(o.urdf, assembly::joints_urdf(parts, joints, assembly::urdf_meshes(parts, o.urdf)))) return 1;

@@ -16,6 +16,7 @@ struct JointsCommandOptions {
   bool json = false;
   bool split_bodies = false;  ///< each file's connected bodies as parts
   std::string chain, urdf;
+  std::string html;          ///< the joints page (report::joints_page)
   assembly::ChainPath path;  ///< of --chain: --base, --tip
   assembly::JointOptions joints;
   pipeline::PipelineOptions pipeline;  ///< the load options and the tolerance, as analyze has them

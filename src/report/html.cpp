@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <initializer_list>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -18,7 +19,9 @@ namespace reuleaux::report {
 // by cmake/embed.cmake).
 extern const char* const kThreeJs;
 extern const char* const kOrbitControlsJs;
+extern const char* const kCommonJs;
 extern const char* const kViewerJs;
+extern const char* const kJointsJs;
 extern const char* const kIndexJs;
 
 namespace {
@@ -145,10 +148,19 @@ DisplayGeometry display_geometry(const pipeline::Part& part, const Segmentation*
   return g;
 }
 
-std::string viewer_scripts() { return std::string(kThreeJs) + "\n;\n" + kOrbitControlsJs + "\n;\n" + kViewerJs + "\n"; }
+std::string viewer_scripts() { return std::string(kThreeJs) + "\n;\n" + kOrbitControlsJs + "\n;\n" + kCommonJs + "\n;\n" + kViewerJs + "\n"; }
 
-std::string part_page(const json& analysis, const std::string& text, const DisplayGeometry& g, const json* grasp, const std::string& scripts,
-                      const std::string& index) {
+namespace {
+
+/// Inline <script> elements, one per source.
+std::string inline_scripts(std::initializer_list<const char*> sources) {
+  std::string out;
+  for (const char* s : sources) out += "<script>\n" + std::string(s) + "\n</script>\n";
+  return out;
+}
+
+/// A mesh's display geometry as the pages' JSON holds it (base64 arrays).
+json geometry_json(const DisplayGeometry& g) {
   json geometry = {{"kind", g.faces.cols() > 0 ? "mesh" : "points"},
                    {"positions", base64(g.positions.data(), sizeof(float) * std::size_t(g.positions.size()))},
                    {"count", g.positions.cols()},
@@ -160,7 +172,14 @@ std::string part_page(const json& analysis, const std::string& text, const Displ
   }
   if (g.normals.cols() > 0) geometry["normals"] = base64(g.normals.data(), sizeof(float) * std::size_t(g.normals.size()));
   if (!g.labels.empty()) geometry["labels"] = base64(g.labels.data(), sizeof(int) * g.labels.size());
-  const json data = {{"analysis", analysis}, {"geometry", geometry}, {"grasp", grasp ? *grasp : json(nullptr)}};
+  return geometry;
+}
+
+}  // namespace
+
+std::string part_page(const json& analysis, const std::string& text, const DisplayGeometry& g, const json* grasp, const std::string& scripts,
+                      const std::string& index) {
+  const json data = {{"analysis", analysis}, {"geometry", geometry_json(g)}, {"grasp", grasp ? *grasp : json(nullptr)}};
   const std::string title = analysis.value("file", std::string("part"));
   std::string page;
   page += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>Reuleaux: " + escaped(title) + "</title>\n";
@@ -191,8 +210,7 @@ pre { font-size: 12px; white-space: pre-wrap; background: #f7f7f9; padding: 6px;
           escaped(text) + "</pre></div>\n";
   page += "<script type=\"application/json\" id=\"reuleaux-data\">" + script_json(data) + "</script>\n";
   if (scripts.empty())
-    page += "<script>\n" + std::string(kThreeJs) + "\n</script>\n<script>\n" + std::string(kOrbitControlsJs) + "\n</script>\n<script>\n" +
-            std::string(kViewerJs) + "\n</script>\n";
+    page += inline_scripts({kThreeJs, kOrbitControlsJs, kCommonJs, kViewerJs});
   else
     page += "<script src=\"" + escaped(scripts) + "\"></script>\n";
   page += "</body></html>\n";
@@ -268,6 +286,35 @@ std::string write_part_page(const std::string& path, const pipeline::Result& r, 
 }
 
 std::string thumbnail_of(const std::string& page) { return page + ".png"; }
+
+std::string joints_page(const std::vector<pipeline::Part>& parts, const json& joints) {
+  json geometry = json::array();
+  // The parts share the page's budget of faces.
+  const std::size_t budget = std::max<std::size_t>(20000, 500000 / std::max<std::size_t>(1, parts.size()));
+  for (const pipeline::Part& p : parts) geometry.push_back(geometry_json(display_geometry(p, nullptr, budget)));
+  const json data = {{"joints", joints}, {"geometry", geometry}};
+  std::string page = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>Reuleaux joints: " + std::to_string(parts.size()) +
+                     " parts</title>\n";
+  page += R"css(<style>
+body { margin: 0; font: 14px/1.4 system-ui, sans-serif; color: #222; display: flex; height: 100vh; }
+#view { flex: 1 1 auto; position: relative; min-width: 0; background: #f4f5f7; }
+#view canvas { display: block; }
+#side { flex: 0 0 520px; overflow: auto; padding: 12px 16px; border-left: 1px solid #ccd; background: #fff; }
+h1 { font-size: 16px; margin: 0 0 6px; } table { border-collapse: collapse; }
+th, td { padding: 2px 8px 2px 0; text-align: left; vertical-align: top; border-bottom: 1px solid #e4e4ea; }
+button { margin: 2px 4px 2px 0; padding: 3px 8px; } button.on { background: #246; color: #fff; }
+#status { position: absolute; right: 10px; bottom: 10px; font-size: 12px; color: #666; }
+</style>
+)css";
+  page += "</head><body>\n<div id=\"view\"><div id=\"status\" data-ready=\"0\">loading…</div></div>\n<div id=\"side\"><h1>Joints of " +
+          std::to_string(parts.size()) + " parts</h1>\n<ol id=\"parts\">";
+  for (const pipeline::Part& p : parts) page += "<li>" + escaped(p.path) + (p.node.empty() ? "" : " (" + escaped(p.node) + ")") + "</li>";
+  page += "</ol>\n<table id=\"joints\"></table></div>\n";
+  page += "<script type=\"application/json\" id=\"reuleaux-data\">" + script_json(data) + "</script>\n";
+  page += inline_scripts({kThreeJs, kOrbitControlsJs, kCommonJs, kJointsJs});
+  page += "</body></html>\n";
+  return page;
+}
 
 std::string page_name(const std::string& file) {
   std::string name;

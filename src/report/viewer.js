@@ -7,37 +7,9 @@
 (function () {
   'use strict';
   var status = document.getElementById('status');
-  var errors = [];
-  function fail(message) {
-    errors.push(String(message));
-    status.dataset.errors = errors.join(' | ');
-    status.textContent = 'error: ' + errors.join(' | ');
-  }
-  window.addEventListener('error', function (e) { fail(e.message); });
-  // three.js reports shader and context failures through console.error: they count as errors too.
-  var consoleError = console.error;
-  console.error = function () {
-    fail(Array.prototype.join.call(arguments, ' '));
-    consoleError.apply(console, arguments);
-  };
+  var fail = Reuleaux.watch_errors(status);
 
-  function decode(text, Type) {
-    var bin = atob(text || '');
-    var bytes = new Uint8Array(bin.length);
-    for (var i = 0; i < bin.length; ++i) bytes[i] = bin.charCodeAt(i);
-    return new Type(bytes.buffer);
-  }
-  function el(tag, attrs, text) {
-    var e = document.createElement(tag);
-    for (var k in attrs || {}) e.setAttribute(k, attrs[k]);
-    if (text !== undefined) e.textContent = text;
-    return e;
-  }
-  function fmt(x, digits) {
-    if (x === null || x === undefined || typeof x !== 'number') return '–';
-    return Number(x).toPrecision(digits || 4);
-  }
-  function vec(a) { return new THREE.Vector3(a[0], a[1], a[2]); }
+  var decode = Reuleaux.decode, el = Reuleaux.el, fmt = Reuleaux.fmt, vec = Reuleaux.vec, velocity = Reuleaux.velocity, motion = Reuleaux.motion;
 
   var data = JSON.parse(document.getElementById('reuleaux-data').textContent);
   var A = data.analysis || {};
@@ -103,23 +75,9 @@
 
   // ---- the scene ----
   var view = document.getElementById('view');
-  var renderer;
-  try {
-    renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
-  } catch (e) {
-    fail('WebGL is not available in this browser: ' + e.message);
-    return;
-  }
-  renderer.setPixelRatio(window.devicePixelRatio || 1);
-  renderer.setClearColor(0xf4f5f7);
-  view.appendChild(renderer.domElement);
-  var scene = new THREE.Scene();
-  var camera = new THREE.PerspectiveCamera(35, 1, 1e-3, 1e7);
-  scene.add(new THREE.AmbientLight(0xffffff, 0.45));
-  var light = new THREE.DirectionalLight(0xffffff, 0.75);
-  camera.add(light);
-  light.position.set(1, 1, 2);
-  scene.add(camera);
+  var staged = Reuleaux.stage(view, fail);
+  if (!staged) return;
+  var renderer = staged.renderer, scene = staged.scene, camera = staged.camera;
 
   var positions = decode(G.positions, Float32Array);
   var n = G.count;
@@ -155,9 +113,6 @@
   var colours = new Float32Array(3 * count);
   var legend = document.getElementById('legend');
   var palette = [0x4e79a7, 0xf28e2b, 0xe15759, 0x76b7b2, 0x59a14f, 0xedc948, 0xb07aa1, 0xff9da7, 0x9c755f, 0xbab0ac];
-  function velocity(t, p) {  // ω × p + v of the twist t = [ω, v]
-    return new THREE.Vector3(t[1] * p.z - t[2] * p.y + t[3], t[2] * p.x - t[0] * p.z + t[4], t[0] * p.y - t[1] * p.x + t[5]);
-  }
   if (labels) {
     var used = {};
     for (var e = 0; e < count; ++e) {
@@ -351,21 +306,6 @@
   }
 
   // ---- motions: play each invisible one (the surface seems to stand still) and the weakest ----
-  // exp of t·(ω, v) as a matrix: R = Rodrigues(ω̂, |ω| t), p = (I − R)(ω̂ × v/|ω|) + ω̂ ω̂ᵀ v t
-  // (Murray, Li & Sastry 1994, eq. 2.36, for the unit twist (ω̂, v/|ω|) and angle |ω| t).
-  function motion(twist, t) {
-    var w = new THREE.Vector3(twist[0], twist[1], twist[2]), v = new THREE.Vector3(twist[3], twist[4], twist[5]);
-    var m = new THREE.Matrix4();
-    var speed = w.length();
-    if (speed < 1e-12) return m.makeTranslation(v.x * t, v.y * t, v.z * t);
-    var axis = w.clone().divideScalar(speed), vu = v.clone().divideScalar(speed);
-    m.makeRotationAxis(axis, speed * t);
-    var R = new THREE.Matrix3().setFromMatrix4(m);
-    var c = new THREE.Vector3().crossVectors(axis, vu);
-    var p = c.clone().sub(c.clone().applyMatrix3(R)).add(axis.clone().multiplyScalar(axis.dot(vu) * speed * t));
-    m.setPosition(p);
-    return m;
-  }
   var playing = null, start = 0;
   var list = document.getElementById('motions');
   function button(label, twist, kind) {
@@ -454,49 +394,12 @@
     camera.aspect = w / h;
     camera.updateProjectionMatrix();
   }
-  // The axes triad (top left) and the scale bar (bottom right), redrawn with the view.
-  var unit = (A.input && A.input.unit) || 'file units';
-  var triad = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
-  triad.setAttribute('id', 'triad'), triad.setAttribute('width', '70'), triad.setAttribute('height', '70');
-  triad.style.cssText = 'position:absolute;left:8px;top:8px;pointer-events:none';
-  view.appendChild(triad);
-  var scaleBar = el('div', { id: 'scale' });
-  scaleBar.style.cssText = 'position:absolute;right:12px;top:30px;font-size:12px;text-align:center;pointer-events:none';
-  view.appendChild(scaleBar);
+  // The axes triad and the scale bar (common.js), redrawn with the view; and the axis glyph's
+  // length on screen, for the tests.
+  var overlays_of_view = Reuleaux.overlays(view, camera, controls, (A.input && A.input.unit) || 'file units');
   function overlays() {
-    var q = camera.quaternion.clone().inverse(), parts = [];
-    [['x', 0xc0392b, [1, 0, 0]], ['y', 0x27ae60, [0, 1, 0]], ['z', 0x2c6fbb, [0, 0, 1]]].forEach(function (a) {
-      var p = vec(a[2]).applyQuaternion(q), colour = '#' + new THREE.Color(a[1]).getHexString();
-      var x = 35 + 24 * p.x, y = 35 - 24 * p.y;
-      parts.push('<line x1="35" y1="35" x2="' + x.toFixed(1) + '" y2="' + y.toFixed(1) + '" stroke="' + colour + '" stroke-width="2"/>' +
-                 '<text x="' + (35 + 31 * p.x).toFixed(1) + '" y="' + (39 - 31 * p.y).toFixed(1) + '" font-size="11" text-anchor="middle" fill="' + colour + '">' + a[0] + '</text>');
-    });
-    triad.innerHTML = parts.join('');
-    // World length per pixel at the orbit target's distance; the bar is the round length
-    // (1, 2 or 5 × 10ᵏ) nearest 120 px.
-    var h = view.clientHeight || 600;
-    var perPixel = 2 * camera.position.distanceTo(controls.target) * Math.tan(camera.fov * Math.PI / 360) / h;
-    var want = 120 * perPixel, k = Math.pow(10, Math.floor(Math.log10(want))), nice = [1, 2, 5, 10].map(function (m) { return m * k; });
-    var length = nice.reduce(function (best, x) { return Math.abs(Math.log(x / want)) < Math.abs(Math.log(best / want)) ? x : best; }, nice[0]);
-    var px = length / perPixel;
-    scaleBar.innerHTML = '<div style="width:' + px.toFixed(1) + 'px;height:6px;border:2px solid #222;border-top:none;margin:0 auto"></div>' +
-      '<span id="scale-label">' + Number(length.toPrecision(3)) + ' ' + unit + '</span>';
-    scaleBar.dataset.length = String(length), scaleBar.dataset.pixels = String(px);
-    if (axisGlyph) status.dataset.axisPixels = String(on_screen(axisGlyph[0], axisGlyph[1]));
-  }
-  // Pixels of the segment a–b inside the view (Liang–Barsky against the NDC square).
-  function on_screen(a, b) {
-    var p = a.clone().project(camera), q = b.clone().project(camera), t0 = 0, t1 = 1, d = [q.x - p.x, q.y - p.y];
-    var tests = [[-d[0], p.x + 1], [d[0], 1 - p.x], [-d[1], p.y + 1], [d[1], 1 - p.y]];
-    for (var i = 0; i < 4; ++i) {
-      var den = tests[i][0], num = tests[i][1];
-      if (den === 0) { if (num < 0) return 0; continue; }
-      var r = num / den;
-      if (den < 0) t0 = Math.max(t0, r); else t1 = Math.min(t1, r);
-    }
-    if (t1 <= t0) return 0;
-    var w = view.clientWidth || 800, hh = view.clientHeight || 600;
-    return (t1 - t0) * Math.hypot(0.5 * d[0] * w, 0.5 * d[1] * hh);
+    overlays_of_view();
+    if (axisGlyph) status.dataset.axisPixels = String(Reuleaux.on_screen(camera, view, axisGlyph[0], axisGlyph[1]));
   }
   function render() {
     renderer.render(scene, camera);
@@ -561,6 +464,6 @@
   status.dataset.ready = gl && !gl.isContextLost() ? '1' : '0';
   status.dataset.elements = String(count);
   status.dataset.viewWidth = String(view.clientWidth || 800);
-  if (!errors.length) status.textContent = '';
+  if (!fail.count()) status.textContent = '';
   requestAnimationFrame(frame);
 })();

@@ -7,7 +7,7 @@ shows must be those of the program's JSON for the same file.
     check_pages.py REULEAUX CHROMIUM MESHES_DIR
 
 Pages checked: a mesh (analyze), a noisy point cloud with --patches (analyze), a grasp (grasp), a
-part no grasp holds (grasp), and a batch index with its part pages and thumbnails (batch). On
+part no grasp holds (grasp), an assembly's joints (joints), and a batch index with its part pages and thumbnails (batch). On
 every part page: the axes triad, a scale bar in the part's units, the tolerance label clear of
 the bars; with an axis, the default view at least 45° off it and the axis glyph on screen over
 more than a tenth of the view's width. Exit status 0 when all pass.
@@ -130,7 +130,8 @@ def check_overlays(html, result, name):
     pixels = float(attribute(html, "scale", "data-pixels") or 0)
     check(label.endswith(unit) and float(label.split()[0]) > 0, "%s: the scale bar says its length in %s (%r)" % (name, unit, label))
     check(40 <= pixels <= 300, "%s: the scale bar is %.0f px long" % (name, pixels))
-    check(attribute(html, "spectrum", "data-tau-clear") == "1", name + ": the τ label is clear of the first bar")
+    if 'id="spectrum"' in html:
+        check(attribute(html, "spectrum", "data-tau-clear") == "1", name + ": the τ label is clear of the first bar")
     if "axis" in result["symmetry"]:
         angle = float(attribute(html, "status", "data-view-axis-angle") or 0)
         shown, width = float(attribute(html, "status", "data-axis-pixels") or 0), float(attribute(html, "status", "data-view-width") or 1)
@@ -214,6 +215,24 @@ def main():
         grasp = json.loads(subprocess.run([REULEAUX, "grasp", cylinder, "--json", "--no-refine", "--html", page], capture_output=True, text=True).stdout)
         check(not grasp["found"], "no grasp holds the capped cylinder")
         check_part_page(page, json.loads(run("analyze", cylinder, "--json")), "no grasp", grasp)
+
+        stacked = os.path.join(os.path.dirname(MESHES), "tests", "data", "stacked_boxes.3mf")
+        page = os.path.join(work, "joints.html")
+        joints = json.loads(run("joints", stacked, "--json", "--html", page))
+        html = dom(page)
+        check(attribute(html, "status", "data-ready") == "1" and attribute(html, "status", "data-errors") is None,
+              "joints: the page rendered without error (%s)" % attribute(html, "status", "data-errors"))
+        rows = re.findall(r'<tr class="joint"', html)
+        check(len(rows) == len(joints["joints"]) > 0, "joints: one row per joint (%d)" % len(rows))
+        check(int(attribute(html, "status", "data-glyphs") or 0) >= len(joints["joints"]), "joints: each joint's axis or plane drawn")
+        areas = [float(v) for v in re.findall(r'class="area" data-value="([^"]+)"', html)]
+        check(areas == [j["contact_area"] for j in joints["joints"]], "joints: contact areas as in the JSON (%s)" % areas)
+        factors = [f["name"] for j in joints["joints"] for f in j["factors"]]
+        check(len(re.findall(r'data-kind="factor"', html)) == len(factors), "joints: a play button per factor")
+        played = dom(page + "#play=%d" % (len(factors) - 1))
+        check(attribute(played, "status", "data-playing") == factors[-1], "joints: #play=K moves the child part along factor K")
+        check_overlays(html, {"symmetry": {}, "input": {}}, "joints")
+        check_view(page, "joints")
 
         folder = os.path.join(work, "parts")
         os.makedirs(folder)

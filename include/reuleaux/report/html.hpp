@@ -55,6 +55,11 @@ std::string write_file(const std::string& path, const std::string& content);
 std::string write_part_page(const std::string& path, const pipeline::Result& r, const nlohmann::json* grasp = nullptr,
                             const std::string* text = nullptr, const std::string& scripts = "", const std::string& index = "");
 
+/// The joints page of an assembly: the parts in their colours, each joint's axis, plane or centre,
+/// a play button per 1-dof factor moving the child part over its range, and the table of joints;
+/// `joints` is the object `joints --json` prints (joints_json).
+std::string joints_page(const std::vector<pipeline::Part>& parts, const nlohmann::json& joints);
+
 /// The thumbnail written beside a listed page (write_part_page with an `index`): the page's name
 /// with ".png" added; the index shows it in each row.
 std::string thumbnail_of(const std::string& page);

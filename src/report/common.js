@@ -1,0 +1,131 @@
+// What every Reuleaux page shares (the part page, viewer.js, and the joints page, joints.js):
+// decoding the embedded arrays, small DOM and number helpers, the motion of a twist, and the
+// overlays of a 3D view (axes triad, scale bar). Conventions as everywhere in Reuleaux:
+// twist = (ω, v), a point p moves with ω × p + v; pitch is the translation per full turn.
+var Reuleaux = (function () {
+  'use strict';
+  function decode(text, Type) {
+    var bin = atob(text || '');
+    var bytes = new Uint8Array(bin.length);
+    for (var i = 0; i < bin.length; ++i) bytes[i] = bin.charCodeAt(i);
+    return new Type(bytes.buffer);
+  }
+  function el(tag, attrs, text) {
+    var e = document.createElement(tag);
+    for (var k in attrs || {}) e.setAttribute(k, attrs[k]);
+    if (text !== undefined) e.textContent = text;
+    return e;
+  }
+  function fmt(x, digits) {
+    if (x === null || x === undefined || typeof x !== 'number') return '–';
+    return Number(x).toPrecision(digits || 4);
+  }
+  function vec(a) { return new THREE.Vector3(a[0], a[1], a[2]); }
+  function velocity(t, p) {  // ω × p + v of the twist t = [ω, v]
+    return new THREE.Vector3(t[1] * p.z - t[2] * p.y + t[3], t[2] * p.x - t[0] * p.z + t[4], t[0] * p.y - t[1] * p.x + t[5]);
+  }
+  // exp of t·(ω, v) as a matrix: R = Rodrigues(ω̂, |ω| t), p = (I − R)(ω̂ × v/|ω|) + ω̂ ω̂ᵀ v t
+  // (Murray, Li & Sastry 1994, eq. 2.36, for the unit twist (ω̂, v/|ω|) and angle |ω| t).
+  function motion(twist, t) {
+    var w = new THREE.Vector3(twist[0], twist[1], twist[2]), v = new THREE.Vector3(twist[3], twist[4], twist[5]);
+    var m = new THREE.Matrix4();
+    var speed = w.length();
+    if (speed < 1e-12) return m.makeTranslation(v.x * t, v.y * t, v.z * t);
+    var axis = w.clone().divideScalar(speed), vu = v.clone().divideScalar(speed);
+    m.makeRotationAxis(axis, speed * t);
+    var R = new THREE.Matrix3().setFromMatrix4(m);
+    var c = new THREE.Vector3().crossVectors(axis, vu);
+    var p = c.clone().sub(c.clone().applyMatrix3(R)).add(axis.clone().multiplyScalar(axis.dot(vu) * speed * t));
+    m.setPosition(p);
+    return m;
+  }
+  // Pixels of the segment a–b inside the view (Liang–Barsky against the NDC square).
+  function on_screen(camera, view, a, b) {
+    var p = a.clone().project(camera), q = b.clone().project(camera), t0 = 0, t1 = 1, d = [q.x - p.x, q.y - p.y];
+    var tests = [[-d[0], p.x + 1], [d[0], 1 - p.x], [-d[1], p.y + 1], [d[1], 1 - p.y]];
+    for (var i = 0; i < 4; ++i) {
+      var den = tests[i][0], num = tests[i][1];
+      if (den === 0) { if (num < 0) return 0; continue; }
+      var r = num / den;
+      if (den < 0) t0 = Math.max(t0, r); else t1 = Math.min(t1, r);
+    }
+    if (t1 <= t0) return 0;
+    var w = view.clientWidth || 800, h = view.clientHeight || 600;
+    return (t1 - t0) * Math.hypot(0.5 * d[0] * w, 0.5 * d[1] * h);
+  }
+  // The axes triad (top left, #triad) and the scale bar (top right, #scale, in `unit`) of a view;
+  // returns the function that redraws them for the camera and orbit target.
+  function overlays(view, camera, controls, unit) {
+    var triad = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
+    triad.setAttribute('id', 'triad'), triad.setAttribute('width', '70'), triad.setAttribute('height', '70');
+    triad.style.cssText = 'position:absolute;left:8px;top:8px;pointer-events:none';
+    view.appendChild(triad);
+    var scaleBar = el('div', { id: 'scale' });
+    scaleBar.style.cssText = 'position:absolute;right:12px;top:30px;font-size:12px;text-align:center;pointer-events:none';
+    view.appendChild(scaleBar);
+    return function () {
+      var q = camera.quaternion.clone().inverse(), parts = [];
+      [['x', 0xc0392b, [1, 0, 0]], ['y', 0x27ae60, [0, 1, 0]], ['z', 0x2c6fbb, [0, 0, 1]]].forEach(function (a) {
+        var p = vec(a[2]).applyQuaternion(q), colour = '#' + new THREE.Color(a[1]).getHexString();
+        var x = 35 + 24 * p.x, y = 35 - 24 * p.y;
+        parts.push('<line x1="35" y1="35" x2="' + x.toFixed(1) + '" y2="' + y.toFixed(1) + '" stroke="' + colour + '" stroke-width="2"/>' +
+                   '<text x="' + (35 + 31 * p.x).toFixed(1) + '" y="' + (39 - 31 * p.y).toFixed(1) + '" font-size="11" text-anchor="middle" fill="' +
+                   colour + '">' + a[0] + '</text>');
+      });
+      triad.innerHTML = parts.join('');
+      // World length per pixel at the orbit target's distance; the bar is the round length
+      // (1, 2 or 5 × 10ᵏ) nearest 120 px.
+      var h = view.clientHeight || 600;
+      var perPixel = 2 * camera.position.distanceTo(controls.target) * Math.tan(camera.fov * Math.PI / 360) / h;
+      var want = 120 * perPixel, k = Math.pow(10, Math.floor(Math.log10(want))), nice = [1, 2, 5, 10].map(function (m) { return m * k; });
+      var length = nice.reduce(function (best, x) { return Math.abs(Math.log(x / want)) < Math.abs(Math.log(best / want)) ? x : best; }, nice[0]);
+      var px = length / perPixel;
+      scaleBar.innerHTML = '<div style="width:' + px.toFixed(1) + 'px;height:6px;border:2px solid #222;border-top:none;margin:0 auto"></div>' +
+        '<span id="scale-label">' + Number(length.toPrecision(3)) + ' ' + unit + '</span>';
+      scaleBar.dataset.length = String(length), scaleBar.dataset.pixels = String(px);
+    };
+  }
+  // Script and console errors (three.js reports shader and context failures through
+  // console.error) published on `status` (data-errors) for the tests; returns the function that
+  // adds one.
+  function watch_errors(status) {
+    var errors = [];
+    function fail(message) {
+      errors.push(String(message));
+      status.dataset.errors = errors.join(' | ');
+      status.textContent = 'error: ' + errors.join(' | ');
+    }
+    window.addEventListener('error', function (e) { fail(e.message); });
+    var consoleError = console.error;
+    console.error = function () {
+      fail(Array.prototype.join.call(arguments, ' '));
+      consoleError.apply(console, arguments);
+    };
+    fail.count = function () { return errors.length; };
+    return fail;
+  }
+  // A WebGL renderer in `view`, a scene and a camera carrying its light; null (and `fail` told)
+  // where the browser has no WebGL.
+  function stage(view, fail) {
+    var renderer;
+    try {
+      renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    } catch (e) {
+      fail('WebGL is not available in this browser: ' + e.message);
+      return null;
+    }
+    renderer.setPixelRatio(window.devicePixelRatio || 1);
+    renderer.setClearColor(0xf4f5f7);
+    view.appendChild(renderer.domElement);
+    var scene = new THREE.Scene();
+    var camera = new THREE.PerspectiveCamera(35, 1, 1e-3, 1e7);
+    scene.add(new THREE.AmbientLight(0xffffff, 0.45));
+    var light = new THREE.DirectionalLight(0xffffff, 0.75);
+    camera.add(light);
+    light.position.set(1, 1, 2);
+    scene.add(camera);
+    return { renderer: renderer, scene: scene, camera: camera };
+  }
+  return { decode: decode, el: el, fmt: fmt, vec: vec, velocity: velocity, motion: motion, on_screen: on_screen, overlays: overlays,
+           watch_errors: watch_errors, stage: stage };
+})();
