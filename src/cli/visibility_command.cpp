@@ -4,6 +4,7 @@
 #include "progress.hpp"
 
 #include <reuleaux/report/format.hpp>
+#include <reuleaux/report/html.hpp>
 #include <reuleaux/report/report.hpp>
 
 #include <iostream>
@@ -23,6 +24,9 @@ void add_visibility(CLI::App& app, VisibilityCommandOptions& o) {
                 "Full apex angle of each camera's cone of view, degrees (default 180: what is in front of the camera; 360: every direction)")
       ->check(CLI::Range(0.0, 360.0));
   c->add_flag("--json", o.json, "JSON (schema reuleaux/visibility-1)");
+  c->add_option("--html", o.html,
+                "Also write the visibility page here: the cameras as frusta, the surface coloured by the views that see it, and "
+                "the motions each view and all together cannot see, played in place (opens offline in a browser)");
   c->add_option("--plan", o.request.plan,
                 "Choose this many views from a sphere of candidate eyes that together leave the weakest motion "
                 "as strongly seen as possible")
@@ -117,6 +121,8 @@ int run_visibility(VisibilityCommandOptions& o) {
     std::cout << report::json_line(report::visibility_json(part, r, req)) << "\n";
   else
     std::cout << report::visibility_text(part, r, req);
+  if (!o.html.empty())
+    if (const std::string err = report::write_file(o.html, report::visibility_page(part, r, req)); !err.empty()) return fail(err, 1);
   return 0;
 }
 

@@ -17,6 +17,7 @@ struct VisibilityCommandOptions {
   std::string target;              ///< "x,y,z"; empty: the part's centroid
   double fov_deg = 0;
   bool json = false;
+  std::string html;  ///< the visibility page (report::visibility_page)
   visibility::VisibilityRequest request;
   pipeline::PipelineOptions pipeline;
 };

@@ -7,11 +7,12 @@ set(embedded_sources
   ${CMAKE_CURRENT_SOURCE_DIR}/common.js
   ${CMAKE_CURRENT_SOURCE_DIR}/viewer.js
   ${CMAKE_CURRENT_SOURCE_DIR}/joints.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/visibility.js
   ${CMAKE_CURRENT_SOURCE_DIR}/index.js)
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/embedded_scripts.cpp
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/embedded_scripts.cpp -DNAMESPACE=reuleaux::report
-          "-DENTRIES=kThreeJs=${CMAKE_CURRENT_SOURCE_DIR}/three/three.min.js|kOrbitControlsJs=${CMAKE_CURRENT_SOURCE_DIR}/three/OrbitControls.js|kCommonJs=${CMAKE_CURRENT_SOURCE_DIR}/common.js|kViewerJs=${CMAKE_CURRENT_SOURCE_DIR}/viewer.js|kJointsJs=${CMAKE_CURRENT_SOURCE_DIR}/joints.js|kIndexJs=${CMAKE_CURRENT_SOURCE_DIR}/index.js"
+          "-DENTRIES=kThreeJs=${CMAKE_CURRENT_SOURCE_DIR}/three/three.min.js|kOrbitControlsJs=${CMAKE_CURRENT_SOURCE_DIR}/three/OrbitControls.js|kCommonJs=${CMAKE_CURRENT_SOURCE_DIR}/common.js|kViewerJs=${CMAKE_CURRENT_SOURCE_DIR}/viewer.js|kJointsJs=${CMAKE_CURRENT_SOURCE_DIR}/joints.js|kVisibilityJs=${CMAKE_CURRENT_SOURCE_DIR}/visibility.js|kIndexJs=${CMAKE_CURRENT_SOURCE_DIR}/index.js"
           -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   DEPENDS ${embedded_sources} ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   COMMENT "Embedding three.js and the viewer"

@@ -39,6 +39,22 @@ var Reuleaux = (function () {
     m.setPosition(p);
     return m;
   }
+  // The amplitude of a played twist: the fastest corner of `box` moves 0.15 of `size`.
+  function amplitude(twist, box, size) {
+    var top = 0;
+    for (var cx = 0; cx < 2; ++cx)
+      for (var cy = 0; cy < 2; ++cy)
+        for (var cz = 0; cz < 2; ++cz)
+          top = Math.max(top, velocity(twist, new THREE.Vector3(cx ? box.max.x : box.min.x, cy ? box.max.y : box.min.y, cz ? box.max.z : box.min.z)).length());
+    return top > 0 ? 0.15 * size / top : 0;
+  }
+  // The parameter of a played twist at `phase` (cycles): an invisible pure rotation turns whole
+  // turns (the surface seems to stand still); anything else swings by its amplitude.
+  function played(twist, invisible, phase, box, size) {
+    var w = new THREE.Vector3(twist[0], twist[1], twist[2]).length();
+    var pure = w > 1e-12 && Math.abs(new THREE.Vector3(twist[3], twist[4], twist[5]).dot(new THREE.Vector3(twist[0], twist[1], twist[2]))) < 1e-9 * w * size;
+    return invisible && pure ? 2 * Math.PI * (phase % 1) / w : amplitude(twist, box, size) * Math.sin(2 * Math.PI * phase);
+  }
   // Pixels of the segment a–b inside the view (Liang–Barsky against the NDC square).
   function on_screen(camera, view, a, b) {
     var p = a.clone().project(camera), q = b.clone().project(camera), t0 = 0, t1 = 1, d = [q.x - p.x, q.y - p.y];
@@ -126,6 +142,7 @@ var Reuleaux = (function () {
     scene.add(camera);
     return { renderer: renderer, scene: scene, camera: camera };
   }
-  return { decode: decode, el: el, fmt: fmt, vec: vec, velocity: velocity, motion: motion, on_screen: on_screen, overlays: overlays,
+  return { decode: decode, el: el, fmt: fmt, vec: vec, velocity: velocity, motion: motion, amplitude: amplitude, played: played,
+           on_screen: on_screen, overlays: overlays,
            watch_errors: watch_errors, stage: stage };
 })();

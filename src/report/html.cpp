@@ -3,6 +3,8 @@
 #include <reuleaux/report/format.hpp>
 #include <reuleaux/report/report.hpp>
 #include <reuleaux/report/thumbnail.hpp>
+#include <reuleaux/spatial/point_tree.hpp>
+#include <reuleaux/visibility/visibility.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -22,6 +24,7 @@ extern const char* const kOrbitControlsJs;
 extern const char* const kCommonJs;
 extern const char* const kViewerJs;
 extern const char* const kJointsJs;
+extern const char* const kVisibilityJs;
 extern const char* const kIndexJs;
 
 namespace {
@@ -287,26 +290,80 @@ std::string write_part_page(const std::string& path, const pipeline::Result& r, 
 
 std::string thumbnail_of(const std::string& page) { return page + ".png"; }
 
+namespace {
+
+/// The head of a page with a 3D view and a side panel `side_width` px wide.
+std::string view_page_head(const std::string& title, int side_width) {
+  std::string page = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" + escaped(title) + "</title>\n<style>\n";
+  page += "#side { flex: 0 0 " + std::to_string(side_width) +
+          "px; overflow: auto; padding: 12px 16px; border-left: 1px solid #ccd; background: #fff; }\n";
+  page += R"css(body { margin: 0; font: 14px/1.4 system-ui, sans-serif; color: #222; display: flex; height: 100vh; }
+#view { flex: 1 1 auto; position: relative; min-width: 0; background: #f4f5f7; }
+#view canvas { display: block; }
+h1 { font-size: 16px; margin: 0 0 6px; } h3 { font-size: 13px; margin: 12px 0 4px; } table { border-collapse: collapse; }
+th, td { padding: 2px 8px 2px 0; text-align: left; vertical-align: top; border-bottom: 1px solid #e4e4ea; }
+button { margin: 2px 4px 2px 0; padding: 3px 8px; } button.on { background: #246; color: #fff; }
+#status { position: absolute; right: 10px; bottom: 10px; font-size: 12px; color: #666; }
+#legend { position: absolute; left: 10px; bottom: 10px; background: rgba(255,255,255,.85); padding: 6px 8px; font-size: 12px; }
+.swatch { display: inline-block; width: 14px; height: 10px; vertical-align: middle; }
+</style>
+)css";
+  return page + "</head><body>\n";
+}
+
+}  // namespace
+
+std::string visibility_page(const pipeline::Part& part, const visibility::VisibilityReport& r, const visibility::VisibilityRequest& request) {
+  const DisplayGeometry g = display_geometry(part, nullptr);
+  // The cameras: each view's, then the plan's; at most 32 (one bit each).
+  std::vector<visibility::Camera> cameras;
+  for (const visibility::ViewAnalysis& v : r.views)
+    if (!v.cameras.empty()) cameras.push_back(v.cameras.front());
+  if (r.plan) cameras.insert(cameras.end(), r.plan->cameras.begin(), r.plan->cameras.end());
+  if (cameras.size() > 32) cameras.resize(32);
+  const Eigen::Index elements = g.faces.cols() > 0 ? g.faces.cols() : g.positions.cols();
+  std::vector<std::uint32_t> seen(std::size_t(elements), 1u);  // a scan: every point is what the one view saw
+  json cams = json::array();
+  if (part.kind == pipeline::PartKind::mesh && !cameras.empty()) {
+    // Each drawn face takes the flags of the ray-cast sample nearest its centroid.
+    const visibility::ViewSampler sampler(part.mesh, part.closed, request.options.samples);
+    const spatial::PointTree tree(sampler.samples().points);
+    std::vector<Eigen::Index> nearest(static_cast<std::size_t>(elements));
+    for (Eigen::Index f = 0; f < elements; ++f) {
+      const Eigen::Vector3d c =
+          ((g.positions.col(g.faces(0, f)) + g.positions.col(g.faces(1, f)) + g.positions.col(g.faces(2, f))) / 3).cast<double>();
+      nearest[std::size_t(f)] = tree.nearest(c);
+    }
+    std::fill(seen.begin(), seen.end(), 0u);
+    for (std::size_t k = 0; k < cameras.size(); ++k) {
+      const std::vector<char> visible = sampler.visible(cameras[k]);
+      for (std::size_t f = 0; f < seen.size(); ++f)
+        if (nearest[f] >= 0 && visible[std::size_t(nearest[f])]) seen[f] |= 1u << k;
+      cams.push_back({{"eye", vec(cameras[k].eye)},
+                      {"target", vec(cameras[k].target.value_or(sampler.centroid()))},
+                      {"fov_deg", cameras[k].fov_deg > 0 ? json(cameras[k].fov_deg) : json(nullptr)}});
+    }
+  }
+  const json data = {{"visibility", visibility_json(part, r, request)},
+                     {"geometry", geometry_json(g)},
+                     {"seen", base64(seen.data(), sizeof(std::uint32_t) * seen.size())},
+                     {"cameras", cams}};
+  std::string page = view_page_head("Reuleaux visibility: " + part.path, 460);
+  page += "<div id=\"view\"><div id=\"legend\"></div><div id=\"status\" data-ready=\"0\">loading…</div></div>\n<div id=\"side\"><h1>" +
+          escaped(part.path) + "</h1>\n<div id=\"motions\"></div></div>\n";
+  page += "<script type=\"application/json\" id=\"reuleaux-data\">" + script_json(data) + "</script>\n";
+  page += inline_scripts({kThreeJs, kOrbitControlsJs, kCommonJs, kVisibilityJs});
+  return page + "</body></html>\n";
+}
+
 std::string joints_page(const std::vector<pipeline::Part>& parts, const json& joints) {
   json geometry = json::array();
   // The parts share the page's budget of faces.
   const std::size_t budget = std::max<std::size_t>(20000, 500000 / std::max<std::size_t>(1, parts.size()));
   for (const pipeline::Part& p : parts) geometry.push_back(geometry_json(display_geometry(p, nullptr, budget)));
   const json data = {{"joints", joints}, {"geometry", geometry}};
-  std::string page = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>Reuleaux joints: " + std::to_string(parts.size()) +
-                     " parts</title>\n";
-  page += R"css(<style>
-body { margin: 0; font: 14px/1.4 system-ui, sans-serif; color: #222; display: flex; height: 100vh; }
-#view { flex: 1 1 auto; position: relative; min-width: 0; background: #f4f5f7; }
-#view canvas { display: block; }
-#side { flex: 0 0 520px; overflow: auto; padding: 12px 16px; border-left: 1px solid #ccd; background: #fff; }
-h1 { font-size: 16px; margin: 0 0 6px; } table { border-collapse: collapse; }
-th, td { padding: 2px 8px 2px 0; text-align: left; vertical-align: top; border-bottom: 1px solid #e4e4ea; }
-button { margin: 2px 4px 2px 0; padding: 3px 8px; } button.on { background: #246; color: #fff; }
-#status { position: absolute; right: 10px; bottom: 10px; font-size: 12px; color: #666; }
-</style>
-)css";
-  page += "</head><body>\n<div id=\"view\"><div id=\"status\" data-ready=\"0\">loading…</div></div>\n<div id=\"side\"><h1>Joints of " +
+  std::string page = view_page_head("Reuleaux joints: " + std::to_string(parts.size()) + " parts", 520);
+  page += "<div id=\"view\"><div id=\"status\" data-ready=\"0\">loading…</div></div>\n<div id=\"side\"><h1>Joints of " +
           std::to_string(parts.size()) + " parts</h1>\n<ol id=\"parts\">";
   for (const pipeline::Part& p : parts) page += "<li>" + escaped(p.path) + (p.node.empty() ? "" : " (" + escaped(p.node) + ")") + "</li>";
   page += "</ol>\n<table id=\"joints\"></table></div>\n";

@@ -354,14 +354,7 @@
   if (!list.children.length) list.textContent = 'no motions in this report';
   // The amplitude: the fastest point of the box moves 0.15 of the size (a full turn for pure
   // rotations, which an invisible rotation makes look still).
-  function amplitude(twist) {
-    var top = 0;
-    for (var cx = 0; cx < 2; ++cx)
-      for (var cy = 0; cy < 2; ++cy)
-        for (var cz = 0; cz < 2; ++cz)
-          top = Math.max(top, velocity(twist, new THREE.Vector3(cx ? box.max.x : box.min.x, cy ? box.max.y : box.min.y, cz ? box.max.z : box.min.z)).length());
-    return top > 0 ? 0.15 * size / top : 0;
-  }
+  function amplitude(twist) { return Reuleaux.amplitude(twist, box, size); }
   part.matrixAutoUpdate = false;
 
   // ---- camera, controls, loop ----
@@ -426,11 +419,7 @@
       part.matrix.copy(element_at(playing.element, u < 0.5 ? 2 * u : 2 - 2 * u));
       render();
     } else if (playing) {
-      var w = new THREE.Vector3(playing.twist[0], playing.twist[1], playing.twist[2]).length();
-      var pure = w > 1e-12 && Math.abs(new THREE.Vector3(playing.twist[3], playing.twist[4], playing.twist[5]).dot(
-        new THREE.Vector3(playing.twist[0], playing.twist[1], playing.twist[2]))) < 1e-9 * w * size;
-      var phase = (now - start) / 4000;
-      var t = playing.kind === 'invisible' && pure ? 2 * Math.PI * (phase % 1) / w : amplitude(playing.twist) * Math.sin(2 * Math.PI * phase);
+      var t = Reuleaux.played(playing.twist, playing.kind === 'invisible', (now - start) / 4000, box, size);
       part.matrix.copy(motion(playing.twist, t));
       render();
     }

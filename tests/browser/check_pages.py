@@ -7,7 +7,8 @@ shows must be those of the program's JSON for the same file.
     check_pages.py REULEAUX CHROMIUM MESHES_DIR
 
 Pages checked: a mesh (analyze), a noisy point cloud with --patches (analyze), a grasp (grasp), a
-part no grasp holds (grasp), an assembly's joints (joints), and a batch index with its part pages and thumbnails (batch). On
+part no grasp holds (grasp), an assembly's joints (joints), a part seen by two cameras
+(visibility), and a batch index with its part pages and thumbnails (batch). On
 every part page: the axes triad, a scale bar in the part's units, the tolerance label clear of
 the bars; with an axis, the default view at least 45° off it and the axis glyph on screen over
 more than a tenth of the view's width. Exit status 0 when all pass.
@@ -233,6 +234,23 @@ def main():
         check(attribute(played, "status", "data-playing") == factors[-1], "joints: #play=K moves the child part along factor K")
         check_overlays(html, {"symmetry": {}, "input": {}}, "joints")
         check_view(page, "joints")
+
+        cylinder = os.path.join(MESHES, "generated", "capped_cylinder.obj")
+        page = os.path.join(work, "visibility.html")
+        vis = json.loads(run("visibility", cylinder, "--view", "-40,60,60", "--view", "40,20,-60", "--json", "--html", page))
+        html = dom(page)
+        check(attribute(html, "status", "data-ready") == "1" and attribute(html, "status", "data-errors") is None,
+              "visibility: the page rendered without error (%s)" % attribute(html, "status", "data-errors"))
+        check(attribute(html, "status", "data-frusta") == "2", "visibility: a frustum per camera")
+        unseen, drawn = int(attribute(html, "status", "data-unseen") or -1), int(attribute(html, "status", "data-elements") or 0)
+        check(0 < unseen < drawn and vis["combined"]["visible_area_fraction"] < 1,
+              "visibility: the surface is coloured by the views that see it (%d of %d faces unseen)" % (unseen, drawn))
+        motions = sum(len(v["invisible_motions"]) for v in vis["views"]) + len(vis["combined"]["invisible_motions"])
+        check(len(re.findall(r'data-kind="invisible"', html)) == motions > 0, "visibility: a play button per invisible motion of each view and of all")
+        played = dom(page + "#play=%d" % (motions - 1))
+        check(attribute(played, "status", "data-playing") == "all", "visibility: the last button plays the union's invisible motion")
+        check_overlays(html, {"symmetry": {}, "input": vis.get("input") or {}}, "visibility")
+        check_view(page, "visibility")
 
         folder = os.path.join(work, "parts")
         os.makedirs(folder)

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <reuleaux/pipeline/pipeline.hpp>
+#include <reuleaux/visibility/visibility.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -59,6 +60,11 @@ std::string write_part_page(const std::string& path, const pipeline::Result& r, 
 /// a play button per 1-dof factor moving the child part over its range, and the table of joints;
 /// `joints` is the object `joints --json` prints (joints_json).
 std::string joints_page(const std::vector<pipeline::Part>& parts, const nlohmann::json& joints);
+
+/// The visibility page of a part: the cameras (the views, then the plan's) as frusta, the surface
+/// coloured by the cameras that see it (a drawn face takes the flags of the ray-cast sample
+/// nearest its centroid), and each view's and the union's invisible motions played in place.
+std::string visibility_page(const pipeline::Part& part, const visibility::VisibilityReport& report, const visibility::VisibilityRequest& request);
 
 /// The thumbnail written beside a listed page (write_part_page with an `index`): the page's name
 /// with ".png" added; the index shows it in each row.
