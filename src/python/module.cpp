@@ -284,6 +284,11 @@ pipeline::PipelineOptions options_from(const py::dict& kw, bool group = false) {
   if (!(o.load.crease_angle_deg >= 0 && o.load.crease_angle_deg <= 180)) throw py::value_error("crease_angle: expected degrees in [0, 180]");
   if (o.load.estimation.neighbours < 0) throw py::value_error("neighbours: expected 0 (automatic) or more");
   if (!(o.load.deflection >= 0)) throw py::value_error("deflection: expected 0 (automatic) or a positive length");
+  // The program's ranges (src/cli/args.cpp), said with the Python names.
+  if (!(o.patch.min_area_fraction >= 0 && o.patch.min_area_fraction <= 0.5))
+    throw py::value_error("min_patch_area: expected a fraction of the area in [0, 0.5]");
+  if (!(o.group_options.max_deviation >= 1e-6 && o.group_options.max_deviation <= 0.5))
+    throw py::value_error("max_deviation: expected a fraction of the diameter in [1e-6, 0.5]");
   return o;
 }
 

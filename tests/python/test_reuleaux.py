@@ -339,6 +339,18 @@ def test_arguments_as_a_user_writes_them():
         reuleaux.analyze([box, "nowhere.stl"])
 
 
+def test_option_ranges_are_the_programs_in_python_words():
+    box = os.path.join(SOURCE, "meshes", "generated", "box.off")
+    with pytest.raises(ValueError, match=r"min_patch_area: expected a fraction of the area in \[0, 0.5\]"):
+        reuleaux.analyze(box, min_patch_area=2.0)
+    with pytest.raises(ValueError, match=r"max_deviation: expected a fraction of the diameter"):
+        reuleaux.symmetries(box, max_deviation=-1)
+    for flag, value in (("--min-patch-area", "2.0"), ("--max-deviation", "-1")):  # the program refuses them too
+        assert subprocess.run([BIN, "analyze", box, flag, value], capture_output=True).returncode != 0
+    with pytest.raises(RuntimeError, match=r"\(argument max_elements\)"):
+        reuleaux.analyze(box, max_elements=10)
+
+
 def test_lie_functions_refuse_what_is_not_a_rigid_motion():
     for bad in (2 * np.eye(4), np.diag([1.0, 1.0, 1.0, 2.0])):
         with pytest.raises(ValueError, match="T: "):
