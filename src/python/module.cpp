@@ -317,6 +317,14 @@ py::array_t<double> vector_out(const Eigen::VectorXd& x) {
   return a;
 }
 
+/// One value per joint of the chain, in order.
+template <class F>
+auto per_joint(const Chain& c, F f) {
+  std::vector<decltype(f(c.joints.front()))> out;
+  for (const Joint& j : c.joints) out.push_back(f(j));
+  return out;
+}
+
 /// Joint values for `chain`: shape (dof,), finite.
 Eigen::VectorXd joint_values(const Chain& chain, const Any& q, const char* what) {
   if (q.ndim() != 1 || q.shape(0) != py::ssize_t(chain.dof()))
@@ -508,18 +516,9 @@ PYBIND11_MODULE(_reuleaux, m) {
           },
           py::arg("path"), py::arg("base") = "", py::arg("tip") = "")
       .def_property_readonly("dof", [](const Chain& c) { return int(c.dof()); })
-      .def_property_readonly("joint_names",
-                             [](const Chain& c) {
-                               std::vector<std::string> n;
-                               for (const Joint& j : c.joints) n.push_back(j.name);
-                               return n;
-                             })
+      .def_property_readonly("joint_names", [](const Chain& c) { return per_joint(c, [](const Joint& j) { return j.name; }); })
       .def_property_readonly("joint_types",
-                             [](const Chain& c) {
-                               std::vector<std::string> n;
-                               for (const Joint& j : c.joints) n.push_back(to_string(j.type));
-                               return n;
-                             })
+                             [](const Chain& c) { return per_joint(c, [](const Joint& j) { return std::string(to_string(j.type)); }); })
       .def_property_readonly("limits",
                              [](const Chain& c) {
                                Eigen::MatrixXd l(Eigen::Index(c.dof()), 2);

@@ -142,7 +142,80 @@ var Reuleaux = (function () {
     scene.add(camera);
     return { renderer: renderer, scene: scene, camera: camera };
   }
-  return { decode: decode, el: el, fmt: fmt, vec: vec, velocity: velocity, motion: motion, amplitude: amplitude, played: played,
-           on_screen: on_screen, overlays: overlays,
-           watch_errors: watch_errors, stage: stage };
+  // The surface drawn from a page's arrays: a mesh unindexed (each face its own colour and flat
+  // normal) or points `spacing` across, coloured per face or point (RGB floats).
+  function surface(positions, faces, colours, spacing) {
+    var geometry = new THREE.BufferGeometry();
+    if (!faces) {
+      geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
+      geometry.setAttribute('color', new THREE.BufferAttribute(colours, 3));
+      return new THREE.Points(geometry, new THREE.PointsMaterial({ size: spacing, vertexColors: THREE.VertexColors }));
+    }
+    var count = faces.length / 3, flat = new Float32Array(9 * count), flatColours = new Float32Array(9 * count);
+    for (var f = 0; f < count; ++f)
+      for (var k = 0; k < 3; ++k) {
+        var v = faces[3 * f + k];
+        flat.set([positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]], 9 * f + 3 * k);
+        flatColours.set([colours[3 * f], colours[3 * f + 1], colours[3 * f + 2]], 9 * f + 3 * k);
+      }
+    geometry.setAttribute('position', new THREE.BufferAttribute(flat, 3));
+    geometry.setAttribute('color', new THREE.BufferAttribute(flatColours, 3));
+    geometry.computeVertexNormals();
+    return new THREE.Mesh(geometry, new THREE.MeshLambertMaterial({ vertexColors: THREE.VertexColors, side: THREE.DoubleSide }));
+  }
+  // The camera looking at `o.target` from `o.direction` at `o.distance`, orbit controls, the
+  // overlays in `o.unit`, and the loop: each frame `o.step(now)` says whether to redraw; `o.after`
+  // runs after each render. Returns { controls, render }.
+  function orbit(o) {
+    var camera = o.camera;
+    camera.position.copy(o.target.clone().add(o.direction.clone().normalize().multiplyScalar(o.distance)));
+    camera.near = o.size / 1000, camera.far = Math.max(100 * o.size, 10 * o.distance);
+    camera.updateProjectionMatrix();
+    var controls = new THREE.OrbitControls(camera, o.renderer.domElement);
+    controls.target.copy(o.target);
+    controls.update();
+    var redraw_overlays = overlays(o.view, camera, controls, o.unit);
+    function resize() {
+      var w = o.view.clientWidth || 800, h = o.view.clientHeight || 600;
+      o.renderer.setSize(w, h);
+      camera.aspect = w / h;
+      camera.updateProjectionMatrix();
+    }
+    function render() {
+      o.renderer.render(o.scene, camera);
+      redraw_overlays();
+      if (o.after) o.after();
+    }
+    controls.addEventListener('change', render);
+    window.addEventListener('resize', function () { resize(); render(); });
+    resize();
+    render();
+    requestAnimationFrame(function frame(now) {
+      if (o.step(now)) render();
+      requestAnimationFrame(frame);
+    });
+    return { controls: controls, render: render };
+  }
+  // The page set up: #play=K clicks the K-th of `buttons` (for links and tests), and `status`
+  // says whether the view rendered (data-ready) and, without errors, nothing else.
+  function finish(status, renderer, buttons, fail) {
+    var play = /play=(\d+)/.exec(window.location.hash);
+    if (play && buttons[+play[1]]) buttons[+play[1]].click();
+    var gl = renderer.getContext();
+    status.dataset.ready = gl && !gl.isContextLost() ? '1' : '0';
+    if (!fail.count()) status.textContent = '';
+  }
+  // A page's start: its #status watched for errors, its data (#reuleaux-data) and its stage in
+  // #view; null where the browser has no WebGL (the status says so).
+  function page() {
+    var status = document.getElementById('status'), fail = watch_errors(status), view = document.getElementById('view');
+    var staged = stage(view, fail);
+    if (!staged) return null;
+    return { status: status, fail: fail, data: JSON.parse(document.getElementById('reuleaux-data').textContent), view: view,
+             renderer: staged.renderer, scene: staged.scene, camera: staged.camera };
+  }
+  // The colours of parts and views, in order.
+  var palette = [0x4e79a7, 0xf28e2b, 0x59a14f, 0xe15759, 0x76b7b2, 0xedc948, 0xb07aa1, 0xff9da7, 0x9c755f, 0xbab0ac];
+  return { page: page, palette: palette, decode: decode, el: el, fmt: fmt, vec: vec, velocity: velocity, motion: motion, amplitude: amplitude, played: played,
+           on_screen: on_screen, overlays: overlays, watch_errors: watch_errors, stage: stage, surface: surface, orbit: orbit, finish: finish };
 })();

@@ -5,16 +5,10 @@
 // `geometry` (per part, base64 Float32 positions and Uint32 faces).
 (function () {
   'use strict';
-  var R = Reuleaux, el = R.el, fmt = R.fmt, vec = R.vec;
-  var status = document.getElementById('status');
-  var fail = R.watch_errors(status);
-  var data = JSON.parse(document.getElementById('reuleaux-data').textContent);
-  var J = data.joints, parts = data.geometry;
-  var view = document.getElementById('view');
-  var staged = R.stage(view, fail);
-  if (!staged) return;
-  var renderer = staged.renderer, scene = staged.scene, camera = staged.camera;
-  var palette = [0x4e79a7, 0xf28e2b, 0x59a14f, 0xe15759, 0x76b7b2, 0xedc948, 0xb07aa1, 0xff9da7, 0x9c755f, 0xbab0ac];
+  var R = Reuleaux, el = R.el, fmt = R.fmt, vec = R.vec, P = R.page();
+  if (!P) return;
+  var status = P.status, fail = P.fail, view = P.view, renderer = P.renderer, scene = P.scene, camera = P.camera, palette = R.palette;
+  var J = P.data.joints, parts = P.data.geometry;
 
   // ---- the parts, each a group of its own (a joint's child moves with its group) ----
   var box = new THREE.Box3(), groups = [];
@@ -103,41 +97,13 @@
     return lo + (hi - lo) * (0.5 - 0.5 * Math.cos(2 * Math.PI * phase));
   }
 
-  // ---- camera, controls, loop ----
-  camera.position.copy(centre.clone().add(new THREE.Vector3(0.9, 0.6, 1.2).normalize().multiplyScalar(2.2 * size)));
-  camera.near = size / 1000, camera.far = size * 100;
-  camera.updateProjectionMatrix();
-  var controls = new THREE.OrbitControls(camera, renderer.domElement);
-  controls.target.copy(centre);
-  controls.update();
-  var overlays = R.overlays(view, camera, controls, J.unit || 'file units');
-  function resize() {
-    var w = view.clientWidth || 800, h = view.clientHeight || 600;
-    renderer.setSize(w, h);
-    camera.aspect = w / h;
-    camera.updateProjectionMatrix();
-  }
-  function render() {
-    renderer.render(scene, camera);
-    overlays();
-  }
-  function frame(now) {
-    if (playing) {
-      groups[playing.child].matrix.copy(R.motion(playing.factor.screw, value(playing.factor, (now - start) / 4000)));
-      render();
-    }
-    requestAnimationFrame(frame);
-  }
-  controls.addEventListener('change', render);
-  window.addEventListener('resize', function () { resize(); render(); });
-  resize();
-  render();
-  // #play=K starts the K-th factor's button, for links and tests.
-  var play = /play=(\d+)/.exec(window.location.hash), buttons = table.querySelectorAll('button');
-  if (play && buttons[+play[1]]) buttons[+play[1]].click();
-  var gl = renderer.getContext();
-  status.dataset.ready = gl && !gl.isContextLost() ? '1' : '0';
+  // ---- the view and its loop (common.js) ----
+  var view3d = R.orbit({ view: view, renderer: renderer, scene: scene, camera: camera, target: centre, direction: new THREE.Vector3(0.9, 0.6, 1.2),
+    distance: 2.2 * size, size: size, unit: J.unit || 'file units', step: function (now) {
+      if (playing) groups[playing.child].matrix.copy(R.motion(playing.factor.screw, value(playing.factor, (now - start) / 4000)));
+      return !!playing;
+    } });
+  function render() { view3d.render(); }
   status.dataset.parts = String(parts.length);
-  if (!fail.count()) status.textContent = '';
-  requestAnimationFrame(frame);
+  R.finish(status, renderer, table.querySelectorAll('button'), fail);  // #play=K: the K-th factor's button
 })();

@@ -149,27 +149,7 @@
 
   var part = new THREE.Group();  // moved by the motions; the glyphs stay in place
   scene.add(part);
-  if (faces) {
-    // Unindexed, so that every face has its own colour and flat normal.
-    var flat = new Float32Array(9 * count), flatColours = new Float32Array(9 * count);
-    for (var f2 = 0; f2 < count; ++f2)
-      for (var k = 0; k < 3; ++k) {
-        var v = faces[3 * f2 + k];
-        flat.set([positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]], 9 * f2 + 3 * k);
-        flatColours.set([colours[3 * f2], colours[3 * f2 + 1], colours[3 * f2 + 2]], 9 * f2 + 3 * k);
-      }
-    var geometry = new THREE.BufferGeometry();
-    geometry.setAttribute('position', new THREE.BufferAttribute(flat, 3));
-    geometry.setAttribute('color', new THREE.BufferAttribute(flatColours, 3));
-    geometry.computeVertexNormals();
-    part.add(new THREE.Mesh(geometry, new THREE.MeshLambertMaterial({ vertexColors: THREE.VertexColors, side: THREE.DoubleSide })));
-  } else {
-    var cloud = new THREE.BufferGeometry();
-    cloud.setAttribute('position', new THREE.BufferAttribute(positions, 3));
-    cloud.setAttribute('color', new THREE.BufferAttribute(colours, 3));
-    var spacing = size / Math.sqrt(Math.max(n, 1)) * 0.9;
-    part.add(new THREE.Points(cloud, new THREE.PointsMaterial({ size: spacing, vertexColors: THREE.VertexColors })));
-  }
+  part.add(Reuleaux.surface(positions, faces, colours, size / Math.sqrt(Math.max(n, 1)) * 0.9));
 
   // ---- the symmetry, drawn in place ----
   var glyphs = new THREE.Group();
@@ -375,29 +355,6 @@
     }
     status.dataset.viewAxisAngle = String(Math.acos(Math.min(1, Math.abs(look.dot(special)))) * 180 / Math.PI);
   }
-  camera.position.copy(centre.clone().add(look.multiplyScalar(2.2 * size)));
-  camera.near = size / 1000, camera.far = size * 100;
-  camera.updateProjectionMatrix();
-  var controls = new THREE.OrbitControls(camera, renderer.domElement);
-  controls.target.copy(centre);
-  controls.update();
-  function resize() {
-    var w = view.clientWidth || 800, h = view.clientHeight || 600;
-    renderer.setSize(w, h);
-    camera.aspect = w / h;
-    camera.updateProjectionMatrix();
-  }
-  // The axes triad and the scale bar (common.js), redrawn with the view; and the axis glyph's
-  // length on screen, for the tests.
-  var overlays_of_view = Reuleaux.overlays(view, camera, controls, (A.input && A.input.unit) || 'file units');
-  function overlays() {
-    overlays_of_view();
-    if (axisGlyph) status.dataset.axisPixels = String(Reuleaux.on_screen(camera, view, axisGlyph[0], axisGlyph[1]));
-  }
-  function render() {
-    renderer.render(scene, camera);
-    overlays();
-  }
   // The element's map at s ∈ [0, 1]: a rotation by s × its angle about its axis; an improper one
   // shown at s > ½.
   function element_at(e, s) {
@@ -413,22 +370,21 @@
     var t = e.transform;
     return m.set(t[0], t[1], t[2], t[3], t[4], t[5], t[6], t[7], t[8], t[9], t[10], t[11], t[12], t[13], t[14], t[15]);
   }
-  function frame(now) {
+  function step(now) {
     if (playing && playing.element) {
       var u = ((now - start) / 3000) % 1;
       part.matrix.copy(element_at(playing.element, u < 0.5 ? 2 * u : 2 - 2 * u));
-      render();
     } else if (playing) {
-      var t = Reuleaux.played(playing.twist, playing.kind === 'invisible', (now - start) / 4000, box, size);
-      part.matrix.copy(motion(playing.twist, t));
-      render();
+      part.matrix.copy(motion(playing.twist, Reuleaux.played(playing.twist, playing.kind === 'invisible', (now - start) / 4000, box, size)));
     }
-    requestAnimationFrame(frame);
+    return !!playing;
   }
-  controls.addEventListener('change', render);
-  window.addEventListener('resize', function () { resize(); render(); });
-  resize();
-  render();
+  // The view (common.js: camera, controls, the axes triad and the scale bar), and after each render
+  // the axis glyph's length on screen, for the tests.
+  var view3d = Reuleaux.orbit({ view: view, renderer: renderer, scene: scene, camera: camera, target: centre, direction: look,
+    distance: 2.2 * size, size: size, unit: (A.input && A.input.unit) || 'file units', step: step,
+    after: function () { if (axisGlyph) status.dataset.axisPixels = String(Reuleaux.on_screen(camera, view, axisGlyph[0], axisGlyph[1])); } });
+  function render() { view3d.render(); }
   // Self-check of motion(): the closed-form exponential against integrating ṗ = ω × p + v by
   // RK4 (200 steps) from a vertex, for every motion the page can play; the largest gap, relative
   // to the size, is published for the tests (data-motion-error).
@@ -445,14 +401,9 @@
     worst = Math.max(worst, p.distanceTo(p0.clone().applyMatrix4(motion(twist, t))) / size);
   });
   status.dataset.motionError = String(worst);
-  // #play=K starts playing the K-th motion (0: the first invisible one), for links and tests.
-  var play = /play=(\d+)/.exec(window.location.hash);
-  if (play && list.querySelectorAll('button')[+play[1]]) list.querySelectorAll('button')[+play[1]].click();
-  status.dataset.playing = playing ? playing.kind : '';
-  var gl = renderer.getContext();
-  status.dataset.ready = gl && !gl.isContextLost() ? '1' : '0';
   status.dataset.elements = String(count);
   status.dataset.viewWidth = String(view.clientWidth || 800);
-  if (!fail.count()) status.textContent = '';
-  requestAnimationFrame(frame);
+  // #play=K starts playing the K-th motion (0: the first invisible one).
+  Reuleaux.finish(status, renderer, list.querySelectorAll('button'), fail);
+  status.dataset.playing = playing ? playing.kind : '';
 })();

@@ -6,16 +6,10 @@
 // plan's).
 (function () {
   'use strict';
-  var R = Reuleaux, el = R.el, fmt = R.fmt, vec = R.vec;
-  var status = document.getElementById('status');
-  var fail = R.watch_errors(status);
-  var data = JSON.parse(document.getElementById('reuleaux-data').textContent);
-  var V = data.visibility, G = data.geometry, seen = R.decode(data.seen, Uint32Array), cameras = data.cameras;
-  var view = document.getElementById('view');
-  var staged = R.stage(view, fail);
-  if (!staged) return;
-  var renderer = staged.renderer, scene = staged.scene, camera = staged.camera;
-  var palette = [0x4e79a7, 0xf28e2b, 0x59a14f, 0xe15759, 0x76b7b2, 0xedc948, 0xb07aa1, 0xff9da7, 0x9c755f, 0xbab0ac];
+  var R = Reuleaux, el = R.el, fmt = R.fmt, vec = R.vec, P = R.page();
+  if (!P) return;
+  var status = P.status, fail = P.fail, view = P.view, renderer = P.renderer, scene = P.scene, camera = P.camera, palette = R.palette;
+  var V = P.data.visibility, G = P.data.geometry, seen = R.decode(P.data.seen, Uint32Array), cameras = P.data.cameras;
 
   // ---- the surface, each face (or point) in the colour of the first camera that sees it, darker
   // where several do, grey where none does ----
@@ -38,25 +32,7 @@
   var part = new THREE.Group();
   part.matrixAutoUpdate = false;
   scene.add(part);
-  if (faces) {
-    var flat = new Float32Array(9 * count), flatColours = new Float32Array(9 * count);
-    for (var f = 0; f < count; ++f)
-      for (var k = 0; k < 3; ++k) {
-        var v = faces[3 * f + k];
-        flat.set([positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]], 9 * f + 3 * k);
-        flatColours.set([colours[3 * f], colours[3 * f + 1], colours[3 * f + 2]], 9 * f + 3 * k);
-      }
-    var geometry = new THREE.BufferGeometry();
-    geometry.setAttribute('position', new THREE.BufferAttribute(flat, 3));
-    geometry.setAttribute('color', new THREE.BufferAttribute(flatColours, 3));
-    geometry.computeVertexNormals();
-    part.add(new THREE.Mesh(geometry, new THREE.MeshLambertMaterial({ vertexColors: THREE.VertexColors, side: THREE.DoubleSide })));
-  } else {
-    var cloud = new THREE.BufferGeometry();
-    cloud.setAttribute('position', new THREE.BufferAttribute(positions, 3));
-    cloud.setAttribute('color', new THREE.BufferAttribute(colours, 3));
-    part.add(new THREE.Points(cloud, new THREE.PointsMaterial({ size: size / Math.sqrt(Math.max(n, 1)) * 0.9, vertexColors: THREE.VertexColors })));
-  }
+  part.add(R.surface(positions, faces, colours, size / Math.sqrt(Math.max(n, 1)) * 0.9));
 
   // ---- the cameras as frusta: four edges from the eye to a square across the optical axis ----
   var far = new THREE.Box3().copy(box);
@@ -111,41 +87,14 @@
   });
   if (V.combined) section('All views together', V.combined, 'all');
 
-  // ---- camera, controls, loop ----
-  // Framed to hold the part and every eye: a sphere of radius r fills the 35° view from 3.3 r.
-  var look = new THREE.Vector3(0.9, 0.6, 1.2).normalize(), middle = far.getCenter(new THREE.Vector3());
-  camera.position.copy(middle.clone().add(look.multiplyScalar(Math.max(2.2 * size, 1.7 * far.getSize(new THREE.Vector3()).length()))));
-  camera.near = size / 1000, camera.far = size * 1000;
-  camera.updateProjectionMatrix();
-  var controls = new THREE.OrbitControls(camera, renderer.domElement);
-  controls.target.copy(middle);
-  controls.update();
-  var overlays = R.overlays(view, camera, controls, (V.input && V.input.unit) || 'file units');
-  function resize() {
-    var w = view.clientWidth || 800, h = view.clientHeight || 600;
-    renderer.setSize(w, h);
-    camera.aspect = w / h;
-    camera.updateProjectionMatrix();
-  }
-  function render() {
-    renderer.render(scene, camera);
-    overlays();
-  }
-  function frame(now) {
-    if (playing) {
-      part.matrix.copy(R.motion(playing.twist, R.played(playing.twist, true, (now - start) / 4000, box, size)));
-      render();
-    }
-    requestAnimationFrame(frame);
-  }
-  controls.addEventListener('change', render);
-  window.addEventListener('resize', function () { resize(); render(); });
-  resize();
-  render();
-  var play = /play=(\d+)/.exec(window.location.hash), buttons = list.querySelectorAll('button');
-  if (play && buttons[+play[1]]) buttons[+play[1]].click();
-  var gl = renderer.getContext();
-  status.dataset.ready = gl && !gl.isContextLost() ? '1' : '0';
-  if (!fail.count()) status.textContent = '';
-  requestAnimationFrame(frame);
+  // ---- the view and its loop (common.js), framed to hold the part and every eye: a sphere of
+  // radius r fills the 35° view from 3.3 r ----
+  var view3d = R.orbit({ view: view, renderer: renderer, scene: scene, camera: camera, target: far.getCenter(new THREE.Vector3()),
+    direction: new THREE.Vector3(0.9, 0.6, 1.2), distance: Math.max(2.2 * size, 1.7 * far.getSize(new THREE.Vector3()).length()), size: size,
+    unit: (V.input && V.input.unit) || 'file units', step: function (now) {
+      if (playing) part.matrix.copy(R.motion(playing.twist, R.played(playing.twist, true, (now - start) / 4000, box, size)));
+      return !!playing;
+    } });
+  function render() { view3d.render(); }
+  R.finish(status, renderer, list.querySelectorAll('button'), fail);  // #play=K: the K-th motion's button
 })();
