@@ -178,7 +178,17 @@
     var span = extent(d), length = span[1] - span[0];
     var mid = q.clone().add(d.clone().multiplyScalar(0.5 * (span[0] + span[1]) - q.dot(d)));
     var shaft = Math.max(length, 0.3 * size) + 0.4 * size;
-    arrow(mid.clone().sub(d.clone().multiplyScalar(0.5 * shaft)), d, shaft);
+    // A solid rod with a cone at its head, in ink, drawn over everything: the axis runs inside a
+    // shaft or a bore, and a one-pixel line would vanish against the colouring.
+    var rod = new THREE.Group(), inkMaterial = new THREE.MeshBasicMaterial({ color: ink, depthTest: false });
+    var shaftMesh = new THREE.Mesh(new THREE.CylinderGeometry(0.004 * size, 0.004 * size, shaft, 8), inkMaterial);
+    var headMesh = new THREE.Mesh(new THREE.ConeGeometry(0.015 * size, 0.05 * size, 12), inkMaterial);
+    headMesh.position.y = 0.5 * shaft;
+    rod.add(shaftMesh, headMesh);
+    rod.position.copy(mid);
+    rod.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), d);
+    rod.traverse(function (o) { o.renderOrder = 12; });
+    glyphs.add(rod);
     if (S['class'] === 'helical' && S.pitch) {
       // A helix glyph of the found pitch around the axis, over the part's length.
       var ref = Math.abs(d.x) < 0.9 ? new THREE.Vector3(1, 0, 0) : new THREE.Vector3(0, 1, 0);

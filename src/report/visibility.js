@@ -96,5 +96,6 @@
       return !!playing;
     } });
   function render() { view3d.render(); }
+
   R.finish(status, renderer, list.querySelectorAll('button'), fail);  // #play=K: the K-th motion's button
 })();

@@ -106,13 +106,23 @@ def png_pixels(path):
     return width, height, rows
 
 
-def check_view(page, name):
-    """A screenshot of the page: the 3D view (left of the 430 px side panel) is not blank."""
+def check_view(page, name, html=None):
+    """A screenshot of the page: the 3D view (left of the 430 px side panel) is not blank, and where
+    the page drew an axis glyph the screenshot shows it."""
     shot = os.path.join(os.path.dirname(page), name + ".png")
     chromium("file://" + os.path.abspath(page), "--screenshot=" + shot)
     if not check(os.path.exists(shot), name + ": chromium wrote a screenshot"):
         return
     width, height, rows = png_pixels(shot)
+    if html and attribute(html, "status", "data-axis-pixels"):
+        # The axis rod is the one thing in the page's ink (#1b2a41; a helix is drawn in it too):
+        # counted in the 3D view outside the overlays (triad top left, scale bar top right, legend
+        # at the bottom), its pixels must run over more than a tenth of the view's width.
+        view_width = width - 440
+        ink = sum(1 for y in range(0, height - 60) for x in range(0, view_width)
+                  if not (x < 80 and y < 80) and not (x > view_width - 160 and y < 70)
+                  and max(abs(a - b) for a, b in zip(rows[y][x], (0x1B, 0x2A, 0x41))) < 40)
+        check(ink > 0.1 * view_width, "%s: the screenshot shows the axis glyph (%d ink pixels, the view %d wide)" % (name, ink, view_width))
     background = (0xF4, 0xF5, 0xF7)
     region = [rows[y][x] for y in range(0, height, 4) for x in range(0, width - 440, 4)]
     drawn = [p for p in region if max(abs(a - b) for a, b in zip(p, background)) > 24]
@@ -188,7 +198,7 @@ def check_part_page(page, result, name, grasp=None):
               "%s: a page without a grasp says so and shows no ε (%r)" % (name, text_of(html, "no-grasp")))
         check(text_of(html, "no-grasp-legend") is not None and "fingers go on" not in (text_of(html, "legend") or ""),
               name + ": the legend does not tell where fingers go when none hold the part")
-    check_view(page, name)
+    check_view(page, name, html)
 
 
 def main():
@@ -250,7 +260,7 @@ def main():
         played = dom(page + "#play=%d" % (motions - 1))
         check(attribute(played, "status", "data-playing") == "all", "visibility: the last button plays the union's invisible motion")
         check_overlays(html, {"symmetry": {}, "input": vis.get("input") or {}}, "visibility")
-        check_view(page, "visibility")
+        check_view(page, "visibility", html)
 
         folder = os.path.join(work, "parts")
         os.makedirs(folder)
