@@ -16,6 +16,7 @@
 #include <mutex>
 #include <numeric>
 #include <random>
+#include <set>
 
 #include "support.hpp"
 
@@ -141,5 +142,44 @@ TEST_CASE("the radix sort orders keys as a stable comparison sort does", "[io][n
     std::iota(expected.begin(), expected.end(), Eigen::Index(0));
     std::stable_sort(expected.begin(), expected.end(), [&](Eigen::Index a, Eigen::Index b) { return keys[std::size_t(a)] < keys[std::size_t(b)]; });
     CHECK(spatial::stable_order(keys) == expected);
+  }
+}
+
+TEST_CASE("nearest_neighbours gives every point its k nearest others, by brute force, on messy clouds", "[neighbourhoods]") {
+  test::Rng rng(20261222);
+  for (int trial = 0; trial < 4; ++trial) {
+    // The surface graph's k = 8 and the mesh graph's k = 6, on a sheet with a dense cluster, copies
+    // of one point and strays (NaNs are the loader's to drop before).
+    const Eigen::Matrix3Xd p = messy_cloud(rng, 1500 + 500 * trial, 300, 12, 5, 0);
+    for (const int k : {6, 8}) {
+      const Eigen::MatrixXi nn = spatial::nearest_neighbours(p, k);
+      REQUIRE(nn.rows() == k);
+      REQUIRE(nn.cols() == p.cols());
+      for (Eigen::Index i = 0; i < p.cols(); i += 7) {
+        std::vector<double> all;
+        for (Eigen::Index j = 0; j < p.cols(); ++j)
+          if (j != i) all.push_back((p.col(j) - p.col(i)).squaredNorm());
+        std::partial_sort(all.begin(), all.begin() + k, all.end());
+        std::vector<double> got;
+        for (int m = 0; m < k; ++m) {
+          const int j = nn(m, i);
+          REQUIRE(j >= 0);
+          REQUIRE(j != i);
+          got.push_back((p.col(j) - p.col(i)).squaredNorm());
+        }
+        std::sort(got.begin(), got.end());
+        REQUIRE(std::set<int>(nn.col(i).data(), nn.col(i).data() + k).size() == std::size_t(k));  // no neighbour twice
+        for (int m = 0; m < k; ++m) REQUIRE(got[std::size_t(m)] == Approx(all[std::size_t(m)]).margin(1e-15));
+      }
+    }
+  }
+  // Fewer points than k + 1: the others, then −1.
+  const Eigen::Matrix3Xd few = Eigen::Matrix3Xd::Random(3, 4);
+  const Eigen::MatrixXi nn = spatial::nearest_neighbours(few, 8);
+  for (Eigen::Index i = 0; i < 4; ++i) {
+    std::set<int> others(nn.col(i).data(), nn.col(i).data() + 3);
+    CHECK(others.size() == 3);
+    CHECK(!others.count(int(i)));
+    for (int m = 3; m < 8; ++m) CHECK(nn(m, i) == -1);
   }
 }
