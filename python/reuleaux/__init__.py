@@ -14,7 +14,8 @@ Conventions (everywhere):
 
 The analysis functions return the object ``reuleaux analyze --json`` prints (schema
 ``reuleaux/analysis-1``) as a ``Result``: a dict, whose keys can also be read as attributes, where
-numbers come back as numpy arrays (``r.symmetry.axis.direction``, ``r.spectrum.twists``); and take the command line's options as keyword arguments with
+numbers come back as numpy arrays (``r.symmetry.axis.direction``, ``r.symmetry.twists``,
+``r.spectrum``); and take the command line's options as keyword arguments with
 ``-`` spelt ``_``: ``tolerance`` (rad, default 0.03), ``normals`` ('auto', 'face', 'smooth',
 'given', 'estimate'), ``crease_angle`` (degrees, 40), ``neighbours`` (0: automatic),
 ``no_check`` (bool), ``patches`` (bool), ``min_patch_area`` (fraction), ``max_deviation``
@@ -67,10 +68,11 @@ def _numeric(value):
 
 class Result(dict):
     """A result object: the JSON the CLI prints, as a dict (``r["symmetry"]["class"]`` works as it
-    always did), whose keys can also be read as attributes (``r.symmetry.pair_name`` for a key
-    ``pair_name``). Read as an attribute, a list of numbers, or a list of such lists, is a numpy
-    array (``r.symmetry.axis.direction`` is an array of shape (3,), ``r.spectrum.twists`` (6, 6));
-    read by key it is the list. Keys that are Python keywords (``class``) are read by key."""
+    always did), whose keys can also be read as attributes (``r.symmetry.residual`` for
+    ``r["symmetry"]["residual"]``). Read as an attribute, a list of numbers, or a list of such
+    lists, is a numpy array (``r.symmetry.axis.direction`` has shape (3,), ``r.symmetry.twists``
+    (k, 6), ``r.spectrum`` (6,)); read by key it is the list. Keys that are Python keywords
+    (``class``) are read by key."""
 
     __slots__ = ()
 
@@ -179,10 +181,13 @@ def bop(part, **options):
     the whole ``models_info`` dict, keyed by the model id of each ``obj_NNNNNN`` file."""
     if _is_path(part) and _os.path.isdir(part):
         out = {}
-        for name in sorted(_os.listdir(part)):
+        models = []
+        for name in _os.listdir(part):
             stem, ext = _os.path.splitext(name)
             if stem.startswith("obj_") and stem[4:].isdigit() and ext.lower() in (".ply", ".stl", ".obj", ".off"):
-                out[str(int(stem[4:]))] = bop(_os.path.join(part, name), **options)
+                models.append((int(stem[4:]), name))
+        for number, name in sorted(models):  # by model id, as the program writes them
+            out[str(number)] = bop(_os.path.join(part, name), **options)
         if not out:
             raise RuntimeError(f"{_os.fsdecode(part)}: no obj_NNNNNN.{{ply,stl,obj,off}} models")
         return out
