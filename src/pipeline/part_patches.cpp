@@ -6,7 +6,6 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <vector>
 #include <utility>
 #include <vector>
 

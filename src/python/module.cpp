@@ -76,7 +76,7 @@ Eigen::Matrix3d rotation(const Eigen::Matrix3d& R, const char* what) {
 }
 
 /// A rigid transform argument, (4, 4): a rotation block (as `rotation` checks) and last row (0, 0, 0, 1).
-SE3<double> pose(const py::array_t<double, py::array::c_style | py::array::forcecast>& a, const char* what) {
+SE3<double> pose(const Any& a, const char* what) {
   const Eigen::Matrix4d T = fixed<4, 4>(a, what);
   if ((T.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-9)
     throw py::value_error(std::string(what) + ": the last row of a rigid transform is (0, 0, 0, 1)");
@@ -548,14 +548,15 @@ PYBIND11_MODULE(_reuleaux, m) {
             const SE3<double> goal = ::pose(target, "pose");
             Eigen::VectorXd q0 = middle_of_limits(c);
             if (!seed.is_none()) q0 = joint_values(c, seed.cast<Any>(), "seed");
-            by_name<int>({{"newton", 0}, {"ode", 1}, {"ipopt", 2}}, method, "method");
+            using Solver = IkResult (*)(const Chain&, const SE3<double>&, const Eigen::VectorXd&, const IkOptions&);
+            const Solver solve = by_name<Solver>({{"newton", ik_newton}, {"ode", ik_screw_path}, {"ipopt", ik_ipopt}}, method, "method");
             IkOptions opt;
             opt.max_residual = tolerance;
             opt.table_on_failure = true;
             IkResult r;
             {
               py::gil_scoped_release unlocked;
-              r = method == "ode" ? ik_screw_path(c, goal, q0, opt) : method == "ipopt" ? ik_ipopt(c, goal, q0, opt) : ik_newton(c, goal, q0, opt);
+              r = solve(c, goal, q0, opt);
             }
             py::dict out;
             out["q"] = vector_out(r.q), out["success"] = r.success, out["residual"] = r.residual, out["method"] = r.method;

@@ -180,9 +180,33 @@ json geometry_json(const DisplayGeometry& g) {
 
 }  // namespace
 
+namespace {
+
+/// The line the first view must not look down (default_view's `avoid`), from the analysis JSON:
+/// the symmetry's axis or slide direction, else the symmetry group's first generator.
+std::optional<Eigen::Vector3d> view_axis(const json& analysis) {
+  const auto direction = [](const json& d) -> std::optional<Eigen::Vector3d> {
+    if (!d.is_array() || d.size() != 3) return std::nullopt;
+    return Eigen::Vector3d(d[0].get<double>(), d[1].get<double>(), d[2].get<double>());
+  };
+  const json none;
+  const json& s = analysis.contains("symmetry") ? analysis["symmetry"] : none;
+  if (s.contains("axis")) return direction(s["axis"]["direction"]);
+  if (s.contains("direction")) return direction(s["direction"]);
+  const json& g = analysis.contains("group") ? analysis["group"] : none;
+  if (g.is_object() && g.contains("generators") && !g["generators"].empty()) return direction(g["generators"][0]["axis"]["direction"]);
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::string part_page(const json& analysis, const std::string& text, const DisplayGeometry& g, const json* grasp, const std::string& scripts,
                       const std::string& index) {
-  const json data = {{"analysis", analysis}, {"geometry", geometry_json(g)}, {"grasp", grasp ? *grasp : json(nullptr)}};
+  // The first view's direction (towards the eye) is the thumbnail's: one rule, default_view.
+  const json data = {{"analysis", analysis},
+                     {"geometry", geometry_json(g)},
+                     {"grasp", grasp ? *grasp : json(nullptr)},
+                     {"view", vec(default_view(view_axis(analysis)))}};
   const std::string title = analysis.value("file", std::string("part"));
   std::string page;
   page += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>Reuleaux: " + escaped(title) + "</title>\n";
@@ -276,16 +300,12 @@ std::string write_part_page(const std::string& path, const pipeline::Result& r, 
                             const std::string& scripts, const std::string& index) {
   if (!r.part) return path + ": no part to draw (" + r.error + ")";
   const DisplayGeometry g = display_geometry(*r.part, r.segmentation ? &*r.segmentation : nullptr);
-  if (std::string err = write_file(path, part_page(to_json(r), text ? *text : to_text(r), g, grasp, scripts, index)); !err.empty()) return err;
+  const json analysis = to_json(r);
+  if (std::string err = write_file(path, part_page(analysis, text ? *text : to_text(r), g, grasp, scripts, index)); !err.empty()) return err;
   if (index.empty()) return "";
-  // A listed page's thumbnail beside it, for the index (index_page's `thumbnail_of`).
-  std::optional<Eigen::Vector3d> avoid;
-  if (r.analysis) {
-    const Symmetry& s = r.analysis->symmetry();
-    for (const Eigen::Vector3d& d : {s.axis_direction, s.direction})
-      if (!avoid && d.norm() > 0) avoid = d;
-  }
-  return write_file(thumbnail_of(path), png(thumbnail(*r.part, 96, avoid)));
+  // A listed page's thumbnail beside it, for the index (index_page's `thumbnail_of`), seen as the
+  // page first shows the part.
+  return write_file(thumbnail_of(path), png(thumbnail(*r.part, 96, view_axis(analysis))));
 }
 
 std::string thumbnail_of(const std::string& page) { return page + ".png"; }

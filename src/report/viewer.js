@@ -232,11 +232,11 @@
     var gr = data.grasp;
     graspBox.textContent = '';
     graspBox.appendChild(el('div', { id: 'grasp-verdict' }, gr.found ? 'form closure with ' + gr.contacts.length + ' fingers' : 'no grasp: ' + (gr.reason || '')));
-    graspBox.appendChild(el('div', {}, 'ε = '));
-    graspBox.lastChild.appendChild(el('span', { id: 'epsilon' }, fmt(gr.epsilon)));
-    if (!gr.found) {
+    if (gr.found) {
+      graspBox.appendChild(el('div', {}, 'ε = '));
+      graspBox.lastChild.appendChild(el('span', { id: 'epsilon' }, fmt(gr.epsilon)));
+    } else {
       // No ε to show: the verdict says why, and the motion that escapes is played below.
-      graspBox.lastChild.remove();
       graspBox.appendChild(el('div', { id: 'no-grasp' }, 'No grasp: no set of ' + (gr.fingers || 7) + ' frictionless fingers holds this part' +
         (gr.defeating_twist ? '; it escapes along the motion in the list below.' : '.')));
     }
@@ -348,23 +348,9 @@
   part.matrixAutoUpdate = false;
 
   // ---- camera, controls, loop ----
-  // The default view: from above one corner, but never down the symmetry's axis or direction (a
-  // cylinder seen end on shows its axis as a dot): within 50° of it, the view is turned to 70°.
-  // (A plane is best seen from near its normal, which the corner view is.)
-  var look = new THREE.Vector3(0.9, 0.6, 1.2).normalize();
-  var special = S.axis ? vec(S.axis.direction) : S.direction ? vec(S.direction) :
-    (Y && Y.generators && Y.generators.length) ? vec(Y.generators[0].axis.direction) : null;
-  if (special && special.length() > 0) {
-    special.normalize();
-    if (Math.abs(look.dot(special)) > Math.cos(50 * Math.PI / 180)) {
-      var side = look.clone().sub(special.clone().multiplyScalar(look.dot(special)));
-      if (side.length() < 1e-6) side = new THREE.Vector3(1, 0, 0).sub(special.clone().multiplyScalar(special.x));
-      if (side.length() < 1e-6) side = new THREE.Vector3(0, 1, 0);
-      side.normalize();
-      look = side.multiplyScalar(Math.sin(70 * Math.PI / 180)).add(special.clone().multiplyScalar(Math.cos(70 * Math.PI / 180) * (look.dot(special) < 0 ? -1 : 1)));
-    }
-    status.dataset.viewAxisAngle = String(Math.acos(Math.min(1, Math.abs(look.dot(special)))) * 180 / Math.PI);
-  }
+  // The first view's direction (towards the eye), chosen by the page's writer (report::default_view:
+  // from above one corner, never within 50° of the symmetry's axis), as the thumbnail's.
+  var look = vec(data.view || [0.9, 0.6, 1.2]);
   // The element's map at s ∈ [0, 1]: a rotation by s × its angle about its axis; an improper one
   // shown at s > ½.
   function element_at(e, s) {

@@ -70,7 +70,6 @@ using Vec3 = Eigen::Vector3d;
 using Vec6 = Vector6<double>;
 // At most three columns: fixed-capacity storage keeps the refinement free of heap allocation.
 using Basis = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 3>;
-using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
 // A model's parameters: at most five (a helix's direction, axis point and pitch).
 using Params = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 5, 1>;
 

@@ -14,6 +14,7 @@ the bars; with an axis, the default view at least 45° off it and the axis glyph
 more than a tenth of the view's width. Exit status 0 when all pass.
 """
 import json
+import math
 import os
 import re
 import shutil
@@ -131,7 +132,7 @@ def check_view(page, name, html=None):
     check(len(colours) >= 8, "%s: the view is shaded, not one flat colour (%d colours)" % (name, len(colours)))
 
 
-def check_overlays(html, result, name):
+def check_overlays(html, result, name, page=None):
     """The axes triad, the scale bar and (with an axis) the axis glyph, as the page measured them."""
     triad = re.search(r'<svg id="triad"[^>]*>(.*?)</svg>', html, re.S)
     check(triad is not None and len(re.findall(r"<line", triad.group(1))) == 3 and
@@ -143,8 +144,12 @@ def check_overlays(html, result, name):
     check(40 <= pixels <= 300, "%s: the scale bar is %.0f px long" % (name, pixels))
     if 'id="spectrum"' in html:
         check(attribute(html, "spectrum", "data-tau-clear") == "1", name + ": the τ label is clear of the first bar")
-    if "axis" in result["symmetry"]:
-        angle = float(attribute(html, "status", "data-view-axis-angle") or 0)
+    if "axis" in result["symmetry"] and page:
+        # The first view's direction, as the page's data gives it, against the axis in the JSON.
+        data = json.loads(re.search(r'<script type="application/json" id="reuleaux-data">(.*?)</script>', open(page).read(), re.S).group(1))
+        view, axis = data["view"], result["symmetry"]["axis"]["direction"]
+        cosine = abs(sum(a * b for a, b in zip(view, axis))) / math.sqrt(sum(a * a for a in view) * sum(b * b for b in axis))
+        angle = math.degrees(math.acos(min(1.0, cosine)))
         shown, width = float(attribute(html, "status", "data-axis-pixels") or 0), float(attribute(html, "status", "data-view-width") or 1)
         check(angle >= 45, "%s: the default view is %.0f° off the axis (not down it)" % (name, angle))
         check(shown > 0.1 * width, "%s: the axis glyph spans %.0f px of the %.0f px view" % (name, shown, width))
@@ -152,7 +157,7 @@ def check_overlays(html, result, name):
 
 def check_part_page(page, result, name, grasp=None):
     html = dom(page)
-    check_overlays(html, result, name)
+    check_overlays(html, result, name, page)
     check(attribute(html, "status", "data-ready") == "1", name + ": the view rendered (status data-ready=1)")
     errors = attribute(html, "status", "data-errors")
     check(errors is None, "%s: no script or console error (%s)" % (name, errors))

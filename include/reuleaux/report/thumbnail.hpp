@@ -29,7 +29,8 @@ Image thumbnail(const pipeline::Part& part, int size = 96, const std::optional<E
 /// The image as a PNG file's bytes (8-bit RGB, stored deflate blocks: no compression library).
 std::string png(const Image& image);
 
-/// The view direction the part page starts from (viewer.js, the same rule): towards the eye.
+/// The direction the part page first looks from (part_page puts it in the page) and the
+/// thumbnail is drawn from, towards the eye: from above one corner, never within 50° of `avoid`.
 Eigen::Vector3d default_view(const std::optional<Eigen::Vector3d>& avoid);
 
 }  // namespace reuleaux::report
