@@ -15,6 +15,7 @@ add_executable(reuleaux_tests
   symmetry/test_moment_matrix.cpp
   symmetry/test_symmetry.cpp
   symmetry/test_group.cpp
+  symmetry/test_floor.cpp
   segmentation/test_patches.cpp
   kinematics/test_kinematics.cpp
   kinematics/test_allocation.cpp

@@ -82,7 +82,8 @@ std::string condition = "";
 /// The decision on samples ready for the engine, as `reuleaux analyze` makes it after loading a
 /// cloud; the time counts from t0 (before the samples were made).
 Outcome run_samples(const shapes::Shape& s, const SurfaceSamples& samples, Clock::time_point t0) {
-  const Analysis a = analyze(moment_matrix(samples), samples, spatial::sample_distance(samples));
+  const spatial::AveragedSurface surface = spatial::averaged_surface(samples);
+  const Analysis a = analyze(moment_matrix(samples), samples, spatial::sample_distance(samples), {}, surface.floor);
   const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   const Outcome o{s.name, s.truth.pair, a.symmetry().pair, shapes::compare(s.truth, a.symmetry()), ms};
   if (print_misses && !o.err.class_ok) {
@@ -91,7 +92,7 @@ Outcome run_samples(const shapes::Shape& s, const SurfaceSamples& samples, Clock
                  to_string(o.found), a.demoted_from.empty() ? "" : " demoted from ", a.demoted_from.c_str());
     for (int i = 0; i < 6; ++i) std::fprintf(stderr, " %.4g", c.corrected_rms_angle(i));
     std::fprintf(stderr, "; noise %.4g tol %.4g; checks", c.noise_rms_angle, c.tolerance);
-    for (const MotionCheck& m : a.checks) std::fprintf(stderr, " %.4g(in %.2f)", m.distance, m.inside);
+    for (const MotionCheck& m : a.checks) std::fprintf(stderr, " %.4g(in %.2f, floor ×%.3g)", m.distance, m.inside, m.floor_ratio);
     std::fprintf(stderr, "\n");
   }
   return o;

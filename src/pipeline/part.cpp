@@ -511,7 +511,8 @@ Analysis analyze_part(const Part& part, const AnalysisOptions& options, double* 
     samples.position_noise = tessellation_deviation(part.mesh);
     a = analyze(moments, samples, spatial::mesh_distance(part.mesh), options);
   } else {
-    a = analyze(moment_matrix(part.samples), part.samples, spatial::sample_distance(part.samples), options);
+    const spatial::AveragedSurface surface = spatial::averaged_surface(part.samples);
+    a = analyze(moment_matrix(part.samples), part.samples, spatial::sample_distance(part.samples), options, surface.floor);
   }
   if (analysis_ms) *analysis_ms = ms_since(t0);
   return a;

@@ -129,7 +129,12 @@ json analysis_json(const Analysis& a, double tolerance) {
   j["weak_motions"] = weak;
   json checks = json::array();
   for (const auto& c : a.checks)
-    checks.push_back({{"twist", vec6(c.twist)}, {"steps", c.steps}, {"distance", c.distance}, {"inside", c.inside}, {"passed", c.passed}});
+    checks.push_back({{"twist", vec6(c.twist)},
+                      {"steps", c.steps},
+                      {"distance", c.distance},
+                      {"inside", c.inside},
+                      {"floor_ratio", c.floor_ratio},
+                      {"passed", c.passed}});
   j["check"] = {{"ran", a.checked}, {"motions", checks}, {"demoted_from", a.demoted_from.empty() ? json(nullptr) : json(a.demoted_from)}};
   return j;
 }
@@ -270,7 +275,8 @@ void put_analysis_text(std::ostream& o, const Analysis& a, const std::string& u,
     // One line per motion moved, named as the invisible motions are.
     for (const auto& c : a.checks)
       o << "  check:     " << (c.passed ? "pass" : "FAIL") << ", " << describe(c.twist, 4, a.moments.frame.centroid) << " moves the surface "
-        << fmt("%.2g", c.distance) << " of the RMS radius off itself\n";
+        << fmt("%.2g", c.distance) << " of the RMS radius off itself"
+        << (c.floor_ratio > 0 ? "; turned wide, " + fmt("%.3g", c.floor_ratio) + " × the noise floor's mean square" : std::string()) << "\n";
     if (!a.demoted_from.empty()) o << "  check:     demoted from " << a.demoted_from << "\n";
   }
 }

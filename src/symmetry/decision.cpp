@@ -4,9 +4,112 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace reuleaux {
 namespace {
+
+/// The mean of min(x², cap) over the x that are not NaN (NaN when none is): a mean square that a
+/// few strays cannot dominate.
+double capped_mean_square(const Eigen::VectorXd& x, double cap) {
+  double sum = 0;
+  int n = 0;
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+    if (!std::isnan(x(i))) sum += std::min(x(i) * x(i), cap), ++n;
+  return n ? sum / n : std::nan("");
+}
+
+/// How far moved points lie off a surface: |p − foot| (NaN outside the support).
+Eigen::VectorXd off_surface(const SurfaceNearest& surface, const Eigen::Matrix3Xd& p) {
+  const NearestOnSurface f = surface(p);
+  return (p - f.points).colwise().norm().transpose();
+}
+
+/// The directions in which a claimed twist's own parameters may be corrected while it stays of its
+/// kind (normalised coordinates, |ω| = 1 or, for a translation, |v| = 1): a rotation's axis
+/// direction and point (4), a screw's also its pitch (5), a translation's direction (2). A rotation
+/// never gains a pitch here, so a thread's screw cannot pass for a rotation by the correction.
+std::vector<Vector6<double>> parameter_directions(const Vector6<double>& s, bool screw) {
+  const Eigen::Vector3d w = s.head<3>(), v = s.tail<3>();
+  auto twist = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return (Vector6<double>() << a, b).finished(); };
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  if (w.norm() < 1e-9) {
+    const auto [e1, e2] = perpendicular_basis(Eigen::Vector3d(v.normalized()));
+    return {twist(zero, e1), twist(zero, e2)};
+  }
+  const Eigen::Vector3d d = w / w.norm(), u = d.cross(v) / w.norm();  // the axis point nearest the origin
+  const double h = screw ? d.dot(v) / w.norm() : 0;
+  const auto [e1, e2] = perpendicular_basis(d);
+  std::vector<Vector6<double>> out;
+  for (const Eigen::Vector3d& e : {e1, e2}) out.push_back(twist(e, u.cross(e) + h * e));  // tilt the axis
+  for (const Eigen::Vector3d& e : {e1, e2}) out.push_back(twist(zero, e.cross(d)));       // shift it
+  if (screw) out.push_back(twist(zero, d));                                               // the pitch
+  return out;
+}
+
+/// The floor comparison of one claimed motion, allowing for the error of its fitted parameters:
+/// the twist sn (normalised coordinates) is first corrected along parameter_directions by
+/// Gauss–Newton on the moved points' offsets along the surface's normals, jointly over the steps
+/// θ (one corrected twist, not one per step); then the least capped mean square distance over the
+/// steps. Noisy data fits an axis a little off, and a step wide enough to see a near-symmetry
+/// moves a thin coil or a far edge off itself by that error alone; the correction stays inside the
+/// claimed kind, so it removes the error and not the deviation. A step where fewer than `needed`
+/// points stay inside the support is not judged; 0 when none is.
+double corrected_floor_ratio(const Frame& frame, const Twist<double>& sn, bool screw, const std::vector<double>& thetas, const Eigen::Matrix3Xd& pts,
+                             const SurfaceNearest& surface, Eigen::Index needed, double cap) {
+  Vector6<double> x = sn.coeffs;
+  x /= x.head<3>().norm() > 1e-9 ? x.head<3>().norm() : x.tail<3>().norm();
+  const std::vector<Vector6<double>> dirs = parameter_directions(x, screw);
+  const auto m = Eigen::Index(dirs.size());
+  auto moved = [&](const Vector6<double>& t, double theta) {
+    const SE3<double> g = exp(frame.to_input(Twist<double>(t)) * theta);
+    return Eigen::Matrix3Xd((g.R * pts).colwise() + g.t);
+  };
+  // Whether each point's path stays on the sampled surface (its quarter, half and three-quarter
+  // positions inside the support): one that leaves it over an open edge may land beside another
+  // sheet of the surface (the next turn of a coil), far from where a true symmetry would put it,
+  // and says nothing of the motion.
+  auto stays_on = [&](const Vector6<double>& t, double theta) {
+    Eigen::Array<bool, Eigen::Dynamic, 1> on = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(pts.cols(), true);
+    for (const double share : {0.25, 0.5, 0.75}) on = on && off_surface(surface, moved(t, share * theta)).array().isFinite();
+    return on;
+  };
+  constexpr double eps = 1e-5;  // normalised units: far above rounding, far below any correction
+  for (int iteration = 0; iteration < 3; ++iteration) {
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(m, m);
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(m);
+    for (const double theta : thetas) {
+      const Eigen::Matrix3Xd p = moved(x, theta);
+      const NearestOnSurface f = surface(p);
+      const auto on = stays_on(x, theta);
+      std::vector<Eigen::Matrix3Xd> dp;
+      for (const auto& dir : dirs) dp.push_back((moved(x + eps * dir, theta) - p) / eps);
+      for (Eigen::Index i = 0; i < p.cols(); ++i) {
+        if (!on(i) || !f.normals.col(i).allFinite()) continue;
+        const Eigen::Vector3d n = f.normals.col(i);
+        const double r = n.dot(p.col(i) - f.points.col(i));
+        if (r * r > cap) continue;  // a stray, or a point the motion truly moved away: no pull
+        Eigen::VectorXd J(m);
+        for (Eigen::Index k = 0; k < m; ++k) J(k) = n.dot(dp[std::size_t(k)].col(i));
+        H.noalias() += J * J.transpose();
+        g.noalias() += r * J;
+      }
+    }
+    if (!(H.trace() > 0)) break;
+    const Eigen::VectorXd step = (H + 1e-9 * H.trace() * Eigen::MatrixXd::Identity(m, m)).ldlt().solve(-g);
+    for (Eigen::Index k = 0; k < m; ++k) x += step(k) * dirs[std::size_t(k)];
+    if (step.norm() < 1e-6) break;
+  }
+  // The least over the steps judged: a part's deviation from the motion shows at every wide step
+  // (none of them maps a discrete symmetry onto itself), a fluctuation of the comparison seldom at all.
+  double least = std::numeric_limits<double>::infinity();
+  for (const double theta : thetas) {
+    Eigen::VectorXd d = off_surface(surface, moved(x, theta));
+    d = stays_on(x, theta).select(d, std::nan(""));
+    if (Eigen::Index((d.array() == d.array()).count()) >= needed) least = std::min(least, capped_mean_square(d, cap));
+  }
+  return std::isfinite(least) ? least : 0.0;
+}
 
 double quantile(Eigen::VectorXd v, double q) {
   if (v.size() == 0) return 0;
@@ -17,7 +120,8 @@ double quantile(Eigen::VectorXd v, double q) {
 
 }  // namespace
 
-Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, const SurfaceDistance& distance, const AnalysisOptions& opt) {
+Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, const SurfaceDistance& distance, const AnalysisOptions& opt,
+                 const FloorSurface& floor_surface) {
   Analysis out;
   out.moments = moments;
   out.classification = classify(moments, opt.classify);
@@ -41,7 +145,26 @@ Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, con
   const Eigen::Matrix3Xd pts = samples.thinned(opt.check.max_points).points;
   const double noise = std::max(opt.check.position_noise, samples.position_noise);
   const double threshold = opt.check.threshold + 4 * noise / L;
-  for (const Twist<double>& s : sym.twists) {
+  // The noise floor: the unmoved samples' own squared distances (measured without themselves),
+  // capped at nine times their mean square.
+  double floor = 0, cap = 0;
+  Eigen::Matrix3Xd denoised;
+  if (floor_surface) {
+    denoised = floor_surface.points();
+    const Eigen::VectorXd own = off_surface(floor_surface.nearest, denoised);
+    cap = 9 * capped_mean_square(own, std::numeric_limits<double>::infinity());
+    floor = capped_mean_square(own, cap);
+    if (!(floor > 0)) floor = 0;
+  }
+  auto needed_of = [](const Eigen::Matrix3Xd& p) { return Eigen::Index(std::max(8.0, 0.25 * double(p.cols()))); };
+  const Eigen::Index needed = needed_of(pts);
+  // The moved samples' distances with the ones that left the support as NaN; empty when too few stayed.
+  auto moved = [&](const Twist<double>& s, double theta) {
+    const SE3<double> g = exp(s * theta);
+    Eigen::VectorXd d = distance((g.R * pts).colwise() + g.t);
+    return Eigen::Index((d.array() == d.array()).count()) < needed ? Eigen::VectorXd() : d;
+  };
+  auto check = [&](const Twist<double>& s, bool screw) {
     MotionCheck mc;
     mc.twist = s;
     // The RMS speed of the unit twist over the surface, to turn displacements into θ.
@@ -50,17 +173,15 @@ Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, con
     // A moved sample the distance reports as NaN left the sampled support (an open scan, one view of
     // a part): it can neither confirm nor refute the motion. A step is judged when enough samples
     // stay inside; when none is (a small patch and large steps), the steps shrink.
-    const auto needed = Eigen::Index(std::max(8.0, 0.25 * double(pts.cols())));
     for (double shrink : {1.0, 0.25, 0.0625}) {
       for (double disp : opt.check.displacements) {
         const double theta = shrink * disp * L / speed;
-        const SE3<double> g = exp(s * theta);
-        const Eigen::VectorXd d = distance((g.R * pts).colwise() + g.t);
+        const Eigen::VectorXd d = moved(s, theta);
+        if (d.size() == 0) continue;
         Eigen::VectorXd inside(d.size());
         Eigen::Index k = 0;
         for (Eigen::Index i = 0; i < d.size(); ++i)
           if (!std::isnan(d(i))) inside(k++) = std::abs(d(i));
-        if (k < needed) continue;
         mc.steps.push_back(theta);
         mc.inside = std::min(mc.inside, double(k) / double(d.size()));
         mc.distance = std::max(mc.distance, quantile(inside.head(k), 0.9) / L);
@@ -69,12 +190,53 @@ Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, con
     }
     if (mc.steps.empty()) mc.inside = 0;
     mc.passed = mc.distance <= threshold;
-    out.checks.push_back(mc);
-  }
+    // Rotations and screws only: the false motions noise lets through are turns (a blob or a
+    // hexagon taken for a surface of revolution), and a slide of an open patch carries its edge
+    // across the whole patch, which the comparison reads as deviation.
+    if (floor > 0 && s.omega().norm() > 0) {
+      std::vector<double> thetas;
+      for (double disp : opt.check.floor_displacements) thetas.push_back(disp * L / speed);
+      const double moved_square = corrected_floor_ratio(moments.frame, sn, screw, thetas, denoised, floor_surface.nearest, needed_of(denoised), cap);
+      mc.floor_ratio = moved_square / floor;
+      // Deviations under a fifth of the fixed threshold do not count: on clean samples the floor is
+      // the planes' sagitta alone, and a turn that moves a lattice of points off its own lattice
+      // changes that by a ratio, not by any distance that matters.
+      const double allowance = std::pow(0.2 * opt.check.threshold * L, 2);
+      if (moved_square > (1 + opt.check.floor_margin) * floor + allowance) mc.passed = false;
+    }
+    return mc;
+  };
+  for (const Twist<double>& s : sym.twists) out.checks.push_back(check(s, sym.pair == LowerPair::helical));
   const bool all = std::all_of(out.checks.begin(), out.checks.end(), [](const MotionCheck& c) { return c.passed; });
   if (all) return out;
 
   out.demoted_from = to_string(sym.pair);
+  // A rotation about an axis far from the part moves it nearly as a slide does: a sparse extrusion
+  // whose profile is almost straight, or a flat patch, fits a huge circle as well as a line. When
+  // the turn fails, the slide it stands for (its velocity at the centroid) is checked in its place:
+  // the simpler motion, preferred when the data cannot tell the two apart.
+  const double far = opt.check.slide_beyond * L;
+  if (sym.pair == LowerPair::revolute && (sym.axis_point - moments.frame.centroid).norm() > far) {
+    const Twist<double>& turn = sym.twists[0];
+    const Eigen::Vector3d velocity = turn.omega().cross(moments.frame.centroid) + turn.v();
+    const Twist<double> slide(Eigen::Vector3d::Zero(), Eigen::Vector3d(velocity.normalized()));
+    if (const MotionCheck mc = check(slide, false); mc.passed) {
+      Symmetry prismatic;
+      prismatic.pair = LowerPair::prismatic;
+      prismatic.direction = slide.v();
+      prismatic.twists = {slide};
+      prismatic.twist_rms_angle = {moments.rms_angle(slide)};
+      prismatic.margin = sym.margin;
+      char why[200];
+      std::snprintf(why, sizeof why,
+                    "the claimed rotation about an axis %.3g RMS radii away failed the finite-motion check; the slide it stands for holds",
+                    (sym.axis_point - moments.frame.centroid).norm() / L);
+      prismatic.reason = why;
+      sym = prismatic;
+      out.checks.push_back(mc);
+      return out;
+    }
+  }
   if (sym.pair == LowerPair::cylindrical && out.checks[0].passed) {
     sym.pair = LowerPair::revolute;
     sym.twists.resize(1);

@@ -566,21 +566,26 @@ TEST_CASE("symmetries and bop: the group of a hexagonal prism, and models_info.j
   CHECK(info["10"].contains("error"));
 }
 
-TEST_CASE("analyze on sac_plane_test.pcd: a rotation about a far axis is said to be nearly a slide, and the group measures it at slide-sized steps",
+TEST_CASE("analyze on sac_plane_test.pcd: a rotation about a far axis that fails at wide turns gives way to the slide it stands for",
           "[cli][group]") {
   // PCL's plane "with 29 % outliers": the points off the plane lie on a cylinder of radius 0.245
-  // (analysis/results/report.md), and the one motion within the noise is a rotation about an axis
-  // ~11 RMS radii away. Before: the group rotated it by a tenth of a turn, which carries the cloud
-  // off its own support, and silently dropped it ("C1") beside the decision's "revolute".
+  // (analysis/results/report.md) whose axis lies in the plane, so the true motion is the slide
+  // along that axis. The moment matrix's one motion within the noise is a rotation about an axis
+  // ~11 RMS radii away; turned by a third of the part's radius it leaves the plane and the
+  // cylinder a noise floor and more apart (issue #37), and the slide it stands for passes.
   const std::string pcd = std::string(REULEAUX_SOURCE_DIR) + "/meshes/third_party/pcl/test/sac_plane_test.pcd";
   const Run text = run("analyze " + pcd);
   REQUIRE(text.status == 0);
-  CHECK(text.out.find("RMS radii from the centroid: over the part the motion is nearly a slide along") != std::string::npos);
+  CHECK(text.out.find("RMS radii away failed the finite-motion check; the slide it stands for holds") != std::string::npos);
   const auto j = json_lines(run("symmetries --json " + pcd).out);
   REQUIRE(j.size() == 1);
   const json& g = j[0]["group"];
-  REQUIRE(j[0]["class"] == "revolute");
+  REQUIRE(j[0]["class"] == "prismatic");
+  const json a = json::parse(run("analyze --json " + pcd).out);
+  CHECK(a["check"]["demoted_from"] == "revolute");
+  CHECK(a["check"]["motions"][0]["floor_ratio"].get<double>() > 1.25);
   REQUIRE(g["continuous"].is_object());
+  CHECK(g["continuous"]["class"] == "prismatic");
   CHECK(g["continuous"]["deviation"]["judged"].get<double>() > 0.5);
   CHECK(g["continuous_rejected"].is_null());
   // A bounded square plate is planar to first order, but a tenth of a turn about its normal moves

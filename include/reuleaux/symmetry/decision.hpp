@@ -19,6 +19,10 @@ struct MotionCheck {
   /// a closed surface). A step where fewer than a quarter do is not judged; with no step judged at any
   /// size (steps empty, inside 0) the motion passes unrefuted.
   double inside = 1;
+  /// Noisy clouds (analyze's `floor`), rotations and screws: the least, over the wide steps judged, of the moved
+  /// samples' mean squared distance over the unmoved samples' (the noise floor both carry); 0 when
+  /// not measured. Near 1 for a true symmetry at any noise.
+  double floor_ratio = 0;
   bool passed = true;
 };
 
@@ -33,6 +37,19 @@ struct CheckOptions {
   double threshold = 0.005;
   std::size_t max_points = 4000;  ///< samples moved (a deterministic, area-weighted subset)
   double position_noise = 0;      ///< input units; the larger of this and the samples' own estimate is used
+  /// RMS displacements of the floor comparison (analyze's `floor`), fractions of the RMS radius:
+  /// wide enough that a near-symmetry's deviation shows, not commensurate, so that no n-fold
+  /// discrete symmetry (a hexagon's 60°) maps both onto itself.
+  std::vector<double> floor_displacements = {0.35, 0.8};
+  /// How far above 1 the ratio may go. Measured on the heavy-noise evaluation (analysis/results/
+  /// heavy_noise.md): true symmetries show 0.6–1.15 at 1–2 % noise and up to 1.25 at 3 % (the
+  /// floor's edges and creases differ where the moved centres land); a bumpy blob shows 2–40, a
+  /// hexagonal head on a shaft 0.8–1.4. On top of it a deviation under a fifth of `threshold`
+  /// (of the RMS radius) never fails: on clean samples the floor is the planes' sagitta alone.
+  double floor_margin = 0.25;
+  /// A failed rotation whose axis lies farther than this many RMS radii from the centroid is
+  /// replaced by the slide it stands for when that slide passes (prismatic rather than nothing).
+  double slide_beyond = 3;
 };
 
 struct AnalysisOptions {
@@ -66,8 +83,19 @@ struct Analysis {
 /// Runs the decision on a moment matrix (`insufficient` when the normal noise exceeds
 /// max_normal_noise), then checks every claimed symmetry by moving `samples`
 /// (input coordinates) and measuring the distance back with `distance`. A claim whose check fails
-/// is demoted: a cylinder whose slide fails but whose rotation holds becomes revolute, anything
-/// else becomes none, and `demoted_from` says what was claimed.
-Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, const SurfaceDistance& distance, const AnalysisOptions& options = {});
+/// is demoted: a cylinder whose slide fails but whose rotation holds becomes revolute; a rotation
+/// about an axis far from the part (CheckOptions::slide_beyond) becomes the slide it stands for when
+/// that slide passes (its check is appended to `checks`); anything else becomes none, and
+/// `demoted_from` says what was claimed.
+///
+/// `floor`, for noisy samples (a point cloud; spatial::averaged_surface), is a surface that averages
+/// the noise out and measures a sample without itself. Each motion is then also judged against
+/// the noise floor the unmoved samples show there: moved by `floor_displacements`, with its fitted
+/// parameters corrected within its kind, its mean squared distance may exceed the floor's by
+/// `floor_margin` at most. A true symmetry's ratio is 1 at any noise; a part only nearly symmetric
+/// (a bumpy blob, a hexagon on a shaft) shows its deviation added to the noise, which the fixed
+/// threshold, 4 σ wide, cannot see. Meshes have no floor to measure: their samples lie on the surface.
+Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, const SurfaceDistance& distance, const AnalysisOptions& options = {},
+                 const FloorSurface& floor = {});
 
 }  // namespace reuleaux
