@@ -5,6 +5,7 @@
 #include <reuleaux/io/mesh_file.hpp>
 #include <reuleaux/io/sandbox.hpp>
 #include <reuleaux/pipeline/part.hpp>
+#include <reuleaux/symmetry/tessellated_screw.hpp>
 #include <reuleaux/geometry/mesh.hpp>
 
 #include <algorithm>
@@ -510,6 +511,8 @@ Analysis analyze_part(const Part& part, const AnalysisOptions& options, double* 
     MomentMatrix moments = moment_matrix(samples);
     samples.position_noise = tessellation_deviation(part.mesh);
     a = analyze(moments, samples, spatial::mesh_distance(part.mesh), options);
+    // A swept helix's facets bias the continuous screw's pitch; the sweep's own step does not.
+    take_tessellated_screw(part.mesh, a);
   } else {
     const spatial::AveragedSurface surface = spatial::averaged_surface(part.samples);
     a = analyze(moment_matrix(part.samples), part.samples, spatial::sample_distance(part.samples), options, surface.floor);
