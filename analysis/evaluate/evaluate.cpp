@@ -5,6 +5,7 @@
 #include "../peers/peers.hpp"
 
 #include <reuleaux/symmetry/decision.hpp>
+#include <reuleaux/symmetry/tessellated_screw.hpp>
 #include <reuleaux/spatial/cloud_normals.hpp>
 #include <reuleaux/spatial/sample_distance.hpp>
 #include <reuleaux/spatial/threads.hpp>
@@ -292,7 +293,8 @@ int main(int argc, char** argv) {
   }
 
   // 2. Tessellation --------------------------------------------------------------------------
-  md << "\n## Coarse tessellation (meshes, welded, crease-aware smooth normals as the loader makes them)\n\n"
+  md << "\n## Coarse tessellation (meshes, welded, crease-aware smooth normals as the loader makes them; a swept helix's pitch from its "
+        "tessellation's own screw)\n\n"
         "| segments per turn | parts | class accuracy | axis error median / p90 (°) | pitch error median (%) |\n|---|---|---|---|---|\n";
   Stats coarse16;
   for (int segs : {16, 24, 32, 64}) {
@@ -305,8 +307,12 @@ int main(int argc, char** argv) {
         weld_vertices(m);
         remove_degenerate_faces(m);
         compute_crease_normals(m);
-        const Classification c = classify(moment_matrix(m));
-        st.add({name, s.truth.pair, c.symmetry.pair, shapes::compare(s.truth, c.symmetry),
+        // The decision and, as analyze_part does for meshes, the tessellation's own screw.
+        Analysis a;
+        a.moments = moment_matrix(m);
+        a.classification = classify(a.moments);
+        take_tessellated_screw(m, a);
+        st.add({name, s.truth.pair, a.symmetry().pair, shapes::compare(s.truth, a.symmetry()),
                 std::chrono::duration<double, std::milli>(Clock::now() - t0).count()});
       }
     }

@@ -238,7 +238,20 @@ class Segmenter {
         for (std::size_t i = best.elements.size(); i < r.elements.size(); ++i) label_[std::size_t(r.elements[i])] = -1;
         break;
       }
-      if (next.symmetry.dof() < min_dof) return undo(r.elements);
+      if (next.symmetry.dof() < min_dof) {
+        // A depth camera's cylinder that became a surface of revolution has run over its rim onto a
+        // cap (a can's lid: the union keeps the spin, not the slide). The camera's structured error
+        // blurs the rim's normals, so the element test let the first of them in: back to the checkpoint,
+        // the cylinder as grown so far, when it had settled (its motions kept over two refits, well
+        // within the tolerance). Anything else (a piece of a cone or an extrusion that looked like a
+        // cylinder locally) is undone for the second pass to grow whole.
+        if (cloud() && g_.samples.structured_noise > 1 && best.established && best.fit.symmetry.pair == LowerPair::cylindrical &&
+            next.symmetry.pair == LowerPair::revolute) {
+          for (std::size_t i = best.elements.size(); i < r.elements.size(); ++i) label_[std::size_t(r.elements[i])] = -1;
+          break;
+        }
+        return undo(r.elements);
+      }
       stable = same ? stable + 1 : 0;
       best = {r.elements, sums, next, best.established || (stable >= 2 && next.symmetry.residual < 0.5 * next.tolerance)};
       motions = next.symmetry.twists;

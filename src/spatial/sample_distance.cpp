@@ -90,7 +90,10 @@ namespace {
 /// The local mean planes of averaged_surface, built at the first query.
 class MeanPlanes {
  public:
-  MeanPlanes(const SurfaceSamples& samples, std::size_t anchors) : samples_(samples), anchors_(std::max<std::size_t>(anchors, 1)) {}
+  /// `queries_are_samples`: a query may be one of the samples, to be measured without itself (the
+  /// whole set's distance); not for the floor's halves, whose queries are the other half's centres.
+  MeanPlanes(const SurfaceSamples& samples, std::size_t anchors, bool queries_are_samples)
+      : samples_(samples), anchors_(std::max<std::size_t>(anchors, 1)), queries_are_samples_(queries_are_samples) {}
 
   /// The foot of q on the surface and the normal there: on the plane nearest q (not one anchored at
   /// q itself), or on the rim of its disc for a query beyond it. NaN in both for a query outside
@@ -119,7 +122,7 @@ class MeanPlanes {
     Eigen::Vector3d sum_points = p.sum_points, sum_normals = p.sum_normals;
     int count = p.count;
     double self = 0;
-    const Eigen::Index s = sample_tree_->nearest(q, &self);
+    const Eigen::Index s = queries_are_samples_ ? sample_tree_->nearest(q, &self) : -1;
     if (s >= 0 && self == 0 && count > 3 && samples_.usable(s) && member(p, samples_.points.col(s))) {
       const Eigen::Vector3d ns = samples_.normals.col(s);
       sum_points -= samples_.points.col(s);
@@ -222,6 +225,7 @@ class MeanPlanes {
 
   SurfaceSamples samples_;
   std::size_t anchors_;
+  bool queries_are_samples_;
   mutable std::once_flag built_;
   mutable std::unique_ptr<PointTree> sample_tree_, plane_tree_;
   mutable std::vector<Plane> planes_;
@@ -258,7 +262,7 @@ SurfaceSamples half(const SurfaceSamples& s, Eigen::Index first) {
 }  // namespace
 
 AveragedSurface averaged_surface(const SurfaceSamples& samples, std::size_t anchors) {
-  const auto whole = std::make_shared<const MeanPlanes>(samples, anchors);
+  const auto whole = std::make_shared<const MeanPlanes>(samples, anchors, true);
   AveragedSurface out;
   out.nearest = nearest_on(whole);
   out.distance = [whole](const Eigen::Matrix3Xd& q) {
@@ -274,9 +278,9 @@ AveragedSurface averaged_surface(const SurfaceSamples& samples, std::size_t anch
   // The floor from two independent halves: the points are the plane centres of the odd samples,
   // the surface the planes of the even ones. A centre of the whole set would share samples with
   // the planes beside it and lie nearer them than any moved point does.
-  const auto odd = std::make_shared<const MeanPlanes>(half(samples, 1), anchors / 2);
+  const auto odd = std::make_shared<const MeanPlanes>(half(samples, 1), anchors / 2, false);
   out.floor.points = [odd] { return odd->centres(); };
-  out.floor.nearest = nearest_on(std::make_shared<const MeanPlanes>(half(samples, 0), anchors));
+  out.floor.nearest = nearest_on(std::make_shared<const MeanPlanes>(half(samples, 0), anchors, false));
   return out;
 }
 

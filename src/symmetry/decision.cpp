@@ -74,18 +74,21 @@ double corrected_floor_ratio(const Frame& frame, const Twist<double>& sn, bool s
     for (const double share : {0.25, 0.5, 0.75}) on = on && off_surface(surface, moved(t, share * theta)).array().isFinite();
     return on;
   };
+  // The paths of the claimed motion: the correction moves them by far less than a plane's width.
+  std::vector<Eigen::Array<bool, Eigen::Dynamic, 1>> on;
+  for (const double theta : thetas) on.push_back(stays_on(x, theta));
   constexpr double eps = 1e-5;  // normalised units: far above rounding, far below any correction
   for (int iteration = 0; iteration < 3; ++iteration) {
     Eigen::MatrixXd H = Eigen::MatrixXd::Zero(m, m);
     Eigen::VectorXd g = Eigen::VectorXd::Zero(m);
-    for (const double theta : thetas) {
+    for (std::size_t step = 0; step < thetas.size(); ++step) {
+      const double theta = thetas[step];
       const Eigen::Matrix3Xd p = moved(x, theta);
       const NearestOnSurface f = surface(p);
-      const auto on = stays_on(x, theta);
       std::vector<Eigen::Matrix3Xd> dp;
       for (const auto& dir : dirs) dp.push_back((moved(x + eps * dir, theta) - p) / eps);
       for (Eigen::Index i = 0; i < p.cols(); ++i) {
-        if (!on(i) || !f.normals.col(i).allFinite()) continue;
+        if (!on[step](i) || !f.normals.col(i).allFinite()) continue;
         const Eigen::Vector3d n = f.normals.col(i);
         const double r = n.dot(p.col(i) - f.points.col(i));
         if (r * r > cap) continue;  // a stray, or a point the motion truly moved away: no pull
@@ -103,9 +106,9 @@ double corrected_floor_ratio(const Frame& frame, const Twist<double>& sn, bool s
   // The least over the steps judged: a part's deviation from the motion shows at every wide step
   // (none of them maps a discrete symmetry onto itself), a fluctuation of the comparison seldom at all.
   double least = std::numeric_limits<double>::infinity();
-  for (const double theta : thetas) {
-    Eigen::VectorXd d = off_surface(surface, moved(x, theta));
-    d = stays_on(x, theta).select(d, std::nan(""));
+  for (std::size_t step = 0; step < thetas.size(); ++step) {
+    Eigen::VectorXd d = off_surface(surface, moved(x, thetas[step]));
+    d = on[step].select(d, std::nan(""));
     if (Eigen::Index((d.array() == d.array()).count()) >= needed) least = std::min(least, capped_mean_square(d, cap));
   }
   return std::isfinite(least) ? least : 0.0;

@@ -6,9 +6,12 @@
 
 #include <reuleaux/io/formats.hpp>
 #include <reuleaux/pipeline/part.hpp>
+#include <reuleaux/segmentation/segment.hpp>
 #include <reuleaux/segmentation/surface_fit.hpp>
 #include <reuleaux/symmetry/moment_matrix.hpp>
 #include <reuleaux/spatial/cloud_normals.hpp>
+
+#include "mosd.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -184,4 +187,38 @@ TEST_CASE("a patch whose points lie within the noise of a plane is that plane, a
   Patch can = patch_of(0.04, M_PI / 4, s);
   CHECK_FALSE(flatten_if_flat(can, s, all, 0.002));
   CHECK(can.symmetry.pair == LowerPair::cylindrical);
+}
+
+TEST_CASE("a real Kinect can (mOSD learn40): its side is a cylinder about the table's normal, its lid a plane of its own",
+          "[depth][patches][third_party]") {
+  // The scene segmented whole, as `analyze --patches` does a PCD, at default options; object 20 is
+  // an upright can seen from above and one side. The camera's structured error blurs the rim's
+  // normals; a cylinder growing up the side let the first of them in, became a surface of
+  // revolution with the lid (the union keeps the spin, not the slide) and was undone, and the
+  // second pass grew side and lid as one revolution (95 % of the can before).
+  const test::MosdScene scene = test::mosd_scene("learn40.pcd");
+  pipeline::PartOptions o;
+  o.sensor = pipeline::Sensor::depth_camera;
+  o.estimation.viewpoint = scene.viewpoint;
+  const pipeline::Part part = pipeline::cloud_part(scene.points, {}, o);
+  REQUIRE(part.samples.size() == scene.labels.size());  // no point dropped: labels still line up
+  REQUIRE(part.samples.structured_noise > 1);
+  PatchOptions po;
+  po.classify = for_samples(po.classify, part.samples);
+  const Segmentation s = pipeline::segment_part(part, po, 40);
+  const auto degrees = [&](const Eigen::Vector3d& d) {
+    return std::acos(std::min(1.0, std::abs(d.normalized().dot(scene.table_normal)))) * 180 / M_PI;
+  };
+  double cylinder = 0, lid = 0, can = 0;
+  for (std::size_t i = 0; i < scene.labels.size(); ++i) {
+    if (scene.labels[i] != 20 || s.labels[i] < 0) continue;
+    ++can;
+    const Patch& p = s.patches[std::size_t(s.labels[i])];
+    CHECK(p.symmetry.pair != LowerPair::helical);
+    if (p.symmetry.pair == LowerPair::cylindrical && degrees(p.symmetry.axis_direction) < 5) ++cylinder;
+    if (p.symmetry.pair == LowerPair::planar && degrees(p.symmetry.normal) < 5) ++lid;
+  }
+  REQUIRE(can > 5000);
+  CHECK(cylinder / can > 0.2);
+  CHECK(lid / can > 0.3);
 }

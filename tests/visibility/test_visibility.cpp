@@ -8,6 +8,7 @@
 #include <reuleaux/visibility/visibility.hpp>
 #include <reuleaux/shapes/shapes.hpp>
 
+#include "mosd.hpp"
 #include "support.hpp"
 
 #include "peer_covariance.hpp"
@@ -229,25 +230,11 @@ TEST_CASE("real Kinect scenes (mOSD): a can on the table, seen from one side, hi
   // fix. The truth is independent of the engine: the can's axis must be the table's normal (a PCA
   // plane fit of the table's points, labels 1–9). Kinect normals scatter by about 0.1 rad (the
   // patches test), hence the tolerance.
-  const fs::path dir = fs::path(REULEAUX_SOURCE_DIR) / "tests/data/third_party/pcl-data/mOSD";
   for (const auto& [scene, object] : {std::pair{"learn34.pcd", 31}, std::pair{"learn40.pcd", 20}}) {
-    const io::RawGeometry raw = io::read_pcd(test::slurp(dir / scene));
-    REQUIRE(raw.labels.size() == raw.vertices.cols());
-    std::vector<Eigen::Index> can;
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-    double n = 0;
-    for (Eigen::Index i = 0; i < raw.vertices.cols(); ++i) {
-      if (!raw.vertices.col(i).allFinite()) continue;
-      if (raw.labels(i) == object) can.push_back(i);
-      if (raw.labels(i) >= 1 && raw.labels(i) < 10)
-        mean += raw.vertices.col(i), scatter += raw.vertices.col(i) * raw.vertices.col(i).transpose(), ++n;
-    }
-    REQUIRE(can.size() > 5000);
-    mean /= n;
-    const Eigen::Vector3d table = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter / n - mean * mean.transpose()).eigenvectors().col(0);
-    Eigen::Matrix3Xd points(3, Eigen::Index(can.size()));
-    for (std::size_t k = 0; k < can.size(); ++k) points.col(Eigen::Index(k)) = raw.vertices.col(can[k]);
+    const test::MosdScene view = test::mosd_scene(scene);
+    const Eigen::Matrix3Xd points = view.points_of(object);
+    REQUIRE(points.cols() > 5000);
+    const Eigen::Vector3d table = view.table_normal;
     const pipeline::Part scan = pipeline::cloud_part(points);
     visibility::VisibilityRequest r;
     AnalysisOptions wide;
