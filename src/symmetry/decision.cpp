@@ -107,8 +107,8 @@ double corrected_floor_ratio(const Frame& frame, const Twist<double>& sn, bool s
   // (none of them maps a discrete symmetry onto itself), a fluctuation of the comparison seldom at all.
   double least = std::numeric_limits<double>::infinity();
   for (std::size_t step = 0; step < thetas.size(); ++step) {
-    Eigen::VectorXd d = off_surface(surface, moved(x, thetas[step]));
-    d = on[step].select(d, std::nan(""));
+    const Eigen::VectorXd off = off_surface(surface, moved(x, thetas[step]));
+    const Eigen::VectorXd d = on[step].select(off, std::nan(""));
     if (Eigen::Index((d.array() == d.array()).count()) >= needed) least = std::min(least, capped_mean_square(d, cap));
   }
   return std::isfinite(least) ? least : 0.0;

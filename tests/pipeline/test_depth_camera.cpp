@@ -189,13 +189,13 @@ TEST_CASE("a patch whose points lie within the noise of a plane is that plane, a
   CHECK(can.symmetry.pair == LowerPair::cylindrical);
 }
 
-TEST_CASE("a real Kinect can (mOSD learn40): its side is a cylinder about the table's normal, its lid a plane of its own",
+TEST_CASE("a real Kinect pot (mOSD learn40): its side is a cylinder about the table's normal, its top a plane of its own",
           "[depth][patches][third_party]") {
   // The scene segmented whole, as `analyze --patches` does a PCD, at default options; object 20 is
-  // an upright can seen from above and one side. The camera's structured error blurs the rim's
+  // a standing pot seen from above and one side (report.md names the objects). The camera's structured error blurs the rim's
   // normals; a cylinder growing up the side let the first of them in, became a surface of
-  // revolution with the lid (the union keeps the spin, not the slide) and was undone, and the
-  // second pass grew side and lid as one revolution (95 % of the can before).
+  // revolution with the top (the union keeps the spin, not the slide) and was undone, and the
+  // second pass grew side and top as one revolution (95 % of the pot before).
   const test::MosdScene scene = test::mosd_scene("learn40.pcd");
   pipeline::PartOptions o;
   o.sensor = pipeline::Sensor::depth_camera;
@@ -209,16 +209,16 @@ TEST_CASE("a real Kinect can (mOSD learn40): its side is a cylinder about the ta
   const auto degrees = [&](const Eigen::Vector3d& d) {
     return std::acos(std::min(1.0, std::abs(d.normalized().dot(scene.table_normal)))) * 180 / M_PI;
   };
-  double cylinder = 0, lid = 0, can = 0;
+  double cylinder = 0, top = 0, pot = 0;
   for (std::size_t i = 0; i < scene.labels.size(); ++i) {
     if (scene.labels[i] != 20 || s.labels[i] < 0) continue;
-    ++can;
+    ++pot;
     const Patch& p = s.patches[std::size_t(s.labels[i])];
     CHECK(p.symmetry.pair != LowerPair::helical);
     if (p.symmetry.pair == LowerPair::cylindrical && degrees(p.symmetry.axis_direction) < 5) ++cylinder;
-    if (p.symmetry.pair == LowerPair::planar && degrees(p.symmetry.normal) < 5) ++lid;
+    if (p.symmetry.pair == LowerPair::planar && degrees(p.symmetry.normal) < 5) ++top;
   }
-  REQUIRE(can > 5000);
-  CHECK(cylinder / can > 0.2);
-  CHECK(lid / can > 0.3);
+  REQUIRE(pot > 5000);
+  CHECK(cylinder / pot > 0.2);
+  CHECK(top / pot > 0.3);
 }
