@@ -11,15 +11,18 @@ namespace reuleaux::spatial {
 
 namespace {
 
-/// Where a query lies from a local plane (centre c, unit normal n, support radius `reach`): its
-/// distance, or NaN when it lies beyond the support and more along the plane than off it (the rule
-/// of both distances here; `reach` is how far the plane's share of the surface extends).
-double from_plane(const Eigen::Vector3d& q, const Eigen::Vector3d& c, const Eigen::Vector3d& n, double reach) {
+/// The foot of q on a local plane's disc (centre c, unit normal n, radius `reach`): on the plane
+/// within the disc, on its rim beyond it. False, outside the support, for a query beyond the rim
+/// and more along the plane than off it: nothing is known of the surface there. The rule of both
+/// distances here.
+bool foot_on_disc(const Eigen::Vector3d& q, const Eigen::Vector3d& c, const Eigen::Vector3d& n, double reach, Eigen::Vector3d& foot) {
   const Eigen::Vector3d r = q - c;
-  const double normal = n.dot(r);
-  const double tangent = (r - normal * n).norm();
-  const double beyond = std::max(0.0, tangent - reach);
-  return beyond > 0 && std::abs(normal) < tangent ? std::numeric_limits<double>::quiet_NaN() : std::sqrt(normal * normal + beyond * beyond);
+  const double h = n.dot(r);
+  const Eigen::Vector3d t = r - h * n;
+  const double tangent = t.norm(), beyond = tangent - reach;
+  if (beyond > 0 && std::abs(h) < tangent) return false;
+  foot = beyond > 0 ? Eigen::Vector3d(c + t * (reach / tangent)) : Eigen::Vector3d(q - h * n);
+  return true;
 }
 
 }  // namespace
@@ -54,7 +57,9 @@ SurfaceDistance sample_distance(const SurfaceSamples& samples) {
       // Farther along the surface than twice the sample's own share reaches, and more along it than
       // off it: the query left the sampled support (beside a scan's edge), where nothing is known of
       // the surface. Off it as much as along it, it is that far from the surface.
-      d(i) = from_plane(q.col(i), points.col(j), index->normals.col(j), 2 * index->reach(j));
+      Eigen::Vector3d foot;
+      d(i) = foot_on_disc(q.col(i), points.col(j), index->normals.col(j), 2 * index->reach(j), foot) ? (q.col(i) - foot).norm()
+                                                                                                     : std::numeric_limits<double>::quiet_NaN();
     }
     return d;
   };
@@ -96,19 +101,19 @@ class MeanPlanes {
       : samples_(samples), anchors_(std::max<std::size_t>(anchors, 1)), queries_are_samples_(queries_are_samples) {}
 
   /// The foot of q on the surface and the normal there: on the plane nearest q (not one anchored at
-  /// q itself), or on the rim of its disc for a query beyond it. NaN in both for a query outside
+  /// q when queries are samples), or on the rim of its disc for a query beyond it. NaN in both for a query outside
   /// the support; infinite for a non-finite query.
   void foot(const Eigen::Vector3d& q, Eigen::Vector3d& foot, Eigen::Vector3d& normal) const {
     std::call_once(built_, [this] { build(); });
     constexpr double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
-    // Not the plane anchored or centred at the query itself: a query is nearer its own plane's
+    // A sample is not measured by the plane anchored at it: a query is nearer its own plane's
     // centre than a moved query is to any, and the plane's tilt and curvature would matter less
     // for it. (The other planes lie as independently of it as of any point.)
     thread_local std::vector<Eigen::Index> near;
     thread_local std::vector<double> near_d2;
     const int found = plane_tree_->neighbours(q, 2, near, near_d2);
     Eigen::Index j = found > 0 ? near[0] : -1;
-    if (j >= 0 && (planes_[std::size_t(j)].anchor == q || plane_tree_->points().col(j) == q)) j = found > 1 ? near[1] : -1;
+    if (j >= 0 && queries_are_samples_ && planes_[std::size_t(j)].anchor == q) j = found > 1 ? near[1] : -1;
     if (j < 0) {
       foot.setConstant(inf), normal.setConstant(nan);
       return;
@@ -129,16 +134,8 @@ class MeanPlanes {
       sum_normals -= ns.dot(sum_normals) < 0 ? -ns : ns;
       --count;
     }
-    const Eigen::Vector3d c = sum_points / count, n = sum_normals.normalized(), r = q - c;
-    const double h = n.dot(r);
-    const Eigen::Vector3d t = r - h * n;
-    const double beyond = t.norm() - p.reach;
-    if (beyond > 0 && std::abs(h) < t.norm()) {  // more along the plane than off it, past its edge
-      foot.setConstant(nan), normal.setConstant(nan);
-      return;
-    }
-    foot = beyond > 0 ? Eigen::Vector3d(c + t * (p.reach / t.norm())) : Eigen::Vector3d(q - h * n);
-    normal = n;
+    normal = sum_normals.normalized();
+    if (!foot_on_disc(q, sum_points / count, normal, p.reach, foot)) foot.setConstant(nan), normal.setConstant(nan);
   }
 
   /// The centres of the planes inside the support: the samples with their noise averaged out.
@@ -265,15 +262,8 @@ AveragedSurface averaged_surface(const SurfaceSamples& samples, std::size_t anch
   const auto whole = std::make_shared<const MeanPlanes>(samples, anchors, true);
   AveragedSurface out;
   out.nearest = nearest_on(whole);
-  out.distance = [whole](const Eigen::Matrix3Xd& q) {
-    Eigen::VectorXd d(q.cols());
-#pragma omp parallel for schedule(static)
-    for (Eigen::Index i = 0; i < q.cols(); ++i) {
-      Eigen::Vector3d f, n;
-      whole->foot(q.col(i), f, n);
-      d(i) = (q.col(i) - f).norm();  // NaN and ∞ pass through
-    }
-    return d;
+  out.distance = [nearest = out.nearest](const Eigen::Matrix3Xd& q) -> Eigen::VectorXd {
+    return (q - nearest(q).points).colwise().norm().transpose();  // NaN and ∞ pass through
   };
   // The floor from two independent halves: the points are the plane centres of the odd samples,
   // the surface the planes of the even ones. A centre of the whole set would share samples with

@@ -291,6 +291,10 @@ double corrected_rms_angle(double lambda, const MomentMatrix& m, const ClassifyO
   return std::sqrt(corrected(lambda, normal_noise_variance(m, opt)));
 }
 
+double twist_rms_angle(const Twist<double>& s, const MomentMatrix& m, const ClassifyOptions& opt) {
+  return corrected_rms_angle(position_corrected(m, opt).rayleigh(m.frame.to_normalised(s).coeffs), m, opt);
+}
+
 Eigen::VectorXd subspace_energy(const MomentMatrix& m, const Basis& B) {
   if (B.cols() == 0) return Eigen::VectorXd();
   const Eigen::MatrixXd G = B.transpose() * m.D * B, H = B.transpose() * m.C * B;
@@ -373,7 +377,7 @@ Classification classify(const MomentMatrix& m, const ClassifyOptions& opt) {
   for (Eigen::Index i = 0; i < f.basis.cols(); ++i) {
     const Twist<double> s(Vec6(f.basis.col(i)));
     sym.twists.push_back(unit_twist(fr.to_input(s)));
-    sym.twist_rms_angle.push_back(std::sqrt(corrected(corrected_m.rayleigh(s.coeffs), sigma2)));
+    sym.twist_rms_angle.push_back(twist_rms_angle(sym.twists.back(), m, opt));
   }
   // Model parameters in input coordinates (p = c + L y; lengths scale by L).
   switch (f.pair) {

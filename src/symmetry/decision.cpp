@@ -19,6 +19,9 @@ double capped_mean_square(const Eigen::VectorXd& x, double cap) {
   return n ? sum / n : std::nan("");
 }
 
+/// How many of x are not NaN (the samples a distance could place).
+Eigen::Index known(const Eigen::VectorXd& x) { return Eigen::Index((x.array() == x.array()).count()); }
+
 /// How far moved points lie off a surface: |p − foot| (NaN outside the support).
 Eigen::VectorXd off_surface(const SurfaceNearest& surface, const Eigen::Matrix3Xd& p) {
   const NearestOnSurface f = surface(p);
@@ -109,7 +112,7 @@ double corrected_floor_ratio(const Frame& frame, const Twist<double>& sn, bool s
   for (std::size_t step = 0; step < thetas.size(); ++step) {
     const Eigen::VectorXd off = off_surface(surface, moved(x, thetas[step]));
     const Eigen::VectorXd d = on[step].select(off, std::nan(""));
-    if (Eigen::Index((d.array() == d.array()).count()) >= needed) least = std::min(least, capped_mean_square(d, cap));
+    if (known(d) >= needed) least = std::min(least, capped_mean_square(d, cap));
   }
   return std::isfinite(least) ? least : 0.0;
 }
@@ -148,11 +151,12 @@ Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, con
   const Eigen::Matrix3Xd pts = samples.thinned(opt.check.max_points).points;
   const double noise = std::max(opt.check.position_noise, samples.position_noise);
   const double threshold = opt.check.threshold + 4 * noise / L;
-  // The noise floor: the unmoved samples' own squared distances (measured without themselves),
-  // capped at nine times their mean square.
+  // The noise floor: the unmoved centres' own squared distances, capped at nine times their mean
+  // square. Only turns are compared with it (below), so a claim of slides alone does not build it.
   double floor = 0, cap = 0;
   Eigen::Matrix3Xd denoised;
-  if (floor_surface) {
+  const bool turns = std::any_of(sym.twists.begin(), sym.twists.end(), [](const Twist<double>& s) { return s.omega().norm() > 0; });
+  if (floor_surface && turns) {
     denoised = floor_surface.points();
     const Eigen::VectorXd own = off_surface(floor_surface.nearest, denoised);
     cap = 9 * capped_mean_square(own, std::numeric_limits<double>::infinity());
@@ -165,7 +169,7 @@ Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, con
   auto moved = [&](const Twist<double>& s, double theta) {
     const SE3<double> g = exp(s * theta);
     Eigen::VectorXd d = distance((g.R * pts).colwise() + g.t);
-    return Eigen::Index((d.array() == d.array()).count()) < needed ? Eigen::VectorXd() : d;
+    return known(d) < needed ? Eigen::VectorXd() : d;
   };
   auto check = [&](const Twist<double>& s, bool screw) {
     MotionCheck mc;

@@ -1,7 +1,7 @@
 #include <reuleaux/symmetry/tessellated_screw.hpp>
 #include <reuleaux/symmetry/decision.hpp>
 
-#include <Eigen/SVD>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <array>
@@ -15,19 +15,12 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 
-/// The rigid motion taking the points `from` onto `to` in least squares (Kabsch: the SVD of the
-/// centred cross-covariance, with the reflection removed).
+/// The rigid motion taking the points `from` onto `to` in least squares (Eigen's Umeyama fit
+/// without scaling: Kabsch, the reflection removed).
 SE3<double> fit_rigid(const std::vector<Vec3>& from, const std::vector<Vec3>& to) {
-  Vec3 cf = Vec3::Zero(), ct = Vec3::Zero();
-  for (std::size_t i = 0; i < from.size(); ++i) cf += from[i], ct += to[i];
-  cf /= double(from.size()), ct /= double(to.size());
-  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
-  for (std::size_t i = 0; i < from.size(); ++i) H += (from[i] - cf) * (to[i] - ct).transpose();
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-  D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1 : 1;
-  const Eigen::Matrix3d R = svd.matrixV() * D * svd.matrixU().transpose();
-  return SE3<double>(R, ct - R * cf);
+  const auto n = Eigen::Index(from.size());
+  return SE3<double>(Eigen::Matrix4d(Eigen::umeyama(Eigen::Map<const Eigen::Matrix3Xd>(from.data()->data(), 3, n),
+                                                    Eigen::Map<const Eigen::Matrix3Xd>(to.data()->data(), 3, n), false)));
 }
 
 /// Points hashed by cells of side `cell`: which of them lies within `cell` of a query.
@@ -154,13 +147,11 @@ TessellatedScrew tessellated_screw(const TriangleMesh& mesh, const Twist<double>
   Eigen::Index mapped = 0;
   for (Eigen::Index i = 0; i < V.cols(); ++i) mapped += grid.has_near(g.R * V.col(i) + g.t) || grid.has_near(g.R.transpose() * (V.col(i) - g.t));
   out.mapped = double(mapped) / double(V.cols());
-  out.found = out.mapped >= min_mapped && out.residual <= tol;
+  // A step that only turns is a discrete rotation (a gear's teeth), not a screw.
+  const bool advances = std::abs(per_radian) * angle >= 1e-4 * diagonal;
+  out.found = advances && out.mapped >= min_mapped && out.residual <= tol;
   return out;
 }
-
-}  // namespace reuleaux
-
-namespace reuleaux {
 
 bool take_tessellated_screw(const TriangleMesh& mesh, Analysis& a) {
   Symmetry& sym = a.classification.symmetry;
@@ -177,9 +168,7 @@ bool take_tessellated_screw(const TriangleMesh& mesh, Analysis& a) {
     return false;
   }
   const TessellatedScrew t = tessellated_screw(mesh, screw);
-  const double diagonal = (mesh.vertices.rowwise().maxCoeff() - mesh.vertices.rowwise().minCoeff()).norm();
-  // A step that only turns is a discrete rotation (a gear's teeth), not a screw.
-  if (!t.found || std::abs(t.pitch) * t.step_angle / (2 * M_PI) < 1e-4 * diagonal) return false;
+  if (!t.found) return false;
   if (sym.pair == LowerPair::none && weak > 0.25 * t.step_angle) return false;
   char why[240];
   std::snprintf(
@@ -196,7 +185,7 @@ bool take_tessellated_screw(const TriangleMesh& mesh, Analysis& a) {
   sym.pair = LowerPair::helical;
   sym.axis_direction = t.axis_direction, sym.axis_point = t.axis_point, sym.pitch = t.pitch;
   sym.twists = {Twist<double>::screw(t.axis_direction, t.axis_point, t.pitch)};
-  sym.twist_rms_angle = {a.moments.rms_angle(sym.twists[0])};
+  sym.twist_rms_angle = {twist_rms_angle(sym.twists[0], a.moments, ClassifyOptions())};
   sym.reason = why;
   return true;
 }

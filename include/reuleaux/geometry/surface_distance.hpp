@@ -28,8 +28,9 @@ struct NearestOnSurface {
 using SurfaceNearest = std::function<NearestOnSurface(const Eigen::Matrix3Xd& queries)>;
 
 /// A sampled surface with its noise averaged out, for the finite-motion check's comparison with
-/// the noise floor: points on it (each the mean of many samples) and the nearest point of the
-/// surface to a query, where a query that is one of `points` is answered without its own share.
+/// the noise floor: points on it (each the mean of many samples), and the nearest point of the
+/// surface to a query, built from other samples than the points, so that the unmoved points
+/// measure the floor as moved ones do.
 struct FloorSurface {
   std::function<Eigen::Matrix3Xd()> points;
   SurfaceNearest nearest;

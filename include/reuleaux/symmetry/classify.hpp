@@ -129,6 +129,9 @@ double effective_tolerance(const MomentMatrix& m, const ClassifyOptions& options
 /// segmentation grows its small seed regions, and is not used.)
 double significance_threshold(const MomentMatrix& m, const ClassifyOptions& options);
 double corrected_rms_angle(double lambda, const MomentMatrix& m, const ClassifyOptions& options);
+/// The noise-corrected sqrt(λ) of a twist (input coordinates) under m, position noise taken from
+/// C as classify takes it: what Symmetry::twist_rms_angle holds for each basis twist.
+double twist_rms_angle(const Twist<double>& s, const MomentMatrix& m, const ClassifyOptions& options);
 
 /// The model's energy under C of a candidate subalgebra basis (normalised coordinates, columns):
 /// the generalised eigenvalues of (BᵀCB, BᵀDB), ascending.

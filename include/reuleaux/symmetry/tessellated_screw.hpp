@@ -25,9 +25,11 @@ struct TessellatedScrew {
 /// or weakest motion; its axis matters, its pitch hardly: a coarse spring's weakest motion may
 /// have a sixth of the true one). The mesh's edges are oriented by their turn about the screw's
 /// axis; among those that advance along it, the edges whose turn and advance per turn agree with
-/// the most others (within 2 % and 3 %) are taken as the step's vertex pairs, and the rigid motion joining them is fitted (Kabsch) and refitted on
-/// the pairs it maps within `tolerance` × the diagonal. Found when that motion is a screw of at
-/// most a sixth of a turn that maps at least `min_mapped` of the vertices onto vertices.
+/// the most others (within 2 % and 3 %) are taken as the step's vertex pairs, and the rigid motion
+/// joining them is fitted (Kabsch) and refitted on the pairs it maps within `tolerance` × the
+/// diagonal. Found when that motion is a screw of at most a sixth of a turn that advances along
+/// its axis (by 1e-4 of the diagonal or more: a step that only turns is a discrete rotation) and
+/// maps at least `min_mapped` of the vertices onto vertices.
 TessellatedScrew tessellated_screw(const TriangleMesh& mesh, const Twist<double>& screw, double tolerance = 1e-6, double min_mapped = 0.85);
 
 }  // namespace reuleaux
