@@ -232,7 +232,7 @@ Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, con
       prismatic.pair = LowerPair::prismatic;
       prismatic.direction = slide.v();
       prismatic.twists = {slide};
-      prismatic.twist_rms_angle = {moments.rms_angle(slide)};
+      prismatic.twist_rms_angle = {twist_rms_angle(slide, moments, opt.classify)};
       prismatic.margin = sym.margin;
       char why[200];
       std::snprintf(why, sizeof why,
