@@ -495,6 +495,8 @@ int main(int argc, char** argv) {
         fs::create_directories(dump);
         io::write_obj((fs::path(dump) / (name + ".obj")).string(), c.mesh);
         io::write_xyz((fs::path(dump) / (name + ".xyz")).string(), raw, false);
+        std::ofstream truth_file(fs::path(dump) / (name + ".pieces.txt"));  // the truth's piece of each mesh face
+        for (const int piece : c.face_piece) truth_file << piece << "\n";
       }
       pipeline::Part cloud;
       cloud.kind = pipeline::PartKind::points;

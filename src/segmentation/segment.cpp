@@ -67,7 +67,15 @@ class Segmenter {
   Segmenter(const SurfaceGraph& g, const PatchOptions& o) : g_(g), o_(o), label_(g.size(), -1), tried_(g.size(), false), tiny_(g.size(), false) {
     const Index n = Index(g.size());
     area_.resize(std::size_t(n));
-    for (Index e = 0; e < n; ++e) area_[std::size_t(e)] = element_area(g, e), total_area_ += area_[std::size_t(e)];
+    centre_.resize(std::size_t(n));
+    for (Index e = 0; e < n; ++e) {
+      area_[std::size_t(e)] = element_area(g, e), total_area_ += area_[std::size_t(e)];
+      Vec3 c = Vec3::Zero();
+      double w = 0;
+      for (Index j = g.first_sample[std::size_t(e)]; j < g.first_sample[std::size_t(e) + 1]; ++j)
+        if (g.samples.points.col(j).allFinite()) c += g.samples.areas(j) * g.samples.points.col(j), w += g.samples.areas(j);
+      centre_[std::size_t(e)] = w > 0 ? Vec3(c / w) : Vec3::Zero();
+    }
     origin_ = g.samples.points.cols() ? Vec3(g.samples.points.col(0)) : Vec3::Zero();
     MomentAccumulator all(origin_);
     for (Index e = 0; e < n; ++e) add_element(all, g, e);
@@ -145,22 +153,35 @@ class Segmenter {
     return order;
   }
 
-  /// Breadth-first from the seed through unclaimed elements, until they hold `samples` samples
-  /// and are at least 8, never across the edge of a mesh's face of its own (a CAD plane beside a
-  /// 35° chamfer: a seed region holding both would be an extrusion, and grow as one).
+  /// The unclaimed elements connected to the seed, nearest first, until they hold `samples`
+  /// samples and are at least 8, never across the edge of a mesh's face of its own (a CAD plane
+  /// beside a 35° chamfer: a seed region holding both would be an extrusion, and grow as one).
+  /// A mesh's elements are taken by the distance of their centres from the seed's (best first
+  /// through the graph), not by hops: a CAD fillet's long strips each touch the dense corner blends
+  /// at both ends, and a breadth-first region from one strip took in both corners before the
+  /// strips beside it (a cylinder with two sphere caps fits no cylinder). A cloud's elements are
+  /// its points and its graph joins nearest neighbours: breadth first.
   std::vector<Index> seed_region(Index seed, std::size_t samples) const {
-    std::vector<Index> out{seed};
-    std::size_t held = std::size_t(g_.first_sample[std::size_t(seed) + 1] - g_.first_sample[std::size_t(seed)]);
+    std::vector<Index> out;
+    std::size_t held = 0;
     auto enough = [&] { return held >= samples && out.size() >= 8; };
+    const Vec3 at = centre_[std::size_t(seed)];
+    using Item = std::pair<double, Index>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> next;
+    double order = 0;
+    next.push({0.0, seed});
     mark_[std::size_t(seed)] = stamp_;
-    for (std::size_t i = 0; i < out.size() && !enough(); ++i)
-      for (Index f : neighbours(g_, out[i])) {
+    while (!next.empty() && !enough()) {
+      const Index e = next.top().second;
+      next.pop();
+      out.push_back(e);
+      held += std::size_t(g_.first_sample[std::size_t(e) + 1] - g_.first_sample[std::size_t(e)]);
+      for (Index f : neighbours(g_, e)) {
         if (label_[std::size_t(f)] != -1 || mark_[std::size_t(f)] == stamp_ || own_flat(f) != own_flat(seed)) continue;
         mark_[std::size_t(f)] = stamp_;
-        out.push_back(f);
-        held += std::size_t(g_.first_sample[std::size_t(f) + 1] - g_.first_sample[std::size_t(f)]);
-        if (enough()) break;
+        next.push({cloud() ? ++order : (centre_[std::size_t(f)] - at).squaredNorm(), f});
       }
+    }
     ++stamp_;
     return out;
   }
@@ -654,6 +675,7 @@ class Segmenter {
   std::vector<bool> tried_;
   std::vector<bool> tiny_;  ///< in a component of the graph below the minimum patch area
   std::vector<double> area_;
+  std::vector<Vec3> centre_;  // each element's area-weighted sample centroid
   double total_area_ = 0;
   Vec3 origin_ = Vec3::Zero();
   double scale_ = 1;
@@ -699,7 +721,7 @@ Segmentation Segmenter::finish() {
     p.sums = r.sums;
     if (r.sums.area > 0) p.centroid = r.sums.origin + r.sums.first / r.sums.area;
     const double patch_radius = p.symmetry.pair == LowerPair::spherical ? moment_matrix(r.sums).frame.scale : 0;
-    fit_surface(p, g_.samples, samples_of[k], patch_radius, 2 * g_.samples.position_noise);
+    fit_surface(p, g_.samples, samples_of[k], patch_radius, 2 * g_.samples.position_noise, !cloud());
     if (cloud() && g_.samples.structured_noise > 1) flatten_if_flat(p, g_.samples, samples_of[k], 2 * g_.samples.position_noise);
     out.patches.push_back(std::move(p));
   }

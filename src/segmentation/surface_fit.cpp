@@ -186,6 +186,79 @@ void helical_from_positions(Patch& p, const SurfaceSamples& s, const std::vector
   sym.reason = "pitch from the positions: the faces allow the rotation alone (a faceted thread whose advance is in the steps between facets)";
 }
 
+/// A cylinder's axis and radius refitted to its positions: Gauss–Newton on the area-weighted
+/// squared distances of the samples from the cylinder, Σ aᵢ (|(pᵢ − u) × d| − r)², from the
+/// normals' fit. The normals' fit finds the axis where the normal lines meet; a mesh's
+/// interpolated normals tilt along long skinny facets (a CAD fillet's strips, whose corner normals
+/// are averaged with the dense blends at their ends), which moves that axis by a few per cent of
+/// the radius, while the facets' corners lie on the surface. (Not for clouds: there the patch's
+/// edge holds points of the tangent surfaces beside it, within the noise of the circle, and the
+/// positions' fit followed them: fillet radii 2–8 % off, against 1–6 % by the normals.) Kept only when the patch
+/// spans enough of the circle to fix the axis (its turn about it over 30°) and the fit moves the
+/// axis by under 5° and under a radius; else the normals' fit stands.
+void refit_cylinder_to_positions(Patch& p, const SurfaceSamples& s, const std::vector<Index>& samples) {
+  Symmetry& sym = p.symmetry;
+  if (sym.pair != LowerPair::cylindrical || samples.size() < 12 || !(sym.radius > 0)) return;
+  Vec3 d = sym.axis_direction.normalized(), u = sym.axis_point;
+  double r = sym.radius;
+  // The patch's turn about the axis: the spread of its samples' directions from it.
+  {
+    const auto [e1, e2] = perpendicular_basis(d);
+    std::complex<double> mean = 0;
+    double W = 0;
+    for (Index i : samples) {
+      const Vec3 q = s.points.col(i) - u;
+      mean += s.areas(i) * std::polar(1.0, std::atan2(q.dot(e2), q.dot(e1))), W += s.areas(i);
+    }
+    // The mean resultant length of an arc of angle θ is sin(θ/2) / (θ/2): 0.989 at 30°.
+    if (!(W > 0) || std::abs(mean) / W > 0.989) return;
+  }
+  const Vec3 d0 = d, u0 = u;
+  const double r0 = r;
+  auto cost = [&](const Vec3& dd, const Vec3& uu, double rr) {
+    double c = 0;
+    for (Index i : samples) c += s.areas(i) * std::pow((s.points.col(i) - uu).cross(dd).norm() - rr, 2);
+    return c;
+  };
+  double current = cost(d, u, r);
+  for (int it = 0; it < 30; ++it) {
+    const auto [e1, e2] = perpendicular_basis(d);
+    Eigen::Matrix<double, 5, 5> JtJ = Eigen::Matrix<double, 5, 5>::Zero();
+    Eigen::Matrix<double, 5, 1> Jtr = Eigen::Matrix<double, 5, 1>::Zero();
+    for (Index i : samples) {
+      const Vec3 q = s.points.col(i) - u;
+      const double h = q.dot(d);
+      const Vec3 perp = q - h * d;
+      const double dist = perp.norm();
+      if (!(dist > 0)) continue;
+      const Vec3 radial = perp / dist;
+      // ∂dist: the axis tilted by (a e1 + b e2) moves perp by −h (a e1 + b e2); the axis shifted by
+      // (c e1 + e e2) moves it by −(c e1 + e e2); the radius enters as −r.
+      Eigen::Matrix<double, 5, 1> J;
+      J << -h * radial.dot(e1), -h * radial.dot(e2), -radial.dot(e1), -radial.dot(e2), -1;
+      JtJ += s.areas(i) * J * J.transpose();
+      Jtr += s.areas(i) * J * (dist - r);
+    }
+    JtJ.diagonal() *= 1 + 1e-9;
+    const Eigen::Matrix<double, 5, 1> step = JtJ.ldlt().solve(-Jtr);
+    if (!step.allFinite()) return;
+    const Vec3 d1 = (d + step(0) * e1 + step(1) * e2).normalized(), u1 = u + step(2) * e1 + step(3) * e2;
+    const double r1 = r + step(4), next = cost(d1, u1, r1);
+    if (!(next < current)) break;
+    const bool small = step.norm() < 1e-12 * (1 + r);
+    d = d1, u = u1, r = r1, current = next;
+    if (small) break;
+  }
+  const Vec3 shift = (u - u0) - (u - u0).dot(d0) * d0;
+  if (std::abs(d.dot(d0)) < std::cos(5 * M_PI / 180) || shift.norm() > r0 || !(r > 0)) return;
+  // The axis point nearest the patch's centroid, and the RMS distance as the radius.
+  u += (p.centroid - u).dot(d) * d;
+  double ss = 0, W = 0;
+  for (Index i : samples) ss += s.areas(i) * (s.points.col(i) - u).cross(d).squaredNorm(), W += s.areas(i);
+  sym.axis_direction = d, sym.axis_point = u, sym.radius = std::sqrt(ss / W);
+  sym.twists = {Twist<double>::rotation(d, u), Twist<double>::translation(d)};
+}
+
 }  // namespace
 
 bool flatten_if_flat(Patch& p, const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, double within) {
@@ -217,7 +290,8 @@ SurfaceType surface_of(LowerPair pair) {
   }
 }
 
-void fit_surface(Patch& p, const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, double patch_radius, double allowance) {
+void fit_surface(Patch& p, const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, double patch_radius, double allowance,
+                 bool mesh_samples) {
   if (p.symmetry.pair == LowerPair::spherical) flatten_vast_sphere(p, patch_radius);
   if (p.symmetry.pair == LowerPair::planar) {
     // The moment matrix knows a plane's normal only up to sign; its samples' normals say which
@@ -226,6 +300,7 @@ void fit_surface(Patch& p, const SurfaceSamples& s, const std::vector<Eigen::Ind
     for (Eigen::Index i : samples) mean += s.areas(i) * s.normals.col(i);
     if (mean.dot(p.symmetry.normal) < 0) p.symmetry.normal = -p.symmetry.normal;
   }
+  if (mesh_samples) refit_cylinder_to_positions(p, s, samples);
   if (p.symmetry.pair == LowerPair::revolute) helical_from_positions(p, s, samples);
   p.surface = surface_of(p.symmetry.pair);
   if (p.symmetry.pair == LowerPair::revolute) classify_profile(p, s, samples, allowance);

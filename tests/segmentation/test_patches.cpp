@@ -5,6 +5,7 @@
 #include <reuleaux/geometry/mesh.hpp>
 #include <reuleaux/io/formats.hpp>
 #include <reuleaux/pipeline/part.hpp>
+#include <reuleaux/segmentation/surface_fit.hpp>
 #include <reuleaux/io/write.hpp>
 #include <reuleaux/shapes/cad_solids.hpp>
 #include <reuleaux/shapes/shapes.hpp>
@@ -136,17 +137,30 @@ TEST_CASE("CAD tessellations as meshes: every B-rep face above 3 % found with it
   // and parameters. MFCAD's two parts with a plane beside a shallow chamfer (a 35° turn, under the
   // crease angle: the plane and the chamfer used to grow as one extrusion), and OpenCASCADE-made
   // parts: a bracket whose planes meet a tangent fillet (they leaned 0.47° into it), a chamfered
-  // block, a revolved spline between two flat caps.
+  // block, a revolved spline between two flat caps, and a block with every edge filleted (each
+  // fillet a strip of long triangles between two dense sphere corners: it grew into its corners as
+  // a surface of revolution, and its smooth normals put the axis 7–10 % of the radius off).
   const fs::path dir = test::temp_dir("patches_cad");
   std::vector<std::pair<std::string, std::string>> parts;
   for (const std::string id : {"1-1-8-13-13-23", "1-3-10-13-14-23"})
     parts.emplace_back("mfcad " + id, std::string(REULEAUX_SOURCE_DIR) + "/tests/data/third_party/mfcad/" + id + ".step");
-  for (const std::string name : {"bracket", "chamfered_block", "revolved_spline"}) {
+  for (const std::string name : {"bracket", "chamfered_block", "revolved_spline", "filleted_block"}) {
     parts.emplace_back(name, (dir / (name + ".step")).string());
     shapes::cad::write(name, parts.back().second);
   }
   for (const auto& [name, step] : parts) {
-    const shapes::Composite c = shapes::cad::tessellated(step, 0.01, name);
+    shapes::Composite c = shapes::cad::tessellated(step, 0.01, name);
+    {
+      // The tessellation's zero-area triangles (at a corner sphere's poles) go, as the loader drops them.
+      std::vector<Eigen::Index> kept;
+      for (Eigen::Index f = 0; f < c.mesh.faces.cols(); ++f)
+        if (face_area(c.mesh, f) > 0) kept.push_back(f);
+      Eigen::Matrix3Xi faces(3, Eigen::Index(kept.size()));
+      std::vector<int> piece;
+      for (std::size_t k = 0; k < kept.size(); ++k)
+        faces.col(Eigen::Index(k)) = c.mesh.faces.col(kept[k]), piece.push_back(c.face_piece[std::size_t(kept[k])]);
+      c.mesh.faces = faces, c.face_piece = piece;
+    }
     const std::string file = (dir / "part.obj").string();
     io::write_obj(file, c.mesh);
     const pipeline::Part part = pipeline::load_part(file);
@@ -364,4 +378,68 @@ TEST_CASE("the planes of a closed part's patches have outward normals", "[patche
       CHECK(planes >= 2);
     }
   }
+}
+
+TEST_CASE("a mesh cylinder patch's axis and radius are refitted to its positions where its normals tilt", "[patches][cylinder]") {
+  // Samples exactly on an arc of a cylinder (random axis, point, radius, arc of 40–180°), their
+  // normals tilted along the axis by ±2° from one end to the other, as a fillet's interpolated
+  // normals tilt between the dense blends at its ends. The patch starts from a fit 1° and 5 % of
+  // the radius off (where the tilted normals put it); fit_surface with mesh samples must bring axis
+  // and radius back to the truth, and leave them alone for a cloud's samples or an arc of 20°.
+  test::Rng rng(17);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::Vector3d d = rng.unit(), u = rng.in_ball(10);
+    const double r = std::exp(rng.uniform(std::log(0.1), std::log(10.0))), arc = rng.uniform(40, 180) * M_PI / 180, length = 4 * r;
+    const auto [e1, e2] = perpendicular_basis(d);
+    SurfaceSamples s;
+    const int n = 600;
+    s.points.resize(3, n), s.normals.resize(3, n), s.areas.setConstant(n, 1.0);
+    std::vector<Eigen::Index> all(n);
+    for (int i = 0; i < n; ++i) {
+      const double phi = rng.uniform(0, arc), h = rng.uniform(-length / 2, length / 2);
+      const Eigen::Vector3d radial = std::cos(phi) * e1 + std::sin(phi) * e2;
+      s.points.col(i) = u + h * d + r * radial;
+      s.normals.col(i) = (radial + std::tan(2 * M_PI / 180 * h / (length / 2)) * d).normalized();
+      all[std::size_t(i)] = i;
+    }
+    Patch p;
+    p.centroid = s.points.rowwise().mean();
+    p.symmetry.pair = LowerPair::cylindrical;
+    const Eigen::Vector3d tilted = (d + std::tan(M_PI / 180) * e2).normalized();
+    p.symmetry.axis_direction = tilted, p.symmetry.axis_point = u + 0.05 * r * e1, p.symmetry.radius = 0.95 * r;
+    Patch cloud_patch = p;
+    fit_surface(p, s, all, 0, 0, true);
+    INFO("trial " << trial << ": radius " << r << ", arc " << arc * 180 / M_PI << "°");
+    REQUIRE(p.symmetry.pair == LowerPair::cylindrical);
+    CHECK(std::abs(p.symmetry.axis_direction.dot(d)) > std::cos(1e-6));
+    const Eigen::Vector3d off = p.symmetry.axis_point - u;
+    CHECK((off - off.dot(d) * d).norm() < 1e-6 * r);
+    CHECK(std::abs(p.symmetry.radius - r) < 1e-6 * r);
+    REQUIRE(p.symmetry.twists.size() == 2);
+    // The motions are the spin about the true axis and the slide along it: tangent to the surface.
+    for (int i = 0; i < n; i += 37) {
+      const Eigen::Vector3d q = s.points.col(i) - u, radial = (q - q.dot(d) * d).normalized();
+      const Eigen::Vector3d spin = p.symmetry.twists[0].velocity(s.points.col(i)), slide = p.symmetry.twists[1].velocity(s.points.col(i));
+      CHECK(std::abs(spin.dot(radial)) < 1e-6 * spin.norm());
+      CHECK(std::abs(spin.dot(d)) < 1e-6 * spin.norm());
+      CHECK(slide.cross(d).norm() < 1e-6 * slide.norm());
+    }
+    fit_surface(cloud_patch, s, all, 0, 0, false);
+    CHECK(cloud_patch.symmetry.axis_direction == tilted);
+  }
+  // An arc of 20° does not fix the axis: the normals' fit stands.
+  SurfaceSamples s;
+  s.points.resize(3, 200), s.normals.resize(3, 200), s.areas.setConstant(200, 1.0);
+  std::vector<Eigen::Index> all(200);
+  for (int i = 0; i < 200; ++i) {
+    const double phi = 20 * M_PI / 180 * (i % 20) / 19, h = (i / 20) * 0.1;
+    s.points.col(i) = Eigen::Vector3d(std::cos(phi), std::sin(phi), h), s.normals.col(i) = Eigen::Vector3d(std::cos(phi), std::sin(phi), 0);
+    all[std::size_t(i)] = i;
+  }
+  Patch p;
+  p.centroid = s.points.rowwise().mean();
+  p.symmetry.pair = LowerPair::cylindrical, p.symmetry.axis_direction = Eigen::Vector3d::UnitZ(), p.symmetry.axis_point = Eigen::Vector3d(0.05, 0, 0);
+  p.symmetry.radius = 0.95;
+  fit_surface(p, s, all, 0, 0, true);
+  CHECK(p.symmetry.axis_point == Eigen::Vector3d(0.05, 0, 0));
 }

@@ -17,8 +17,11 @@ SurfaceType surface_of(LowerPair pair);
 /// of revolution whose positions advance along the axis as they turn becomes helical; a
 /// remaining one is a cone when its distance from the axis is affine in the height, a torus when
 /// (height, distance) lie on a circle, within 1 % of the patch's size or `allowance` (length
-/// units, the tessellation error), whichever is larger.
-void fit_surface(Patch& p, const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, double patch_radius, double allowance);
+/// units, the tessellation error), whichever is larger. With `mesh_samples` (a mesh's samples:
+/// points on its facets, normals interpolated across them) a cylinder's axis and radius are
+/// refitted to the positions.
+void fit_surface(Patch& p, const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, double patch_radius, double allowance,
+                 bool mesh_samples = false);
 
 /// A patch of fewer motions than a plane's whose fitted surface (p.sums: the elements its fit
 /// kept) lies within `within` (RMS, length units) of its plane becomes that plane, its normal the
