@@ -388,7 +388,19 @@ class Segmenter {
       // down to the documented minimum area.
       double area = 0;
       for (Index e : r.elements) area += area_[std::size_t(e)];
-      const bool tight = !cloud() && r.fit.symmetry.residual < 0.5 * r.fit.tolerance;  // a cloud's loose fits stay suspect
+      // A mesh region whose facets lie on its plane, sphere or cylinder to the tessellation's own
+      // accuracy is as tight: a short CAD fillet between two corner blends, whose interpolated
+      // normals tilt along its strips (its normals' fit is loose, its positions' is not).
+      auto on_its_surface = [&] {
+        std::vector<Index> samples;
+        for (Index e : r.elements)
+          for (Index j = g_.first_sample[std::size_t(e)]; j < g_.first_sample[std::size_t(e) + 1]; ++j)
+            if (g_.samples.usable(j)) samples.push_back(j);
+        return position_misfit(r.fit.symmetry, g_.samples, samples) <= 2 * g_.samples.position_noise + 1e-6 * scale_;
+      };
+      const bool small = !r.established && area >= o_.min_area_fraction * total_area_ && area < 4 * o_.min_area_fraction * total_area_;
+      const bool tight =
+          !cloud() && (r.fit.symmetry.residual < 0.5 * r.fit.tolerance || (small && on_its_surface()));  // a cloud's loose fits stay suspect
       if (!r.established && area < (tight ? 1 : 4) * o_.min_area_fraction * total_area_) {
         for (Index e : r.elements) label_[std::size_t(e)] = -1, tried_[std::size_t(e)] = true;
         return;

@@ -12,6 +12,7 @@
 #include <array>
 #include <complex>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <queue>
 
@@ -186,47 +187,66 @@ void helical_from_positions(Patch& p, const SurfaceSamples& s, const std::vector
   sym.reason = "pitch from the positions: the faces allow the rotation alone (a faceted thread whose advance is in the steps between facets)";
 }
 
-/// A cylinder's axis and radius refitted to its positions: Gauss–Newton on the area-weighted
-/// squared distances of the samples from the cylinder, Σ aᵢ (|(pᵢ − u) × d| − r)², from the
-/// normals' fit. The normals' fit finds the axis where the normal lines meet; a mesh's
-/// interpolated normals tilt along long skinny facets (a CAD fillet's strips, whose corner normals
-/// are averaged with the dense blends at their ends), which moves that axis by a few per cent of
-/// the radius, while the facets' corners lie on the surface. (Not for clouds: there the patch's
-/// edge holds points of the tangent surfaces beside it, within the noise of the circle, and the
-/// positions' fit followed them: fillet radii 2–8 % off, against 1–6 % by the normals.) Kept only when the patch
-/// spans enough of the circle to fix the axis (its turn about it over 30°) and the fit moves the
-/// axis by under 5° and under a radius; else the normals' fit stands.
-void refit_cylinder_to_positions(Patch& p, const SurfaceSamples& s, const std::vector<Index>& samples) {
+/// A cylinder's axis and radius refitted to its positions: iteratively reweighted Gauss–Newton
+/// on the squared distances of the samples from the cylinder, Σ wᵢ (|(pᵢ − u) × d| − r)², from
+/// the normals' fit; wᵢ is the sample's area times Tukey's biweight at 4.685 robust standard
+/// deviations (1.4826 × the median absolute distance), so that the facets of a neighbouring
+/// surface the patch took in (a fillet's corner blends) do not pull the circle. For a mesh: its
+/// facets' corners lie on the surface, while the normals' fit suffers twice. Interpolated normals
+/// tilt along long skinny facets (a CAD fillet's strips, whose corner normals are averaged with the
+/// dense blends at their ends), which moved the axis by 7–10 % of the radius. And the decision's
+/// correction for the tessellation error, taken as position noise (tessellation_deviation, which a
+/// long facet's diagonal overstates), biases the far axis of a shallow arc (8° of a radius 100 in
+/// 24 facets: 0.5 % of the radius outward). (Not for clouds: there the patch's edge holds points
+/// of the tangent surfaces beside it, within the noise of the circle, and the positions' fit
+/// followed them: fillet radii 2–8 % off, against 1–6 % by the normals.) Kept only when the
+/// positions fix the axis, by their own scatter about the fit: the parameters' standard errors
+/// from the Gauss–Newton normal matrix, σ² (Jᵀ W J)⁻¹ with σ² the weighted mean square residual,
+/// under 0.005 of the radius (axis shift and radius) and 0.005 rad (tilt), issue #35's goals; and
+/// only when the fit turns the axis by under 5° and moves it by under the radius it finds. Else
+/// the normals' fit stands. Returns whether it was refitted.
+bool refit_cylinder_to_positions(Patch& p, const SurfaceSamples& s, const std::vector<Index>& all) {
   Symmetry& sym = p.symmetry;
-  if (sym.pair != LowerPair::cylindrical || samples.size() < 12 || !(sym.radius > 0)) return;
+  // At most 3000 samples, evenly strided: a mesh's positions are exact, and more only cost.
+  std::vector<Index> samples;
+  for (std::size_t k = 0, stride = std::max<std::size_t>(1, all.size() / 3000); k < all.size(); k += stride) samples.push_back(all[k]);
+  const std::size_t n = samples.size();
+  if (sym.pair != LowerPair::cylindrical || n < 12 || !(sym.radius > 0)) return false;
   Vec3 d = sym.axis_direction.normalized(), u = sym.axis_point;
   double r = sym.radius;
-  // The patch's turn about the axis: the spread of its samples' directions from it.
-  {
-    const auto [e1, e2] = perpendicular_basis(d);
-    std::complex<double> mean = 0;
-    double W = 0;
-    for (Index i : samples) {
-      const Vec3 q = s.points.col(i) - u;
-      mean += s.areas(i) * std::polar(1.0, std::atan2(q.dot(e2), q.dot(e1))), W += s.areas(i);
-    }
-    // The mean resultant length of an arc of angle θ is sin(θ/2) / (θ/2): 0.989 at 30°.
-    if (!(W > 0) || std::abs(mean) / W > 0.989) return;
-  }
   const Vec3 d0 = d, u0 = u;
-  const double r0 = r;
+  auto residual = [&](std::size_t k, const Vec3& dd, const Vec3& uu, double rr) { return (s.points.col(samples[k]) - uu).cross(dd).norm() - rr; };
+  std::vector<double> w(n);
+  // The biweights at (d, u, r); returns the number of samples they keep.
+  auto reweigh = [&] {
+    std::vector<double> a(n);
+    for (std::size_t k = 0; k < n; ++k) a[k] = std::abs(residual(k, d, u, r));
+    std::vector<double> sorted = a;
+    std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(n / 2), sorted.end());
+    const double c = 4.685 * std::max(1.4826 * sorted[n / 2], 1e-12 * r);
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double t = a[k] / c;
+      w[k] = t < 1 ? s.areas(samples[k]) * (1 - t * t) * (1 - t * t) : 0.0;
+      kept += w[k] > 0;
+    }
+    return kept;
+  };
   auto cost = [&](const Vec3& dd, const Vec3& uu, double rr) {
     double c = 0;
-    for (Index i : samples) c += s.areas(i) * std::pow((s.points.col(i) - uu).cross(dd).norm() - rr, 2);
+    for (std::size_t k = 0; k < n; ++k) c += w[k] * std::pow(residual(k, dd, uu, rr), 2);
     return c;
   };
-  double current = cost(d, u, r);
-  for (int it = 0; it < 30; ++it) {
+  // The normal matrix Jᵀ W J and gradient Jᵀ W ρ at (d, u, r), in the parameters (tilt along e1,
+  // e2; shift along e1, e2; radius) of the basis e1, e2 ⟂ d.
+  using Vector5 = Eigen::Matrix<double, 5, 1>;
+  using Matrix5 = Eigen::Matrix<double, 5, 5>;
+  auto normal_equations = [&](Matrix5& JtJ, Vector5& Jtr) {
     const auto [e1, e2] = perpendicular_basis(d);
-    Eigen::Matrix<double, 5, 5> JtJ = Eigen::Matrix<double, 5, 5>::Zero();
-    Eigen::Matrix<double, 5, 1> Jtr = Eigen::Matrix<double, 5, 1>::Zero();
-    for (Index i : samples) {
-      const Vec3 q = s.points.col(i) - u;
+    JtJ.setZero(), Jtr.setZero();
+    for (std::size_t k = 0; k < n; ++k) {
+      if (w[k] == 0) continue;
+      const Vec3 q = s.points.col(samples[k]) - u;
       const double h = q.dot(d);
       const Vec3 perp = q - h * d;
       const double dist = perp.norm();
@@ -234,32 +254,72 @@ void refit_cylinder_to_positions(Patch& p, const SurfaceSamples& s, const std::v
       const Vec3 radial = perp / dist;
       // ∂dist: the axis tilted by (a e1 + b e2) moves perp by −h (a e1 + b e2); the axis shifted by
       // (c e1 + e e2) moves it by −(c e1 + e e2); the radius enters as −r.
-      Eigen::Matrix<double, 5, 1> J;
+      Vector5 J;
       J << -h * radial.dot(e1), -h * radial.dot(e2), -radial.dot(e1), -radial.dot(e2), -1;
-      JtJ += s.areas(i) * J * J.transpose();
-      Jtr += s.areas(i) * J * (dist - r);
+      JtJ += w[k] * J * J.transpose();
+      Jtr += w[k] * J * (dist - r);
     }
-    JtJ.diagonal() *= 1 + 1e-9;
-    const Eigen::Matrix<double, 5, 1> step = JtJ.ldlt().solve(-Jtr);
-    if (!step.allFinite()) return;
+    return std::pair{e1, e2};
+  };
+  Matrix5 JtJ;
+  Vector5 Jtr;
+  for (int it = 0; it < 50; ++it) {
+    if (reweigh() < 12) return false;
+    const double current = cost(d, u, r);
+    const auto [e1, e2] = normal_equations(JtJ, Jtr);
+    const Vector5 step = JtJ.ldlt().solve(-Jtr);
+    if (!step.allFinite()) return false;
     const Vec3 d1 = (d + step(0) * e1 + step(1) * e2).normalized(), u1 = u + step(2) * e1 + step(3) * e2;
-    const double r1 = r + step(4), next = cost(d1, u1, r1);
-    if (!(next < current)) break;
-    const bool small = step.norm() < 1e-12 * (1 + r);
-    d = d1, u = u1, r = r1, current = next;
-    if (small) break;
+    const double r1 = r + step(4);
+    if (!(cost(d1, u1, r1) < current)) break;
+    d = d1, u = u1, r = r1;
+    if (step.norm() < 1e-12 * (1 + r)) break;
   }
   const Vec3 shift = (u - u0) - (u - u0).dot(d0) * d0;
-  if (std::abs(d.dot(d0)) < std::cos(5 * M_PI / 180) || shift.norm() > r0 || !(r > 0)) return;
-  // The axis point nearest the patch's centroid, and the RMS distance as the radius.
+  if (std::abs(d.dot(d0)) < std::cos(5 * M_PI / 180) || !(r > 0) || shift.norm() > r) return false;
+  const std::size_t kept = reweigh();
+  if (kept < 12) return false;
+  normal_equations(JtJ, Jtr);
+  const double W = std::accumulate(w.begin(), w.end(), 0.0);
+  const double variance = cost(d, u, r) / W * double(kept) / double(kept - 5);
+  // σ² (Jᵀ W J)⁻¹ with W the weights over their mean: σ² (ΣW / kept) (Jᵀ W J)⁻¹.
+  const Vector5 error = (variance * W / double(kept) * JtJ.inverse().diagonal()).cwiseMax(0).cwiseSqrt();
+  if (!error.allFinite() || error.head<2>().maxCoeff() > 5e-3 || error.tail<3>().maxCoeff() > 5e-3 * r) return false;
+  // The axis point nearest the patch's centroid, and the RMS distance of the kept samples as the
+  // radius.
   u += (p.centroid - u).dot(d) * d;
-  double ss = 0, W = 0;
-  for (Index i : samples) ss += s.areas(i) * (s.points.col(i) - u).cross(d).squaredNorm(), W += s.areas(i);
-  sym.axis_direction = d, sym.axis_point = u, sym.radius = std::sqrt(ss / W);
+  double ss = 0, held = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    if (w[k] > 0) ss += s.areas(samples[k]) * (s.points.col(samples[k]) - u).cross(d).squaredNorm(), held += s.areas(samples[k]);
+  sym.axis_direction = d, sym.axis_point = u, sym.radius = std::sqrt(ss / held);
   sym.twists = {Twist<double>::rotation(d, u), Twist<double>::translation(d)};
+  return true;
 }
 
 }  // namespace
+
+double position_misfit(const Symmetry& sym, const SurfaceSamples& s, const std::vector<Eigen::Index>& samples) {
+  Patch p;
+  p.symmetry = sym;
+  double W = 0;
+  Vec3 c = Vec3::Zero();
+  for (Index i : samples) c += s.areas(i) * s.points.col(i), W += s.areas(i);
+  if (!(W > 0)) return std::numeric_limits<double>::quiet_NaN();
+  p.centroid = c / W;
+  if (sym.pair == LowerPair::cylindrical) refit_cylinder_to_positions(p, s, samples);
+  const Symmetry& f = p.symmetry;
+  auto distance = [&](const Vec3& x) {
+    switch (f.pair) {
+      case LowerPair::planar: return (x - f.point).dot(f.normal.normalized());
+      case LowerPair::spherical: return (x - f.center).norm() - f.radius;
+      case LowerPair::cylindrical: return (x - f.axis_point).cross(f.axis_direction.normalized()).norm() - f.radius;
+      default: return std::numeric_limits<double>::quiet_NaN();
+    }
+  };
+  double ss = 0;
+  for (Index i : samples) ss += s.areas(i) * std::pow(distance(s.points.col(i)), 2);
+  return std::sqrt(ss / W);
+}
 
 bool flatten_if_flat(Patch& p, const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, double within) {
   if (p.symmetry.pair == LowerPair::planar || p.symmetry.dof() == 0 || !(p.sums.area > 0)) return false;

@@ -34,6 +34,20 @@ double face_area(const TriangleMesh& m, Eigen::Index f) {
   return 0.5 * (b - a).cross(c - a).norm();
 }
 
+/// The composite without its zero-area triangles (a tessellated corner sphere's poles), as the
+/// loader drops them, so that its faces and the loaded mesh's stay in step.
+shapes::Composite without_zero_area(shapes::Composite c) {
+  std::vector<Eigen::Index> kept;
+  for (Eigen::Index f = 0; f < c.mesh.faces.cols(); ++f)
+    if (face_area(c.mesh, f) > 0) kept.push_back(f);
+  Eigen::Matrix3Xi faces(3, Eigen::Index(kept.size()));
+  std::vector<int> piece;
+  for (std::size_t k = 0; k < kept.size(); ++k)
+    faces.col(Eigen::Index(k)) = c.mesh.faces.col(kept[k]), piece.push_back(c.face_piece[std::size_t(kept[k])]);
+  c.mesh.faces = faces, c.face_piece = piece;
+  return c;
+}
+
 /// For each piece, the patch holding most of its area; recall is the area-weighted share of the
 /// pieces above `min_share` of the area held by a patch of their class; a spurious patch holds
 /// more than 0.5 % of the area but most of no piece.
@@ -149,18 +163,7 @@ TEST_CASE("CAD tessellations as meshes: every B-rep face above 3 % found with it
     shapes::cad::write(name, parts.back().second);
   }
   for (const auto& [name, step] : parts) {
-    shapes::Composite c = shapes::cad::tessellated(step, 0.01, name);
-    {
-      // The tessellation's zero-area triangles (at a corner sphere's poles) go, as the loader drops them.
-      std::vector<Eigen::Index> kept;
-      for (Eigen::Index f = 0; f < c.mesh.faces.cols(); ++f)
-        if (face_area(c.mesh, f) > 0) kept.push_back(f);
-      Eigen::Matrix3Xi faces(3, Eigen::Index(kept.size()));
-      std::vector<int> piece;
-      for (std::size_t k = 0; k < kept.size(); ++k)
-        faces.col(Eigen::Index(k)) = c.mesh.faces.col(kept[k]), piece.push_back(c.face_piece[std::size_t(kept[k])]);
-      c.mesh.faces = faces, c.face_piece = piece;
-    }
+    const shapes::Composite c = without_zero_area(shapes::cad::tessellated(step, 0.01, name));
     const std::string file = (dir / "part.obj").string();
     io::write_obj(file, c.mesh);
     const pipeline::Part part = pipeline::load_part(file);
@@ -385,7 +388,7 @@ TEST_CASE("a mesh cylinder patch's axis and radius are refitted to its positions
   // normals tilted along the axis by ±2° from one end to the other, as a fillet's interpolated
   // normals tilt between the dense blends at its ends. The patch starts from a fit 1° and 5 % of
   // the radius off (where the tilted normals put it); fit_surface with mesh samples must bring axis
-  // and radius back to the truth, and leave them alone for a cloud's samples or an arc of 20°.
+  // and radius back to the truth, and leave them alone for a cloud's samples or a nearly flat arc.
   test::Rng rng(17);
   for (int trial = 0; trial < 20; ++trial) {
     const Eigen::Vector3d d = rng.unit(), u = rng.in_ball(10);
@@ -427,19 +430,134 @@ TEST_CASE("a mesh cylinder patch's axis and radius are refitted to its positions
     fit_surface(cloud_patch, s, all, 0, 0, false);
     CHECK(cloud_patch.symmetry.axis_direction == tilted);
   }
-  // An arc of 20° does not fix the axis: the normals' fit stands.
+  // A 2° arc of radius 1 whose positions scatter by 1e-4 (more than half its depth, 4e-5 RMS from
+  // its chord plane) does not fix the axis: the normals' fit stands. Exact, the same arc does.
+  std::mt19937 gen(3);
+  std::normal_distribution<double> noise(0, 1e-4);
   SurfaceSamples s;
   s.points.resize(3, 200), s.normals.resize(3, 200), s.areas.setConstant(200, 1.0);
   std::vector<Eigen::Index> all(200);
   for (int i = 0; i < 200; ++i) {
-    const double phi = 20 * M_PI / 180 * (i % 20) / 19, h = (i / 20) * 0.1;
+    const double phi = 2 * M_PI / 180 * (i % 20) / 19, h = (i / 20) * 0.1;
     s.points.col(i) = Eigen::Vector3d(std::cos(phi), std::sin(phi), h), s.normals.col(i) = Eigen::Vector3d(std::cos(phi), std::sin(phi), 0);
     all[std::size_t(i)] = i;
   }
+  SurfaceSamples noisy = s;
+  for (int i = 0; i < 200; ++i) noisy.points.col(i) += s.normals.col(i) * noise(gen);
   Patch p;
   p.centroid = s.points.rowwise().mean();
   p.symmetry.pair = LowerPair::cylindrical, p.symmetry.axis_direction = Eigen::Vector3d::UnitZ(), p.symmetry.axis_point = Eigen::Vector3d(0.05, 0, 0);
   p.symmetry.radius = 0.95;
-  fit_surface(p, s, all, 0, 0, true);
+  fit_surface(p, noisy, all, 0, 0, true);
   CHECK(p.symmetry.axis_point == Eigen::Vector3d(0.05, 0, 0));
+  fit_surface(p, s, all, 0, 0, true);
+  CHECK(p.symmetry.axis_point.head<2>().norm() < 1e-6);
+}
+
+namespace {
+
+/// A curved slab: the piece of a thick tube of radius R (outer) and R − t between the angles
+/// ±sweep/2 and the heights 0 and length, about the z axis, with `segments` facets across the
+/// sweep. Faces 0 … 2·segments − 1 are the outer surface's, the next 2·segments the inner's.
+TriangleMesh curved_slab(double R, double t, double sweep, double length, int segments) {
+  TriangleMesh m;
+  const int n = segments + 1;
+  m.vertices.resize(3, 4 * n);
+  for (int i = 0; i < n; ++i) {
+    const double a = -sweep / 2 + sweep * i / segments;
+    for (int k = 0; k < 4; ++k) {
+      const double r = k < 2 ? R : R - t, z = k % 2 ? length : 0;
+      m.vertices.col(4 * i + k) = Eigen::Vector3d(r * std::cos(a), r * std::sin(a), z);
+    }
+  }
+  std::vector<Eigen::Vector3i> f;
+  auto quad = [&](int a, int b, int c, int d) { f.emplace_back(a, b, c), f.emplace_back(a, c, d); };
+  for (int i = 0; i < segments; ++i) quad(4 * i, 4 * (i + 1), 4 * (i + 1) + 1, 4 * i + 1);          // outer
+  for (int i = 0; i < segments; ++i) quad(4 * i + 2, 4 * i + 3, 4 * (i + 1) + 3, 4 * (i + 1) + 2);  // inner
+  for (int i = 0; i < segments; ++i) quad(4 * i, 4 * i + 2, 4 * (i + 1) + 2, 4 * (i + 1));          // z = 0
+  for (int i = 0; i < segments; ++i) quad(4 * i + 1, 4 * (i + 1) + 1, 4 * (i + 1) + 3, 4 * i + 3);  // z = length
+  quad(0, 1, 3, 2), quad(4 * segments, 4 * segments + 2, 4 * segments + 3, 4 * segments + 1);       // the two sides
+  m.faces.resize(3, Eigen::Index(f.size()));
+  for (std::size_t i = 0; i < f.size(); ++i) m.faces.col(Eigen::Index(i)) = f[i];
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("a shallow arc of a large radius is a cylinder with its far axis, a flat plate a plane", "[patches][cylinder]") {
+  // Issue #35: revolutions whose axis lies far outside the part (large-radius arcs, a few degrees
+  // of sweep) are told from planes by their curvature over the patch, with the axis where it lies.
+  // Slabs of radius 20–200 times their thickness swept over 4–12°, in random poses: the outer and
+  // inner faces are cylinders about the slab's axis (within 0.5° and 0.5 % of the radius); the
+  // same slab with a radius of 1e6 (flat to the tessellation's rounding) is planar throughout.
+  test::Rng rng(23);
+  for (int trial = 0; trial < 8; ++trial) {
+    const double R = rng.uniform(20, 200), sweep = rng.uniform(4, 12) * M_PI / 180, length = R * sweep * rng.uniform(0.7, 2);
+    const SE3<double> pose = test::random_motion(rng);
+    TriangleMesh slab = curved_slab(R, 1, sweep, length, 24);
+    for (Eigen::Index v = 0; v < slab.vertices.cols(); ++v) slab.vertices.col(v) = pose.R * slab.vertices.col(v) + pose.t;
+    const pipeline::Part part = pipeline::mesh_part(slab);
+    const Segmentation s = pipeline::segment_part(part, {}, 40);
+    const Eigen::Vector3d axis = pose.R.col(2), centre = pose.t;
+    INFO("trial " << trial << ": R " << R << ", sweep " << sweep * 180 / M_PI << "°, " << s.patches.size() << " patches");
+    for (int face = 0; face < 2; ++face) {
+      // The patch holding the outer (face 0) or inner (1) surface's first facet.
+      const int label = s.labels[std::size_t(face * 48)];
+      REQUIRE(label >= 0);
+      const Patch& p = s.patches[std::size_t(label)];
+      INFO((face ? "inner" : "outer") << ": " << to_string(p.symmetry.pair) << ", " << 100 * p.area_fraction << " % of the area");
+      REQUIRE(p.symmetry.pair == LowerPair::cylindrical);
+      CHECK(std::abs(p.symmetry.axis_direction.normalized().dot(axis)) > std::cos(0.5 * M_PI / 180));
+      const Eigen::Vector3d off = p.symmetry.axis_point - centre;
+      CHECK((off - off.dot(axis) * axis).norm() < 0.005 * R);
+      CHECK(std::abs(p.symmetry.radius - (face ? R - 1 : R)) < 0.005 * R);
+    }
+  }
+  TriangleMesh flat = curved_slab(1e6, 1, 1e-5, 10, 24);
+  const Segmentation s = pipeline::segment_part(pipeline::mesh_part(flat), {}, 40);
+  for (const Patch& p : s.patches) CHECK(p.symmetry.pair == LowerPair::planar);
+}
+
+TEST_CASE("the minimum patch area is honoured as documented: small faces above it keep their patch, none below it stays", "[patches]") {
+  // Issue #35: patches smaller than about 2 % were merged although the documented minimum is
+  // 0.5 % (the seeding used four times the minimum). On the composite meshes and on tessellated
+  // CAD parts (the filleted block's short fillets, MFCAD's pockets and steps), every face of
+  // 0.6–1.9 % of the area is held mostly by a patch of its class at the default 0.5 %; at 2 % no
+  // patch is smaller than 2 % of the area.
+  const fs::path dir = test::temp_dir("patches_minimum");
+  std::vector<std::pair<std::string, shapes::Composite>> parts;
+  for (const std::string& name : shapes::composite_names()) parts.emplace_back(name, shapes::make_composite(name));
+  for (const std::string name : {"filleted_block", "bracket"}) {
+    const std::string step = (dir / (name + ".step")).string();
+    shapes::cad::write(name, step);
+    parts.emplace_back(name, without_zero_area(shapes::cad::tessellated(step, 0.01, name)));
+  }
+  for (const std::string id : {"0-5-10-11-11-23", "1-3-10-13-14-23"}) {
+    const std::string step = std::string(REULEAUX_SOURCE_DIR) + "/tests/data/third_party/mfcad/" + id + ".step";
+    parts.emplace_back("mfcad " + id, without_zero_area(shapes::cad::tessellated(step, 0.01, id)));
+  }
+  int small_pieces = 0;
+  for (const auto& [name, c] : parts) {
+    const pipeline::Part part = prepared(c.mesh);
+    if (part.mesh.faces.cols() != Eigen::Index(c.face_piece.size())) continue;
+    std::vector<double> area(c.face_piece.size());
+    for (std::size_t f = 0; f < area.size(); ++f) area[f] = face_area(part.mesh, Eigen::Index(f));
+    const Segmentation s = pipeline::segment_part(part, {}, 40);
+    const Match m = match(c, c.face_piece, area, s, 0.006);
+    for (std::size_t p = 0; p < c.pieces.size(); ++p) {
+      if (m.piece_share[p] < 0.006 || m.piece_share[p] > 0.019 || c.pieces[p].truth.pair == LowerPair::insufficient) continue;
+      ++small_pieces;
+      INFO(name << ": " << c.pieces[p].name << ", " << 100 * m.piece_share[p] << " % of the area");
+      REQUIRE(m.patch_of_piece[p] >= 0);
+      CHECK(s.patches[std::size_t(m.patch_of_piece[p])].symmetry.pair == c.pieces[p].truth.pair);
+    }
+    PatchOptions coarse;
+    coarse.min_area_fraction = 0.02;
+    for (const Patch& p : pipeline::segment_part(part, coarse, 40).patches) {
+      INFO(name << " at 2 %: patch " << p.id << " " << to_string(p.symmetry.pair));
+      CHECK(p.area_fraction >= 0.02 * (1 - 1e-9));
+    }
+  }
+  CHECK(small_pieces >= 8);
+  fs::remove_all(dir);
 }

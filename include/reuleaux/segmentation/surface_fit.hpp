@@ -23,6 +23,11 @@ SurfaceType surface_of(LowerPair pair);
 void fit_surface(Patch& p, const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, double patch_radius, double allowance,
                  bool mesh_samples = false);
 
+/// The RMS distance (length units) of `samples` from the surface of `sym`, a plane, sphere or
+/// cylinder, the cylinder refitted to the positions first as fit_surface does for a mesh; NaN for
+/// any other pair.
+double position_misfit(const Symmetry& sym, const SurfaceSamples& s, const std::vector<Eigen::Index>& samples);
+
 /// A patch of fewer motions than a plane's whose fitted surface (p.sums: the elements its fit
 /// kept) lies within `within` (RMS, length units) of its plane becomes that plane, its normal the
 /// way its `samples`' normals point; returns whether it did. For depth cameras, whose low-frequency distortion bends a flat face by
