@@ -203,7 +203,10 @@ Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, con
     if (floor > 0 && s.omega().norm() > 0) {
       std::vector<double> thetas;
       for (double disp : opt.check.floor_displacements) thetas.push_back(disp * L / speed);
-      const double moved_square = corrected_floor_ratio(moments.frame, sn, screw, thetas, denoised, floor_surface.nearest, needed_of(denoised), cap);
+      double moved_square = corrected_floor_ratio(moments.frame, sn, screw, thetas, denoised, floor_surface.nearest, needed_of(denoised), cap);
+      if (!screw && opt.check.floor_turn > 0)
+        moved_square = std::max(moved_square, corrected_floor_ratio(moments.frame, sn, screw, {opt.check.floor_turn}, denoised, floor_surface.nearest,
+                                                                    needed_of(denoised), cap));
       mc.floor_ratio = moved_square / floor;
       // Deviations under a fifth of the fixed threshold do not count: on clean samples the floor is
       // the planes' sagitta alone, and a turn that moves a lattice of points off its own lattice

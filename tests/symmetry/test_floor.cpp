@@ -105,3 +105,29 @@ TEST_CASE("the noise floor: true symmetries meet it at wide turns at 1 and 2 % n
     }
   CHECK(claimed >= 2);  // the floor is what turned them down, not the moment matrix
 }
+
+TEST_CASE("the noise floor at half a turn: a coil at 3 % noise is not a surface of revolution", "[symmetry][floor]") {
+  // A spring (a helical coil: no rotation maps it onto itself) at 3 % noise, 40 000 points,
+  // normals estimated, in random poses. The moment matrix claims the rotation about its axis and
+  // the small steps of the floor pass it (the coil moves by a fraction of its pitch, within the
+  // noise); turned by half a turn it lands between its own turns, which the floor sees. Without the
+  // half turn (floor_turn = 0) the rotation passes, so it is the half turn that decides.
+  std::mt19937_64 rng(53);
+  test::Rng poses(53);
+  int rotation_without_half_turn = 0;
+  for (int trial = 0; trial < 2; ++trial) {
+    const shapes::Shape s = shapes::place(shapes::make("spring"), test::random_motion(poses), 1.0);
+    const SurfaceSamples cloud = spatial::estimate_normals(shapes::sample(s, 40000, 0.03 * s.truth.size, rng).points);
+    const spatial::AveragedSurface surface = spatial::averaged_surface(cloud);
+    const MomentMatrix m = moment_matrix(cloud);
+    const Analysis a = analyze(m, cloud, spatial::sample_distance(cloud), {}, surface.floor);
+    INFO("trial " << trial << ": " << to_string(a.symmetry().pair) << " (from " << a.demoted_from << ")");
+    CHECK(a.symmetry().pair != LowerPair::revolute);
+    CHECK(a.symmetry().pair != LowerPair::cylindrical);
+    AnalysisOptions no_half_turn;
+    no_half_turn.check.floor_turn = 0;
+    if (analyze(m, cloud, spatial::sample_distance(cloud), no_half_turn, surface.floor).symmetry().pair == LowerPair::revolute)
+      ++rotation_without_half_turn;
+  }
+  CHECK(rotation_without_half_turn >= 1);
+}

@@ -2,6 +2,8 @@
 // check, and what users are told (grippable, invisible motions, weak motions).
 #pragma once
 
+#include <cmath>
+
 #include <reuleaux/geometry/surface_distance.hpp>
 #include <reuleaux/symmetry/classify.hpp>
 
@@ -47,6 +49,14 @@ struct CheckOptions {
   /// hexagonal head on a shaft 0.8–1.4. On top of it a deviation under a fifth of `threshold`
   /// (of the RMS radius) never fails: on clean samples the floor is the planes' sagitta alone.
   double floor_margin = 0.25;
+  /// A rotation is also judged on its own turned by this angle (rad; 0: not), with the ratio the
+  /// larger of this and the least over `floor_displacements`. Half a turn is the widest a coil
+  /// can be turned wrongly: without its advance it lands between its own turns, half a pitch off,
+  /// where the small steps move it by a fraction of that, within the noise (a spring at 3 %
+  /// passed as a surface of revolution). A true rotation maps onto itself at any angle; a 2n-fold
+  /// discrete one (a hexagon) does at half a turn, which is why it is judged beside the steps and
+  /// not instead of them.
+  double floor_turn = M_PI;
   /// A failed rotation whose axis lies farther than this many RMS radii from the centroid is
   /// replaced by the slide it stands for when that slide passes (prismatic rather than nothing).
   double slide_beyond = 3;
