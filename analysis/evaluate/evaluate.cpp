@@ -32,6 +32,7 @@ struct Outcome {
   LowerPair truth, found;
   shapes::Errors err;
   double ms;
+  std::string seen = {};  ///< what the decision saw, for a wrong answer's row (heavy_noise.md)
 };
 
 struct Stats {
@@ -86,7 +87,20 @@ Outcome run_samples(const shapes::Shape& s, const SurfaceSamples& samples, Clock
   const spatial::AveragedSurface surface = spatial::averaged_surface(samples);
   const Analysis a = analyze(moment_matrix(samples), samples, spatial::sample_distance(samples), {}, surface.floor);
   const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-  const Outcome o{s.name, s.truth.pair, a.symmetry().pair, shapes::compare(s.truth, a.symmetry()), ms};
+  Outcome o{s.name, s.truth.pair, a.symmetry().pair, shapes::compare(s.truth, a.symmetry()), ms};
+  if (!o.err.class_ok) {
+    // The claim, and why it stood or fell: the corrected sqrt(λ) of the motions against the
+    // tolerance (how many motions the moment matrix allowed), and each check's floor ratio against
+    // its limit 1 + floor_margin.
+    const Classification& c = a.classification;
+    std::string w = a.demoted_from.empty() ? "claimed " + std::string(to_string(o.found)) : "claimed " + a.demoted_from + ", demoted";
+    w += "; √λ " + f(c.corrected_rms_angle(0)) + " " + f(c.corrected_rms_angle(1)) + " " + f(c.corrected_rms_angle(2)) + " vs tol " + f(c.tolerance);
+    std::string floors;
+    for (const MotionCheck& m : a.checks)
+      if (m.floor_ratio > 0) floors += " ×" + f(m.floor_ratio);
+    if (!floors.empty()) w += "; floor" + floors + " (limit ×" + f(1 + CheckOptions().floor_margin) + ")";
+    o.seen = w;
+  }
   if (print_misses && !o.err.class_ok) {
     const Classification& c = a.classification;
     std::fprintf(stderr, "miss [%s] %s: truth %s, found %s%s%s; sqrt(lambda) corrected", condition.c_str(), s.name.c_str(), to_string(o.truth),
@@ -168,7 +182,9 @@ int heavy_noise(const std::filesystem::path& out) {
      << " kinds (the 17 of `shapes::names()`, a random blob and a bolt-like part, which have no continuous symmetry) at "
         "three random poses and scales, as a cloud with Gaussian position noise σ (% of the bounding-box diagonal), "
         "normals estimated from the points, default options. A false symmetry claims a motion the part resists; a miss is "
-        "any other wrong class (fewer motions, or the right number of the wrong kind).\n\n"
+        "any other wrong class (fewer motions, or the right number of the wrong kind). For each wrong answer, what the "
+        "decision saw: the class the moment matrix claimed (and whether the check demoted it), the three smallest "
+        "noise-corrected sqrt(λ) (rad) against the tolerance, and each claimed motion's floor ratio.\n\n"
         "| points | σ | right | false symmetries | misses |\n|---|---|---|---|---|\n";
   print_misses = true;
   for (const std::size_t points : {std::size_t(40000), std::size_t(10000)})
@@ -183,13 +199,14 @@ int heavy_noise(const std::filesystem::path& out) {
           st.add(o);
           if (!o.err.class_ok)
             wrong << "| " << points << " | " << f(sigma) << " % | " << name << " | " << to_string(o.truth) << " | " << to_string(o.found) << " | "
-                  << (o.found != LowerPair::insufficient && !is_subgroup(o.found, o.truth) ? "false symmetry" : "miss") << " |\n";
+                  << (o.found != LowerPair::insufficient && !is_subgroup(o.found, o.truth) ? "false symmetry" : "miss") << " | " << o.seen << " |\n";
         }
       md << "| " << points << " | " << f(sigma) << " % | " << st.ok << " / " << st.n << " | " << st.false_symmetries << " | "
          << st.n - st.ok - st.false_symmetries << " |\n";
       std::fprintf(stderr, "%zu points, σ %.0f %%: %d/%d right, %d false symmetries\n", points, sigma, st.ok, st.n, st.false_symmetries);
     }
-  md << "\nEvery wrong answer:\n\n| points | σ | part | truth | found | kind |\n|---|---|---|---|---|---|\n" << wrong.str();
+  md << "\nEvery wrong answer:\n\n| points | σ | part | truth | found | kind | what the decision saw |\n|---|---|---|---|---|---|---|\n"
+     << wrong.str();
   std::ofstream(out / "heavy_noise.md") << md.str();
   return 0;
 }
