@@ -102,12 +102,13 @@ Outcome run_samples(const shapes::Shape& s, const SurfaceSamples& samples, Clock
     o.seen = w;
   }
   if (print_misses && !o.err.class_ok) {
+    // The table's account, and the rest of the spectrum and the checks' distances.
     const Classification& c = a.classification;
-    std::fprintf(stderr, "miss [%s] %s: truth %s, found %s%s%s; sqrt(lambda) corrected", condition.c_str(), s.name.c_str(), to_string(o.truth),
-                 to_string(o.found), a.demoted_from.empty() ? "" : " demoted from ", a.demoted_from.c_str());
-    for (int i = 0; i < 6; ++i) std::fprintf(stderr, " %.4g", c.corrected_rms_angle(i));
-    std::fprintf(stderr, "; noise %.4g tol %.4g; checks", c.noise_rms_angle, c.tolerance);
-    for (const MotionCheck& m : a.checks) std::fprintf(stderr, " %.4g(in %.2f, floor ×%.3g)", m.distance, m.inside, m.floor_ratio);
+    std::fprintf(stderr, "miss [%s] %s: truth %s, found %s; %s; √λ 4–6", condition.c_str(), s.name.c_str(), to_string(o.truth), to_string(o.found),
+                 o.seen.c_str());
+    for (int i = 3; i < 6; ++i) std::fprintf(stderr, " %.4g", c.corrected_rms_angle(i));
+    std::fprintf(stderr, "; noise %.4g; checks", c.noise_rms_angle);
+    for (const MotionCheck& m : a.checks) std::fprintf(stderr, " %.4g(in %.2f)", m.distance, m.inside);
     std::fprintf(stderr, "\n");
   }
   return o;

@@ -37,6 +37,12 @@ inline double element_area(const SurfaceGraph& g, Index e) {
   return a;
 }
 
+/// Appends the usable samples of element e to `out`.
+inline void append_usable_samples(const SurfaceGraph& g, Index e, std::vector<Index>& out) {
+  for (Index j = g.first_sample[std::size_t(e)]; j < g.first_sample[std::size_t(e) + 1]; ++j)
+    if (g.samples.usable(j)) out.push_back(j);
+}
+
 inline void add_element(MomentAccumulator& acc, const SurfaceGraph& g, Index e) {
   acc.add(g.samples, g.first_sample[std::size_t(e)], g.first_sample[std::size_t(e) + 1]);
 }

@@ -67,14 +67,17 @@ class Segmenter {
   Segmenter(const SurfaceGraph& g, const PatchOptions& o) : g_(g), o_(o), label_(g.size(), -1), tried_(g.size(), false), tiny_(g.size(), false) {
     const Index n = Index(g.size());
     area_.resize(std::size_t(n));
-    centre_.resize(std::size_t(n));
-    for (Index e = 0; e < n; ++e) {
-      area_[std::size_t(e)] = element_area(g, e), total_area_ += area_[std::size_t(e)];
-      Vec3 c = Vec3::Zero();
-      double w = 0;
-      for (Index j = g.first_sample[std::size_t(e)]; j < g.first_sample[std::size_t(e) + 1]; ++j)
-        if (g.samples.points.col(j).allFinite()) c += g.samples.areas(j) * g.samples.points.col(j), w += g.samples.areas(j);
-      centre_[std::size_t(e)] = w > 0 ? Vec3(c / w) : Vec3::Zero();
+    for (Index e = 0; e < n; ++e) area_[std::size_t(e)] = element_area(g, e), total_area_ += area_[std::size_t(e)];
+    if (!cloud()) {
+      // A face's area-weighted sample centroid, for the order of its seed regions (a cloud's are
+      // breadth first and need none).
+      centre_.assign(std::size_t(n), Vec3::Zero());
+      for (Index e = 0; e < n; ++e) {
+        double w = 0;
+        for (Index j = g.first_sample[std::size_t(e)]; j < g.first_sample[std::size_t(e) + 1]; ++j)
+          if (g.samples.usable(j)) centre_[std::size_t(e)] += g.samples.areas(j) * g.samples.points.col(j), w += g.samples.areas(j);
+        if (w > 0) centre_[std::size_t(e)] /= w;
+      }
     }
     origin_ = g.samples.points.cols() ? Vec3(g.samples.points.col(0)) : Vec3::Zero();
     MomentAccumulator all(origin_);
@@ -165,7 +168,7 @@ class Segmenter {
     std::vector<Index> out;
     std::size_t held = 0;
     auto enough = [&] { return held >= samples && out.size() >= 8; };
-    const Vec3 at = centre_[std::size_t(seed)];
+    const Vec3 at = cloud() ? Vec3::Zero() : centre_[std::size_t(seed)];
     using Item = std::pair<double, Index>;
     std::priority_queue<Item, std::vector<Item>, std::greater<>> next;
     double order = 0;
@@ -393,9 +396,7 @@ class Segmenter {
       // normals tilt along its strips (its normals' fit is loose, its positions' is not).
       auto on_its_surface = [&] {
         std::vector<Index> samples;
-        for (Index e : r.elements)
-          for (Index j = g_.first_sample[std::size_t(e)]; j < g_.first_sample[std::size_t(e) + 1]; ++j)
-            if (g_.samples.usable(j)) samples.push_back(j);
+        for (Index e : r.elements) append_usable_samples(g_, e, samples);
         return position_misfit(r.fit.symmetry, g_.samples, samples) <= 2 * g_.samples.position_noise + 1e-6 * scale_;
       };
       const bool small = !r.established && area >= o_.min_area_fraction * total_area_ && area < 4 * o_.min_area_fraction * total_area_;
@@ -687,7 +688,7 @@ class Segmenter {
   std::vector<bool> tried_;
   std::vector<bool> tiny_;  ///< in a component of the graph below the minimum patch area
   std::vector<double> area_;
-  std::vector<Vec3> centre_;  // each element's area-weighted sample centroid
+  std::vector<Vec3> centre_;  // a mesh's: each face's area-weighted sample centroid
   double total_area_ = 0;
   Vec3 origin_ = Vec3::Zero();
   double scale_ = 1;
@@ -715,9 +716,7 @@ Segmentation Segmenter::finish() {
   std::vector<std::vector<Index>> samples_of(order.size());
   for (Index e = 0; e < Index(g_.size()); ++e) {
     const int p = out.labels[std::size_t(e)];
-    if (p < 0) continue;
-    for (Index j = g_.first_sample[std::size_t(e)]; j < g_.first_sample[std::size_t(e) + 1]; ++j)
-      if (g_.samples.usable(j)) samples_of[std::size_t(p)].push_back(j);
+    if (p >= 0) append_usable_samples(g_, e, samples_of[std::size_t(p)]);
   }
   for (std::size_t k = 0; k < order.size(); ++k) {
     Grown& r = grown_[order[k]];

@@ -207,7 +207,8 @@ void helical_from_positions(Patch& p, const SurfaceSamples& s, const std::vector
 /// the normals' fit stands. Returns whether it was refitted.
 bool refit_cylinder_to_positions(Patch& p, const SurfaceSamples& s, const std::vector<Index>& all) {
   Symmetry& sym = p.symmetry;
-  // At most 3000 samples, evenly strided: a mesh's positions are exact, and more only cost.
+  // Every ⌊n / 3000⌋-th sample (3000 to 6000 of a large patch): a mesh's positions are exact, and
+  // more only cost.
   std::vector<Index> samples;
   for (std::size_t k = 0, stride = std::max<std::size_t>(1, all.size() / 3000); k < all.size(); k += stride) samples.push_back(all[k]);
   const std::size_t n = samples.size();
@@ -216,21 +217,22 @@ bool refit_cylinder_to_positions(Patch& p, const SurfaceSamples& s, const std::v
   double r = sym.radius;
   const Vec3 d0 = d, u0 = u;
   auto residual = [&](std::size_t k, const Vec3& dd, const Vec3& uu, double rr) { return (s.points.col(samples[k]) - uu).cross(dd).norm() - rr; };
-  std::vector<double> w(n);
-  // The biweights at (d, u, r); returns the number of samples they keep.
+  std::vector<double> w(n), a(n), sorted(n);
+  // The biweights at (d, u, r); returns the number of samples they keep and their cost there.
   auto reweigh = [&] {
-    std::vector<double> a(n);
     for (std::size_t k = 0; k < n; ++k) a[k] = std::abs(residual(k, d, u, r));
-    std::vector<double> sorted = a;
+    sorted = a;
     std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(n / 2), sorted.end());
     const double c = 4.685 * std::max(1.4826 * sorted[n / 2], 1e-12 * r);
     std::size_t kept = 0;
+    double cost_here = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const double t = a[k] / c;
       w[k] = t < 1 ? s.areas(samples[k]) * (1 - t * t) * (1 - t * t) : 0.0;
       kept += w[k] > 0;
+      cost_here += w[k] * a[k] * a[k];
     }
-    return kept;
+    return std::pair{kept, cost_here};
   };
   auto cost = [&](const Vec3& dd, const Vec3& uu, double rr) {
     double c = 0;
@@ -264,8 +266,8 @@ bool refit_cylinder_to_positions(Patch& p, const SurfaceSamples& s, const std::v
   Matrix5 JtJ;
   Vector5 Jtr;
   for (int it = 0; it < 50; ++it) {
-    if (reweigh() < 12) return false;
-    const double current = cost(d, u, r);
+    const auto [kept, current] = reweigh();
+    if (kept < 12) return false;
     const auto [e1, e2] = normal_equations(JtJ, Jtr);
     const Vector5 step = JtJ.ldlt().solve(-Jtr);
     if (!step.allFinite()) return false;
@@ -277,11 +279,11 @@ bool refit_cylinder_to_positions(Patch& p, const SurfaceSamples& s, const std::v
   }
   const Vec3 shift = (u - u0) - (u - u0).dot(d0) * d0;
   if (std::abs(d.dot(d0)) < std::cos(5 * M_PI / 180) || !(r > 0) || shift.norm() > r) return false;
-  const std::size_t kept = reweigh();
+  const auto [kept, final_cost] = reweigh();
   if (kept < 12) return false;
   normal_equations(JtJ, Jtr);
   const double W = std::accumulate(w.begin(), w.end(), 0.0);
-  const double variance = cost(d, u, r) / W * double(kept) / double(kept - 5);
+  const double variance = final_cost / W * double(kept) / double(kept - 5);
   // σ² (Jᵀ W J)⁻¹ with W the weights over their mean: σ² (ΣW / kept) (Jᵀ W J)⁻¹.
   const Vector5 error = (variance * W / double(kept) * JtJ.inverse().diagonal()).cwiseMax(0).cwiseSqrt();
   if (!error.allFinite() || error.head<2>().maxCoeff() > 5e-3 || error.tail<3>().maxCoeff() > 5e-3 * r) return false;
