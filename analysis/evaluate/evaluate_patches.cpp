@@ -239,10 +239,72 @@ struct Tally {
   }
 };
 
+/// The faces of a box seen by a depth camera, as the evaluation's truth: sequential RANSAC on the
+/// positions alone (the segmenter's normals play no part), planes within `threshold` of at least a
+/// tenth of the points each, up to the three faces a camera can see, every two at least 30° apart;
+/// each point then on the nearest face within the threshold (−1: on none). `normals` gets the
+/// faces' unit normals. Seeded, so every run draws the same.
+std::vector<int> box_faces(const Eigen::Matrix3Xd& p, double threshold, std::vector<Eigen::Vector3d>& normals) {
+  const Eigen::Index n = p.cols();
+  std::vector<int> face(static_cast<std::size_t>(n), -1);
+  std::vector<Eigen::Vector3d> centroid;
+  normals.clear();
+  std::mt19937_64 rng(39);
+  std::uniform_int_distribution<Eigen::Index> any(0, std::max<Eigen::Index>(0, n - 1));
+  std::vector<bool> taken(static_cast<std::size_t>(n), false);
+  const auto distance = [&](Eigen::Index i, const Eigen::Vector3d& c, const Eigen::Vector3d& nn) { return std::abs((p.col(i) - c).dot(nn)); };
+  for (int f = 0; f < 3 && n >= 30; ++f) {
+    Eigen::Vector3d best_c = Eigen::Vector3d::Zero(), best_n = Eigen::Vector3d::Zero();
+    Eigen::Index best = 0;
+    for (int it = 0; it < 2000; ++it) {
+      const Eigen::Index a = any(rng), b = any(rng), c = any(rng);
+      if (taken[std::size_t(a)] || taken[std::size_t(b)] || taken[std::size_t(c)]) continue;
+      const Eigen::Vector3d nn = (p.col(b) - p.col(a)).cross(p.col(c) - p.col(a));
+      if (!(nn.norm() > 0)) continue;
+      Eigen::Index count = 0;
+      for (Eigen::Index i = 0; i < n; ++i) count += !taken[std::size_t(i)] && distance(i, p.col(a), nn.normalized()) <= threshold;
+      if (count > best) best = count, best_c = p.col(a), best_n = nn.normalized();
+    }
+    if (best < n / 10) break;
+    // Least squares on the inliers, twice.
+    for (int pass = 0; pass < 2; ++pass) {
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      std::vector<Eigen::Index> in;
+      for (Eigen::Index i = 0; i < n; ++i)
+        if (!taken[std::size_t(i)] && distance(i, best_c, best_n) <= threshold) in.push_back(i), c += p.col(i);
+      c /= double(in.size());
+      Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+      for (Eigen::Index i : in) M += (p.col(i) - c) * (p.col(i) - c).transpose();
+      best_c = c, best_n = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(M).eigenvectors().col(0);
+    }
+    bool apart = true;
+    for (const Eigen::Vector3d& m : normals) apart = apart && std::abs(m.dot(best_n)) <= std::cos(M_PI / 6);
+    if (!apart) break;
+    normals.push_back(best_n), centroid.push_back(best_c);
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (distance(i, best_c, best_n) <= threshold) taken[std::size_t(i)] = true;
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    double nearest = threshold;
+    for (std::size_t f = 0; f < normals.size(); ++f)
+      if (const double d = distance(i, centroid[f], normals[f]); d <= nearest) nearest = d, face[std::size_t(i)] = int(f);
+  }
+  return face;
+}
+
+/// What each mOSD object is, by inspection of the labelled depth images (report.md).
+std::string mosd_kind(const std::string& scene, int object) {
+  if (object == 0) return "table";
+  if (scene == "learn0" || scene == "learn25") return "box";
+  if (scene == "learn34") return object == 1 ? "can lying, end on" : "pot";
+  if (scene == "learn40") return object == 1 ? "pot" : object == 2 ? "small can" : "mug";
+  return "object";
+}
+
 /// One real Kinect scene of mOSD: the patches of the table (labels 1–9) and of each object
 /// (labels 10 k … 10 k + 9), and for the objects' largest patches the angle of their axis or
 /// normal to the table's normal.
-nlohmann::json evaluate_scene(const fs::path& file, const PatchOptions& po) {
+nlohmann::json evaluate_scene(const fs::path& file, const PatchOptions& po, const std::string& dump) {
   std::ifstream in(file, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), {});
   io::LoadLimits limits;
@@ -274,6 +336,20 @@ nlohmann::json evaluate_scene(const fs::path& file, const PatchOptions& po) {
   scene_po.classify = for_samples(po.classify, cloud.samples);
   const Segmentation s = pipeline::segment_part(cloud, scene_po, 40, &seg_ms);
   j["normals_ms"] = normals_ms, j["segment_ms"] = seg_ms, j["patches"] = s.patches.size();
+  j["position_noise"] = cloud.samples.position_noise, j["normal_error_over_model"] = cloud.samples.structured_noise;
+  if (!dump.empty()) {
+    // Every point as "x y z nx ny nz object patch surface index" (the patch's surface type by name,
+    // the point's index in the file, its area weight).
+    fs::create_directories(dump);
+    std::ofstream out(fs::path(dump) / (file.stem().string() + ".points.txt"));
+    std::ofstream(fs::path(dump) / (file.stem().string() + ".faces.txt"));  // box faces are appended below
+    for (std::size_t k = 0; k < keep.size(); ++k) {
+      const Eigen::Vector3d x = cloud.samples.points.col(Eigen::Index(k)), n = cloud.samples.normals.col(Eigen::Index(k));
+      const int l = s.labels[k];
+      out << x(0) << ' ' << x(1) << ' ' << x(2) << ' ' << n(0) << ' ' << n(1) << ' ' << n(2) << ' ' << object[k] << ' ' << l << ' '
+          << (l >= 0 ? to_string(s.patches[std::size_t(l)].surface) : "-") << ' ' << keep[k] << ' ' << cloud.samples.areas(Eigen::Index(k)) << '\n';
+    }
+  }
   const int objects = *std::max_element(object.begin(), object.end()) + 1;
   // Per object: the share of its points in each patch.
   std::vector<std::map<int, double>> share(static_cast<std::size_t>(objects));
@@ -299,12 +375,50 @@ nlohmann::json evaluate_scene(const fs::path& file, const PatchOptions& po) {
       if (o > 0 && table_normal.norm() > 0 && dir.norm() > 0) e["angle_to_table_normal_deg"] = to_table(dir);
       parts.push_back(e);
     }
+    // A box's faces (the truth: box_faces, on the positions): the share of each face's area in
+    // plane patches whose normal is within 10° of the face's.
+    nlohmann::json faces = nlohmann::json::array();
+    if (mosd_kind(file.stem().string(), o) == "box") {
+      const auto& mine = members[std::size_t(o)];
+      Eigen::Matrix3Xd q(3, Eigen::Index(mine.size()));
+      for (std::size_t k = 0; k < mine.size(); ++k) q.col(Eigen::Index(k)) = cloud.samples.points.col(mine[k]);
+      std::vector<Eigen::Vector3d> normal;
+      const std::vector<int> face = box_faces(q, 3 * cloud.samples.position_noise, normal);
+      for (std::size_t f = 0; f < normal.size(); ++f) {
+        double area = 0, planar = 0;
+        std::size_t points = 0;
+        for (std::size_t k = 0; k < mine.size(); ++k) {
+          if (face[k] != int(f)) continue;
+          const double a = cloud.samples.areas(mine[k]);
+          area += a, ++points;
+          const int l = s.labels[std::size_t(mine[k])];
+          if (l >= 0 && s.patches[std::size_t(l)].surface == SurfaceType::plane &&
+              std::abs(s.patches[std::size_t(l)].symmetry.normal.normalized().dot(normal[f])) >= std::cos(10 * M_PI / 180))
+            planar += a;
+        }
+        nlohmann::json fj = {{"face", f},
+                             {"points", points},
+                             {"share_of_object", double(points) / count[std::size_t(o)]},
+                             {"planar_share", area > 0 ? planar / area : 0}};
+        if (table_normal.norm() > 0) fj["angle_to_table_normal_deg"] = to_table(normal[f]);
+        faces.push_back(fj);
+        if (!dump.empty()) {
+          std::ofstream out(fs::path(dump) / (file.stem().string() + ".faces.txt"), std::ios::app);  // "index-in-scene object face"
+          for (std::size_t k = 0; k < mine.size(); ++k)
+            if (face[k] == int(f)) out << keep[std::size_t(mine[k])] << ' ' << o << ' ' << f << '\n';
+        }
+      }
+    }
     // The peer on the same points and normals: PCL's plane and cylinder models, the one with more inliers.
     const peers::Primitive pcl = peers::pcl_sac(cloud.samples.select(members[std::size_t(o)]), {"plane", "cylinder"});
     nlohmann::json peer = {{"type", pcl.type}, {"inlier_share", pcl.inlier_share}, {"radius", pcl.radius}, {"ms", pcl.ms}};
     if (o > 0 && table_normal.norm() > 0 && pcl.axis.norm() > 0) peer["angle_to_table_normal_deg"] = to_table(pcl.axis);
-    objs.push_back(
-        {{"object", o == 0 ? "table" : "object " + std::to_string(o)}, {"points", count[std::size_t(o)]}, {"patches", parts}, {"pcl_sac", peer}});
+    objs.push_back({{"object", o == 0 ? "table" : "object " + std::to_string(o)},
+                    {"kind", mosd_kind(file.stem().string(), o)},
+                    {"points", count[std::size_t(o)]},
+                    {"patches", parts},
+                    {"pcl_sac", peer},
+                    {"box_faces", faces}});
   }
   j["objects"] = objs;
   return j;
@@ -358,6 +472,7 @@ int main(int argc, char** argv) {
   std::size_t points = 40000;
   bool with_peers = true;
   double tolerance = ClassifyOptions{}.tolerance;
+  double min_patch_area = PatchOptions{}.min_area_fraction;
   std::string json_out, only, dump, mosd;
   bool cad = false;
   for (int i = 1; i < argc; ++i) {
@@ -383,13 +498,15 @@ int main(int argc, char** argv) {
       mosd = next();
     else if (a == "--tolerance")
       tolerance = std::stod(next());
+    else if (a == "--min-patch-area")
+      min_patch_area = std::stod(next());
     else if (a == "--cad")
       cad = true;
     else if (a == "--misses")
       print_misses = true;
     else {
       std::cerr << "usage: reuleaux_evaluate_patches [--trials N] [--seed S] [--noise F] [--points N] [--no-peers] [--only NAME] [--json OUT] "
-                   "[--cad] [--misses] [--dump DIR] [--mosd DIR] [--tolerance T]\n";
+                   "[--cad] [--misses] [--dump DIR] [--mosd DIR] [--tolerance T] [--min-patch-area F]\n";
       return 2;
     }
   }
@@ -402,7 +519,8 @@ int main(int argc, char** argv) {
     for (const auto& f : files) {
       PatchOptions po_scene;
       po_scene.classify.tolerance = tolerance;
-      scenes.push_back(evaluate_scene(f, po_scene));
+      po_scene.min_area_fraction = min_patch_area;
+      scenes.push_back(evaluate_scene(f, po_scene, dump));
     }
     // One row per object: our patches over 15 % of it (class, share, axis or normal to the
     // table's normal), and PCL's answer on the same points.
@@ -423,6 +541,17 @@ int main(int argc, char** argv) {
         std::printf("| %s | %s | %.0f | %s | %s |\n", sc["file"].get<std::string>().c_str(), ob["object"].get<std::string>().c_str(),
                     ob["points"].get<double>(), ours.c_str(), peer.c_str());
       }
+    // One row per box face: its share of the box, its normal to the table's, and the share of its
+    // area in our plane patches of its normal (within 10°). Goal of #39: 80 %.
+    std::printf(
+        "\n| scene | object | face | share of the object | face normal to the table's normal | area in plane patches of its normal |\n"
+        "|---|---|---|---|---|---|\n");
+    for (const auto& sc : scenes)
+      for (const auto& ob : sc["objects"])
+        for (const auto& f : ob["box_faces"])
+          std::printf("| %s | %s | %d | %.0f %% | %.1f° | %.0f %% |\n", sc["file"].get<std::string>().c_str(),
+                      ob["object"].get<std::string>().c_str(), f["face"].get<int>(), 100 * f["share_of_object"].get<double>(),
+                      f.value("angle_to_table_normal_deg", 0.0), 100 * f["planar_share"].get<double>());
     if (!json_out.empty()) std::ofstream(json_out) << scenes.dump(1) << "\n";
     return 0;
   }

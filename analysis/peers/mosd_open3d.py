@@ -8,7 +8,12 @@ Open3D's way a user would take: PointCloud.segment_plane (RANSAC, distance 1 cm,
 points the previous left, kept while it holds at least 10 % of the object. Printed: the share of
 each object's points on its planes and the first plane's angle to the table's normal.
 
-Usage: /usr/bin/python3 analysis/peers/mosd_open3d.py DIR  (Debian's python3-open3d)."""
+With FACES_DIR (what `reuleaux_evaluate_patches --mosd DIR --dump FACES_DIR` writes: NAME.faces.txt,
+each box point's index in the file, its object and its face by the evaluation's RANSAC on the
+positions), a second table: per box face, the share of its points on an Open3D plane whose normal is
+within 10 degrees of the face's (the face's normal by a least-squares fit of its points).
+
+Usage: /usr/bin/python3 analysis/peers/mosd_open3d.py DIR [FACES_DIR]  (Debian's python3-open3d)."""
 import math
 import os
 import sys
@@ -20,6 +25,11 @@ import open3d as o3d
 
 def planes(points, most=3, keep=0.1):
     """Up to `most` RANSAC planes in turn; each (normal, inliers) kept while it holds `keep` of the points."""
+    return [(n, len(i)) for n, i in plane_sets(points, most, keep)]
+
+
+def plane_sets(points, most=3, keep=0.1):
+    """As planes(), each with the indices of its inliers."""
     out, left = [], np.arange(len(points))
     for _ in range(most):
         if len(left) < 50:
@@ -29,9 +39,37 @@ def planes(points, most=3, keep=0.1):
         if len(inliers) < keep * len(points):
             break
         n = np.array(model[:3]) / np.linalg.norm(model[:3])
-        out.append((n, len(inliers)))
+        out.append((n, left[np.asarray(inliers, dtype=int)]))
         left = np.delete(left, inliers)
     return out
+
+
+def faces(directory, faces_dir):
+    print()
+    print("| scene | object | face | points | on an Open3D plane of its normal (10 degrees) |")
+    print("|---|---|---|---|---|")
+    for name in sorted(f for f in os.listdir(directory) if f.endswith(".pcd")):
+        path = os.path.join(faces_dir, name[:-4] + ".faces.txt")
+        if not os.path.exists(path) or os.path.getsize(path) == 0:
+            continue
+        p = o3d.t.io.read_point_cloud(os.path.join(directory, name)).point.positions.numpy().astype(float)
+        label = o3d.t.io.read_point_cloud(os.path.join(directory, name)).point.label.numpy().reshape(-1).astype(int)
+        truth = np.loadtxt(path, dtype=int).reshape(-1, 3)
+        good = np.isfinite(p).all(axis=1) & (label > 0)
+        obj = np.where(label < 10, 0, label // 10 - 1)
+        for o in sorted(set(truth[:, 1])):
+            members = np.where(good & (obj == o))[0]
+            on = np.zeros(len(p), dtype=bool)
+            normal_of = np.zeros((len(p), 3))
+            for n, idx in plane_sets(p[members], most=3):
+                on[members[idx]] = True
+                normal_of[members[idx]] = n
+            for f in sorted(set(truth[truth[:, 1] == o, 2])):
+                idx = truth[(truth[:, 1] == o) & (truth[:, 2] == f), 0]
+                q = p[idx] - p[idx].mean(axis=0)
+                face_normal = np.linalg.svd(q, full_matrices=False)[2][2]
+                right = on[idx] & (np.abs(normal_of[idx] @ face_normal) >= math.cos(math.radians(10)))
+                print(f"| {name} | object {o} | {f} | {len(idx)} | {100 * right.mean():.0f} % |")
 
 
 def main(directory):
@@ -60,6 +98,8 @@ def main(directory):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
+    if len(sys.argv) not in (2, 3):
         sys.exit(__doc__)
     main(sys.argv[1])
+    if len(sys.argv) == 3:
+        faces(sys.argv[1], sys.argv[2])

@@ -25,6 +25,7 @@
 #include <stdexcept>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <queue>
 
 namespace reuleaux {
@@ -94,6 +95,7 @@ class Segmenter {
     absorb_unlabelled();
     settle_boundaries();
     merge_approximate();
+    split_by_positions();
     return finish();
   }
 
@@ -120,6 +122,8 @@ class Segmenter {
     MomentSums sums;
     Classification fit;
     bool established = false;
+    bool flat = false;                ///< its sums' samples lie on a plane within the noise (split_by_positions)
+    std::optional<Symmetry> surface;  ///< the surface its positions fit (split_by_positions), for its fit's
   };
 
   /// A region's sums and fit from all its elements.
@@ -331,6 +335,21 @@ class Segmenter {
     if (corrected_rms_angle(subspace_energy(m, B).maxCoeff(), m, o_.classify) >= 0.7 * tol) return false;
     const Spectrum sp = spectrum(m);
     return dof >= 6 || corrected_rms_angle(sp.lambda(dof), m, o_.classify) >= tol;
+  }
+
+  /// `sym` (a surface fitted to positions) with its motions' noise-corrected sqrt(λ) on the
+  /// region of `sums`, as the decision reports them.
+  Symmetry with_motions(Symmetry sym, const MomentSums& sums) const {
+    const MomentMatrix m = position_corrected(moment_matrix(sums, g_.samples.position_noise), o_.classify);
+    sym.twist_rms_angle.clear();
+    sym.residual = 0;
+    for (const Twist<double>& t : sym.twists) {
+      Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 3> b(6, 1);
+      b.col(0) = m.frame.to_normalised(t).coeffs;
+      const double angle = corrected_rms_angle(subspace_energy(m, b).maxCoeff(), m, o_.classify);
+      sym.twist_rms_angle.push_back(angle), sym.residual = std::max(sym.residual, angle);
+    }
+    return sym;
   }
 
   /// Gives a region's elements back, marked as tried for this pass.
@@ -627,6 +646,87 @@ class Segmenter {
         });
   }
 
+  /// A depth camera's patch whose points do not lie on its own surface but on simpler ones is
+  /// split into those: two or three planes (planes_within, at least 30° apart), else a cylinder
+  /// and a plane across its axis (cap_and_side), each within 1.5 × the position noise measured on
+  /// the cloud's flat regions. The camera's normals are fitted over neighbourhoods centimetres
+  /// wide and turn smoothly round an edge, so the element test lets a face's region run onto the
+  /// next, and a box's two faces grow as one extrusion or surface of revolution, a can's lid and
+  /// side as one surface of revolution (mOSD's boxes and cans): a more specific class than the
+  /// data can tell from the simpler surfaces. A patch whose own plane, sphere or cylinder fits its
+  /// points within that noise (a table, a can's side) stays. Other data are left: their normals
+  /// see the crease.
+  void split_by_positions() {
+    if (!cloud() || !(g_.samples.structured_noise > 1) || !(g_.samples.position_noise > 0)) return;
+    const double within = 1.5 * g_.samples.position_noise;
+    const std::size_t patches = grown_.size();
+    for (std::size_t r = 0; r < patches; ++r) {
+      if (grown_[r].elements.empty()) continue;
+      std::vector<Index> samples, element_of;
+      for (Index e : grown_[r].elements) append_usable_samples(g_, e, samples), element_of.resize(samples.size(), e);
+      if (samples.size() < 60) continue;
+      const Symmetry& own = grown_[r].fit.symmetry;
+      const bool analytic = own.pair == LowerPair::planar || own.pair == LowerPair::spherical || own.pair == LowerPair::cylindrical;
+      if (analytic && position_misfit(own, g_.samples, samples) <= within) continue;
+      // Each piece: its samples' labels, and the surface it is (a plane: none given).
+      std::vector<int> piece = planes_within(g_.samples, samples, 3, within, M_PI / 6);
+      std::vector<std::optional<Symmetry>> surface(piece.empty() ? 0 : std::size_t(1 + *std::max_element(piece.begin(), piece.end())));
+      if (piece.empty() && (own.pair == LowerPair::planar || own.pair == LowerPair::revolute || own.pair == LowerPair::cylindrical)) {
+        CapAndSide cs = cap_and_side(g_.samples, samples, own.pair == LowerPair::planar ? own.normal : own.axis_direction, within);
+        if (!cs.part.empty()) piece = std::move(cs.part), surface = {std::nullopt, std::move(cs.side)};
+      }
+      if (!piece.empty()) split(r, samples, element_of, piece, surface);
+    }
+  }
+
+  /// Region r as the pieces of its samples (`piece[m]` of `samples[m]`, which lies in element
+  /// `element_of[m]`), each a plane or the given surface. Pieces under the minimum patch area fold
+  /// into the kept piece they touch most (labelled with it, left out of its fit, as fold_small
+  /// does); weightless elements go with the largest.
+  void split(std::size_t r, const std::vector<Index>& samples, const std::vector<Index>& element_of, const std::vector<int>& piece,
+             std::vector<std::optional<Symmetry>>& surface) {
+    const std::size_t k = surface.size();
+    std::vector<std::vector<Index>> pieces(k), folded(k);
+    std::vector<double> piece_area(k, 0.0);
+    std::vector<int> piece_of(g_.size(), -1);
+    for (std::size_t m = 0; m < samples.size(); ++m) {
+      const Index e = element_of[m];
+      piece_area[std::size_t(piece[m])] += g_.samples.areas(samples[m]);
+      if (piece_of[std::size_t(e)] < 0) piece_of[std::size_t(e)] = piece[m], pieces[std::size_t(piece[m])].push_back(e);
+    }
+    std::vector<std::size_t> kept;
+    for (std::size_t j = 0; j < k; ++j)
+      if (piece_area[j] >= o_.min_area_fraction * total_area_) kept.push_back(j);
+    if (kept.empty()) return;
+    const std::size_t largest =
+        *std::max_element(kept.begin(), kept.end(), [&](std::size_t a, std::size_t b) { return piece_area[a] < piece_area[b]; });
+    for (std::size_t j = 0; j < k; ++j) {
+      if (std::find(kept.begin(), kept.end(), j) != kept.end()) continue;
+      std::vector<int> touches(k, 0);
+      for (Index e : pieces[j])
+        for (Index f : touching(g_, e))
+          if (const int q = piece_of[std::size_t(f)]; q >= 0 && label_[std::size_t(f)] == int(r)) ++touches[std::size_t(q)];
+      std::size_t into = largest;
+      for (std::size_t q : kept)
+        if (touches[q] > touches[into]) into = q;
+      folded[into].insert(folded[into].end(), pieces[j].begin(), pieces[j].end());
+    }
+    for (Index e : grown_[r].elements)
+      if (piece_of[std::size_t(e)] < 0) folded[largest].push_back(e);
+    for (std::size_t q = 0; q < kept.size(); ++q) {
+      const std::size_t j = kept[q], id = q == 0 ? r : grown_.size();
+      if (q > 0) grown_.emplace_back();
+      Grown& G = grown_[id];
+      G.elements = std::move(pieces[j]);
+      refit_whole(G);
+      G.established = true;
+      G.surface = surface[j];
+      if (!G.surface) G.flat = true;
+      G.elements.insert(G.elements.end(), folded[j].begin(), folded[j].end());
+      for (Index e : G.elements) label_[std::size_t(e)] = int(id);
+    }
+  }
+
   Segmentation finish();
 
   /// The final fit from the elements that agree with the patch's motions to within 1.5 × the
@@ -720,10 +820,10 @@ Segmentation Segmenter::finish() {
   }
   for (std::size_t k = 0; k < order.size(); ++k) {
     Grown& r = grown_[order[k]];
-    refit_inliers(r, int(order[k]));
+    if (!r.flat && !r.surface) refit_inliers(r, int(order[k]));  // a piece split by positions is its surface's samples already
     Patch p;
     p.id = int(k);
-    p.symmetry = r.fit.symmetry;
+    p.symmetry = r.surface ? with_motions(*r.surface, r.sums) : r.fit.symmetry;
     if (p.symmetry.pair == LowerPair::insufficient) p.symmetry.pair = LowerPair::none;
     p.area = area[order[k]];
     p.area_fraction = total_area_ > 0 ? p.area / total_area_ : 0;
@@ -732,7 +832,7 @@ Segmentation Segmenter::finish() {
     p.sums = r.sums;
     if (r.sums.area > 0) p.centroid = r.sums.origin + r.sums.first / r.sums.area;
     const double patch_radius = p.symmetry.pair == LowerPair::spherical ? moment_matrix(r.sums).frame.scale : 0;
-    fit_surface(p, g_.samples, samples_of[k], patch_radius, 2 * g_.samples.position_noise, !cloud());
+    fit_surface(p, g_.samples, samples_of[k], patch_radius, 2 * g_.samples.position_noise, !cloud() || g_.samples.structured_noise > 1);
     if (cloud() && g_.samples.structured_noise > 1) flatten_if_flat(p, g_.samples, samples_of[k], 2 * g_.samples.position_noise);
     out.patches.push_back(std::move(p));
   }

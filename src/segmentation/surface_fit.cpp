@@ -324,7 +324,7 @@ double position_misfit(const Symmetry& sym, const SurfaceSamples& s, const std::
 }
 
 bool flatten_if_flat(Patch& p, const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, double within) {
-  if (p.symmetry.pair == LowerPair::planar || p.symmetry.dof() == 0 || !(p.sums.area > 0)) return false;
+  if (p.symmetry.pair == LowerPair::planar || !(p.sums.area > 0)) return false;
   // The positions' second moment about the centroid (normalised by the RMS radius L): its least
   // eigenvalue is the squared RMS distance from the best plane, over L².
   const MomentMatrix m = moment_matrix(p.sums);
@@ -338,6 +338,186 @@ bool flatten_if_flat(Patch& p, const SurfaceSamples& s, const std::vector<Eigen:
   make_plane(p, n, "its points lie within " + std::to_string(rms) + " (RMS) of a plane: taken as the plane");
   p.surface = SurfaceType::plane;
   return true;
+}
+
+namespace {
+
+/// The area-weighted least-squares plane of the samples[m] with member(m).
+struct FittedPlane {
+  Vec3 centroid = Vec3::Zero(), normal = Vec3::Zero();
+  double rms = std::numeric_limits<double>::infinity(), area = 0;
+};
+template <class Member>
+FittedPlane fit_plane(const SurfaceSamples& s, const std::vector<Index>& samples, Member member) {
+  FittedPlane q;
+  for (std::size_t m = 0; m < samples.size(); ++m)
+    if (member(m)) q.centroid += s.areas(samples[m]) * s.points.col(samples[m]), q.area += s.areas(samples[m]);
+  if (!(q.area > 0)) return q;
+  q.centroid /= q.area;
+  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+  for (std::size_t m = 0; m < samples.size(); ++m)
+    if (member(m)) {
+      const Vec3 d = s.points.col(samples[m]) - q.centroid;
+      M += s.areas(samples[m]) * d * d.transpose();
+    }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(M / q.area);
+  q.normal = es.eigenvectors().col(0), q.rms = std::sqrt(std::max(0.0, es.eigenvalues()(0)));
+  return q;
+}
+
+}  // namespace
+
+std::vector<int> planes_within(const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, int max_planes, double within, double min_angle) {
+  const std::size_t n = samples.size();
+  double W = 0;
+  for (Index i : samples) W += s.areas(i);
+  if (n < 6 || !(W > 0) || !(within > 0)) return {};
+  using Plane = FittedPlane;
+  const auto fit = [&](const std::vector<int>& label, int j) { return fit_plane(s, samples, [&](std::size_t m) { return label[m] == j; }); };
+  const double cos_gate = std::cos(M_PI / 4);
+  for (int k = 2; k <= max_planes; ++k) {
+    // Normals first: k directions seeded farthest apart (the first the farthest from the mean
+    // normal), then k-means on the sphere; a direction's samples give its first plane.
+    Vec3 mean = Vec3::Zero();
+    for (Index i : samples) mean += s.areas(i) * s.normals.col(i);
+    std::vector<Vec3> dirs;
+    for (int j = 0; j < k; ++j) {
+      std::size_t far = 0;
+      double worst = 2;
+      for (std::size_t m = 0; m < n; ++m) {
+        const Vec3 nm = s.normals.col(samples[m]);
+        double nearest = j == 0 ? nm.dot(mean.normalized()) : -2;
+        for (const Vec3& d : dirs) nearest = std::max(nearest, nm.dot(d));
+        if (nearest < worst) worst = nearest, far = m;
+      }
+      dirs.push_back(s.normals.col(samples[far]));
+    }
+    std::vector<int> label(n, 0);
+    for (int it = 0; it < 10; ++it) {
+      for (std::size_t m = 0; m < n; ++m) {
+        double best = -2;
+        for (int j = 0; j < k; ++j)
+          if (const double c = s.normals.col(samples[m]).dot(dirs[std::size_t(j)]); c > best) best = c, label[m] = j;
+      }
+      for (int j = 0; j < k; ++j) {
+        Vec3 sum = Vec3::Zero();
+        for (std::size_t m = 0; m < n; ++m)
+          if (label[m] == j) sum += s.areas(samples[m]) * s.normals.col(samples[m]);
+        if (sum.norm() > 0) dirs[std::size_t(j)] = sum.normalized();
+      }
+    }
+    // Then positions (k-planes): each sample goes to the nearest plane among those whose normal
+    // is within 45° of its own, and the planes are refitted. Where blurred normals straddle an
+    // edge, the points there lie on both planes.
+    std::vector<Plane> planes;
+    for (int it = 0; it < 10; ++it) {
+      planes.clear();
+      for (int j = 0; j < k; ++j) planes.push_back(fit(label, j));
+      bool moved = false;
+      for (std::size_t m = 0; m < n; ++m) {
+        const Vec3 x = s.points.col(samples[m]), nm = s.normals.col(samples[m]);
+        int best = label[m];
+        double best_d = std::numeric_limits<double>::infinity();
+        for (int j = 0; j < k; ++j) {
+          const Plane& q = planes[std::size_t(j)];
+          if (!(q.area > 0) || std::abs(nm.dot(q.normal)) < cos_gate) continue;
+          if (const double d = std::abs((x - q.centroid).dot(q.normal)); d < best_d) best_d = d, best = j;
+        }
+        moved = moved || best != label[m];
+        label[m] = best;
+      }
+      if (!moved) break;
+    }
+    planes.clear();
+    for (int j = 0; j < k; ++j) planes.push_back(fit(label, j));
+    bool fits = std::all_of(planes.begin(), planes.end(), [&](const Plane& q) { return q.area > 0 && q.rms <= within; });
+    // Two planes are two surfaces when they meet at a crease, or when they are parallel and each
+    // lies off the other by far more than the noise (a box's top beside the table it stands on).
+    const auto apart = [&](const Plane& a, const Plane& b) {
+      return std::abs(a.normal.dot(b.normal)) <= std::cos(min_angle) ||
+             std::min(std::abs((a.centroid - b.centroid).dot(a.normal)), std::abs((a.centroid - b.centroid).dot(b.normal))) > 10 * within;
+    };
+    for (int a = 0; a < k && fits; ++a)
+      for (int b = a + 1; b < k; ++b) fits = fits && apart(planes[std::size_t(a)], planes[std::size_t(b)]);
+    if (fits) return label;
+  }
+  return {};
+}
+
+CapAndSide cap_and_side(const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, const Eigen::Vector3d& axis, double within) {
+  const std::size_t n = samples.size();
+  CapAndSide out;
+  if (n < 60 || !(within > 0) || !(axis.norm() > 0)) return out;
+  Vec3 d = axis.normalized(), u = Vec3::Zero(), cap_point = Vec3::Zero(), cap_normal = d;
+  double R = 0;
+  std::vector<int> part(n);
+  for (std::size_t m = 0; m < n; ++m) part[m] = std::abs(s.normals.col(samples[m]).dot(d)) >= std::cos(M_PI / 4) ? 0 : 1;
+  double rms_cap = 0, rms_side = 0;
+  for (int it = 0; it < 8; ++it) {
+    // The cap's plane by least squares.
+    const FittedPlane cap = fit_plane(s, samples, [&](std::size_t m) { return part[m] == 0; });
+    double Ws = 0;
+    for (std::size_t m = 0; m < n; ++m) Ws += part[m] == 1 ? s.areas(samples[m]) : 0.0;
+    if (!(cap.area > 0) || !(Ws > 0)) return out;
+    cap_point = cap.centroid, cap_normal = cap.normal;
+    // The side's circle across the cap's normal (Kåsa), then its cylinder refitted to the
+    // positions (the lid is across the axis: its plane fixes the axis better than the side alone).
+    if (cap_normal.dot(d) < 0) cap_normal = -cap_normal;
+    d = cap_normal;
+    const auto [e1, e2] = perpendicular_basis(d);
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    Vec3 side_centroid = Vec3::Zero();
+    for (std::size_t m = 0; m < n; ++m) {
+      if (part[m] != 1) continue;
+      const Vec3 x = s.points.col(samples[m]);
+      side_centroid += s.areas(samples[m]) * x;
+      const Eigen::Vector3d row(x.dot(e1), x.dot(e2), 1);
+      A += s.areas(samples[m]) * row * row.transpose();
+      b += s.areas(samples[m]) * row * (row(0) * row(0) + row(1) * row(1));
+    }
+    const Eigen::Vector3d c = A.ldlt().solve(b);
+    if (!c.allFinite()) return out;
+    const double cx = c(0) / 2, cy = c(1) / 2, r2 = c(2) + cx * cx + cy * cy;
+    if (!(r2 > 0)) return out;
+    Patch side;
+    side.centroid = side_centroid / Ws;
+    side.symmetry.pair = LowerPair::cylindrical;
+    side.symmetry.axis_direction = d, side.symmetry.radius = std::sqrt(r2);
+    side.symmetry.axis_point = cx * e1 + cy * e2 + (side.centroid.dot(d)) * d;
+    std::vector<Index> on_side;
+    for (std::size_t m = 0; m < n; ++m)
+      if (part[m] == 1) on_side.push_back(samples[m]);
+    refit_cylinder_to_positions(side, s, on_side);
+    d = side.symmetry.axis_direction.normalized(), u = side.symmetry.axis_point, R = side.symmetry.radius;
+    // Each sample to the nearer surface; the cap holds only what lies within its rim.
+    bool moved = false;
+    double ssc = 0, sss = 0, Wc = 0;
+    Ws = 0;
+    for (std::size_t m = 0; m < n; ++m) {
+      const Vec3 x = s.points.col(samples[m]);
+      const double to_cap = std::abs((x - cap_point).dot(cap_normal)), r = (x - u).cross(d).norm(), to_side = std::abs(r - R);
+      const int q = to_cap < to_side && r <= R + 3 * within ? 0 : 1;
+      moved = moved || q != part[m];
+      part[m] = q;
+      const double a = s.areas(samples[m]);
+      (q == 0 ? ssc : sss) += a * std::pow(q == 0 ? to_cap : to_side, 2), (q == 0 ? Wc : Ws) += a;
+    }
+    rms_cap = Wc > 0 ? std::sqrt(ssc / Wc) : INFINITY, rms_side = Ws > 0 ? std::sqrt(sss / Ws) : INFINITY;
+    if (!moved) break;
+  }
+  const std::size_t caps = std::size_t(std::count(part.begin(), part.end(), 0));
+  if (caps < 30 || n - caps < 30 || !(rms_cap <= within) || !(rms_side <= within) || std::abs(cap_normal.dot(d)) < std::cos(5 * M_PI / 180))
+    return out;
+  out.part = std::move(part);
+  Symmetry& c = out.side;
+  c.pair = LowerPair::cylindrical;
+  c.axis_direction = d, c.axis_point = u, c.radius = R;
+  c.twists = {Twist<double>::rotation(d, u), Twist<double>::translation(d)};
+  c.reason = "its points lie within " + std::to_string(rms_side) + " (RMS) of a cylinder and its cap's within " + std::to_string(rms_cap) +
+             " of a plane across the axis";
+  out.cap_normal = cap_normal, out.cap_point = cap_point;
+  return out;
 }
 
 SurfaceType surface_of(LowerPair pair) {

@@ -11,11 +11,13 @@
 #include <reuleaux/symmetry/moment_matrix.hpp>
 #include <reuleaux/spatial/cloud_normals.hpp>
 
+#include "depth_scene.hpp"
 #include "mosd.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numeric>
 #include <random>
 
@@ -221,4 +223,179 @@ TEST_CASE("a real Kinect pot (mOSD learn40): its side is a cylinder about the ta
   REQUIRE(pot > 5000);
   CHECK(cylinder / pot > 0.2);
   CHECK(top / pot > 0.3);
+}
+
+TEST_CASE("a depth camera's boxes are planes face by face, its cans a cylinder about the vertical and a lid, nothing helical", "[depth][patches]") {
+  // Ray cast (tests/depth_scene.hpp): the truth of every point is the surface its ray hit. Two boxes
+  // turned 20° and 55° and two cans of radius 6 and 8 cm, seen from above and in front as mOSD's
+  // are; the error a Kinect's (quantised depth, a millimetre of smooth distortion, noise
+  // correlated over a few pixels, white noise). Every surface holding 1.5 % of the points must be
+  // the patch of its own (no other surface's patch) holding 80 % of it, of its kind: the table, a
+  // box's face and a lid planes of their normal within 3°, a can's side a cylinder about the
+  // vertical within 3° and of its radius within 5 %. (Surfaces narrower than the normals'
+  // neighbourhoods, a few centimetres here, have no normal to trust and fold into a neighbour.)
+  std::mt19937_64 rng(39);
+  const std::vector<test::DepthBox> boxes = {{{-0.22, 0.05}, {0.09, 0.06, 0.07}, 20 * M_PI / 180},
+                                             {{0.05, 0.2}, {0.07, 0.11, 0.05}, 55 * M_PI / 180}};
+  const std::vector<test::DepthCan> cans = {{{0.23, 0.0}, 0.06, 0.12}, {{-0.02, -0.13}, 0.08, 0.09}};
+  const test::DepthScene scene = test::depth_scene(boxes, cans, rng, 480);
+  pipeline::PartOptions o;
+  o.estimation.viewpoint = Eigen::Vector3d::Zero();
+  const pipeline::Part part = pipeline::cloud_part(scene.points, {}, o);
+  REQUIRE(part.samples.size() == scene.surface.size());
+  REQUIRE(part.samples.structured_noise > 5);  // the correlated error is measured (mOSD's tables: 18-21)
+  PatchOptions po;
+  po.classify = for_samples(po.classify, part.samples);
+  const Segmentation s = pipeline::segment_part(part, po, 40);
+  const Eigen::Vector3d up = scene.direction(Eigen::Vector3d::UnitZ());
+  const auto degrees = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))) * 180 / M_PI;
+  };
+  std::map<int, std::map<int, double>> in;  // surface → patch → points
+  std::map<int, double> points;
+  for (std::size_t i = 0; i < scene.surface.size(); ++i) {
+    ++in[scene.surface[i]][s.labels[i]], ++points[scene.surface[i]];
+    if (s.labels[i] >= 0) CHECK(s.patches[std::size_t(s.labels[i])].surface != SurfaceType::helical);
+  }
+  std::map<int, int> majority;
+  for (const auto& [t, m] : in)
+    if (points[t] >= 0.015 * double(scene.surface.size()))
+      majority[t] = std::max_element(m.begin(), m.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
+  REQUIRE(majority.size() == 9);  // the table, 2 + 2 box faces, 2 sides and 2 lids
+  for (const auto& [t, l] : majority) {
+    INFO("surface " << t << " (0 the table, 1 + 6 box + face, 1000 + 2 can (+ 1: the lid)), " << points[t] << " points, patch " << l);
+    REQUIRE(l >= 0);
+    for (const auto& [u, m] : majority) CHECK((u == t || m != l));  // a patch of its own
+    const Patch& p = s.patches[std::size_t(l)];
+    INFO(to_string(p.surface) << ", normal " << degrees(p.symmetry.normal, up) << "° and axis " << degrees(p.symmetry.axis_direction, up)
+                              << "° to the vertical, radius " << p.symmetry.radius << ", holding " << 100 * in[t][l] / points[t] << " %");
+    CHECK(in[t][l] >= 0.8 * points[t]);
+    if (t >= 1000 && t % 2 == 0) {
+      const double R = cans[std::size_t((t - 1000) / 2)].radius;
+      CHECK(p.surface == SurfaceType::cylinder);
+      CHECK(degrees(p.symmetry.axis_direction, up) < 3);
+      CHECK(std::abs(p.symmetry.radius - R) < 0.05 * R);
+    } else {
+      const Eigen::Vector3d n = t == 0 || t >= 1000 ? up : scene.direction(test::box_face_normal(boxes[std::size_t((t - 1) / 6)], (t - 1) % 6));
+      CHECK(p.surface == SurfaceType::plane);
+      CHECK(degrees(p.symmetry.normal, n) < 3);
+    }
+  }
+}
+
+namespace {
+
+/// Samples of pieces of surface with 1 mm of noise along their normals, the normals blurred as a
+/// depth camera's wide fits blur them: each the mean of the true normals within `blur` of its point
+/// (over the given pieces), as a normal fitted over that neighbourhood would be.
+struct Pieces {
+  std::vector<Eigen::Vector3d> point, normal;
+  std::vector<int> truth;
+  SurfaceSamples samples(double blur) const {
+    SurfaceSamples s;
+    const Eigen::Index n = Eigen::Index(point.size());
+    s.points.resize(3, n), s.normals.resize(3, n), s.areas.setOnes(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (Eigen::Index j = 0; j < n; j += 7)
+        if ((point[std::size_t(j)] - point[std::size_t(i)]).norm() < blur) sum += normal[std::size_t(j)];
+      s.points.col(i) = point[std::size_t(i)], s.normals.col(i) = sum.norm() > 0 ? sum.normalized() : normal[std::size_t(i)];
+    }
+    return s;
+  }
+  std::vector<Eigen::Index> all() const {
+    std::vector<Eigen::Index> a(point.size());
+    std::iota(a.begin(), a.end(), Eigen::Index(0));
+    return a;
+  }
+};
+
+/// The best agreement of `found` with `truth` over the label maps of two labels (which found label is which).
+double agreement(const std::vector<int>& found, const std::vector<int>& truth) {
+  double same = 0;
+  for (std::size_t i = 0; i < found.size(); ++i) same += found[i] == truth[i];
+  return std::max(same, double(found.size()) - same) / double(found.size());
+}
+
+}  // namespace
+
+TEST_CASE("a box's two faces, their normals blurred round the edge, are two planes, a can's side or a warped table is not", "[depth][patches]") {
+  std::mt19937_64 rng(391);
+  std::normal_distribution<double> mm(0, 0.001);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int trial = 0; trial < 4; ++trial) {
+    const Eigen::Matrix3d R = Eigen::Quaterniond::UnitRandom().toRotationMatrix();  // a random pose
+    // An L of two 12 cm faces meeting at 90° (a box's edge).
+    Pieces box;
+    for (int i = 0; i < 3000; ++i) {
+      const bool second = i % 2;
+      const double a = 0.12 * unit(rng), b = 0.12 * unit(rng);
+      const Eigen::Vector3d n = second ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
+      const Eigen::Vector3d x = second ? Eigen::Vector3d(0, b, -a) : Eigen::Vector3d(-a, b, 0);
+      box.point.push_back(R * (x + mm(rng) * n)), box.normal.push_back(R * n), box.truth.push_back(second);
+    }
+    const SurfaceSamples s = box.samples(0.03);
+    const std::vector<int> planes = planes_within(s, box.all(), 3, 0.0015, M_PI / 6);
+    REQUIRE(planes.size() == box.point.size());
+    CHECK(*std::max_element(planes.begin(), planes.end()) == 1);
+    CHECK(agreement(planes, box.truth) > 0.97);
+    // A can of radius 5 cm seen over ±70°: cut into three planes, each leaves its sagitta (2.7 mm
+    // RMS and more) over the noise.
+    Pieces can;
+    for (int i = 0; i < 3000; ++i) {
+      const double t = (2 * unit(rng) - 1) * 70 * M_PI / 180, z = 0.1 * unit(rng);
+      const Eigen::Vector3d n(std::cos(t), std::sin(t), 0);
+      can.point.push_back(R * ((0.05 + mm(rng)) * n + Eigen::Vector3d(0, 0, z))), can.normal.push_back(R * n), can.truth.push_back(0);
+    }
+    CHECK(planes_within(can.samples(0.03), can.all(), 3, 0.0015, M_PI / 6).empty());
+    // A 40 cm table bowed by 4 mm (a depth camera's warp): its halves are within the noise of two
+    // planes 2° apart, one surface.
+    Pieces table;
+    for (int i = 0; i < 3000; ++i) {
+      const double x = 0.4 * unit(rng) - 0.2, y = 0.4 * unit(rng) - 0.2;
+      table.point.push_back(R * Eigen::Vector3d(x, y, 0.004 * (1 - (x * x + y * y) / 0.08) + 0.3 * mm(rng)));
+      table.normal.push_back(R * Eigen::Vector3d::UnitZ()), table.truth.push_back(0);
+    }
+    CHECK(planes_within(table.samples(0.03), table.all(), 3, 0.0015, M_PI / 6).empty());
+  }
+}
+
+TEST_CASE("a can's lid and side, their normals blurred round the rim, are a plane and a cylinder about the lid's normal", "[depth][patches]") {
+  std::mt19937_64 rng(392);
+  std::normal_distribution<double> mm(0, 0.001);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int trial = 0; trial < 4; ++trial) {
+    const Eigen::Matrix3d R = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
+    const Eigen::Vector3d centre = R * Eigen::Vector3d(0.1, -0.2, 0.7), axis = R.col(2);
+    const double radius = 0.05 + 0.04 * unit(rng);
+    Pieces can;
+    for (int i = 0; i < 4000; ++i) {
+      if (i % 3 == 0) {  // the lid, z = 0.1
+        const double r = radius * std::sqrt(unit(rng)), t = 2 * M_PI * unit(rng);
+        can.point.push_back(centre + R * Eigen::Vector3d(r * std::cos(t), r * std::sin(t), 0.1 + mm(rng)));
+        can.normal.push_back(axis), can.truth.push_back(0);
+      } else {  // the side seen over ±80°
+        const double t = (2 * unit(rng) - 1) * 80 * M_PI / 180, z = 0.1 * unit(rng);
+        const Eigen::Vector3d n(std::cos(t), std::sin(t), 0);
+        can.point.push_back(centre + R * ((radius + mm(rng)) * n + Eigen::Vector3d(0, 0, z))), can.normal.push_back(R * n), can.truth.push_back(1);
+      }
+    }
+    // From the axis of the union's surface of revolution, tilted by 4°.
+    const Eigen::Vector3d guess = Eigen::AngleAxisd(4 * M_PI / 180, R.col(0)) * axis;
+    const CapAndSide cs = cap_and_side(can.samples(0.03), can.all(), guess, 0.0015);
+    REQUIRE(cs.part.size() == can.point.size());
+    CHECK(agreement(cs.part, can.truth) > 0.97);
+    CHECK(std::abs(cs.side.axis_direction.normalized().dot(axis)) > std::cos(0.5 * M_PI / 180));
+    CHECK(std::abs(cs.side.radius - radius) < 0.01 * radius);
+    CHECK((cs.side.axis_point - centre).cross(axis).norm() < 0.01 * radius);
+    CHECK(std::abs(cs.cap_normal.dot(axis)) > std::cos(0.5 * M_PI / 180));
+    // A bowl (a sphere's cap) is neither.
+    Pieces bowl;
+    for (int i = 0; i < 3000; ++i) {
+      const double t = 2 * M_PI * unit(rng), c = 1 - 0.3 * unit(rng);
+      const Eigen::Vector3d n(std::sqrt(1 - c * c) * std::cos(t), std::sqrt(1 - c * c) * std::sin(t), c);
+      bowl.point.push_back(centre + R * ((0.1 + mm(rng)) * n)), bowl.normal.push_back(R * n), bowl.truth.push_back(0);
+    }
+    CHECK(cap_and_side(bowl.samples(0.03), bowl.all(), axis, 0.0015).part.empty());
+  }
 }

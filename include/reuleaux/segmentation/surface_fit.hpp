@@ -28,7 +28,7 @@ void fit_surface(Patch& p, const SurfaceSamples& s, const std::vector<Eigen::Ind
 /// any other pair.
 double position_misfit(const Symmetry& sym, const SurfaceSamples& s, const std::vector<Eigen::Index>& samples);
 
-/// A patch of fewer motions than a plane's whose fitted surface (p.sums: the elements its fit
+/// A patch of fewer motions than a plane's (none included) whose fitted surface (p.sums: the elements its fit
 /// kept) lies within `within` (RMS, length units) of its plane becomes that plane, its normal the
 /// way its `samples`' normals point; returns whether it did. For depth cameras, whose low-frequency distortion bends a flat face by
 /// millimetres over its width: the normals then tilt beyond the angular tolerance, and the face
@@ -36,5 +36,37 @@ double position_misfit(const Symmetry& sym, const SurfaceSamples& s, const std::
 /// chord plane by far more than the noise. (Judged region by region while growing, the same test
 /// cuts a can into flat strips: it is for whole patches.)
 bool flatten_if_flat(Patch& p, const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, double within);
+
+/// A piece of surface as 2 to `max_planes` planes, the fewest that fit: for each of `samples`
+/// (indices into `s`) its plane, 0 … k − 1, when the samples of every plane lie within `within`
+/// (RMS, length units) of it and every two planes are at least `min_angle` (rad) apart (a crease,
+/// not one plane's low-frequency warp) or parallel and each off the other by over 10 × `within`;
+/// empty when no k does. A plane may be small: which planes
+/// are large enough to keep is the caller's to judge. The
+/// planes start from k-means of the normals (seeded farthest apart) and are then fitted by
+/// positions (k-planes: each sample to the nearest plane of those within 45° of its normal), so
+/// the normals only say which face a sample may be on, the positions which it is. For depth
+/// cameras, whose normals are fitted over neighbourhoods centimetres wide and turn smoothly round
+/// a box's edge: the two faces then grow as one extrusion or surface of revolution, while their
+/// points lie on two planes within the noise. A curved surface cut into planes leaves each its
+/// sagitta: an arc of half-angle α and radius r stands about 0.15 α² r (RMS) off its chord.
+std::vector<int> planes_within(const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, int max_planes, double within, double min_angle);
+
+/// A piece of surface as a cylinder and a plane across its axis (a can's side and its lid).
+struct CapAndSide {
+  std::vector<int> part;  ///< for each sample: 0 on the cap, 1 on the side; empty when they do not fit
+  Symmetry side;          ///< the side's cylinder (axis, radius, motions)
+  Eigen::Vector3d cap_normal = Eigen::Vector3d::Zero(), cap_point = Eigen::Vector3d::Zero();
+};
+
+/// `samples` (at least 60, indices into `s`) as a cap and a side: the cap's plane by least
+/// squares, the side's cylinder by a circle across the axis (Kåsa) refitted to the positions, the
+/// samples split first by their normals (within 45° of `axis`: the cap), then by which surface
+/// they lie nearer (the cap only within its rim), until none moves. Found when both hold 30
+/// samples, both fit within `within` (RMS, length units) and the cap is across the axis within 5°.
+/// For depth cameras: a can's blurred rim lets its lid and side grow as one surface of revolution,
+/// or its narrow side fold into its lid's plane, while their points lie on the two surfaces within
+/// the noise.
+CapAndSide cap_and_side(const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, const Eigen::Vector3d& axis, double within);
 
 }  // namespace reuleaux
