@@ -129,8 +129,7 @@ inline DepthScene depth_scene(const std::vector<DepthBox>& boxes, const std::vec
       if (hit < 0) continue;
       double z = best + bend * (std::sin(2 * M_PI * u / (0.375 * w)) + std::cos(2 * M_PI * v / (0.39 * h))) / 2 + blurred[std::size_t(v * w + u)] +
                  noise(rng);
-      const double step = 2.85e-3 * z * z;
-      z = step * std::round(z / step);
+      z = 1 / (2.85e-3 * std::round(1 / (2.85e-3 * z)));  // integer disparity ∝ 1/z: steps of 2.85e-3 z²
       points.push_back(ray_c * z);
       out.surface.push_back(hit);
     }

@@ -13,6 +13,7 @@
 #include <reuleaux/geometry/mesh.hpp>
 #include <reuleaux/io/formats.hpp>
 #include <reuleaux/pipeline/part.hpp>
+#include <reuleaux/pipeline/pipeline.hpp>
 #include <reuleaux/report/format.hpp>
 #include <reuleaux/io/write.hpp>
 #include <reuleaux/shapes/cad_solids.hpp>
@@ -409,6 +410,25 @@ nlohmann::json evaluate_scene(const fs::path& file, const PatchOptions& po, cons
         }
       }
     }
+    // The whole object as a user would cut it out of the scene: its points alone, a depth camera's
+    // at the origin, through the pipeline at default options (its class, and its axis, normal or
+    // direction to the table's normal).
+    nlohmann::json whole;
+    if (o > 0) {
+      Eigen::Matrix3Xd q(3, Eigen::Index(members[std::size_t(o)].size()));
+      for (std::size_t k = 0; k < members[std::size_t(o)].size(); ++k) q.col(Eigen::Index(k)) = points.col(members[std::size_t(o)][k]);
+      pipeline::PartOptions cut;
+      cut.sensor = pipeline::Sensor::depth_camera;
+      cut.estimation.viewpoint = estimation.viewpoint;
+      const pipeline::Result r = pipeline::run_pipeline(pipeline::cloud_part(q, {}, cut), pipeline::PipelineOptions{});
+      if (r.analysis) {
+        const Symmetry& sym = r.analysis->symmetry();
+        whole["class"] = to_string(sym.pair);
+        const Eigen::Vector3d d = sym.pair == LowerPair::planar ? sym.normal : sym.pair == LowerPair::prismatic ? sym.direction : sym.axis_direction;
+        if (table_normal.norm() > 0 && d.norm() > 0) whole["angle_to_table_normal_deg"] = to_table(d);
+      } else
+        whole["error"] = r.error;
+    }
     // The peer on the same points and normals: PCL's plane and cylinder models, the one with more inliers.
     const peers::Primitive pcl = peers::pcl_sac(cloud.samples.select(members[std::size_t(o)]), {"plane", "cylinder"});
     nlohmann::json peer = {{"type", pcl.type}, {"inlier_share", pcl.inlier_share}, {"radius", pcl.radius}, {"ms", pcl.ms}};
@@ -418,7 +438,8 @@ nlohmann::json evaluate_scene(const fs::path& file, const PatchOptions& po, cons
                     {"points", count[std::size_t(o)]},
                     {"patches", parts},
                     {"pcl_sac", peer},
-                    {"box_faces", faces}});
+                    {"box_faces", faces},
+                    {"whole", whole}});
   }
   j["objects"] = objs;
   return j;
@@ -524,7 +545,9 @@ int main(int argc, char** argv) {
     }
     // One row per object: our patches over 15 % of it (class, share, axis or normal to the
     // table's normal), and PCL's answer on the same points.
-    std::printf("| scene | object | points | reuleaux patches | PCL SAC (plane, cylinder) |\n|---|---|---|---|---|\n");
+    std::printf(
+        "| scene | object | kind | points | reuleaux patches | PCL SAC (plane, cylinder) | the object cut out, whole "
+        "|\n|---|---|---|---|---|---|---|\n");
     for (const auto& sc : scenes)
       for (const auto& ob : sc["objects"]) {
         std::string ours;
@@ -538,8 +561,14 @@ int main(int argc, char** argv) {
         const auto& q = ob["pcl_sac"];
         std::string peer = q["type"].get<std::string>() + " " + report::fmt("%.1f", 100 * q["inlier_share"].get<double>()) + " %";
         if (q.contains("angle_to_table_normal_deg")) peer += " (" + report::fmt("%.1f", q["angle_to_table_normal_deg"].get<double>()) + "°)";
-        std::printf("| %s | %s | %.0f | %s | %s |\n", sc["file"].get<std::string>().c_str(), ob["object"].get<std::string>().c_str(),
-                    ob["points"].get<double>(), ours.c_str(), peer.c_str());
+        std::string whole;
+        if (ob["whole"].contains("class")) {
+          whole = ob["whole"]["class"].get<std::string>();
+          if (ob["whole"].contains("angle_to_table_normal_deg"))
+            whole += " (" + report::fmt("%.1f", ob["whole"]["angle_to_table_normal_deg"].get<double>()) + "°)";
+        }
+        std::printf("| %s | %s | %s | %.0f | %s | %s | %s |\n", sc["file"].get<std::string>().c_str(), ob["object"].get<std::string>().c_str(),
+                    ob["kind"].get<std::string>().c_str(), ob["points"].get<double>(), ours.c_str(), peer.c_str(), whole.c_str());
       }
     // One row per box face: its share of the box, its normal to the table's, and the share of its
     // area in our plane patches of its normal (within 10°). Goal of #39: 80 %.

@@ -188,10 +188,31 @@ io::CadModel instance_of(const io::CadModel& m, int k) {
   return out;
 }
 
+/// Whether the depths (z, the camera looking along +z from the origin) of at least 500 points, all
+/// in front of it, take no more than one value in 20: a depth camera's, quantised along its rays
+/// (a Kinect's disparity steps are 2.85e-3 z² m: mOSD's scenes hold 340 distinct depths in 180 000
+/// points, an object cut out of one 40–130 in 3 500–21 000), where a laser scan or points sampled
+/// from a surface have as many depths as points.
+bool quantised_depth(const Eigen::Matrix3Xd& v) {
+  std::vector<double> z;
+  z.reserve(std::size_t(v.cols()));
+  for (Eigen::Index i = 0; i < v.cols(); ++i)
+    if (v.col(i).allFinite()) {
+      if (!(v(2, i) > 0)) return false;
+      z.push_back(v(2, i));
+    }
+  if (z.size() < 500) return false;
+  std::sort(z.begin(), z.end());
+  return std::size_t(std::unique(z.begin(), z.end()) - z.begin()) * 20 <= z.size();
+}
+
 /// Whether a file's cloud is a depth camera's by what the file says: an organised cloud (a depth
-/// image, row by row), or a sensor placed away from the origin. (PCL writes VIEWPOINT 0 0 0 1 0 0 0
-/// into every PCD, whatever made the points, so that alone says nothing.)
-bool depth_image(const RawGeometry& raw) { return raw.image_height > 1 || (raw.viewpoint && raw.viewpoint->norm() > 0); }
+/// image, row by row), or a sensor placed away from the origin; or by its depths, quantised along
+/// the rays from the origin. (PCL writes VIEWPOINT 0 0 0 1 0 0 0 into every PCD, whatever made the
+/// points, so that alone says nothing.)
+bool depth_image(const RawGeometry& raw) {
+  return raw.image_height > 1 || (raw.viewpoint && raw.viewpoint->norm() > 0) || quantised_depth(raw.vertices);
+}
 
 void prepare_cloud(Part& part, RawGeometry&& raw, const PartOptions& opt) {
   // Non-finite and absurd points are dropped and counted before PCL's k-d tree sees them.
@@ -513,6 +534,14 @@ Analysis analyze_part(const Part& part, const AnalysisOptions& options, double* 
     a = analyze(moments, samples, spatial::mesh_distance(part.mesh), options);
     // A swept helix's facets bias the continuous screw's pitch; the sweep's own step does not.
     take_tessellated_screw(part.mesh, a);
+  } else if (part.samples.structured_noise > 1) {
+    // A depth camera's: no noise-floor comparison. It takes the unmoved samples' distances from a
+    // surface averaged over a few spacings as what a moved sample would show under a true
+    // symmetry, which holds when the error is independent from sample to sample; a depth camera's
+    // is correlated over a few pixels, so the unmoved samples see their white noise alone (0.18 mm
+    // RMS on mOSD's pots) and a moved one the correlated error too (0.47 mm for their true spin:
+    // ratios of 5-7 where the comparison allows 1.25).
+    a = analyze(moment_matrix(part.samples), part.samples, spatial::sample_distance(part.samples), options);
   } else {
     const spatial::AveragedSurface surface = spatial::averaged_surface(part.samples);
     a = analyze(moment_matrix(part.samples), part.samples, spatial::sample_distance(part.samples), options, surface.floor);

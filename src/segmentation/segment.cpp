@@ -209,7 +209,7 @@ class Segmenter {
     // in this pass.
     if (!symmetric(fit) || fit.symmetry.dof() < min_dof) return undo(r.elements);
     for (Index e : r.elements) label_[std::size_t(e)] = id;
-    best = {r.elements, r.acc.sums(), fit, false};
+    best = {r.elements, r.acc.sums(), fit, false, false, std::nullopt};
     int stable = 0;
     std::vector<Twist<double>> motions = fit.symmetry.twists;
     double limit = o_.growth * fit.tolerance;
@@ -281,7 +281,7 @@ class Segmenter {
         return undo(r.elements);
       }
       stable = same ? stable + 1 : 0;
-      best = {r.elements, sums, next, best.established || (stable >= 2 && next.symmetry.residual < 0.5 * next.tolerance)};
+      best = {r.elements, sums, next, best.established || (stable >= 2 && next.symmetry.residual < 0.5 * next.tolerance), false, std::nullopt};
       motions = next.symmetry.twists;
       limit = o_.growth * next.tolerance;
       if (!same)

@@ -428,17 +428,29 @@ std::vector<int> planes_within(const SurfaceSamples& s, const std::vector<Eigen:
       }
       if (!moved) break;
     }
-    planes.clear();
-    for (int j = 0; j < k; ++j) planes.push_back(fit(label, j));
-    bool fits = std::all_of(planes.begin(), planes.end(), [&](const Plane& q) { return q.area > 0 && q.rms <= within; });
     // Two planes are two surfaces when they meet at a crease, or when they are parallel and each
     // lies off the other by far more than the noise (a box's top beside the table it stands on).
     const auto apart = [&](const Plane& a, const Plane& b) {
       return std::abs(a.normal.dot(b.normal)) <= std::cos(min_angle) ||
              std::min(std::abs((a.centroid - b.centroid).dot(a.normal)), std::abs((a.centroid - b.centroid).dot(b.normal))) > 10 * within;
     };
-    for (int a = 0; a < k && fits; ++a)
-      for (int b = a + 1; b < k; ++b) fits = fits && apart(planes[std::size_t(a)], planes[std::size_t(b)]);
+    // Pieces of one surface (k-means may cut a warped table in two beside a box's top) are one.
+    int count = k;
+    for (bool merged = true; merged && count > 1;) {
+      merged = false;
+      planes.clear();
+      for (int j = 0; j < count; ++j) planes.push_back(fit(label, j));
+      for (int x = 0; x < count && !merged; ++x)
+        for (int y = x + 1; y < count && !merged; ++y)
+          if (!apart(planes[std::size_t(x)], planes[std::size_t(y)])) {
+            for (int& l : label) l = l == y ? x : l > y ? l - 1 : l;
+            --count, merged = true;
+          }
+    }
+    if (count < 2) continue;
+    planes.clear();
+    for (int j = 0; j < count; ++j) planes.push_back(fit(label, j));
+    const bool fits = std::all_of(planes.begin(), planes.end(), [&](const Plane& q) { return q.area > 0 && q.rms <= within; });
     if (fits) return label;
   }
   return {};
@@ -517,6 +529,37 @@ CapAndSide cap_and_side(const SurfaceSamples& s, const std::vector<Eigen::Index>
   c.reason = "its points lie within " + std::to_string(rms_side) + " (RMS) of a cylinder and its cap's within " + std::to_string(rms_cap) +
              " of a plane across the axis";
   out.cap_normal = cap_normal, out.cap_point = cap_point;
+  return out;
+}
+
+FittedNormals fitted_normals(const SurfaceSamples& s, const Segmentation& segmentation) {
+  FittedNormals out{s, 0};
+  if (segmentation.labels.size() != s.size()) return out;
+  double replaced = 0, total = 0;
+  const bool variance = out.samples.normal_variance.size() == s.points.cols();
+  for (Index i = 0; i < Index(s.size()); ++i) {
+    if (!s.usable(i)) continue;
+    total += s.areas(i);
+    const int l = segmentation.labels[std::size_t(i)];
+    if (l < 0) continue;
+    const Patch& p = segmentation.patches[std::size_t(l)];
+    const Vec3 x = s.points.col(i);
+    Vec3 n = Vec3::Zero();
+    if (p.surface == SurfaceType::plane)
+      n = p.symmetry.normal;
+    else if (p.surface == SurfaceType::cylinder) {
+      const Vec3 d = p.symmetry.axis_direction.normalized(), q = x - p.symmetry.axis_point;
+      n = q - q.dot(d) * d;
+    } else if (p.surface == SurfaceType::sphere)
+      n = x - p.symmetry.center;
+    if (!(n.norm() > 0) || !n.allFinite()) continue;
+    n.normalize();
+    out.samples.normals.col(i) = n.dot(s.normals.col(i)) < 0 ? Vec3(-n) : n;
+    if (variance) out.samples.normal_variance(i) = 0;
+    replaced += s.areas(i);
+  }
+  out.share = total > 0 ? replaced / total : 0;
+  out.samples.structured_noise = 1;  // what is left of the camera's error is in the positions
   return out;
 }
 

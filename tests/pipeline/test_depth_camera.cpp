@@ -6,6 +6,7 @@
 
 #include <reuleaux/io/formats.hpp>
 #include <reuleaux/pipeline/part.hpp>
+#include <reuleaux/pipeline/pipeline.hpp>
 #include <reuleaux/segmentation/segment.hpp>
 #include <reuleaux/segmentation/surface_fit.hpp>
 #include <reuleaux/symmetry/moment_matrix.hpp>
@@ -15,6 +16,7 @@
 #include "mosd.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -26,10 +28,14 @@ using namespace reuleaux;
 namespace {
 
 /// A 240 × 180 depth image (57° across) of the plane n·x = d, from a camera at the origin looking
-/// along +z: each pixel's depth quantised as a Kinect's disparity is (steps of 2.85e-3 z² m),
-/// displaced by a smooth distortion (`bend` m: two waves across the image) and white noise `white`
-/// (m) before quantising. Pixels whose ray misses the plane in front of the camera are left out.
-Eigen::Matrix3Xd depth_view(const Eigen::Vector3d& n, double d, double bend, double white, std::mt19937_64& rng) {
+/// along +z: each pixel's depth displaced by a smooth distortion (`bend` m: two waves across the
+/// image) and white noise `white` (m), then rounded to a step of 2.85e-3 z² m, a Kinect's: with
+/// `lattice` to the depths of integer disparities (∝ 1/z), as a Kinect's are; without, each depth to
+/// a multiple of its own step (a dithered rounding, whose depths are all distinct). (On the lattice
+/// the measured model underestimates the normals' error: variance ratio 3.6 measured against 12.9
+/// on the table below, so its test keeps the dithered rounding.) Pixels whose ray misses the plane
+/// in front of the camera are left out.
+Eigen::Matrix3Xd depth_view(const Eigen::Vector3d& n, double d, double bend, double white, std::mt19937_64& rng, bool lattice = false) {
   std::normal_distribution<double> noise(0, white);
   const int w = 240, h = 180;
   const double f = (w / 2) / std::tan(28.5 * M_PI / 180);
@@ -40,8 +46,10 @@ Eigen::Matrix3Xd depth_view(const Eigen::Vector3d& n, double d, double bend, dou
       const double t = d / n.dot(ray);  // the point is t · ray, at depth z = t
       if (!(t > 0.3 && t < 3)) continue;
       double z = t + bend * (std::sin(2 * M_PI * u / 90.0) + std::cos(2 * M_PI * v / 70.0)) / 2 + noise(rng);
-      const double step = 2.85e-3 * z * z;
-      z = step * std::round(z / step);
+      if (lattice)
+        z = 1 / (2.85e-3 * std::round(1 / (2.85e-3 * z)));  // integer disparity ∝ 1/z: steps of 2.85e-3 z²
+      else
+        z = 2.85e-3 * z * z * std::round(z / (2.85e-3 * z * z));
       out.push_back(ray * z);
     }
   Eigen::Matrix3Xd p(3, Eigen::Index(out.size()));
@@ -110,10 +118,12 @@ TEST_CASE("under independent noise the depth model measures what the PCA model p
   CHECK(predicted_variance(b) == Approx(tilt_variance(b, n)).epsilon(0.4));
 }
 
-TEST_CASE("an organised PCD or one placing its sensor makes a depth camera's cloud, unless the sensor is named", "[depth][io]") {
+TEST_CASE(
+    "an organised PCD, one placing its sensor or one of depths quantised along the rays makes a depth camera's cloud, unless the sensor is named",
+    "[depth][io]") {
   std::mt19937_64 rng(11);
   const Eigen::Vector3d n = Eigen::Vector3d(0, -1, -1).normalized();
-  const Eigen::Matrix3Xd p = depth_view(n, -0.9, 0.0015, 0.0004, rng);
+  const Eigen::Matrix3Xd p = depth_view(n, -0.9, 0.0015, 0.0004, rng, true);
   std::string pcd = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH " + std::to_string(p.cols()) +
                     "\nHEIGHT 1\nVIEWPOINT 0.5 0 0 1 0 0 0\nPOINTS " + std::to_string(p.cols()) + "\nDATA ascii\n";
   for (Eigen::Index i = 0; i < p.cols(); ++i) pcd += std::to_string(p(0, i)) + " " + std::to_string(p(1, i)) + " " + std::to_string(p(2, i)) + "\n";
@@ -142,11 +152,26 @@ TEST_CASE("an organised PCD or one placing its sensor makes a depth camera's clo
   const pipeline::Part plain = pipeline::load_part(file.string(), independent);
   CHECK_FALSE(plain.viewpoint);
   CHECK(plain.samples.structured_noise == 1);
-  // PCL writes VIEWPOINT 0 0 0 1 0 0 0 into every PCD: on an unorganised cloud that says nothing.
+  // PCL writes VIEWPOINT 0 0 0 1 0 0 0 into every PCD: on an unorganised cloud that says nothing,
+  // but depths quantised along the rays from the origin (a depth image's) do.
   const auto origin = dir / "origin.pcd";
   std::string at_origin = pcd;
   at_origin.replace(at_origin.find("VIEWPOINT 0.5"), 13, "VIEWPOINT 0");
   std::ofstream(origin) << at_origin;
+  const pipeline::Part quantised = pipeline::load_part(origin.string());
+  REQUIRE(quantised.viewpoint);
+  CHECK(quantised.viewpoint->norm() == 0);
+  CHECK(quantised.samples.structured_noise > 1.3);
+  // The same points with their depths moved by up to a micrometre (as many depths as points, as a
+  // laser scan's or a generator's): independent noise assumed.
+  std::uniform_real_distribution<double> micrometre(-1e-6, 1e-6);
+  std::string jittered = at_origin.substr(0, at_origin.find("DATA ascii\n") + 11);
+  for (Eigen::Index i = 0; i < p.cols(); ++i) {
+    char line[96];
+    std::snprintf(line, sizeof line, "%.9f %.9f %.9f\n", p(0, i), p(1, i), p(2, i) + micrometre(rng));
+    jittered += line;
+  }
+  std::ofstream(origin) << jittered;
   CHECK_FALSE(pipeline::load_part(origin.string()).viewpoint);
   std::filesystem::remove_all(dir);
 }
@@ -398,4 +423,69 @@ TEST_CASE("a can's lid and side, their normals blurred round the rim, are a plan
     }
     CHECK(cap_and_side(bowl.samples(0.03), bowl.all(), axis, 0.0015).part.empty());
   }
+}
+
+TEST_CASE("a depth camera's object cut out of its scene has the symmetry of the surfaces it shows", "[depth][pipeline]") {
+  // The ray-cast scene of the test above. A can showing its side and lid turns about its upright
+  // axis over what the camera sees; a box showing two faces slides along their edge; a box showing
+  // three has no motion. Each object's points alone, through the pipeline at default options: its
+  // patches' surfaces decide (the camera's own normals scatter by 0.05 rad).
+  std::mt19937_64 rng(39);
+  const std::vector<test::DepthBox> boxes = {{{-0.22, 0.05}, {0.09, 0.06, 0.07}, 20 * M_PI / 180},
+                                             {{0.05, 0.2}, {0.07, 0.11, 0.05}, 55 * M_PI / 180}};
+  const std::vector<test::DepthCan> cans = {{{0.23, 0.0}, 0.06, 0.12}, {{-0.02, -0.13}, 0.08, 0.09}};
+  const test::DepthScene scene = test::depth_scene(boxes, cans, rng, 480);
+  const auto object = [&](int first, int last) {
+    std::vector<Eigen::Index> keep;
+    for (std::size_t i = 0; i < scene.surface.size(); ++i)
+      if (scene.surface[i] >= first && scene.surface[i] <= last) keep.push_back(Eigen::Index(i));
+    Eigen::Matrix3Xd q(3, Eigen::Index(keep.size()));
+    for (std::size_t k = 0; k < keep.size(); ++k) q.col(Eigen::Index(k)) = scene.points.col(keep[k]);
+    pipeline::PartOptions o;
+    o.sensor = pipeline::Sensor::depth_camera;
+    o.estimation.viewpoint = Eigen::Vector3d::Zero();  // the camera
+    const pipeline::Result r = pipeline::run_pipeline(pipeline::cloud_part(q, {}, o), pipeline::PipelineOptions{});
+    REQUIRE(r.analysis);
+    return r.analysis->symmetry();
+  };
+  const auto degrees = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))) * 180 / M_PI;
+  };
+  const Eigen::Vector3d up = scene.direction(Eigen::Vector3d::UnitZ());
+  for (int c = 0; c < 2; ++c) {
+    const Symmetry can = object(1000 + 2 * c, 1001 + 2 * c);
+    INFO("can " << c << ": " << to_string(can.pair) << ", " << can.reason);
+    CHECK(can.pair == LowerPair::revolute);
+    CHECK(degrees(can.axis_direction, up) < 3);
+    const Eigen::Vector3d centre =
+        scene.world_to_camera * (Eigen::Vector3d(cans[std::size_t(c)].centre.x(), cans[std::size_t(c)].centre.y(), 0) - scene.camera_in_world);
+    CHECK((can.axis_point - centre).cross(up).norm() < 0.05 * cans[std::size_t(c)].radius);
+  }
+  // Box 0 shows its −y face and its top: their edge runs along the box's own x.
+  const Symmetry two = object(1, 6);
+  INFO("box 0: " << to_string(two.pair) << ", " << two.reason);
+  CHECK(two.pair == LowerPair::prismatic);
+  CHECK(degrees(two.direction, scene.direction(Eigen::AngleAxisd(boxes[0].yaw, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d::UnitX())) < 3);
+  const Symmetry three = object(7, 12);
+  INFO("box 1: " << to_string(three.pair) << ", " << three.reason);
+  CHECK(three.pair == LowerPair::none);
+  // The whole scene: the table allows a spin about any upright axis, the objects, a tenth of the
+  // area, refuse it; no motion.
+  const Symmetry all = object(0, 2000);
+  INFO("the scene: " << to_string(all.pair) << ", " << all.reason);
+  CHECK(all.pair == LowerPair::none);
+}
+
+TEST_CASE("a real Kinect scene whole (mOSD learn40) has no motion: its table spins, its objects refuse", "[depth][pipeline][third_party]") {
+  // The table, 80 % of the area, allows a spin about any upright axis; the three objects' sides
+  // refuse it by less than the tolerance over the whole area, and the moved objects land off the
+  // sampled support, where the finite check cannot judge them. Every patch must allow the claim.
+  const test::MosdScene scene = test::mosd_scene("learn40.pcd");
+  pipeline::PartOptions o;
+  o.sensor = pipeline::Sensor::depth_camera;
+  o.estimation.viewpoint = scene.viewpoint;
+  const pipeline::Result r = pipeline::run_pipeline(pipeline::cloud_part(scene.points, {}, o), pipeline::PipelineOptions{});
+  REQUIRE(r.analysis);
+  INFO(to_string(r.analysis->symmetry().pair) << ": " << r.analysis->symmetry().reason);
+  CHECK(r.analysis->symmetry().pair == LowerPair::none);
 }

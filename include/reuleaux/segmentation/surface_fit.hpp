@@ -3,6 +3,7 @@
 #pragma once
 
 #include <reuleaux/segmentation/patch.hpp>
+#include <reuleaux/segmentation/segment.hpp>
 
 #include <vector>
 
@@ -68,5 +69,19 @@ struct CapAndSide {
 /// or its narrow side fold into its lid's plane, while their points lie on the two surfaces within
 /// the noise.
 CapAndSide cap_and_side(const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, const Eigen::Vector3d& axis, double within);
+
+/// A cloud's samples with the normals of the surfaces its patches fit: on a plane patch the plane's
+/// normal, on a cylinder's the radial direction from its axis, on a sphere's from its centre (each
+/// the way the sample's own normal points), their normal variance 0; other samples as they were.
+/// `share` is the area of the samples so replaced over the whole. For depth cameras, whose normals
+/// scatter by 0.05 rad even from fits centimetres wide: the whole part's moment matrix from its
+/// patches' surfaces, which its points lie on within the noise, sees the symmetry those surfaces
+/// have over their visible extent (a can's side and lid: the spin about its axis). `segmentation`
+/// must be of these samples (one label per sample).
+struct FittedNormals {
+  SurfaceSamples samples;
+  double share = 0;
+};
+FittedNormals fitted_normals(const SurfaceSamples& s, const Segmentation& segmentation);
 
 }  // namespace reuleaux
