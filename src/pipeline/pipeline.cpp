@@ -2,7 +2,9 @@
 
 #include <reuleaux/segmentation/surface_fit.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <new>
 #include <string>
 
@@ -81,10 +83,18 @@ void analyse(Result& r, const util::Progress& progress) {
         r.analysis = std::move(on_patches);
     }
     if (r.analysis) {
+      const SurfaceSamples& own = r.part->samples;
+      const double scatter =
+          own.normal_variance.size() == own.areas.size() && own.areas.sum() > 0
+              ? std::sqrt(std::max(
+                    0.0, own.areas.dot(own.normal_variance.unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; })) / own.areas.sum()))
+              : 0.0;
+      char line[200];
+      std::snprintf(line, sizeof line,
+                    "decided on the normals of its %zu patches' surfaces (%.0f %% of its area), not on the camera's own (%.2g rad RMS)",
+                    r.segmentation->patches.size(), 100 * fitted.share, scatter);
       Symmetry& sym = r.analysis->classification.symmetry;
-      sym.reason += std::string(sym.reason.empty() ? "" : "; ") + "decided on the normals of its " + std::to_string(r.segmentation->patches.size()) +
-                    " patches' surfaces (" + std::to_string(int(std::lround(100 * fitted.share))) +
-                    " % of its area): a depth camera's own normals scatter";
+      sym.reason += std::string(sym.reason.empty() ? "" : "; ") + line;
     }
   }
   if (!r.analysis) {

@@ -123,7 +123,7 @@ class Segmenter {
     Classification fit;
     bool established = false;
     bool flat = false;                ///< its sums' samples lie on a plane within the noise (split_by_positions)
-    std::optional<Symmetry> surface;  ///< the surface its positions fit (split_by_positions), for its fit's
+    std::optional<Symmetry> surface;  ///< the surface its positions fit (split_by_positions), reported in place of its fit's
   };
 
   /// A region's sums and fit from all its elements.
@@ -684,7 +684,7 @@ class Segmenter {
   /// into the kept piece they touch most (labelled with it, left out of its fit, as fold_small
   /// does); weightless elements go with the largest.
   void split(std::size_t r, const std::vector<Index>& samples, const std::vector<Index>& element_of, const std::vector<int>& piece,
-             std::vector<std::optional<Symmetry>>& surface) {
+             const std::vector<std::optional<Symmetry>>& surface) {
     const std::size_t k = surface.size();
     std::vector<std::vector<Index>> pieces(k), folded(k);
     std::vector<double> piece_area(k, 0.0);

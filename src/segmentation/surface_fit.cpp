@@ -515,7 +515,8 @@ CapAndSide cap_and_side(const SurfaceSamples& s, const std::vector<Eigen::Index>
       const double a = s.areas(samples[m]);
       (q == 0 ? ssc : sss) += a * std::pow(q == 0 ? to_cap : to_side, 2), (q == 0 ? Wc : Ws) += a;
     }
-    rms_cap = Wc > 0 ? std::sqrt(ssc / Wc) : INFINITY, rms_side = Ws > 0 ? std::sqrt(sss / Ws) : INFINITY;
+    const double none = std::numeric_limits<double>::infinity();
+    rms_cap = Wc > 0 ? std::sqrt(ssc / Wc) : none, rms_side = Ws > 0 ? std::sqrt(sss / Ws) : none;
     if (!moved) break;
   }
   const std::size_t caps = std::size_t(std::count(part.begin(), part.end(), 0));
