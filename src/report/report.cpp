@@ -310,7 +310,7 @@ std::string to_text(const pipeline::Result& r) {
   if (p.kind == pipeline::PartKind::points && p.normals == pipeline::NormalSource::estimated) {
     o << "\n  noise:     position " << fmt("%.3g", p.samples.position_noise) << " " << u;
     if (p.viewpoint)
-      o << "; a depth camera at " << format_vector(*p.viewpoint) << ": its normals' error measured on flat regions, "
+      o << "; a depth camera at " << format_vector(*p.viewpoint) << ": its normals' error measured on its smooth regions, "
         << fmt("%.3g", p.samples.structured_noise) << " × the variance independent noise would give";
     else
       o << " (independent noise assumed; --sensor depth for a depth camera's cloud)";

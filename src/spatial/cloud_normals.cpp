@@ -409,7 +409,7 @@ QuadricFit fit_quadric(const PointTree& tree, Eigen::Index i, const Eigen::Vecto
 struct DepthNoise {
   double normal_ratio = 1, position_noise = 0;
 };
-DepthNoise measured_depth_noise(const PointTree& tree, const Neighbourhoods& table, const Fits& f, int k, int threads) {
+DepthNoise measured_depth_noise(const PointTree& tree, const Neighbourhoods& table, const Fits& f, int k, int threads, double max_bend = 2) {
   const Eigen::Matrix3Xd& p = tree.points();
   const Eigen::Index n = p.cols(), stride = std::max<Eigen::Index>(1, n / kCalibrationSample);
   const Eigen::Index m = (n + stride - 1) / stride;
@@ -424,7 +424,7 @@ DepthNoise measured_depth_noise(const PointTree& tree, const Neighbourhoods& tab
       const int found = table.found(i, table.k);
       if (found < 3 || !f.normals.col(i).allFinite() || !(f.variance(i) > 0) || !(table.last_d2(i) > 0)) continue;
       const QuadricFit wide = fit_quadric(tree, i, f.normals.col(i), std::sqrt(double(table.last_d2(i)) * kWiderFit * k / found), ball);
-      if (!wide.normal.allFinite() || !(wide.rms_residual < 3 * f.residual(i)) || !(wide.sagitta < 2 * wide.rms_residual)) continue;
+      if (!wide.normal.allFinite() || !(wide.rms_residual < 3 * f.residual(i)) || !(wide.sagitta < max_bend * wide.rms_residual)) continue;
       const double theta = std::acos(std::min(1.0, std::abs(f.normals.col(i).dot(wide.normal))));
       ratio(j) = theta * theta / f.variance(i) / (2 * std::log(2.0));
       residual(j) = wide.rms_residual;
@@ -432,6 +432,14 @@ DepthNoise measured_depth_noise(const PointTree& tree, const Neighbourhoods& tab
   }
   if (ratio.array().isFinite().count() < 50) return {};
   return {median_of_finite(ratio), median_of_finite(residual)};
+}
+
+/// measured_depth_noise on the flat regions; when a cloud has too few (a can's side cut out of its
+/// scene), on the regions its wider quadric fits still follow (bending by up to 8 × their residual:
+/// the quadric carries the curvature, and a creased neighbourhood fails the residual test).
+DepthNoise measured_depth_noise_anywhere(const PointTree& tree, const Neighbourhoods& table, const Fits& f, int k, int threads) {
+  const DepthNoise flat = measured_depth_noise(tree, table, f, k, threads);
+  return flat.position_noise > 0 ? flat : measured_depth_noise(tree, table, f, k, threads, 8);
 }
 
 }  // namespace
@@ -453,7 +461,7 @@ SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& input, const NormalOptio
   Fits f = sized_fits(tree, opt, areas, extent, threads, k, table);
   DepthNoise depth;
   if (opt.viewpoint) {
-    depth = measured_depth_noise(tree, table, f, k, threads);
+    depth = measured_depth_noise_anywhere(tree, table, f, k, threads);
     // A depth camera's normals' error falls about as 1/k where independent noise's falls as
     // 1/k² (mOSD's tables: variance 0.021, 0.011, 0.0049, 0.0019, 0.00076 at k = 24, 50, 100,
     // 200, 400). So when k is the cloud's to choose, the fits grow by the measured variance over
@@ -464,7 +472,7 @@ SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& input, const NormalOptio
       const int k2 = std::min(most, int(std::ceil(k * measured / (kDepthTargetAngle * kDepthTargetAngle))));
       if (k2 > k + k / 3) {
         f = fits_of_about(tree, table, k2, threads), k = k2;
-        depth = measured_depth_noise(tree, table, f, k, threads);
+        depth = measured_depth_noise_anywhere(tree, table, f, k, threads);
       }
     }
     depth.normal_ratio = std::max(1.0, depth.normal_ratio);  // never below the model

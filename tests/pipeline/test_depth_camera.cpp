@@ -461,6 +461,13 @@ TEST_CASE("a depth camera's object cut out of its scene has the symmetry of the 
         scene.world_to_camera * (Eigen::Vector3d(cans[std::size_t(c)].centre.x(), cans[std::size_t(c)].centre.y(), 0) - scene.camera_in_world);
     CHECK((can.axis_point - centre).cross(up).norm() < 0.05 * cans[std::size_t(c)].radius);
   }
+  // A can's side alone (its lid cut away): the cylinder's turn and slide, about its axis.
+  for (int c = 0; c < 2; ++c) {
+    const Symmetry side = object(1000 + 2 * c, 1000 + 2 * c);
+    INFO("can " << c << "'s side: " << to_string(side.pair) << ", " << side.reason);
+    CHECK(side.pair == LowerPair::cylindrical);
+    CHECK(degrees(side.axis_direction, up) < 3);
+  }
   // Box 0 shows its −y face and its top: their edge runs along the box's own x.
   const Symmetry two = object(1, 6);
   INFO("box 0: " << to_string(two.pair) << ", " << two.reason);

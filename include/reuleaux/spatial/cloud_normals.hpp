@@ -20,7 +20,8 @@ struct NormalOptions {
   /// distorted smoothly over the image, so neighbours move together, a neighbourhood looks thinner
   /// than the surface's error, and the model underestimates the normals' error (7–13 × in variance
   /// on mOSD's Kinect tables at k = 24–50). With a viewpoint that error is measured on the cloud's
-  /// flat regions against quadric fits 4 × as wide (measured_depth_noise in cloud_normals.cpp),
+  /// flat regions (curved ones, when it has too few flat: a can's side cut out of its scene)
+  /// against quadric fits 4 × as wide (measured_depth_noise in cloud_normals.cpp),
   /// the fits grow while it is over 0.05 rad, and the normals face the camera. Without, the model stands: on
   /// curved or creased parts under independent noise that measurement mistakes the fits' own bias
   /// for noise (up to 7 × on the generated shapes).
