@@ -363,6 +363,9 @@ nlohmann::json evaluate_scene(const fs::path& file, const PatchOptions& po, cons
   std::vector<std::vector<Eigen::Index>> members(static_cast<std::size_t>(objects));
   for (std::size_t k = 0; k < keep.size(); ++k) members[std::size_t(object[k])].push_back(Eigen::Index(k));
   for (int o = 0; o < objects; ++o) {
+    const auto& mine = members[std::size_t(o)];
+    Eigen::Matrix3Xd object_points(3, Eigen::Index(mine.size()));  // the object's points, as labelled
+    for (std::size_t k = 0; k < mine.size(); ++k) object_points.col(Eigen::Index(k)) = points.col(mine[k]);
     nlohmann::json parts = nlohmann::json::array();
     std::vector<std::pair<double, int>> order;
     for (const auto& [patch, n] : share[std::size_t(o)]) order.push_back({n / count[std::size_t(o)], patch});
@@ -380,11 +383,8 @@ nlohmann::json evaluate_scene(const fs::path& file, const PatchOptions& po, cons
     // plane patches whose normal is within 10° of the face's.
     nlohmann::json faces = nlohmann::json::array();
     if (mosd_kind(file.stem().string(), o) == "box") {
-      const auto& mine = members[std::size_t(o)];
-      Eigen::Matrix3Xd q(3, Eigen::Index(mine.size()));
-      for (std::size_t k = 0; k < mine.size(); ++k) q.col(Eigen::Index(k)) = cloud.samples.points.col(mine[k]);
       std::vector<Eigen::Vector3d> normal;
-      const std::vector<int> face = box_faces(q, 3 * cloud.samples.position_noise, normal);
+      const std::vector<int> face = box_faces(object_points, 3 * cloud.samples.position_noise, normal);
       for (std::size_t f = 0; f < normal.size(); ++f) {
         double area = 0, planar = 0;
         std::size_t points = 0;
@@ -415,12 +415,10 @@ nlohmann::json evaluate_scene(const fs::path& file, const PatchOptions& po, cons
     // direction to the table's normal).
     nlohmann::json whole;
     if (o > 0) {
-      Eigen::Matrix3Xd q(3, Eigen::Index(members[std::size_t(o)].size()));
-      for (std::size_t k = 0; k < members[std::size_t(o)].size(); ++k) q.col(Eigen::Index(k)) = points.col(members[std::size_t(o)][k]);
       pipeline::PartOptions cut;
       cut.sensor = pipeline::Sensor::depth_camera;
       cut.estimation.viewpoint = estimation.viewpoint;
-      const pipeline::Result r = pipeline::run_pipeline(pipeline::cloud_part(q, {}, cut), pipeline::PipelineOptions{});
+      const pipeline::Result r = pipeline::run_pipeline(pipeline::cloud_part(object_points, {}, cut), pipeline::PipelineOptions{});
       if (r.analysis) {
         const Symmetry& sym = r.analysis->symmetry();
         whole["class"] = to_string(sym.pair);
@@ -430,7 +428,7 @@ nlohmann::json evaluate_scene(const fs::path& file, const PatchOptions& po, cons
         whole["error"] = r.error;
     }
     // The peer on the same points and normals: PCL's plane and cylinder models, the one with more inliers.
-    const peers::Primitive pcl = peers::pcl_sac(cloud.samples.select(members[std::size_t(o)]), {"plane", "cylinder"});
+    const peers::Primitive pcl = peers::pcl_sac(cloud.samples.select(mine), {"plane", "cylinder"});
     nlohmann::json peer = {{"type", pcl.type}, {"inlier_share", pcl.inlier_share}, {"radius", pcl.radius}, {"ms", pcl.ms}};
     if (o > 0 && table_normal.norm() > 0 && pcl.axis.norm() > 0) peer["angle_to_table_normal_deg"] = to_table(pcl.axis);
     objs.push_back({{"object", o == 0 ? "table" : "object " + std::to_string(o)},

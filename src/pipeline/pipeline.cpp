@@ -83,12 +83,7 @@ void analyse(Result& r, const util::Progress& progress) {
         r.analysis = std::move(on_patches);
     }
     if (r.analysis) {
-      const SurfaceSamples& own = r.part->samples;
-      const double scatter =
-          own.normal_variance.size() == own.areas.size() && own.areas.sum() > 0
-              ? std::sqrt(std::max(
-                    0.0, own.areas.dot(own.normal_variance.unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; })) / own.areas.sum()))
-              : 0.0;
+      const double scatter = std::sqrt(std::max(0.0, moment_matrix(r.part->samples).normal_variance));  // the camera's own, RMS
       char line[200];
       std::snprintf(line, sizeof line,
                     "decided on the normals of its %zu patches' surfaces (%.0f %% of its area), not on the camera's own (%.2g rad RMS)",

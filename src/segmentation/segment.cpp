@@ -338,15 +338,13 @@ class Segmenter {
   }
 
   /// `sym` (a surface fitted to positions) with its motions' noise-corrected sqrt(λ) on the
-  /// region of `sums`, as the decision reports them.
+  /// region of `sums`, as the decision reports them (twist_rms_angle).
   Symmetry with_motions(Symmetry sym, const MomentSums& sums) const {
-    const MomentMatrix m = position_corrected(moment_matrix(sums, g_.samples.position_noise), o_.classify);
+    const MomentMatrix m = moment_matrix(sums, g_.samples.position_noise);
     sym.twist_rms_angle.clear();
     sym.residual = 0;
     for (const Twist<double>& t : sym.twists) {
-      Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 3> b(6, 1);
-      b.col(0) = m.frame.to_normalised(t).coeffs;
-      const double angle = corrected_rms_angle(subspace_energy(m, b).maxCoeff(), m, o_.classify);
+      const double angle = twist_rms_angle(t, m, o_.classify);
       sym.twist_rms_angle.push_back(angle), sym.residual = std::max(sym.residual, angle);
     }
     return sym;

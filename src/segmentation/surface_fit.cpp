@@ -21,6 +21,27 @@ namespace {
 
 using namespace detail;
 
+/// The circle (x − x0)² + (y − y0)² = ρ² through weighted points by the algebraic fit of Kåsa
+/// (1976): least squares on x² + y² + D x + E y + F = 0, about the points' weighted mean (for
+/// conditioning). `radius2` ≤ 0 when no circle fits.
+struct Circle {
+  double x0 = 0, y0 = 0, radius2 = 0;
+};
+Circle kasa_circle(const Eigen::VectorXd& x, const Eigen::VectorXd& y, const Eigen::VectorXd& w) {
+  const Index n = x.size();
+  const double W = w.sum(), xm = w.dot(x) / W, ym = w.dot(y) / W;
+  Eigen::MatrixXd A(n, 3);
+  Eigen::VectorXd rhs(n);
+  for (Index i = 0; i < n; ++i) {
+    const double sw = std::sqrt(w(i)), xi = x(i) - xm, yi = y(i) - ym;
+    A.row(i) << sw * xi, sw * yi, sw;
+    rhs(i) = -sw * (xi * xi + yi * yi);
+  }
+  const Eigen::Vector3d c = A.colPivHouseholderQr().solve(rhs);
+  const double dx = -c(0) / 2, dy = -c(1) / 2;
+  return {xm + dx, ym + dy, dx * dx + dy * dy - c(2)};
+}
+
 /// The profile of a surface of revolution about (u, d): a cone when its distance from the axis is
 /// affine in the height, a torus when (height, distance) lie on a circle, within 1 % of the
 /// patch's RMS radius (or its tessellation error, whichever is larger).
@@ -49,26 +70,16 @@ void classify_profile(Patch& p, const SurfaceSamples& s, const std::vector<Index
       return;
     }
   }
-  // Torus: the circle (z − z0)² + (r − r0)² = ρ² by the algebraic fit of Kåsa (1976), then the
-  // RMS geometric residual.
-  Eigen::MatrixXd A(n, 3);
-  Eigen::VectorXd rhs(n);
-  for (Index i = 0; i < n; ++i) {
-    const double sw = std::sqrt(w(i));
-    const double zi = z(i) - zm, ri = r(i) - rm;
-    A.row(i) << sw * zi, sw * ri, sw;
-    rhs(i) = -sw * (zi * zi + ri * ri);
-  }
-  const Eigen::Vector3d c = A.colPivHouseholderQr().solve(rhs);
-  const double z0 = -c(0) / 2, r0 = -c(1) / 2, rho2 = z0 * z0 + r0 * r0 - c(2);
-  if (rho2 > 0) {
-    const double rho = std::sqrt(rho2);
+  // Torus: the circle (z − z0)² + (r − r0)² = ρ² (kasa_circle), then the RMS geometric residual.
+  const Circle c = kasa_circle(z, r, w);
+  if (c.radius2 > 0) {
+    const double rho = std::sqrt(c.radius2);
     double e = 0;
-    for (Index i = 0; i < n; ++i) e += w(i) * std::pow(std::hypot(z(i) - zm - z0, r(i) - rm - r0) - rho, 2);
+    for (Index i = 0; i < n; ++i) e += w(i) * std::pow(std::hypot(z(i) - c.x0, r(i) - c.y0) - rho, 2);
     if (std::sqrt(e / W) <= tol) {
       p.surface = SurfaceType::torus;
       p.minor_radius = rho;
-      p.major_radius = r0 + rm;
+      p.major_radius = c.y0;
       return;
     }
   }
@@ -375,11 +386,11 @@ std::vector<int> planes_within(const SurfaceSamples& s, const std::vector<Eigen:
   using Plane = FittedPlane;
   const auto fit = [&](const std::vector<int>& label, int j) { return fit_plane(s, samples, [&](std::size_t m) { return label[m] == j; }); };
   const double cos_gate = std::cos(M_PI / 4);
+  Vec3 mean = Vec3::Zero();
+  for (Index i : samples) mean += s.areas(i) * s.normals.col(i);
   for (int k = 2; k <= max_planes; ++k) {
     // Normals first: k directions seeded farthest apart (the first the farthest from the mean
     // normal), then k-means on the sphere; a direction's samples give its first plane.
-    Vec3 mean = Vec3::Zero();
-    for (Index i : samples) mean += s.areas(i) * s.normals.col(i);
     std::vector<Vec3> dirs;
     for (int j = 0; j < k; ++j) {
       std::size_t far = 0;
@@ -434,7 +445,8 @@ std::vector<int> planes_within(const SurfaceSamples& s, const std::vector<Eigen:
       return std::abs(a.normal.dot(b.normal)) <= std::cos(min_angle) ||
              std::min(std::abs((a.centroid - b.centroid).dot(a.normal)), std::abs((a.centroid - b.centroid).dot(b.normal))) > 10 * within;
     };
-    // Pieces of one surface (k-means may cut a warped table in two beside a box's top) are one.
+    // Pieces of one surface (k-means may cut a warped table in two beside a box's top) are one;
+    // the loop ends with `planes` fitted to the labels as they stand.
     int count = k;
     for (bool merged = true; merged && count > 1;) {
       merged = false;
@@ -448,8 +460,6 @@ std::vector<int> planes_within(const SurfaceSamples& s, const std::vector<Eigen:
           }
     }
     if (count < 2) continue;
-    planes.clear();
-    for (int j = 0; j < count; ++j) planes.push_back(fit(label, j));
     const bool fits = std::all_of(planes.begin(), planes.end(), [&](const Plane& q) { return q.area > 0 && q.rms <= within; });
     if (fits) return label;
   }
@@ -477,29 +487,23 @@ CapAndSide cap_and_side(const SurfaceSamples& s, const std::vector<Eigen::Index>
     if (cap_normal.dot(d) < 0) cap_normal = -cap_normal;
     d = cap_normal;
     const auto [e1, e2] = perpendicular_basis(d);
-    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d b = Eigen::Vector3d::Zero();
-    Vec3 side_centroid = Vec3::Zero();
-    for (std::size_t m = 0; m < n; ++m) {
-      if (part[m] != 1) continue;
-      const Vec3 x = s.points.col(samples[m]);
-      side_centroid += s.areas(samples[m]) * x;
-      const Eigen::Vector3d row(x.dot(e1), x.dot(e2), 1);
-      A += s.areas(samples[m]) * row * row.transpose();
-      b += s.areas(samples[m]) * row * (row(0) * row(0) + row(1) * row(1));
-    }
-    const Eigen::Vector3d c = A.ldlt().solve(b);
-    if (!c.allFinite()) return out;
-    const double cx = c(0) / 2, cy = c(1) / 2, r2 = c(2) + cx * cx + cy * cy;
-    if (!(r2 > 0)) return out;
-    Patch side;
-    side.centroid = side_centroid / Ws;
-    side.symmetry.pair = LowerPair::cylindrical;
-    side.symmetry.axis_direction = d, side.symmetry.radius = std::sqrt(r2);
-    side.symmetry.axis_point = cx * e1 + cy * e2 + (side.centroid.dot(d)) * d;
     std::vector<Index> on_side;
     for (std::size_t m = 0; m < n; ++m)
       if (part[m] == 1) on_side.push_back(samples[m]);
+    Eigen::VectorXd x(Index(on_side.size())), y(Index(on_side.size())), w(Index(on_side.size()));
+    Vec3 side_centroid = Vec3::Zero();
+    for (std::size_t k = 0; k < on_side.size(); ++k) {
+      const Vec3 q = s.points.col(on_side[k]);
+      x(Index(k)) = q.dot(e1), y(Index(k)) = q.dot(e2), w(Index(k)) = s.areas(on_side[k]);
+      side_centroid += s.areas(on_side[k]) * q;
+    }
+    const Circle circle = kasa_circle(x, y, w);
+    if (!(circle.radius2 > 0)) return out;
+    Patch side;
+    side.centroid = side_centroid / Ws;
+    side.symmetry.pair = LowerPair::cylindrical;
+    side.symmetry.axis_direction = d, side.symmetry.radius = std::sqrt(circle.radius2);
+    side.symmetry.axis_point = circle.x0 * e1 + circle.y0 * e2 + (side.centroid.dot(d)) * d;
     refit_cylinder_to_positions(side, s, on_side);
     d = side.symmetry.axis_direction.normalized(), u = side.symmetry.axis_point, R = side.symmetry.radius;
     // Each sample to the nearer surface; the cap holds only what lies within its rim.

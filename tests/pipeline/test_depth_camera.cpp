@@ -69,6 +69,27 @@ double tilt_variance(const SurfaceSamples& s, const Eigen::Vector3d& n) {
 }
 double predicted_variance(const SurfaceSamples& s) { return s.areas.dot(s.normal_variance) / s.areas.sum(); }
 
+/// The ray-cast scene of the depth-camera tests: two boxes turned 20° and 55° and two cans of
+/// radius 6 and 8 cm on the table, 480 pixels across.
+struct TableTop {
+  std::vector<test::DepthBox> boxes;
+  std::vector<test::DepthCan> cans;
+  test::DepthScene scene;
+};
+TableTop two_boxes_two_cans() {
+  std::mt19937_64 rng(39);
+  TableTop t;
+  t.boxes = {{{-0.22, 0.05}, {0.09, 0.06, 0.07}, 20 * M_PI / 180}, {{0.05, 0.2}, {0.07, 0.11, 0.05}, 55 * M_PI / 180}};
+  t.cans = {{{0.23, 0.0}, 0.06, 0.12}, {{-0.02, -0.13}, 0.08, 0.09}};
+  t.scene = test::depth_scene(t.boxes, t.cans, rng, 480);
+  return t;
+}
+
+/// Degrees between two lines (either sign).
+double degrees(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))) * 180 / M_PI;
+}
+
 }  // namespace
 
 TEST_CASE("a depth camera's normals' error is measured, not taken from the independent-noise model", "[depth][statistics]") {
@@ -259,11 +280,10 @@ TEST_CASE("a depth camera's boxes are planes face by face, its cans a cylinder a
   // box's face and a lid planes of their normal within 3°, a can's side a cylinder about the
   // vertical within 3° and of its radius within 5 %. (Surfaces narrower than the normals'
   // neighbourhoods, a few centimetres here, have no normal to trust and fold into a neighbour.)
-  std::mt19937_64 rng(39);
-  const std::vector<test::DepthBox> boxes = {{{-0.22, 0.05}, {0.09, 0.06, 0.07}, 20 * M_PI / 180},
-                                             {{0.05, 0.2}, {0.07, 0.11, 0.05}, 55 * M_PI / 180}};
-  const std::vector<test::DepthCan> cans = {{{0.23, 0.0}, 0.06, 0.12}, {{-0.02, -0.13}, 0.08, 0.09}};
-  const test::DepthScene scene = test::depth_scene(boxes, cans, rng, 480);
+  const TableTop top = two_boxes_two_cans();
+  const std::vector<test::DepthBox>& boxes = top.boxes;
+  const std::vector<test::DepthCan>& cans = top.cans;
+  const test::DepthScene& scene = top.scene;
   pipeline::PartOptions o;
   o.estimation.viewpoint = Eigen::Vector3d::Zero();
   const pipeline::Part part = pipeline::cloud_part(scene.points, {}, o);
@@ -273,9 +293,6 @@ TEST_CASE("a depth camera's boxes are planes face by face, its cans a cylinder a
   po.classify = for_samples(po.classify, part.samples);
   const Segmentation s = pipeline::segment_part(part, po, 40);
   const Eigen::Vector3d up = scene.direction(Eigen::Vector3d::UnitZ());
-  const auto degrees = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-    return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))) * 180 / M_PI;
-  };
   std::map<int, std::map<int, double>> in;  // surface → patch → points
   std::map<int, double> points;
   for (std::size_t i = 0; i < scene.surface.size(); ++i) {
@@ -430,11 +447,10 @@ TEST_CASE("a depth camera's object cut out of its scene has the symmetry of the 
   // axis over what the camera sees; a box showing two faces slides along their edge; a box showing
   // three has no motion. Each object's points alone, through the pipeline at default options: its
   // patches' surfaces decide (the camera's own normals scatter by 0.05 rad).
-  std::mt19937_64 rng(39);
-  const std::vector<test::DepthBox> boxes = {{{-0.22, 0.05}, {0.09, 0.06, 0.07}, 20 * M_PI / 180},
-                                             {{0.05, 0.2}, {0.07, 0.11, 0.05}, 55 * M_PI / 180}};
-  const std::vector<test::DepthCan> cans = {{{0.23, 0.0}, 0.06, 0.12}, {{-0.02, -0.13}, 0.08, 0.09}};
-  const test::DepthScene scene = test::depth_scene(boxes, cans, rng, 480);
+  const TableTop top = two_boxes_two_cans();
+  const std::vector<test::DepthBox>& boxes = top.boxes;
+  const std::vector<test::DepthCan>& cans = top.cans;
+  const test::DepthScene& scene = top.scene;
   const auto object = [&](int first, int last) {
     std::vector<Eigen::Index> keep;
     for (std::size_t i = 0; i < scene.surface.size(); ++i)
@@ -447,9 +463,6 @@ TEST_CASE("a depth camera's object cut out of its scene has the symmetry of the 
     const pipeline::Result r = pipeline::run_pipeline(pipeline::cloud_part(q, {}, o), pipeline::PipelineOptions{});
     REQUIRE(r.analysis);
     return r.analysis->symmetry();
-  };
-  const auto degrees = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-    return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))) * 180 / M_PI;
   };
   const Eigen::Vector3d up = scene.direction(Eigen::Vector3d::UnitZ());
   for (int c = 0; c < 2; ++c) {
