@@ -16,6 +16,7 @@ add_executable(reuleaux_tests
   symmetry/test_symmetry.cpp
   symmetry/test_group.cpp
   symmetry/test_floor.cpp
+  symmetry/test_profile.cpp
   symmetry/test_tessellated_screw.cpp
   segmentation/test_patches.cpp
   kinematics/test_kinematics.cpp

@@ -4,6 +4,7 @@
 
 #include <reuleaux/lie/se3.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -64,5 +65,10 @@ inline SE3<double> random_motion(Rng& rng, double angle = -1) {
 }
 
 inline double max_abs(const Eigen::MatrixXd& m) { return m.cwiseAbs().maxCoeff(); }
+
+/// Degrees between two lines (either sign).
+inline double line_degrees(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))) * 180 / M_PI;
+}
 
 }  // namespace reuleaux::test

@@ -1,10 +1,12 @@
 #include <reuleaux/symmetry/decision.hpp>
 #include <reuleaux/lie/screw.hpp>
+#include <reuleaux/symmetry/profile.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 namespace reuleaux {
 namespace {
@@ -117,6 +119,71 @@ double corrected_floor_ratio(const Frame& frame, const Twist<double>& sn, bool s
   return std::isfinite(least) ? least : 0.0;
 }
 
+/// Issue #37: the screw a claimed rotation stands for, when the profile tells them apart. A
+/// thread's pitch is a small share of its size, so the moment matrix of a sparse noisy cloud sees
+/// the screw's advance only faintly (estimated normals blur the flanks) and the simpler rotation
+/// wins; the 3-D floor cannot help, its planes being as wide as the thread's pitch. The profile can
+/// (profile.hpp): turned without its advance a thread fills the band between root and crest. The
+/// pitches tried are the weakest motion's, whose estimate the blur biases low (to a quarter of the
+/// truth at 10 000 points and σ = 1 %), times 2^(k/8) for k = −8…24; the best replaces the rotation when its profile is thinner by
+/// `profile_margin` and the moment matrix allows it within the tolerance. None when the weakest motion's pitch is too small
+/// to measure (4 × it under `across`, 3 × the position noise).
+std::optional<Symmetry> screw_by_profile(const Classification& c, const MomentMatrix& moments, const SurfaceSamples& samples,
+                                         const AnalysisOptions& opt) {
+  const Symmetry& sym = c.symmetry;
+  const double noise = samples.position_noise;
+  if (sym.pair != LowerPair::revolute || !(opt.check.profile_margin > 0) || !(noise > 0) || c.weak_motions.empty()) return std::nullopt;
+  const Twist<double>& weakest = c.weak_motions[0].twist;
+  const double w2 = weakest.omega().squaredNorm();
+  if (!(w2 > 0) || std::abs(weakest.omega().dot(sym.axis_direction)) < std::cos(5 * M_PI / 180) * std::sqrt(w2)) return std::nullopt;
+  const double fitted = 2 * M_PI * weakest.omega().dot(weakest.v()) / w2;
+  // The screws about the weakest motion's own axis: the rotation's refit moves it, and a tilt of
+  // a degree smears a thread of radius 27 σ by half its noise (one of the evaluation's threads at
+  // 10 000 points and 1 % stayed a rotation about the refitted axis). Its direction is turned to
+  // the rotation's, which keeps the pitch; its point is taken nearest the centroid, as the
+  // classification's are.
+  const Eigen::Vector3d screw_axis = weakest.omega().dot(sym.axis_direction) < 0 ? Eigen::Vector3d(-weakest.omega() / std::sqrt(w2))
+                                                                                 : Eigen::Vector3d(weakest.omega() / std::sqrt(w2));
+  const Eigen::Vector3d origin_foot = weakest.omega().cross(weakest.v()) / w2, centroid = moments.frame.centroid;
+  const Eigen::Vector3d screw_point = origin_foot + screw_axis * screw_axis.dot(centroid - origin_foot);
+  const double across = 3 * noise, along = 0.5 * noise;
+  if (!(4 * std::abs(fitted) > across)) return std::nullopt;
+  const double turned = profile_thickness(samples, sym.axis_direction, sym.axis_point, 0, across, along).mean_square;
+  if (!(turned > 0)) return std::nullopt;
+  // The dip is narrow (a pitch 10 % off spreads a thread's profile again): every step is scanned
+  // on a quarter of the queries, and the best with its neighbours measured on all of them.
+  auto thickness = [&](int k, std::size_t queries) {
+    return profile_thickness(samples, screw_axis, screw_point, fitted * std::pow(2.0, k / 8.0), across, along, queries).mean_square;
+  };
+  int best_k = 0;
+  double scanned = std::numeric_limits<double>::infinity();
+  for (int k = -8; k <= 24; ++k)
+    if (const double e = thickness(k, 250); e < scanned) scanned = e, best_k = k;
+  if (!std::isfinite(scanned)) return std::nullopt;
+  double best = turned, best_pitch = 0;
+  for (const int k : {best_k - 1, best_k, best_k + 1})
+    if (const double e = thickness(k, 1000); e < best) best = e, best_pitch = fitted * std::pow(2.0, k / 8.0);
+  if (!(best < (1 - opt.check.profile_margin) * turned)) return std::nullopt;
+  const Twist<double> screw = Twist<double>::screw(screw_axis, screw_point, best_pitch);
+  const double rms = twist_rms_angle(screw, moments, opt.classify);
+  if (!(rms < c.tolerance)) return std::nullopt;
+  Symmetry helical = sym;
+  helical.pair = LowerPair::helical;
+  helical.pitch = best_pitch;
+  helical.axis_direction = screw_axis;
+  helical.axis_point = screw_point;
+  helical.twists = {screw};
+  helical.twist_rms_angle = {rms};
+  helical.residual = rms;
+  char why[240];
+  std::snprintf(why, sizeof why,
+                "the moment matrix could not tell this screw from a rotation; its profile is %.2f x thinner than the rotation's "
+                "(%.3g against %.3g RMS, position noise %.3g)",
+                std::sqrt(turned / best), std::sqrt(best), std::sqrt(turned), noise);
+  helical.reason = why;
+  return helical;
+}
+
 double quantile(Eigen::VectorXd v, double q) {
   if (v.size() == 0) return 0;
   const auto k = Eigen::Index(std::clamp(q * double(v.size() - 1), 0.0, double(v.size() - 1)));
@@ -145,6 +212,8 @@ Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, con
     return out;
   }
   if (!opt.check.enabled || !distance || sym.dof() == 0 || samples.size() == 0) return out;
+  if (floor_surface)
+    if (std::optional<Symmetry> screw = screw_by_profile(out.classification, moments, samples, opt)) sym = *screw;
 
   out.checked = true;
   const double L = moments.frame.scale;

@@ -85,11 +85,6 @@ TableTop two_boxes_two_cans() {
   return t;
 }
 
-/// Degrees between two lines (either sign).
-double degrees(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))) * 180 / M_PI;
-}
-
 }  // namespace
 
 TEST_CASE("a depth camera's normals' error is measured, not taken from the independent-noise model", "[depth][statistics]") {
@@ -254,17 +249,14 @@ TEST_CASE("a real Kinect pot (mOSD learn40): its side is a cylinder about the ta
   PatchOptions po;
   po.classify = for_samples(po.classify, part.samples);
   const Segmentation s = pipeline::segment_part(part, po, 40);
-  const auto degrees = [&](const Eigen::Vector3d& d) {
-    return std::acos(std::min(1.0, std::abs(d.normalized().dot(scene.table_normal)))) * 180 / M_PI;
-  };
   double cylinder = 0, top = 0, pot = 0;
   for (std::size_t i = 0; i < scene.labels.size(); ++i) {
     if (scene.labels[i] != 20 || s.labels[i] < 0) continue;
     ++pot;
     const Patch& p = s.patches[std::size_t(s.labels[i])];
     CHECK(p.symmetry.pair != LowerPair::helical);
-    if (p.symmetry.pair == LowerPair::cylindrical && degrees(p.symmetry.axis_direction) < 5) ++cylinder;
-    if (p.symmetry.pair == LowerPair::planar && degrees(p.symmetry.normal) < 5) ++top;
+    if (p.symmetry.pair == LowerPair::cylindrical && test::line_degrees(p.symmetry.axis_direction, scene.table_normal) < 5) ++cylinder;
+    if (p.symmetry.pair == LowerPair::planar && test::line_degrees(p.symmetry.normal, scene.table_normal) < 5) ++top;
   }
   REQUIRE(pot > 5000);
   CHECK(cylinder / pot > 0.2);
@@ -309,18 +301,19 @@ TEST_CASE("a depth camera's boxes are planes face by face, its cans a cylinder a
     REQUIRE(l >= 0);
     for (const auto& [u, m] : majority) CHECK((u == t || m != l));  // a patch of its own
     const Patch& p = s.patches[std::size_t(l)];
-    INFO(to_string(p.surface) << ", normal " << degrees(p.symmetry.normal, up) << "° and axis " << degrees(p.symmetry.axis_direction, up)
-                              << "° to the vertical, radius " << p.symmetry.radius << ", holding " << 100 * in[t][l] / points[t] << " %");
+    INFO(to_string(p.surface) << ", normal " << test::line_degrees(p.symmetry.normal, up) << "° and axis "
+                              << test::line_degrees(p.symmetry.axis_direction, up) << "° to the vertical, radius " << p.symmetry.radius
+                              << ", holding " << 100 * in[t][l] / points[t] << " %");
     CHECK(in[t][l] >= 0.8 * points[t]);
     if (t >= 1000 && t % 2 == 0) {
       const double R = cans[std::size_t((t - 1000) / 2)].radius;
       CHECK(p.surface == SurfaceType::cylinder);
-      CHECK(degrees(p.symmetry.axis_direction, up) < 3);
+      CHECK(test::line_degrees(p.symmetry.axis_direction, up) < 3);
       CHECK(std::abs(p.symmetry.radius - R) < 0.05 * R);
     } else {
       const Eigen::Vector3d n = t == 0 || t >= 1000 ? up : scene.direction(test::box_face_normal(boxes[std::size_t((t - 1) / 6)], (t - 1) % 6));
       CHECK(p.surface == SurfaceType::plane);
-      CHECK(degrees(p.symmetry.normal, n) < 3);
+      CHECK(test::line_degrees(p.symmetry.normal, n) < 3);
     }
   }
 }
@@ -469,7 +462,7 @@ TEST_CASE("a depth camera's object cut out of its scene has the symmetry of the 
     const Symmetry can = object(1000 + 2 * c, 1001 + 2 * c);
     INFO("can " << c << ": " << to_string(can.pair) << ", " << can.reason);
     CHECK(can.pair == LowerPair::revolute);
-    CHECK(degrees(can.axis_direction, up) < 3);
+    CHECK(test::line_degrees(can.axis_direction, up) < 3);
     const Eigen::Vector3d centre =
         scene.world_to_camera * (Eigen::Vector3d(cans[std::size_t(c)].centre.x(), cans[std::size_t(c)].centre.y(), 0) - scene.camera_in_world);
     CHECK((can.axis_point - centre).cross(up).norm() < 0.05 * cans[std::size_t(c)].radius);
@@ -479,13 +472,13 @@ TEST_CASE("a depth camera's object cut out of its scene has the symmetry of the 
     const Symmetry side = object(1000 + 2 * c, 1000 + 2 * c);
     INFO("can " << c << "'s side: " << to_string(side.pair) << ", " << side.reason);
     CHECK(side.pair == LowerPair::cylindrical);
-    CHECK(degrees(side.axis_direction, up) < 3);
+    CHECK(test::line_degrees(side.axis_direction, up) < 3);
   }
   // Box 0 shows its −y face and its top: their edge runs along the box's own x.
   const Symmetry two = object(1, 6);
   INFO("box 0: " << to_string(two.pair) << ", " << two.reason);
   CHECK(two.pair == LowerPair::prismatic);
-  CHECK(degrees(two.direction, scene.direction(Eigen::AngleAxisd(boxes[0].yaw, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d::UnitX())) < 3);
+  CHECK(test::line_degrees(two.direction, scene.direction(Eigen::AngleAxisd(boxes[0].yaw, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d::UnitX())) < 3);
   const Symmetry three = object(7, 12);
   INFO("box 1: " << to_string(three.pair) << ", " << three.reason);
   CHECK(three.pair == LowerPair::none);

@@ -60,6 +60,14 @@ struct CheckOptions {
   /// A failed rotation whose axis lies farther than this many RMS radii from the centroid is
   /// replaced by the slide it stands for when that slide passes (prismatic rather than nothing).
   double slide_beyond = 3;
+  /// A rotation claimed on a noisy cloud (analyze's `floor`) becomes the screw of the weakest
+  /// motion's axis whose profile (profile.hpp) is thinner than the rotation's by this share, when
+  /// the moment matrix allows that screw (0: never). A true rotation's profile has the noise's
+  /// thickness and no screw thins it; a thread turned without its advance fills the band between
+  /// root and crest (the heavy-noise evaluation's threads at 10 000 points and σ = 1 % of the
+  /// diagonal: 0.59 and 0.64 × the rotation's mean square under the best pitch; no other rotation
+  /// judged there, at any noise, under 0.98).
+  double profile_margin = 0.25;
 };
 
 struct AnalysisOptions {

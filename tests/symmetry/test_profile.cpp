@@ -1,0 +1,107 @@
+// The profile under a one-parameter motion (issue #37): a surface the motion keeps collapses onto
+// a curve as thick as its noise; one it does not keep spreads. Truth from the generators: the
+// noise σ added, the threads' pitch, the analytic surfaces' symmetries.
+#include <catch2/catch.hpp>
+
+#include <reuleaux/shapes/shapes.hpp>
+#include <reuleaux/spatial/cloud_normals.hpp>
+#include <reuleaux/spatial/sample_distance.hpp>
+#include <reuleaux/symmetry/decision.hpp>
+#include <reuleaux/symmetry/profile.hpp>
+
+#include "support.hpp"
+
+#include <random>
+
+using namespace reuleaux;
+
+namespace {
+
+/// The shape placed by a random motion and scale, sampled with noise σ (a share of its diagonal)
+/// and its exact normals.
+SurfaceSamples exact_normals(const shapes::Shape& s, int n, double sigma, std::mt19937_64& rng) {
+  SurfaceSamples out = shapes::sample(s, std::size_t(n), sigma * s.truth.size, rng);
+  out.position_noise = sigma * s.truth.size;
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("a profile is as thick as the noise under the part's own motion and spreads under another", "[symmetry][profile]") {
+  std::mt19937_64 rng(61);
+  test::Rng poses(61);
+  for (int trial = 0; trial < 3; ++trial) {
+    const double scale = std::pow(10.0, trial - 1);
+    const double sigma = 0.002;  // of the diagonal: a thread's depth is 28 σ
+    // A V-thread of pitch 0.3 on radius 1 (shapes.cpp): its screw keeps it, the rotation does not.
+    const shapes::Shape thread = shapes::place(shapes::make("thread"), test::random_motion(poses), scale);
+    const SurfaceSamples t = exact_normals(thread, 20000, sigma, rng);
+    const double noise = t.position_noise, across = 3 * noise, along = 0.5 * noise;
+    const Eigen::Vector3d d = thread.truth.axis_direction, u = thread.truth.axis_point;
+    const ProfileThickness own = profile_thickness(t, d, u, thread.truth.pitch, across, along);
+    const ProfileThickness turned = profile_thickness(t, d, u, 0, across, along);
+    const ProfileThickness reversed = profile_thickness(t, d, u, -thread.truth.pitch, across, along);
+    INFO("trial " << trial << ": noise " << noise << ", own " << std::sqrt(own.mean_square) << ", turned " << std::sqrt(turned.mean_square) << " ("
+                  << turned.measured << ")"
+                  << ", reversed " << std::sqrt(reversed.mean_square));
+    CHECK(own.measured > 0.8);
+    // The noise is isotropic, so its component along the normal has the σ added.
+    CHECK(std::sqrt(own.mean_square) == Approx(noise).epsilon(0.2));
+    // Turned without its advance, or screwed the wrong way, the thread fills the strip, 3 σ either
+    // side: a uniform spread of 6 σ has 1.4826 × 1.5 σ = 2.2 σ of robust thickness.
+    CHECK(std::sqrt(turned.mean_square) > 1.8 * noise);
+    CHECK(std::sqrt(reversed.mean_square) > 1.8 * noise);
+    // A pitch under `across` folds the profile within one strip: not measurable.
+    CHECK(std::isnan(profile_thickness(t, d, u, 0.5 * across, across, along).mean_square));
+
+    // A capped cylinder: the rotation keeps it, a screw spreads its caps along the period.
+    const shapes::Shape can = shapes::place(shapes::make("capped_cylinder"), test::random_motion(poses), scale);
+    const SurfaceSamples c = exact_normals(can, 20000, sigma, rng);
+    const double cn = c.position_noise;
+    const ProfileThickness spun = profile_thickness(c, can.truth.axis_direction, can.truth.axis_point, 0, 3 * cn, 0.5 * cn);
+    const ProfileThickness screwed = profile_thickness(c, can.truth.axis_direction, can.truth.axis_point, 0.2 * can.truth.size, 3 * cn, 0.5 * cn);
+    INFO("can: spun " << std::sqrt(spun.mean_square) << " (" << spun.measured << "), screwed " << std::sqrt(screwed.mean_square) << " ("
+                      << screwed.measured << ") (noise " << cn << ")");
+    CHECK(std::sqrt(spun.mean_square) == Approx(cn).epsilon(0.2));
+    CHECK(screwed.mean_square > 1.5 * spun.mean_square);
+  }
+}
+
+TEST_CASE("a thread in a sparse noisy cloud is a screw, not a rotation, and surfaces of revolution stay revolute", "[symmetry][profile]") {
+  // 10 000 points at σ = 1 % of the diagonal, normals estimated: the thread's depth is 5.6 σ, but
+  // the normals' neighbourhoods are as wide as half its pitch, so the moment matrix prefers the
+  // rotation (its screw's gain is under the significance threshold) and the floor's planes, wider
+  // than the pitch, pass it. The profile decides; without it (profile_margin = 0) the same clouds
+  // are revolute.
+  std::mt19937_64 rng(67);
+  test::Rng poses(67);
+  int revolute_without_profile = 0;
+  for (int trial = 0; trial < 3; ++trial) {
+    const shapes::Shape s = shapes::place(shapes::make("thread"), test::random_motion(poses), std::pow(10.0, trial - 1));
+    const SurfaceSamples cloud = spatial::estimate_normals(shapes::sample(s, 10000, 0.01 * s.truth.size, rng).points);
+    const spatial::AveragedSurface surface = spatial::averaged_surface(cloud);
+    const MomentMatrix m = moment_matrix(cloud);
+    const Analysis a = analyze(m, cloud, spatial::sample_distance(cloud), {}, surface.floor);
+    const Symmetry& y = a.symmetry();
+    INFO("trial " << trial << ": " << to_string(y.pair) << " pitch " << y.pitch << " (truth " << s.truth.pitch << "); " << y.reason);
+    CHECK(y.pair == LowerPair::helical);
+    CHECK(y.pitch == Approx(s.truth.pitch).epsilon(0.1));
+    CHECK(test::line_degrees(y.axis_direction, s.truth.axis_direction) < 2);
+    AnalysisOptions no_profile;
+    no_profile.check.profile_margin = 0;
+    if (analyze(m, cloud, spatial::sample_distance(cloud), no_profile, surface.floor).symmetry().pair == LowerPair::revolute)
+      ++revolute_without_profile;
+  }
+  CHECK(revolute_without_profile >= 2);
+
+  // No screw thins the profile of a part the rotation keeps, at any of the heavy noises.
+  for (const std::string name : {"torus", "capped_cylinder", "cone", "revolution"})
+    for (const double noise : {0.01, 0.02, 0.03}) {
+      const shapes::Shape s = shapes::place(shapes::make(name), test::random_motion(poses), std::pow(10.0, poses.uniform(-1, 2)));
+      const SurfaceSamples cloud = spatial::estimate_normals(shapes::sample(s, 10000, noise * s.truth.size, rng).points);
+      const spatial::AveragedSurface surface = spatial::averaged_surface(cloud);
+      const Analysis a = analyze(moment_matrix(cloud), cloud, spatial::sample_distance(cloud), {}, surface.floor);
+      INFO(name << " at " << noise << ": " << to_string(a.symmetry().pair) << "; " << a.symmetry().reason);
+      CHECK(a.symmetry().pair != LowerPair::helical);
+    }
+}
