@@ -193,8 +193,10 @@ double quantile(Eigen::VectorXd v, double q) {
 
 }  // namespace
 
-Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, const SurfaceDistance& distance, const AnalysisOptions& opt,
-                 const FloorSurface& floor_surface) {
+namespace {
+
+Analysis analyze_claims(const MomentMatrix& moments, const SurfaceSamples& samples, const SurfaceDistance& distance, const AnalysisOptions& opt,
+                        const FloorSurface& floor_surface) {
   Analysis out;
   out.moments = moments;
   out.classification = classify(moments, opt.classify);
@@ -328,6 +330,41 @@ Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, con
     sym = none;
   }
   sym.reason = "the claimed " + out.demoted_from + " symmetry failed the finite-motion check";
+  return out;
+}
+
+/// Issue #37: a noisy cloud's sphere or cylinder radius without the noise's bias. The classifier's
+/// radius is the RMS distance from the centre or axis, which position noise σ lengthens to
+/// sqrt(R² + 3σ²) for a sphere (2σ² for a cylinder, whose axial component does not count), more
+/// under area weights that grow with the distance. The mean distance is less biased: a sample
+/// c + R u + ε lies at R + u·ε + (|ε|² − (u·ε)²) / 2R, on average R + σ²/R (σ²/2R for a cylinder),
+/// which is subtracted (once, with the measured radius in the denominator: the error left is
+/// second order). Unweighted: the area weights of estimated normals correlate with the noise.
+void unbiased_radius(Symmetry& sym, const SurfaceSamples& samples) {
+  const double sigma = samples.position_noise;
+  const bool sphere = sym.pair == LowerPair::spherical, cylinder = sym.pair == LowerPair::cylindrical;
+  if (!(sigma > 0) || !(sphere || cylinder)) return;
+  double sum = 0;
+  Eigen::Index n = 0;
+  const Eigen::Vector3d d = sym.axis_direction.normalized();
+  for (Eigen::Index i = 0; i < samples.points.cols(); ++i) {
+    if (!samples.usable(i)) continue;
+    const Eigen::Vector3d q = samples.points.col(i) - (sphere ? sym.center : sym.axis_point);
+    sum += sphere ? q.norm() : (q - d * d.dot(q)).norm();
+    ++n;
+  }
+  if (n == 0) return;
+  const double mean = sum / double(n);
+  const double corrected = mean - (sphere ? 1.0 : 0.5) * sigma * sigma / mean;
+  if (corrected > 0) sym.radius = corrected;
+}
+
+}  // namespace
+
+Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, const SurfaceDistance& distance, const AnalysisOptions& opt,
+                 const FloorSurface& floor_surface) {
+  Analysis out = analyze_claims(moments, samples, distance, opt, floor_surface);
+  if (floor_surface) unbiased_radius(out.classification.symmetry, samples);
   return out;
 }
 

@@ -131,3 +131,24 @@ TEST_CASE("the noise floor at half a turn: a coil at 3 % noise is not a surface 
   }
   CHECK(rotation_without_half_turn >= 1);
 }
+
+TEST_CASE("a noisy cloud's sphere and cylinder radii carry no bias from the noise", "[symmetry][floor]") {
+  // At σ = 2 % of the diagonal the RMS distance from the centre is sqrt(R² + 3σ²), 1.5 % long on
+  // a sphere (more under the area weights); the mean distance less its σ²/R is not. Truth: the
+  // generator's radius, in random poses and scales.
+  std::mt19937_64 rng(71);
+  test::Rng poses(71);
+  for (const std::string name : {"sphere", "tube"})
+    for (int trial = 0; trial < 2; ++trial) {
+      const shapes::Shape s = shapes::place(shapes::make(name), test::random_motion(poses), std::pow(10.0, poses.uniform(-1, 2)));
+      const SurfaceSamples cloud = spatial::estimate_normals(shapes::sample(s, 20000, 0.02 * s.truth.size, rng).points);
+      const spatial::AveragedSurface surface = spatial::averaged_surface(cloud);
+      const Analysis a = analyze(moment_matrix(cloud), cloud, spatial::sample_distance(cloud), {}, surface.floor);
+      INFO(name << " trial " << trial << ": " << to_string(a.symmetry().pair) << ", radius " << a.symmetry().radius << " (truth " << s.truth.radius
+                << ")");
+      REQUIRE(a.symmetry().pair == s.truth.pair);
+      CHECK(a.symmetry().radius == Approx(s.truth.radius).epsilon(0.005));
+      // The classification alone, without the samples, keeps the RMS distance: over 1 % long.
+      CHECK(classify(moment_matrix(cloud), for_samples(ClassifyOptions{}, cloud)).symmetry.radius > 1.01 * s.truth.radius);
+    }
+}
