@@ -102,6 +102,12 @@ ProfileThickness profile_thickness(const SurfaceSamples& all, const Eigen::Vecto
       if (p.s > period - reach) p.s -= period, reference.push_back(p);
     }
   }
+  // The grid's cells are integers: a profile over 10⁹ strips wide (a strip far under the rounding
+  // of the coordinates) is not measurable.
+  double extent = 0;
+  for (const ProfilePoint& p : reference) extent = std::max({extent, std::abs(p.s), std::abs(p.r)});
+  for (const ProfilePoint& p : queries) extent = std::max({extent, std::abs(p.s), std::abs(p.r)});
+  if (!(extent / reach < 1e9)) return out;
   const ProfileGrid grid(std::move(reference), reach);
 
   // A strip holds the reference samples within `along` of the query, or its `needed` nearest

@@ -51,8 +51,11 @@ TEST_CASE("a profile is as thick as the noise under the part's own motion and sp
     // side: a uniform spread of 6 σ has 1.4826 × 1.5 σ = 2.2 σ of robust thickness.
     CHECK(std::sqrt(turned.mean_square) > 1.8 * noise);
     CHECK(std::sqrt(reversed.mean_square) > 1.8 * noise);
-    // A pitch under `across` folds the profile within one strip: not measurable.
+    // A pitch under `across` folds the profile within one strip: not measurable; nor is a strip
+    // far under the coordinates' rounding, nor one of no width.
     CHECK(std::isnan(profile_thickness(t, d, u, 0.5 * across, across, along).mean_square));
+    CHECK(std::isnan(profile_thickness(t, d, u, 0, 1e-12 * noise, 1e-12 * noise).mean_square));
+    CHECK(std::isnan(profile_thickness(t, d, u, 0, 0, along).mean_square));
 
     // A capped cylinder: the rotation keeps it, a screw spreads its caps along the period.
     const shapes::Shape can = shapes::place(shapes::make("capped_cylinder"), test::random_motion(poses), scale);
