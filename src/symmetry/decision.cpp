@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 #include <optional>
+#include <vector>
 
 namespace reuleaux {
 namespace {
@@ -333,6 +334,51 @@ Analysis analyze_claims(const MomentMatrix& moments, const SurfaceSamples& sampl
   return out;
 }
 
+/// A sphere's centre from the positions as well (issue #37, "a partial sphere's centre from all
+/// the evidence"): the normals' centre, which the moment matrix gives, is pulled by the estimated
+/// normals' blur on a cap (they tilt towards its axis near the rim); Gauss–Newton on the samples'
+/// geometric residuals |p − c| − R, unweighted, from there. The start is kept when the fit does not
+/// lower the residual or moves the centre by more than half the radius (a cap too shallow for its
+/// positions to fix the centre along its axis).
+Eigen::Vector3d sphere_centre_from_positions(const SurfaceSamples& samples, const Eigen::Vector3d& start) {
+  std::vector<Eigen::Index> use;
+  for (Eigen::Index i = 0; i < samples.points.cols(); ++i)
+    if (samples.usable(i)) use.push_back(i);
+  if (use.size() < 8) return start;
+  auto mean_distance = [&](const Eigen::Vector3d& c) {
+    double sum = 0;
+    for (const Eigen::Index i : use) sum += (samples.points.col(i) - c).norm();
+    return sum / double(use.size());
+  };
+  auto residual = [&](const Eigen::Vector3d& c, double r) {
+    double sum = 0;
+    for (const Eigen::Index i : use) sum += std::pow((samples.points.col(i) - c).norm() - r, 2);
+    return sum;
+  };
+  Eigen::Vector3d c = start;
+  double r = mean_distance(c);
+  const double r0 = r, before = residual(c, r);
+  for (int iteration = 0; iteration < 20; ++iteration) {
+    Eigen::Matrix4d H = Eigen::Matrix4d::Zero();
+    Eigen::Vector4d g = Eigen::Vector4d::Zero();
+    for (const Eigen::Index i : use) {
+      const Eigen::Vector3d q = samples.points.col(i) - c;
+      const double d = q.norm();
+      if (!(d > 0)) continue;
+      Eigen::Vector4d J;
+      J << -q / d, -1.0;
+      H.noalias() += J * J.transpose();
+      g.noalias() += (d - r) * J;
+    }
+    const Eigen::Vector4d step = H.ldlt().solve(-g);
+    if (!step.allFinite()) return start;
+    c += step.head<3>(), r += step(3);
+    if (step.norm() < 1e-10 * r0) break;
+  }
+  if (!((c - start).norm() < 0.5 * r0) || !(r > 0) || !(residual(c, r) <= before)) return start;
+  return c;
+}
+
 /// Issue #37: a noisy cloud's sphere or cylinder radius without the noise's bias. The classifier's
 /// radius is the RMS distance from the centre or axis, which position noise σ lengthens to
 /// sqrt(R² + 3σ²) for a sphere (2σ² for a cylinder, whose axial component does not count), more
@@ -344,6 +390,7 @@ void unbiased_radius(Symmetry& sym, const SurfaceSamples& samples) {
   const double sigma = samples.position_noise;
   const bool sphere = sym.pair == LowerPair::spherical, cylinder = sym.pair == LowerPair::cylindrical;
   if (!(sigma > 0) || !(sphere || cylinder)) return;
+  if (sphere) sym.center = sphere_centre_from_positions(samples, sym.center);
   double sum = 0;
   Eigen::Index n = 0;
   const Eigen::Vector3d d = sym.axis_direction.normalized();

@@ -152,3 +152,26 @@ TEST_CASE("a noisy cloud's sphere and cylinder radii carry no bias from the nois
       CHECK(classify(moment_matrix(cloud), for_samples(ClassifyOptions{}, cloud)).symmetry.radius > 1.01 * s.truth.radius);
     }
 }
+
+TEST_CASE("a spherical cap's centre from its positions as well as its normals", "[symmetry][floor]") {
+  // A cap of a unit sphere (shapes.cpp) at σ = 2 % of the diagonal, normals estimated: the
+  // normals' centre is pulled along the cap's axis (0.8 % of the size on average), the positions'
+  // fit is not. Truth: the generator's centre and radius, in random poses and scales.
+  std::mt19937_64 rng(73);
+  test::Rng poses(73);
+  int spherical = 0;
+  for (int trial = 0; trial < 3; ++trial) {
+    const shapes::Shape s = shapes::place(shapes::make("spherical_cap"), test::random_motion(poses), std::pow(10.0, poses.uniform(-1, 2)));
+    const SurfaceSamples cloud = spatial::estimate_normals(shapes::sample(s, 20000, 0.02 * s.truth.size, rng).points);
+    const spatial::AveragedSurface surface = spatial::averaged_surface(cloud);
+    const Analysis a = analyze(moment_matrix(cloud), cloud, spatial::sample_distance(cloud), {}, surface.floor);
+    INFO("trial " << trial << ": " << to_string(a.symmetry().pair) << ", centre off by "
+                  << (a.symmetry().center - s.truth.center).norm() / s.truth.size << " of the size, radius " << a.symmetry().radius << " (truth "
+                  << s.truth.radius << ")");
+    if (a.symmetry().pair != LowerPair::spherical) continue;
+    ++spherical;
+    CHECK((a.symmetry().center - s.truth.center).norm() < 0.0025 * s.truth.size);
+    CHECK(a.symmetry().radius == Approx(s.truth.radius).epsilon(0.005));
+  }
+  CHECK(spherical >= 2);
+}
