@@ -126,31 +126,27 @@ double corrected_floor_ratio(const Frame& frame, const Twist<double>& sn, bool s
 /// wins; the 3-D floor cannot help, its planes being as wide as the thread's pitch. The profile can
 /// (profile.hpp): turned without its advance a thread fills the band between root and crest. The
 /// pitches tried are the weakest motion's, whose estimate the blur biases low (to a quarter of the
-/// truth at 10 000 points and σ = 1 %), times 2^(k/8) for k = −8…24; the best replaces the rotation when its profile is thinner by
-/// `profile_margin` and the moment matrix allows it within the tolerance. None when the weakest motion's pitch is too small
-/// to measure (4 × it under `across`, 3 × the position noise).
+/// truth at 10 000 points and σ = 1 %), times 2^(k/8) for k = −8…24; the best replaces the
+/// rotation when its profile is thinner by `profile_margin` and the moment matrix allows it within
+/// the tolerance. None when the weakest motion's pitch is too small to measure (4 × it under
+/// `across`, 3 × the position noise).
 std::optional<Symmetry> screw_by_profile(const Classification& c, const MomentMatrix& moments, const SurfaceSamples& samples,
                                          const AnalysisOptions& opt) {
   const Symmetry& sym = c.symmetry;
   const double noise = samples.position_noise;
   if (sym.pair != LowerPair::revolute || !(opt.check.profile_margin > 0) || !(noise > 0) || c.weak_motions.empty()) return std::nullopt;
-  const Twist<double>& weakest = c.weak_motions[0].twist;
-  const double w2 = weakest.omega().squaredNorm();
-  if (!(w2 > 0) || std::abs(weakest.omega().dot(sym.axis_direction)) < std::cos(5 * M_PI / 180) * std::sqrt(w2)) return std::nullopt;
-  const double fitted = 2 * M_PI * weakest.omega().dot(weakest.v()) / w2;
+  const Screw<double> weakest = screw_of_twist(c.weak_motions[0].twist);
+  if (weakest.translation || std::abs(weakest.direction.dot(sym.axis_direction)) < std::cos(5 * M_PI / 180)) return std::nullopt;
+  const double fitted = weakest.pitch;
   // The screws about the weakest motion's own axis: the rotation's refit moves it, and a tilt of
   // a degree smears a thread of radius 27 σ by half its noise (one of the evaluation's threads at
   // 10 000 points and 1 % stayed a rotation about the refitted axis). Its direction is turned to
   // the rotation's, which keeps the pitch; its point is taken nearest the centroid, as the
   // classification's are.
-  const Eigen::Vector3d screw_axis = weakest.omega().dot(sym.axis_direction) < 0 ? Eigen::Vector3d(-weakest.omega() / std::sqrt(w2))
-                                                                                 : Eigen::Vector3d(weakest.omega() / std::sqrt(w2));
-  const Eigen::Vector3d origin_foot = weakest.omega().cross(weakest.v()) / w2, centroid = moments.frame.centroid;
-  const Eigen::Vector3d screw_point = origin_foot + screw_axis * screw_axis.dot(centroid - origin_foot);
+  const Eigen::Vector3d screw_axis = weakest.direction.dot(sym.axis_direction) < 0 ? Eigen::Vector3d(-weakest.direction) : weakest.direction;
+  const Eigen::Vector3d screw_point = weakest.point + screw_axis * screw_axis.dot(moments.frame.centroid - weakest.point);
   const double across = 3 * noise, along = 0.5 * noise;
   if (!(4 * std::abs(fitted) > across)) return std::nullopt;
-  const double turned = profile_thickness(samples, sym.axis_direction, sym.axis_point, 0, across, along).mean_square;
-  if (!(turned > 0)) return std::nullopt;
   // The dip is narrow (a pitch 10 % off spreads a thread's profile again): every step is scanned
   // on a quarter of the queries, and the best with its neighbours measured on all of them.
   auto thickness = [&](int k, std::size_t queries) {
@@ -161,6 +157,8 @@ std::optional<Symmetry> screw_by_profile(const Classification& c, const MomentMa
   for (int k = -8; k <= 24; ++k)
     if (const double e = thickness(k, 250); e < scanned) scanned = e, best_k = k;
   if (!std::isfinite(scanned)) return std::nullopt;
+  const double turned = profile_thickness(samples, sym.axis_direction, sym.axis_point, 0, across, along).mean_square;
+  if (!(turned > 0)) return std::nullopt;
   double best = turned, best_pitch = 0;
   for (const int k : {best_k - 1, best_k, best_k + 1})
     if (const double e = thickness(k, 1000); e < best) best = e, best_pitch = fitted * std::pow(2.0, k / 8.0);
@@ -334,6 +332,20 @@ Analysis analyze_claims(const MomentMatrix& moments, const SurfaceSamples& sampl
   return out;
 }
 
+/// The usable samples' unweighted mean distance from `centre`, or, with a unit `axis`, from the
+/// line through it along `axis`; 0 when none is usable.
+double mean_distance(const SurfaceSamples& samples, const Eigen::Vector3d& centre, const Eigen::Vector3d& axis = Eigen::Vector3d::Zero()) {
+  double sum = 0;
+  Eigen::Index n = 0;
+  for (Eigen::Index i = 0; i < samples.points.cols(); ++i) {
+    if (!samples.usable(i)) continue;
+    const Eigen::Vector3d q = samples.points.col(i) - centre;
+    sum += (q - axis * axis.dot(q)).norm();
+    ++n;
+  }
+  return n ? sum / double(n) : 0.0;
+}
+
 /// A sphere's centre from the positions as well (issue #37, "a partial sphere's centre from all
 /// the evidence"): the normals' centre, which the moment matrix gives, is pulled by the estimated
 /// normals' blur on a cap (they tilt towards its axis near the rim); Gauss–Newton on the samples'
@@ -345,18 +357,13 @@ Eigen::Vector3d sphere_centre_from_positions(const SurfaceSamples& samples, cons
   for (Eigen::Index i = 0; i < samples.points.cols(); ++i)
     if (samples.usable(i)) use.push_back(i);
   if (use.size() < 8) return start;
-  auto mean_distance = [&](const Eigen::Vector3d& c) {
-    double sum = 0;
-    for (const Eigen::Index i : use) sum += (samples.points.col(i) - c).norm();
-    return sum / double(use.size());
-  };
   auto residual = [&](const Eigen::Vector3d& c, double r) {
     double sum = 0;
     for (const Eigen::Index i : use) sum += std::pow((samples.points.col(i) - c).norm() - r, 2);
     return sum;
   };
   Eigen::Vector3d c = start;
-  double r = mean_distance(c);
+  double r = mean_distance(samples, c);
   const double r0 = r, before = residual(c, r);
   for (int iteration = 0; iteration < 20; ++iteration) {
     Eigen::Matrix4d H = Eigen::Matrix4d::Zero();
@@ -391,17 +398,8 @@ void unbiased_radius(Symmetry& sym, const SurfaceSamples& samples) {
   const bool sphere = sym.pair == LowerPair::spherical, cylinder = sym.pair == LowerPair::cylindrical;
   if (!(sigma > 0) || !(sphere || cylinder)) return;
   if (sphere) sym.center = sphere_centre_from_positions(samples, sym.center);
-  double sum = 0;
-  Eigen::Index n = 0;
-  const Eigen::Vector3d d = sym.axis_direction.normalized();
-  for (Eigen::Index i = 0; i < samples.points.cols(); ++i) {
-    if (!samples.usable(i)) continue;
-    const Eigen::Vector3d q = samples.points.col(i) - (sphere ? sym.center : sym.axis_point);
-    sum += sphere ? q.norm() : (q - d * d.dot(q)).norm();
-    ++n;
-  }
-  if (n == 0) return;
-  const double mean = sum / double(n);
+  const double mean = sphere ? mean_distance(samples, sym.center) : mean_distance(samples, sym.axis_point, sym.axis_direction.normalized());
+  if (!(mean > 0)) return;
   const double corrected = mean - (sphere ? 1.0 : 0.5) * sigma * sigma / mean;
   if (corrected > 0) sym.radius = corrected;
 }

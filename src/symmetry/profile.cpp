@@ -1,4 +1,5 @@
 #include <reuleaux/symmetry/profile.hpp>
+#include <reuleaux/geometry/cloud_statistics.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -48,12 +49,6 @@ class ProfileGrid {
   std::vector<std::size_t> order_;
 };
 
-double median(std::vector<double>& v) {
-  const auto mid = v.begin() + std::ptrdiff_t(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
-
 }  // namespace
 
 ProfileThickness profile_thickness(const SurfaceSamples& all, const Eigen::Vector3d& direction, const Eigen::Vector3d& point, double pitch,
@@ -64,10 +59,10 @@ ProfileThickness profile_thickness(const SurfaceSamples& all, const Eigen::Vecto
   if (!(across > 0) || !(along > 0) || (pitch != 0 && !(period > across))) return out;
   const SurfaceSamples s = all.thinned(8000);
   const Eigen::Vector3d d = direction.normalized();
-  Eigen::Vector3d e1 = d.unitOrthogonal(), e2 = d.cross(e1);
+  const Eigen::Vector3d e1 = d.unitOrthogonal(), e2 = d.cross(e1);
   const double h = pitch / (2 * M_PI);
-  // 1 000 queries measure the mean square to about 1 %, 250 to 2 %; the reference keeps every even sample, so
-  // that strips stay short.
+  // 1 000 queries measure the mean square to about 1 %, 250 to 2 %; the reference keeps every
+  // even sample, so that strips stay short.
   const Eigen::Index stride = std::max<Eigen::Index>(1, s.points.cols() / Eigen::Index(2 * std::max<std::size_t>(query_count, 1)));
 
   std::vector<ProfilePoint> reference, queries;
@@ -141,7 +136,7 @@ ProfileThickness profile_thickness(const SurfaceSamples& all, const Eigen::Vecto
     for (auto it = strip.begin(); it != near_end; ++it) deviations.push_back(it->second);
     const double m = median(deviations);
     for (double& x : deviations) x = std::abs(x - m);
-    const double thickness = 1.4826 * median(deviations);
+    const double thickness = 1.4826 * median(std::move(deviations));
     sum += thickness * thickness;
     ++measured;
   }

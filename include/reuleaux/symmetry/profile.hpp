@@ -21,9 +21,8 @@ struct ProfileThickness {
 /// The profile's thickness under the screw of unit axis `direction` through `point` with `pitch`
 /// (per full turn; 0: the rotation). The samples are thinned (as the area is) to at most 8 000; the
 /// even ones are the reference and about `queries` of the odd ones the queries, so that no query
-/// measures itself. Around a
-/// query, the reference samples within `along` of it along the profile's tangent and `across`
-/// along its normal (both input units; the normal is the sample's own, whose components along the
+/// measures itself. Around a query, the reference samples within `along` of it along the
+/// profile's tangent and `across` along its normal (both input units; the normal is the sample's own, whose components along the
 /// axis and from it give the profile's) are the strip, or, where fewer than 16 are, the 16 nearest
 /// along the tangent out to `across`; its thickness is 1.4826 × the median absolute deviation of
 /// their offsets along the normal, which another branch of the profile crossing the strip moves
