@@ -18,6 +18,8 @@
 #include "graph.hpp"
 #include <Eigen/SVD>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <array>
 #include <complex>
@@ -63,6 +65,12 @@ double spread_along(const MomentSums& s, const Vec3& n) {
   return m.frame.scale * std::sqrt(std::max(0.0, n.dot(m.second * n)));
 }
 
+/// The RMS distance (length units) of the samples of `s` from their least-squares plane.
+double off_plane(const MomentSums& s) {
+  const MomentMatrix m = moment_matrix(s);
+  return m.frame.scale * std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m.second, Eigen::EigenvaluesOnly).eigenvalues()(0)));
+}
+
 class Segmenter {
  public:
   Segmenter(const SurfaceGraph& g, const PatchOptions& o) : g_(g), o_(o), label_(g.size(), -1), tried_(g.size(), false), tiny_(g.size(), false) {
@@ -96,6 +104,7 @@ class Segmenter {
     settle_boundaries();
     merge_approximate();
     split_by_positions();
+    merge_coplanar();
     return finish();
   }
 
@@ -419,6 +428,11 @@ class Segmenter {
       const bool small = !r.established && area >= o_.min_area_fraction * total_area_ && area < 4 * o_.min_area_fraction * total_area_;
       const bool tight =
           !cloud() && (r.fit.symmetry.residual < 0.5 * r.fit.tolerance || (small && on_its_surface()));  // a cloud's loose fits stay suspect
+      // A depth camera's region that never settled but whose points lie on a cylinder about its own
+      // axis within the split's allowance is that cylinder, down to the minimum area: the camera's normals scatter by 0.05 rad, and a can 8 cm across grows as an
+      // extrusion that does not settle over its few refits (mOSD learn40's small can, 0.7 % of a
+      // scene whose table is 90 %).
+      if (!r.established && depth_camera() && area >= o_.min_area_fraction * total_area_) settle_by_positions(r);
       if (!r.established && area < (tight ? 1 : 4) * o_.min_area_fraction * total_area_) {
         for (Index e : r.elements) label_[std::size_t(e)] = -1, tried_[std::size_t(e)] = true;
         return;
@@ -644,6 +658,28 @@ class Segmenter {
         });
   }
 
+  /// Whether the samples are a depth camera's, with the noise measured on its flat regions
+  /// (estimate_normals with a viewpoint).
+  bool depth_camera() const { return cloud() && g_.samples.structured_noise > 1 && g_.samples.position_noise > 0; }
+  /// How far (RMS) a depth camera's points may lie from the surface they are taken to be on: the
+  /// faces of mOSD's boxes lie 0.97–1.11 × the measured noise off their planes, a can's side cut
+  /// into planes 1.5–1.8 × (split_by_positions).
+  double position_allowance() const { return 1.5 * g_.samples.position_noise; }
+
+  /// A region's surface from its positions (depth cameras): established, with the cylinder as its
+  /// surface, when they lie off every plane but on a cylinder about the region's own axis or slide
+  /// within position_allowance.
+  void settle_by_positions(Grown& r) const {
+    const double within = position_allowance();
+    if (off_plane(r.sums) <= within) return;  // flat: left to the rules for planes (a box's face beside its other pieces)
+    const Symmetry& f = r.fit.symmetry;
+    const Vec3 axis = f.pair == LowerPair::prismatic ? f.direction : f.axis_direction;
+    if (!(axis.norm() > 0)) return;
+    std::vector<Index> samples;
+    for (Index e : r.elements) append_usable_samples(g_, e, samples);
+    if (std::optional<Symmetry> c = cylinder_within(g_.samples, samples, axis, within)) r.surface = std::move(c), r.established = true;
+  }
+
   /// A depth camera's patch whose points do not lie on its own surface but on simpler ones is
   /// split into those: two or three planes (planes_within, at least 30° apart), else a cylinder
   /// and a plane across its axis (cap_and_side), each within 1.5 × the position noise measured on
@@ -655,11 +691,11 @@ class Segmenter {
   /// points within that noise (a table, a can's side) stays. Other data are left: their normals
   /// see the crease.
   void split_by_positions() {
-    if (!cloud() || !(g_.samples.structured_noise > 1) || !(g_.samples.position_noise > 0)) return;
-    const double within = 1.5 * g_.samples.position_noise;
+    if (!depth_camera()) return;
+    const double within = position_allowance();
     const std::size_t patches = grown_.size();
     for (std::size_t r = 0; r < patches; ++r) {
-      if (grown_[r].elements.empty()) continue;
+      if (grown_[r].elements.empty() || grown_[r].surface) continue;  // its positions' surface is known
       std::vector<Index> samples, element_of;
       for (Index e : grown_[r].elements) append_usable_samples(g_, e, samples), element_of.resize(samples.size(), e);
       if (samples.size() < 60) continue;
@@ -675,6 +711,22 @@ class Segmenter {
       }
       if (!piece.empty()) split(r, samples, element_of, piece, surface);
     }
+  }
+
+  /// Depth cameras: adjacent patches whose points lie on one plane within position_allowance are
+  /// one plane. Their normals, fitted over centimetres, tilt near a rim where the positions do not:
+  /// a can's lid cut out of its scene came out as planes whose normals are 8° apart, while its
+  /// points lie on one plane within 1.2 × the noise.
+  void merge_coplanar() {
+    if (!depth_camera()) return;
+    const double within = position_allowance();
+    merge_adjacent(
+        false, [&](const Grown& A, const Grown& B) { return !A.surface && !B.surface && off_plane(A.sums) <= within && off_plane(B.sums) <= within; },
+        [&](const Grown& A, const Grown& B, const Classification&) {
+          MomentSums u = A.sums;
+          u += B.sums;
+          return off_plane(u) <= within;
+        });
   }
 
   /// Region r as the pieces of its samples (`piece[m]` of `samples[m]`, which lies in element

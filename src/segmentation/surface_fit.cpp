@@ -376,6 +376,30 @@ FittedPlane fit_plane(const SurfaceSamples& s, const std::vector<Index>& samples
   return q;
 }
 
+/// The cylinder about an axis along d through `samples`: Kåsa's circle of their positions across d,
+/// refitted to the positions (refit_cylinder_to_positions, which keeps the circle when the
+/// positions cannot fix the axis). Radius 0 when no circle fits.
+Patch cylinder_across(const SurfaceSamples& s, const std::vector<Index>& samples, const Vec3& d) {
+  Patch side;
+  const auto [e1, e2] = perpendicular_basis(d);
+  Eigen::VectorXd x(Index(samples.size())), y(Index(samples.size())), w(Index(samples.size()));
+  double W = 0;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const Vec3 q = s.points.col(samples[k]);
+    x(Index(k)) = q.dot(e1), y(Index(k)) = q.dot(e2), w(Index(k)) = s.areas(samples[k]);
+    side.centroid += s.areas(samples[k]) * q, W += s.areas(samples[k]);
+  }
+  if (samples.size() < 3 || !(W > 0)) return side;
+  const Circle circle = kasa_circle(x, y, w);
+  if (!(circle.radius2 > 0)) return side;
+  side.centroid /= W;
+  side.symmetry.pair = LowerPair::cylindrical;
+  side.symmetry.axis_direction = d, side.symmetry.radius = std::sqrt(circle.radius2);
+  side.symmetry.axis_point = circle.x0 * e1 + circle.y0 * e2 + (side.centroid.dot(d)) * d;
+  refit_cylinder_to_positions(side, s, samples);
+  return side;
+}
+
 }  // namespace
 
 std::vector<int> planes_within(const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, int max_planes, double within, double min_angle) {
@@ -482,29 +506,15 @@ CapAndSide cap_and_side(const SurfaceSamples& s, const std::vector<Eigen::Index>
     for (std::size_t m = 0; m < n; ++m) Ws += part[m] == 1 ? s.areas(samples[m]) : 0.0;
     if (!(cap.area > 0) || !(Ws > 0)) return out;
     cap_point = cap.centroid, cap_normal = cap.normal;
-    // The side's circle across the cap's normal (Kåsa), then its cylinder refitted to the
-    // positions (the lid is across the axis: its plane fixes the axis better than the side alone).
+    // The side's cylinder across the cap's normal (the lid is across the axis: its plane fixes the
+    // axis better than the side alone).
     if (cap_normal.dot(d) < 0) cap_normal = -cap_normal;
     d = cap_normal;
-    const auto [e1, e2] = perpendicular_basis(d);
     std::vector<Index> on_side;
     for (std::size_t m = 0; m < n; ++m)
       if (part[m] == 1) on_side.push_back(samples[m]);
-    Eigen::VectorXd x(Index(on_side.size())), y(Index(on_side.size())), w(Index(on_side.size()));
-    Vec3 side_centroid = Vec3::Zero();
-    for (std::size_t k = 0; k < on_side.size(); ++k) {
-      const Vec3 q = s.points.col(on_side[k]);
-      x(Index(k)) = q.dot(e1), y(Index(k)) = q.dot(e2), w(Index(k)) = s.areas(on_side[k]);
-      side_centroid += s.areas(on_side[k]) * q;
-    }
-    const Circle circle = kasa_circle(x, y, w);
-    if (!(circle.radius2 > 0)) return out;
-    Patch side;
-    side.centroid = side_centroid / Ws;
-    side.symmetry.pair = LowerPair::cylindrical;
-    side.symmetry.axis_direction = d, side.symmetry.radius = std::sqrt(circle.radius2);
-    side.symmetry.axis_point = circle.x0 * e1 + circle.y0 * e2 + (side.centroid.dot(d)) * d;
-    refit_cylinder_to_positions(side, s, on_side);
+    const Patch side = cylinder_across(s, on_side, d);
+    if (!(side.symmetry.radius > 0)) return out;
     d = side.symmetry.axis_direction.normalized(), u = side.symmetry.axis_point, R = side.symmetry.radius;
     // Each sample to the nearer surface; the cap holds only what lies within its rim.
     bool moved = false;
@@ -534,6 +544,22 @@ CapAndSide cap_and_side(const SurfaceSamples& s, const std::vector<Eigen::Index>
   c.reason = "its points lie within " + std::to_string(rms_side) + " (RMS) of a cylinder and its cap's within " + std::to_string(rms_cap) +
              " of a plane across the axis";
   out.cap_normal = cap_normal, out.cap_point = cap_point;
+  return out;
+}
+
+std::optional<Symmetry> cylinder_within(const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, const Eigen::Vector3d& axis,
+                                        double within) {
+  if (samples.size() < 60 || !(within > 0) || !(axis.norm() > 0)) return std::nullopt;
+  const Patch side = cylinder_across(s, samples, axis.normalized());
+  const Symmetry& c = side.symmetry;
+  if (!(c.radius > 0)) return std::nullopt;
+  const Vec3 d = c.axis_direction.normalized();
+  double ss = 0, W = 0;
+  for (Index i : samples) ss += s.areas(i) * std::pow((s.points.col(i) - c.axis_point).cross(d).norm() - c.radius, 2), W += s.areas(i);
+  if (!(W > 0) || !(std::sqrt(ss / W) <= within)) return std::nullopt;
+  Symmetry out = c;
+  out.twists = {Twist<double>::rotation(d, c.axis_point), Twist<double>::translation(d)};
+  out.reason = "its points lie within " + std::to_string(std::sqrt(ss / W)) + " (RMS) of a cylinder";
   return out;
 }
 

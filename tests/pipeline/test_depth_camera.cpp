@@ -232,35 +232,110 @@ TEST_CASE("a patch whose points lie within the noise of a plane is that plane, a
   CHECK(can.symmetry.pair == LowerPair::cylindrical);
 }
 
+namespace {
+
+/// The mOSD learn40 scene segmented whole, as `analyze --patches` does its PCD, at default options
+/// (report.md names its objects: 20 a standing pot, 30 a can 8 cm across, 40 a two-handled pot).
+struct SegmentedScene {
+  test::MosdScene scene;
+  Segmentation patches;
+};
+const SegmentedScene& learn40_segmented() {
+  static const SegmentedScene segmented = [] {
+    SegmentedScene out{test::mosd_scene("learn40.pcd"), {}};
+    pipeline::PartOptions o;
+    o.sensor = pipeline::Sensor::depth_camera;
+    o.estimation.viewpoint = out.scene.viewpoint;
+    const pipeline::Part part = pipeline::cloud_part(out.scene.points, {}, o);
+    REQUIRE(part.samples.size() == out.scene.labels.size());  // no point dropped: labels still line up
+    REQUIRE(part.samples.structured_noise > 1);
+    PatchOptions po;
+    po.classify = for_samples(po.classify, part.samples);
+    out.patches = pipeline::segment_part(part, po, 40);
+    return out;
+  }();
+  return segmented;
+}
+
+/// Of object `label`'s points: how many, and the shares in cylinder patches about the table's
+/// normal and in plane patches across it (within 5°), none of them helical; `radius` the largest
+/// such cylinder's.
+struct ObjectPatches {
+  double points = 0, cylinder = 0, top = 0, radius = 0;
+};
+ObjectPatches object_patches(const SegmentedScene& x, int label) {
+  ObjectPatches out;
+  std::map<int, double> in_cylinder;
+  for (std::size_t i = 0; i < x.scene.labels.size(); ++i) {
+    const int l = x.patches.labels[i];
+    if (x.scene.labels[i] != label || l < 0) continue;
+    ++out.points;
+    const Patch& p = x.patches.patches[std::size_t(l)];
+    CHECK(p.symmetry.pair != LowerPair::helical);
+    if (p.symmetry.pair == LowerPair::cylindrical && test::line_degrees(p.symmetry.axis_direction, x.scene.table_normal) < 5)
+      ++out.cylinder, ++in_cylinder[l];
+    if (p.symmetry.pair == LowerPair::planar && test::line_degrees(p.symmetry.normal, x.scene.table_normal) < 5) ++out.top;
+  }
+  if (!in_cylinder.empty()) {
+    const int l = std::max_element(in_cylinder.begin(), in_cylinder.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
+    out.radius = x.patches.patches[std::size_t(l)].symmetry.radius;
+    out.cylinder /= out.points, out.top /= out.points;
+  } else if (out.points > 0)
+    out.top /= out.points;
+  return out;
+}
+
+}  // namespace
+
 TEST_CASE("a real Kinect pot (mOSD learn40): its side is a cylinder about the table's normal, its top a plane of its own",
           "[depth][patches][third_party]") {
-  // The scene segmented whole, as `analyze --patches` does a PCD, at default options; object 20 is
-  // a standing pot seen from above and one side (report.md names the objects). The camera's structured error blurs the rim's
-  // normals; a cylinder growing up the side let the first of them in, became a surface of
+  // Object 20 is a standing pot seen from above and one side. The camera's structured error blurs
+  // the rim's normals; a cylinder growing up the side let the first of them in, became a surface of
   // revolution with the top (the union keeps the spin, not the slide) and was undone, and the
   // second pass grew side and top as one revolution (95 % of the pot before).
-  const test::MosdScene scene = test::mosd_scene("learn40.pcd");
-  pipeline::PartOptions o;
-  o.sensor = pipeline::Sensor::depth_camera;
-  o.estimation.viewpoint = scene.viewpoint;
-  const pipeline::Part part = pipeline::cloud_part(scene.points, {}, o);
-  REQUIRE(part.samples.size() == scene.labels.size());  // no point dropped: labels still line up
-  REQUIRE(part.samples.structured_noise > 1);
-  PatchOptions po;
-  po.classify = for_samples(po.classify, part.samples);
-  const Segmentation s = pipeline::segment_part(part, po, 40);
-  double cylinder = 0, top = 0, pot = 0;
-  for (std::size_t i = 0; i < scene.labels.size(); ++i) {
-    if (scene.labels[i] != 20 || s.labels[i] < 0) continue;
-    ++pot;
-    const Patch& p = s.patches[std::size_t(s.labels[i])];
-    CHECK(p.symmetry.pair != LowerPair::helical);
-    if (p.symmetry.pair == LowerPair::cylindrical && test::line_degrees(p.symmetry.axis_direction, scene.table_normal) < 5) ++cylinder;
-    if (p.symmetry.pair == LowerPair::planar && test::line_degrees(p.symmetry.normal, scene.table_normal) < 5) ++top;
+  const ObjectPatches pot = object_patches(learn40_segmented(), 20);
+  REQUIRE(pot.points > 5000);
+  CHECK(pot.cylinder > 0.2);
+  CHECK(pot.top > 0.3);
+}
+
+TEST_CASE("a real Kinect can 8 cm across (mOSD learn40): its side is a cylinder about the table's normal, of its radius",
+          "[depth][patches][third_party]") {
+  // Object 30, 3 500 points at 0.8 m: the camera's normals scatter by 0.05 rad over its side, which
+  // grew as an extrusion that never settled over its few refits; at 0.7 % of a scene whose table is
+  // 90 %, it was dissolved and its points went half to the lid's plane and half to the table's,
+  // while they lie on its cylinder within 1.1 x the noise. The truth: the can's axis is the table's
+  // normal, and its radius the algebraic circle of its side's points (those from 1 cm over the
+  // table to 2 cm under the lid, by height along that normal) projected on the table.
+  const SegmentedScene& x = learn40_segmented();
+  const Eigen::Matrix3Xd can = x.scene.points_of(30);
+  REQUIRE(can.cols() > 3000);
+  const Eigen::Vector3d n = x.scene.table_normal;
+  double table_height = 0, table_points = 0;
+  for (std::size_t i = 0; i < x.scene.labels.size(); ++i)
+    if (x.scene.labels[i] < 10) table_height += n.dot(x.scene.points.col(Eigen::Index(i))), ++table_points;
+  table_height /= table_points;
+  Eigen::VectorXd height = (n.transpose() * can).transpose().array() - table_height;
+  if (height.mean() < 0) height = -height;  // the normal's sign: the can stands above the table
+  const Eigen::Vector3d e1 = n.unitOrthogonal(), e2 = n.cross(e1);
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (Eigen::Index i = 0; i < can.cols(); ++i) {
+    if (height(i) < 0.01 || height(i) > height.maxCoeff() - 0.02) continue;
+    const double u = e1.dot(can.col(i)), v = e2.dot(can.col(i));  // x² + y² = 2 a x + 2 b y + c
+    const Eigen::Vector3d row(2 * u, 2 * v, 1);
+    A += row * row.transpose(), b += row * (u * u + v * v);
   }
-  REQUIRE(pot > 5000);
-  CHECK(cylinder / pot > 0.2);
-  CHECK(top / pot > 0.3);
+  const Eigen::Vector3d c = A.ldlt().solve(b);
+  const double radius = std::sqrt(c(2) + c(0) * c(0) + c(1) * c(1));
+  REQUIRE(radius > 0.03);
+  REQUIRE(radius < 0.05);
+  const ObjectPatches patches = object_patches(x, 30);
+  INFO("in a cylinder about the table's normal " << 100 * patches.cylinder << " %, radius " << patches.radius << " (the side's circle: " << radius
+                                                 << "); in a plane across it " << 100 * patches.top << " %");
+  CHECK(patches.cylinder > 0.3);
+  CHECK(patches.top > 0.2);
+  CHECK(std::abs(patches.radius - radius) < 0.05 * radius);
 }
 
 TEST_CASE("a depth camera's boxes are planes face by face, its cans a cylinder about the vertical and a lid, nothing helical", "[depth][patches]") {
@@ -432,6 +507,38 @@ TEST_CASE("a can's lid and side, their normals blurred round the rim, are a plan
       bowl.point.push_back(centre + R * ((0.1 + mm(rng)) * n)), bowl.normal.push_back(R * n), bowl.truth.push_back(0);
     }
     CHECK(cap_and_side(bowl.samples(0.03), bowl.all(), axis, 0.0015).part.empty());
+  }
+}
+
+TEST_CASE("a can's side seen over a third of its turn is a cylinder about the axis it grew along, a box's edge is not", "[depth][patches]") {
+  // A side of radius 3-5 cm seen over 110-130° with 1 mm of noise (mOSD's small can: 4 cm over 124°,
+  // where three planes fit within 1.5 x the noise), from the direction of the extrusion it grew as,
+  // tilted by 3°: the cylinder is found about the true axis within 1°, its radius within 3 %. Two
+  // faces meeting at 90° along that direction lie on no cylinder within the noise.
+  std::mt19937_64 rng(393);
+  std::normal_distribution<double> mm(0, 0.001);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int trial = 0; trial < 4; ++trial) {
+    const Eigen::Matrix3d R = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
+    const Eigen::Vector3d centre = R * Eigen::Vector3d(-0.05, 0.08, 0.8), axis = R.col(2);
+    const double radius = 0.03 + 0.02 * unit(rng), half_turn = (55 + 10 * unit(rng)) * M_PI / 180;
+    Pieces side, edge;
+    for (int i = 0; i < 2000; ++i) {
+      const double t = (2 * unit(rng) - 1) * half_turn, z = 0.1 * unit(rng);
+      const Eigen::Vector3d n(std::cos(t), std::sin(t), 0);
+      side.point.push_back(centre + R * ((radius + mm(rng)) * n + Eigen::Vector3d(0, 0, z))), side.normal.push_back(R * n);
+      const double a = (2 * unit(rng) - 1) * radius;  // faces x = radius (a < 0) and y = radius (a ≥ 0) of a box
+      const Eigen::Vector3d q = a < 0 ? Eigen::Vector3d(radius + mm(rng), a + radius, z) : Eigen::Vector3d(radius - a, radius + mm(rng), z);
+      edge.point.push_back(centre + R * q), edge.normal.push_back(R * (a < 0 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()));
+    }
+    const Eigen::Vector3d grown = Eigen::AngleAxisd(3 * M_PI / 180, R.col(0)) * axis;
+    const std::optional<Symmetry> c = cylinder_within(side.samples(0.02), side.all(), grown, 0.0015);
+    REQUIRE(c);
+    CHECK(c->pair == LowerPair::cylindrical);
+    CHECK(test::line_degrees(c->axis_direction, axis) < 1);
+    CHECK(std::abs(c->radius - radius) < 0.03 * radius);
+    CHECK((c->axis_point - centre).cross(axis).norm() < 0.05 * radius);
+    CHECK_FALSE(cylinder_within(edge.samples(0.02), edge.all(), grown, 0.0015));
   }
 }
 

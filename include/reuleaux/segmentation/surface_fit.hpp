@@ -5,6 +5,7 @@
 #include <reuleaux/segmentation/patch.hpp>
 #include <reuleaux/segmentation/segment.hpp>
 
+#include <optional>
 #include <vector>
 
 namespace reuleaux {
@@ -69,6 +70,14 @@ struct CapAndSide {
 /// or its narrow side fold into its lid's plane, while their points lie on the two surfaces within
 /// the noise.
 CapAndSide cap_and_side(const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, const Eigen::Vector3d& axis, double within);
+
+/// The cylinder about an axis along `axis` (a region's slide or spin) that `samples` (at least 60)
+/// lie on within `within` (RMS, length units): Kåsa's circle across the axis, refitted to the
+/// positions; nullopt when they do not. For depth cameras, whose normals scatter by 0.05 rad: a
+/// can 8 cm across grows as an extrusion that never settles over its few refits, while its points
+/// lie on its cylinder within the noise.
+std::optional<Symmetry> cylinder_within(const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, const Eigen::Vector3d& axis,
+                                        double within);
 
 /// A cloud's samples with the normals of the surfaces its patches fit: on a plane patch the plane's
 /// normal, on a cylinder's the radial direction from its axis, on a sphere's from its centre (each
