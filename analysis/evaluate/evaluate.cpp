@@ -501,14 +501,14 @@ int main(int argc, char** argv) {
      << "× (total time of CGAL end to end / ours, one core each) | " << verdict(speed >= 10) << " |\n";
   md << "| more accurate axes than both peers on cylinders and cones (median over all σ) | ours " << f(ax_ours) << "°, PCL " << f(ax_pcl)
      << "°, CGAL " << f(ax_cgal) << "° | " << verdict(ax_ours < ax_pcl && ax_ours < ax_cgal) << " |\n";
-  md << "\nWhy the misses: the misses under noise are threads at 2 % called revolute (the \"false symmetries\" column: a plain "
-        "rotation the thread resists); none is on a part without symmetry. At 2 % the noise-sized neighbourhoods (radius about "
-        "0.6 of the thread's pitch) blur its flanks until the screw gains only 0.02–0.03 σ over the rotation, less than a fitted "
-        "pitch gains from noise alone on parts without one (up to 0.08 σ): the data no longer tell the two apart. The screw's "
-        "gain is judged against that fluctuation (significance_threshold), not against the noise-widened tolerance: the noise "
-        "floor is subtracted from both models alike. At 1 % the same blur leaves the threads helical with their pitch 10–25 % "
-        "low. Our time per cloud is dominated by normal estimation (the second, noise-sized PCA), not by the decision "
-        "(≈ 0.1 ms).\n";
+  md << "\nWhy the misses: the misses under noise are threads at 2 %. The noise-sized neighbourhoods (radius about 0.6 of the "
+        "thread's pitch) blur its flanks until the screw gains only 0.02–0.03 σ over the rotation, less than a fitted pitch gains "
+        "from noise alone on parts without one (up to 0.08 σ), so the moment matrix claims the rotation. The positions refuse it "
+        "(issue #37, CheckOptions::profile_coherence): under the rotation the thread's offsets from its profile depend on the "
+        "angle about the axis. It becomes the screw whose profile shows no such dependence when the moment matrix allows it, else "
+        "none (a miss, no longer a false symmetry). At 1 % the threads are helical with their pitch 10–25 % low. Our time per "
+        "cloud is dominated by normal estimation (the second, noise-sized PCA), and on a noisy cloud claiming a rotation by the "
+        "profile's tests (a torus at 2 %: about 1.1 s against 0.14 s without them).\n";
   std::ofstream((out / "report.md").string()) << md.str();
   std::printf("%s", md.str().c_str());
   return 0;

@@ -78,6 +78,9 @@ void analyse(Result& r, const util::Progress& progress) {
       // is in the positions still, correlated over a few pixels.
       on_surfaces.check.floor_displacements.clear();
       on_surfaces.check.floor_turn = 0;
+      // Nor the regression of the profile's offsets on the angle, which assumes independent
+      // noise: a can cut out of a ray-cast scene scored 7.4 against 7 (CheckOptions::profile_coherence).
+      on_surfaces.check.profile_coherence = 0;
       Analysis on_patches = analyze_part(surfaces, on_surfaces, &r.timing.analysis);
       if (every_patch_allows(on_patches.symmetry(), surfaces.samples, *r.segmentation, options.patch.min_area_fraction, on_surfaces.classify))
         r.analysis = std::move(on_patches);

@@ -120,67 +120,110 @@ double corrected_floor_ratio(const Frame& frame, const Twist<double>& sn, bool s
   return std::isfinite(least) ? least : 0.0;
 }
 
-/// Issue #37: the screw a claimed rotation stands for, when the profile tells them apart. A
-/// thread's pitch is a small share of its size, so the moment matrix of a sparse noisy cloud sees
-/// the screw's advance only faintly (estimated normals blur the flanks) and the simpler rotation
-/// wins; the 3-D floor cannot help, its planes being as wide as the thread's pitch. The profile can
-/// (profile.hpp): turned without its advance a thread fills the band between root and crest. The
-/// pitches tried are the weakest motion's, whose estimate the blur biases low (to a quarter of the
-/// truth at 10 000 points and σ = 1 %), times 2^(k/8) for k = −8…24; the best replaces the
-/// rotation when its profile is thinner by `profile_margin` and the moment matrix allows it within
-/// the tolerance. None when the weakest motion's pitch is too small to measure (4 × it under
-/// `across`, 3 × the position noise).
-std::optional<Symmetry> screw_by_profile(const Classification& c, const MomentMatrix& moments, const SurfaceSamples& samples,
-                                         const AnalysisOptions& opt) {
+/// Issue #37: what the positions say of a claimed rotation on a noisy cloud: the screw it stands
+/// for, when the profile tells them apart, or no motion, when the surface changes as it turns.
+/// A thread's pitch is a small share of its size, so the moment matrix of a sparse noisy cloud
+/// sees the screw's advance only faintly (estimated normals blur the flanks) and the simpler
+/// rotation wins; the 3-D floor cannot help, its planes being as wide as the thread's pitch. The
+/// profile can (profile.hpp): turned without its advance a thread fills the band between root and
+/// crest. The pitches tried are the weakest motion's, whose estimate the blur biases low (to a
+/// quarter of the truth at 10 000 points and σ = 1 %), times 2^(k/8) for k = −8…24; the best
+/// replaces the rotation when its profile is thinner by `profile_margin` and the moment matrix
+/// allows it within the tolerance. At σ = 2 % the thickness no longer tells (the V's fundamental
+/// survives the noise along the axis by 0.30: a few percent of the variance), but the offsets'
+/// dependence on the angle does, pooled over every sample (profile_coherence): over
+/// `profile_coherence`, the rotation is refused, for the best screw when that shows none and the
+/// moment matrix allows it, else for no motion. Nullopt: the rotation stands.
+std::optional<Symmetry> rotation_by_profile(const Classification& c, const MomentMatrix& moments, const SurfaceSamples& samples,
+                                            const AnalysisOptions& opt) {
   const Symmetry& sym = c.symmetry;
   const double noise = samples.position_noise;
-  if (sym.pair != LowerPair::revolute || !(opt.check.profile_margin > 0) || !(noise > 0) || c.weak_motions.empty()) return std::nullopt;
-  const Screw<double> weakest = screw_of_twist(c.weak_motions[0].twist);
-  if (weakest.translation || std::abs(weakest.direction.dot(sym.axis_direction)) < std::cos(5 * M_PI / 180)) return std::nullopt;
-  const double fitted = weakest.pitch;
+  if (sym.pair != LowerPair::revolute || !(noise > 0) || c.weak_motions.empty()) return std::nullopt;
+  const double across = 3 * noise, along = 0.5 * noise;
+  const auto as_helical = [&](const Twist<double>& screw, double pitch, const Eigen::Vector3d& axis, const Eigen::Vector3d& point, double rms,
+                              const char* why) {
+    Symmetry helical = sym;
+    helical.pair = LowerPair::helical;
+    helical.pitch = pitch;
+    helical.axis_direction = axis;
+    helical.axis_point = point;
+    helical.twists = {screw};
+    helical.twist_rms_angle = {rms};
+    helical.residual = rms;
+    helical.reason = why;
+    return helical;
+  };
   // The screws about the weakest motion's own axis: the rotation's refit moves it, and a tilt of
   // a degree smears a thread of radius 27 σ by half its noise (one of the evaluation's threads at
   // 10 000 points and 1 % stayed a rotation about the refitted axis). Its direction is turned to
   // the rotation's, which keeps the pitch; its point is taken nearest the centroid, as the
   // classification's are.
+  const Screw<double> weakest = screw_of_twist(c.weak_motions[0].twist);
+  const bool measurable =
+      !weakest.translation && std::abs(weakest.direction.dot(sym.axis_direction)) >= std::cos(5 * M_PI / 180) && 4 * std::abs(weakest.pitch) > across;
+  const double fitted = weakest.pitch;
   const Eigen::Vector3d screw_axis = weakest.direction.dot(sym.axis_direction) < 0 ? Eigen::Vector3d(-weakest.direction) : weakest.direction;
   const Eigen::Vector3d screw_point = weakest.point + screw_axis * screw_axis.dot(moments.frame.centroid - weakest.point);
-  const double across = 3 * noise, along = 0.5 * noise;
-  if (!(4 * std::abs(fitted) > across)) return std::nullopt;
-  // The dip is narrow (a pitch 10 % off spreads a thread's profile again): every step is scanned
-  // on a quarter of the queries, and the best with its neighbours measured on all of them.
-  auto thickness = [&](int k, std::size_t queries) {
-    return profile_thickness(samples, screw_axis, screw_point, fitted * std::pow(2.0, k / 8.0), across, along, queries).mean_square;
-  };
-  int best_k = 0;
-  double scanned = std::numeric_limits<double>::infinity();
-  for (int k = -8; k <= 24; ++k)
-    if (const double e = thickness(k, 250); e < scanned) scanned = e, best_k = k;
-  if (!std::isfinite(scanned)) return std::nullopt;
-  const double turned = profile_thickness(samples, sym.axis_direction, sym.axis_point, 0, across, along).mean_square;
-  if (!(turned > 0)) return std::nullopt;
-  double best = turned, best_pitch = 0;
-  for (const int k : {best_k - 1, best_k, best_k + 1})
-    if (const double e = thickness(k, 1000); e < best) best = e, best_pitch = fitted * std::pow(2.0, k / 8.0);
-  if (!(best < (1 - opt.check.profile_margin) * turned)) return std::nullopt;
-  const Twist<double> screw = Twist<double>::screw(screw_axis, screw_point, best_pitch);
-  const double rms = twist_rms_angle(screw, moments, opt.classify);
-  if (!(rms < c.tolerance)) return std::nullopt;
-  Symmetry helical = sym;
-  helical.pair = LowerPair::helical;
-  helical.pitch = best_pitch;
-  helical.axis_direction = screw_axis;
-  helical.axis_point = screw_point;
-  helical.twists = {screw};
-  helical.twist_rms_angle = {rms};
-  helical.residual = rms;
-  char why[240];
+  double best_pitch = 0;
+  if (measurable && opt.check.profile_margin > 0) {
+    // The dip is narrow (a pitch 10 % off spreads a thread's profile again): every step is scanned
+    // on a quarter of the queries, and the best with its neighbours measured on all of them.
+    auto thickness = [&](int k, std::size_t queries) {
+      return profile_thickness(samples, screw_axis, screw_point, fitted * std::pow(2.0, k / 8.0), across, along, queries).mean_square;
+    };
+    int best_k = 0;
+    double scanned = std::numeric_limits<double>::infinity();
+    for (int k = -8; k <= 24; ++k)
+      if (const double e = thickness(k, 250); e < scanned) scanned = e, best_k = k;
+    const double turned = std::isfinite(scanned) ? profile_thickness(samples, sym.axis_direction, sym.axis_point, 0, across, along).mean_square : 0;
+    if (turned > 0) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const int k : {best_k - 1, best_k, best_k + 1})
+        if (const double e = thickness(k, 1000); e < best) best = e, best_pitch = fitted * std::pow(2.0, k / 8.0);
+      if (best < (1 - opt.check.profile_margin) * turned) {
+        const Twist<double> screw = Twist<double>::screw(screw_axis, screw_point, best_pitch);
+        if (const double rms = twist_rms_angle(screw, moments, opt.classify); rms < c.tolerance) {
+          char why[240];
+          std::snprintf(why, sizeof why,
+                        "the moment matrix could not tell this screw from a rotation; its profile is %.2f x thinner than the rotation's "
+                        "(%.3g against %.3g RMS, position noise %.3g)",
+                        std::sqrt(turned / best), std::sqrt(best), std::sqrt(turned), noise);
+          return as_helical(screw, best_pitch, screw_axis, screw_point, rms, why);
+        }
+      }
+    }
+  }
+  // The regression assumes independent noise: a depth camera's, correlated over its pixels, makes
+  // neighbouring offsets alike at any angle (the pipeline turns it off for a depth camera's
+  // fitted normals too, whose structured_noise is 1).
+  if (!(opt.check.profile_coherence > 0) || samples.structured_noise > 1) return std::nullopt;
+  const ProfileCoherence turning = profile_coherence(samples, sym.axis_direction, sym.axis_point, 0, across, along);
+  // Significant and not negligible: exact samples on a lattice (a barrel of 300 × 30 points) show
+  // a dependence on the angle far under any noise, from where the lattice puts them.
+  if (!(turning.z > opt.check.profile_coherence) || !(turning.rms > 0.1 * noise)) return std::nullopt;
+  if (best_pitch != 0) {
+    const ProfileCoherence screwing = profile_coherence(samples, screw_axis, screw_point, best_pitch, across, along);
+    const Twist<double> screw = Twist<double>::screw(screw_axis, screw_point, best_pitch);
+    const double rms = twist_rms_angle(screw, moments, opt.classify);
+    if (screwing.z <= opt.check.profile_coherence && rms < c.tolerance) {
+      char why[300];
+      std::snprintf(why, sizeof why,
+                    "the moment matrix could not tell this screw from a rotation; under the rotation the points' offsets from the "
+                    "profile depend on their angle about the axis (standard score %.1f, %.1f %% of their variance), under the screw "
+                    "not (%.1f)",
+                    turning.z, 100 * turning.share, screwing.z);
+      return as_helical(screw, best_pitch, screw_axis, screw_point, rms, why);
+    }
+  }
+  Symmetry none;
+  char why[300];
   std::snprintf(why, sizeof why,
-                "the moment matrix could not tell this screw from a rotation; its profile is %.2f x thinner than the rotation's "
-                "(%.3g against %.3g RMS, position noise %.3g)",
-                std::sqrt(turned / best), std::sqrt(best), std::sqrt(turned), noise);
-  helical.reason = why;
-  return helical;
+                "the moment matrix allows a rotation, but the points' offsets from its profile depend on their angle about the axis "
+                "(standard score %.1f against %.1f, %.1f %% of their variance): the surface changes as it turns, by more than the "
+                "noise hides",
+                turning.z, opt.check.profile_coherence, 100 * turning.share);
+  none.reason = why;
+  return none;
 }
 
 double quantile(Eigen::VectorXd v, double q) {
@@ -214,7 +257,11 @@ Analysis analyze_claims(const MomentMatrix& moments, const SurfaceSamples& sampl
   }
   if (!opt.check.enabled || !distance || sym.dof() == 0 || samples.size() == 0) return out;
   if (floor_surface)
-    if (std::optional<Symmetry> screw = screw_by_profile(out.classification, moments, samples, opt)) sym = *screw;
+    if (std::optional<Symmetry> judged = rotation_by_profile(out.classification, moments, samples, opt)) {
+      if (judged->dof() == 0) out.demoted_from = to_string(sym.pair);
+      sym = *judged;
+      if (sym.dof() == 0) return out;
+    }
 
   out.checked = true;
   const double L = moments.frame.scale;

@@ -1,19 +1,24 @@
 #include <reuleaux/symmetry/profile.hpp>
 #include <reuleaux/geometry/cloud_statistics.hpp>
 
+#include <Eigen/Cholesky>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
+#include <optional>
 #include <vector>
 
 namespace reuleaux {
 
 namespace {
 
-/// One sample carried to the profile: coordinates (s, r) and the profile's unit normal there.
+/// One sample carried to the profile: coordinates (s, r), the profile's unit normal there, and the
+/// sample's angle about the axis.
 struct ProfilePoint {
-  double s, r, ns, nr;
+  double s, r, ns, nr, phi, z;
 };
 
 /// Reference points binned on a square grid of cell `h` in (s, r), for the strip queries.
@@ -49,22 +54,26 @@ class ProfileGrid {
   std::vector<std::size_t> order_;
 };
 
-}  // namespace
-
-ProfileThickness profile_thickness(const SurfaceSamples& all, const Eigen::Vector3d& direction, const Eigen::Vector3d& point, double pitch,
-                                   double across, double along, std::size_t query_count) {
-  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-  ProfileThickness out{nan, 0};
+/// The samples (thinned to `most`) carried to the profile: about `reference_count` of the even ones
+/// the reference, about `query_count` of the odd ones the queries, and the reference's grid; empty queries when not
+/// measurable (profile_thickness's preconditions).
+struct CarriedProfile {
+  std::vector<ProfilePoint> queries;
+  std::optional<ProfileGrid> grid;
+};
+CarriedProfile carried(const SurfaceSamples& all, const Eigen::Vector3d& direction, const Eigen::Vector3d& point, double pitch, double across,
+                       double along, std::size_t query_count, std::size_t most, std::size_t reference_count) {
+  CarriedProfile out;
   const double period = std::abs(pitch);
   if (!(across > 0) || !(along > 0) || (pitch != 0 && !(period > across))) return out;
-  const SurfaceSamples s = all.thinned(8000);
+  const SurfaceSamples s = all.thinned(most);
   const Eigen::Vector3d d = direction.normalized();
   const Eigen::Vector3d e1 = d.unitOrthogonal(), e2 = d.cross(e1);
   const double h = pitch / (2 * M_PI);
   // 1 000 queries measure the mean square to about 1 %, 250 to 2 %; the reference keeps every
   // even sample, so that strips stay short.
   const Eigen::Index stride = std::max<Eigen::Index>(1, s.points.cols() / Eigen::Index(2 * std::max<std::size_t>(query_count, 1)));
-
+  const Eigen::Index reference_stride = std::max<Eigen::Index>(1, s.points.cols() / Eigen::Index(2 * std::max<std::size_t>(reference_count, 1)));
   std::vector<ProfilePoint> reference, queries;
   for (Eigen::Index i = 0; i < s.points.cols(); ++i) {
     if (!s.usable(i)) continue;
@@ -76,14 +85,20 @@ ProfileThickness profile_thickness(const SurfaceSamples& all, const Eigen::Vecto
     // The profile's normal: the sample's normal without its component along the orbit, whose
     // velocity r φ̂ + h d is tangent to a surface the motion keeps; below 0.3 of the normal's
     // length (17° from the orbit) the sample hardly constrains the profile.
-    const double ns = n.dot(d), nr = n.dot(radial) / r, len = std::hypot(ns, nr);
+    double ns = n.dot(d), nr = n.dot(radial) / r;
+    const double len = std::hypot(ns, nr);
     if (len < 0.3) continue;
-    double sc = z - h * std::atan2(radial.dot(e2), radial.dot(e1));
+    // Estimated normals have no side: the profile's is taken away from the axis, or along it where
+    // it is nearer the axis's direction, so that offsets along it have one sign on either side of
+    // the part (profile_coherence compares them by angle).
+    if ((std::abs(nr) >= std::abs(ns) ? nr : ns) < 0) ns = -ns, nr = -nr;
+    const double phi = std::atan2(radial.dot(e2), radial.dot(e1));
+    double sc = z - h * phi;
     if (period > 0) sc -= period * std::floor(sc / period);
-    if (i % 2 == 0)
-      reference.push_back({sc, r, ns / len, nr / len});
-    else if ((i / 2) % stride == 0)
-      queries.push_back({sc, r, ns / len, nr / len});
+    if (i % 2 == 0) {
+      if ((i / 2) % reference_stride == 0) reference.push_back({sc, r, ns / len, nr / len, phi, z});
+    } else if ((i / 2) % stride == 0)
+      queries.push_back({sc, r, ns / len, nr / len, phi, z});
   }
   if (queries.empty()) return out;
   // A screw's profile is periodic in s: the reference near either end is repeated beyond the other.
@@ -103,45 +118,195 @@ ProfileThickness profile_thickness(const SurfaceSamples& all, const Eigen::Vecto
   for (const ProfilePoint& p : reference) extent = std::max({extent, std::abs(p.s), std::abs(p.r)});
   for (const ProfilePoint& p : queries) extent = std::max({extent, std::abs(p.s), std::abs(p.r)});
   if (!(extent / reach < 1e9)) return out;
-  const ProfileGrid grid(std::move(reference), reach);
+  out.grid.emplace(std::move(reference), reach);
+  out.queries = std::move(queries);
+  return out;
+}
 
-  // A strip holds the reference samples within `along` of the query, or its `needed` nearest
-  // along the tangent when fewer are (out to `across`): sparse stretches of the profile (a cap
-  // near the axis, where the area per unit of r is small) are measured over a longer stretch.
-  constexpr std::size_t needed = 16;
+/// A reference strip about one query: the median offset of the surface from the query along the
+/// profile's normal, and the strip's thickness (1.4826 × MAD); nullopt where fewer than 16
+/// reference samples lie within `across` (profile_thickness documents the strip).
+struct Strip {
+  double median = 0, thickness = 0;
+};
+constexpr std::size_t kStripSamples = 16;
+std::optional<Strip> strip_about(const ProfileGrid& grid, const ProfilePoint& q, double across, double along,
+                                 std::vector<std::pair<double, double>>& strip, std::vector<double>& deviations) {
+  strip.clear();
+  grid.around(q.s, q.r, [&](const ProfilePoint& p) {
+    const double ds = p.s - q.s, dr = p.r - q.r;
+    const double o = q.ns * ds + q.nr * dr, t = std::abs(q.nr * ds - q.ns * dr);
+    if (t < across && std::abs(o) < across) strip.emplace_back(t, o);
+  });
+  if (strip.size() < kStripSamples) return std::nullopt;
+  // The reference samples within `along` of the query, or its 16 nearest along the tangent when
+  // fewer are (out to `across`): sparse stretches of the profile (a cap near the axis, where the
+  // area per unit of r is small) are measured over a longer stretch.
+  auto near_end = std::partition(strip.begin(), strip.end(), [&](const auto& x) { return x.first < along; });
+  if (std::size_t(near_end - strip.begin()) < kStripSamples) {
+    std::nth_element(strip.begin(), strip.begin() + std::ptrdiff_t(kStripSamples - 1), strip.end());
+    near_end = strip.begin() + std::ptrdiff_t(kStripSamples);
+  }
+  deviations.clear();
+  for (auto it = strip.begin(); it != near_end; ++it) deviations.push_back(it->second);
+  Strip out;
+  out.median = median(deviations);
+  for (double& x : deviations) x = std::abs(x - out.median);
+  out.thickness = 1.4826 * median(std::move(deviations));
+  return out;
+}
+
+/// Where the surface is about query q, for profile_coherence: the line o = a + b t fitted to the
+/// reference samples within `across` of it both ways (query frame: o along its profile normal, t
+/// along the tangent (n_r, −n_s)), by least squares trimmed once at 2.5 robust deviations; the
+/// query's signed distance from that line along the line's normal, and the foot of it on the
+/// profile. The line's normal, fitted from many samples, is turned away from `centre` (the
+/// profile's centroid), so that an offset has one sign all round a part whatever the side of the
+/// query's own, noisy normal. nullopt with fewer than 16 samples.
+struct SurfaceOffset {
+  double offset, s, r;
+  double ns, nr;  ///< the line's unit normal the offset is along, turned as described
+};
+std::optional<SurfaceOffset> surface_offset(const ProfileGrid& grid, const ProfilePoint& q, double across, double s_centre, double r_centre,
+                                            std::vector<std::pair<double, double>>& strip, std::vector<double>& deviations) {
+  strip.clear();
+  grid.around(q.s, q.r, [&](const ProfilePoint& p) {
+    const double ds = p.s - q.s, dr = p.r - q.r;
+    const double o = q.ns * ds + q.nr * dr, t = q.nr * ds - q.ns * dr;
+    if (std::abs(t) < across && std::abs(o) < across) strip.emplace_back(t, o);
+  });
+  double a = 0, b = 0, cut = std::numeric_limits<double>::infinity();
+  for (int pass = 0; pass < 2; ++pass) {
+    double n = 0, st = 0, so = 0, stt = 0, sto = 0;
+    for (const auto& [t, o] : strip)
+      if (std::abs(o - a - b * t) < cut) ++n, st += t, so += o, stt += t * t, sto += t * o;
+    if (n < double(kStripSamples)) return std::nullopt;
+    const double det = n * stt - st * st;
+    if (!(det > 0)) return std::nullopt;
+    b = (n * sto - st * so) / det, a = (so - b * st) / n;
+    deviations.clear();
+    for (const auto& [t, o] : strip) deviations.push_back(std::abs(o - a - b * t));
+    cut = 2.5 * 1.4826 * median(deviations);
+  }
+  const double norm = std::sqrt(1 + b * b);
+  // The line's unit normal in (s, r): (n − b t̂) / norm, with t̂ = (n_r, −n_s).
+  double us = (q.ns - b * q.nr) / norm, ur = (q.nr + b * q.ns) / norm;
+  double offset = -a / norm;
+  // The foot of the perpendicular from the query: t* = −a b / (1 + b²), o* = a / (1 + b²).
+  const double tf = -a * b / (norm * norm), of = a / (norm * norm);
+  const double fs = q.s + tf * q.nr + of * q.ns, fr = q.r - tf * q.ns + of * q.nr;
+  if (us * (fs - s_centre) + ur * (fr - r_centre) < 0) offset = -offset, us = -us, ur = -ur;
+  return SurfaceOffset{offset, fs, fr, us, ur};
+}
+
+}  // namespace
+
+ProfileThickness profile_thickness(const SurfaceSamples& all, const Eigen::Vector3d& direction, const Eigen::Vector3d& point, double pitch,
+                                   double across, double along, std::size_t query_count) {
+  ProfileThickness out{std::numeric_limits<double>::quiet_NaN(), 0};
+  const CarriedProfile c = carried(all, direction, point, pitch, across, along, query_count, 8000, 4000);
+  if (c.queries.empty()) return out;
+  // A query with too few reference samples about it: the profile is spread there (or the samples
+  // too sparse), counted as a uniform spread across the strip would measure.
   const double spread = 1.4826 * across / 2;
   double sum = 0;
   std::size_t measured = 0;
   std::vector<std::pair<double, double>> strip;  // (|t|, o)
   std::vector<double> deviations;
-  for (const ProfilePoint& q : queries) {
-    strip.clear();
-    grid.around(q.s, q.r, [&](const ProfilePoint& p) {
-      const double ds = p.s - q.s, dr = p.r - q.r;
-      const double o = q.ns * ds + q.nr * dr, t = std::abs(q.nr * ds - q.ns * dr);
-      if (t < across && std::abs(o) < across) strip.emplace_back(t, o);
-    });
-    if (strip.size() < needed) {
-      // Too few to measure: the profile is spread here (or the samples too sparse), counted as a
-      // uniform spread across the strip would measure.
-      sum += spread * spread;
-      continue;
-    }
-    auto near_end = std::partition(strip.begin(), strip.end(), [&](const auto& x) { return x.first < along; });
-    if (std::size_t(near_end - strip.begin()) < needed) {
-      std::nth_element(strip.begin(), strip.begin() + std::ptrdiff_t(needed - 1), strip.end());
-      near_end = strip.begin() + std::ptrdiff_t(needed);
-    }
-    deviations.clear();
-    for (auto it = strip.begin(); it != near_end; ++it) deviations.push_back(it->second);
-    const double m = median(deviations);
-    for (double& x : deviations) x = std::abs(x - m);
-    const double thickness = 1.4826 * median(std::move(deviations));
-    sum += thickness * thickness;
-    ++measured;
+  for (const ProfilePoint& q : c.queries) {
+    const std::optional<Strip> st = strip_about(*c.grid, q, across, along, strip, deviations);
+    sum += st ? st->thickness * st->thickness : spread * spread;
+    measured += st.has_value();
   }
-  out.measured = double(measured) / double(queries.size());
-  out.mean_square = sum / double(queries.size());
+  out.measured = double(measured) / double(c.queries.size());
+  out.mean_square = sum / double(c.queries.size());
+  return out;
+}
+
+ProfileCoherence profile_coherence(const SurfaceSamples& all, const Eigen::Vector3d& direction, const Eigen::Vector3d& point, double pitch,
+                                   double across, double along, int harmonics) {
+  ProfileCoherence out;
+  const CarriedProfile c = carried(all, direction, point, pitch, across, along, kCoherenceSamples / 2, kCoherenceSamples, kCoherenceReference);
+  if (c.queries.empty() || harmonics < 1) return out;
+  // Each query's offset y from its strip's median (the surface the profile says it lies on), in
+  // the cell of the profile where that surface is: cells 2 × `along` wide, so that a thread's
+  // offsets, which turn with the angle at a fixed place of the profile, are not averaged over its
+  // pitch. An axis a little off its true place (the classification's, from noisy normals) turns
+  // every offset with the angle too, by J ξ: ξ the axis's shift (a, b) and tilt (c, e) across it,
+  // J = −(n_r cos φ, n_r sin φ, (n_s r + n_r z) cos φ, (n_s r + n_r z) sin φ) from the first-order
+  // change of the sample's (z, r) (n_s, n_r its profile normal). ξ is fitted first, over all
+  // cells at once with an intercept per cell (the strip medians' shared error); then, per cell,
+  // what is left is regressed on cos kφ and sin kφ, k = 1 … harmonics.
+  struct Query {
+    std::pair<std::int64_t, std::int64_t> cell;
+    double y, phi;
+    Eigen::Vector4d J;
+  };
+  std::vector<Query> measured;
+  const double w = 2 * along;
+  std::vector<std::pair<double, double>> strip;
+  std::vector<double> deviations;
+  double s_centre = 0, r_centre = 0;
+  for (const ProfilePoint& q : c.queries) s_centre += q.s, r_centre += q.r;
+  s_centre /= double(c.queries.size()), r_centre /= double(c.queries.size());
+  for (const ProfilePoint& q : c.queries) {
+    // Near the axis the angle is ill defined and an axis's small shift δ moves the distance from it
+    // by δ² / 4r at twice the angle: samples within 2 × `across` of the axis are left out.
+    if (q.r < 2 * across) continue;
+    const std::optional<SurfaceOffset> on = surface_offset(*c.grid, q, across, s_centre, r_centre, strip, deviations);
+    if (!on) continue;
+    if (!(std::abs(on->s) / w < 1e15) || !(std::abs(on->r) / w < 1e15)) continue;
+    const double cs = std::cos(q.phi), sn = std::sin(q.phi), lever = on->ns * q.r + on->nr * q.z;
+    measured.push_back({{std::int64_t(std::floor(on->s / w)), std::int64_t(std::floor(on->r / w))},
+                        on->offset,
+                        q.phi,
+                        -Eigen::Vector4d(on->nr * cs, on->nr * sn, lever * cs, lever * sn)});
+  }
+  std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::size_t>> cells;
+  for (std::size_t i = 0; i < measured.size(); ++i) cells[measured[i].cell].push_back(i);
+  const int m = 1 + 2 * harmonics;
+  // The axis's error: least squares of the offsets, centred per cell, on J, centred alike.
+  Eigen::Matrix4d JtJ = Eigen::Matrix4d::Zero();
+  Eigen::Vector4d Jty = Eigen::Vector4d::Zero();
+  for (const auto& [key, members] : cells) {
+    if (members.size() < std::size_t(3 * m)) continue;
+    double ym = 0;
+    Eigen::Vector4d Jm = Eigen::Vector4d::Zero();
+    for (std::size_t i : members) ym += measured[i].y, Jm += measured[i].J;
+    ym /= double(members.size()), Jm /= double(members.size());
+    for (std::size_t i : members) {
+      const Eigen::Vector4d j = measured[i].J - Jm;
+      JtJ += j * j.transpose(), Jty += j * (measured[i].y - ym);
+    }
+  }
+  const Eigen::Vector4d xi = JtJ.ldlt().solve(Jty);
+  double explained = 0, residual = 0, dof_explained = -4, dof_residual = 0;  // ξ is fitted from the same cells
+  Eigen::VectorXd x(m);
+  for (const auto& [key, members] : cells) {
+    if (members.size() < std::size_t(3 * m)) continue;
+    Eigen::MatrixXd XtX = Eigen::MatrixXd::Zero(m, m);
+    Eigen::VectorXd Xty = Eigen::VectorXd::Zero(m);
+    double yty = 0, sum = 0;
+    for (std::size_t i : members) {
+      const double y = measured[i].y - measured[i].J.dot(xi);
+      x(0) = 1;
+      for (int k = 1; k <= harmonics; ++k) x(2 * k - 1) = std::cos(k * measured[i].phi), x(2 * k) = std::sin(k * measured[i].phi);
+      XtX.selfadjointView<Eigen::Lower>().rankUpdate(x);
+      Xty += y * x, yty += y * y, sum += y;
+    }
+    const Eigen::MatrixXd A = XtX.selfadjointView<Eigen::Lower>();
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(A);
+    if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-8)) continue;  // the cell's angles too few to tell the harmonics apart
+    const double full = std::max(0.0, yty - Xty.dot(ldlt.solve(Xty)));
+    const double reduced = std::max(0.0, yty - sum * sum / double(members.size()));
+    explained += std::max(0.0, reduced - full), residual += full;
+    dof_explained += m - 1, dof_residual += double(members.size()) - m;
+  }
+  if (!xi.allFinite() || !(dof_explained > 0) || !(dof_residual > 0) || !(residual > 0)) return out;
+  out.f = (explained / dof_explained) / (residual / dof_residual);
+  out.z = (out.f - 1) * std::sqrt(dof_explained / 2);
+  out.share = explained / (explained + residual);
+  out.rms = std::sqrt(explained / (dof_residual + dof_explained + 4));
   return out;
 }
 

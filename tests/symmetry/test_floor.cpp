@@ -89,14 +89,17 @@ TEST_CASE("the noise floor: true symmetries meet it at wide turns at 1 and 2 % n
     }
   // Six random bumps on a sphere: no continuous symmetry. At 2 % noise the moment matrix passes a
   // rotation (the bumps' normals hide in the noise's tolerance), which a wide turn moves off the
-  // bumps by more than the floor allows.
+  // bumps by more than the floor allows. (The profile's dependence on the angle, judged before the
+  // floor, refuses it too: turned off here, so that the floor is what is tested.)
+  AnalysisOptions floor_only;
+  floor_only.check.profile_coherence = 0;
   int claimed = 0;
   for (const std::uint64_t seed : {11, 12, 13, 14})
     for (const double noise : {2.0}) {
       const shapes::Shape s = shapes::blob(seed);
       const SurfaceSamples cloud = spatial::estimate_normals(shapes::sample(s, 40000, noise / 100 * s.truth.size, rng).points);
       const spatial::AveragedSurface surface = spatial::averaged_surface(cloud);
-      const Analysis a = analyze(moment_matrix(cloud), cloud, spatial::sample_distance(cloud), {}, surface.floor);
+      const Analysis a = analyze(moment_matrix(cloud), cloud, spatial::sample_distance(cloud), floor_only, surface.floor);
       INFO("blob " << seed << " at " << noise << " %: " << to_string(a.symmetry().pair) << " (from " << a.demoted_from << ")");
       CHECK(a.symmetry().pair == LowerPair::none);
       if (a.demoted_from.empty()) continue;
@@ -111,7 +114,8 @@ TEST_CASE("the noise floor at half a turn: a coil at 3 % noise is not a surface 
   // normals estimated, in random poses. The moment matrix claims the rotation about its axis and
   // the small steps of the floor pass it (the coil moves by a fraction of its pitch, within the
   // noise); turned by half a turn it lands between its own turns, which the floor sees. Without the
-  // half turn (floor_turn = 0) the rotation passes, so it is the half turn that decides.
+  // half turn (floor_turn = 0) the rotation passes, so it is the half turn that decides (among the
+  // floor's tests; the profile's dependence on the angle, judged before them, is turned off there).
   std::mt19937_64 rng(53);
   test::Rng poses(53);
   int rotation_without_half_turn = 0;
@@ -124,8 +128,8 @@ TEST_CASE("the noise floor at half a turn: a coil at 3 % noise is not a surface 
     INFO("trial " << trial << ": " << to_string(a.symmetry().pair) << " (from " << a.demoted_from << ")");
     CHECK(a.symmetry().pair != LowerPair::revolute);
     CHECK(a.symmetry().pair != LowerPair::cylindrical);
-    AnalysisOptions no_half_turn;
-    no_half_turn.check.floor_turn = 0;
+    AnalysisOptions no_half_turn;  // nor the profile's dependence on the angle, which refuses the rotation too
+    no_half_turn.check.floor_turn = 0, no_half_turn.check.profile_coherence = 0;
     if (analyze(m, cloud, spatial::sample_distance(cloud), no_half_turn, surface.floor).symmetry().pair == LowerPair::revolute)
       ++rotation_without_half_turn;
   }

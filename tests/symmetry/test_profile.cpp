@@ -91,7 +91,7 @@ TEST_CASE("a thread in a sparse noisy cloud is a screw, not a rotation, and surf
     CHECK(y.pitch == Approx(s.truth.pitch).epsilon(0.1));
     CHECK(test::line_degrees(y.axis_direction, s.truth.axis_direction) < 2);
     AnalysisOptions no_profile;
-    no_profile.check.profile_margin = 0;
+    no_profile.check.profile_margin = 0, no_profile.check.profile_coherence = 0;
     if (analyze(m, cloud, spatial::sample_distance(cloud), no_profile, surface.floor).symmetry().pair == LowerPair::revolute)
       ++revolute_without_profile;
   }
@@ -107,4 +107,82 @@ TEST_CASE("a thread in a sparse noisy cloud is a screw, not a rotation, and surf
       INFO(name << " at " << noise << ": " << to_string(a.symmetry().pair) << "; " << a.symmetry().reason);
       CHECK(a.symmetry().pair != LowerPair::helical);
     }
+}
+
+TEST_CASE("a surface's offsets from its profile do not depend on the angle under its own motion, a thread's do under the rotation",
+          "[symmetry][profile]") {
+  // 40 000 points at σ = 2 % of the diagonal, normals estimated, in random poses and scales. The
+  // truth is the generators' axis and pitch. A surface the rotation keeps scores about N(0, 1)
+  // under it (the estimated normals' bias adds a little); a thread (depth 2.8 σ, pitch 4 σ) turned
+  // without its advance is at its crest on one side where it is at its root half a turn on, which
+  // its thickness sees as 6 % of the noise's variance (too little to tell) and the regression on
+  // the angle, over every sample, as a score of 30 and more; under its own screw it scores as a
+  // surface the motion keeps.
+  std::mt19937_64 rng(71);
+  test::Rng poses(71);
+  for (const std::string name : {"torus", "capped_cylinder", "cone", "revolution", "thread"}) {
+    const shapes::Shape s = shapes::place(shapes::make(name), test::random_motion(poses), std::pow(10.0, poses.uniform(-1, 2)));
+    const SurfaceSamples cloud = spatial::estimate_normals(shapes::sample(s, 40000, 0.02 * s.truth.size, rng).points);
+    const double noise = cloud.position_noise, across = 3 * noise, along = 0.5 * noise;
+    const Eigen::Vector3d d = s.truth.axis_direction, u = s.truth.axis_point;
+    const ProfileCoherence turned = profile_coherence(cloud, d, u, 0, across, along);
+    INFO(name << ": under the rotation " << turned.z << " (F " << turned.f << ", " << 100 * turned.share << " % of the variance)");
+    REQUIRE(std::isfinite(turned.z));
+    if (name != "thread") {
+      CHECK(turned.z < 5);
+      continue;
+    }
+    CHECK(turned.z > 30);
+    const ProfileCoherence screwed = profile_coherence(cloud, d, u, s.truth.pitch, across, along);
+    INFO("under its screw " << screwed.z);
+    CHECK(screwed.z < 5);
+    // The pitch reversed is no screw of it either.
+    CHECK(profile_coherence(cloud, d, u, -s.truth.pitch, across, along).z > 10);
+  }
+  // An axis 0.3 σ off and tilted by half σ over the size (six times the classification's errors
+  // from noisy normals at 2 %, about 0.05 σ) leaves a surface of revolution's score within the
+  // noise: the regression takes the axis's shift and tilt first. (It takes only part of a whole σ's
+  // shift: the score is then 9.)
+  const shapes::Shape s = shapes::place(shapes::make("revolution"), test::random_motion(poses), 1);
+  const SurfaceSamples cloud = spatial::estimate_normals(shapes::sample(s, 40000, 0.02 * s.truth.size, rng).points);
+  const double noise = cloud.position_noise;
+  const Eigen::Vector3d d = s.truth.axis_direction, off = d.unitOrthogonal();
+  const Eigen::Vector3d tilted = Eigen::AngleAxisd(0.5 * noise / s.truth.size, off.cross(d)) * d;
+  const ProfileCoherence moved = profile_coherence(cloud, tilted, s.truth.axis_point + 0.3 * noise * off, 0, 3 * noise, 0.5 * noise);
+  INFO("axis moved: " << moved.z);
+  CHECK(moved.z < 5);
+  CHECK(std::isnan(profile_coherence(cloud, d, s.truth.axis_point, 0, 0, 0.5 * noise).z));  // no strip: not measurable
+}
+
+TEST_CASE("a thread at 2 % noise is never called revolute: a screw or no motion, and surfaces of revolution stay revolute", "[symmetry][profile]") {
+  // The heavy-noise evaluation's false symmetries at σ = 2 % and 3 % were threads called revolute:
+  // their thickness under the rotation and under the best screw differ by under 2 %, within its
+  // error. The regression on the angle refuses the rotation (issue #37: a false symmetry must cost
+  // more than a missed one), for the screw when that passes it.
+  std::mt19937_64 rng(73);
+  test::Rng poses(73);
+  int helical = 0;
+  for (int trial = 0; trial < 3; ++trial) {
+    const shapes::Shape s = shapes::place(shapes::make("thread"), test::random_motion(poses), std::pow(10.0, trial - 1));
+    const SurfaceSamples cloud = spatial::estimate_normals(shapes::sample(s, 40000, 0.02 * s.truth.size, rng).points);
+    const spatial::AveragedSurface surface = spatial::averaged_surface(cloud);
+    const Analysis a = analyze(moment_matrix(cloud), cloud, spatial::sample_distance(cloud), {}, surface.floor);
+    INFO("trial " << trial << ": " << to_string(a.symmetry().pair) << " pitch " << a.symmetry().pitch << " (truth " << s.truth.pitch << "); "
+                  << a.symmetry().reason);
+    CHECK((a.symmetry().pair == LowerPair::helical || a.symmetry().pair == LowerPair::none));
+    if (a.symmetry().pair == LowerPair::helical) {
+      ++helical;
+      CHECK(a.symmetry().pitch == Approx(s.truth.pitch).epsilon(0.1));
+    } else
+      CHECK(a.demoted_from == "revolute");
+  }
+  CHECK(helical >= 1);
+  for (const std::string name : {"torus", "capped_cylinder", "revolution"}) {
+    const shapes::Shape s = shapes::place(shapes::make(name), test::random_motion(poses), std::pow(10.0, poses.uniform(-1, 2)));
+    const SurfaceSamples cloud = spatial::estimate_normals(shapes::sample(s, 40000, 0.02 * s.truth.size, rng).points);
+    const spatial::AveragedSurface surface = spatial::averaged_surface(cloud);
+    const Analysis a = analyze(moment_matrix(cloud), cloud, spatial::sample_distance(cloud), {}, surface.floor);
+    INFO(name << ": " << to_string(a.symmetry().pair) << "; " << a.symmetry().reason);
+    CHECK(a.symmetry().pair == LowerPair::revolute);
+  }
 }

@@ -68,6 +68,16 @@ struct CheckOptions {
   /// diagonal: 0.59 and 0.64 × the rotation's mean square under the best pitch; no other rotation
   /// judged there, at any noise, under 0.98).
   double profile_margin = 0.25;
+  /// A claimed rotation on a noisy cloud is refused when its points' offsets from its profile
+  /// depend on their angle about the axis with a standard score over this (profile_coherence; 0:
+  /// never), by over a tenth of the position noise (RMS): the surface changes as it turns by more
+  /// than the noise hides. A screw of the weakest
+  /// motion's pitch (the thinnest profile of the scan above) that shows no such dependence is
+  /// claimed instead, when the moment matrix allows it. Under independent noise a surface the
+  /// rotation keeps scores about N(0, 1); the heavy-noise evaluation's surfaces of revolution score
+  /// at most 6.4 at σ = 2 % of the diagonal and 13–35 at 3 % (the estimated normals' bias), its
+  /// threads 62–76 at 2 % and 40 000 points, 8–10 at 10 000, its hex bolts 4–12.
+  double profile_coherence = 7;
 };
 
 struct AnalysisOptions {
@@ -113,6 +123,9 @@ struct Analysis {
 /// `floor_margin` at most. A true symmetry's ratio is 1 at any noise; a part only nearly symmetric
 /// (a bumpy blob, a hexagon on a shaft) shows its deviation added to the noise, which the fixed
 /// threshold, 4 σ wide, cannot see. Meshes have no floor to measure: their samples lie on the surface.
+/// With a floor, a claimed rotation is also judged by its profile first (CheckOptions::
+/// profile_margin, profile_coherence): it becomes the screw a thread's profile shows, or none,
+/// demoted, when its points' offsets from the profile depend on their angle about the axis.
 Analysis analyze(const MomentMatrix& moments, const SurfaceSamples& samples, const SurfaceDistance& distance, const AnalysisOptions& options = {},
                  const FloorSurface& floor = {});
 

@@ -8,6 +8,8 @@
 
 #include <reuleaux/geometry/surface.hpp>
 
+#include <limits>
+
 namespace reuleaux {
 
 struct ProfileThickness {
@@ -35,5 +37,34 @@ struct ProfileThickness {
 /// profile onto itself within one strip and is not measurable: NaN.
 ProfileThickness profile_thickness(const SurfaceSamples& samples, const Eigen::Vector3d& direction, const Eigen::Vector3d& point, double pitch,
                                    double across, double along, std::size_t queries = 1000);
+
+/// Samples profile_coherence carries (thinned as the area is): the odd ones are the queries, and
+/// every few even ones, up to kCoherenceReference, the reference (its strips then hold a few hundred
+/// samples, which place the surface well within the noise; the cost goes as their product).
+constexpr std::size_t kCoherenceSamples = 40000, kCoherenceReference = 5000;
+
+/// Whether the samples' offsets from the motion's profile depend on their angle about its axis.
+struct ProfileCoherence {
+  /// The F statistic of the angle's harmonics against the rest, and its standard score: (F − 1)
+  /// sqrt(dof / 2), about N(0, 1) for a surface the motion keeps under independent noise. NaN when
+  /// not measurable.
+  double f = std::numeric_limits<double>::quiet_NaN(), z = std::numeric_limits<double>::quiet_NaN();
+  double share = 0;  ///< of the offsets' variance (within the profile's cells) that the angle explains
+  double rms = 0;    ///< of the offsets the angle explains, per sample (input units)
+};
+
+/// A surface the motion keeps lies on its profile whatever the angle; one it does not changes as it
+/// turns: a thread turned without its advance is at its crest on one side where it is at its root
+/// half a turn on, a hexagon is inside its circle at its faces and on it at its corners. The
+/// thickness (profile_thickness) sees this only as variance, a few percent of the noise's for a
+/// thread at σ = 2 % of the size; a regression on the angle sees it coherently, with the power of
+/// every sample. Each query (half of up to kCoherenceSamples, thinned) is placed on the surface its
+/// strip (profile_thickness) says it lies on, in cells 2 × `along` wide; within each cell of 3 ×
+/// (1 + 2 `harmonics`) queries or more, its offset from there is regressed on cos kφ and sin kφ,
+/// k = 1 … `harmonics` (a hexagon's is the sixth); the cells' explained and residual sums of
+/// squares are pooled into one F test. Independent noise is assumed: a depth camera's, correlated
+/// over its pixels, is not.
+ProfileCoherence profile_coherence(const SurfaceSamples& samples, const Eigen::Vector3d& direction, const Eigen::Vector3d& point, double pitch,
+                                   double across, double along, int harmonics = 6);
 
 }  // namespace reuleaux
