@@ -62,8 +62,10 @@ struct ProfileCoherence {
 /// strip (profile_thickness) says it lies on, in cells 2 × `along` wide; within each cell of 3 ×
 /// (1 + 2 `harmonics`) queries or more, its offset from there is regressed on cos kφ and sin kφ,
 /// k = 1 … `harmonics` (a hexagon's is the sixth); the cells' explained and residual sums of
-/// squares are pooled into one F test. Independent noise is assumed: a depth camera's, correlated
-/// over its pixels, is not.
+/// squares are pooled into one F test. The axis's own small error (a shift and tilt across it, which
+/// turn every offset with φ) is fitted first over all cells; queries within 2 × `across` of the axis,
+/// where φ is ill defined, are left out. Independent noise is assumed: a depth camera's, correlated
+/// over its pixels, is not. (docs/maths.md §3, "A rotation refused by the angle".)
 ProfileCoherence profile_coherence(const SurfaceSamples& samples, const Eigen::Vector3d& direction, const Eigen::Vector3d& point, double pitch,
                                    double across, double along, int harmonics = 6);
 
