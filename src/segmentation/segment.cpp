@@ -18,8 +18,6 @@
 #include "graph.hpp"
 #include <Eigen/SVD>
 
-#include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <array>
 #include <complex>
@@ -66,10 +64,7 @@ double spread_along(const MomentSums& s, const Vec3& n) {
 }
 
 /// The RMS distance (length units) of the samples of `s` from their least-squares plane.
-double off_plane(const MomentSums& s) {
-  const MomentMatrix m = moment_matrix(s);
-  return m.frame.scale * std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m.second, Eigen::EigenvaluesOnly).eigenvalues()(0)));
-}
+double off_plane(const MomentSums& s) { return plane_of(s).rms; }
 
 class Segmenter {
  public:

@@ -334,18 +334,23 @@ double position_misfit(const Symmetry& sym, const SurfaceSamples& s, const std::
   return std::sqrt(ss / W);
 }
 
-bool flatten_if_flat(Patch& p, const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, double within) {
-  if (p.symmetry.pair == LowerPair::planar || !(p.sums.area > 0)) return false;
+SumsPlane plane_of(const MomentSums& sums) {
   // The positions' second moment about the centroid (normalised by the RMS radius L): its least
   // eigenvalue is the squared RMS distance from the best plane, over L².
-  const MomentMatrix m = moment_matrix(p.sums);
+  const MomentMatrix m = moment_matrix(sums);
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(m.second);
-  const double rms = m.frame.scale * std::sqrt(std::max(0.0, es.eigenvalues()(0)));
+  return {m.frame.centroid, es.eigenvectors().col(0), m.frame.scale * std::sqrt(std::max(0.0, es.eigenvalues()(0)))};
+}
+
+bool flatten_if_flat(Patch& p, const SurfaceSamples& s, const std::vector<Eigen::Index>& samples, double within) {
+  if (p.symmetry.pair == LowerPair::planar || !(p.sums.area > 0)) return false;
+  const SumsPlane plane = plane_of(p.sums);
+  const double rms = plane.rms;
   if (!(rms <= within)) return false;
-  Vec3 n = es.eigenvectors().col(0), mean_normal = Vec3::Zero();
+  Vec3 n = plane.normal, mean_normal = Vec3::Zero();
   for (Eigen::Index i : samples) mean_normal += s.areas(i) * s.normals.col(i);
   if (n.dot(mean_normal) < 0) n = -n;
-  p.centroid = m.frame.centroid;
+  p.centroid = plane.centroid;
   make_plane(p, n, "its points lie within " + std::to_string(rms) + " (RMS) of a plane: taken as the plane");
   p.surface = SurfaceType::plane;
   return true;

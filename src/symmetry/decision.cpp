@@ -140,19 +140,6 @@ std::optional<Symmetry> rotation_by_profile(const Classification& c, const Momen
   const double noise = samples.position_noise;
   if (sym.pair != LowerPair::revolute || !(noise > 0) || c.weak_motions.empty()) return std::nullopt;
   const double across = 3 * noise, along = 0.5 * noise;
-  const auto as_helical = [&](const Twist<double>& screw, double pitch, const Eigen::Vector3d& axis, const Eigen::Vector3d& point, double rms,
-                              const char* why) {
-    Symmetry helical = sym;
-    helical.pair = LowerPair::helical;
-    helical.pitch = pitch;
-    helical.axis_direction = axis;
-    helical.axis_point = point;
-    helical.twists = {screw};
-    helical.twist_rms_angle = {rms};
-    helical.residual = rms;
-    helical.reason = why;
-    return helical;
-  };
   // The screws about the weakest motion's own axis: the rotation's refit moves it, and a tilt of
   // a degree smears a thread of radius 27 σ by half its noise (one of the evaluation's threads at
   // 10 000 points and 1 % stayed a rotation about the refitted axis). Its direction is turned to
@@ -164,6 +151,18 @@ std::optional<Symmetry> rotation_by_profile(const Classification& c, const Momen
   const double fitted = weakest.pitch;
   const Eigen::Vector3d screw_axis = weakest.direction.dot(sym.axis_direction) < 0 ? Eigen::Vector3d(-weakest.direction) : weakest.direction;
   const Eigen::Vector3d screw_point = weakest.point + screw_axis * screw_axis.dot(moments.frame.centroid - weakest.point);
+  const auto as_helical = [&](const Twist<double>& screw, double pitch, double rms, const char* why) {
+    Symmetry helical = sym;
+    helical.pair = LowerPair::helical;
+    helical.pitch = pitch;
+    helical.axis_direction = screw_axis;
+    helical.axis_point = screw_point;
+    helical.twists = {screw};
+    helical.twist_rms_angle = {rms};
+    helical.residual = rms;
+    helical.reason = why;
+    return helical;
+  };
   double best_pitch = 0;
   if (measurable && opt.check.profile_margin > 0) {
     // The dip is narrow (a pitch 10 % off spreads a thread's profile again): every step is scanned
@@ -188,7 +187,7 @@ std::optional<Symmetry> rotation_by_profile(const Classification& c, const Momen
                         "the moment matrix could not tell this screw from a rotation; its profile is %.2f x thinner than the rotation's "
                         "(%.3g against %.3g RMS, position noise %.3g)",
                         std::sqrt(turned / best), std::sqrt(best), std::sqrt(turned), noise);
-          return as_helical(screw, best_pitch, screw_axis, screw_point, rms, why);
+          return as_helical(screw, best_pitch, rms, why);
         }
       }
     }
@@ -212,7 +211,7 @@ std::optional<Symmetry> rotation_by_profile(const Classification& c, const Momen
                     "profile depend on their angle about the axis (standard score %.1f, %.1f %% of their variance), under the screw "
                     "not (%.1f)",
                     turning.z, 100 * turning.share, screwing.z);
-      return as_helical(screw, best_pitch, screw_axis, screw_point, rms, why);
+      return as_helical(screw, best_pitch, rms, why);
     }
   }
   Symmetry none;

@@ -30,6 +30,15 @@ void fit_surface(Patch& p, const SurfaceSamples& s, const std::vector<Eigen::Ind
 /// any other pair.
 double position_misfit(const Symmetry& sym, const SurfaceSamples& s, const std::vector<Eigen::Index>& samples);
 
+/// The least-squares plane of the samples summed in `sums`: their centroid, the least eigenvector of their
+/// positions' second moment about the centroid, and the RMS distance (length units) from it (the
+/// root of that eigenvalue, scaled back).
+struct SumsPlane {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::UnitZ();
+  double rms = 0;
+};
+SumsPlane plane_of(const MomentSums& sums);
+
 /// A patch of fewer motions than a plane's (none included) whose fitted surface (p.sums: the elements its fit
 /// kept) lies within `within` (RMS, length units) of its plane becomes that plane, its normal the
 /// way its `samples`' normals point; returns whether it did. For depth cameras, whose low-frequency distortion bends a flat face by
