@@ -171,7 +171,9 @@ void svg_chart(const std::string& path, const std::string& title, const std::vec
 /// and 3 % of the diagonal, normals estimated, three random poses and scales each. A false symmetry
 /// is a class claiming a motion the part resists (not a subgroup of the truth's); a miss is any
 /// other wrong class. Writes OUT/heavy_noise.md with every wrong answer and what the decision saw.
-int heavy_noise(const std::filesystem::path& out) {
+/// `only`, when not empty, runs that kind alone (the others' clouds are still drawn, so that each
+/// run sees the very cloud the full sweep does) and writes no table: for tracing one row.
+int heavy_noise(const std::filesystem::path& out, const std::string& only) {
   std::mt19937_64 rng(3737);
   std::vector<std::pair<std::string, std::function<shapes::Shape(int)>>> kinds;
   for (const std::string& name : shapes::names()) kinds.emplace_back(name, [name](int) { return shapes::make(name); });
@@ -195,6 +197,7 @@ int heavy_noise(const std::filesystem::path& out) {
         for (int rep = 0; rep < 3; ++rep) {
           const shapes::Shape s = shapes::place(make(rep), random_motion(rng), random_scale(rng));
           const SurfaceSamples raw = shapes::sample(s, points, sigma / 100 * s.truth.size, rng);
+          if (!only.empty() && name != only) continue;
           condition = std::to_string(points) + " points, σ " + f(sigma) + " %";
           const Outcome o = run_cloud(s, raw, true);
           st.add(o);
@@ -206,6 +209,7 @@ int heavy_noise(const std::filesystem::path& out) {
          << st.n - st.ok - st.false_symmetries << " |\n";
       std::fprintf(stderr, "%zu points, σ %.0f %%: %d/%d right, %d false symmetries\n", points, sigma, st.ok, st.n, st.false_symmetries);
     }
+  if (!only.empty()) return 0;
   md << "\nEvery wrong answer:\n\n| points | σ | part | truth | found | kind | what the decision saw |\n|---|---|---|---|---|---|---|\n"
      << wrong.str();
   std::ofstream(out / "heavy_noise.md") << md.str();
@@ -216,21 +220,24 @@ int heavy_noise(const std::filesystem::path& out) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: reuleaux_evaluate OUT_DIR [--quick] [--misses] [--heavy]\n");
+    std::fprintf(stderr, "usage: reuleaux_evaluate OUT_DIR [--quick] [--misses] [--heavy [--only KIND]]\n");
     return 2;
   }
   const std::filesystem::path out = argv[1];
   if (out.string().empty() || out.string()[0] == '-') {
-    std::fprintf(stderr, "usage: reuleaux_evaluate OUT_DIR [--quick] [--misses] [--heavy]\n");
+    std::fprintf(stderr, "usage: reuleaux_evaluate OUT_DIR [--quick] [--misses] [--heavy [--only KIND]]\n");
     return 2;
   }
   bool quick = false, heavy = false;
+  std::string only;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--quick")
       quick = true;
     else if (a == "--heavy")
       heavy = true;
+    else if (a == "--only" && i + 1 < argc)
+      only = argv[++i];
     else if (a == "--misses")
       print_misses = true;
     else {
@@ -239,7 +246,7 @@ int main(int argc, char** argv) {
     }
   }
   std::filesystem::create_directories(out);
-  if (heavy) return heavy_noise(out);
+  if (heavy) return heavy_noise(out, only);
   std::mt19937_64 rng(2026);
   const int reps = quick ? 2 : 5;
   const std::size_t points = quick ? 10000 : 20000;

@@ -224,27 +224,71 @@ Fits fit_neighbours(const Eigen::Matrix3Xd& p, const Neighbourhoods& table, int 
   return f;
 }
 
+/// Where the plane fitted to moments taken about a point meets the normal through it, as an offset
+/// from the point: n (n · c), c the centroid's offset and n the smallest principal direction; and
+/// the variance along n. Zero offset when the moments fix no plane.
+struct FootOnFit {
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  double thickness2 = std::numeric_limits<double>::infinity();
+};
+FootOnFit foot_on_fit(const PointTree::Moments& m) {
+  FootOnFit out;
+  if (m.count < 3) return out;
+  const Eigen::Vector3d c = m.sum / m.count;
+  const Eigen::Matrix3d cov = m.outer / m.count - c * c.transpose();
+  const double trace = cov.trace();
+  if (!(trace > 0)) return out;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+  es.computeDirect(cov / trace);
+  const Eigen::Vector3d n = es.eigenvectors().col(0);
+  out.offset = n * n.dot(c);
+  out.thickness2 = std::max(0.0, es.eigenvalues()(0)) * trace;
+  return out;
+}
+
+/// The moments within r of q's foot on the plane of those within r of q, when that plane fits them
+/// within `flat2` (a variance along its normal); else those within r of q. `within(q, r)` gives
+/// the moments within r of q.
+template <class Within>
+PointTree::Moments about_foot(const Within& within, const Eigen::Vector3d& q, double r, double flat2) {
+  const PointTree::Moments first = within(q, r);
+  const FootOnFit foot = foot_on_fit(first);
+  return foot.thickness2 <= flat2 ? within(Eigen::Vector3d(q + foot.offset), r) : first;
+}
+
 /// PCA of the points within radii(i) of every point i, cube by cube (cell_grid.hpp), the tree
 /// summing the balls that reach past their block. A ball of fewer than 3 points (copies of the
 /// point, radius 0) takes the table's neighbours instead.
-Fits fit_balls(const PointTree& tree, const Neighbourhoods& table, const Eigen::VectorXd& radii, int threads) {
+///
+/// Each ball is taken twice: about the point, then about its foot on the first ball's plane. A
+/// ball about a noisy point holds more of the points on its own side of the surface near it than
+/// far from it; where the ball is lopsided (a sheet's edge, a scan's rim) that tilts the plane
+/// towards the point by an amount that grows with its own error, which the PCA model does not
+/// predict: at an open edge of a sheet with noise a third of the ball's radius, 0.21 rad across the
+/// edge against 0.04 inside and the model's 0.13; about the foot, 0.10. Inside a sheet the two
+/// balls give the same fit. Only a ball whose plane fits it within twice the cloud's position
+/// noise is taken again: at a crease the first plane cuts across the V, and a ball about the foot,
+/// off the surface, would hold a lopsided piece of it (a nut's flanks at 0.2 % noise lost a tenth
+/// of their area).
+Fits fit_balls(const PointTree& tree, const Neighbourhoods& table, const Eigen::VectorXd& radii, int threads, double position_noise) {
+  const double flat2 = 4 * position_noise * position_noise;
   const Eigen::Matrix3Xd& p = tree.points();
   Fits f = sized(p.cols());
   const auto finish = [&](PointTree::Moments m, Eigen::Index i) { fit_point(m.count < 3 ? table_moments(p, table, i, table.k) : m, i, f); };
   const auto by_block = [&](const CellBlock& b, int) {
-    for (const Eigen::Index i : b.members) {
-      const Eigen::Vector3d q = p.col(i) - b.centre;
-      const double r = radii(i), reach = b.reach(q);
-      finish(r <= reach && b.index.size() <= kLargestBlock ? b.moments_within(q, r * r) : tree.ball_moments(p.col(i), r), i);
-    }
+    const auto within = [&](const Eigen::Vector3d& q, double r) {
+      return r <= b.reach(q) && b.index.size() <= kLargestBlock ? b.moments_within(q, r * r) : tree.ball_moments(q + b.centre, r);
+    };
+    for (const Eigen::Index i : b.members) finish(about_foot(within, Eigen::Vector3d(p.col(i) - b.centre), radii(i), flat2), i);
   };
   // Non-finite points are in no cube; their fits are NaN.
   for (Eigen::Index i = 0; i < p.cols(); ++i)
     if (!p.col(i).allFinite()) fit_point({}, i, f);
   const std::vector<double> r(radii.data(), radii.data() + radii.size());
   if (for_each_cell(p, kCellPerReach * median(r), threads, by_block)) return f;
+  const auto within = [&](const Eigen::Vector3d& q, double radius) { return tree.ball_moments(q, radius); };
 #pragma omp parallel for num_threads(threads) schedule(static)
-  for (Eigen::Index i = 0; i < p.cols(); ++i) finish(tree.ball_moments(p.col(i), radii(i)), i);
+  for (Eigen::Index i = 0; i < p.cols(); ++i) finish(about_foot(within, Eigen::Vector3d(p.col(i)), radii(i), flat2), i);
   return f;
 }
 
@@ -278,7 +322,7 @@ std::vector<T> to_input_order(const std::vector<T>& x, const std::vector<Eigen::
 /// Fits of balls holding about k points each: the table's last neighbour's distance grown by
 /// sqrt(k / found) (points on a surface), searched by radius, which is far cheaper than keeping
 /// hundreds of neighbours sorted; the fits use the count found.
-Fits fits_of_about(const PointTree& tree, const Neighbourhoods& table, int k, int threads) {
+Fits fits_of_about(const PointTree& tree, const Neighbourhoods& table, int k, int threads, double position_noise) {
   const Eigen::Index n = tree.points().cols();
   Eigen::VectorXd radii(n);
   std::vector<double> positive;
@@ -292,7 +336,7 @@ Fits fits_of_about(const PointTree& tree, const Neighbourhoods& table, int k, in
   const double typical = median(positive);
   for (Eigen::Index i = 0; i < n; ++i)
     if (!(radii(i) > 0)) radii(i) = typical;
-  return fit_balls(tree, table, radii, threads);
+  return fit_balls(tree, table, radii, threads, position_noise);
 }
 
 /// The normals' target RMS error (rad) when k is chosen from the cloud; for a depth camera's,
@@ -333,11 +377,13 @@ Fits sized_fits(const PointTree& tree, const NormalOptions& opt, const Eigen::Ve
   Fits f = fit_neighbours(points, table, k, threads, stride);
   Eigen::VectorXd sampled_areas(f.variation.size());
   for (Eigen::Index j = 0; j < sampled_areas.size(); ++j) sampled_areas(j) = areas(j * stride);
-  const int k2 = std::min(
-      neighbours_for_noise(position_noise_from_fits(f.variation, k, sampled_areas), extent.area_per_point, extent.rms_radius, kTargetAngle), n);
+  const double noise = position_noise_from_fits(f.variation, k, sampled_areas);
+  const int k2 = std::min(neighbours_for_noise(noise, extent.area_per_point, extent.rms_radius, kTargetAngle), n);
   if (k2 <= k + k / 3) return stride == 1 ? f : fit_neighbours(points, table, k, threads);
   k = k2;
-  return fits_of_about(tree, table, k2, threads);
+  // A depth camera's error is shared by neighbouring pixels, not the point's own (NormalOptions::
+  // viewpoint): its balls are not taken again about the foot (0: no plane is that flat).
+  return fits_of_about(tree, table, k2, threads, opt.viewpoint ? 0.0 : noise);
 }
 
 /// Points of a depth camera's cloud whose fits are compared with wider ones to measure its error
@@ -471,7 +517,7 @@ SurfaceSamples estimate_normals(const Eigen::Matrix3Xd& input, const NormalOptio
       const int most = std::min(extent.largest_neighbourhood(), int(points.cols()));
       const int k2 = std::min(most, int(std::ceil(k * measured / (kDepthTargetAngle * kDepthTargetAngle))));
       if (k2 > k + k / 3) {
-        f = fits_of_about(tree, table, k2, threads), k = k2;
+        f = fits_of_about(tree, table, k2, threads, 0.0), k = k2;
         depth = measured_depth_noise_anywhere(tree, table, f, k, threads);
       }
     }

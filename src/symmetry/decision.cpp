@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace reuleaux {
@@ -120,8 +121,13 @@ double corrected_floor_ratio(const Frame& frame, const Twist<double>& sn, bool s
   return std::isfinite(least) ? least : 0.0;
 }
 
-/// Issue #37: what the positions say of a claimed rotation on a noisy cloud: the screw it stands
-/// for, when the profile tells them apart, or no motion, when the surface changes as it turns.
+/// How much thinner (in mean square) the best screw's profile must be than the rotation's for
+/// rotation_by_profile to claim it when the regression refuses the rotation.
+constexpr double kPitchEvidence = 0.03;
+
+/// Issue #37: what the positions say of a claimed rotation (alone, or with the slide of a claimed
+/// cylinder) on a noisy cloud: the screw it stands for, when the profile tells them apart, or no
+/// motion, when the surface changes as it turns.
 /// A thread's pitch is a small share of its size, so the moment matrix of a sparse noisy cloud
 /// sees the screw's advance only faintly (estimated normals blur the flanks) and the simpler
 /// rotation wins; the 3-D floor cannot help, its planes being as wide as the thread's pitch. The
@@ -131,14 +137,14 @@ double corrected_floor_ratio(const Frame& frame, const Twist<double>& sn, bool s
 /// replaces the rotation when its profile is thinner by `profile_margin` and the moment matrix
 /// allows it within the tolerance. At σ = 2 % the thickness no longer tells (the V's fundamental
 /// survives the noise along the axis by 0.30: a few percent of the variance), but the offsets'
-/// dependence on the angle does, pooled over every sample (profile_coherence): over
-/// `profile_coherence`, the rotation is refused, for the best screw when that shows none and the
+/// dependence on the angle does, pooled over every sample (profile_coherence): scoring over
+/// `profile_coherence` (ProfileCoherence::score), the rotation is refused, for the best screw when that shows none and the
 /// moment matrix allows it, else for no motion. Nullopt: the rotation stands.
 std::optional<Symmetry> rotation_by_profile(const Classification& c, const MomentMatrix& moments, const SurfaceSamples& samples,
                                             const AnalysisOptions& opt) {
   const Symmetry& sym = c.symmetry;
   const double noise = samples.position_noise;
-  if (sym.pair != LowerPair::revolute || !(noise > 0) || c.weak_motions.empty()) return std::nullopt;
+  if ((sym.pair != LowerPair::revolute && sym.pair != LowerPair::cylindrical) || !(noise > 0) || c.weak_motions.empty()) return std::nullopt;
   const double across = 3 * noise, along = 0.5 * noise;
   // The screws about the weakest motion's own axis: the rotation's refit moves it, and a tilt of
   // a degree smears a thread of radius 27 σ by half its noise (one of the evaluation's threads at
@@ -146,8 +152,10 @@ std::optional<Symmetry> rotation_by_profile(const Classification& c, const Momen
   // the rotation's, which keeps the pitch; its point is taken nearest the centroid, as the
   // classification's are.
   const Screw<double> weakest = screw_of_twist(c.weak_motions[0].twist);
-  const bool measurable =
-      !weakest.translation && std::abs(weakest.direction.dot(sym.axis_direction)) >= std::cos(5 * M_PI / 180) && 4 * std::abs(weakest.pitch) > across;
+  // A claimed cylinder allows every screw about its axis already: only its rotation is judged (by
+  // the angle, below), never replaced by a screw.
+  const bool measurable = sym.pair == LowerPair::revolute && !weakest.translation &&
+                          std::abs(weakest.direction.dot(sym.axis_direction)) >= std::cos(5 * M_PI / 180) && 4 * std::abs(weakest.pitch) > across;
   const double fitted = weakest.pitch;
   const Eigen::Vector3d screw_axis = weakest.direction.dot(sym.axis_direction) < 0 ? Eigen::Vector3d(-weakest.direction) : weakest.direction;
   const Eigen::Vector3d screw_point = weakest.point + screw_axis * screw_axis.dot(moments.frame.centroid - weakest.point);
@@ -163,22 +171,28 @@ std::optional<Symmetry> rotation_by_profile(const Classification& c, const Momen
     helical.reason = why;
     return helical;
   };
-  double best_pitch = 0;
+  double best_pitch = 0, pitch_gain = 0;  // the best screw's pitch, and how much thinner its profile is than the rotation's
   if (measurable && opt.check.profile_margin > 0) {
-    // The dip is narrow (a pitch 10 % off spreads a thread's profile again): every step is scanned
-    // on a quarter of the queries, and the best with its neighbours measured on all of them.
-    auto thickness = [&](int k, std::size_t queries) {
-      return profile_thickness(samples, screw_axis, screw_point, fitted * std::pow(2.0, k / 8.0), across, along, queries).mean_square;
+    // The dip is narrow (a pitch 10 % off spreads a thread's profile again): every sixteenth of an
+    // octave from an eighth of the weakest motion's pitch to 8 times it (the blur biases the
+    // estimate low at 10 000 points and σ = 1 %, high at 40 000 and 2 %: 2.8 × in one case) is
+    // scanned on a quarter of the queries, and about the best, within an eighth of an octave,
+    // every sixty-fourth on 1 000 of them.
+    auto thickness = [&](double octaves, std::size_t queries) {
+      return profile_thickness(samples, screw_axis, screw_point, fitted * std::pow(2.0, octaves), across, along, queries).mean_square;
     };
-    int best_k = 0;
+    double best_octaves = 0;
     double scanned = std::numeric_limits<double>::infinity();
-    for (int k = -8; k <= 24; ++k)
-      if (const double e = thickness(k, 250); e < scanned) scanned = e, best_k = k;
-    const double turned = std::isfinite(scanned) ? profile_thickness(samples, sym.axis_direction, sym.axis_point, 0, across, along).mean_square : 0;
+    for (int k = -48; k <= 48; ++k)
+      if (const double e = thickness(k / 16.0, 250); e < scanned) scanned = e, best_octaves = k / 16.0;
+    // The rotation's profile about the screws' own axis, so that the two differ by the pitch alone.
+    const double turned = std::isfinite(scanned) ? profile_thickness(samples, screw_axis, screw_point, 0, across, along).mean_square : 0;
     if (turned > 0) {
       double best = std::numeric_limits<double>::infinity();
-      for (const int k : {best_k - 1, best_k, best_k + 1})
-        if (const double e = thickness(k, 1000); e < best) best = e, best_pitch = fitted * std::pow(2.0, k / 8.0);
+      for (int step = -8; step <= 8; ++step)
+        if (const double e = thickness(best_octaves + step / 64.0, 1000); e < best)
+          best = e, best_pitch = fitted * std::pow(2.0, best_octaves + step / 64.0);
+      pitch_gain = 1 - best / turned;
       if (best < (1 - opt.check.profile_margin) * turned) {
         const Twist<double> screw = Twist<double>::screw(screw_axis, screw_point, best_pitch);
         if (const double rms = twist_rms_angle(screw, moments, opt.classify); rms < c.tolerance) {
@@ -199,28 +213,47 @@ std::optional<Symmetry> rotation_by_profile(const Classification& c, const Momen
   const ProfileCoherence turning = profile_coherence(samples, sym.axis_direction, sym.axis_point, 0, across, along);
   // Significant and not negligible: exact samples on a lattice (a barrel of 300 × 30 points) show
   // a dependence on the angle far under any noise, from where the lattice puts them.
-  if (!(turning.z > opt.check.profile_coherence) || !(turning.rms > 0.1 * noise)) return std::nullopt;
-  if (best_pitch != 0) {
+  if (!(turning.score() > opt.check.profile_coherence) || !(turning.rms > 0.1 * noise)) return std::nullopt;
+  // The screw must have earned its pitch: a profile thinner than the rotation's by more than the
+  // thickness's own error (about 1 % of the mean square at 1 000 queries). Where none is (a thread
+  // at 2 % and 40 000 points whose thickness is flat over pitches 0.2–1.1 × the truth), the best
+  // pitch is the noise's, and the regression under a wrong pitch mixes the turns' phases, so it
+  // would pass it.
+  if (best_pitch != 0 && pitch_gain > kPitchEvidence) {
     const ProfileCoherence screwing = profile_coherence(samples, screw_axis, screw_point, best_pitch, across, along);
     const Twist<double> screw = Twist<double>::screw(screw_axis, screw_point, best_pitch);
     const double rms = twist_rms_angle(screw, moments, opt.classify);
-    if (screwing.z <= opt.check.profile_coherence && rms < c.tolerance) {
+    if (screwing.score() <= opt.check.profile_coherence && rms < c.tolerance) {
       char why[300];
       std::snprintf(why, sizeof why,
                     "the moment matrix could not tell this screw from a rotation; under the rotation the points' offsets from the "
                     "profile depend on their angle about the axis (standard score %.1f, %.1f %% of their variance), under the screw "
                     "not (%.1f)",
-                    turning.z, 100 * turning.share, screwing.z);
+                    turning.score(), 100 * turning.share, screwing.score());
       return as_helical(screw, best_pitch, rms, why);
     }
   }
-  Symmetry none;
   char why[300];
   std::snprintf(why, sizeof why,
                 "the moment matrix allows a rotation, but the points' offsets from its profile depend on their angle about the axis "
                 "(standard score %.1f against %.1f, %.1f %% of their variance): the surface changes as it turns, by more than the "
                 "noise hides",
-                turning.z, opt.check.profile_coherence, 100 * turning.share);
+                turning.score(), opt.check.profile_coherence, 100 * turning.share);
+  // A claimed cylinder keeps its slide, which the angle says nothing of: a shaft with six shallow
+  // lobes (a quarter of the noise deep at 2 %) stays an extrusion; the finite-motion check judges
+  // the slide next.
+  if (sym.pair == LowerPair::cylindrical) {
+    Symmetry prismatic;
+    prismatic.pair = LowerPair::prismatic;
+    prismatic.direction = sym.axis_direction;
+    prismatic.twists = {Twist<double>(Eigen::Vector3d::Zero(), sym.axis_direction)};
+    prismatic.twist_rms_angle = {twist_rms_angle(prismatic.twists[0], moments, opt.classify)};
+    prismatic.residual = prismatic.twist_rms_angle[0];
+    prismatic.margin = sym.margin;
+    prismatic.reason = std::string(why) + "; the slide along the axis stands";
+    return prismatic;
+  }
+  Symmetry none;
   none.reason = why;
   return none;
 }
@@ -254,10 +287,23 @@ Analysis analyze_claims(const MomentMatrix& moments, const SurfaceSamples& sampl
     sym = none;
     return out;
   }
+  if (const double sigma = out.classification.noise_rms_angle; sym.pair == LowerPair::cylindrical && sigma > opt.max_cylinder_normal_noise) {
+    char why[300];
+    std::snprintf(why, sizeof why,
+                  "the moment matrix allows a cylinder, but the normals scatter by %.2f rad (%.0f°), above %.2f: a thread's flanks or a "
+                  "shaft's grooves, which resist its slide and turn, would be as blurred",
+                  sigma, sigma * 180 / M_PI, opt.max_cylinder_normal_noise);
+    out.demoted_from = to_string(sym.pair);
+    Symmetry none;
+    none.pair = LowerPair::insufficient;
+    none.reason = why;
+    sym = none;
+    return out;
+  }
   if (!opt.check.enabled || !distance || sym.dof() == 0 || samples.size() == 0) return out;
   if (floor_surface)
     if (std::optional<Symmetry> judged = rotation_by_profile(out.classification, moments, samples, opt)) {
-      if (judged->dof() == 0) out.demoted_from = to_string(sym.pair);
+      if (judged->dof() < sym.dof()) out.demoted_from = to_string(sym.pair);
       sym = *judged;
       if (sym.dof() == 0) return out;
     }

@@ -157,8 +157,9 @@ std::optional<Strip> strip_about(const ProfileGrid& grid, const ProfilePoint& q,
 }
 
 /// Where the surface is about query q, for profile_coherence: the line o = a + b t fitted to the
-/// reference samples within `across` of it both ways (query frame: o along its profile normal, t
-/// along the tangent (n_r, −n_s)), by least squares trimmed once at 2.5 robust deviations; the
+/// reference samples within `across` of it along the profile and kStripDepth × `across` across it
+/// (query frame: o along its profile normal, t along the tangent (n_r, −n_s); then again in the
+/// first line's frame), by least squares trimmed once at 2.5 robust deviations; the
 /// query's signed distance from that line along the line's normal, and the foot of it on the
 /// profile. The line's normal, fitted from many samples, is turned away from `centre` (the
 /// profile's centroid), so that an offset has one sign all round a part whatever the side of the
@@ -167,36 +168,125 @@ struct SurfaceOffset {
   double offset, s, r;
   double ns, nr;  ///< the line's unit normal the offset is along, turned as described
 };
+/// How far across the profile (in units of `across`) surface_offset's strip reaches. A strip as deep
+/// as it is long clips the noise's tails on the query's far side, which pulls the line towards the
+/// query and shrinks its offset by an amount that turns with the strip's tilt: a hexagon's sixth
+/// harmonic at 2 % noise and 10 000 points scored 6–9 in a strip across × across, 20–27 in one
+/// twice as deep, and an open tube with its exact axis at 3 % scored 13–22, then under 3.5.
+constexpr double kStripDepth = 2;
+
 std::optional<SurfaceOffset> surface_offset(const ProfileGrid& grid, const ProfilePoint& q, double across, double s_centre, double r_centre,
                                             std::vector<std::pair<double, double>>& strip, std::vector<double>& deviations) {
-  strip.clear();
-  grid.around(q.s, q.r, [&](const ProfilePoint& p) {
-    const double ds = p.s - q.s, dr = p.r - q.r;
-    const double o = q.ns * ds + q.nr * dr, t = q.nr * ds - q.ns * dr;
-    if (std::abs(t) < across && std::abs(o) < across) strip.emplace_back(t, o);
-  });
-  double a = 0, b = 0, cut = std::numeric_limits<double>::infinity();
-  for (int pass = 0; pass < 2; ++pass) {
-    double n = 0, st = 0, so = 0, stt = 0, sto = 0;
-    for (const auto& [t, o] : strip)
-      if (std::abs(o - a - b * t) < cut) ++n, st += t, so += o, stt += t * t, sto += t * o;
-    if (n < double(kStripSamples)) return std::nullopt;
-    const double det = n * stt - st * st;
-    if (!(det > 0)) return std::nullopt;
-    b = (n * sto - st * so) / det, a = (so - b * st) / n;
-    deviations.clear();
-    for (const auto& [t, o] : strip) deviations.push_back(std::abs(o - a - b * t));
-    cut = 2.5 * 1.4826 * median(deviations);
+  // The strip is taken across the query's own normal first, then again across the line fitted
+  // there: an estimated normal's error is shared by its neighbours (their fits overlap) and so
+  // varies smoothly with the angle about the axis, and a strip turned with it would turn every
+  // offset with the angle too (an open tube at 3 % scored 30 with its exact axis, 0 with exact normals).
+  double ns = q.ns, nr = q.nr;
+  double a = 0, b = 0;
+  for (int frame = 0; frame < 2; ++frame) {
+    strip.clear();
+    grid.around(q.s, q.r, [&](const ProfilePoint& p) {
+      const double ds = p.s - q.s, dr = p.r - q.r;
+      const double o = ns * ds + nr * dr, t = nr * ds - ns * dr;
+      if (std::abs(t) < across && std::abs(o) < kStripDepth * across) strip.emplace_back(t, o);
+    });
+    a = 0, b = 0;
+    double cut = std::numeric_limits<double>::infinity();
+    const int passes = frame == 0 ? 1 : 2;  // the first frame only orients the second
+    for (int pass = 0; pass < passes; ++pass) {
+      double n = 0, st = 0, so = 0, stt = 0, sto = 0;
+      for (const auto& [t, o] : strip)
+        if (std::abs(o - a - b * t) < cut) ++n, st += t, so += o, stt += t * t, sto += t * o;
+      if (n < double(kStripSamples)) return std::nullopt;
+      const double det = n * stt - st * st;
+      if (!(det > 0)) return std::nullopt;
+      b = (n * sto - st * so) / det, a = (so - b * st) / n;
+      if (pass + 1 == passes) break;
+      deviations.clear();
+      for (const auto& [t, o] : strip) deviations.push_back(std::abs(o - a - b * t));
+      cut = 2.5 * 1.4826 * median(deviations);
+    }
+    if (frame == 0) {
+      // The line's unit normal in (s, r): (n − b t̂) / |…|, with t̂ = (n_r, −n_s).
+      const double norm = std::sqrt(1 + b * b);
+      const double us = (ns - b * nr) / norm, ur = (nr + b * ns) / norm;
+      ns = us, nr = ur;
+    }
   }
   const double norm = std::sqrt(1 + b * b);
-  // The line's unit normal in (s, r): (n − b t̂) / norm, with t̂ = (n_r, −n_s).
-  double us = (q.ns - b * q.nr) / norm, ur = (q.nr + b * q.ns) / norm;
+  double us = (ns - b * nr) / norm, ur = (nr + b * ns) / norm;
   double offset = -a / norm;
   // The foot of the perpendicular from the query: t* = −a b / (1 + b²), o* = a / (1 + b²).
   const double tf = -a * b / (norm * norm), of = a / (norm * norm);
-  const double fs = q.s + tf * q.nr + of * q.ns, fr = q.r - tf * q.ns + of * q.nr;
+  const double fs = q.s + tf * nr + of * ns, fr = q.r - tf * ns + of * nr;
   if (us * (fs - s_centre) + ur * (fr - r_centre) < 0) offset = -offset, us = -us, ur = -ur;
   return SurfaceOffset{offset, fs, fr, us, ur};
+}
+
+/// A query of profile_coherence: its cell of the profile, its offset from the surface its strip
+/// says it lies on, its angle about the axis, and the offset's first-order change J with the axis's
+/// shift and tilt.
+struct CoherenceQuery {
+  std::pair<std::int64_t, std::int64_t> cell;
+  double y, phi;
+  Eigen::Vector4d J;
+};
+
+/// The harmonics' fit over groups of queries: in each group the offsets (less J ξ) and the
+/// regressors cos kφ, sin kφ (k = 1 … harmonics) centred per cell, then regressed with one
+/// coefficient pair per harmonic for the group (`shared`; the group spans cells) or for the cell
+/// (the group is one cell). The explained sum of squares in all, and each harmonic's given the
+/// others (β_kᵀ V_kk⁻¹ β_k, V = (XᵀX)⁻¹ and V_kk its 2 × 2 block: the extra sum of squares of adding
+/// that pair last), with their degrees of freedom; the residual with its own, when not shared.
+struct HarmonicFit {
+  double explained = 0, dof = 0, residual = 0, dof_residual = 0;
+  std::vector<double> by_harmonic, dof_by_harmonic;
+};
+HarmonicFit fit_harmonics(const std::vector<CoherenceQuery>& measured, const Eigen::Vector4d& xi, const std::vector<std::vector<std::size_t>>& groups,
+                          int harmonics, bool shared) {
+  HarmonicFit out;
+  out.by_harmonic.assign(std::size_t(harmonics), 0.0), out.dof_by_harmonic.assign(std::size_t(harmonics), 0.0);
+  const int m = 2 * harmonics;
+  Eigen::VectorXd x(m);
+  for (const std::vector<std::size_t>& members : groups) {
+    // Per cell: the sums that centre it.
+    std::map<std::pair<std::int64_t, std::int64_t>, std::pair<Eigen::VectorXd, double>> centre;  // (Σ x, Σ y) / n
+    std::map<std::pair<std::int64_t, std::int64_t>, double> count;
+    auto regressors = [&](const CoherenceQuery& q) {
+      for (int k = 1; k <= harmonics; ++k) x(2 * k - 2) = std::cos(k * q.phi), x(2 * k - 1) = std::sin(k * q.phi);
+      return x;
+    };
+    for (const std::size_t i : members) {
+      auto [it, fresh] = centre.try_emplace(measured[i].cell, Eigen::VectorXd::Zero(m), 0.0);
+      it->second.first += regressors(measured[i]), it->second.second += measured[i].y - measured[i].J.dot(xi);
+      count[measured[i].cell] += 1;
+    }
+    for (auto& [cell, sums] : centre) sums.first /= count[cell], sums.second /= count[cell];
+    Eigen::MatrixXd XtX = Eigen::MatrixXd::Zero(m, m);
+    Eigen::VectorXd Xty = Eigen::VectorXd::Zero(m);
+    double yty = 0;
+    for (const std::size_t i : members) {
+      const auto& c = centre.at(measured[i].cell);
+      const Eigen::VectorXd xc = regressors(measured[i]) - c.first;
+      const double y = measured[i].y - measured[i].J.dot(xi) - c.second;
+      XtX.selfadjointView<Eigen::Lower>().rankUpdate(xc);
+      Xty += y * xc, yty += y * y;
+    }
+    const Eigen::MatrixXd A = XtX.selfadjointView<Eigen::Lower>();
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(A);
+    if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-8)) continue;  // the angles too few to tell the harmonics apart
+    const Eigen::VectorXd beta = ldlt.solve(Xty);
+    const double explained = std::clamp(Xty.dot(beta), 0.0, yty);
+    out.explained += explained, out.dof += m;
+    if (!shared) out.residual += yty - explained, out.dof_residual += double(members.size()) - (m + 1);
+    const Eigen::MatrixXd V = ldlt.solve(Eigen::MatrixXd::Identity(m, m));
+    for (int k = 1; k <= harmonics; ++k) {
+      const Eigen::Vector2d b = beta.segment<2>(2 * k - 2);
+      out.by_harmonic[std::size_t(k - 1)] += b.dot(V.block<2, 2>(2 * k - 2, 2 * k - 2).ldlt().solve(b));
+      out.dof_by_harmonic[std::size_t(k - 1)] += 2;
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -237,12 +327,7 @@ ProfileCoherence profile_coherence(const SurfaceSamples& all, const Eigen::Vecto
   // change of the sample's (z, r) (n_s, n_r its profile normal). ξ is fitted first, over all
   // cells at once with an intercept per cell (the strip medians' shared error); then, per cell,
   // what is left is regressed on cos kφ and sin kφ, k = 1 … harmonics.
-  struct Query {
-    std::pair<std::int64_t, std::int64_t> cell;
-    double y, phi;
-    Eigen::Vector4d J;
-  };
-  std::vector<Query> measured;
+  std::vector<CoherenceQuery> measured;
   const double w = 2 * along;
   std::vector<std::pair<double, double>> strip;
   std::vector<double> deviations;
@@ -280,33 +365,42 @@ ProfileCoherence profile_coherence(const SurfaceSamples& all, const Eigen::Vecto
     }
   }
   const Eigen::Vector4d xi = JtJ.ldlt().solve(Jty);
-  double explained = 0, residual = 0, dof_explained = -4, dof_residual = 0;  // ξ is fitted from the same cells
-  Eigen::VectorXd x(m);
-  for (const auto& [key, members] : cells) {
-    if (members.size() < std::size_t(3 * m)) continue;
-    Eigen::MatrixXd XtX = Eigen::MatrixXd::Zero(m, m);
-    Eigen::VectorXd Xty = Eigen::VectorXd::Zero(m);
-    double yty = 0, sum = 0;
-    for (std::size_t i : members) {
-      const double y = measured[i].y - measured[i].J.dot(xi);
-      x(0) = 1;
-      for (int k = 1; k <= harmonics; ++k) x(2 * k - 1) = std::cos(k * measured[i].phi), x(2 * k) = std::sin(k * measured[i].phi);
-      XtX.selfadjointView<Eigen::Lower>().rankUpdate(x);
-      Xty += y * x, yty += y * y, sum += y;
+  if (!xi.allFinite()) return out;
+  // The per-cell model: an intercept and the harmonics in every cell. Its residual is the noise's
+  // measure for every test below (it fits each of their alternatives too).
+  std::vector<std::vector<std::size_t>> by_cell;
+  for (const auto& [key, members] : cells)
+    if (members.size() >= std::size_t(3 * m)) by_cell.push_back(members);
+  const HarmonicFit per_cell = fit_harmonics(measured, xi, by_cell, harmonics, /*shared=*/false);
+  if (!(per_cell.dof > 4) || !(per_cell.dof_residual > 0) || !(per_cell.residual > 0)) return out;
+  const double noise = per_cell.residual / per_cell.dof_residual;
+  auto score = [&](double explained, double dof) { return ((explained / dof) / noise - 1) * std::sqrt(dof / 2); };
+  out.z = score(per_cell.explained, per_cell.dof - 4);  // ξ is fitted from the same cells
+  out.f = (per_cell.explained / (per_cell.dof - 4)) / noise;
+  out.share = per_cell.explained / (per_cell.explained + per_cell.residual);
+  out.rms = std::sqrt(per_cell.explained / (per_cell.dof_residual + per_cell.dof));
+  // Shared along a column of cells (one distance from the axis: a hexagon's sides, a shaft's
+  // flat) or a row (one place along it: an end face's slots), with the cells' own intercepts:
+  // a detail that does not turn with the profile keeps its phase there, and its power is no
+  // longer shared with a coefficient pair per cell.
+  for (const bool column : {true, false}) {
+    std::map<std::int64_t, std::vector<std::size_t>> lines;
+    for (const std::vector<std::size_t>& members : by_cell) {
+      const auto& key = measured[members.front()].cell;
+      std::vector<std::size_t>& line = lines[column ? key.second : key.first];
+      line.insert(line.end(), members.begin(), members.end());
     }
-    const Eigen::MatrixXd A = XtX.selfadjointView<Eigen::Lower>();
-    const Eigen::LDLT<Eigen::MatrixXd> ldlt(A);
-    if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-8)) continue;  // the cell's angles too few to tell the harmonics apart
-    const double full = std::max(0.0, yty - Xty.dot(ldlt.solve(Xty)));
-    const double reduced = std::max(0.0, yty - sum * sum / double(members.size()));
-    explained += std::max(0.0, reduced - full), residual += full;
-    dof_explained += m - 1, dof_residual += double(members.size()) - m;
+    std::vector<std::vector<std::size_t>> groups;
+    for (auto& [key, members] : lines) groups.push_back(std::move(members));
+    const HarmonicFit shared = fit_harmonics(measured, xi, groups, harmonics, /*shared=*/true);
+    if (shared.dof > 4) out.shared_z = std::max(std::isnan(out.shared_z) ? -1e300 : out.shared_z, score(shared.explained, shared.dof - 4));
+    for (int k = 1; k <= harmonics; ++k) {
+      const double dof = shared.dof_by_harmonic[std::size_t(k - 1)] - (k == 1 ? 4 : 0);
+      if (!(dof > 0)) continue;
+      const double z = score(shared.by_harmonic[std::size_t(k - 1)], dof);
+      if (!(z <= out.harmonic_z)) out.harmonic_z = z, out.harmonic = k;
+    }
   }
-  if (!xi.allFinite() || !(dof_explained > 0) || !(dof_residual > 0) || !(residual > 0)) return out;
-  out.f = (explained / dof_explained) / (residual / dof_residual);
-  out.z = (out.f - 1) * std::sqrt(dof_explained / 2);
-  out.share = explained / (explained + residual);
-  out.rms = std::sqrt(explained / (dof_residual + dof_explained + 4));
   return out;
 }
 

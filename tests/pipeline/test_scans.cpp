@@ -47,6 +47,27 @@ TEST_CASE("the PCA noise model holds at a scan's edges, where the neighbourhood 
   CHECK(pca_normal_variance(Eigen::Vector3d(0.01, 0.05, 0.35), 30) > pca_normal_variance(0.01 / 0.41, 30));
 }
 
+TEST_CASE("the normals' error along an open extrusion's axis is what the model predicts, its open ends included", "[scans][statistics]") {
+  // The normal of an extrusion is perpendicular to its axis d, so an estimated normal's component
+  // along d is its error there. A ball about a noisy point near an open end holds more of the
+  // points on its own side of the sheet, tilting the fit across the edge by an amount the PCA model
+  // does not predict; the fits about the point's foot on its first plane do not. Before them, at
+  // 40 000 points and 2 % noise: 0.143 rad along the axis against 0.117 predicted (now 0.128
+  // against 0.114).
+  std::mt19937_64 rng(5);
+  const shapes::Shape extrusion = shapes::make("extrusion");
+  const Eigen::Vector3d d = extrusion.truth.direction.normalized();
+  for (const std::size_t points : {std::size_t(10000), std::size_t(40000)}) {
+    const SurfaceSamples truth = shapes::sample(extrusion, points, 0.02 * extrusion.truth.size, rng);
+    const SurfaceSamples s = spatial::estimate_normals(truth.points);
+    double along = 0;
+    for (Eigen::Index i = 0; i < s.points.cols(); ++i) along += s.areas(i) * std::pow(s.normals.col(i).dot(d), 2);
+    const double actual = std::sqrt(along / s.areas.sum());
+    INFO(points << " points: actual " << actual << " rad along the axis, predicted " << predicted(s));
+    CHECK(predicted(s) == Approx(actual).epsilon(0.12));
+  }
+}
+
 TEST_CASE("given noisy normals (a scanner's own PCA) are classified as well as estimated ones", "[scans]") {
   // Normals from a PCA passed in as given: neighbours share their errors, so neighbour agreement alone
   // understates the noise (0/5 planes at 0.5 % and 2 % before); the second opinion of our own PCA

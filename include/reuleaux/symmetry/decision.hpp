@@ -68,15 +68,16 @@ struct CheckOptions {
   /// diagonal: 0.59 and 0.64 × the rotation's mean square under the best pitch; no other rotation
   /// judged there, at any noise, under 0.98).
   double profile_margin = 0.25;
-  /// A claimed rotation on a noisy cloud is refused when its points' offsets from its profile
-  /// depend on their angle about the axis with a standard score over this (profile_coherence; 0:
-  /// never), by over a tenth of the position noise (RMS): the surface changes as it turns by more
-  /// than the noise hides. A screw of the weakest
-  /// motion's pitch (the thinnest profile of the scan above) that shows no such dependence is
-  /// claimed instead, when the moment matrix allows it. Under independent noise a surface the
-  /// rotation keeps scores about N(0, 1); the heavy-noise evaluation's surfaces of revolution score
-  /// at most 6.4 at σ = 2 % of the diagonal and 13–35 at 3 % (the estimated normals' bias), its
-  /// threads 62–76 at 2 % and 40 000 points, 8–10 at 10 000, its hex bolts 4–12.
+  /// A claimed rotation (alone, or a claimed cylinder's) on a noisy cloud is refused when its
+  /// points' offsets from its profile depend on their angle about the axis with a standard score
+  /// over this (ProfileCoherence::score; 0: never), by over a tenth of the position noise (RMS):
+  /// the surface changes as it turns by more than the noise hides. A screw of the weakest
+  /// motion's pitch (the thinnest profile of the scan above, when thinner than the rotation's by
+  /// 3 %) that shows no such dependence is claimed instead, when the moment matrix allows it; a
+  /// cylinder keeps its slide. Under independent noise a surface the rotation keeps scores about
+  /// N(0, 1); the heavy-noise evaluation's surfaces of revolution score at most 6.9 at σ = 2 % of
+  /// the diagonal (a cone at 40 000 points; 13–19 for a torus at 3 %), its threads 24–37 at 2 % and
+  /// 40 000 points and 7–15 at 10 000, its hex bolts 23–116 at 2 %.
   double profile_coherence = 7;
 };
 
@@ -89,6 +90,14 @@ struct AnalysisOptions {
   /// points strewn through a volume (0.43), which otherwise passed for a surface of revolution:
   /// with σ² subtracted, every motion looks nearly free.
   double max_normal_noise = 0.35;
+  /// A claimed cylinder whose normals scatter by more than this (rad) is `insufficient`. Its two
+  /// motions are the ones a fine thread or grooved shaft blurred by the normals also allows, and at
+  /// this scatter neither the moment matrix nor the profile tells them apart: the heavy-noise
+  /// evaluation's threads at σ = 3 % and 10 000 points (pitch 4 σ, depth 2.8 σ, normals 0.33 rad;
+  /// their flanks' true normal speed under the slide 0.84, the estimated normals' 0.36 against
+  /// 0.32 of noise) were cylinders, while its tubes and cylinders at 2 % scatter by at most 0.16 (at 3 %, 0.33 at
+  /// 10 000 points and 0.25 at 20 000).
+  double max_cylinder_normal_noise = 0.3;
 };
 
 /// What users are told about one surface.

@@ -8,6 +8,7 @@
 
 #include <reuleaux/geometry/surface.hpp>
 
+#include <cmath>
 #include <limits>
 
 namespace reuleaux {
@@ -51,6 +52,26 @@ struct ProfileCoherence {
   double f = std::numeric_limits<double>::quiet_NaN(), z = std::numeric_limits<double>::quiet_NaN();
   double share = 0;  ///< of the offsets' variance (within the profile's cells) that the angle explains
   double rms = 0;    ///< of the offsets the angle explains, per sample (input units)
+  /// The same regression with one coefficient pair per harmonic shared along a column of cells
+  /// (one distance from the axis) or a row (one place along it), the larger score: a detail that
+  /// does not turn with the profile (a hexagon's sides, a shaft's flat) keeps its phase along it,
+  /// and its power is not shared with a pair per cell.
+  double shared_z = std::numeric_limits<double>::quiet_NaN();
+  /// The strongest single harmonic k of the shared regressions and its own score (its extra sum
+  /// of squares given the others'): a hexagon's sixth, which the pooled scores share with ten idle
+  /// degrees of freedom per cell or line.
+  int harmonic = 0;
+  double harmonic_z = std::numeric_limits<double>::quiet_NaN();
+
+  /// The largest of the three scores, what the decision compares with its threshold. Each is about
+  /// N(0, 1) under the null, so their largest exceeds 7 with a probability under 10⁻¹¹; the
+  /// generated surfaces of revolution score up to 6.5 at σ ≤ 2 % (a cone's, 40 000 points).
+  double score() const {
+    double best = z;
+    for (const double x : {shared_z, harmonic_z})
+      if (x > best || std::isnan(best)) best = x;
+    return best;
+  }
 };
 
 /// A surface the motion keeps lies on its profile whatever the angle; one it does not changes as it
