@@ -249,26 +249,28 @@ HarmonicFit fit_harmonics(const std::vector<CoherenceQuery>& measured, const Eig
   const int m = 2 * harmonics;
   Eigen::VectorXd x(m);
   for (const std::vector<std::size_t>& members : groups) {
-    // Per cell: the sums that centre it.
-    std::map<std::pair<std::int64_t, std::int64_t>, std::pair<Eigen::VectorXd, double>> centre;  // (Σ x, Σ y) / n
-    std::map<std::pair<std::int64_t, std::int64_t>, double> count;
+    // Per cell: the means that centre it.
+    struct Centre {
+      Eigen::VectorXd x;
+      double y = 0, n = 0;
+    };
+    std::map<std::pair<std::int64_t, std::int64_t>, Centre> centre;
     auto regressors = [&](const CoherenceQuery& q) {
       for (int k = 1; k <= harmonics; ++k) x(2 * k - 2) = std::cos(k * q.phi), x(2 * k - 1) = std::sin(k * q.phi);
       return x;
     };
     for (const std::size_t i : members) {
-      auto [it, fresh] = centre.try_emplace(measured[i].cell, Eigen::VectorXd::Zero(m), 0.0);
-      it->second.first += regressors(measured[i]), it->second.second += measured[i].y - measured[i].J.dot(xi);
-      count[measured[i].cell] += 1;
+      Centre& c = centre.try_emplace(measured[i].cell, Centre{Eigen::VectorXd::Zero(m)}).first->second;
+      c.x += regressors(measured[i]), c.y += measured[i].y - measured[i].J.dot(xi), c.n += 1;
     }
-    for (auto& [cell, sums] : centre) sums.first /= count[cell], sums.second /= count[cell];
+    for (auto& [cell, c] : centre) c.x /= c.n, c.y /= c.n;
     Eigen::MatrixXd XtX = Eigen::MatrixXd::Zero(m, m);
     Eigen::VectorXd Xty = Eigen::VectorXd::Zero(m);
     double yty = 0;
     for (const std::size_t i : members) {
-      const auto& c = centre.at(measured[i].cell);
-      const Eigen::VectorXd xc = regressors(measured[i]) - c.first;
-      const double y = measured[i].y - measured[i].J.dot(xi) - c.second;
+      const Centre& c = centre.at(measured[i].cell);
+      const Eigen::VectorXd xc = regressors(measured[i]) - c.x;
+      const double y = measured[i].y - measured[i].J.dot(xi) - c.y;
       XtX.selfadjointView<Eigen::Lower>().rankUpdate(xc);
       Xty += y * xc, yty += y * y;
     }
