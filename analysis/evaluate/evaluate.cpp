@@ -109,7 +109,8 @@ Outcome run_samples(const shapes::Shape& s, const SurfaceSamples& samples, Clock
     for (int i = 3; i < 6; ++i) std::fprintf(stderr, " %.4g", c.corrected_rms_angle(i));
     std::fprintf(stderr, "; noise %.4g; checks", c.noise_rms_angle);
     for (const MotionCheck& m : a.checks) std::fprintf(stderr, " %.4g(in %.2f)", m.distance, m.inside);
-    std::fprintf(stderr, "\n");
+    std::fprintf(stderr, "; truth pitch %.4g, claimed axis %.2f° off; why: %s\n", s.truth.pitch,
+                 std::acos(std::min(1.0, std::abs(c.symmetry.axis_direction.dot(s.truth.axis_direction)))) * 180 / M_PI, a.symmetry().reason.c_str());
   }
   return o;
 }

@@ -138,8 +138,10 @@ constexpr double kPitchEvidence = 0.03;
 /// allows it within the tolerance. At σ = 2 % the thickness no longer tells (the V's fundamental
 /// survives the noise along the axis by 0.30: a few percent of the variance), but the offsets'
 /// dependence on the angle does, pooled over every sample (profile_coherence): scoring over
-/// `profile_coherence` (ProfileCoherence::score), the rotation is refused, for the best screw when that shows none and the
-/// moment matrix allows it, else for no motion. Nullopt: the rotation stands.
+/// `profile_coherence` (ProfileCoherence::score), or following a helix scoring over
+/// `profile_helix`, the rotation is refused, for the helix's screw about the refit axis (or the
+/// thinnest screw's) when that shows no such dependence and the moment matrix allows it, else for
+/// no motion. Nullopt: the rotation stands.
 std::optional<Symmetry> rotation_by_profile(const Classification& c, const MomentMatrix& moments, const SurfaceSamples& samples,
                                             const AnalysisOptions& opt) {
   const Symmetry& sym = c.symmetry;
@@ -159,12 +161,13 @@ std::optional<Symmetry> rotation_by_profile(const Classification& c, const Momen
   const double fitted = weakest.pitch;
   const Eigen::Vector3d screw_axis = weakest.direction.dot(sym.axis_direction) < 0 ? Eigen::Vector3d(-weakest.direction) : weakest.direction;
   const Eigen::Vector3d screw_point = weakest.point + screw_axis * screw_axis.dot(moments.frame.centroid - weakest.point);
-  const auto as_helical = [&](const Twist<double>& screw, double pitch, double rms, const char* why) {
+  const auto as_helical = [&](const Twist<double>& screw, const Eigen::Vector3d& axis, const Eigen::Vector3d& point, double pitch, double rms,
+                              const char* why) {
     Symmetry helical = sym;
     helical.pair = LowerPair::helical;
     helical.pitch = pitch;
-    helical.axis_direction = screw_axis;
-    helical.axis_point = screw_point;
+    helical.axis_direction = axis;
+    helical.axis_point = point;
     helical.twists = {screw};
     helical.twist_rms_angle = {rms};
     helical.residual = rms;
@@ -201,7 +204,7 @@ std::optional<Symmetry> rotation_by_profile(const Classification& c, const Momen
                         "the moment matrix could not tell this screw from a rotation; its profile is %.2f x thinner than the rotation's "
                         "(%.3g against %.3g RMS, position noise %.3g)",
                         std::sqrt(turned / best), std::sqrt(best), std::sqrt(turned), noise);
-          return as_helical(screw, best_pitch, rms, why);
+          return as_helical(screw, screw_axis, screw_point, best_pitch, rms, why);
         }
       }
     }
@@ -211,34 +214,58 @@ std::optional<Symmetry> rotation_by_profile(const Classification& c, const Momen
   // fitted normals too, whose structured_noise is 1).
   if (!(opt.check.profile_coherence > 0) || samples.structured_noise > 1) return std::nullopt;
   const ProfileCoherence turning = profile_coherence(samples, sym.axis_direction, sym.axis_point, 0, across, along);
+  // A revolute's thread shows as a helix in its offsets (ProfileCoherence::helix_z) more sharply
+  // than as their dependence on the angle in general: a look-elsewhere over its pitches, so its
+  // own threshold.
+  const bool helix = sym.pair == LowerPair::revolute && opt.check.profile_helix > 0 && turning.helix_z > opt.check.profile_helix;
   // Significant and not negligible: exact samples on a lattice (a barrel of 300 × 30 points) show
   // a dependence on the angle far under any noise, from where the lattice puts them.
-  if (!(turning.score() > opt.check.profile_coherence) || !(turning.rms > 0.1 * noise)) return std::nullopt;
-  // The screw must have earned its pitch: a profile thinner than the rotation's by more than the
-  // thickness's own error (about 1 % of the mean square at 1 000 queries). Where none is (a thread
-  // at 2 % and 40 000 points whose thickness is flat over pitches 0.2–1.1 × the truth), the best
-  // pitch is the noise's, and the regression under a wrong pitch mixes the turns' phases, so it
-  // would pass it.
-  if (best_pitch != 0 && pitch_gain > kPitchEvidence) {
-    const ProfileCoherence screwing = profile_coherence(samples, screw_axis, screw_point, best_pitch, across, along);
-    const Twist<double> screw = Twist<double>::screw(screw_axis, screw_point, best_pitch);
+  if (!((turning.score() > opt.check.profile_coherence && turning.rms > 0.1 * noise) || helix)) return std::nullopt;
+  // A screw replaces the rotation when it has earned its pitch and shows no dependence on the angle
+  // itself: from the helix in the rotation's offsets, or a profile thinner than the rotation's by
+  // more than the thickness's own error (about 1 % of the mean square at 1 000 queries). Where
+  // neither is (a thread at 2 % and 40 000 points whose thickness is flat over pitches 0.2–1.1 ×
+  // the truth, before the helix was measured), the best pitch is the noise's, and the regression
+  // under a wrong pitch mixes the turns' phases, so it would pass it.
+  struct Candidate {
+    Eigen::Vector3d axis, point;
+    double pitch;
+    const char* evidence;
+  };
+  std::vector<Candidate> candidates;
+  // The helix's screw about the axis the offsets refit (ProfileCoherence::axis_direction): a
+  // screw's profile spreads with the axis's error faster than a rotation's (a thread's flanks
+  // turn the error along the axis into offsets), and the normals' axis is 0.5–1.8° off for the
+  // evaluation's threads at σ = 2 %, the refit one 0.1–0.8°.
+  if (helix) candidates.push_back({turning.axis_direction, turning.axis_point, turning.helix_pitch, "a helix"});
+  if (best_pitch != 0 && pitch_gain > kPitchEvidence) candidates.push_back({screw_axis, screw_point, best_pitch, "a thinner profile"});
+  std::string refused_screws;  // why each candidate screw was not claimed
+  for (const Candidate& k : candidates) {
+    const ProfileCoherence screwing = profile_coherence(samples, k.axis, k.point, k.pitch, across, along);
+    const Twist<double> screw = Twist<double>::screw(k.axis, k.point, k.pitch);
     const double rms = twist_rms_angle(screw, moments, opt.classify);
-    if (screwing.score() <= opt.check.profile_coherence && rms < c.tolerance) {
-      char why[300];
+    if (!(screwing.score() <= opt.check.profile_coherence && rms < c.tolerance)) {
+      char refused[200];
+      std::snprintf(refused, sizeof refused, "; the screw of pitch %.4g from %s: offsets' score %.1f, moment matrix %.3g rad against %.3g", k.pitch,
+                    k.evidence, screwing.score(), rms, c.tolerance);
+      refused_screws += refused;
+    } else {
+      char why[400];
       std::snprintf(why, sizeof why,
                     "the moment matrix could not tell this screw from a rotation; under the rotation the points' offsets from the "
-                    "profile depend on their angle about the axis (standard score %.1f, %.1f %% of their variance), under the screw "
-                    "not (%.1f)",
-                    turning.score(), 100 * turning.share, screwing.score());
-      return as_helical(screw, best_pitch, rms, why);
+                    "profile depend on their angle about the axis (standard score %.1f, %.1f %% of their variance; as a helix of this "
+                    "pitch %.1f), under the screw not (%.1f); the pitch from %s",
+                    turning.score(), 100 * turning.share, turning.helix_z, screwing.score(), k.evidence);
+      return as_helical(screw, k.axis, k.point, k.pitch, rms, why);
     }
   }
-  char why[300];
-  std::snprintf(why, sizeof why,
+  char turns[300];
+  std::snprintf(turns, sizeof turns,
                 "the moment matrix allows a rotation, but the points' offsets from its profile depend on their angle about the axis "
-                "(standard score %.1f against %.1f, %.1f %% of their variance): the surface changes as it turns, by more than the "
-                "noise hides",
-                turning.score(), opt.check.profile_coherence, 100 * turning.share);
+                "(standard score %.1f against %.1f, %.1f %% of their variance; as a helix %.1f against %.1f): the surface changes as "
+                "it turns, by more than the noise hides",
+                turning.score(), opt.check.profile_coherence, 100 * turning.share, turning.helix_z, opt.check.profile_helix);
+  const std::string why = turns + refused_screws;
   // A claimed cylinder keeps its slide, which the angle says nothing of: a shaft with six shallow
   // lobes (a quarter of the noise deep at 2 %) stays an extrusion; the finite-motion check judges
   // the slide next.
@@ -250,7 +277,7 @@ std::optional<Symmetry> rotation_by_profile(const Classification& c, const Momen
     prismatic.twist_rms_angle = {twist_rms_angle(prismatic.twists[0], moments, opt.classify)};
     prismatic.residual = prismatic.twist_rms_angle[0];
     prismatic.margin = sym.margin;
-    prismatic.reason = std::string(why) + "; the slide along the axis stands";
+    prismatic.reason = why + "; the slide along the axis stands";
     return prismatic;
   }
   Symmetry none;

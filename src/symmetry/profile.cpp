@@ -123,6 +123,9 @@ CarriedProfile carried(const SurfaceSamples& all, const Eigen::Vector3d& directi
   return out;
 }
 
+/// The harmonics of a screw's angle the helix scan of profile_coherence regresses on.
+constexpr int kHelixHarmonics = 1;
+
 /// A reference strip about one query: the median offset of the surface from the query along the
 /// profile's normal, and the strip's thickness (1.4826 × MAD); nullopt where fewer than 16
 /// reference samples lie within `across` (profile_thickness documents the strip).
@@ -161,13 +164,27 @@ std::optional<Strip> strip_about(const ProfileGrid& grid, const ProfilePoint& q,
 /// (query frame: o along its profile normal, t along the tangent (n_r, −n_s); then again in the
 /// first line's frame), by least squares trimmed once at 2.5 robust deviations; the
 /// query's signed distance from that line along the line's normal, and the foot of it on the
-/// profile. The line's normal, fitted from many samples, is turned away from `centre` (the
-/// profile's centroid), so that an offset has one sign all round a part whatever the side of the
-/// query's own, noisy normal. nullopt with fewer than 16 samples.
+/// profile. The line's normal has the side of the query's own; the caller chooses one that does not
+/// depend on the query's noise (turned_to). nullopt with fewer than 16 samples.
 struct SurfaceOffset {
   double offset, s, r;
-  double ns, nr;  ///< the line's unit normal the offset is along, turned as described
+  double ns, nr;  ///< the line's unit normal the offset is along
 };
+
+/// Which side of the profile an offset is taken from, so that it has one sign in a cell of the
+/// profile all round the axis whatever the side of the query's own, noisy normal. Each rule fails
+/// somewhere: away from the profile's centroid is no side where the profile is a line through it
+/// (a tube's, a thread's band: the sign then flips halfway along, which splits a thread's
+/// helix in two); away from the axis, or along it where the line is nearer the axis's direction,
+/// flips round a closed profile at 45° (a spring's coil, blurred into a small loop).
+enum class Side { from_centroid, from_axis };
+SurfaceOffset turned_to(SurfaceOffset on, Side side, double s_centre, double r_centre) {
+  const bool away = side == Side::from_centroid ? on.ns * (on.s - s_centre) + on.nr * (on.r - r_centre) >= 0
+                                                : (std::abs(on.nr) >= std::abs(on.ns) ? on.nr : on.ns) >= 0;
+  if (!away) on.offset = -on.offset, on.ns = -on.ns, on.nr = -on.nr;
+  return on;
+}
+
 /// How far across the profile (in units of `across`) surface_offset's strip reaches. A strip as deep
 /// as it is long clips the noise's tails on the query's far side, which pulls the line towards the
 /// query and shrinks its offset by an amount that turns with the strip's tilt: a hexagon's sixth
@@ -175,7 +192,7 @@ struct SurfaceOffset {
 /// twice as deep, and an open tube with its exact axis at 3 % scored 13–22, then under 3.5.
 constexpr double kStripDepth = 2;
 
-std::optional<SurfaceOffset> surface_offset(const ProfileGrid& grid, const ProfilePoint& q, double across, double s_centre, double r_centre,
+std::optional<SurfaceOffset> surface_offset(const ProfileGrid& grid, const ProfilePoint& q, double across,
                                             std::vector<std::pair<double, double>>& strip, std::vector<double>& deviations) {
   // The strip is taken across the query's own normal first, then again across the line fitted
   // there: an estimated normal's error is shared by its neighbours (their fits overlap) and so
@@ -214,13 +231,9 @@ std::optional<SurfaceOffset> surface_offset(const ProfileGrid& grid, const Profi
     }
   }
   const double norm = std::sqrt(1 + b * b);
-  double us = (ns - b * nr) / norm, ur = (nr + b * ns) / norm;
-  double offset = -a / norm;
   // The foot of the perpendicular from the query: t* = −a b / (1 + b²), o* = a / (1 + b²).
   const double tf = -a * b / (norm * norm), of = a / (norm * norm);
-  const double fs = q.s + tf * nr + of * ns, fr = q.r - tf * ns + of * nr;
-  if (us * (fs - s_centre) + ur * (fr - r_centre) < 0) offset = -offset, us = -us, ur = -ur;
-  return SurfaceOffset{offset, fs, fr, us, ur};
+  return SurfaceOffset{-a / norm, q.s + tf * nr + of * ns, q.r - tf * ns + of * nr, (ns - b * nr) / norm, (nr + b * ns) / norm};
 }
 
 /// A query of profile_coherence: its cell of the profile, its offset from the surface its strip
@@ -228,49 +241,56 @@ std::optional<SurfaceOffset> surface_offset(const ProfileGrid& grid, const Profi
 /// shift and tilt.
 struct CoherenceQuery {
   std::pair<std::int64_t, std::int64_t> cell;
-  double y, phi;
+  double y, phi, s;
   Eigen::Vector4d J;
+  std::size_t cell_id = 0;  ///< the cell's index among the measured cells (fit_harmonics's centring)
 };
 
 /// The harmonics' fit over groups of queries: in each group the offsets (less J ξ) and the
-/// regressors cos kφ, sin kφ (k = 1 … harmonics) centred per cell, then regressed with one
-/// coefficient pair per harmonic for the group (`shared`; the group spans cells) or for the cell
-/// (the group is one cell). The explained sum of squares in all, and each harmonic's given the
-/// others (β_kᵀ V_kk⁻¹ β_k, V = (XᵀX)⁻¹ and V_kk its 2 × 2 block: the extra sum of squares of adding
-/// that pair last), with their degrees of freedom; the residual with its own, when not shared.
+/// regressors cos kψ, sin kψ (k = 1 … harmonics) of the angle ψ = φ − 2π f s about the screw of
+/// pitch 1 / f (f = 0: the rotation, ψ = φ), centred per cell, then regressed with one coefficient
+/// pair per harmonic for the group (`shared`; the group spans cells) or for the cell (the group is
+/// one cell). The explained sum of squares in all, and each harmonic's given the others (β_kᵀ
+/// V_kk⁻¹ β_k, V = (XᵀX)⁻¹ and V_kk its 2 × 2 block: the extra sum of squares of adding that pair
+/// last), with their degrees of freedom; the residual with its own, when not shared.
 struct HarmonicFit {
   double explained = 0, dof = 0, residual = 0, dof_residual = 0;
   std::vector<double> by_harmonic, dof_by_harmonic;
 };
 HarmonicFit fit_harmonics(const std::vector<CoherenceQuery>& measured, const Eigen::Vector4d& xi, const std::vector<std::vector<std::size_t>>& groups,
-                          int harmonics, bool shared) {
+                          int harmonics, bool shared, double frequency = 0) {
   HarmonicFit out;
   out.by_harmonic.assign(std::size_t(harmonics), 0.0), out.dof_by_harmonic.assign(std::size_t(harmonics), 0.0);
   const int m = 2 * harmonics;
+  std::size_t cells = 0;
+  for (const CoherenceQuery& q : measured) cells = std::max(cells, q.cell_id + 1);
+  // Per cell: the means that centre it (regressors, offset, count).
+  const Eigen::Index n_cells = Eigen::Index(cells);
+  Eigen::MatrixXd x_mean(m, n_cells);
+  Eigen::VectorXd y_mean(n_cells), count(n_cells);
   Eigen::VectorXd x(m);
+  auto regressors = [&](const CoherenceQuery& q) {
+    const double psi = q.phi - 2 * M_PI * frequency * q.s;
+    for (int k = 1; k <= harmonics; ++k) x(2 * k - 2) = std::cos(k * psi), x(2 * k - 1) = std::sin(k * psi);
+    return x;
+  };
+  Eigen::MatrixXd XtX(m, m);
+  Eigen::VectorXd Xty(m), xc(m);
   for (const std::vector<std::size_t>& members : groups) {
-    // Per cell: the means that centre it.
-    struct Centre {
-      Eigen::VectorXd x;
-      double y = 0, n = 0;
-    };
-    std::map<std::pair<std::int64_t, std::int64_t>, Centre> centre;
-    auto regressors = [&](const CoherenceQuery& q) {
-      for (int k = 1; k <= harmonics; ++k) x(2 * k - 2) = std::cos(k * q.phi), x(2 * k - 1) = std::sin(k * q.phi);
-      return x;
-    };
     for (const std::size_t i : members) {
-      Centre& c = centre.try_emplace(measured[i].cell, Centre{Eigen::VectorXd::Zero(m)}).first->second;
-      c.x += regressors(measured[i]), c.y += measured[i].y - measured[i].J.dot(xi), c.n += 1;
+      const Eigen::Index c = Eigen::Index(measured[i].cell_id);
+      x_mean.col(c).setZero(), y_mean(c) = 0, count(c) = 0;
     }
-    for (auto& [cell, c] : centre) c.x /= c.n, c.y /= c.n;
-    Eigen::MatrixXd XtX = Eigen::MatrixXd::Zero(m, m);
-    Eigen::VectorXd Xty = Eigen::VectorXd::Zero(m);
+    for (const std::size_t i : members) {
+      const Eigen::Index c = Eigen::Index(measured[i].cell_id);
+      x_mean.col(c) += regressors(measured[i]), y_mean(c) += measured[i].y - measured[i].J.dot(xi), count(c) += 1;
+    }
+    XtX.setZero(), Xty.setZero();
     double yty = 0;
     for (const std::size_t i : members) {
-      const Centre& c = centre.at(measured[i].cell);
-      const Eigen::VectorXd xc = regressors(measured[i]) - c.x;
-      const double y = measured[i].y - measured[i].J.dot(xi) - c.y;
+      const Eigen::Index c = Eigen::Index(measured[i].cell_id);
+      xc = regressors(measured[i]) - x_mean.col(c) / count(c);
+      const double y = measured[i].y - measured[i].J.dot(xi) - y_mean(c) / count(c);
       XtX.selfadjointView<Eigen::Lower>().rankUpdate(xc);
       Xty += y * xc, yty += y * y;
     }
@@ -315,42 +335,19 @@ ProfileThickness profile_thickness(const SurfaceSamples& all, const Eigen::Vecto
   return out;
 }
 
-ProfileCoherence profile_coherence(const SurfaceSamples& all, const Eigen::Vector3d& direction, const Eigen::Vector3d& point, double pitch,
-                                   double across, double along, int harmonics) {
+namespace {
+
+/// profile_coherence's statistics of one set of oriented offsets (documented there).
+ProfileCoherence coherence_of(std::vector<CoherenceQuery> measured, bool rotation, double across, double along, double position_noise,
+                              int harmonics) {
   ProfileCoherence out;
-  const CarriedProfile c = carried(all, direction, point, pitch, across, along, kCoherenceSamples / 2, kCoherenceSamples, kCoherenceReference);
-  if (c.queries.empty() || harmonics < 1) return out;
-  // Each query's offset y from its strip's median (the surface the profile says it lies on), in
-  // the cell of the profile where that surface is: cells 2 × `along` wide, so that a thread's
-  // offsets, which turn with the angle at a fixed place of the profile, are not averaged over its
-  // pitch. An axis a little off its true place (the classification's, from noisy normals) turns
-  // every offset with the angle too, by J ξ: ξ the axis's shift (a, b) and tilt (c, e) across it,
-  // J = −(n_r cos φ, n_r sin φ, (n_s r + n_r z) cos φ, (n_s r + n_r z) sin φ) from the first-order
-  // change of the sample's (z, r) (n_s, n_r its profile normal). ξ is fitted first, over all
-  // cells at once with an intercept per cell (the strip medians' shared error); then, per cell,
-  // what is left is regressed on cos kφ and sin kφ, k = 1 … harmonics.
-  std::vector<CoherenceQuery> measured;
-  const double w = 2 * along;
-  std::vector<std::pair<double, double>> strip;
-  std::vector<double> deviations;
-  double s_centre = 0, r_centre = 0;
-  for (const ProfilePoint& q : c.queries) s_centre += q.s, r_centre += q.r;
-  s_centre /= double(c.queries.size()), r_centre /= double(c.queries.size());
-  for (const ProfilePoint& q : c.queries) {
-    // Near the axis the angle is ill defined and an axis's small shift δ moves the distance from it
-    // by δ² / 4r at twice the angle: samples within 2 × `across` of the axis are left out.
-    if (q.r < 2 * across) continue;
-    const std::optional<SurfaceOffset> on = surface_offset(*c.grid, q, across, s_centre, r_centre, strip, deviations);
-    if (!on) continue;
-    if (!(std::abs(on->s) / w < 1e15) || !(std::abs(on->r) / w < 1e15)) continue;
-    const double cs = std::cos(q.phi), sn = std::sin(q.phi), lever = on->ns * q.r + on->nr * q.z;
-    measured.push_back({{std::int64_t(std::floor(on->s / w)), std::int64_t(std::floor(on->r / w))},
-                        on->offset,
-                        q.phi,
-                        -Eigen::Vector4d(on->nr * cs, on->nr * sn, lever * cs, lever * sn)});
-  }
   std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::size_t>> cells;
   for (std::size_t i = 0; i < measured.size(); ++i) cells[measured[i].cell].push_back(i);
+  std::size_t id = 0;
+  for (const auto& [key, members] : cells) {
+    for (const std::size_t i : members) measured[i].cell_id = id;
+    ++id;
+  }
   const int m = 1 + 2 * harmonics;
   // The axis's error: least squares of the offsets, centred per cell, on J, centred alike.
   Eigen::Matrix4d JtJ = Eigen::Matrix4d::Zero();
@@ -368,6 +365,7 @@ ProfileCoherence profile_coherence(const SurfaceSamples& all, const Eigen::Vecto
   }
   const Eigen::Vector4d xi = JtJ.ldlt().solve(Jty);
   if (!xi.allFinite()) return out;
+  out.axis_error = xi;
   // The per-cell model: an intercept and the harmonics in every cell. Its residual is the noise's
   // measure for every test below (it fits each of their alternatives too).
   std::vector<std::vector<std::size_t>> by_cell;
@@ -385,6 +383,7 @@ ProfileCoherence profile_coherence(const SurfaceSamples& all, const Eigen::Vecto
   // flat) or a row (one place along it: an end face's slots), with the cells' own intercepts:
   // a detail that does not turn with the profile keeps its phase there, and its power is no
   // longer shared with a coefficient pair per cell.
+  std::vector<std::vector<std::size_t>> columns;
   for (const bool column : {true, false}) {
     std::map<std::int64_t, std::vector<std::size_t>> lines;
     for (const std::vector<std::size_t>& members : by_cell) {
@@ -402,7 +401,146 @@ ProfileCoherence profile_coherence(const SurfaceSamples& all, const Eigen::Vecto
       const double z = score(shared.by_harmonic[std::size_t(k - 1)], dof);
       if (!(z <= out.harmonic_z)) out.harmonic_z = z, out.harmonic = k;
     }
+    if (column) columns = std::move(groups);
   }
+  if (!rotation) return out;
+  // The screws' angles ψ = φ − 2π f s along each column (helix_pitch): the frequencies f, of
+  // either sign, from 1.5 turns over the columns' extent along the axis (fewer are the axis's
+  // tilt) to a turn per 4 `along` (two noise widths, past which the noise along the axis blurs the
+  // phase away) or 100 turns, in steps of a quarter of a cycle over the extent; about the best,
+  // eighths of a step, then sixty-fourths.
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const std::vector<std::size_t>& members : columns)
+    for (const std::size_t i : members) lo = std::min(lo, measured[i].s), hi = std::max(hi, measured[i].s);
+  const double extent = hi - lo, f_lo = 1.5 / extent, f_hi = std::min(1 / (4 * along), 100 / extent), step = 0.25 / extent;
+  if (!(extent > 0) || !(f_hi > f_lo)) return out;
+  // The peak is refined on the power the helix would have without the noise along the axis,
+  // which blurs the phase 2π f s and so weakens the power by exp(−(2π f σ)²) (σ the position
+  // noise): the weakening tilts the peak of a thread's finite extent E towards lower frequencies,
+  // by about 12 σ² / E² of its own (a thread of 5 turns at σ = 2 %: its pitch 2.5 % long, at 3 %
+  // 7 %). Not in the scan, where it would lift the noise's power at the highest frequencies.
+  double best_f = 0, best_z = -std::numeric_limits<double>::infinity(), best_key = best_z;
+  auto consider = [&](double f, bool unblurred) {
+    const HarmonicFit h = fit_harmonics(measured, xi, columns, kHelixHarmonics, /*shared=*/true, f);
+    if (!(h.dof > 0)) return;
+    const double key = score(h.explained * (unblurred ? std::exp(std::pow(2 * M_PI * f * position_noise, 2)) : 1.0), h.dof);
+    if (key > best_key) best_key = key, best_z = score(h.explained, h.dof), best_f = f;
+  };
+  for (double f = f_lo; f <= f_hi; f += step) consider(f, false), consider(-f, false);
+  if (!std::isfinite(best_z)) return out;
+  best_key = -std::numeric_limits<double>::infinity();
+  for (const double fine : {step / 8, step / 64})
+    for (double centre = best_f, k = -8; k <= 8; ++k) consider(centre + k * fine, true);
+  if (!std::isfinite(best_z)) return out;
+  out.helix_z = best_z, out.helix_pitch = 1 / best_f;
+  // A thread's helix over a few turns is not orthogonal to the axis's tilt (z cos φ): ξ, fitted
+  // without it, takes a share of it (a thread at σ = 1 % about its true axis: 0.76° of tilt). It
+  // is fitted again with the helix, a coefficient pair per column beside it, all centred per cell.
+  const Eigen::Index n = 4 + 2 * Eigen::Index(columns.size());
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(n), x(n), mean(n);
+  std::map<std::size_t, std::pair<Eigen::VectorXd, double>> sums;  // per cell: the regressors' and the offset's sums
+  std::map<std::size_t, double> counts;
+  auto regressors = [&](const CoherenceQuery& q, std::size_t column) {
+    x.setZero();
+    x.head<4>() = q.J;
+    const double psi = q.phi - 2 * M_PI * best_f * q.s;
+    x(4 + 2 * Eigen::Index(column)) = std::cos(psi), x(5 + 2 * Eigen::Index(column)) = std::sin(psi);
+    return x;
+  };
+  // Queries within a strip's length of the profile's ends along the axis are left out: their
+  // strips are one-sided, which offsets them at a thread's open end by an amount that turns with
+  // the helix and, at the two ends, with opposite signs of the tilt's lever (a thread at σ = 2 %
+  // about its true axis: 1.0° of tilt with them, 0.3° without).
+  auto inside = [&](const CoherenceQuery& q) { return q.s > lo + across && q.s < hi - across; };
+  for (std::size_t g = 0; g < columns.size(); ++g)
+    for (const std::size_t i : columns[g]) {
+      if (!inside(measured[i])) continue;
+      auto& [xs, ys] = sums.try_emplace(measured[i].cell_id, Eigen::VectorXd::Zero(n), 0.0).first->second;
+      xs += regressors(measured[i], g), ys += measured[i].y, counts[measured[i].cell_id] += 1;
+    }
+  for (std::size_t g = 0; g < columns.size(); ++g)
+    for (const std::size_t i : columns[g]) {
+      if (!inside(measured[i])) continue;
+      const auto& [xs, ys] = sums.at(measured[i].cell_id);
+      const double k = counts.at(measured[i].cell_id);
+      mean = regressors(measured[i], g) - xs / k;
+      A.selfadjointView<Eigen::Lower>().rankUpdate(mean);
+      b += (measured[i].y - ys / k) * mean;
+    }
+  const Eigen::LDLT<Eigen::MatrixXd> joint(A.selfadjointView<Eigen::Lower>());
+  if (joint.info() == Eigen::Success && joint.rcond() > 1e-10)
+    if (const Eigen::VectorXd beta = joint.solve(b); beta.head<4>().allFinite()) out.axis_error = beta.head<4>();
+  return out;
+}
+
+}  // namespace
+
+ProfileCoherence profile_coherence(const SurfaceSamples& all, const Eigen::Vector3d& direction, const Eigen::Vector3d& point, double pitch,
+                                   double across, double along, int harmonics) {
+  const CarriedProfile c = carried(all, direction, point, pitch, across, along, kCoherenceSamples / 2, kCoherenceSamples, kCoherenceReference);
+  if (c.queries.empty() || harmonics < 1) return {};
+  // Each query's offset y from its strip's line (the surface the profile says it lies on), in
+  // the cell of the profile where that surface is: cells 2 × `along` wide, so that a thread's
+  // offsets, which turn with the angle at a fixed place of the profile, are not averaged over its
+  // pitch. An axis a little off its true place (the classification's, from noisy normals) turns
+  // every offset with the angle too, by J ξ: ξ the axis's shift (a, b) and tilt (c, e) across it,
+  // J = (n_r cos φ + κ sin φ, n_r sin φ − κ cos φ, L cos φ + κ z sin φ, L sin φ − κ z cos φ),
+  // L = n_r z − n_s r and κ = n_s h / r (h = P / 2π), from the first-order change of the sample's
+  // (z, r, φ) in the true axis's frame: dz = r (c cos φ + e sin φ), dr = −(a cos φ + b sin φ) −
+  // z (c cos φ + e sin φ), dφ = ((a + z c) sin φ − (b + z e) cos φ) / r, the profile's s = z − h φ
+  // (n_s, n_r its profile normal; the offset measured is the true one less n_s ds + n_r dr). ξ is fitted first, over all
+  // cells at once with an intercept per cell (the strip medians' shared error); then, per cell,
+  // what is left is regressed on cos kφ and sin kφ, k = 1 … harmonics. The scores are of offsets
+  // from the profile's centroid (Side); a rotation's helix, and the axis's error refitted with it,
+  // of the side whose helix scores more (the side away from the axis flips with the noise where
+  // the profile's normal is at 45° to the axis: a cone at σ = 1 % scored 8.7 on it).
+  struct Offset {
+    SurfaceOffset on;
+    const ProfilePoint* q;
+  };
+  std::vector<Offset> offsets;
+  const double w = 2 * along, h = pitch / (2 * M_PI);
+  std::vector<std::pair<double, double>> strip;
+  std::vector<double> deviations;
+  double s_centre = 0, r_centre = 0;
+  for (const ProfilePoint& q : c.queries) s_centre += q.s, r_centre += q.r;
+  s_centre /= double(c.queries.size()), r_centre /= double(c.queries.size());
+  for (const ProfilePoint& q : c.queries) {
+    // Near the axis the angle is ill defined and an axis's small shift δ moves the distance from it
+    // by δ² / 4r at twice the angle: samples within 2 × `across` of the axis are left out.
+    if (q.r < 2 * across) continue;
+    const std::optional<SurfaceOffset> on = surface_offset(*c.grid, q, across, strip, deviations);
+    if (!on) continue;
+    if (!(std::abs(on->s) / w < 1e15) || !(std::abs(on->r) / w < 1e15)) continue;
+    offsets.push_back({*on, &q});
+  }
+  ProfileCoherence out;
+  for (const Side side : {Side::from_centroid, Side::from_axis}) {
+    if (side == Side::from_axis && pitch != 0) break;
+    std::vector<CoherenceQuery> measured;
+    measured.reserve(offsets.size());
+    for (const auto& [unturned, q] : offsets) {
+      const SurfaceOffset on = turned_to(unturned, side, s_centre, r_centre);
+      const double cs = std::cos(q->phi), sn = std::sin(q->phi), lever = on.nr * q->z - on.ns * q->r, kappa = on.ns * h / q->r;
+      measured.push_back(
+          {{std::int64_t(std::floor(on.s / w)), std::int64_t(std::floor(on.r / w))},
+           on.offset,
+           q->phi,
+           on.s,
+           Eigen::Vector4d(on.nr * cs + kappa * sn, on.nr * sn - kappa * cs, lever * cs + kappa * q->z * sn, lever * sn - kappa * q->z * cs)});
+    }
+    const ProfileCoherence scored = coherence_of(std::move(measured), pitch == 0, across, along, all.position_noise, harmonics);
+    if (side == Side::from_centroid) {
+      out = scored;
+    } else if (scored.helix_z > out.helix_z || std::isnan(out.helix_z)) {
+      out.helix_pitch = scored.helix_pitch, out.helix_z = scored.helix_z, out.axis_error = scored.axis_error;
+    }
+  }
+  // The axis moved by its fitted error ξ = (a, b, c, e) in the frame carried() takes.
+  const Eigen::Vector3d d = direction.normalized(), e1 = d.unitOrthogonal(), e2 = d.cross(e1);
+  out.axis_direction = (d + out.axis_error(2) * e1 + out.axis_error(3) * e2).normalized();
+  out.axis_point = point + out.axis_error(0) * e1 + out.axis_error(1) * e2;
   return out;
 }
 

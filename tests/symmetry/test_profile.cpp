@@ -152,12 +152,18 @@ TEST_CASE("a surface's offsets from its profile do not depend on the angle under
     INFO(name << ": under the rotation " << turned.z << " (F " << turned.f << ", " << 100 * turned.share << " % of the variance), shared "
               << turned.shared_z << ", harmonic " << turned.harmonic << " " << turned.harmonic_z);
     REQUIRE(std::isfinite(turned.score()));
+    INFO("as a helix " << turned.helix_z << " at pitch " << turned.helix_pitch << " (truth " << s.truth.pitch << ")");
     if (name != "thread") {
       CHECK(turned.z < 5);
       CHECK(turned.score() < 6);
+      CHECK(turned.helix_z < 12);  // CheckOptions::profile_helix
       continue;
     }
     CHECK(turned.score() > 15);
+    // The helix in the rotation's offsets gives the pitch, its sign the hand: within 1.5 % (the
+    // noise along the axis, which would tilt the peak 2.5 % long, undone).
+    CHECK(turned.helix_z > 50);
+    CHECK(turned.helix_pitch == Approx(s.truth.pitch).epsilon(0.015));
     const ProfileCoherence screwed = profile_coherence(cloud, d, u, s.truth.pitch, across, along);
     INFO("under its screw " << screwed.score());
     CHECK(screwed.score() < 5);
@@ -179,34 +185,25 @@ TEST_CASE("a surface's offsets from its profile do not depend on the angle under
   CHECK(std::isnan(profile_coherence(cloud, d, s.truth.axis_point, 0, 0, 0.5 * noise).z));  // no strip: not measurable
 }
 
-TEST_CASE("a thread at 2 % noise is never called revolute: a screw or no motion, and surfaces of revolution stay revolute", "[symmetry][profile]") {
+TEST_CASE("a thread at 2 % noise is a screw with its pitch, never revolute, and surfaces of revolution stay revolute", "[symmetry][profile]") {
   // The heavy-noise evaluation's false symmetries at σ = 2 % and 3 % were threads called revolute:
   // their thickness under the rotation and under the best screw differ by under 2 %, within its
   // error. The regression on the angle refuses the rotation (issue #37: a false symmetry must cost
-  // more than a missed one), for the screw when that passes it and its pitch is earned; a helical
-  // answer has the pitch within 10 %.
+  // more than a missed one); the helix in its offsets gives the pitch, and the screw about the
+  // axis the offsets refit passes the regression itself. 40 000 and 10 000 points.
   std::mt19937_64 rng(73);
   test::Rng poses(73);
-  int helical = 0;
-  for (int trial = 0; trial < 3; ++trial) {
+  for (int trial = 0; trial < 4; ++trial) {
     const shapes::Shape s = shapes::place(shapes::make("thread"), test::random_motion(poses), std::pow(10.0, trial - 1));
-    const SurfaceSamples cloud = spatial::estimate_normals(shapes::sample(s, 40000, 0.02 * s.truth.size, rng).points);
+    const SurfaceSamples cloud = spatial::estimate_normals(shapes::sample(s, trial % 2 ? 10000 : 40000, 0.02 * s.truth.size, rng).points);
     const spatial::AveragedSurface surface = spatial::averaged_surface(cloud);
     const Analysis a = analyze(moment_matrix(cloud), cloud, spatial::sample_distance(cloud), {}, surface.floor);
     INFO("trial " << trial << ": " << to_string(a.symmetry().pair) << " pitch " << a.symmetry().pitch << " (truth " << s.truth.pitch << "); "
                   << a.symmetry().reason);
-    CHECK((a.symmetry().pair == LowerPair::helical || a.symmetry().pair == LowerPair::none));
-    if (a.symmetry().pair == LowerPair::helical) {
-      ++helical;
-      CHECK(a.symmetry().pitch == Approx(s.truth.pitch).epsilon(0.1));
-    } else
-      CHECK(a.demoted_from == "revolute");
+    CHECK(a.symmetry().pair == LowerPair::helical);
+    CHECK(a.symmetry().pitch == Approx(s.truth.pitch).epsilon(0.04));
+    CHECK(test::line_degrees(a.symmetry().axis_direction, s.truth.axis_direction) < 1);
   }
-  // None need be: at 2 % and 40 000 points the best screw's profile is no thinner than the
-  // rotation's (its pitch found 2–7 % long, within the thread's narrow dip only in place), so the
-  // screw has not earned its pitch (kPitchEvidence in decision.cpp) and the threads are demoted.
-  INFO(helical << " of 3 helical");
-  SUCCEED();
   for (const std::string name : {"torus", "capped_cylinder", "revolution"}) {
     const shapes::Shape s = shapes::place(shapes::make(name), test::random_motion(poses), std::pow(10.0, poses.uniform(-1, 2)));
     const SurfaceSamples cloud = spatial::estimate_normals(shapes::sample(s, 40000, 0.02 * s.truth.size, rng).points);
@@ -264,5 +261,34 @@ TEST_CASE("a shaft with shallow lobes, a cylinder to the moment matrix under noi
     const Eigen::Vector3d found = a.symmetry().pair == LowerPair::prismatic ? a.symmetry().direction : a.symmetry().axis_direction;
     CHECK(std::abs(found.normalized().dot(axis.normalized())) > std::cos(2 * M_PI / 180));
     if (depth > 0) CHECK(a.demoted_from == "cylindrical");
+  }
+}
+
+TEST_CASE("the offsets give back the axis's own error: a shift and a tilt put on the true axis are undone", "[symmetry][profile]") {
+  // The first-order change of a sample's offset with the axis's shift and tilt (profile.cpp, J) is
+  // checked against axes moved by known amounts from the generator's: a surface of revolution and
+  // a cone (whose profile's normal has both components, where the tilt's lever is n_r z − n_s r)
+  // at σ = 1 %, and a thread at 2 %, whose helix takes a share of the tilt unless it is fitted
+  // with it. The truth is the generator's axis.
+  std::mt19937_64 rng(79);
+  test::Rng poses(79);
+  for (const std::string name : {"revolution", "cone", "thread"}) {
+    const double sigma = name == "thread" ? 0.02 : 0.01;
+    const shapes::Shape s = shapes::place(shapes::make(name), test::random_motion(poses), std::pow(10.0, poses.uniform(-1, 2)));
+    const SurfaceSamples cloud = spatial::estimate_normals(shapes::sample(s, 40000, sigma * s.truth.size, rng).points);
+    const double noise = cloud.position_noise;
+    const Eigen::Vector3d d = s.truth.axis_direction, across = d.unitOrthogonal();
+    for (const double tilt : {0.0, 0.02}) {
+      const Eigen::Vector3d claimed = Eigen::AngleAxisd(tilt, across.cross(d)) * d;
+      const Eigen::Vector3d point = s.truth.axis_point + 0.3 * noise * across.cross(d);
+      const ProfileCoherence c = profile_coherence(cloud, claimed, point, 0, 3 * noise, 0.5 * noise);
+      const Eigen::Vector3d off = c.axis_point - s.truth.axis_point;
+      const double shift = (off - off.dot(d) * d).norm();
+      INFO(name << " claimed " << tilt * 180 / M_PI << "° and 0.3 σ off: refit " << test::line_degrees(c.axis_direction, d) << "° and "
+                << shift / noise << " σ off");
+      // A cone's tilt is the least determined (a tilt about its apex nearly shifts it).
+      CHECK(test::line_degrees(c.axis_direction, d) < (name == "revolution" ? 0.2 : name == "cone" ? 0.5 : 0.6));
+      CHECK(shift < 0.1 * noise);
+    }
   }
 }

@@ -70,15 +70,22 @@ struct CheckOptions {
   double profile_margin = 0.25;
   /// A claimed rotation (alone, or a claimed cylinder's) on a noisy cloud is refused when its
   /// points' offsets from its profile depend on their angle about the axis with a standard score
-  /// over this (ProfileCoherence::score; 0: never), by over a tenth of the position noise (RMS):
-  /// the surface changes as it turns by more than the noise hides. A screw of the weakest
-  /// motion's pitch (the thinnest profile of the scan above, when thinner than the rotation's by
-  /// 3 %) that shows no such dependence is claimed instead, when the moment matrix allows it; a
-  /// cylinder keeps its slide. Under independent noise a surface the rotation keeps scores about
+  /// over this (ProfileCoherence::score; 0: never, and no helix either), by over a tenth of the
+  /// position noise (RMS): the surface changes as it turns by more than the noise hides. A screw
+  /// that shows no such dependence is claimed instead, when the moment matrix allows it: the helix
+  /// in the rotation's offsets (profile_helix), about the axis they refit, or the thinnest profile
+  /// of the scan above, when thinner than the rotation's by 3 %; a cylinder keeps its slide. Under independent noise a surface the rotation keeps scores about
   /// N(0, 1); the heavy-noise evaluation's surfaces of revolution score at most 6.9 at σ = 2 % of
   /// the diagonal (a cone at 40 000 points; 13–19 for a torus at 3 %), its threads 24–37 at 2 % and
   /// 40 000 points and 7–15 at 10 000, its hex bolts 23–116 at 2 %.
   double profile_coherence = 7;
+  /// A claimed rotation (not a cylinder's) is refused too when its offsets follow a helix, the
+  /// angle about a screw's axis (ProfileCoherence::helix_z), with a standard score over this (0:
+  /// never); that screw is claimed, as above, when it shows no dependence on the angle and the
+  /// moment matrix allows it. The score is the best of about a hundred pitches, each about N(0, 1)
+  /// on a surface of revolution with few degrees of freedom, so its threshold is higher: an open
+  /// tube scored up to 7.9 at σ = 2 % of the diagonal, the heavy-noise evaluation's threads 44–286.
+  double profile_helix = 12;
 };
 
 struct AnalysisOptions {

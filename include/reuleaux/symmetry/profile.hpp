@@ -63,6 +63,18 @@ struct ProfileCoherence {
   int harmonic = 0;
   double harmonic_z = std::numeric_limits<double>::quiet_NaN();
 
+  /// Of a rotation's (pitch 0) offsets, the screw whose angle about the axis ψ = φ − 2π s / P
+  /// explains them best along each column of cells, and its score: a thread of pitch P turned
+  /// without its advance is offset by A cos(ψ + θ) at every place along it, a phase that a
+  /// coefficient pair per cell cannot follow. NaN when not measured.
+  double helix_pitch = std::numeric_limits<double>::quiet_NaN(), helix_z = std::numeric_limits<double>::quiet_NaN();
+
+  /// The axis's own error the offsets show (its shift a, b and tilt c, e across it, fitted before
+  /// the harmonics), and the axis moved by it: nearer the truth than an axis from noisy normals.
+  Eigen::Vector4d axis_error = Eigen::Vector4d::Zero();
+  Eigen::Vector3d axis_direction = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()),
+                  axis_point = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+
   /// The largest of the three scores, what the decision compares with its threshold. Each is about
   /// N(0, 1) under the null, so their largest exceeds 7 with a probability under 10⁻¹¹; the
   /// generated surfaces of revolution score up to 6.5 at σ ≤ 2 % (a cone's, 40 000 points).
@@ -85,8 +97,10 @@ struct ProfileCoherence {
 /// k = 1 … `harmonics` (a hexagon's is the sixth); the cells' explained and residual sums of
 /// squares are pooled into one F test. The axis's own small error (a shift and tilt across it, which
 /// turn every offset with φ) is fitted first over all cells; queries within 2 × `across` of the axis,
-/// where φ is ill defined, are left out. Independent noise is assumed: a depth camera's, correlated
-/// over its pixels, is not. (docs/maths.md §3, "A rotation refused by the angle".)
+/// where φ is ill defined, are left out. Under the rotation (pitch 0) the offsets are also scanned
+/// for a helix (helix_pitch), and the axis's error refitted beside it (axis_direction). Independent
+/// noise is assumed: a depth camera's, correlated over its pixels, is not. (docs/maths.md §3, "A
+/// rotation refused by the angle", "A screw's pitch must be earned".)
 ProfileCoherence profile_coherence(const SurfaceSamples& samples, const Eigen::Vector3d& direction, const Eigen::Vector3d& point, double pitch,
                                    double across, double along, int harmonics = 6);
 
