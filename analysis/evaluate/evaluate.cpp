@@ -442,6 +442,7 @@ int main(int argc, char** argv) {
         auto angle = [&](const Eigen::Vector3d& a) { return std::atan2(a.cross(axis).norm(), std::abs(a.dot(axis))) * 180 / M_PI; };
         // Ours: `reuleaux analyze` on the points alone (normals, decision, check), timed from the points.
         {
+          condition = "side by side, σ " + f(noise) + " %";
           const Outcome o = run_samples(s, raw, te);
           PeerStats& p = ps["reuleaux"];
           ++p.n;
@@ -509,14 +510,15 @@ int main(int argc, char** argv) {
      << "× (total time of CGAL end to end / ours, one core each) | " << verdict(speed >= 10) << " |\n";
   md << "| more accurate axes than both peers on cylinders and cones (median over all σ) | ours " << f(ax_ours) << "°, PCL " << f(ax_pcl)
      << "°, CGAL " << f(ax_cgal) << "° | " << verdict(ax_ours < ax_pcl && ax_ours < ax_cgal) << " |\n";
-  md << "\nWhy the misses: the misses under noise are threads at 2 %. The noise-sized neighbourhoods (radius about 0.6 of the "
+  md << "\nWhy the misses: threads at 2 % were the last under noise. The noise-sized neighbourhoods (radius about 0.6 of the "
         "thread's pitch) blur its flanks until the screw gains only 0.02–0.03 σ over the rotation, less than a fitted pitch gains "
         "from noise alone on parts without one (up to 0.08 σ), so the moment matrix claims the rotation. The positions refuse it "
         "(issue #37, CheckOptions::profile_coherence): under the rotation the thread's offsets from its profile depend on the "
-        "angle about the axis. It becomes the screw whose profile shows no such dependence when the moment matrix allows it, else "
-        "none (a miss, no longer a false symmetry). At 1 % the threads are helical with their pitch 10–25 % low. Our time per "
-        "cloud is dominated by normal estimation (the second, noise-sized PCA), and on a noisy cloud claiming a rotation by the "
-        "profile's tests (a torus at 2 %: about 1.1 s against 0.14 s without them).\n";
+        "angle about the axis. The same offsets follow a helix, whose rate along the axis is the pitch "
+        "(ProfileCoherence::helix_pitch, CheckOptions::profile_helix); the screw of that pitch about the axis the offsets refit "
+        "is claimed when it shows no such dependence and the moment matrix allows it, else none (a miss, not a false symmetry). "
+        "Our time per cloud is dominated by normal estimation (the second, noise-sized PCA), and on a noisy cloud claiming a "
+        "rotation by the profile's tests (the side-by-side tables' tubes, cones and tori at 0.5 % and 2 %).\n";
   std::ofstream((out / "report.md").string()) << md.str();
   std::printf("%s", md.str().c_str());
   return 0;

@@ -123,9 +123,6 @@ CarriedProfile carried(const SurfaceSamples& all, const Eigen::Vector3d& directi
   return out;
 }
 
-/// The harmonics of a screw's angle the helix scan of profile_coherence regresses on.
-constexpr int kHelixHarmonics = 1;
-
 /// A reference strip about one query: the median offset of the surface from the query along the
 /// profile's normal, and the strip's thickness (1.4826 × MAD); nullopt where fewer than 16
 /// reference samples lie within `across` (profile_thickness documents the strip).
@@ -247,18 +244,18 @@ struct CoherenceQuery {
 };
 
 /// The harmonics' fit over groups of queries: in each group the offsets (less J ξ) and the
-/// regressors cos kψ, sin kψ (k = 1 … harmonics) of the angle ψ = φ − 2π f s about the screw of
-/// pitch 1 / f (f = 0: the rotation, ψ = φ), centred per cell, then regressed with one coefficient
-/// pair per harmonic for the group (`shared`; the group spans cells) or for the cell (the group is
-/// one cell). The explained sum of squares in all, and each harmonic's given the others (β_kᵀ
-/// V_kk⁻¹ β_k, V = (XᵀX)⁻¹ and V_kk its 2 × 2 block: the extra sum of squares of adding that pair
-/// last), with their degrees of freedom; the residual with its own, when not shared.
+/// regressors cos kφ, sin kφ (k = 1 … harmonics), centred per cell, then regressed with one
+/// coefficient pair per harmonic for the group (`shared`; the group spans cells) or for the cell
+/// (the group is one cell). The explained sum of squares in all, and each harmonic's given the
+/// others (β_kᵀ V_kk⁻¹ β_k, V = (XᵀX)⁻¹ and V_kk its 2 × 2 block: the extra sum of squares of
+/// adding that pair last), with their degrees of freedom; the residual with its own, when not
+/// shared.
 struct HarmonicFit {
   double explained = 0, dof = 0, residual = 0, dof_residual = 0;
   std::vector<double> by_harmonic, dof_by_harmonic;
 };
 HarmonicFit fit_harmonics(const std::vector<CoherenceQuery>& measured, const Eigen::Vector4d& xi, const std::vector<std::vector<std::size_t>>& groups,
-                          int harmonics, bool shared, double frequency = 0) {
+                          int harmonics, bool shared) {
   HarmonicFit out;
   out.by_harmonic.assign(std::size_t(harmonics), 0.0), out.dof_by_harmonic.assign(std::size_t(harmonics), 0.0);
   const int m = 2 * harmonics;
@@ -270,8 +267,7 @@ HarmonicFit fit_harmonics(const std::vector<CoherenceQuery>& measured, const Eig
   Eigen::VectorXd y_mean(n_cells), count(n_cells);
   Eigen::VectorXd x(m);
   auto regressors = [&](const CoherenceQuery& q) {
-    const double psi = q.phi - 2 * M_PI * frequency * q.s;
-    for (int k = 1; k <= harmonics; ++k) x(2 * k - 2) = std::cos(k * psi), x(2 * k - 1) = std::sin(k * psi);
+    for (int k = 1; k <= harmonics; ++k) x(2 * k - 2) = std::cos(k * q.phi), x(2 * k - 1) = std::sin(k * q.phi);
     return x;
   };
   Eigen::MatrixXd XtX(m, m);
@@ -308,6 +304,63 @@ HarmonicFit fit_harmonics(const std::vector<CoherenceQuery>& measured, const Eig
       out.dof_by_harmonic[std::size_t(k - 1)] += 2;
     }
   }
+  return out;
+}
+
+/// The helix's fit (ProfileCoherence::helix_pitch) at the frequencies f_k = f0 + k step, k <
+/// count: per column of cells one coefficient pair on cos ψ, sin ψ, ψ = φ − 2π f s, the offsets
+/// (less J ξ) and the regressors centred per cell; the explained sum of squares and its degrees of
+/// freedom at each. From sums (XᵀX = Σ x xᵀ − Σ_cells n x̄ x̄ᵀ, alike for Xᵀy), with each query's
+/// phasor exp(−2πi f s) turned by exp(−2πi step s) from one frequency to the next: a scan of a
+/// few hundred frequencies costs a few passes of fit_harmonics.
+std::vector<std::pair<double, double>> helix_power(const std::vector<CoherenceQuery>& measured, const Eigen::Vector4d& xi,
+                                                   const std::vector<std::vector<std::size_t>>& columns, double f0, double step, int count) {
+  struct Query {
+    double c, s, y;    // cos φ, sin φ, the offset less J ξ
+    double pr, pi;     // exp(−2πi f s) at the current frequency
+    double dr, di;     // exp(−2πi step s)
+    std::size_t cell;  // among its column's cells
+  };
+  struct Column {
+    std::vector<Query> queries;
+    std::vector<double> n, y;  // per cell: count and the offsets' sum
+  };
+  std::vector<Column> cols;
+  for (const std::vector<std::size_t>& members : columns) {
+    Column col;
+    std::map<std::size_t, std::size_t> local;
+    for (const std::size_t i : members) {
+      const CoherenceQuery& q = measured[i];
+      const auto [it, fresh] = local.try_emplace(q.cell_id, local.size());
+      if (fresh) col.n.push_back(0), col.y.push_back(0);
+      const double y = q.y - q.J.dot(xi), a = -2 * M_PI * f0 * q.s, b = -2 * M_PI * step * q.s;
+      col.queries.push_back({std::cos(q.phi), std::sin(q.phi), y, std::cos(a), std::sin(a), std::cos(b), std::sin(b), it->second});
+      col.n[it->second] += 1, col.y[it->second] += y;
+    }
+    cols.push_back(std::move(col));
+  }
+  std::vector<std::pair<double, double>> out(std::size_t(std::max(count, 0)), {0.0, 0.0});
+  std::vector<double> sc, ss;
+  for (int k = 0; k < count; ++k)
+    for (Column& col : cols) {
+      sc.assign(col.n.size(), 0.0), ss.assign(col.n.size(), 0.0);
+      double cc = 0, cs = 0, s2 = 0, cy = 0, sy = 0;
+      for (Query& q : col.queries) {
+        const double c = q.c * q.pr - q.s * q.pi, s = q.s * q.pr + q.c * q.pi;  // cos ψ, sin ψ
+        cc += c * c, cs += c * s, s2 += s * s, cy += c * q.y, sy += s * q.y;
+        sc[q.cell] += c, ss[q.cell] += s;
+        const double pr = q.pr * q.dr - q.pi * q.di;
+        q.pi = q.pr * q.di + q.pi * q.dr, q.pr = pr;
+      }
+      for (std::size_t j = 0; j < col.n.size(); ++j) {
+        cc -= sc[j] * sc[j] / col.n[j], cs -= sc[j] * ss[j] / col.n[j], s2 -= ss[j] * ss[j] / col.n[j];
+        cy -= sc[j] * col.y[j] / col.n[j], sy -= ss[j] * col.y[j] / col.n[j];
+      }
+      const double det = cc * s2 - cs * cs;
+      if (!(det > 1e-8 * (cc + s2) * (cc + s2))) continue;  // the angles too few to tell cos ψ from sin ψ
+      out[std::size_t(k)].first += std::max(0.0, (s2 * cy * cy - 2 * cs * cy * sy + cc * sy * sy) / det);
+      out[std::size_t(k)].second += 2;
+    }
   return out;
 }
 
@@ -420,57 +473,72 @@ ProfileCoherence coherence_of(std::vector<CoherenceQuery> measured, bool rotatio
   // by about 12 σ² / E² of its own (a thread of 5 turns at σ = 2 %: its pitch 2.5 % long, at 3 %
   // 7 %). Not in the scan, where it would lift the noise's power at the highest frequencies.
   double best_f = 0, best_z = -std::numeric_limits<double>::infinity(), best_key = best_z;
-  auto consider = [&](double f, bool unblurred) {
-    const HarmonicFit h = fit_harmonics(measured, xi, columns, kHelixHarmonics, /*shared=*/true, f);
-    if (!(h.dof > 0)) return;
-    const double key = score(h.explained * (unblurred ? std::exp(std::pow(2 * M_PI * f * position_noise, 2)) : 1.0), h.dof);
-    if (key > best_key) best_key = key, best_z = score(h.explained, h.dof), best_f = f;
+  auto scan = [&](double f0, double df, int count, bool unblurred) {
+    const std::vector<std::pair<double, double>> power = helix_power(measured, xi, columns, f0, df, count);
+    for (int k = 0; k < count; ++k) {
+      const auto [explained, dof] = power[std::size_t(k)];
+      if (!(dof > 0)) continue;
+      const double f = f0 + k * df;
+      const double key = score(explained * (unblurred ? std::exp(std::pow(2 * M_PI * f * position_noise, 2)) : 1.0), dof);
+      if (key > best_key) best_key = key, best_z = score(explained, dof), best_f = f;
+    }
   };
-  for (double f = f_lo; f <= f_hi; f += step) consider(f, false), consider(-f, false);
+  const int steps = int(std::floor((f_hi - f_lo) / step)) + 1;
+  scan(f_lo, step, steps, false), scan(-f_lo, -step, steps, false);
   if (!std::isfinite(best_z)) return out;
   best_key = -std::numeric_limits<double>::infinity();
-  for (const double fine : {step / 8, step / 64})
-    for (double centre = best_f, k = -8; k <= 8; ++k) consider(centre + k * fine, true);
+  for (const double fine : {step / 8, step / 64}) scan(best_f - 8 * fine, fine, 17, true);
   if (!std::isfinite(best_z)) return out;
   out.helix_z = best_z, out.helix_pitch = 1 / best_f;
   // A thread's helix over a few turns is not orthogonal to the axis's tilt (z cos φ): ξ, fitted
   // without it, takes a share of it (a thread at σ = 1 % about its true axis: 0.76° of tilt). It
-  // is fitted again with the helix, a coefficient pair per column beside it, all centred per cell.
-  const Eigen::Index n = 4 + 2 * Eigen::Index(columns.size());
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
-  Eigen::VectorXd b = Eigen::VectorXd::Zero(n), x(n), mean(n);
-  std::map<std::size_t, std::pair<Eigen::VectorXd, double>> sums;  // per cell: the regressors' and the offset's sums
-  std::map<std::size_t, double> counts;
-  auto regressors = [&](const CoherenceQuery& q, std::size_t column) {
-    x.setZero();
-    x.head<4>() = q.J;
-    const double psi = q.phi - 2 * M_PI * best_f * q.s;
-    x(4 + 2 * Eigen::Index(column)) = std::cos(psi), x(5 + 2 * Eigen::Index(column)) = std::sin(psi);
-    return x;
-  };
+  // is fitted again with the helix, a coefficient pair β_g per column g beside it, all centred per
+  // cell. Each query touches ξ and its own column's pair only, so the normal equations
+  // [[A, B_g], [B_gᵀ, D_g]] are reduced to ξ's by the Schur complement: (A − Σ B_g D_g⁻¹ B_gᵀ) ξ =
+  // a − Σ B_g D_g⁻¹ d_g.
   // Queries within a strip's length of the profile's ends along the axis are left out: their
   // strips are one-sided, which offsets them at a thread's open end by an amount that turns with
   // the helix and, at the two ends, with opposite signs of the tilt's lever (a thread at σ = 2 %
   // about its true axis: 1.0° of tilt with them, 0.3° without).
   auto inside = [&](const CoherenceQuery& q) { return q.s > lo + across && q.s < hi - across; };
-  for (std::size_t g = 0; g < columns.size(); ++g)
-    for (const std::size_t i : columns[g]) {
-      if (!inside(measured[i])) continue;
-      auto& [xs, ys] = sums.try_emplace(measured[i].cell_id, Eigen::VectorXd::Zero(n), 0.0).first->second;
-      xs += regressors(measured[i], g), ys += measured[i].y, counts[measured[i].cell_id] += 1;
+  using Vector6 = Eigen::Matrix<double, 6, 1>;
+  auto regressors = [&](const CoherenceQuery& q) {
+    const double psi = q.phi - 2 * M_PI * best_f * q.s;
+    Vector6 x;
+    x << q.J, std::cos(psi), std::sin(psi);
+    return x;
+  };
+  Eigen::Matrix4d reduced = Eigen::Matrix4d::Zero();
+  Eigen::Vector4d rhs = Eigen::Vector4d::Zero();
+  for (const std::vector<std::size_t>& members : columns) {
+    std::map<std::size_t, std::pair<Vector6, double>> mean;  // per cell: the sums of the regressors and of the offset
+    std::map<std::size_t, double> count;
+    for (const std::size_t i : members)
+      if (inside(measured[i])) {
+        auto& [xs, ys] = mean.try_emplace(measured[i].cell_id, Vector6::Zero(), 0.0).first->second;
+        xs += regressors(measured[i]), ys += measured[i].y, count[measured[i].cell_id] += 1;
+      }
+    Eigen::Matrix<double, 6, 6> normal = Eigen::Matrix<double, 6, 6>::Zero();
+    Vector6 right = Vector6::Zero();
+    for (const std::size_t i : members)
+      if (inside(measured[i])) {
+        const auto& [xs, ys] = mean.at(measured[i].cell_id);
+        const double k = count.at(measured[i].cell_id);
+        const Vector6 x = regressors(measured[i]) - xs / k;
+        normal += x * x.transpose(), right += (measured[i].y - ys / k) * x;
+      }
+    const Eigen::Matrix2d D = normal.bottomRightCorner<2, 2>();
+    if (!(D.determinant() > 1e-12 * D.trace() * D.trace())) {
+      reduced += normal.topLeftCorner<4, 4>(), rhs += right.head<4>();  // no helix to tell in this column
+      continue;
     }
-  for (std::size_t g = 0; g < columns.size(); ++g)
-    for (const std::size_t i : columns[g]) {
-      if (!inside(measured[i])) continue;
-      const auto& [xs, ys] = sums.at(measured[i].cell_id);
-      const double k = counts.at(measured[i].cell_id);
-      mean = regressors(measured[i], g) - xs / k;
-      A.selfadjointView<Eigen::Lower>().rankUpdate(mean);
-      b += (measured[i].y - ys / k) * mean;
-    }
-  const Eigen::LDLT<Eigen::MatrixXd> joint(A.selfadjointView<Eigen::Lower>());
+    const Eigen::Matrix<double, 4, 2> B = normal.topRightCorner<4, 2>();
+    const Eigen::Matrix<double, 4, 2> BDinv = B * D.inverse();
+    reduced += normal.topLeftCorner<4, 4>() - BDinv * B.transpose(), rhs += right.head<4>() - BDinv * right.tail<2>();
+  }
+  const Eigen::LDLT<Eigen::Matrix4d> joint(reduced);
   if (joint.info() == Eigen::Success && joint.rcond() > 1e-10)
-    if (const Eigen::VectorXd beta = joint.solve(b); beta.head<4>().allFinite()) out.axis_error = beta.head<4>();
+    if (const Eigen::Vector4d refit = joint.solve(rhs); refit.allFinite()) out.axis_error = refit;
   return out;
 }
 
