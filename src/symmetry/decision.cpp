@@ -302,29 +302,30 @@ Analysis analyze_claims(const MomentMatrix& moments, const SurfaceSamples& sampl
   out.moments = moments;
   out.classification = classify(moments, opt.classify);
   Symmetry& sym = out.classification.symmetry;
-  if (const double sigma = out.classification.noise_rms_angle; sym.pair != LowerPair::insufficient && sigma > opt.max_normal_noise) {
+  const double sigma = out.classification.noise_rms_angle;
+  const auto insufficient = [&](const char* why) {
+    Symmetry none;
+    none.pair = LowerPair::insufficient;
+    none.reason = why;
+    sym = none;
+  };
+  if (sym.pair != LowerPair::insufficient && sigma > opt.max_normal_noise) {
     char why[200];
     std::snprintf(why, sizeof why,
                   "the normals scatter by %.2f rad (%.0f°) about the surface they estimate, above %.2f: too noisy, "
                   "or the points do not lie on a surface",
                   sigma, sigma * 180 / M_PI, opt.max_normal_noise);
-    Symmetry none;
-    none.pair = LowerPair::insufficient;
-    none.reason = why;
-    sym = none;
+    insufficient(why);
     return out;
   }
-  if (const double sigma = out.classification.noise_rms_angle; sym.pair == LowerPair::cylindrical && sigma > opt.max_cylinder_normal_noise) {
+  if (sym.pair == LowerPair::cylindrical && sigma > opt.max_cylinder_normal_noise) {
     char why[300];
     std::snprintf(why, sizeof why,
                   "the moment matrix allows a cylinder, but the normals scatter by %.2f rad (%.0f°), above %.2f: a thread's flanks or a "
                   "shaft's grooves, which resist its slide and turn, would be as blurred",
                   sigma, sigma * 180 / M_PI, opt.max_cylinder_normal_noise);
     out.demoted_from = to_string(sym.pair);
-    Symmetry none;
-    none.pair = LowerPair::insufficient;
-    none.reason = why;
-    sym = none;
+    insufficient(why);
     return out;
   }
   if (!opt.check.enabled || !distance || sym.dof() == 0 || samples.size() == 0) return out;

@@ -390,8 +390,10 @@ ProfileThickness profile_thickness(const SurfaceSamples& all, const Eigen::Vecto
 
 namespace {
 
-/// profile_coherence's statistics of one set of oriented offsets (documented there).
-ProfileCoherence coherence_of(std::vector<CoherenceQuery> measured, bool rotation, double across, double along, double position_noise,
+/// profile_coherence's statistics of one set of oriented offsets (documented there): the shared
+/// and single-harmonic scores when `scores`, the helix and the axis refit with it when `helix`
+/// (the per-cell score, whose residual measures the noise for both, always).
+ProfileCoherence coherence_of(std::vector<CoherenceQuery> measured, bool scores, bool helix, double across, double along, double position_noise,
                               int harmonics) {
   ProfileCoherence out;
   std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::size_t>> cells;
@@ -436,8 +438,7 @@ ProfileCoherence coherence_of(std::vector<CoherenceQuery> measured, bool rotatio
   // flat) or a row (one place along it: an end face's slots), with the cells' own intercepts:
   // a detail that does not turn with the profile keeps its phase there, and its power is no
   // longer shared with a coefficient pair per cell.
-  std::vector<std::vector<std::size_t>> columns;
-  for (const bool column : {true, false}) {
+  const auto lines_of = [&](bool column) {
     std::map<std::int64_t, std::vector<std::size_t>> lines;
     for (const std::vector<std::size_t>& members : by_cell) {
       const auto& key = measured[members.front()].cell;
@@ -446,7 +447,11 @@ ProfileCoherence coherence_of(std::vector<CoherenceQuery> measured, bool rotatio
     }
     std::vector<std::vector<std::size_t>> groups;
     for (auto& [key, members] : lines) groups.push_back(std::move(members));
-    const HarmonicFit shared = fit_harmonics(measured, xi, groups, harmonics, /*shared=*/true);
+    return groups;
+  };
+  for (const bool column : {true, false}) {
+    if (!scores) break;
+    const HarmonicFit shared = fit_harmonics(measured, xi, lines_of(column), harmonics, /*shared=*/true);
     if (shared.dof > 4) out.shared_z = std::max(std::isnan(out.shared_z) ? -1e300 : out.shared_z, score(shared.explained, shared.dof - 4));
     for (int k = 1; k <= harmonics; ++k) {
       const double dof = shared.dof_by_harmonic[std::size_t(k - 1)] - (k == 1 ? 4 : 0);
@@ -454,9 +459,9 @@ ProfileCoherence coherence_of(std::vector<CoherenceQuery> measured, bool rotatio
       const double z = score(shared.by_harmonic[std::size_t(k - 1)], dof);
       if (!(z <= out.harmonic_z)) out.harmonic_z = z, out.harmonic = k;
     }
-    if (column) columns = std::move(groups);
   }
-  if (!rotation) return out;
+  if (!helix) return out;
+  const std::vector<std::vector<std::size_t>> columns = lines_of(true);
   // The screws' angles ψ = φ − 2π f s along each column (helix_pitch): the frequencies f, of
   // either sign, from 1.5 turns over the columns' extent along the axis (fewer are the axis's
   // tilt) to a turn per 4 `along` (two noise widths, past which the noise along the axis blurs the
@@ -598,8 +603,10 @@ ProfileCoherence profile_coherence(const SurfaceSamples& all, const Eigen::Vecto
            on.s,
            Eigen::Vector4d(on.nr * cs + kappa * sn, on.nr * sn - kappa * cs, lever * cs + kappa * q->z * sn, lever * sn - kappa * q->z * cs)});
     }
-    const ProfileCoherence scored = coherence_of(std::move(measured), pitch == 0, across, along, all.position_noise, harmonics);
-    if (side == Side::from_centroid) {
+    const bool from_centroid = side == Side::from_centroid;
+    const ProfileCoherence scored =
+        coherence_of(std::move(measured), /*scores=*/from_centroid, /*helix=*/pitch == 0, across, along, all.position_noise, harmonics);
+    if (from_centroid) {
       out = scored;
     } else if (scored.helix_z > out.helix_z || std::isnan(out.helix_z)) {
       out.helix_pitch = scored.helix_pitch, out.helix_z = scored.helix_z, out.axis_error = scored.axis_error;
