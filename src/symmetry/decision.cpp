@@ -1,5 +1,6 @@
 #include <reuleaux/symmetry/decision.hpp>
 #include <reuleaux/lie/screw.hpp>
+#include <reuleaux/lie/so3.hpp>
 #include <reuleaux/symmetry/profile.hpp>
 
 #include <algorithm>
@@ -141,9 +142,10 @@ constexpr double kPitchEvidence = 0.03;
 /// `profile_coherence` (ProfileCoherence::score), or following a helix scoring over
 /// `profile_helix`, the rotation is refused, for the helix's screw about the refit axis (or the
 /// thinnest screw's) when that shows no such dependence and the moment matrix allows it, else for
-/// no motion. Nullopt: the rotation stands.
+/// no motion. Nullopt: the rotation stands; `sphere` is then the profile against its best circle
+/// (ProfileCoherence::sphere), when the offsets were measured.
 std::optional<Symmetry> rotation_by_profile(const Classification& c, const MomentMatrix& moments, const SurfaceSamples& samples,
-                                            const AnalysisOptions& opt) {
+                                            const AnalysisOptions& opt, ProfileSphere& sphere) {
   const Symmetry& sym = c.symmetry;
   const double noise = samples.position_noise;
   if ((sym.pair != LowerPair::revolute && sym.pair != LowerPair::cylindrical) || !(noise > 0) || c.weak_motions.empty()) return std::nullopt;
@@ -220,7 +222,10 @@ std::optional<Symmetry> rotation_by_profile(const Classification& c, const Momen
   const bool helix = sym.pair == LowerPair::revolute && opt.check.profile_helix > 0 && turning.helix_z > opt.check.profile_helix;
   // Significant and not negligible: exact samples on a lattice (a barrel of 300 × 30 points) show
   // a dependence on the angle far under any noise, from where the lattice puts them.
-  if (!((turning.score() > opt.check.profile_coherence && turning.rms > 0.1 * noise) || helix)) return std::nullopt;
+  if (!((turning.score() > opt.check.profile_coherence && turning.rms > 0.1 * noise) || helix)) {
+    sphere = turning.sphere;
+    return std::nullopt;
+  }
   // A screw replaces the rotation when it has earned its pitch and shows no dependence on the angle
   // itself: from the helix in the rotation's offsets, or a profile thinner than the rotation's by
   // more than the thickness's own error (about 1 % of the mean square at 1 000 queries). Where
@@ -285,6 +290,35 @@ std::optional<Symmetry> rotation_by_profile(const Classification& c, const Momen
   return none;
 }
 
+/// The sphere a rotation's profile `p` shows (CheckOptions::profile_sphere), as the spherical
+/// symmetry about its centre on the axis, with the rotation's own twist first; nullopt when the
+/// profile is no circle about a centre on the axis within its noise, or was not measured.
+std::optional<Symmetry> sphere_of_revolution(const Classification& c, const MomentMatrix& moments, const ProfileSphere& p,
+                                             const AnalysisOptions& opt) {
+  const Symmetry& sym = c.symmetry;
+  if (sym.pair != LowerPair::revolute || !(opt.check.profile_sphere > 0)) return std::nullopt;
+  constexpr double kCurvatureEvidence = 1.5;  // the plane's mean square over the circle's
+  if (!(p.circle <= (1 + opt.check.profile_sphere) * p.local) || !(p.plane > kCurvatureEvidence * p.circle) || !(p.radius > 0)) return std::nullopt;
+  Symmetry sphere;
+  sphere.pair = LowerPair::spherical;
+  sphere.center = sym.axis_point + p.centre * sym.axis_direction;
+  sphere.radius = p.radius;
+  const auto [e1, e2] = perpendicular_basis(sym.axis_direction);
+  sphere.twists = {sym.twists.at(0)};
+  for (const Eigen::Vector3d& e : {e1, e2}) sphere.twists.push_back(Twist<double>::screw(e, sphere.center, 0.0));
+  for (const Twist<double>& t : sphere.twists) sphere.twist_rms_angle.push_back(twist_rms_angle(t, moments, opt.classify));
+  sphere.residual = *std::max_element(sphere.twist_rms_angle.begin(), sphere.twist_rms_angle.end());
+  sphere.margin = sym.margin;
+  char why[400];
+  std::snprintf(why, sizeof why,
+                "the moment matrix allows the rotation about the axis and resists the turns across it by %.3g and %.3g rad against "
+                "%.3g, but the profile is a circle about a centre on the axis: its mean square about the circle is %.3f x its strips' "
+                "own, about the best plane across the axis %.2f x the circle's",
+                sphere.twist_rms_angle[1], sphere.twist_rms_angle[2], c.tolerance, p.circle / p.local, p.plane / p.circle);
+  sphere.reason = why;
+  return sphere;
+}
+
 double quantile(Eigen::VectorXd v, double q) {
   if (v.size() == 0) return 0;
   const auto k = Eigen::Index(std::clamp(q * double(v.size() - 1), 0.0, double(v.size() - 1)));
@@ -329,8 +363,9 @@ Analysis analyze_claims(const MomentMatrix& moments, const SurfaceSamples& sampl
     return out;
   }
   if (!opt.check.enabled || !distance || sym.dof() == 0 || samples.size() == 0) return out;
+  ProfileSphere profile;  // of a rotation that stands by its profile
   if (floor_surface)
-    if (std::optional<Symmetry> judged = rotation_by_profile(out.classification, moments, samples, opt)) {
+    if (std::optional<Symmetry> judged = rotation_by_profile(out.classification, moments, samples, opt, profile)) {
       if (judged->dof() < sym.dof()) out.demoted_from = to_string(sym.pair);
       sym = *judged;
       if (sym.dof() == 0) return out;
@@ -408,7 +443,20 @@ Analysis analyze_claims(const MomentMatrix& moments, const SurfaceSamples& sampl
   };
   for (const Twist<double>& s : sym.twists) out.checks.push_back(check(s, sym.pair == LowerPair::helical));
   const bool all = std::all_of(out.checks.begin(), out.checks.end(), [](const MotionCheck& c) { return c.passed; });
-  if (all) return out;
+  if (all) {
+    // A rotation inside a sphere, weighed against the sphere by the positions; the turns across
+    // the axis are checked as any claimed motion is, and the rotation stands if either fails.
+    if (floor_surface)
+      if (std::optional<Symmetry> sphere = sphere_of_revolution(out.classification, moments, profile, opt)) {
+        std::vector<MotionCheck> across;
+        for (std::size_t k = 1; k < sphere->twists.size(); ++k) across.push_back(check(sphere->twists[k], false));
+        if (std::all_of(across.begin(), across.end(), [](const MotionCheck& c) { return c.passed; })) {
+          sym = *sphere;
+          out.checks.insert(out.checks.end(), across.begin(), across.end());
+        }
+      }
+    return out;
+  }
 
   out.demoted_from = to_string(sym.pair);
   // A rotation about an axis far from the part moves it nearly as a slide does: a sparse extrusion

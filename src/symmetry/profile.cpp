@@ -547,6 +547,67 @@ ProfileCoherence coherence_of(std::vector<CoherenceQuery> measured, bool scores,
   return out;
 }
 
+/// ProfileCoherence::sphere from its queries' places (s, r) on the profile and their offsets from
+/// their strips' lines.
+struct SphereQuery {
+  double s, r, local;
+};
+ProfileSphere sphere_of(const std::vector<SphereQuery>& queries) {
+  ProfileSphere out;
+  if (queries.size() < 32) return out;
+  // The circle (s − c)² + r² = R²: algebraically first (linear in c and k = R² − c²), then
+  // Gauss–Newton on the geometric residuals √((s − c)² + r²) − R, trimmed once.
+  double centre = 0, radius = 0;
+  {
+    Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d b = Eigen::Vector2d::Zero();
+    for (const SphereQuery& q : queries) {
+      const Eigen::Vector2d x(2 * q.s, 1);
+      A += x * x.transpose(), b += x * (q.s * q.s + q.r * q.r);
+    }
+    const Eigen::Vector2d ck = A.ldlt().solve(b);
+    centre = ck(0), radius = std::sqrt(std::max(0.0, ck(1) + ck(0) * ck(0)));
+  }
+  auto residual = [&](const SphereQuery& q) { return std::hypot(q.s - centre, q.r) - radius; };
+  std::vector<double> deviations;
+  double cut = std::numeric_limits<double>::infinity();
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int iteration = 0; iteration < 10; ++iteration) {
+      Eigen::Matrix2d H = Eigen::Matrix2d::Zero();
+      Eigen::Vector2d g = Eigen::Vector2d::Zero();
+      for (const SphereQuery& q : queries) {
+        const double d = std::hypot(q.s - centre, q.r), e = d - radius;
+        if (!(d > 0) || !(std::abs(e) < cut)) continue;
+        const Eigen::Vector2d J(-(q.s - centre) / d, -1);
+        H += J * J.transpose(), g += e * J;
+      }
+      const Eigen::Vector2d step = H.ldlt().solve(-g);
+      if (!step.allFinite()) return out;
+      centre += step(0), radius += step(1);
+      if (step.norm() < 1e-12 * (std::abs(centre) + radius)) break;
+    }
+    deviations.clear();
+    for (const SphereQuery& q : queries) deviations.push_back(std::abs(residual(q)));
+    cut = 2.5 * 1.4826 * median(deviations);
+  }
+  double s_mean = 0;
+  for (const SphereQuery& q : queries) s_mean += q.s;
+  s_mean /= double(queries.size());
+  // Capped alike (at 3 × the strips' robust deviation), so that a few strays weigh the same in all three.
+  deviations.clear();
+  for (const SphereQuery& q : queries) deviations.push_back(std::abs(q.local));
+  const double cap = std::pow(3 * 1.4826 * median(deviations), 2);
+  double circle = 0, plane = 0, local = 0;
+  for (const SphereQuery& q : queries) {
+    circle += std::min(cap, std::pow(residual(q), 2));
+    plane += std::min(cap, std::pow(q.s - s_mean, 2));
+    local += std::min(cap, q.local * q.local);
+  }
+  const double n = double(queries.size());
+  out.centre = centre, out.radius = radius, out.circle = circle / n, out.plane = plane / n, out.local = local / n, out.queries = queries.size();
+  return out;
+}
+
 }  // namespace
 
 ProfileCoherence profile_coherence(const SurfaceSamples& all, const Eigen::Vector3d& direction, const Eigen::Vector3d& point, double pitch,
@@ -611,6 +672,12 @@ ProfileCoherence profile_coherence(const SurfaceSamples& all, const Eigen::Vecto
     } else if (scored.helix_z > out.helix_z || std::isnan(out.helix_z)) {
       out.helix_pitch = scored.helix_pitch, out.helix_z = scored.helix_z, out.axis_error = scored.axis_error;
     }
+  }
+  if (pitch == 0) {
+    std::vector<SphereQuery> places;
+    places.reserve(offsets.size());
+    for (const auto& [on, q] : offsets) places.push_back({q->s, q->r, on.offset});
+    out.sphere = sphere_of(places);
   }
   // The axis moved by its fitted error ξ = (a, b, c, e) in the frame carried() takes.
   const Eigen::Vector3d d = direction.normalized(), e1 = d.unitOrthogonal(), e2 = d.cross(e1);

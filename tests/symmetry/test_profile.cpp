@@ -292,3 +292,60 @@ TEST_CASE("the offsets give back the axis's own error: a shift and a tilt put on
     }
   }
 }
+
+TEST_CASE("a noisy cap's profile is a circle about a centre on its axis, other profiles of revolution are not", "[symmetry][profile]") {
+  // Truth from the generators: a sphere's and a cap's meridian is a circle of radius 1 about the
+  // centre, every other surface of revolution departs from its best circle by far more than the
+  // noise. The comparison is with the profile's own strips, so it holds at any noise.
+  std::mt19937_64 rng(79);
+  for (const double sigma : {0.01, 0.02, 0.03})
+    for (const std::string name : {"sphere", "spherical_cap"}) {
+      const shapes::Shape s = shapes::make(name);
+      const SurfaceSamples cloud = spatial::estimate_normals(shapes::sample(s, 40000, sigma * s.truth.size, rng).points);
+      const double noise = sigma * s.truth.size;
+      const Eigen::Vector3d axis(0.6, 0, 0.8), below = s.truth.center - 0.4 * axis;  // any axis through the centre
+      const ProfileSphere p = profile_coherence(cloud, axis, below, 0, 3 * cloud.position_noise, 0.5 * cloud.position_noise).sphere;
+      INFO(name << " at " << sigma << ": circle / strips " << p.circle / p.local << ", radius " << p.radius << ", centre " << p.centre);
+      CHECK(p.circle < 1.1 * p.local);
+      CHECK(p.plane > 1.5 * p.circle);
+      CHECK(std::abs(p.radius - s.truth.radius) < 0.5 * noise);
+      CHECK(std::abs(p.centre - 0.4) < 0.5 * noise);
+    }
+  for (const std::string name : {"tube", "capped_cylinder", "cone", "torus", "revolution", "thread"}) {
+    const shapes::Shape s = shapes::make(name);
+    const SurfaceSamples cloud = spatial::estimate_normals(shapes::sample(s, 40000, 0.02 * s.truth.size, rng).points);
+    const ProfileSphere p =
+        profile_coherence(cloud, s.truth.axis_direction, s.truth.axis_point, 0, 3 * cloud.position_noise, 0.5 * cloud.position_noise).sphere;
+    INFO(name << ": circle / strips " << p.circle / p.local);
+    CHECK(p.circle > 1.4 * p.local);
+  }
+}
+
+TEST_CASE("a spherical cap at 2 % noise is spherical by its positions, a flattened sphere stays a surface of revolution", "[symmetry][profile]") {
+  // The heavy-noise evaluation's caps at σ = 2 % were revolute: their estimated normals resist
+  // the turns across the axis by 1.1 × the tolerance. A sphere squashed by a fifth along its axis
+  // (a spheroid: revolute, its meridian an ellipse) must not become a sphere.
+  std::mt19937_64 rng(83);
+  test::Rng poses(83);
+  shapes::Shape spheroid = shapes::make("sphere");
+  spheroid.mesh.vertices.row(2) *= 0.8;
+  spheroid.truth.pair = LowerPair::revolute;
+  spheroid.truth.axis_direction = Eigen::Vector3d::UnitZ();
+  spheroid.truth.axis_point = Eigen::Vector3d::Zero();
+  for (int trial = 0; trial < 3; ++trial) {
+    const shapes::Shape s =
+        shapes::place(trial < 2 ? shapes::make("spherical_cap") : spheroid, test::random_motion(poses), std::pow(10.0, trial - 1));
+    const double noise = 0.02 * s.truth.size;
+    const SurfaceSamples cloud = spatial::estimate_normals(shapes::sample(s, 40000, noise, rng).points);
+    const spatial::AveragedSurface surface = spatial::averaged_surface(cloud);
+    const Analysis a = analyze(moment_matrix(cloud), cloud, spatial::sample_distance(cloud), {}, surface.floor);
+    INFO("trial " << trial << ": " << to_string(a.symmetry().pair) << "; " << a.symmetry().reason);
+    CHECK(a.symmetry().pair == s.truth.pair);
+    if (s.truth.pair == LowerPair::spherical) {
+      CHECK((a.symmetry().center - s.truth.center).norm() < 2 * noise);
+      CHECK(a.symmetry().radius == Approx(s.truth.radius).epsilon(0.02));
+    } else {
+      CHECK(test::line_degrees(a.symmetry().axis_direction, s.truth.axis_direction) < 2);
+    }
+  }
+}

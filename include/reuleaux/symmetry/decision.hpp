@@ -86,6 +86,17 @@ struct CheckOptions {
   /// on a surface of revolution with few degrees of freedom, so its threshold is higher: an open
   /// tube scored up to 7.9 at σ = 2 % of the diagonal, the heavy-noise evaluation's threads 44–286.
   double profile_helix = 12;
+  /// A rotation that passed every check on a noisy cloud is taken for the sphere it may be part
+  /// of (ProfileSphere) when its profile's mean square about the best circle centred on the axis
+  /// exceeds its strips' by at most this share (0: never) and the best plane across the axis fits
+  /// clearly worse (1.5 ×: the curvature shows), and the two turns across the axis pass the checks
+  /// too. Only the positions decide: a cap's estimated normals tilt towards its axis near the rim
+  /// and resist those turns by a little more than the noise model allows (the heavy-noise
+  /// evaluation's caps at σ = 2 %: 1.1 × the tolerance, at 3 %: 1.4 ×). The generated spheres and
+  /// caps measure 0.96–1.05 at σ = 1–3 %, a thread (its teeth a tenth of its radius deep) 1.2 at
+  /// 3 % and 2.1 at 1 %, every other surface of revolution over 1.9: a profile that departs from
+  /// its circle by under about a third of the noise (RMS) is not told from it.
+  double profile_sphere = 0.1;
 };
 
 struct AnalysisOptions {

@@ -44,6 +44,23 @@ ProfileThickness profile_thickness(const SurfaceSamples& samples, const Eigen::V
 /// samples, which place the surface well within the noise; the cost goes as their product).
 constexpr std::size_t kCoherenceSamples = 40000, kCoherenceReference = 5000;
 
+/// Whether a rotation's profile is a circle centred on its axis: the surface a sphere about a
+/// centre on the axis (issue #37, "a more specific class weighed against the larger one"). A
+/// spherical cap's estimated normals tilt towards its axis near the rim, so that its moment matrix
+/// resists the turns across the axis by a little more than the noise model allows and a noisy cap
+/// comes out revolute; its positions say more.
+struct ProfileSphere {
+  double centre = std::numeric_limits<double>::quiet_NaN();  ///< along the axis from its point (input units)
+  double radius = std::numeric_limits<double>::quiet_NaN();
+  /// Capped mean squares (at 3 robust deviations of the last), over profile_coherence's queries,
+  /// of their offsets from the circle (geometric least squares, trimmed once at 2.5 robust
+  /// deviations), from the plane across the axis that fits best, and from their own strip's line
+  /// (the offsets profile_coherence regresses: the profile's noise, whatever its shape). A sphere's circle is as thin as its strips;
+  /// any other profile of revolution is thicker about its best circle, by its deviation from it.
+  double circle = std::numeric_limits<double>::quiet_NaN(), plane = circle, local = circle;
+  std::size_t queries = 0;
+};
+
 /// Whether the samples' offsets from the motion's profile depend on their angle about its axis.
 struct ProfileCoherence {
   /// The F statistic of the angle's harmonics against the rest, and its standard score: (F − 1)
@@ -74,6 +91,9 @@ struct ProfileCoherence {
   Eigen::Vector4d axis_error = Eigen::Vector4d::Zero();
   Eigen::Vector3d axis_direction = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()),
                   axis_point = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+
+  /// Under the rotation (pitch 0), the profile against the best circle about a centre on the axis.
+  ProfileSphere sphere;
 
   /// The largest of the three scores, what the decision compares with its threshold. Each is about
   /// N(0, 1) under the null, so their largest exceeds 7 with a probability under 10⁻¹¹; the
