@@ -428,6 +428,9 @@ class Segmenter {
       // extrusion that does not settle over its few refits (mOSD learn40's small can, 0.7 % of a
       // scene whose table is 90 %).
       if (!r.established && depth_camera() && area >= o_.min_area_fraction * total_area_) settle_by_positions(r);
+      // Its points on its own plane within that allowance, it is the plane, down to least_area.
+      if (!r.established && depth_camera() && off_plane(r.sums) <= position_allowance() && area >= least_area(true))
+        r.established = true, r.flat = true;
       if (!r.established && area < (tight ? 1 : 4) * o_.min_area_fraction * total_area_) {
         for (Index e : r.elements) label_[std::size_t(e)] = -1, tried_[std::size_t(e)] = true;
         return;
@@ -547,7 +550,7 @@ class Segmenter {
     };
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return area_of(a) < area_of(b); });
     for (std::size_t p : order) {
-      if (grown_[p].elements.empty() || area_of(p) >= o_.min_area_fraction * total_area_) continue;
+      if (grown_[p].elements.empty() || area_of(p) >= least_area(grown_[p].flat)) continue;
       int best = -1;
       double best_rms = 1e300;
       for (int q : adj[p]) {
@@ -661,6 +664,14 @@ class Segmenter {
   /// into planes 1.5–1.8 × (split_by_positions).
   double position_allowance() const { return 1.5 * g_.samples.position_noise; }
 
+  /// The least area a patch keeps: PatchOptions::min_area_fraction of the whole, or half that for a
+  /// depth camera's patch whose points lie on its surface within position_allowance() (`on_surface`:
+  /// a region on its plane, a piece split_by_positions cut). The camera's normals are fitted over
+  /// centimetres and straddle a narrow face's edges, where their weights (the area the analysis
+  /// counts) drop to nothing: mOSD learn25's lower box's side keeps 56 % of its points' weights,
+  /// 0.46 % of a scene whose table is 93 %, and was dissolved into its neighbours.
+  double least_area(bool on_surface) const { return (depth_camera() && on_surface ? 0.5 : 1.0) * o_.min_area_fraction * total_area_; }
+
   /// A region's surface from its positions (depth cameras): established, with the cylinder as its
   /// surface, when they lie off every plane but on a cylinder about the region's own axis or slide
   /// within position_allowance.
@@ -741,7 +752,7 @@ class Segmenter {
     }
     std::vector<std::size_t> kept;
     for (std::size_t j = 0; j < k; ++j)
-      if (piece_area[j] >= o_.min_area_fraction * total_area_) kept.push_back(j);
+      if (piece_area[j] >= least_area(true)) kept.push_back(j);
     if (kept.empty()) return;
     const std::size_t largest =
         *std::max_element(kept.begin(), kept.end(), [&](std::size_t a, std::size_t b) { return piece_area[a] < piece_area[b]; });

@@ -234,26 +234,32 @@ TEST_CASE("a patch whose points lie within the noise of a plane is that plane, a
 
 namespace {
 
-/// The mOSD learn40 scene segmented whole, as `analyze --patches` does its PCD, at default options
-/// (report.md names its objects: 20 a standing pot, 30 a can 8 cm across, 40 a two-handled pot).
+/// An mOSD scene segmented whole, as `analyze --patches` does its PCD, at default options, with
+/// its samples (their area weights).
 struct SegmentedScene {
   test::MosdScene scene;
   Segmentation patches;
+  SurfaceSamples samples;
 };
+SegmentedScene segmented_scene(const std::string& file) {
+  SegmentedScene out{test::mosd_scene(file), {}, {}};
+  pipeline::PartOptions o;
+  o.sensor = pipeline::Sensor::depth_camera;
+  o.estimation.viewpoint = out.scene.viewpoint;
+  const pipeline::Part part = pipeline::cloud_part(out.scene.points, {}, o);
+  REQUIRE(part.samples.size() == out.scene.labels.size());  // no point dropped: labels still line up
+  REQUIRE(part.samples.structured_noise > 1);
+  PatchOptions po;
+  po.classify = for_samples(po.classify, part.samples);
+  out.patches = pipeline::segment_part(part, po, 40);
+  out.samples = part.samples;
+  return out;
+}
+
+/// learn40 (report.md names its objects: 20 a standing pot, 30 a can 8 cm across, 40 a
+/// two-handled pot), segmented once for the tests that use it.
 const SegmentedScene& learn40_segmented() {
-  static const SegmentedScene segmented = [] {
-    SegmentedScene out{test::mosd_scene("learn40.pcd"), {}};
-    pipeline::PartOptions o;
-    o.sensor = pipeline::Sensor::depth_camera;
-    o.estimation.viewpoint = out.scene.viewpoint;
-    const pipeline::Part part = pipeline::cloud_part(out.scene.points, {}, o);
-    REQUIRE(part.samples.size() == out.scene.labels.size());  // no point dropped: labels still line up
-    REQUIRE(part.samples.structured_noise > 1);
-    PatchOptions po;
-    po.classify = for_samples(po.classify, part.samples);
-    out.patches = pipeline::segment_part(part, po, 40);
-    return out;
-  }();
+  static const SegmentedScene segmented = segmented_scene("learn40.pcd");
   return segmented;
 }
 
@@ -336,6 +342,78 @@ TEST_CASE("a real Kinect can 8 cm across (mOSD learn40): its side is a cylinder 
   CHECK(patches.cylinder > 0.3);
   CHECK(patches.top > 0.2);
   CHECK(std::abs(patches.radius - radius) < 0.05 * radius);
+}
+
+TEST_CASE("a real Kinect box's narrow side (mOSD learn25), its normals' weights half lost at its edges, is a plane of its own",
+          "[depth][patches][third_party]") {
+  // Labels 30–39 are the lower of two boxes lying one on the other; the camera sees its top, a
+  // long side 4 cm tall and an end. The side's normals, fitted over centimetres, straddle its
+  // edges, and 44 % of its points weigh nothing: 0.46 % of the scene by weight, under the 0.5 %
+  // minimum, it was dissolved into the top and the other box's face (0 % of it in a plane patch of
+  // its normal). The truth from the positions alone: the top is the plane RANSAC fits to the
+  // object's points within 3 mm; the side the one it fits to the points more than 8 mm off the top,
+  // then each refitted by least squares to its inliers.
+  const SegmentedScene x = segmented_scene("learn25.pcd");
+  std::vector<Eigen::Index> box;
+  for (std::size_t i = 0; i < x.scene.labels.size(); ++i)
+    if (x.scene.labels[i] >= 30 && x.scene.labels[i] < 40) box.push_back(Eigen::Index(i));
+  REQUIRE(box.size() > 10000);
+  struct Plane {
+    Eigen::Vector3d point, normal;
+    std::vector<Eigen::Index> inliers;
+  };
+  std::mt19937_64 rng(25);
+  const auto ransac = [&](const std::vector<Eigen::Index>& among) {
+    Plane best;
+    std::uniform_int_distribution<std::size_t> pick(0, among.size() - 1);
+    const auto inliers_of = [&](const Eigen::Vector3d& c, const Eigen::Vector3d& n) {
+      std::vector<Eigen::Index> in;
+      for (const Eigen::Index i : among)
+        if (std::abs(n.dot(x.scene.points.col(i) - c)) < 0.003) in.push_back(i);
+      return in;
+    };
+    for (int trial = 0; trial < 300; ++trial) {
+      const Eigen::Vector3d a = x.scene.points.col(among[pick(rng)]), b = x.scene.points.col(among[pick(rng)]),
+                            c = x.scene.points.col(among[pick(rng)]);
+      const Eigen::Vector3d n = (b - a).cross(c - a);
+      if (!(n.norm() > 1e-9)) continue;
+      std::vector<Eigen::Index> in = inliers_of(a, n.normalized());
+      if (in.size() > best.inliers.size()) best = {a, n.normalized(), std::move(in)};
+    }
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const Eigen::Index i : best.inliers) mean += x.scene.points.col(i);
+    mean /= double(best.inliers.size());
+    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+    for (const Eigen::Index i : best.inliers) scatter += (x.scene.points.col(i) - mean) * (x.scene.points.col(i) - mean).transpose();
+    best.point = mean, best.normal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(0);
+    best.inliers = inliers_of(best.point, best.normal);
+    return best;
+  };
+  const Plane top = ransac(box);
+  std::vector<Eigen::Index> below;
+  for (const Eigen::Index i : box)
+    if (std::abs(top.normal.dot(x.scene.points.col(i) - top.point)) > 0.008) below.push_back(i);
+  REQUIRE(below.size() > 2000);
+  const Plane side = ransac(below);
+  REQUIRE(side.inliers.size() > 1500);
+  REQUIRE(test::line_degrees(side.normal, top.normal) > 80);
+  // The share of each face's weight in plane patches within 10° of its normal.
+  const auto planar_share = [&](const Plane& face) {
+    double all = 0, planar = 0;
+    for (const Eigen::Index i : face.inliers) {
+      const double a = x.samples.areas(i);
+      all += a;
+      const int l = x.patches.labels[std::size_t(i)];
+      if (l >= 0 && x.patches.patches[std::size_t(l)].symmetry.pair == LowerPair::planar &&
+          test::line_degrees(x.patches.patches[std::size_t(l)].symmetry.normal, face.normal) < 10)
+        planar += a;
+    }
+    return all > 0 ? planar / all : 0.0;
+  };
+  INFO("top: " << top.inliers.size() << " points, " << 100 * planar_share(top) << " % planar; side: " << side.inliers.size() << " points, "
+               << 100 * planar_share(side) << " % planar");
+  CHECK(planar_share(top) > 0.8);
+  CHECK(planar_share(side) > 0.8);
 }
 
 TEST_CASE("a depth camera's boxes are planes face by face, its cans a cylinder about the vertical and a lid, nothing helical", "[depth][patches]") {

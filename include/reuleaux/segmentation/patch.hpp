@@ -45,6 +45,9 @@ struct PatchOptions {
   /// a noisy cloud's seed is not a coin toss between plane, sphere and cylinder.
   int seed_samples = 128;
   /// Patches smaller than this fraction of the area are folded into the neighbour they fit best.
+  /// A depth camera's patch whose points lie on its plane (or the surface its positions were split
+  /// into) within 1.5 × the measured position noise keeps down to half of it: the camera's normals
+  /// straddle a narrow face's edges and their weights, the area counted, drop to nothing there.
   double min_area_fraction = 0.005;
   /// Clouds: neighbouring points whose normals differ by more than this (deg) are not joined.
   double cloud_neighbour_angle_deg = 12;
