@@ -55,8 +55,9 @@ struct ProfileSphere {
   /// Capped mean squares (at 3 robust deviations of the last), over profile_coherence's queries,
   /// of their offsets from the circle (geometric least squares, trimmed once at 2.5 robust
   /// deviations), from the plane across the axis that fits best, and from their own strip's line
-  /// (the offsets profile_coherence regresses: the profile's noise, whatever its shape). A sphere's circle is as thin as its strips;
-  /// any other profile of revolution is thicker about its best circle, by its deviation from it.
+  /// (the offsets profile_coherence regresses: the profile's noise, whatever its shape). A
+  /// sphere's circle is as thin as its strips; any other profile of revolution is thicker about
+  /// its best circle, by its deviation from it.
   double circle = std::numeric_limits<double>::quiet_NaN(), plane = circle, local = circle;
   std::size_t queries = 0;
 };
