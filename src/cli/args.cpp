@@ -113,7 +113,8 @@ void add_patch_options(CLI::App* app, pipeline::PipelineOptions& o) {
                 "Also segment the surface into patches, each with its own symmetry (plane, cylinder, cone, torus, "
                 "thread flank…), and group them into features (coaxial, coplanar, thread, prism, circular pattern)");
   app->add_option("--min-patch-area", o.patch.min_area_fraction,
-                  "With --patches: patches smaller than this fraction of the area are folded into a neighbour")
+                  "With --patches: patches smaller than this fraction of the area are folded into a neighbour (a depth "
+                  "camera's patch lying on its plane within the measured noise: half of it)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.5));
 }
