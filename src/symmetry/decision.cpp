@@ -446,15 +446,15 @@ Analysis analyze_claims(const MomentMatrix& moments, const SurfaceSamples& sampl
   if (all) {
     // A rotation inside a sphere, weighed against the sphere by the positions; the turns across
     // the axis are checked as any claimed motion is, and the rotation stands if either fails.
-    if (floor_surface)
-      if (std::optional<Symmetry> sphere = sphere_of_revolution(out.classification, moments, profile, opt)) {
-        std::vector<MotionCheck> across;
-        for (std::size_t k = 1; k < sphere->twists.size(); ++k) across.push_back(check(sphere->twists[k], false));
-        if (std::all_of(across.begin(), across.end(), [](const MotionCheck& c) { return c.passed; })) {
-          sym = *sphere;
-          out.checks.insert(out.checks.end(), across.begin(), across.end());
-        }
+    // (The profile is measured only with a floor: rotation_by_profile's.)
+    if (std::optional<Symmetry> sphere = sphere_of_revolution(out.classification, moments, profile, opt)) {
+      std::vector<MotionCheck> across;
+      for (std::size_t k = 1; k < sphere->twists.size(); ++k) across.push_back(check(sphere->twists[k], false));
+      if (std::all_of(across.begin(), across.end(), [](const MotionCheck& c) { return c.passed; })) {
+        sym = *sphere;
+        out.checks.insert(out.checks.end(), across.begin(), across.end());
       }
+    }
     return out;
   }
 

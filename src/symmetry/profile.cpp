@@ -516,21 +516,23 @@ ProfileCoherence coherence_of(std::vector<CoherenceQuery> measured, bool scores,
   Eigen::Matrix4d reduced = Eigen::Matrix4d::Zero();
   Eigen::Vector4d rhs = Eigen::Vector4d::Zero();
   for (const std::vector<std::size_t>& members : columns) {
-    std::map<std::size_t, std::pair<Vector6, double>> mean;  // per cell: the sums of the regressors and of the offset
-    std::map<std::size_t, double> count;
+    struct Sums {
+      Vector6 x = Vector6::Zero();
+      double y = 0, n = 0;
+    };
+    std::map<std::size_t, Sums> cell;  // per cell: the sums of the regressors and of the offset, and the count
     for (const std::size_t i : members)
       if (inside(measured[i])) {
-        auto& [xs, ys] = mean.try_emplace(measured[i].cell_id, Vector6::Zero(), 0.0).first->second;
-        xs += regressors(measured[i]), ys += measured[i].y, count[measured[i].cell_id] += 1;
+        Sums& c = cell[measured[i].cell_id];
+        c.x += regressors(measured[i]), c.y += measured[i].y, c.n += 1;
       }
     Eigen::Matrix<double, 6, 6> normal = Eigen::Matrix<double, 6, 6>::Zero();
     Vector6 right = Vector6::Zero();
     for (const std::size_t i : members)
       if (inside(measured[i])) {
-        const auto& [xs, ys] = mean.at(measured[i].cell_id);
-        const double k = count.at(measured[i].cell_id);
-        const Vector6 x = regressors(measured[i]) - xs / k;
-        normal += x * x.transpose(), right += (measured[i].y - ys / k) * x;
+        const Sums& c = cell.at(measured[i].cell_id);
+        const Vector6 x = regressors(measured[i]) - c.x / c.n;
+        normal += x * x.transpose(), right += (measured[i].y - c.y / c.n) * x;
       }
     const Eigen::Matrix2d D = normal.bottomRightCorner<2, 2>();
     if (!(D.determinant() > 1e-12 * D.trace() * D.trace())) {
@@ -586,6 +588,7 @@ ProfileSphere sphere_of(const std::vector<SphereQuery>& queries) {
       centre += step(0), radius += step(1);
       if (step.norm() < 1e-12 * (std::abs(centre) + radius)) break;
     }
+    if (pass == 1) break;
     deviations.clear();
     for (const SphereQuery& q : queries) deviations.push_back(std::abs(residual(q)));
     cut = 2.5 * 1.4826 * median(deviations);
